@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(suspopt VERSION 0.1.0 DESCRIPTION "Kinematic synthesis of wheel suspensions" LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SUSPOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SUSPOPT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(SUSPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(cmake/SuspoptWarnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+if(SUSPOPT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(apps)
+
+if(SUSPOPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SUSPOPT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# Umbrella target: what programs linking the library use.
+add_library(suspopt INTERFACE)
+add_library(suspopt::suspopt ALIAS suspopt)
+target_link_libraries(suspopt INTERFACE suspopt_core)
+
+include(CMakePackageConfigHelpers)
+install(TARGETS suspopt suspopt_core EXPORT suspoptTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_INCLUDEDIR}/suspopt)
+install(EXPORT suspoptTargets NAMESPACE suspopt:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suspopt)
+configure_package_config_file(cmake/suspoptConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/suspoptConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suspopt)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/suspoptConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suspoptConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/suspoptConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suspopt)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/suspopt/examples
+        FILES_MATCHING PATTERN "*.yaml")

@@ -1,0 +1,97 @@
+#include "apps/analyze_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "apps/exit_codes.h"
+#include "apps/travel_option.h"
+#include "core/curves_output.h"
+#include "core/error.h"
+#include "core/mechanism_file.h"
+#include "core/newton_sweep.h"
+
+namespace suspopt::cli {
+namespace {
+
+struct AnalyzeOptions {
+  std::string mechanism;
+  std::string travel;
+  std::string out;
+  double every_mm = 10.0;
+  std::string predictor = "secant";
+  double tolerance_mm = 1e-10;
+  bool quiet = false;
+};
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+int RunAnalyze(const AnalyzeOptions& options) {
+  const Mechanism mechanism = [&] {
+    if (options.travel.empty()) return LoadMechanism(options.mechanism);
+    MechanismDescription description = LoadMechanism(options.mechanism).description();
+    description.travel = ParseTravelOption(options.travel);
+    return Mechanism(std::move(description));
+  }();
+  NewtonOptions newton;
+  newton.tolerance_mm = options.tolerance_mm;
+  newton.predictor = options.predictor == "previous" ? Predictor::kPrevious : Predictor::kSecant;
+  SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
+  RunSweep(mechanism, newton, sweep);
+  if (!sweep.design_solved) {
+    std::cerr << "suspopt analyze: " << options.mechanism
+              << ": the design position does not solve: " << ToString(sweep.bump.failure.status)
+              << "\n";
+    return kIncompleteSweep;
+  }
+  const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
+  if (!options.out.empty()) {
+    std::ofstream out(options.out);
+    if (!out) throw InputError("cannot write " + options.out);
+    if (EndsWith(options.out, ".json")) {
+      out << CurvesToJson(mechanism, sweep, curves).dump(1) << "\n";
+    } else {
+      WriteCurvesCsv(curves, out);
+    }
+    if (!out) throw InputError("error writing " + options.out);
+  }
+  if (!options.quiet) WriteCurvesTable(mechanism, curves, options.every_mm, std::cout);
+  if (!sweep.complete()) {
+    std::cerr << "suspopt analyze: " << options.mechanism << ": " << sweep.Describe() << "\n";
+    return kIncompleteSweep;
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
+  auto options = std::make_shared<AnalyzeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "analyze",
+      "Kinematic analysis: sweep the wheel travel with the paper's Newton method and report toe, "
+      "camber, track (dE) and wheelbase (dL) variations");
+  cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML)")->required();
+  cmd->add_option("--travel", options->travel,
+                  "Override the travel as FROM:TO:STEP in mm (write --travel=-80:80:1)");
+  cmd->add_option("--out", options->out,
+                  "Write the curves to FILE.csv, or FILE.json (by extension)");
+  cmd->add_option("--every", options->every_mm, "Table row spacing on stdout, mm")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--predictor", options->predictor,
+                  "First guess at each position: previous (the paper) or secant")
+      ->check(CLI::IsMember({"previous", "secant"}))
+      ->capture_default_str();
+  cmd->add_option("--tolerance", options->tolerance_mm, "Newton tolerance on update and residual, mm")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--quiet", options->quiet, "Do not print the table");
+  cmd->callback([options, run] { *run = [options] { return RunAnalyze(*options); }; });
+}
+
+}  // namespace suspopt::cli

@@ -1,0 +1,13 @@
+// Exit status of the suspopt command line tool.
+#pragma once
+
+namespace suspopt::cli {
+
+inline constexpr int kSuccess = 0;
+inline constexpr int kInputError = 1;       // bad mechanism file or option value
+inline constexpr int kUsageError = 2;       // bad command line
+inline constexpr int kIncompleteSweep = 3;  // the mechanism cannot assemble over the whole travel
+inline constexpr int kSolverFailure = 4;    // a synthesis solve failed
+inline constexpr int kRunFailed = 5;        // a benchmark run failed
+
+}  // namespace suspopt::cli

@@ -1,0 +1,24 @@
+#include "apps/travel_option.h"
+
+#include <charconv>
+
+#include "core/error.h"
+
+namespace suspopt::cli {
+
+TravelRange ParseTravelOption(const std::string& text) {
+  double values[3];
+  const char* p = text.data();
+  const char* end = text.data() + text.size();
+  for (int k = 0; k < 3; ++k) {
+    const auto [next, error] = std::from_chars(p, end, values[k]);
+    const bool separator_ok = k < 2 ? (next != end && *next == ':') : next == end;
+    if (error != std::errc() || !separator_ok) {
+      throw InputError("--travel '" + text + "': expected FROM:TO:STEP in mm, e.g. -80:80:1");
+    }
+    p = next + 1;
+  }
+  return {values[0], values[1], values[2]};
+}
+
+}  // namespace suspopt::cli

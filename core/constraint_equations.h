@@ -1,0 +1,28 @@
+// The eight position equations of the kinematic analysis (paper, eq. 4 and 23) and their exact
+// Jacobian. Hot path: fixed-size types, no allocation.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/carrier_pose.h"
+#include "core/mechanism.h"
+
+namespace suspopt {
+
+inline constexpr int kPoseCoordinates = 9;  // G, G_s, G_d
+inline constexpr int kUnknowns = 8;         // all but Z_Gs, the driver
+
+using ConstraintResidual = Eigen::Matrix<double, kUnknowns, 1>;
+// Columns: X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd.
+using ConstraintJacobian = Eigen::Matrix<double, kUnknowns, kPoseCoordinates>;
+inline constexpr int kDriverColumn = 5;  // Z_Gs
+
+// Evaluates at `pose` the residuals F_1..F_3 (rigid-body distances, eq. 4) and F_4..F_8 (link
+// constraints, eq. 23), each written as (|A − B|² − d²) / (2 d): the paper's equation divided by a
+// constant, so the roots and the Newton iterates are the paper's while the residual reads as a
+// length error in mm. Carrier points come from their constant triad coordinates (PointFromTriad).
+// `jacobian`, when not null, receives ∂F/∂pose exactly.
+void EvaluateConstraintEquations(const Mechanism& mechanism, const CarrierPose& pose,
+                                 ConstraintResidual* residual, ConstraintJacobian* jacobian);
+
+}  // namespace suspopt

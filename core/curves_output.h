@@ -1,0 +1,28 @@
+// Writers for the kinematic curves of `suspopt analyze` (DESIGN.md "Command line").
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <iosfwd>
+
+#include "core/kinematic_functions.h"
+#include "core/mechanism.h"
+#include "core/newton_sweep.h"
+
+namespace suspopt {
+
+// One CSV row per solved position with the columns of DESIGN.md, in mm and degrees:
+// travel_mm, toe_deg, camber_deg (the paper's δ, γ), d_toe_deg, d_camber_deg, dE_mm, dL_mm,
+// wheel_center_{x,y,z}_mm, contact_{x,y,z}_mm, toe_in_deg, camber_conv_deg (conventional),
+// max_residual_mm, iterations.
+void WriteCurvesCsv(const KinematicCurves& curves, std::ostream& out);
+
+// The same columns as arrays, plus the mechanism name and the sweep's reached range and status.
+nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
+                            const KinematicCurves& curves);
+
+// A fixed-width table for people: every `every_mm` of travel (and the ends), then the largest
+// variation of each criterion over the travel.
+void WriteCurvesTable(const Mechanism& mechanism, const KinematicCurves& curves, double every_mm,
+                      std::ostream& out);
+
+}  // namespace suspopt

@@ -1,0 +1,50 @@
+// Kinematic functions of the wheel at one pose and over a sweep (paper, eq. 1–3).
+#pragma once
+
+#include <vector>
+
+#include "core/carrier_pose.h"
+#include "core/mechanism.h"
+#include "core/newton_sweep.h"
+
+namespace suspopt {
+
+struct WheelKinematics {
+  // The paper's angles (eq. 1), radians: δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)),
+  // γ = atan((Z_Gd − Z_Gs)/(Y_Gd − Y_Gs)). They depend on the file's frame convention.
+  double delta = 0.0;
+  double gamma = 0.0;
+  Vec3 wheel_center = Vec3::Zero();  // G_s
+  // K: the lowest point of the wheel circle of radius r in the wheel mid-plane,
+  // K = G_s − r·unit(e_z − (e_z·a) a), a the unit spin axis.
+  Vec3 contact = Vec3::Zero();
+  Vec3 spin_axis = Vec3::UnitY();  // unit, outboard
+  // Conventional, frame-independent angles, radians, with o outboard, f forward, u up:
+  // camber = atan2(−a·u, a·o) (+ = top of wheel leans outboard), toe = atan2(a·f, a·o) (+ = toe-in).
+  double camber = 0.0;
+  double toe_in = 0.0;
+};
+
+// Evaluates the kinematic functions at `pose`.
+WheelKinematics ComputeWheelKinematics(const Mechanism& mechanism, const CarrierPose& pose);
+
+// Kinematic functions over the solved part of a sweep, one entry per solved position, ascending in
+// travel. Variations are relative to the design position (eq. 2–3): d_delta = δ − δ⁰,
+// d_gamma = γ − γ⁰, dE = Y_K − Y_K⁰ (track), dL = X_K − X_K⁰ (wheelbase).
+struct KinematicCurves {
+  std::vector<double> travel;
+  std::vector<WheelKinematics> wheel;
+  std::vector<double> d_delta;
+  std::vector<double> d_gamma;
+  std::vector<double> dE;
+  std::vector<double> dL;
+  std::vector<double> max_residual_mm;
+  std::vector<int> iterations;
+
+  std::size_t size() const { return travel.size(); }
+};
+
+// Requires a sweep whose design position converged.
+KinematicCurves ComputeKinematicCurves(const Mechanism& mechanism, const SweepData& sweep);
+
+}  // namespace suspopt

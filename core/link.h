@@ -1,0 +1,43 @@
+// Binary guiding links between the chassis and the wheel carrier (paper, fig. 1).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace suspopt {
+
+// First letter: the chassis side, second: the carrier side. S = spherical joint, R = revolute
+// joint materialised by two spherical joints.
+enum class LinkType { kSS, kRS, kSR, kRR };
+
+std::string_view ToString(LinkType type);
+// "SS", "RS", "SR" or "RR"; nullopt otherwise.
+std::optional<LinkType> ParseLinkType(std::string_view word);
+
+// Number of chassis joints (1 for S, 2 for R) and carrier points of a link type.
+int ChassisJointCount(LinkType type);
+int CarrierPointCount(LinkType type);
+// Scalar constraints a link adds: one constant distance per (chassis joint, carrier point) pair.
+inline int ConstraintCount(LinkType type) {
+  return ChassisJointCount(type) * CarrierPointCount(type);
+}
+
+struct ChassisJoint {
+  std::string name;  // the joint's own name; its id in files and reports is "link.joint"
+  Vec3 position = Vec3::Zero();
+};
+
+struct Link {
+  std::string name;
+  LinkType type = LinkType::kSS;
+  std::vector<ChassisJoint> chassis;     // ChassisJointCount(type) joints
+  std::vector<std::string> carrier;      // CarrierPointCount(type) carrier point names
+
+  std::string JointId(std::size_t joint) const { return name + "." + chassis[joint].name; }
+};
+
+}  // namespace suspopt

@@ -1,0 +1,300 @@
+#include "core/mechanism.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "core/carrier_frame.h"
+#include "core/error.h"
+#include "core/travel_grid.h"
+
+namespace suspopt {
+namespace {
+
+// Joints closer than this are one joint; a revolute axis through them is undefined.
+constexpr double kCoincidentMm = 1e-3;
+
+std::string Format(const Vec3& v) {
+  std::ostringstream out;
+  out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return out.str();
+}
+
+void RequireFinite(const Vec3& v, const std::string& what, const std::string& key) {
+  if (!v.allFinite()) throw InputError(what + " has a non-finite coordinate " + Format(v), key);
+}
+
+}  // namespace
+
+Mechanism::Mechanism(MechanismDescription description) : description_(std::move(description)) {
+  ValidateNames();
+  ComputeWheelAxis();
+  ComputeDesignPose();
+  BuildConstraints();
+  ResolveEnvelopes();
+  ValidateTravel();
+}
+
+int Mechanism::FindCarrierPoint(std::string_view name) const {
+  for (std::size_t i = 0; i < description_.carrier.size(); ++i) {
+    if (description_.carrier[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Mechanism::FindChassisJoint(std::string_view id) const {
+  for (std::size_t i = 0; i < chassis_joints_.size(); ++i) {
+    if (chassis_joints_[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void Mechanism::ValidateNames() {
+  if (description_.name.empty()) throw InputError("mechanism name is empty", "name");
+  std::set<std::string> seen;
+  for (const CarrierPoint& point : description_.carrier) {
+    const std::string key = "carrier." + point.name;
+    if (point.name.empty()) throw InputError("a carrier point has an empty name", "carrier");
+    if (!seen.insert(point.name).second) {
+      throw InputError("carrier point '" + point.name + "' is defined twice", key);
+    }
+    RequireFinite(point.position, "carrier point '" + point.name + "'", key);
+  }
+  if (description_.links.empty()) throw InputError("the mechanism has no links", "links");
+  std::set<std::string> link_names;
+  int constraint_total = 0;
+  for (const Link& link : description_.links) {
+    const std::string key = "links." + link.name;
+    if (link.name.empty()) throw InputError("a link has an empty name", "links");
+    if (!link_names.insert(link.name).second) {
+      throw InputError("link '" + link.name + "' is defined twice", key);
+    }
+    const std::string type(ToString(link.type));
+    const auto joints = static_cast<std::size_t>(ChassisJointCount(link.type));
+    const auto points = static_cast<std::size_t>(CarrierPointCount(link.type));
+    if (link.chassis.size() != joints) {
+      throw InputError("link '" + link.name + "' of type " + type + " needs " +
+                           std::to_string(joints) + " chassis joint" + (joints > 1 ? "s" : "") +
+                           ", found " + std::to_string(link.chassis.size()),
+                       key + ".chassis");
+    }
+    if (link.carrier.size() != points) {
+      throw InputError("link '" + link.name + "' of type " + type + " needs " +
+                           std::to_string(points) + " carrier point" + (points > 1 ? "s" : "") +
+                           ", found " + std::to_string(link.carrier.size()),
+                       key + ".carrier");
+    }
+    std::set<std::string> joint_names;
+    for (const ChassisJoint& joint : link.chassis) {
+      if (!joint_names.insert(joint.name).second) {
+        throw InputError("link '" + link.name + "' has two chassis joints named '" + joint.name + "'",
+                         key + ".chassis");
+      }
+      RequireFinite(joint.position, "chassis joint '" + link.name + "." + joint.name + "'",
+                    key + ".chassis." + joint.name);
+    }
+    for (const std::string& point : link.carrier) {
+      if (FindCarrierPoint(point) < 0) {
+        throw InputError("link '" + link.name + "' uses carrier point '" + point +
+                             "', which is not in the carrier block",
+                         key + ".carrier");
+      }
+    }
+    if (joints == 2 && (link.chassis[0].position - link.chassis[1].position).norm() < kCoincidentMm) {
+      throw InputError("the two chassis joints of " + type + " link '" + link.name +
+                           "' coincide at " + Format(link.chassis[0].position) +
+                           ": they do not define a revolute axis",
+                       key + ".chassis");
+    }
+    if (points == 2) {
+      const Vec3& a = description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[0]))].position;
+      const Vec3& b = description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[1]))].position;
+      if ((a - b).norm() < kCoincidentMm) {
+        throw InputError("the two carrier points of " + type + " link '" + link.name +
+                             "' coincide: they do not define a revolute axis",
+                         key + ".carrier");
+      }
+    }
+    constraint_total += ConstraintCount(link.type);
+  }
+  if (constraint_total != kConstraintCount) {
+    throw InputError("the links add up to " + std::to_string(constraint_total) +
+                         " constraints; a suspension with one degree of freedom (the wheel "
+                         "travel) needs exactly 5 (SS = 1, RS = SR = 2, RR = 4)",
+                     "links");
+  }
+  if (description_.reference_point.empty()) {
+    description_.reference_point = description_.links.front().carrier.front();
+  }
+  reference_point_ = FindCarrierPoint(description_.reference_point);
+  if (reference_point_ < 0) {
+    throw InputError("reference_point '" + description_.reference_point +
+                         "' is not in the carrier block",
+                     "reference_point");
+  }
+}
+
+void Mechanism::ComputeWheelAxis() {
+  const WheelDescription& wheel = description_.wheel;
+  RequireFinite(wheel.center, "wheel centre", "wheel.center");
+  if (!std::isfinite(wheel.radius) || wheel.radius <= 0.0) {
+    throw InputError("wheel radius must be a positive number of mm", "wheel.radius");
+  }
+  const FrameConvention& frame = description_.frame;
+  const double lateral = wheel.center.dot(frame.Left());
+  if (std::abs(lateral) < kCoincidentMm) {
+    throw InputError("wheel centre lies on the car's centre plane (Y = 0): its side is undefined",
+                     "wheel.center");
+  }
+  outboard_ = lateral > 0.0 ? frame.Left() : Vec3(-frame.Left());
+  if (wheel.axis_point.has_value() == wheel.static_angles.has_value()) {
+    throw InputError("give the spin axis by exactly one of wheel.axis_point and wheel.static",
+                     "wheel");
+  }
+  Vec3 axis;
+  if (wheel.axis_point) {
+    RequireFinite(*wheel.axis_point, "wheel axis point", "wheel.axis_point");
+    axis = *wheel.axis_point - wheel.center;
+    if (axis.norm() < CarrierFrame::kMinSeparationMm) {
+      throw InputError("wheel.axis_point coincides with wheel.center", "wheel.axis_point");
+    }
+  } else {
+    const StaticWheelAngles& angles = *wheel.static_angles;
+    if (!std::isfinite(angles.camber_deg) || !std::isfinite(angles.toe_deg) ||
+        std::abs(angles.camber_deg) >= 45.0 || std::abs(angles.toe_deg) >= 45.0) {
+      throw InputError("static camber and toe must be finite and within ±45°", "wheel.static");
+    }
+    // camber = atan2(−a·u, a·o), toe = atan2(a·f, a·o)  ⇒  a ∝ o + tan(toe) f − tan(camber) u.
+    axis = outboard_ + std::tan(angles.toe_deg * kRadPerDeg) * frame.Forward() -
+           std::tan(angles.camber_deg * kRadPerDeg) * FrameConvention::Up();
+  }
+  spin_axis_ = axis.normalized();
+  if (spin_axis_.dot(outboard_) < 0.0) spin_axis_ = -spin_axis_;
+  // The paper's angles (eq. 1) divide by the axis' lateral component.
+  if (spin_axis_.dot(outboard_) < 0.5) {
+    throw InputError("the spin axis is more than 60° away from the lateral direction", "wheel");
+  }
+}
+
+void Mechanism::ComputeDesignPose() {
+  const Vec3& gs = description_.wheel.center;
+  const Vec3& m1 = description_.carrier[static_cast<std::size_t>(reference_point_)].position;
+  // G_d: projection of M1 on the spin axis; G: projection of M1 on Zp, the axis through G_d normal
+  // to the spin axis in the vertical plane that contains it.
+  const Vec3 gd = gs + (m1 - gs).dot(spin_axis_) * spin_axis_;
+  const Vec3 up = FrameConvention::Up();
+  const Vec3 zp = (up - up.dot(spin_axis_) * spin_axis_).normalized();
+  const Vec3 g = gd + (m1 - gd).dot(zp) * zp;
+  design_pose_ = {g, gs, gd};
+  try {
+    const CarrierFrame frame(design_pose_);
+    carrier_local_.clear();
+    carrier_triad_.clear();
+    for (const CarrierPoint& point : description_.carrier) {
+      carrier_local_.push_back(frame.ToLocal(point.position));
+      carrier_triad_.push_back(TriadCoordinates(design_pose_, point.position));
+    }
+  } catch (const InputError& error) {
+    throw InputError(error.what(), "reference_point");
+  }
+  rigid_distances_ = DistancesOf(design_pose_);
+  axis_orientation_ = (gs - gd).dot(spin_axis_) > 0.0 ? 1.0 : -1.0;
+}
+
+void Mechanism::BuildConstraints() {
+  chassis_joints_.clear();
+  std::size_t next = 0;
+  for (std::size_t l = 0; l < description_.links.size(); ++l) {
+    const Link& link = description_.links[l];
+    const int first_joint = static_cast<int>(chassis_joints_.size());
+    for (std::size_t j = 0; j < link.chassis.size(); ++j) {
+      chassis_joints_.push_back(
+          {link.JointId(j), static_cast<int>(l), static_cast<int>(j), link.chassis[j].position, {}});
+    }
+    for (const std::string& point_name : link.carrier) {
+      const int point = FindCarrierPoint(point_name);
+      for (std::size_t j = 0; j < link.chassis.size(); ++j) {
+        DistanceConstraint& c = constraints_[next++];
+        c.carrier_point = point;
+        c.chassis_joint = first_joint + static_cast<int>(j);
+        c.chassis = link.chassis[j].position;
+        c.triad = carrier_triad_[static_cast<std::size_t>(point)];
+        c.length = (description_.carrier[static_cast<std::size_t>(point)].position - c.chassis).norm();
+        if (c.length < kCoincidentMm) {
+          throw InputError("link '" + link.name + "' has zero length: carrier point '" +
+                               point_name + "' coincides with chassis joint '" +
+                               link.JointId(j) + "'",
+                           "links." + link.name);
+        }
+      }
+    }
+  }
+}
+
+void Mechanism::ResolveEnvelopes() {
+  if (!description_.synthesis) return;
+  const SynthesisDescription& synthesis = *description_.synthesis;
+  const std::pair<const char*, double> scales[] = {{"track", synthesis.q_track},
+                                                   {"wheelbase", synthesis.q_wheelbase},
+                                                   {"camber", synthesis.q_camber},
+                                                   {"toe", synthesis.q_toe}};
+  for (const auto& [criterion, q] : scales) {
+    if (!std::isfinite(q) || q < 0.0 || q > 1.0) {
+      throw InputError(std::string("scale coefficient ") + criterion + " = " + std::to_string(q) +
+                           " is outside [0, 1]",
+                       std::string("synthesis.scale.") + criterion);
+    }
+  }
+  auto box_around = [](const Vec3& center, const Vec3& half_width, const std::string& key) {
+    if (!half_width.allFinite() || (half_width.array() < 0.0).any()) {
+      throw InputError("envelope half_width must be finite and non-negative, got " +
+                           Format(half_width),
+                       key);
+    }
+    return Box{center - half_width, center + half_width};
+  };
+  if (synthesis.default_half_width) {
+    for (ChassisJointInfo& joint : chassis_joints_) {
+      joint.envelope = box_around(joint.position, *synthesis.default_half_width,
+                                  "synthesis.envelope.default");
+    }
+  }
+  for (const auto& [id, envelope] : synthesis.joint_envelopes) {
+    const std::string key = "synthesis.envelope." + id;
+    const int index = FindChassisJoint(id);
+    if (index < 0) {
+      throw InputError("envelope for '" + id + "', which is not a chassis joint (expected link.joint)",
+                       key);
+    }
+    ChassisJointInfo& joint = chassis_joints_[static_cast<std::size_t>(index)];
+    if (envelope.half_width.has_value() == envelope.box.has_value()) {
+      throw InputError("envelope of '" + id + "' needs either half_width or min and max", key);
+    }
+    if (envelope.half_width) {
+      joint.envelope = box_around(joint.position, *envelope.half_width, key);
+    } else {
+      const Box& box = *envelope.box;
+      if (box.min.array().isNaN().any() || box.max.array().isNaN().any()) {
+        throw InputError("envelope of '" + id + "' has a NaN bound", key);
+      }
+      if ((box.min.array() > box.max.array()).any()) {
+        throw InputError("envelope of '" + id + "' has min " + Format(box.min) + " > max " +
+                             Format(box.max),
+                         key);
+      }
+      joint.envelope = box;
+    }
+  }
+  for (const ChassisJointInfo& joint : chassis_joints_) {
+    const double violation = joint.envelope.Violation(joint.position);
+    if (violation > 0.0) {
+      throw InputError("the initial position " + Format(joint.position) + " of '" + joint.id +
+                           "' lies " + std::to_string(violation) + " mm outside its envelope",
+                       "synthesis.envelope." + joint.id);
+    }
+  }
+}
+
+void Mechanism::ValidateTravel() const { TravelGrid::FromRange(description_.travel); }
+
+}  // namespace suspopt

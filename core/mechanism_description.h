@@ -1,0 +1,81 @@
+// The mechanism as written in a mechanism file: plain data, not yet validated.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/frame_convention.h"
+#include "core/geometry.h"
+#include "core/link.h"
+
+namespace suspopt {
+
+struct StaticWheelAngles {
+  double camber_deg = 0.0;  // conventional: + = top of the wheel leans outboard
+  double toe_deg = 0.0;     // conventional: + = toe-in
+};
+
+struct WheelDescription {
+  Vec3 center = Vec3::Zero();  // G_s at design position, mm
+  // The spin axis is given by exactly one of: a second point on it, or the static angles.
+  std::optional<Vec3> axis_point;
+  std::optional<StaticWheelAngles> static_angles;
+  double radius = 0.0;  // r = |G_s K|, mm
+};
+
+struct CarrierPoint {
+  std::string name;
+  Vec3 position = Vec3::Zero();  // global coordinates at design position, mm
+};
+
+// Wheel-centre travel dz relative to design, mm; + = bump. The design position dz = 0 lies inside.
+struct TravelRange {
+  double from = -80.0;
+  double to = 80.0;
+  double step = 1.0;
+};
+
+// Axis-aligned box, mm.
+struct Box {
+  Vec3 min = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 max = Vec3::Constant(std::numeric_limits<double>::infinity());
+
+  // Largest distance by which `p` lies outside the box along any axis; 0 inside.
+  double Violation(const Vec3& p) const {
+    return std::max((min - p).cwiseMax(p - max).maxCoeff(), 0.0);
+  }
+  bool IsBounded() const { return min.allFinite() && max.allFinite(); }
+};
+
+// Where one chassis joint may be placed: a box around its initial position or an explicit box.
+struct EnvelopeDescription {
+  std::optional<Vec3> half_width;
+  std::optional<Box> box;
+};
+
+// Scale coefficients of eq. 7 (q_E, q_L, q_gamma, q_delta) and the chassis envelopes.
+struct SynthesisDescription {
+  double q_track = 1.0;
+  double q_wheelbase = 1.0;
+  double q_camber = 1.0;
+  double q_toe = 1.0;
+  std::optional<Vec3> default_half_width;
+  std::vector<std::pair<std::string, EnvelopeDescription>> joint_envelopes;  // by "link.joint"
+};
+
+struct MechanismDescription {
+  std::string name;
+  FrameConvention frame;
+  WheelDescription wheel;
+  std::vector<CarrierPoint> carrier;
+  std::string reference_point;  // M1; empty: the first carrier point of the first link
+  std::vector<Link> links;
+  TravelRange travel;
+  std::optional<SynthesisDescription> synthesis;
+};
+
+}  // namespace suspopt

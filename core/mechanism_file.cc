@@ -1,0 +1,397 @@
+#include "core/mechanism_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+
+namespace suspopt {
+namespace {
+
+// Walks a YAML tree, remembering the line of every key it visits so that errors found later (by
+// the Mechanism's validation) can be placed in the file.
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
+                         const std::string& message) const {
+    int line = -1;
+    if (node.IsDefined() && node.Mark().line >= 0) line = node.Mark().line + 1;
+    throw InputError(Where(line, key) + message, key);
+  }
+
+  std::string Where(int line, const std::string& key) const {
+    std::string where = source_;
+    if (line > 0) {
+      where += ':';
+      where += std::to_string(line);
+    }
+    where += ": ";
+    if (!key.empty()) where += key + ": ";
+    return where;
+  }
+
+  // Line of `key` or of its nearest recorded parent; -1 when unknown.
+  int LineOf(std::string key) const {
+    while (true) {
+      if (const auto it = lines_.find(key); it != lines_.end()) return it->second;
+      const std::size_t dot = key.rfind('.');
+      if (dot == std::string::npos) return -1;
+      key.resize(dot);
+    }
+  }
+
+  void Record(const std::string& key, const YAML::Node& node) {
+    if (node.IsDefined()) lines_.emplace(key, node.Mark().line + 1);
+  }
+
+  // The entries of a mapping, in file order, each recorded under `key.entry`. Fails on anything
+  // but a mapping, on duplicate keys and on keys outside `allowed` (when not empty).
+  std::vector<std::pair<std::string, YAML::Node>> Entries(
+      const YAML::Node& node, const std::string& key,
+      const std::vector<std::string>& allowed = {}) {
+    if (!node.IsMap()) Fail(node, key, "expected a mapping (key: value pairs)");
+    std::vector<std::pair<std::string, YAML::Node>> entries;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) Fail(entry.first, key, "expected a plain key");
+      const std::string name = entry.first.Scalar();
+      const std::string child = key.empty() ? name : key + "." + name;
+      for (const auto& [seen, _] : entries) {
+        if (seen == name) Fail(entry.first, child, "key appears twice");
+      }
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+        std::string expected;
+        for (const std::string& a : allowed) {
+          if (!expected.empty()) expected += ", ";
+          expected += a;
+        }
+        Fail(entry.first, child, "unknown key '" + name + "' (expected one of: " + expected + ")");
+      }
+      Record(child, entry.first);
+      entries.emplace_back(name, entry.second);
+    }
+    return entries;
+  }
+
+  static std::optional<YAML::Node> Find(
+      const std::vector<std::pair<std::string, YAML::Node>>& entries, const std::string& name) {
+    for (const auto& [key, value] : entries) {
+      if (key == name) return value;
+    }
+    return std::nullopt;
+  }
+
+  YAML::Node Require(const YAML::Node& map,
+                     const std::vector<std::pair<std::string, YAML::Node>>& entries,
+                     const std::string& key, const std::string& name) const {
+    if (auto value = Find(entries, name)) return *value;
+    Fail(map, key.empty() ? name : key + "." + name, "missing required key '" + name + "'");
+  }
+
+  double Number(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar()) Fail(node, key, "expected a number");
+    const std::string& text = node.Scalar();
+    double value = 0.0;
+    if (!YAML::convert<double>::decode(node, value)) {
+      Fail(node, key, "expected a number, got '" + text + "'");
+    }
+    if (std::isnan(value)) Fail(node, key, "NaN is not a valid number here");
+    if (!std::isfinite(value)) Fail(node, key, "infinite value '" + text + "' is not allowed");
+    return value;
+  }
+
+  Vec3 Point(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence() || node.size() != 3) {
+      Fail(node, key, "expected a point [x, y, z] of three numbers in mm");
+    }
+    return {Number(node[0], key), Number(node[1], key), Number(node[2], key)};
+  }
+
+  std::string String(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar() || node.Scalar().empty()) Fail(node, key, "expected a name");
+    return node.Scalar();
+  }
+
+ private:
+  std::string source_;
+  std::map<std::string, int> lines_;
+};
+
+void CheckText(std::string_view text, const std::string& source) {
+  if (text.find('\0') != std::string_view::npos) {
+    throw InputError(source + ": binary data (NUL bytes): not a YAML mechanism file");
+  }
+  // Reject invalid UTF-8: a binary file would otherwise surface as an odd parse error.
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : 9;
+    if (extra == 9 || i + extra >= text.size()) {
+      throw InputError(source + ": not UTF-8 text (binary data?): not a YAML mechanism file");
+    }
+    for (std::size_t k = 1; k <= extra; ++k) {
+      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) {
+        throw InputError(source + ": not UTF-8 text (binary data?): not a YAML mechanism file");
+      }
+    }
+    i += extra + 1;
+  }
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    throw InputError(source + ": the file is empty");
+  }
+}
+
+void ParseWheel(Reader& r, const YAML::Node& node, WheelDescription& wheel) {
+  const auto entries = r.Entries(node, "wheel", {"center", "axis_point", "static", "radius"});
+  wheel.center = r.Point(r.Require(node, entries, "wheel", "center"), "wheel.center");
+  wheel.radius = r.Number(r.Require(node, entries, "wheel", "radius"), "wheel.radius");
+  const auto axis_point = Reader::Find(entries, "axis_point");
+  const auto angles = Reader::Find(entries, "static");
+  if (axis_point.has_value() == angles.has_value()) {
+    r.Fail(node, "wheel", "give the spin axis by exactly one of 'axis_point' and 'static'");
+  }
+  if (axis_point) wheel.axis_point = r.Point(*axis_point, "wheel.axis_point");
+  if (angles) {
+    const auto a = r.Entries(*angles, "wheel.static", {"camber", "toe"});
+    wheel.static_angles = StaticWheelAngles{
+        r.Number(r.Require(*angles, a, "wheel.static", "camber"), "wheel.static.camber"),
+        r.Number(r.Require(*angles, a, "wheel.static", "toe"), "wheel.static.toe")};
+  }
+}
+
+Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
+  std::string key = "links[" + std::to_string(index) + "]";
+  const auto entries = r.Entries(node, key, {"name", "type", "chassis", "carrier"});
+  Link link;
+  link.name = r.String(r.Require(node, entries, key, "name"), key + ".name");
+  key = "links." + link.name;
+  r.Record(key, node);
+  const YAML::Node type_node = r.Require(node, entries, key, "type");
+  const std::string type = r.String(type_node, key + ".type");
+  const auto parsed = ParseLinkType(type);
+  if (!parsed) r.Fail(type_node, key + ".type", "unknown link type '" + type + "' (expected SS, RS, SR or RR)");
+  link.type = *parsed;
+  const YAML::Node chassis = r.Require(node, entries, key, "chassis");
+  for (const auto& [name, point] : r.Entries(chassis, key + ".chassis")) {
+    link.chassis.push_back({name, r.Point(point, key + ".chassis." + name)});
+  }
+  const YAML::Node carrier = r.Require(node, entries, key, "carrier");
+  if (!carrier.IsSequence()) r.Fail(carrier, key + ".carrier", "expected a list of carrier point names");
+  r.Record(key + ".carrier", carrier);
+  for (const auto& point : carrier) link.carrier.push_back(r.String(point, key + ".carrier"));
+  return link;
+}
+
+EnvelopeDescription ParseEnvelope(Reader& r, const YAML::Node& node, const std::string& key) {
+  const auto entries = r.Entries(node, key, {"half_width", "min", "max"});
+  EnvelopeDescription envelope;
+  if (auto half = Reader::Find(entries, "half_width")) {
+    envelope.half_width = r.Point(*half, key + ".half_width");
+  }
+  const auto min = Reader::Find(entries, "min");
+  const auto max = Reader::Find(entries, "max");
+  if (min.has_value() != max.has_value()) r.Fail(node, key, "an explicit box needs both min and max");
+  if (min) envelope.box = Box{r.Point(*min, key + ".min"), r.Point(*max, key + ".max")};
+  if (envelope.half_width.has_value() == envelope.box.has_value()) {
+    r.Fail(node, key, "expected either {half_width: [x, y, z]} or {min: [..], max: [..]}");
+  }
+  return envelope;
+}
+
+SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
+  const auto entries = r.Entries(node, "synthesis", {"scale", "envelope"});
+  SynthesisDescription synthesis;
+  const YAML::Node scale = r.Require(node, entries, "synthesis", "scale");
+  const auto q = r.Entries(scale, "synthesis.scale", {"track", "wheelbase", "camber", "toe"});
+  const auto number = [&](const char* name) {
+    return r.Number(r.Require(scale, q, "synthesis.scale", name),
+                    std::string("synthesis.scale.") + name);
+  };
+  synthesis.q_track = number("track");
+  synthesis.q_wheelbase = number("wheelbase");
+  synthesis.q_camber = number("camber");
+  synthesis.q_toe = number("toe");
+  if (auto envelope = Reader::Find(entries, "envelope")) {
+    for (const auto& [id, value] : r.Entries(*envelope, "synthesis.envelope")) {
+      const std::string key = "synthesis.envelope." + id;
+      if (id == "default") {
+        const auto d = r.Entries(value, key, {"half_width"});
+        synthesis.default_half_width =
+            r.Point(r.Require(value, d, key, "half_width"), key + ".half_width");
+      } else {
+        synthesis.joint_envelopes.emplace_back(id, ParseEnvelope(r, value, key));
+      }
+    }
+  }
+  return synthesis;
+}
+
+MechanismDescription Parse(Reader& r, std::string_view text, const std::string& source) {
+  CheckText(text, source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(r.Where(e.mark.line + 1, "") + "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) r.Fail(root, "", "expected a mechanism (a YAML mapping with name, frame, ...)");
+  const auto entries = r.Entries(root, "", {"name", "frame", "wheel", "carrier", "reference_point",
+                                            "links", "travel", "synthesis"});
+  MechanismDescription d;
+  d.name = r.String(r.Require(root, entries, "", "name"), "name");
+
+  const YAML::Node frame = r.Require(root, entries, "", "frame");
+  const auto axes = r.Entries(frame, "frame", {"x", "y"});
+  const YAML::Node x = r.Require(frame, axes, "frame", "x");
+  const YAML::Node y = r.Require(frame, axes, "frame", "y");
+  try {
+    d.frame = FrameConvention::Parse(r.String(x, "frame.x"), r.String(y, "frame.y"));
+  } catch (const InputError& e) {
+    r.Fail(frame, e.key(), e.what());
+  }
+
+  ParseWheel(r, r.Require(root, entries, "", "wheel"), d.wheel);
+
+  const YAML::Node carrier = r.Require(root, entries, "", "carrier");
+  for (const auto& [name, point] : r.Entries(carrier, "carrier")) {
+    d.carrier.push_back({name, r.Point(point, "carrier." + name)});
+  }
+  if (d.carrier.empty()) r.Fail(carrier, "carrier", "no carrier points");
+
+  if (auto reference = Reader::Find(entries, "reference_point")) {
+    d.reference_point = r.String(*reference, "reference_point");
+  }
+
+  const YAML::Node links = r.Require(root, entries, "", "links");
+  if (!links.IsSequence() || links.size() == 0) r.Fail(links, "links", "expected a list of links");
+  for (std::size_t i = 0; i < links.size(); ++i) d.links.push_back(ParseLink(r, links[i], i));
+
+  const YAML::Node travel = r.Require(root, entries, "", "travel");
+  const auto t = r.Entries(travel, "travel", {"from", "to", "step"});
+  d.travel.from = r.Number(r.Require(travel, t, "travel", "from"), "travel.from");
+  d.travel.to = r.Number(r.Require(travel, t, "travel", "to"), "travel.to");
+  d.travel.step = r.Number(r.Require(travel, t, "travel", "step"), "travel.step");
+
+  if (auto synthesis = Reader::Find(entries, "synthesis")) d.synthesis = ParseSynthesis(r, *synthesis);
+  return d;
+}
+
+}  // namespace
+
+MechanismDescription ParseMechanismDescription(std::string_view text, const std::string& source) {
+  Reader reader(source);
+  return Parse(reader, text, source);
+}
+
+Mechanism ParseMechanism(std::string_view text, const std::string& source) {
+  Reader reader(source);
+  MechanismDescription description = Parse(reader, text, source);
+  try {
+    return Mechanism(std::move(description));
+  } catch (const InputError& e) {
+    throw InputError(reader.Where(reader.LineOf(e.key()), e.key()) + e.what(), e.key());
+  }
+}
+
+Mechanism LoadMechanism(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the mechanism file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": cannot read the mechanism file");
+  return ParseMechanism(text.str(), path);
+}
+
+void WriteMechanismFile(const MechanismDescription& d, std::ostream& out) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(12);
+  const auto point = [&e](const Vec3& p) {
+    e << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << p.z() << YAML::EndSeq;
+  };
+  e << YAML::BeginMap;
+  e << YAML::Key << "name" << YAML::Value << d.name;
+  e << YAML::Key << "frame" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "x"
+    << YAML::Value << std::string(d.frame.XWord()) << YAML::Key << "y" << YAML::Value
+    << std::string(d.frame.YWord()) << YAML::EndMap;
+  e << YAML::Key << "wheel" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "center" << YAML::Value;
+  point(d.wheel.center);
+  if (d.wheel.axis_point) {
+    e << YAML::Key << "axis_point" << YAML::Value;
+    point(*d.wheel.axis_point);
+  }
+  if (d.wheel.static_angles) {
+    e << YAML::Key << "static" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "camber" << YAML::Value << d.wheel.static_angles->camber_deg << YAML::Key << "toe"
+      << YAML::Value << d.wheel.static_angles->toe_deg << YAML::EndMap;
+  }
+  e << YAML::Key << "radius" << YAML::Value << d.wheel.radius << YAML::EndMap;
+  e << YAML::Key << "carrier" << YAML::Value << YAML::BeginMap;
+  for (const CarrierPoint& c : d.carrier) {
+    e << YAML::Key << c.name << YAML::Value;
+    point(c.position);
+  }
+  e << YAML::EndMap;
+  if (!d.reference_point.empty()) {
+    e << YAML::Key << "reference_point" << YAML::Value << d.reference_point;
+  }
+  e << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
+  for (const Link& link : d.links) {
+    e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << link.name << YAML::Key << "type"
+      << YAML::Value << std::string(ToString(link.type)) << YAML::Key << "chassis" << YAML::Value
+      << YAML::BeginMap;
+    for (const ChassisJoint& joint : link.chassis) {
+      e << YAML::Key << joint.name << YAML::Value;
+      point(joint.position);
+    }
+    e << YAML::EndMap << YAML::Key << "carrier" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const std::string& name : link.carrier) e << name;
+    e << YAML::EndSeq << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  e << YAML::Key << "travel" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "from"
+    << YAML::Value << d.travel.from << YAML::Key << "to" << YAML::Value << d.travel.to
+    << YAML::Key << "step" << YAML::Value << d.travel.step << YAML::EndMap;
+  if (d.synthesis) {
+    const SynthesisDescription& s = *d.synthesis;
+    e << YAML::Key << "synthesis" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "scale" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "track" << YAML::Value << s.q_track << YAML::Key << "wheelbase" << YAML::Value
+      << s.q_wheelbase << YAML::Key << "camber" << YAML::Value << s.q_camber << YAML::Key << "toe"
+      << YAML::Value << s.q_toe << YAML::EndMap;
+    if (s.default_half_width || !s.joint_envelopes.empty()) {
+      e << YAML::Key << "envelope" << YAML::Value << YAML::BeginMap;
+      if (s.default_half_width) {
+        e << YAML::Key << "default" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "half_width" << YAML::Value;
+        point(*s.default_half_width);
+        e << YAML::EndMap;
+      }
+      for (const auto& [id, envelope] : s.joint_envelopes) {
+        e << YAML::Key << id << YAML::Value << YAML::Flow << YAML::BeginMap;
+        if (envelope.half_width) {
+          e << YAML::Key << "half_width" << YAML::Value;
+          point(*envelope.half_width);
+        } else {
+          e << YAML::Key << "min" << YAML::Value;
+          point(envelope.box->min);
+          e << YAML::Key << "max" << YAML::Value;
+          point(envelope.box->max);
+        }
+        e << YAML::EndMap;
+      }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  out << e.c_str() << "\n";
+}
+
+}  // namespace suspopt

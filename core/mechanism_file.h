@@ -1,0 +1,31 @@
+// The mechanism file (YAML; DESIGN.md "Mechanism file").
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <string_view>
+
+#include "core/mechanism.h"
+#include "core/mechanism_description.h"
+
+namespace suspopt {
+
+// Parses mechanism YAML text. `source` names it in messages (a file path). Throws InputError whose
+// message reads "SOURCE:LINE: KEY: what was expected" for an empty or binary text, a YAML syntax
+// error, a missing or unknown key, a value of the wrong type, a NaN or infinite number or an unknown
+// link type. Does not check the mechanism's consistency: see LoadMechanism.
+MechanismDescription ParseMechanismDescription(std::string_view text, const std::string& source);
+
+// Reads, parses and validates a mechanism file into a Mechanism. Errors found by the validation
+// (Mechanism's constructor) get the file and line of the offending key as well. Throws InputError,
+// also when the file cannot be read.
+Mechanism LoadMechanism(const std::string& path);
+
+// The same from text (for tests and programs that build files in memory).
+Mechanism ParseMechanism(std::string_view text, const std::string& source);
+
+// Writes `description` as a mechanism file that ParseMechanismDescription reads back to the same
+// values (coordinates with 12 significant digits, ample for 1e-6 mm).
+void WriteMechanismFile(const MechanismDescription& description, std::ostream& out);
+
+}  // namespace suspopt

@@ -1,0 +1,176 @@
+#include "core/newton_sweep.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/constraint_equations.h"
+
+namespace suspopt {
+namespace {
+
+using UnknownJacobian = Eigen::Matrix<double, kUnknowns, kUnknowns>;
+
+// The unknowns x = (X_G Y_G Z_G X_Gs Y_Gs X_Gd Y_Gd Z_Gd): every pose column but Z_Gs.
+void SelectUnknownColumns(const ConstraintJacobian& full, UnknownJacobian* unknown) {
+  unknown->leftCols<kDriverColumn>() = full.leftCols<kDriverColumn>();
+  unknown->rightCols<kUnknowns - kDriverColumn>() =
+      full.rightCols<kPoseCoordinates - kDriverColumn - 1>();
+}
+
+void ApplyStep(const Eigen::Matrix<double, kUnknowns, 1>& step, CarrierPose* pose) {
+  pose->g += step.segment<3>(0);
+  pose->gs.x() += step(3);
+  pose->gs.y() += step(4);
+  pose->gd += step.segment<3>(5);
+}
+
+}  // namespace
+
+std::string ToString(PositionStatus status) {
+  switch (status) {
+    case PositionStatus::kConverged:
+      return "converged";
+    case PositionStatus::kMaxIterations:
+      return "Newton did not converge (the mechanism cannot assemble there)";
+    case PositionStatus::kSingularJacobian:
+      return "singular Jacobian (toggle or lock-up position)";
+    case PositionStatus::kStepTooLarge:
+      return "Newton diverged (update larger than the limit)";
+    case PositionStatus::kNonFinite:
+      return "a residual became NaN or infinite";
+    case PositionStatus::kBranchChange:
+      return "the Jacobian changed sign: a toggle position was passed";
+  }
+  return "unknown";
+}
+
+PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs, const NewtonOptions& options,
+                               CarrierPose* pose) {
+  PositionSolution solution;
+  pose->gs.z() = z_gs;
+  ConstraintResidual residual;
+  ConstraintJacobian jacobian;
+  UnknownJacobian unknown_jacobian;
+  Eigen::PartialPivLU<UnknownJacobian> lu;
+  double last_step = std::numeric_limits<double>::infinity();
+  for (int iteration = 0;; ++iteration) {
+    EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian);
+    solution.iterations = iteration;
+    solution.max_residual_mm = residual.cwiseAbs().maxCoeff();
+    if (!std::isfinite(solution.max_residual_mm)) {
+      solution.status = PositionStatus::kNonFinite;
+      return solution;
+    }
+    if (solution.max_residual_mm <= options.tolerance_mm && last_step <= options.tolerance_mm) {
+      solution.status = PositionStatus::kConverged;
+      return solution;
+    }
+    if (iteration == options.max_iterations) {
+      solution.status = PositionStatus::kMaxIterations;
+      return solution;
+    }
+    SelectUnknownColumns(jacobian, &unknown_jacobian);
+    lu.compute(unknown_jacobian);
+    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+    solution.pivot_ratio = pivots.minCoeff() / pivots.maxCoeff();
+    const double determinant = lu.determinant();
+    solution.determinant_sign = determinant > 0.0 ? 1 : (determinant < 0.0 ? -1 : 0);
+    if (!(solution.pivot_ratio > options.singular_pivot_ratio)) {
+      solution.status = PositionStatus::kSingularJacobian;
+      return solution;
+    }
+    const Eigen::Matrix<double, kUnknowns, 1> step = lu.solve(-residual);
+    last_step = step.cwiseAbs().maxCoeff();
+    solution.last_step_mm = last_step;
+    if (!(last_step <= options.max_step_mm)) {
+      solution.status = PositionStatus::kStepTooLarge;
+      return solution;
+    }
+    ApplyStep(step, pose);
+  }
+}
+
+SweepData::SweepData(TravelGrid travel_grid)
+    : grid(std::move(travel_grid)),
+      poses(grid.size()),
+      iterations(grid.size(), 0),
+      max_residual_mm(grid.size(), 0.0),
+      first_solved(grid.design_index),
+      last_solved(grid.design_index) {}
+
+std::string SweepData::Describe() const {
+  std::ostringstream out;
+  out << "reached travel " << grid.travel[first_solved] << " to " << grid.travel[last_solved]
+      << " mm of " << grid.travel.front() << " to " << grid.travel.back() << " mm";
+  for (const auto* end : {&rebound, &bump}) {
+    if (end->complete) continue;
+    out << "; at " << end->failed_travel_mm << " mm: " << ToString(end->failure.status)
+        << " (residual " << end->failure.max_residual_mm << " mm after " << end->failure.iterations
+        << " iterations, pivot ratio " << end->failure.pivot_ratio << ")";
+  }
+  return out.str();
+}
+
+void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepData& data) {
+  const std::size_t design = data.grid.design_index;
+  const double z0 = mechanism.design_pose().gs.z();
+  data.bump = SweepEnd{};
+  data.rebound = SweepEnd{};
+  data.first_solved = data.last_solved = design;
+
+  CarrierPose pose = mechanism.design_pose();  // eq. 24: the design position as first guess
+  const PositionSolution at_design = SolvePosition(mechanism, z0, options, &pose);
+  data.poses[design] = pose;
+  data.iterations[design] = at_design.iterations;
+  data.max_residual_mm[design] = at_design.max_residual_mm;
+  data.design_solved = at_design.status == PositionStatus::kConverged;
+  if (!data.design_solved) {
+    for (SweepEnd* end : {&data.bump, &data.rebound}) {
+      *end = {false, 0.0, 0.0, at_design};
+    }
+    return;
+  }
+
+  auto sweep_direction = [&](int direction, SweepEnd& end, std::size_t& reached) {
+    end = SweepEnd{};
+    int previous_sign = at_design.determinant_sign;
+    const auto last = static_cast<long>(direction > 0 ? data.grid.size() - 1 : 0);
+    for (long i = static_cast<long>(design) + direction; direction > 0 ? i <= last : i >= last;
+         i += direction) {
+      const auto k = static_cast<std::size_t>(i);
+      const std::size_t prev = k - static_cast<std::size_t>(direction);
+      CarrierPose guess = data.poses[prev];
+      if (options.predictor == Predictor::kSecant && prev != design) {
+        const std::size_t prev2 = prev - static_cast<std::size_t>(direction);
+        const double ratio = (data.grid.travel[k] - data.grid.travel[prev]) /
+                             (data.grid.travel[prev] - data.grid.travel[prev2]);
+        const CarrierPose& a = data.poses[prev];
+        const CarrierPose& b = data.poses[prev2];
+        guess = {a.g + ratio * (a.g - b.g), a.gs + ratio * (a.gs - b.gs),
+                 a.gd + ratio * (a.gd - b.gd)};
+      }
+      PositionSolution solution =
+          SolvePosition(mechanism, z0 + data.grid.travel[k], options, &guess);
+      if (solution.status == PositionStatus::kConverged && solution.determinant_sign != 0 &&
+          solution.determinant_sign != previous_sign) {
+        solution.status = PositionStatus::kBranchChange;
+      }
+      if (solution.status != PositionStatus::kConverged) {
+        end = {false, data.grid.travel[prev], data.grid.travel[k], solution};
+        return;
+      }
+      previous_sign = solution.determinant_sign;
+      data.poses[k] = guess;
+      data.iterations[k] = solution.iterations;
+      data.max_residual_mm[k] = solution.max_residual_mm;
+      reached = k;
+    }
+    end.last_good_travel_mm = data.grid.travel[reached];
+  };
+  sweep_direction(+1, data.bump, data.last_solved);
+  sweep_direction(-1, data.rebound, data.first_solved);
+}
+
+}  // namespace suspopt

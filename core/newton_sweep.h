@@ -1,0 +1,90 @@
+// Kinematic analysis by Newton–Kantorovich over the wheel travel (paper, eq. 23–25).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/carrier_pose.h"
+#include "core/mechanism.h"
+#include "core/travel_grid.h"
+
+namespace suspopt {
+
+enum class Predictor {
+  kPrevious,  // the paper: each position starts from the previous one
+  kSecant,    // linear extrapolation from the two previous positions (first step: previous)
+};
+
+struct NewtonOptions {
+  // Converged when both the largest update and the largest residual (a length error) are below it.
+  double tolerance_mm = 1e-10;
+  int max_iterations = 20;
+  // An update larger than this means Newton left the assembly branch.
+  double max_step_mm = 100.0;
+  // A Jacobian whose LU pivots span more than this ratio is singular (toggle or lock-up).
+  double singular_pivot_ratio = 1e-12;
+  Predictor predictor = Predictor::kSecant;
+};
+
+enum class PositionStatus {
+  kConverged,
+  kMaxIterations,     // no convergence: typically the mechanism cannot assemble there
+  kSingularJacobian,  // a toggle or lock-up position
+  kStepTooLarge,      // Newton diverged away from the branch
+  kNonFinite,         // NaN or infinity appeared
+  kBranchChange,      // the Jacobian's determinant changed sign: a toggle lies in between
+};
+
+std::string ToString(PositionStatus status);
+
+struct PositionSolution {
+  PositionStatus status = PositionStatus::kConverged;
+  int iterations = 0;            // Newton updates taken
+  double max_residual_mm = 0.0;  // at the returned pose
+  double last_step_mm = 0.0;
+  double pivot_ratio = 1.0;      // min/max |pivot| of the last LU, a cheap conditioning measure
+  int determinant_sign = 0;      // sign of det(∂F/∂x) at the last factorisation
+};
+
+// Solves the eight equations for the pose with Z_Gs = `z_gs`, starting from `*pose` (its
+// gs.z() is overwritten). On return `*pose` holds the last iterate; it is a solution only when the
+// status is kConverged. Allocates nothing.
+PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs, const NewtonOptions& options,
+                               CarrierPose* pose);
+
+// How the sweep ended in one direction (bump or rebound) from design.
+struct SweepEnd {
+  bool complete = true;
+  double last_good_travel_mm = 0.0;
+  double failed_travel_mm = 0.0;  // meaningful when !complete
+  PositionSolution failure;       // the failed solve, when !complete
+};
+
+// Per-sweep workspace and results (Pinocchio's Data): allocated once for a grid, reused by every
+// RunSweep on it. Position i of the grid is solved when first_solved ≤ i ≤ last_solved.
+struct SweepData {
+  explicit SweepData(TravelGrid grid);
+
+  TravelGrid grid;
+  std::vector<CarrierPose> poses;
+  std::vector<int> iterations;
+  std::vector<double> max_residual_mm;
+  std::size_t first_solved = 0;
+  std::size_t last_solved = 0;
+  bool design_solved = false;
+  SweepEnd bump;
+  SweepEnd rebound;
+
+  bool complete() const { return bump.complete && rebound.complete; }
+  std::size_t solved_count() const { return last_solved - first_solved + 1; }
+  // One line for a user: the reached travel range and why each incomplete direction stopped.
+  std::string Describe() const;
+};
+
+// Sweeps the travel from design outward, bump first, then rebound; every position starts from the
+// predictor's guess. A position that fails ends its direction (recorded in data.bump/rebound); the
+// design position itself failing (a singular design) ends both. Allocates nothing.
+void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepData& data);
+
+}  // namespace suspopt
