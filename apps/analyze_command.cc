@@ -21,7 +21,7 @@ struct AnalyzeOptions {
   std::string travel;
   std::string out;
   double every_mm = 10.0;
-  std::string predictor = "secant";
+  std::string predictor = "cubic";
   double tolerance_mm = 1e-10;
   bool quiet = false;
 };
@@ -39,7 +39,10 @@ int RunAnalyze(const AnalyzeOptions& options) {
   }();
   NewtonOptions newton;
   newton.tolerance_mm = options.tolerance_mm;
-  newton.predictor = options.predictor == "previous" ? Predictor::kPrevious : Predictor::kSecant;
+  newton.predictor = options.predictor == "previous"    ? Predictor::kPrevious
+                     : options.predictor == "secant"    ? Predictor::kSecant
+                     : options.predictor == "quadratic" ? Predictor::kQuadratic
+                                                        : Predictor::kCubic;
   SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
   RunSweep(mechanism, newton, sweep);
   if (!sweep.design_solved) {
@@ -84,8 +87,9 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--predictor", options->predictor,
-                  "First guess at each position: previous (the paper) or secant")
-      ->check(CLI::IsMember({"previous", "secant"}))
+                  "First guess at each position: previous (the paper), or extrapolated from "
+                  "the previous positions: secant, quadratic, cubic")
+      ->check(CLI::IsMember({"previous", "secant", "quadratic", "cubic"}))
       ->capture_default_str();
   cmd->add_option("--tolerance", options->tolerance_mm, "Newton tolerance on update and residual, mm")
       ->check(CLI::PositiveNumber)

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    std::cerr << "suspopt: " << e.what() << " (see suspopt --help)\n";
     return suspopt::cli::kUsageError;
   }
   try {

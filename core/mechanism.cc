@@ -288,8 +288,10 @@ void Mechanism::ResolveEnvelopes() {
   for (const ChassisJointInfo& joint : chassis_joints_) {
     const double violation = joint.envelope.Violation(joint.position);
     if (violation > 0.0) {
-      throw InputError("the initial position " + Format(joint.position) + " of '" + joint.id +
-                           "' lies " + std::to_string(violation) + " mm outside its envelope",
+      std::ostringstream distance;
+    distance << violation;
+    throw InputError("the initial position " + Format(joint.position) + " of '" + joint.id +
+                           "' lies " + distance.str() + " mm outside its envelope",
                        "synthesis.envelope." + joint.id);
     }
   }

@@ -166,12 +166,20 @@ void ParseWheel(Reader& r, const YAML::Node& node, WheelDescription& wheel) {
 }
 
 Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
+  // Keys are named after the link ("links.toe_link.chassis") once its name is known.
   std::string key = "links[" + std::to_string(index) + "]";
-  const auto entries = r.Entries(node, key, {"name", "type", "chassis", "carrier"});
   Link link;
-  link.name = r.String(r.Require(node, entries, key, "name"), key + ".name");
-  key = "links." + link.name;
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      if (entry.first.IsScalar() && entry.first.Scalar() == "name") {
+        link.name = r.String(entry.second, key + ".name");
+        key = "links." + link.name;
+      }
+    }
+  }
   r.Record(key, node);
+  const auto entries = r.Entries(node, key, {"name", "type", "chassis", "carrier"});
+  r.Require(node, entries, key, "name");
   const YAML::Node type_node = r.Require(node, entries, key, "type");
   const std::string type = r.String(type_node, key + ".type");
   const auto parsed = ParseLinkType(type);

@@ -26,6 +26,34 @@ void ApplyStep(const Eigen::Matrix<double, kUnknowns, 1>& step, CarrierPose* pos
   pose->gd += step.segment<3>(5);
 }
 
+// Lagrange extrapolation of the poses already solved in this direction (design included) to
+// position k, with as many nodes as the predictor's order allows.
+CarrierPose Predict(const SweepData& data, Predictor predictor, std::size_t k, int direction) {
+  const int wanted = 1 + static_cast<int>(predictor);
+  const auto step = static_cast<long>(direction);
+  const auto design = static_cast<long>(data.grid.design_index);
+  std::size_t nodes[4];
+  int count = 0;
+  for (long i = static_cast<long>(k) - step; count < wanted; i -= step) {
+    nodes[count++] = static_cast<std::size_t>(i);
+    if (i == design) break;
+  }
+  const double t = data.grid.travel[k];
+  CarrierPose guess{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  for (int a = 0; a < count; ++a) {
+    double weight = 1.0;
+    const double ta = data.grid.travel[nodes[a]];
+    for (int b = 0; b < count; ++b) {
+      if (b != a) weight *= (t - data.grid.travel[nodes[b]]) / (ta - data.grid.travel[nodes[b]]);
+    }
+    const CarrierPose& p = data.poses[nodes[a]];
+    guess.g += weight * p.g;
+    guess.gs += weight * p.gs;
+    guess.gd += weight * p.gd;
+  }
+  return guess;
+}
+
 }  // namespace
 
 std::string ToString(PositionStatus status) {
@@ -56,7 +84,8 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs, const Ne
   Eigen::PartialPivLU<UnknownJacobian> lu;
   double last_step = std::numeric_limits<double>::infinity();
   for (int iteration = 0;; ++iteration) {
-    EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian);
+    const bool refactor = last_step > options.refactor_above_mm;
+    EvaluateConstraintEquations(mechanism, *pose, &residual, refactor ? &jacobian : nullptr);
     solution.iterations = iteration;
     solution.max_residual_mm = residual.cwiseAbs().maxCoeff();
     if (!std::isfinite(solution.max_residual_mm)) {
@@ -71,15 +100,18 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs, const Ne
       solution.status = PositionStatus::kMaxIterations;
       return solution;
     }
-    SelectUnknownColumns(jacobian, &unknown_jacobian);
-    lu.compute(unknown_jacobian);
-    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
-    solution.pivot_ratio = pivots.minCoeff() / pivots.maxCoeff();
-    const double determinant = lu.determinant();
-    solution.determinant_sign = determinant > 0.0 ? 1 : (determinant < 0.0 ? -1 : 0);
-    if (!(solution.pivot_ratio > options.singular_pivot_ratio)) {
-      solution.status = PositionStatus::kSingularJacobian;
-      return solution;
+    if (refactor) {
+      SelectUnknownColumns(jacobian, &unknown_jacobian);
+      lu.compute(unknown_jacobian);
+      ++solution.factorizations;
+      const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+      solution.pivot_ratio = pivots.minCoeff() / pivots.maxCoeff();
+      const double determinant = lu.determinant();
+      solution.determinant_sign = determinant > 0.0 ? 1 : (determinant < 0.0 ? -1 : 0);
+      if (!(solution.pivot_ratio > options.singular_pivot_ratio)) {
+        solution.status = PositionStatus::kSingularJacobian;
+        return solution;
+      }
     }
     const Eigen::Matrix<double, kUnknowns, 1> step = lu.solve(-residual);
     last_step = step.cwiseAbs().maxCoeff();
@@ -96,6 +128,7 @@ SweepData::SweepData(TravelGrid travel_grid)
     : grid(std::move(travel_grid)),
       poses(grid.size()),
       iterations(grid.size(), 0),
+      factorizations(grid.size(), 0),
       max_residual_mm(grid.size(), 0.0),
       first_solved(grid.design_index),
       last_solved(grid.design_index) {}
@@ -124,6 +157,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
   const PositionSolution at_design = SolvePosition(mechanism, z0, options, &pose);
   data.poses[design] = pose;
   data.iterations[design] = at_design.iterations;
+  data.factorizations[design] = at_design.factorizations;
   data.max_residual_mm[design] = at_design.max_residual_mm;
   data.design_solved = at_design.status == PositionStatus::kConverged;
   if (!data.design_solved) {
@@ -141,16 +175,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
          i += direction) {
       const auto k = static_cast<std::size_t>(i);
       const std::size_t prev = k - static_cast<std::size_t>(direction);
-      CarrierPose guess = data.poses[prev];
-      if (options.predictor == Predictor::kSecant && prev != design) {
-        const std::size_t prev2 = prev - static_cast<std::size_t>(direction);
-        const double ratio = (data.grid.travel[k] - data.grid.travel[prev]) /
-                             (data.grid.travel[prev] - data.grid.travel[prev2]);
-        const CarrierPose& a = data.poses[prev];
-        const CarrierPose& b = data.poses[prev2];
-        guess = {a.g + ratio * (a.g - b.g), a.gs + ratio * (a.gs - b.gs),
-                 a.gd + ratio * (a.gd - b.gd)};
-      }
+      CarrierPose guess = Predict(data, options.predictor, k, direction);
       PositionSolution solution =
           SolvePosition(mechanism, z0 + data.grid.travel[k], options, &guess);
       if (solution.status == PositionStatus::kConverged && solution.determinant_sign != 0 &&
@@ -164,6 +189,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
       previous_sign = solution.determinant_sign;
       data.poses[k] = guess;
       data.iterations[k] = solution.iterations;
+      data.factorizations[k] = solution.factorizations;
       data.max_residual_mm[k] = solution.max_residual_mm;
       reached = k;
     }

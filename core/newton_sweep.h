@@ -11,10 +11,14 @@
 
 namespace suspopt {
 
+// The first guess at each position of a sweep.
 enum class Predictor {
-  kPrevious,  // the paper: each position starts from the previous one
-  kSecant,    // linear extrapolation from the two previous positions (first step: previous)
+  kPrevious,   // the paper: each position starts from the previous one
+  kSecant,     // linear extrapolation from the two previous positions
+  kQuadratic,  // quadratic extrapolation from the three previous positions
+  kCubic,      // cubic extrapolation from the four previous positions
 };
+// Near design, where fewer previous positions exist, the predictors fall back to lower orders.
 
 struct NewtonOptions {
   // Converged when both the largest update and the largest residual (a length error) are below it.
@@ -24,7 +28,10 @@ struct NewtonOptions {
   double max_step_mm = 100.0;
   // A Jacobian whose LU pivots span more than this ratio is singular (toggle or lock-up).
   double singular_pivot_ratio = 1e-12;
-  Predictor predictor = Predictor::kSecant;
+  // After an update smaller than this the Jacobian is not factorised again: it has changed by a
+  // relative ~1e-9, which perturbs the next (already ~1e-12 mm) update far below rounding.
+  double refactor_above_mm = 1e-6;
+  Predictor predictor = Predictor::kCubic;
 };
 
 enum class PositionStatus {
@@ -41,6 +48,7 @@ std::string ToString(PositionStatus status);
 struct PositionSolution {
   PositionStatus status = PositionStatus::kConverged;
   int iterations = 0;            // Newton updates taken
+  int factorizations = 0;        // LU factorisations of the Jacobian
   double max_residual_mm = 0.0;  // at the returned pose
   double last_step_mm = 0.0;
   double pivot_ratio = 1.0;      // min/max |pivot| of the last LU, a cheap conditioning measure
@@ -69,6 +77,7 @@ struct SweepData {
   TravelGrid grid;
   std::vector<CarrierPose> poses;
   std::vector<int> iterations;
+  std::vector<int> factorizations;
   std::vector<double> max_residual_mm;
   std::size_t first_solved = 0;
   std::size_t last_solved = 0;

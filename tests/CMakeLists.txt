@@ -1,1 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(suspopt_test_support INTERFACE)
+target_compile_definitions(suspopt_test_support INTERFACE
+  SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  SUSPOPT_DATA_DIR="${PROJECT_SOURCE_DIR}/problems/data"
+  SUSPOPT_CLI="$<TARGET_FILE:suspopt_cli>")
+target_include_directories(suspopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# One executable per unit under test: tests/<unit>_test.cc.
+function(suspopt_add_test name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN} suspopt_test_support GTest::gtest_main)
+  suspopt_strict_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+suspopt_add_test(carrier_frame_test suspopt_core)
+suspopt_add_test(constraint_equations_test suspopt_core)
+suspopt_add_test(frame_convention_test suspopt_core)
+suspopt_add_test(kinematic_functions_test suspopt_core)
+suspopt_add_test(mechanism_file_test suspopt_core)
+suspopt_add_test(newton_sweep_test suspopt_core)
+suspopt_add_test(travel_grid_test suspopt_core)
+suspopt_add_test(cli_analyze_test suspopt_core)
+add_dependencies(cli_analyze_test suspopt_cli)
+
+# The installed package works from a prefix: install, then build examples/consumer against it.
+add_test(NAME install_and_find_package
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)

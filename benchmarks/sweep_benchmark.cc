@@ -1,0 +1,67 @@
+// Google Benchmark of the kinematic analysis: one full Newton sweep over the travel.
+//   build/benchmarks/sweep_benchmark
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "core/kinematic_functions.h"
+#include "core/mechanism_file.h"
+#include "core/newton_sweep.h"
+
+namespace {
+
+void Sweep(benchmark::State& state, const std::string& file, suspopt::Predictor predictor) {
+  const suspopt::Mechanism mechanism =
+      suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file);
+  suspopt::SweepData sweep(suspopt::TravelGrid::FromRange(mechanism.description().travel));
+  suspopt::NewtonOptions options;
+  options.predictor = predictor;
+  for (auto _ : state) {
+    suspopt::RunSweep(mechanism, options, sweep);
+    benchmark::DoNotOptimize(sweep.poses.data());
+    benchmark::ClobberMemory();
+  }
+  if (!sweep.complete()) state.SkipWithError(sweep.Describe().c_str());
+  double iterations = 0.0;
+  for (int n : sweep.iterations) iterations += n;
+  const auto positions = static_cast<double>(sweep.grid.size());
+  state.counters["positions"] = positions;
+  double factorizations = 0.0;
+  for (int n : sweep.factorizations) factorizations += n;
+  state.counters["lu_per_position"] = factorizations / positions;
+  state.counters["newton_iter_per_position"] = iterations / positions;
+  state.counters["time_per_position"] = benchmark::Counter(
+      positions * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void SweepAndCurves(benchmark::State& state, const std::string& file) {
+  const suspopt::Mechanism mechanism =
+      suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file);
+  suspopt::SweepData sweep(suspopt::TravelGrid::FromRange(mechanism.description().travel));
+  for (auto _ : state) {
+    suspopt::RunSweep(mechanism, {}, sweep);
+    benchmark::DoNotOptimize(suspopt::ComputeKinematicCurves(mechanism, sweep));
+  }
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(Sweep, paper_3link_cubic, "paper_3link_rear.yaml", suspopt::Predictor::kCubic)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Sweep, paper_3link_quadratic, "paper_3link_rear.yaml",
+                  suspopt::Predictor::kQuadratic)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Sweep, paper_3link_secant, "paper_3link_rear.yaml", suspopt::Predictor::kSecant)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Sweep, paper_3link_previous, "paper_3link_rear.yaml",
+                  suspopt::Predictor::kPrevious)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Sweep, five_link_cubic, "five_link_rear.yaml", suspopt::Predictor::kCubic)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Sweep, five_link_previous, "five_link_rear.yaml", suspopt::Predictor::kPrevious)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(SweepAndCurves, paper_3link, "paper_3link_rear.yaml")
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,123 @@
+// End-to-end tests of `suspopt analyze`.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.h"
+#include "test_support.h"
+
+namespace suspopt {
+namespace {
+
+using testing::RunCli;
+using testing::Scratch;
+
+std::size_t CountLines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(CliAnalyzeTest, PaperCaseWritesTheTableAndTheCsv) {
+  const std::string csv = Scratch() + "/paper.csv";
+  const auto r = RunCli("analyze " + testing::ExamplePath("paper_3link_rear.yaml") + " --out " + csv,
+                        Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_NE(r.stdout_text.find("paper-3link-rear: kinematic functions"), std::string::npos);
+  EXPECT_NE(r.stdout_text.find("max |variation|"), std::string::npos);
+  const std::string text = testing::ReadFile(csv);
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "travel_mm,toe_deg,camber_deg,d_toe_deg,d_camber_deg,dE_mm,dL_mm,wheel_center_x_mm,"
+            "wheel_center_y_mm,wheel_center_z_mm,contact_x_mm,contact_y_mm,contact_z_mm,toe_in_deg,"
+            "camber_conv_deg,max_residual_mm,iterations");
+  EXPECT_EQ(CountLines(text), 162u);  // header + 161 positions
+  EXPECT_NE(text.find("\n-80,"), std::string::npos);
+  EXPECT_NE(text.find("\n80,"), std::string::npos);
+}
+
+TEST(CliAnalyzeTest, JsonHasTheSameColumns) {
+  const std::string out = Scratch() + "/paper.json";
+  const auto r = RunCli("analyze " + testing::ExamplePath("paper_3link_rear.yaml") +
+                            " --travel=-20:20:5 --quiet --out " + out,
+                        Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_TRUE(r.stdout_text.empty());
+  const nlohmann::json j = nlohmann::json::parse(testing::ReadFile(out));
+  EXPECT_EQ(j["mechanism"], "paper-3link-rear");
+  EXPECT_EQ(j["positions"], 9);
+  EXPECT_TRUE(j["complete"].get<bool>());
+  ASSERT_EQ(j["columns"]["dE_mm"].size(), 9u);
+  EXPECT_EQ(j["columns"]["travel_mm"][0], -20.0);
+  EXPECT_EQ(j["columns"]["dE_mm"][4], 0.0);  // the design position
+}
+
+TEST(CliAnalyzeTest, HelpListsTheOptions) {
+  const auto r = RunCli("analyze --help", Scratch());
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* option : {"--travel", "--out", "--predictor", "--tolerance", "--every"}) {
+    EXPECT_NE(r.stdout_text.find(option), std::string::npos) << option;
+  }
+}
+
+TEST(CliAnalyzeTest, NoCommandIsAUsageError) {
+  const auto r = RunCli("", Scratch());
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(CliAnalyzeTest, TravelPastAssemblyReportsTheReachedRange) {
+  const std::string csv = Scratch() + "/lockup.csv";
+  const auto r = RunCli("analyze " + testing::ExamplePath("parallelogram_wishbone.yaml") +
+                            " --travel=0:450:10 --quiet --out " + csv,
+                        Scratch());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.stderr_text.find("reached travel 0 to 390 mm of 0 to 450 mm; at 400 mm"),
+            std::string::npos)
+      << r.stderr_text;
+  EXPECT_EQ(CountLines(r.stderr_text), 1u);
+  EXPECT_EQ(CountLines(testing::ReadFile(csv)), 1u + 40u);  // the reached part is written
+}
+
+struct BadCommand {
+  const char* label;
+  std::string args;
+  std::string file_text;  // written to bad.yaml and passed first when not empty
+  const char* message;
+  int exit_code;
+};
+
+void PrintTo(const BadCommand& c, std::ostream* os) { *os << c.label; }
+
+class CliAnalyzeBadInputTest : public ::testing::TestWithParam<BadCommand> {};
+
+TEST_P(CliAnalyzeBadInputTest, FailsWithOneLineAndStatus) {
+  const BadCommand& c = GetParam();
+  std::string args = c.args;
+  if (!c.file_text.empty()) {
+    const std::string path = Scratch() + "/bad.yaml";
+    testing::WriteFile(path, c.file_text);
+    args = path + " " + args;
+  }
+  const auto r = RunCli("analyze " + args, Scratch());
+  EXPECT_EQ(r.exit_code, c.exit_code) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find(c.message), std::string::npos) << r.stderr_text;
+  EXPECT_EQ(CountLines(r.stderr_text), 1u) << r.stderr_text;
+}
+
+const std::string kExample = testing::ExamplePath("paper_3link_rear.yaml");
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, CliAnalyzeBadInputTest,
+    ::testing::Values(
+        BadCommand{"missing file", "/nonexistent.yaml", "", "cannot open the mechanism file", 1},
+        BadCommand{"bad travel option", kExample + " --travel=a:b", "", "expected FROM:TO:STEP", 1},
+        BadCommand{"travel without design", kExample + " --travel=10:20:1", "",
+                   "travel must run from a value ≤ 0", 1},
+        BadCommand{"bad predictor", kExample + " --predictor newton", "", "predictor", 2},
+        BadCommand{"empty file", "", " \n", "bad.yaml: the file is empty", 1},
+        BadCommand{"binary file", "", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16),
+                   "binary data", 1},
+        BadCommand{"NaN coordinate", "",
+                   "name: x\nframe: {x: forward, y: left}\nwheel: {center: [0, .nan, 0], "
+                   "axis_point: [0, 1, 0], radius: 1}\n",
+                   "bad.yaml:3: wheel.center: NaN", 1}));
+
+}  // namespace
+}  // namespace suspopt

@@ -1,0 +1,213 @@
+#include "core/mechanism_file.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "test_support.h"
+
+namespace suspopt {
+namespace {
+
+// A valid mechanism (the paper's case); each bad-input case edits one line of it.
+constexpr const char* kValid = R"(name: paper-3link-rear
+frame: {x: forward, y: left}
+wheel:
+  center: [0.0, 600.0, 0.0]
+  axis_point: [0.0, 560.0, 0.0]
+  radius: 260.0
+carrier:
+  lower_ball_joint: [0.0, 560.0, -90.0]
+  toe_link_outer: [-70.0, 565.0, -45.0]
+  upper_ball_joint: [0.0, 545.0, 100.0]
+reference_point: lower_ball_joint
+links:
+  - name: lower_arm
+    type: RS
+    chassis: {rear: [-158.54, 303.69, -62.54], front: [205.81, 307.71, -62.67]}
+    carrier: [lower_ball_joint]
+  - name: toe_link
+    type: SS
+    chassis: {inner: [-146.39, 300.0, -40.14]}
+    carrier: [toe_link_outer]
+  - name: upper_arm
+    type: RS
+    chassis: {rear: [-151.41, 316.19, 80.05], front: [197.14, 320.51, 84.56]}
+    carrier: [upper_ball_joint]
+travel: {from: -80.0, to: 80.0, step: 1.0}
+synthesis:
+  scale: {track: 0.5, wheelbase: 0.05, camber: 0.3, toe: 0.05}
+  envelope:
+    default: {half_width: [50.0, 50.0, 50.0]}
+)";
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("test edit not found: " + from);
+  return text.replace(at, from.size(), to);
+}
+
+TEST(MechanismFileTest, ValidTextParses) {
+  const Mechanism m = ParseMechanism(kValid, "valid.yaml");
+  EXPECT_EQ(m.name(), "paper-3link-rear");
+  EXPECT_EQ(m.links().size(), 3u);
+  EXPECT_EQ(m.chassis_joints().size(), 5u);
+  EXPECT_EQ(m.chassis_joints()[0].id, "lower_arm.rear");
+  EXPECT_EQ(m.chassis_joints()[2].id, "toe_link.inner");
+  EXPECT_DOUBLE_EQ(m.chassis_joints()[2].envelope.min.x(), -146.39 - 50.0);
+  EXPECT_DOUBLE_EQ(m.description().synthesis->q_wheelbase, 0.05);
+}
+
+TEST(MechanismFileTest, EveryExampleLoads) {
+  for (const std::string& file : testing::ExampleFiles()) {
+    EXPECT_NO_THROW(testing::LoadExample(file)) << file;
+  }
+}
+
+TEST(MechanismFileTest, WrittenFileReadsBackTheSame) {
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism original = testing::LoadExample(file);
+    std::ostringstream text;
+    WriteMechanismFile(original.description(), text);
+    const Mechanism copy = ParseMechanism(text.str(), file + " (rewritten)");
+    EXPECT_EQ(copy.name(), original.name());
+    ASSERT_EQ(copy.chassis_joints().size(), original.chassis_joints().size());
+    for (std::size_t j = 0; j < copy.chassis_joints().size(); ++j) {
+      EXPECT_EQ(copy.chassis_joints()[j].id, original.chassis_joints()[j].id);
+      EXPECT_LT((copy.chassis_joints()[j].position - original.chassis_joints()[j].position).norm(),
+                1e-9);
+      EXPECT_EQ(copy.chassis_joints()[j].envelope.IsBounded(),
+                original.chassis_joints()[j].envelope.IsBounded());
+    }
+    EXPECT_LT((copy.spin_axis() - original.spin_axis()).norm(), 1e-12) << file;
+    EXPECT_LT((copy.design_pose().g - original.design_pose().g).norm(), 1e-9) << file;
+    EXPECT_EQ(copy.description().synthesis.has_value(), original.description().synthesis.has_value());
+  }
+}
+
+struct BadInput {
+  const char* label;
+  std::string text;
+  const char* message;  // expected in the error
+  int line;             // expected line in "bad.yaml:LINE:"; 0: none; -1: not checked
+};
+
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.label; }
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, HasASpecificMessage) {
+  const BadInput& c = GetParam();
+  try {
+    ParseMechanism(c.text, "bad.yaml");
+    FAIL() << "accepted: " << c.label;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(c.message), std::string::npos) << what;
+    if (c.line < 0) return;  // the parser's own position
+    const std::string prefix =
+        c.line > 0 ? "bad.yaml:" + std::to_string(c.line) + ": " : std::string("bad.yaml: ");
+    EXPECT_EQ(what.rfind(prefix, 0), 0u) << what;
+  }
+}
+
+const std::string kV = kValid;
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadInputTest,
+    ::testing::Values(
+        BadInput{"missing key", Replace(kV, "  radius: 260.0\n", ""),
+                 "wheel.radius: missing required key 'radius'", 4},
+        BadInput{"wrong type", Replace(kV, "radius: 260.0", "radius: big"),
+                 "wheel.radius: expected a number, got 'big'", 6},
+        BadInput{"point with two coordinates", Replace(kV, "center: [0.0, 600.0, 0.0]", "center: [0.0, 600.0]"),
+                 "wheel.center: expected a point [x, y, z]", 4},
+        BadInput{"NaN coordinate", Replace(kV, "[0.0, 560.0, -90.0]", "[.nan, 560.0, -90.0]"),
+                 "carrier.lower_ball_joint: NaN", 8},
+        BadInput{"infinite coordinate", Replace(kV, "[-146.39, 300.0, -40.14]", "[-146.39, .inf, -40.14]"),
+                 "links.toe_link.chassis.inner: infinite value", 19},
+        BadInput{"unknown carrier point", Replace(kV, "carrier: [toe_link_outer]", "carrier: [toe_rod_end]"),
+                 "uses carrier point 'toe_rod_end', which is not in the carrier block", 20},
+        BadInput{"SS link with two joints",
+                 Replace(kV, "chassis: {inner: [-146.39, 300.0, -40.14]}",
+                         "chassis: {inner: [-146.39, 300.0, -40.14], outer: [-140.0, 300.0, -40.0]}"),
+                 "'toe_link' of type SS needs 1 chassis joint, found 2", 19},
+        BadInput{"RS link with one joint",
+                 Replace(kV, "chassis: {rear: [-151.41, 316.19, 80.05], front: [197.14, 320.51, 84.56]}",
+                         "chassis: {rear: [-151.41, 316.19, 80.05]}"),
+                 "'upper_arm' of type RS needs 2 chassis joints, found 1", 23},
+        BadInput{"coincident RS chassis joints",
+                 Replace(kV, "front: [205.81, 307.71, -62.67]", "front: [-158.54, 303.69, -62.54]"),
+                 "the two chassis joints of RS link 'lower_arm' coincide", 15},
+        BadInput{"mobility 2",
+                 Replace(kV, "  - name: toe_link\n    type: SS\n    chassis: {inner: [-146.39, 300.0, -40.14]}\n    carrier: [toe_link_outer]\n", ""),
+                 "the links add up to 4 constraints", 12},
+        BadInput{"mobility 0",
+                 Replace(kV, "    type: SS\n", "    type: RS\n    # now two joints\n"),
+                 "needs 2 chassis joints", 20},
+        BadInput{"left-handed frame", Replace(kV, "{x: forward, y: left}", "{x: forward, y: right}"),
+                 "left-handed", 2},
+        BadInput{"unknown link type", Replace(kV, "type: SS", "type: SP"),
+                 "unknown link type 'SP' (expected SS, RS, SR or RR)", 18},
+        BadInput{"unknown key", Replace(kV, "  radius: 260.0", "  radius: 260.0\n  radiuss: 3"),
+                 "unknown key 'radiuss'", 7},
+        BadInput{"duplicate key", Replace(kV, "  radius: 260.0", "  radius: 260.0\n  radius: 261.0"),
+                 "key appears twice", 7},
+        BadInput{"unknown reference point", Replace(kV, "reference_point: lower_ball_joint", "reference_point: hub"),
+                 "reference_point 'hub' is not in the carrier block", 11},
+        BadInput{"reference point on the axis",
+                 Replace(kV, "lower_ball_joint: [0.0, 560.0, -90.0]", "lower_ball_joint: [0.0, 560.0, 0.0]"),
+                 "G lies on the spin axis", 11},
+        BadInput{"zero-length link",
+                 Replace(kV, "toe_link_outer: [-70.0, 565.0, -45.0]", "toe_link_outer: [-146.39, 300.0, -40.14]"),
+                 "has zero length", 17},
+        BadInput{"axis point on the centre",
+                 Replace(kV, "axis_point: [0.0, 560.0, 0.0]", "axis_point: [0.0, 600.0, 0.0]"),
+                 "wheel.axis_point coincides with wheel.center", 5},
+        BadInput{"both axis forms",
+                 Replace(kV, "  radius: 260.0", "  radius: 260.0\n  static: {camber: 1.0, toe: 0.0}"),
+                 "exactly one of 'axis_point' and 'static'", 4},
+        BadInput{"negative radius", Replace(kV, "radius: 260.0", "radius: -260.0"),
+                 "wheel radius must be a positive number", 6},
+        BadInput{"travel without design", Replace(kV, "from: -80.0", "from: 10.0"),
+                 "travel must run from a value ≤ 0", 25},
+        BadInput{"zero step", Replace(kV, "step: 1.0", "step: 0"), "travel step must be positive", 25},
+        BadInput{"scale above 1", Replace(kV, "track: 0.5", "track: 1.5"),
+                 "scale coefficient track = 1.5", 27},
+        BadInput{"negative scale", Replace(kV, "toe: 0.05", "toe: -0.1"),
+                 "scale coefficient toe = -0.1", 27},
+        BadInput{"envelope min > max",
+                 Replace(kV, "    default: {half_width: [50.0, 50.0, 50.0]}\n",
+                         "    default: {half_width: [50.0, 50.0, 50.0]}\n    toe_link.inner: {min: [-100, 350, 0], max: [-200, 250, -80]}\n"),
+                 "has min [-100, 350, 0] > max [-200, 250, -80]", 30},
+        BadInput{"envelope excluding the initial joint",
+                 Replace(kV, "    default: {half_width: [50.0, 50.0, 50.0]}\n",
+                         "    default: {half_width: [50.0, 50.0, 50.0]}\n    toe_link.inner: {min: [0, 0, 0], max: [10, 10, 10]}\n"),
+                 "of 'toe_link.inner' lies 290 mm outside its envelope", 30},
+        BadInput{"envelope of an unknown joint",
+                 Replace(kV, "    default: {half_width: [50.0, 50.0, 50.0]}\n",
+                         "    default: {half_width: [50.0, 50.0, 50.0]}\n    toe_link.outer: {half_width: [1, 1, 1]}\n"),
+                 "envelope for 'toe_link.outer', which is not a chassis joint", 30},
+        BadInput{"synthesis without scale", Replace(kV, "  scale: {track: 0.5, wheelbase: 0.05, camber: 0.3, toe: 0.05}\n", ""),
+                 "synthesis.scale: missing required key 'scale'", 27},
+        BadInput{"YAML syntax error", Replace(kV, "radius: 260.0", "radius: [260.0"),
+                 "YAML syntax error", -1},
+        BadInput{"top level is a list", "- 1\n- 2\n", "expected a mechanism", 1},
+        BadInput{"empty file", "", "the file is empty", 0},
+        BadInput{"only whitespace", "  \n\n", "the file is empty", 0},
+        BadInput{"binary file", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10), "binary data", 0},
+        BadInput{"invalid UTF-8", std::string("name: \xff\xfe\n"), "not UTF-8 text", 0}));
+
+TEST(MechanismFileTest, MissingFileIsReported) {
+  try {
+    LoadMechanism("/nonexistent/mechanism.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open the mechanism file"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace suspopt
