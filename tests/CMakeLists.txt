@@ -29,6 +29,6 @@ add_dependencies(cli_analyze_test suspopt_cli)
 # The installed package works from a prefix: install, then build examples/consumer against it.
 add_test(NAME install_and_find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test -P
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test -DSANITIZE=${SUSPOPT_SANITIZE} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)
