@@ -20,6 +20,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Ceres 2.0 REQUIRED)
 
 if(SUSPOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -28,6 +29,8 @@ if(SUSPOPT_SANITIZE)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(problems)
+add_subdirectory(solvers)
 add_subdirectory(apps)
 
 if(SUSPOPT_BUILD_TESTS)
@@ -41,10 +44,10 @@ endif()
 # Umbrella target: what programs linking the library use.
 add_library(suspopt INTERFACE)
 add_library(suspopt::suspopt ALIAS suspopt)
-target_link_libraries(suspopt INTERFACE suspopt_core)
+target_link_libraries(suspopt INTERFACE suspopt_core suspopt_problems suspopt_solvers)
 
 include(CMakePackageConfigHelpers)
-install(TARGETS suspopt suspopt_core EXPORT suspoptTargets
+install(TARGETS suspopt suspopt_core suspopt_problems suspopt_solvers EXPORT suspoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_INCLUDEDIR}/suspopt)

@@ -6,6 +6,7 @@
 
 #include "apps/analyze_command.h"
 #include "apps/exit_codes.h"
+#include "apps/synthesize_command.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::function<int()> run;
   suspopt::cli::AddAnalyzeCommand(app, &run);
+  suspopt::cli::AddSynthesizeCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,12 +2,15 @@ add_library(suspopt_core STATIC
   carrier_frame.cc
   constraint_equations.cc
   curves_output.cc
+  imposed_trajectory.cc
   frame_convention.cc
   kinematic_functions.cc
   link.cc
   mechanism.cc
   mechanism_file.cc
   newton_sweep.cc
+  problem.cc
+  solver.cc
   travel_grid.cc)
 add_library(suspopt::core ALIAS suspopt_core)
 set_target_properties(suspopt_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)

@@ -287,7 +287,7 @@ void Mechanism::ResolveEnvelopes() {
   }
   for (const ChassisJointInfo& joint : chassis_joints_) {
     const double violation = joint.envelope.Violation(joint.position);
-    if (violation > 0.0) {
+    if (violation > Box::kTolerance) {
       std::ostringstream distance;
     distance << violation;
     throw InputError("the initial position " + Format(joint.position) + " of '" + joint.id +

@@ -49,6 +49,10 @@ struct Box {
     return std::max((min - p).cwiseMax(p - max).maxCoeff(), 0.0);
   }
   bool IsBounded() const { return min.allFinite() && max.allFinite(); }
+
+  // A point this close outside still counts as inside: solvers meet bounds to about 1e-8
+  // relative, and files store 12 significant digits.
+  static constexpr double kTolerance = 1e-6;
 };
 
 // Where one chassis joint may be placed: a box around its initial position or an explicit box.

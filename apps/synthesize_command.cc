@@ -1,0 +1,140 @@
+#include "apps/synthesize_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/criteria_plot.h"
+#include "apps/exit_codes.h"
+#include "core/error.h"
+#include "core/mechanism_file.h"
+#include "problems/mechanism_synthesis.h"
+#include "solvers/solver_factory.h"
+
+namespace suspopt::cli {
+namespace {
+
+struct SynthesizeOptions {
+  std::string mechanism;
+  std::vector<std::string> solvers = {"lls"};
+  std::string out;
+  std::string report;
+  std::string plot;
+  std::vector<double> scale;
+  bool unguarded = false;
+  double max_move_mm = 200.0;
+  int max_iterations = 0;
+  bool quiet = false;
+};
+
+// RESULT.yaml → RESULT.<solver>.yaml when several solvers write.
+std::string PathFor(const std::string& path, const std::string& solver, bool several) {
+  if (path.empty() || !several) return path;
+  const std::size_t dot = path.rfind('.');
+  const std::size_t slash = path.rfind('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) {
+    return path + "." + solver;
+  }
+  return path.substr(0, dot) + "." + solver + path.substr(dot);
+}
+
+std::string StemOf(const std::string& path) {
+  for (const char* extension : {".svg", ".png"}) {
+    const std::string e = extension;
+    if (path.size() > e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0) {
+      return path.substr(0, path.size() - e.size());
+    }
+  }
+  return path;
+}
+
+int RunSynthesize(const SynthesizeOptions& options) {
+  const Mechanism mechanism = LoadMechanism(options.mechanism);
+  SynthesisOptions synthesis;
+  synthesis.guarded = !options.unguarded;
+  synthesis.max_move_mm = options.max_move_mm;
+  if (!options.scale.empty()) {
+    if (options.scale.size() != 4) {
+      throw InputError("--scale needs four numbers: track,wheelbase,camber,toe");
+    }
+    synthesis.scale = ScaleCoefficients{options.scale[0], options.scale[1], options.scale[2],
+                                        options.scale[3]};
+    for (double q : options.scale) {
+      if (!(q >= 0.0 && q <= 1.0)) throw InputError("--scale coefficients must lie in [0, 1]");
+    }
+  }
+  std::vector<SynthesisResult> results;
+  const bool several = options.solvers.size() > 1;
+  int exit_code = kSuccess;
+  for (const std::string& name : options.solvers) {
+    const std::unique_ptr<Solver> solver = MakeSolver(name, {options.max_iterations});
+    SynthesisResult result = Synthesize(mechanism, *solver, synthesis);
+    if (const std::string path = PathFor(options.out, name, several); !path.empty()) {
+      std::ofstream out(path);
+      if (!out) throw InputError("cannot write " + path);
+      out << "# " << mechanism.name() << " synthesized by suspopt with " << name << " ("
+          << result.status << ")\n";
+      WriteMechanismFile(result.synthesized, out);
+    }
+    if (const std::string path = PathFor(options.report, name, several); !path.empty()) {
+      std::ofstream out(path);
+      if (!out) throw InputError("cannot write " + path);
+      out << ToJson(result).dump(1) << "\n";
+    }
+    if (!options.quiet) {
+      WriteSynthesisTable(result, std::cout);
+      std::cout << "\n";
+    }
+    if (!result.ok()) {
+      std::cerr << "suspopt synthesize: " << options.mechanism << ": " << name << ": "
+                << result.status << ": " << result.message << "\n";
+      exit_code = kSolverFailure;
+    }
+    results.push_back(std::move(result));
+  }
+  if (!options.plot.empty()) PlotCriteria(results, StemOf(options.plot));
+  return exit_code;
+}
+
+}  // namespace
+
+void AddSynthesizeCommand(CLI::App& app, std::function<int()>* run) {
+  auto options = std::make_shared<SynthesizeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "synthesize",
+      "Multi-criteria synthesis (paper eq. 7-22): impose scaled variations of track, wheelbase, "
+      "toe and camber and fit every chassis joint");
+  cmd->add_option("mechanism", options->mechanism, "Mechanism file with a synthesis block (YAML)")
+      ->required();
+  cmd->add_option("--solver", options->solvers,
+                  "lls (the paper's linearized least squares), ceres (Levenberg-Marquardt) or "
+                  "ipopt (with chassis envelopes); a comma-separated list runs each")
+      ->delimiter(',')
+      ->check(CLI::IsMember(SolverNames()))
+      ->capture_default_str();
+  cmd->add_option("--out", options->out,
+                  "Write the synthesized mechanism file (RESULT.SOLVER.yaml for several solvers)");
+  cmd->add_option("--report", options->report, "Write the JSON report (REPORT.SOLVER.json likewise)");
+  cmd->add_option("--plot", options->plot,
+                  "Draw the criteria over the travel to FILE.svg and FILE.png (gnuplot)");
+  cmd->add_option("--scale", options->scale,
+                  "Override the scale coefficients: track,wheelbase,camber,toe")
+      ->delimiter(',');
+  cmd->add_flag("--unguarded", options->unguarded,
+                "Let every joint move in all directions, even undetermined ones (RS revolute axis)");
+  cmd->add_option("--max-move", options->max_move_mm,
+                  "Guarded: the largest correction of a joint along a free direction, mm")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-iterations", options->max_iterations,
+                  "Iteration limit of the iterative solvers (default: their own)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--quiet", options->quiet, "Do not print the summary tables");
+  cmd->callback([options, run] { *run = [options] { return RunSynthesize(*options); }; });
+}
+
+}  // namespace suspopt::cli

@@ -1,0 +1,60 @@
+#include "core/imposed_trajectory.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "core/carrier_frame.h"
+
+namespace suspopt {
+
+ImposedTrajectory ImposeTrajectory(const Mechanism& mechanism, const SweepData& initial,
+                                   const KinematicCurves& curves, const ScaleCoefficients& q) {
+  ImposedTrajectory imposed;
+  const std::size_t n = curves.size();
+  const CarrierPose& design = mechanism.design_pose();
+  const WheelKinematics design_kinematics = ComputeWheelKinematics(mechanism, design);
+  const double axis_length = mechanism.rigid_distances().gd_gs;
+  // Sign of Y_Gd − Y_Gs, constant while the axis stays near lateral (validated at load).
+  const double lateral_sign = (design.gd - design.gs).y() > 0.0 ? 1.0 : -1.0;
+  const Vec3 up = FrameConvention::Up();
+  imposed.travel = curves.travel;
+  imposed.poses.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    imposed.dE.push_back(q.track * curves.dE[i]);
+    imposed.dL.push_back(q.wheelbase * curves.dL[i]);
+    imposed.d_delta.push_back(q.toe * curves.d_delta[i]);
+    imposed.d_gamma.push_back(q.camber * curves.d_gamma[i]);
+    // Eq. 1 inverted: G_d − G_s ∝ (tan δ, 1, tan γ) up to the sign of its Y component.
+    const double delta = design_kinematics.delta + imposed.d_delta[i];
+    const double gamma = design_kinematics.gamma + imposed.d_gamma[i];
+    const Vec3 gs_to_gd =
+        lateral_sign * Vec3(std::tan(delta), 1.0, std::tan(gamma)).normalized();
+    const Vec3 spin_axis = -mechanism.axis_orientation() * gs_to_gd;  // outboard
+    // Eq. 3 inverted: K = G_s + w(a), with w the wheel radius toward the ground in the wheel plane.
+    const Vec3 to_contact =
+        -mechanism.wheel_radius() * (up - up.dot(spin_axis) * spin_axis).normalized();
+    const double contact_x = design_kinematics.contact.x() + imposed.dL[i];
+    const double contact_y = design_kinematics.contact.y() + imposed.dE[i];
+    const CarrierPose& before = initial.poses[initial.first_solved + i];
+    CarrierPose& pose = imposed.poses[i];
+    pose.gs = Vec3(contact_x - to_contact.x(), contact_y - to_contact.y(),
+                   design.gs.z() + curves.travel[i]);
+    pose.gd = pose.gs + axis_length * gs_to_gd;
+    const Eigen::Quaterniond turn =
+        Eigen::Quaterniond::FromTwoVectors((before.gd - before.gs).normalized(), gs_to_gd);
+    pose.g = pose.gs + turn * (before.g - before.gs);
+  }
+  return imposed;
+}
+
+Eigen::Matrix3Xd CarrierPointTrajectory(const Mechanism& mechanism,
+                                        const std::vector<CarrierPose>& poses, int carrier_point) {
+  Eigen::Matrix3Xd trajectory(3, static_cast<Eigen::Index>(poses.size()));
+  const Vec3& local = mechanism.carrier_local(carrier_point);
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    trajectory.col(static_cast<Eigen::Index>(k)) = CarrierFrame(poses[k]).ToGlobal(local);
+  }
+  return trajectory;
+}
+
+}  // namespace suspopt

@@ -1,0 +1,49 @@
+// The imposed trajectory of the wheel carrier (paper, eq. 7; DESIGN.md "Synthesis", step 3–4).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/carrier_pose.h"
+#include "core/kinematic_functions.h"
+#include "core/mechanism.h"
+#include "core/newton_sweep.h"
+
+namespace suspopt {
+
+// Sub-unitary scale coefficients of eq. 7: q_E (track), q_L (wheelbase), q_gamma (camber),
+// q_delta (toe). 1 keeps the initial variation, 0 asks for none.
+struct ScaleCoefficients {
+  double track = 1.0;
+  double wheelbase = 1.0;
+  double camber = 1.0;
+  double toe = 1.0;
+};
+
+// Targets and carrier poses at every travel position of the initial analysis.
+struct ImposedTrajectory {
+  std::vector<double> travel;
+  std::vector<double> dE;       // dE^f = q_E · dE^i
+  std::vector<double> dL;       // dL^f = q_L · dL^i
+  std::vector<double> d_delta;  // dδ^f = q_δ · dδ^i, radians
+  std::vector<double> d_gamma;  // dγ^f = q_γ · dγ^i, radians
+  std::vector<CarrierPose> poses;
+
+  std::size_t size() const { return travel.size(); }
+};
+
+// Builds the imposed poses in closed form, position by position: the spin axis direction from the
+// imposed δ and γ (eq. 1) and the rigid distance |G_d G_s|; G_s from the imposed X_K, Y_K (eq. 3)
+// and Z_Gs (the travel); the remaining rotation about the spin axis, which the four criteria leave
+// free (the paper's "sixth motion"), from the initial mechanism at the same travel (the smallest
+// rotation that turns the initial axis into the imposed one). `initial` must be a complete sweep
+// and `curves` its kinematic functions. With all q = 1 the poses are the initial ones.
+ImposedTrajectory ImposeTrajectory(const Mechanism& mechanism, const SweepData& initial,
+                                   const KinematicCurves& curves, const ScaleCoefficients& q);
+
+// Positions of carrier point `carrier_point` on each pose (eq. 5 with the frame of eq. 6),
+// one column per pose.
+Eigen::Matrix3Xd CarrierPointTrajectory(const Mechanism& mechanism,
+                                        const std::vector<CarrierPose>& poses, int carrier_point);
+
+}  // namespace suspopt

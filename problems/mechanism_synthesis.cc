@@ -1,0 +1,277 @@
+#include "problems/mechanism_synthesis.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "core/error.h"
+#include "problems/joint_fit_problem.h"
+
+namespace suspopt {
+namespace {
+
+ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& options) {
+  if (options.scale) return *options.scale;
+  const auto& synthesis = mechanism.description().synthesis;
+  if (!synthesis) {
+    throw InputError(mechanism.name() +
+                     ": no synthesis block: the scale coefficients (synthesis.scale) are needed");
+  }
+  return {synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber, synthesis->q_toe};
+}
+
+double MaxAbs(const std::vector<double>& v, double scale = 1.0) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m * scale;
+}
+
+// Compares the achieved curve with the imposed one where both exist (the achieved analysis may
+// have stopped early); `offset` is the index of the achieved curve's first travel in the imposed.
+CriterionOutcome Compare(const char* name, const char* unit, const std::vector<double>& initial,
+                         const std::vector<double>& imposed, const std::vector<double>& achieved,
+                         std::size_t offset, double scale) {
+  CriterionOutcome c;
+  c.name = name;
+  c.unit = unit;
+  c.initial_max = MaxAbs(initial, scale);
+  c.imposed_max = MaxAbs(imposed, scale);
+  c.achieved_max = MaxAbs(achieved, scale);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < achieved.size(); ++i) {
+    const double deviation = (achieved[i] - imposed[offset + i]) * scale;
+    sum += deviation * deviation;
+    c.max_deviation = std::max(c.max_deviation, std::abs(deviation));
+  }
+  c.rms_deviation = achieved.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(achieved.size()));
+  return c;
+}
+
+// The synthesized file keeps the original envelopes as explicit boxes, so that they stay where
+// the chassis can hold the joints rather than following the moved joints.
+MechanismDescription WithJoints(const Mechanism& mechanism, const std::vector<Vec3>& joints) {
+  MechanismDescription d = mechanism.description();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const ChassisJointInfo& info = mechanism.chassis_joints()[j];
+    d.links[static_cast<std::size_t>(info.link)].chassis[static_cast<std::size_t>(info.joint)].position =
+        joints[j];
+  }
+  if (d.synthesis) {
+    d.synthesis->default_half_width.reset();
+    d.synthesis->joint_envelopes.clear();
+    for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
+      // A joint outside its envelope (a solver that does not enforce it) drops the envelope, which
+      // would otherwise make the file invalid; the report says it is outside.
+      const Vec3& joint = joints[static_cast<std::size_t>(&info - mechanism.chassis_joints().data())];
+      if (info.envelope.IsBounded() && info.envelope.Violation(joint) <= Box::kTolerance) {
+        d.synthesis->joint_envelopes.emplace_back(info.id, EnvelopeDescription{{}, info.envelope});
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
+                           const SynthesisOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  SynthesisResult result;
+  result.mechanism = mechanism.name();
+  result.solver = solver.name();
+  result.solver_options = solver.options();
+  result.scale = ScaleOf(mechanism, options);
+  result.guarded = options.guarded;
+
+  // 1. The initial analysis.
+  SweepData initial(TravelGrid::FromRange(mechanism.description().travel));
+  RunSweep(mechanism, options.newton, initial);
+  if (!initial.complete()) {
+    throw InputError(mechanism.name() + ": the initial mechanism cannot be analysed over its travel: " +
+                     initial.Describe());
+  }
+  result.initial = ComputeKinematicCurves(mechanism, initial);
+  // 2–4. Targets, imposed poses, carrier-point trajectories.
+  result.imposed = ImposeTrajectory(mechanism, initial, result.initial, result.scale);
+  std::vector<Eigen::Matrix3Xd> trajectories;
+  for (std::size_t p = 0; p < mechanism.carrier_points().size(); ++p) {
+    trajectories.push_back(
+        CarrierPointTrajectory(mechanism, result.imposed.poses, static_cast<int>(p)));
+  }
+
+  // 5. One fit per chassis joint.
+  const Vec3 offset = options.start_offset_mm * Vec3(1.0, -1.0, 1.0).normalized();
+  std::vector<Vec3> joints;
+  for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
+    const Link& link = mechanism.links()[static_cast<std::size_t>(info.link)];
+    JointFitSpec spec;
+    spec.joint_id = info.id;
+    for (const std::string& point : link.carrier) {
+      spec.carrier_points.push_back(point);
+      spec.trajectories.push_back(
+          trajectories[static_cast<std::size_t>(mechanism.FindCarrierPoint(point))]);
+    }
+    spec.base_joint = info.position + offset;
+    spec.envelope = info.envelope;
+    spec.enforce_envelope = solver.handles_constraints() && info.envelope.IsBounded();
+    spec.revolute = link.chassis.size() == 2;
+    spec.guarded = options.guarded;
+    spec.rcond = options.rcond;
+    spec.max_move_mm = options.max_move_mm;
+    if (spec.enforce_envelope) {
+      // The start must be feasible for an interior-point method: clamp the offset start.
+      spec.base_joint = spec.base_joint.cwiseMax(info.envelope.min).cwiseMin(info.envelope.max);
+    }
+    const JointFitProblem problem(std::move(spec));
+
+    FitOutcome fit;
+    fit.joint = info.id;
+    fit.singular_values = problem.singular_values();
+    fit.frozen_directions = static_cast<int>(problem.frozen_basis().cols());
+    fit.revolute_axis = problem.revolute_axis();
+    fit.summary = solver.Solve(problem);
+    Vec3 joint = info.position;
+    if (fit.summary.parameters.size() == problem.parameter_count()) {
+      joint = problem.Joint(fit.summary.parameters.data());
+      const Eigen::VectorXd u = fit.summary.parameters.head(problem.free_dimensions());
+      const double bound = (1.0 - 1e-6) * problem.max_move_mm();
+      fit.at_move_limit = u.size() > 0 && (u.cwiseAbs().maxCoeff() >= bound || u.norm() >= bound);
+      Eigen::VectorXd r(problem.residual_count());
+      if (problem.Residuals(fit.summary.parameters.data(), r.data(), nullptr)) {
+        fit.rms_residual_mm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+      }
+    }
+    if (!fit.summary.converged() && result.ok()) {
+      result.status = "fit_failed";
+      result.message = fit.summary.BriefReport();
+    }
+    JointOutcome outcome;
+    outcome.id = info.id;
+    outcome.initial = info.position;
+    outcome.result = joint;
+    outcome.moved_mm = (joint - info.position).norm();
+    outcome.envelope_violation_mm = info.envelope.Violation(joint);
+    outcome.inside_envelope = outcome.envelope_violation_mm <= Box::kTolerance;
+    outcome.envelope_enforced = problem.constraint_count() > 0;
+    result.joints.push_back(outcome);
+    result.fits.push_back(std::move(fit));
+    joints.push_back(joint);
+  }
+
+  // 6. Analyse the synthesized mechanism and compare with the imposed curves.
+  result.synthesized = WithJoints(mechanism, joints);
+  std::size_t offset_index = 0;
+  try {
+    const Mechanism synthesized(result.synthesized);
+    SweepData achieved(TravelGrid::FromRange(synthesized.description().travel));
+    RunSweep(synthesized, options.newton, achieved);
+    if (achieved.design_solved) {
+      result.achieved = ComputeKinematicCurves(synthesized, achieved);
+      offset_index = achieved.first_solved;
+    }
+    if (!achieved.complete() && result.ok()) {
+      result.status = "achieved_incomplete";
+      result.message = "the synthesized mechanism: " + achieved.Describe();
+    }
+  } catch (const InputError& e) {
+    if (result.ok()) {
+      result.status = "invalid_result";
+      result.message = std::string("the synthesized mechanism is not valid: ") + e.what();
+    }
+  }
+  const KinematicCurves& i = result.initial;
+  const ImposedTrajectory& f = result.imposed;
+  const KinematicCurves& a = result.achieved;
+  result.criteria = {Compare("track", "mm", i.dE, f.dE, a.dE, offset_index, 1.0),
+                     Compare("wheelbase", "mm", i.dL, f.dL, a.dL, offset_index, 1.0),
+                     Compare("toe", "deg", i.d_delta, f.d_delta, a.d_delta, offset_index, kDegPerRad),
+                     Compare("camber", "deg", i.d_gamma, f.d_gamma, a.d_gamma, offset_index, kDegPerRad)};
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+nlohmann::json ToJson(const SynthesisResult& r) {
+  const auto point = [](const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
+  nlohmann::json criteria = nlohmann::json::object();
+  for (const CriterionOutcome& c : r.criteria) {
+    criteria[c.name] = {{"unit", c.unit},
+                        {"initial_max", c.initial_max},
+                        {"imposed_max", c.imposed_max},
+                        {"achieved_max", c.achieved_max},
+                        {"rms_deviation", c.rms_deviation},
+                        {"max_deviation", c.max_deviation},
+                        {"reduction", c.initial_max > 0.0 ? 1.0 - c.achieved_max / c.initial_max : 0.0}};
+  }
+  nlohmann::json joints = nlohmann::json::array();
+  for (const JointOutcome& j : r.joints) {
+    joints.push_back({{"id", j.id},
+                      {"initial", point(j.initial)},
+                      {"result", point(j.result)},
+                      {"moved_mm", j.moved_mm},
+                      {"inside_envelope", j.inside_envelope},
+                      {"envelope_violation_mm", j.envelope_violation_mm},
+                      {"envelope_enforced", j.envelope_enforced}});
+  }
+  nlohmann::json fits = nlohmann::json::array();
+  for (const FitOutcome& f : r.fits) {
+    nlohmann::json fit = {{"joint", f.joint},
+                          {"singular_values", point(f.singular_values)},
+                          {"condition_ratio", f.singular_values(0) > 0.0 ? f.singular_values(2) / f.singular_values(0) : 0.0},
+                          {"frozen_directions", f.frozen_directions},
+                          {"at_move_limit", f.at_move_limit},
+                          {"rms_residual_mm", f.rms_residual_mm},
+                          {"solver_record", ToJson(f.summary)}};
+    if (f.revolute_axis) fit["revolute_axis"] = point(*f.revolute_axis);
+    fits.push_back(std::move(fit));
+  }
+  return {{"mechanism", r.mechanism},
+          {"solver", r.solver},
+          {"solver_options", r.solver_options},
+          {"status", r.status},
+          {"message", r.message},
+          {"guarded", r.guarded},
+          {"scale", {{"track", r.scale.track}, {"wheelbase", r.scale.wheelbase},
+                     {"camber", r.scale.camber}, {"toe", r.scale.toe}}},
+          {"wall_time_s", r.wall_time_s},
+          {"criteria", std::move(criteria)},
+          {"joints", std::move(joints)},
+          {"fits", std::move(fits)}};
+}
+
+void WriteSynthesisTable(const SynthesisResult& r, std::ostream& out) {
+  char line[256];
+  out << r.mechanism << " synthesized with " << r.solver << " (q: track " << r.scale.track
+      << ", wheelbase " << r.scale.wheelbase << ", camber " << r.scale.camber << ", toe "
+      << r.scale.toe << "): " << r.status << (r.message.empty() ? "" : " - " + r.message) << "\n";
+  std::snprintf(line, sizeof line, "  %-10s %4s %10s %10s %10s %10s %10s %10s\n", "criterion",
+                "unit", "initial", "imposed", "achieved", "reduction", "rms_dev", "max_dev");
+  out << line;
+  for (const CriterionOutcome& c : r.criteria) {
+    const double reduction = c.initial_max > 0.0 ? 100.0 * (1.0 - c.achieved_max / c.initial_max) : 0.0;
+    std::snprintf(line, sizeof line, "  %-10s %4s %10.4f %10.4f %10.4f %9.1f%% %10.2e %10.2e\n",
+                  c.name.c_str(), c.unit.c_str(), c.initial_max, c.imposed_max, c.achieved_max,
+                  reduction, c.rms_deviation, c.max_deviation);
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "  %-18s %28s %28s %8s %8s %9s %7s\n", "joint", "initial",
+                "result", "moved", "inside", "sv_ratio", "frozen");
+  out << line;
+  for (std::size_t j = 0; j < r.joints.size(); ++j) {
+    const JointOutcome& o = r.joints[j];
+    const FitOutcome& f = r.fits[j];
+    char initial[64], result[64];
+    std::snprintf(initial, sizeof initial, "(%.2f, %.2f, %.2f)", o.initial.x(), o.initial.y(), o.initial.z());
+    std::snprintf(result, sizeof result, "(%.2f, %.2f, %.2f)", o.result.x(), o.result.y(), o.result.z());
+    std::snprintf(line, sizeof line, "  %-18s %28s %28s %8.2f %8s %9.2e %7d\n", o.id.c_str(), initial,
+                  result, o.moved_mm, o.inside_envelope ? "yes" : "NO",
+                  f.singular_values(0) > 0.0 ? f.singular_values(2) / f.singular_values(0) : 0.0,
+                  f.frozen_directions);
+    out << line;
+  }
+}
+
+}  // namespace suspopt

@@ -1,0 +1,117 @@
+#include "solvers/ceres_solver.h"
+
+#include <ceres/ceres.h>
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+namespace suspopt {
+namespace {
+
+// One residual block holding the whole problem; counts evaluations.
+class ProblemCostFunction final : public ceres::CostFunction {
+ public:
+  explicit ProblemCostFunction(const Problem& problem) : problem_(problem) {
+    set_num_residuals(problem.residual_count());
+    mutable_parameter_block_sizes()->push_back(problem.parameter_count());
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    ++residual_evaluations;
+    double* jacobian = jacobians != nullptr ? jacobians[0] : nullptr;
+    if (jacobian != nullptr) ++jacobian_evaluations;
+    return problem_.Residuals(parameters[0], residuals, jacobian);
+  }
+
+  mutable int residual_evaluations = 0;
+  mutable int jacobian_evaluations = 0;
+
+ private:
+  const Problem& problem_;
+};
+
+SolverStatus StatusOf(ceres::TerminationType type) {
+  switch (type) {
+    case ceres::CONVERGENCE:
+      return SolverStatus::kConverged;
+    case ceres::NO_CONVERGENCE:
+      return SolverStatus::kIterationLimit;
+    case ceres::FAILURE:
+      return SolverStatus::kNumericalFailure;
+    default:
+      return SolverStatus::kFailed;
+  }
+}
+
+}  // namespace
+
+std::string CeresSolver::Unsupported(const Problem& problem) const {
+  if (!problem.is_least_squares()) return "ceres solves least-squares problems; '" + problem.name() + "' has a scalar objective";
+  if (!problem.has_derivatives()) return "ceres here needs exact derivatives; '" + problem.name() + "' has none";
+  if (problem.has_constraints()) return "ceres handles bounds only; '" + problem.name() + "' has general constraints";
+  return {};
+}
+
+nlohmann::json CeresSolver::options() const {
+  return {{"method", "levenberg_marquardt"},
+          {"linear_solver", "dense_qr"},
+          {"max_iterations", options_.max_iterations},
+          {"function_tolerance", options_.function_tolerance},
+          {"gradient_tolerance", options_.gradient_tolerance},
+          {"parameter_tolerance", options_.parameter_tolerance}};
+}
+
+SolverSummary CeresSolver::Solve(const Problem& problem) const {
+  const auto started = std::chrono::steady_clock::now();
+  SolverSummary summary;
+  summary.solver = name();
+  summary.problem = problem.name();
+  if (std::string why = Unsupported(problem); !why.empty()) {
+    summary.status = SolverStatus::kUnsupported;
+    summary.message = why;
+    return summary;
+  }
+  Eigen::VectorXd x = problem.start();
+  const Eigen::VectorXd lower = problem.lower_bounds();
+  const Eigen::VectorXd upper = problem.upper_bounds();
+  x = x.cwiseMax(lower).cwiseMin(upper);
+
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem ceres_problem(problem_options);
+  ProblemCostFunction cost(problem);
+  ceres_problem.AddResidualBlock(&cost, nullptr, x.data());
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const int index = static_cast<int>(i);
+    if (std::isfinite(lower[i])) ceres_problem.SetParameterLowerBound(x.data(), index, lower[i]);
+    if (std::isfinite(upper[i])) ceres_problem.SetParameterUpperBound(x.data(), index, upper[i]);
+  }
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = options_.max_iterations;
+  options.function_tolerance = options_.function_tolerance;
+  options.gradient_tolerance = options_.gradient_tolerance;
+  options.parameter_tolerance = options_.parameter_tolerance;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary ceres_summary;
+  ceres::Solve(options, &ceres_problem, &ceres_summary);
+
+  summary.status = StatusOf(ceres_summary.termination_type);
+  summary.message = ceres_summary.message;
+  summary.parameters = x;
+  summary.initial_cost = ceres_summary.initial_cost;
+  summary.final_cost = ceres_summary.final_cost;
+  summary.iterations = ceres_summary.num_successful_steps + ceres_summary.num_unsuccessful_steps;
+  summary.residual_evaluations = cost.residual_evaluations;
+  summary.jacobian_evaluations = cost.jacobian_evaluations;
+  summary.constraint_violation = ConstraintViolation(problem, x);
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace suspopt

@@ -1,0 +1,31 @@
+// Ceres Levenberg–Marquardt for least-squares problems, with bounds.
+#pragma once
+
+#include "core/solver.h"
+
+namespace suspopt {
+
+struct CeresOptions {
+  int max_iterations = 200;
+  double function_tolerance = 1e-14;
+  double gradient_tolerance = 1e-16;
+  double parameter_tolerance = 1e-14;
+};
+
+// Minimises ½‖r(x)‖² with Ceres' Levenberg–Marquardt (dense QR) using the problem's exact
+// Jacobian; finite parameter bounds become Ceres bounds. Declines problems without residuals,
+// without exact derivatives or with general constraints.
+class CeresSolver final : public Solver {
+ public:
+  explicit CeresSolver(CeresOptions options = {}) : options_(options) {}
+  std::string name() const override { return "ceres"; }
+  std::string Unsupported(const Problem& problem) const override;
+  bool handles_constraints() const override { return false; }
+  SolverSummary Solve(const Problem& problem) const override;
+  nlohmann::json options() const override;
+
+ private:
+  CeresOptions options_;
+};
+
+}  // namespace suspopt

@@ -1,0 +1,243 @@
+#include "solvers/ipopt_solver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <mutex>
+#include <nlohmann/json.hpp>
+
+namespace suspopt {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+constexpr double kInfinity = 1e19;  // Ipopt's default nlp_*_bound_inf
+
+double ToIpopt(double bound) { return std::max(-kInfinity, std::min(kInfinity, bound)); }
+
+// The problem seen through Ipopt's TNLP interface; dense constraint Jacobian.
+class ProblemNlp final : public Ipopt::TNLP {
+ public:
+  explicit ProblemNlp(const Problem& problem)
+      : problem_(problem), n_(problem.parameter_count()), m_(problem.constraint_count()) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = n_;
+    m = m_;
+    nnz_jac_g = n_ * m_;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    const Eigen::VectorXd lower = problem_.lower_bounds(), upper = problem_.upper_bounds();
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = ToIpopt(lower[i]);
+      x_u[i] = ToIpopt(upper[i]);
+    }
+    if (m > 0) {
+      const Eigen::VectorXd cl = problem_.constraint_lower(), cu = problem_.constraint_upper();
+      for (Index i = 0; i < m; ++i) {
+        g_l[i] = ToIpopt(cl[i]);
+        g_u[i] = ToIpopt(cu[i]);
+      }
+    }
+    return true;
+  }
+
+  bool get_constraints_linearity(Index m, LinearityType* types) override {
+    for (Index i = 0; i < m; ++i) {
+      types[i] = problem_.constraint_is_linear(static_cast<int>(i)) ? LINEAR : NON_LINEAR;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    const Eigen::VectorXd start = problem_.start();
+    std::copy(start.data(), start.data() + n, x);
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& value) override {
+    ++objective_evaluations;
+    return problem_.Objective(x, &value, nullptr);
+  }
+
+  bool eval_grad_f(Index, const Number* x, bool, Number* gradient) override {
+    ++gradient_evaluations;
+    double value;
+    return problem_.Objective(x, &value, gradient);
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index, Number* g) override {
+    return problem_.Constraints(x, g, nullptr);
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index, Index, Index* rows, Index* cols,
+                  Number* values) override {
+    if (values == nullptr) {
+      for (Index i = 0, k = 0; i < m_; ++i) {
+        for (Index j = 0; j < n_; ++j, ++k) {
+          rows[k] = i;
+          cols[k] = j;
+        }
+      }
+      return true;
+    }
+    std::vector<double> g(static_cast<std::size_t>(m_));
+    return problem_.Constraints(x, g.data(), values);
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number objective,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    final_status = status;
+    solution.assign(x, x + n);
+    final_objective = objective;
+  }
+
+  int objective_evaluations = 0;
+  int gradient_evaluations = 0;
+  Ipopt::SolverReturn final_status = Ipopt::INTERNAL_ERROR;
+  std::vector<double> solution;
+  double final_objective = 0.0;
+
+ private:
+  const Problem& problem_;
+  const Index n_;
+  const Index m_;
+};
+
+SolverStatus StatusOf(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level:
+      return SolverStatus::kConverged;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolverStatus::kIterationLimit;
+    case Ipopt::Infeasible_Problem_Detected:
+      return SolverStatus::kInfeasible;
+    case Ipopt::Restoration_Failed:
+    case Ipopt::Error_In_Step_Computation:
+    case Ipopt::Invalid_Number_Detected:
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+    case Ipopt::Diverging_Iterates:
+      return SolverStatus::kNumericalFailure;
+    default:
+      return SolverStatus::kFailed;
+  }
+}
+
+std::string MessageOf(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "optimal solution found";
+    case Ipopt::Solved_To_Acceptable_Level: return "solved to acceptable level";
+    case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction becomes too small";
+    case Ipopt::Diverging_Iterates: return "diverging iterates";
+    case Ipopt::User_Requested_Stop: return "user requested stop";
+    case Ipopt::Feasible_Point_Found: return "feasible point found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "maximum number of iterations exceeded";
+    case Ipopt::Restoration_Failed: return "restoration phase failed";
+    case Ipopt::Error_In_Step_Computation: return "error in step computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "maximum CPU time exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "not enough degrees of freedom";
+    case Ipopt::Invalid_Problem_Definition: return "invalid problem definition";
+    case Ipopt::Invalid_Option: return "invalid option";
+    case Ipopt::Invalid_Number_Detected: return "invalid number (NaN or Inf) detected";
+    case Ipopt::Unrecoverable_Exception: return "unrecoverable exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "non-Ipopt exception thrown";
+    case Ipopt::Insufficient_Memory: return "insufficient memory";
+    case Ipopt::Internal_Error: return "internal error";
+  }
+  return "unknown Ipopt status";
+}
+
+std::mutex& IpoptMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+}  // namespace
+
+std::string IpoptSolver::Unsupported(const Problem& problem) const {
+  if (!problem.has_derivatives()) return "ipopt here needs exact derivatives; '" + problem.name() + "' has none";
+  return {};
+}
+
+nlohmann::json IpoptSolver::options() const {
+  return {{"hessian_approximation", "limited-memory"},
+          {"linear_solver", "mumps"},
+          {"max_iter", options_.max_iterations},
+          {"tol", options_.tolerance},
+          {"constr_viol_tol", options_.constraint_tolerance}};
+}
+
+SolverSummary IpoptSolver::Solve(const Problem& problem) const {
+  const auto started = std::chrono::steady_clock::now();
+  SolverSummary summary;
+  summary.solver = name();
+  summary.problem = problem.name();
+  if (std::string why = Unsupported(problem); !why.empty()) {
+    summary.status = SolverStatus::kUnsupported;
+    summary.message = why;
+    return summary;
+  }
+  const Eigen::VectorXd start = problem.start();
+  problem.Objective(start.data(), &summary.initial_cost, nullptr);
+  Ipopt::SmartPtr<ProblemNlp> nlp = new ProblemNlp(problem);
+  try {
+    const std::lock_guard<std::mutex> lock(IpoptMutex());
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetIntegerValue("print_level", 0);
+    app->Options()->SetStringValue("sb", "yes");
+    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+    app->Options()->SetStringValue("mu_strategy", "adaptive");
+    // Keep bounds and inequality constraints exact rather than relaxed by 1e-8 relative.
+    app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+    app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
+    app->Options()->SetNumericValue("tol", options_.tolerance);
+    app->Options()->SetNumericValue("constr_viol_tol", options_.constraint_tolerance);
+    if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+      summary.status = SolverStatus::kFailed;
+      summary.message = "Ipopt failed to initialise";
+      return summary;
+    }
+    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
+    summary.status = StatusOf(status);
+    summary.message = MessageOf(status);
+    if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
+      summary.iterations = stats->IterationCount();
+    }
+  } catch (const std::exception& e) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = std::string("exception inside Ipopt: ") + e.what();
+  } catch (...) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = "unknown exception inside Ipopt";
+  }
+  summary.residual_evaluations = nlp->objective_evaluations;
+  summary.jacobian_evaluations = nlp->gradient_evaluations;
+  if (nlp->solution.size() == static_cast<std::size_t>(problem.parameter_count())) {
+    summary.parameters = Eigen::Map<const Eigen::VectorXd>(nlp->solution.data(),
+                                                           static_cast<Eigen::Index>(nlp->solution.size()));
+    summary.final_cost = nlp->final_objective;
+    summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
+  } else {
+    summary.parameters = start;
+    if (summary.status == SolverStatus::kConverged) summary.status = SolverStatus::kFailed;
+  }
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace suspopt
