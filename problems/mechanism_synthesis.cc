@@ -131,6 +131,9 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
     fit.joint = info.id;
     fit.singular_values = problem.singular_values();
     fit.frozen_directions = static_cast<int>(problem.frozen_basis().cols());
+    for (Eigen::Index d = 0; d < problem.frozen_basis().cols(); ++d) {
+      fit.frozen.push_back(problem.frozen_basis().col(d));
+    }
     fit.revolute_axis = problem.revolute_axis();
     fit.summary = solver.Solve(problem);
     Vec3 joint = info.position;
@@ -223,6 +226,11 @@ nlohmann::json ToJson(const SynthesisResult& r) {
                           {"condition_ratio", f.singular_values(0) > 0.0 ? f.singular_values(2) / f.singular_values(0) : 0.0},
                           {"frozen_directions", f.frozen_directions},
                           {"at_move_limit", f.at_move_limit},
+                          {"frozen", [&] {
+                             nlohmann::json list = nlohmann::json::array();
+                             for (const Vec3& d : f.frozen) list.push_back(point(d));
+                             return list;
+                           }()},
                           {"rms_residual_mm", f.rms_residual_mm},
                           {"solver_record", ToJson(f.summary)}};
     if (f.revolute_axis) fit["revolute_axis"] = point(*f.revolute_axis);

@@ -56,6 +56,7 @@ struct FitOutcome {
   std::string joint;
   Vec3 singular_values = Vec3::Zero();  // of the linearised system of eq. 11
   int frozen_directions = 0;
+  std::vector<Vec3> frozen;  // the frozen directions (unit): the joint is not determined along them
   std::optional<Vec3> revolute_axis;
   bool at_move_limit = false;  // the guard's bound on the correction is active
   double rms_residual_mm = 0.0;  // RMS of |M − c| − l at the solution

@@ -32,3 +32,10 @@ add_test(NAME install_and_find_package
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test -DSANITIZE=${SUSPOPT_SANITIZE} -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)
+
+suspopt_add_test(imposed_trajectory_test suspopt_core)
+suspopt_add_test(joint_fit_problem_test suspopt_problems)
+suspopt_add_test(linearized_least_squares_test suspopt_solvers)
+suspopt_add_test(ceres_solver_test suspopt_solvers)
+suspopt_add_test(ipopt_solver_test suspopt_solvers)
+suspopt_add_test(mechanism_synthesis_test suspopt_solvers)
