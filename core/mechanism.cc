@@ -240,7 +240,9 @@ void Mechanism::ResolveEnvelopes() {
                                                    {"toe", synthesis.q_toe}};
   for (const auto& [criterion, q] : scales) {
     if (!std::isfinite(q) || q < 0.0 || q > 1.0) {
-      throw InputError(std::string("scale coefficient ") + criterion + " = " + std::to_string(q) +
+      std::ostringstream value;
+      value << q;
+      throw InputError(std::string("scale coefficient ") + criterion + " = " + value.str() +
                            " is outside [0, 1]",
                        std::string("synthesis.scale.") + criterion);
     }
