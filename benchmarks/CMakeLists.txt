@@ -3,3 +3,8 @@ add_executable(sweep_benchmark sweep_benchmark.cc)
 target_link_libraries(sweep_benchmark PRIVATE suspopt_core benchmark::benchmark)
 target_compile_definitions(sweep_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 suspopt_strict_warnings(sweep_benchmark)
+
+add_executable(synthesis_benchmark synthesis_benchmark.cc)
+target_link_libraries(synthesis_benchmark PRIVATE suspopt_solvers benchmark::benchmark)
+target_compile_definitions(synthesis_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+suspopt_strict_warnings(synthesis_benchmark)

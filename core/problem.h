@@ -53,6 +53,15 @@ class Problem {
   // True when constraint i is linear in x; solvers may exploit it.
   virtual bool constraint_is_linear(int /*i*/) const { return false; }
 
+  // Optional second derivatives: the Hessian of the Lagrangian
+  //   objective_factor ∇²f(x) + Σ_i multipliers[i] ∇²c_i(x),
+  // dense and row-major (parameter_count()²); solvers read the lower triangle. Default: none.
+  virtual bool has_hessian() const { return false; }
+  virtual bool LagrangianHessian(const double* /*x*/, double /*objective_factor*/,
+                                 const double* /*multipliers*/, double* /*hessian*/) const {
+    return false;
+  }
+
   // Derived facts, for solvers deciding whether they apply.
   bool is_least_squares() const { return residual_count() > 0; }
   bool has_bounds() const;

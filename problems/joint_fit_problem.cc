@@ -144,6 +144,30 @@ bool JointFitProblem::Residuals(const double* x, double* residuals, double* jaco
   return true;
 }
 
+bool JointFitProblem::LagrangianHessian(const double* x, double objective_factor,
+                                        const double* /*multipliers*/, double* hessian) const {
+  const Vec3 joint = Joint(x);
+  Mat3 h = Mat3::Zero();
+  for (const Eigen::Matrix3Xd& t : spec_.trajectories) {
+    const Eigen::Matrix3Xd offsets = t.colwise() - joint;
+    const Eigen::RowVectorXd distances = offsets.colwise().norm();
+    if (!(distances.minCoeff() > 0.0)) return false;
+    const Eigen::Matrix3Xd gradients = -(offsets.array().rowwise() / distances.array()).matrix();
+    const Vec3 mean_gradient = gradients.rowwise().mean();
+    const double mean_distance = distances.mean();
+    for (Eigen::Index k = 0; k < t.cols(); ++k) {
+      const Vec3 g = gradients.col(k) - mean_gradient;
+      const Vec3 w = gradients.col(k);  // unit
+      h += g * g.transpose() +
+           (distances(k) - mean_distance) / distances(k) * (Mat3::Identity() - w * w.transpose());
+    }
+  }
+  const int n = parameter_count();
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(hessian, n, n) =
+      objective_factor * free_basis_.transpose() * h * free_basis_;
+  return true;
+}
+
 double JointFitProblem::max_move_mm() const {
   return spec_.guarded ? spec_.max_move_mm : std::numeric_limits<double>::infinity();
 }

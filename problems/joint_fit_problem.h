@@ -61,6 +61,11 @@ class JointFitProblem final : public Problem {
   Eigen::VectorXd constraint_upper() const override;
   bool Constraints(const double* x, double* values, double* jacobian) const override;
   bool constraint_is_linear(int /*i*/) const override { return true; }
+  // Exact: Σ_k ∇r_k ∇r_kᵀ + Σ_k r_k ∇²|M_k − c| (the mean's Hessian drops out since Σ_k r_k = 0);
+  // the constraints are linear.
+  bool has_hessian() const override { return true; }
+  bool LagrangianHessian(const double* x, double objective_factor, const double* multipliers,
+                         double* hessian) const override;
 
   const JointFitSpec& spec() const { return spec_; }
   int trajectory_count() const { return static_cast<int>(spec_.trajectories.size()); }

@@ -28,7 +28,7 @@ class ProblemNlp final : public Ipopt::TNLP {
     n = n_;
     m = m_;
     nnz_jac_g = n_ * m_;
-    nnz_h_lag = 0;
+    nnz_h_lag = problem_.has_hessian() ? n_ * (n_ + 1) / 2 : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -95,6 +95,26 @@ class ProblemNlp final : public Ipopt::TNLP {
     return problem_.Constraints(x, g.data(), values);
   }
 
+  bool eval_h(Index, const Number* x, bool, Number objective_factor, Index, const Number* lambda,
+              bool, Index, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      for (Index i = 0, k = 0; i < n_; ++i) {
+        for (Index j = 0; j <= i; ++j, ++k) {
+          rows[k] = i;
+          cols[k] = j;
+        }
+      }
+      return true;
+    }
+    ++hessian_evaluations;
+    std::vector<double> dense(static_cast<std::size_t>(n_ * n_));
+    if (!problem_.LagrangianHessian(x, objective_factor, lambda, dense.data())) return false;
+    for (Index i = 0, k = 0; i < n_; ++i) {
+      for (Index j = 0; j <= i; ++j, ++k) values[k] = dense[static_cast<std::size_t>(i * n_ + j)];
+    }
+    return true;
+  }
+
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number objective,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -105,6 +125,7 @@ class ProblemNlp final : public Ipopt::TNLP {
 
   int objective_evaluations = 0;
   int gradient_evaluations = 0;
+  int hessian_evaluations = 0;
   Ipopt::SolverReturn final_status = Ipopt::INTERNAL_ERROR;
   std::vector<double> solution;
   double final_objective = 0.0;
@@ -168,13 +189,39 @@ std::mutex& IpoptMutex() {
 
 }  // namespace
 
+struct IpoptSolver::Application {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::ApplicationReturnStatus initialized = Ipopt::Internal_Error;
+};
+
+IpoptSolver::IpoptSolver(IpoptOptions options)
+    : options_(options), application_(std::make_unique<Application>()) {
+  const std::lock_guard<std::mutex> lock(IpoptMutex());
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  // Keep bounds and inequality constraints exact rather than relaxed by 1e-8 relative.
+  app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+  app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
+  app->Options()->SetNumericValue("tol", options_.tolerance);
+  app->Options()->SetNumericValue("constr_viol_tol", options_.constraint_tolerance);
+  application_->initialized = app->Initialize("");  // "": never read an ipopt.opt file
+  application_->app = app;
+}
+
+IpoptSolver::~IpoptSolver() {
+  const std::lock_guard<std::mutex> lock(IpoptMutex());
+  application_.reset();
+}
+
 std::string IpoptSolver::Unsupported(const Problem& problem) const {
   if (!problem.has_derivatives()) return "ipopt here needs exact derivatives; '" + problem.name() + "' has none";
   return {};
 }
 
 nlohmann::json IpoptSolver::options() const {
-  return {{"hessian_approximation", "limited-memory"},
+  return {{"hessian", "exact where the problem gives one, else limited-memory (L-BFGS)"},
           {"linear_solver", "mumps"},
           {"max_iter", options_.max_iterations},
           {"tol", options_.tolerance},
@@ -196,21 +243,14 @@ SolverSummary IpoptSolver::Solve(const Problem& problem) const {
   Ipopt::SmartPtr<ProblemNlp> nlp = new ProblemNlp(problem);
   try {
     const std::lock_guard<std::mutex> lock(IpoptMutex());
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", 0);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-    app->Options()->SetStringValue("mu_strategy", "adaptive");
-    // Keep bounds and inequality constraints exact rather than relaxed by 1e-8 relative.
-    app->Options()->SetNumericValue("bound_relax_factor", 0.0);
-    app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
-    app->Options()->SetNumericValue("tol", options_.tolerance);
-    app->Options()->SetNumericValue("constr_viol_tol", options_.constraint_tolerance);
-    if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    const Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = application_->app;
+    if (application_->initialized != Ipopt::Solve_Succeeded) {
       summary.status = SolverStatus::kFailed;
       summary.message = "Ipopt failed to initialise";
       return summary;
     }
+    app->Options()->SetStringValue("hessian_approximation",
+                                   problem.has_hessian() ? "exact" : "limited-memory");
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
     summary.status = StatusOf(status);
     summary.message = MessageOf(status);

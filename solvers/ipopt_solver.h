@@ -1,6 +1,8 @@
 // Ipopt (interior point) for problems with bounds and linear or nonlinear constraints.
 #pragma once
 
+#include <memory>
+
 #include "core/solver.h"
 
 namespace suspopt {
@@ -11,13 +13,15 @@ struct IpoptOptions {
   double constraint_tolerance = 1e-9;
 };
 
-// Solves with Ipopt 3.11 + MUMPS, exact first derivatives and a limited-memory (L-BFGS) Hessian.
+// Solves with Ipopt 3.11 + MUMPS, exact first derivatives, and the exact Hessian of the Lagrangian
+// where the problem gives one (a limited-memory L-BFGS approximation otherwise).
 // MUMPS is not thread-safe: every solve in the process is serialised by a mutex. ipopt.opt files
 // are ignored. Exceptions inside Ipopt and its error returns become a failed status. Declines
 // problems without exact derivatives.
 class IpoptSolver final : public Solver {
  public:
-  explicit IpoptSolver(IpoptOptions options = {}) : options_(options) {}
+  explicit IpoptSolver(IpoptOptions options = {});
+  ~IpoptSolver() override;
   std::string name() const override { return "ipopt"; }
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override { return true; }
@@ -25,7 +29,9 @@ class IpoptSolver final : public Solver {
   nlohmann::json options() const override;
 
  private:
+  struct Application;  // the configured IpoptApplication, made once: creating one costs ~20 ms
   IpoptOptions options_;
+  std::unique_ptr<Application> application_;
 };
 
 }  // namespace suspopt

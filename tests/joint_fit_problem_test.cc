@@ -69,6 +69,26 @@ TEST(JointFitProblemTest, JacobianMatchesCentralDifferences) {
   }
 }
 
+TEST(JointFitProblemTest, HessianMatchesDifferencesOfTheGradient) {
+  JointFitSpec spec = SphereSpec();
+  spec.trajectories[0].row(0).array() += 0.5 * spec.trajectories[0].row(1).array().sin();  // r ≠ 0
+  const JointFitProblem problem(spec);
+  const Eigen::VectorXd x = Eigen::Vector3d(3.0, -7.0, 2.0);
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> h;
+  ASSERT_TRUE(problem.has_hessian());
+  ASSERT_TRUE(problem.LagrangianHessian(x.data(), 2.0, nullptr, h.data()));
+  for (int c = 0; c < 3; ++c) {
+    Eigen::VectorXd xp = x, xm = x;
+    xp(c) += 1e-5;
+    xm(c) -= 1e-5;
+    Eigen::Vector3d gp, gm;
+    double f;
+    problem.Objective(xp.data(), &f, gp.data());
+    problem.Objective(xm.data(), &f, gm.data());
+    EXPECT_LT((2.0 * (gp - gm) / 2e-5 - h.col(c)).cwiseAbs().maxCoeff(), 1e-5 * h.norm()) << c;
+  }
+}
+
 TEST(JointFitProblemTest, RevoluteJointFreezesTheAxisOfTheCircle) {
   JointFitSpec spec;
   spec.joint_id = "arm.front";
