@@ -265,8 +265,8 @@ void WriteSynthesisTable(const SynthesisResult& r, std::ostream& out) {
                   reduction, c.rms_deviation, c.max_deviation);
     out << line;
   }
-  std::snprintf(line, sizeof line, "  %-18s %28s %28s %8s %8s %9s %7s\n", "joint", "initial",
-                "result", "moved", "inside", "sv_ratio", "frozen");
+  std::snprintf(line, sizeof line, "  %-18s %28s %28s %8s %7s %9s %7s %6s\n", "joint", "initial",
+                "result", "moved", "inside", "sv_ratio", "frozen", "limit");
   out << line;
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
     const JointOutcome& o = r.joints[j];
@@ -274,10 +274,10 @@ void WriteSynthesisTable(const SynthesisResult& r, std::ostream& out) {
     char initial[64], result[64];
     std::snprintf(initial, sizeof initial, "(%.2f, %.2f, %.2f)", o.initial.x(), o.initial.y(), o.initial.z());
     std::snprintf(result, sizeof result, "(%.2f, %.2f, %.2f)", o.result.x(), o.result.y(), o.result.z());
-    std::snprintf(line, sizeof line, "  %-18s %28s %28s %8.2f %8s %9.2e %7d\n", o.id.c_str(), initial,
-                  result, o.moved_mm, o.inside_envelope ? "yes" : "NO",
+    std::snprintf(line, sizeof line, "  %-18s %28s %28s %8.2f %7s %9.2e %7d %6s\n", o.id.c_str(),
+                  initial, result, o.moved_mm, o.inside_envelope ? "yes" : "NO",
                   f.singular_values(0) > 0.0 ? f.singular_values(2) / f.singular_values(0) : 0.0,
-                  f.frozen_directions);
+                  f.frozen_directions, f.at_move_limit ? "yes" : "no");
     out << line;
   }
 }
