@@ -31,14 +31,12 @@ endif()
 add_subdirectory(core)
 add_subdirectory(problems)
 add_subdirectory(solvers)
+add_subdirectory(benchmarks)
 add_subdirectory(apps)
 
 if(SUSPOPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(SUSPOPT_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
 endif()
 
 # Umbrella target: what programs linking the library use.
@@ -62,3 +60,4 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suspoptConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suspopt)
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/suspopt/examples
         FILES_MATCHING PATTERN "*.yaml")
+install(DIRECTORY problems/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/suspopt/data)

@@ -1,10 +1,14 @@
 add_executable(suspopt_cli
   analyze_command.cc
+  bench_command.cc
   criteria_plot.cc
   synthesize_command.cc
   travel_option.cc
   main.cc)
 set_target_properties(suspopt_cli PROPERTIES OUTPUT_NAME suspopt)
-target_link_libraries(suspopt_cli PRIVATE suspopt_core suspopt_problems suspopt_solvers CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(suspopt_cli PRIVATE suspopt_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
 suspopt_strict_warnings(suspopt_cli)
 install(TARGETS suspopt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+target_compile_definitions(suspopt_cli PRIVATE
+  SUSPOPT_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/problems/data"
+  SUSPOPT_DEFAULT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

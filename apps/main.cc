@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "apps/analyze_command.h"
+#include "apps/bench_command.h"
 #include "apps/exit_codes.h"
 #include "apps/synthesize_command.h"
 #include "core/error.h"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   suspopt::cli::AddAnalyzeCommand(app, &run);
   suspopt::cli::AddSynthesizeCommand(app, &run);
+  suspopt::cli::AddBenchCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,10 +1,22 @@
-find_package(benchmark REQUIRED)
-add_executable(sweep_benchmark sweep_benchmark.cc)
-target_link_libraries(sweep_benchmark PRIVATE suspopt_core benchmark::benchmark)
-target_compile_definitions(sweep_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
-suspopt_strict_warnings(sweep_benchmark)
+# The benchmark harness library (suites, isolated runs, reports) used by `suspopt bench`.
+add_library(suspopt_bench STATIC
+  bench_case.cc
+  bench_report.cc
+  harness.cc)
+add_library(suspopt::bench ALIAS suspopt_bench)
+set_target_properties(suspopt_bench PROPERTIES EXPORT_NAME bench POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(suspopt_bench PUBLIC suspopt_solvers)
+suspopt_strict_warnings(suspopt_bench)
 
-add_executable(synthesis_benchmark synthesis_benchmark.cc)
-target_link_libraries(synthesis_benchmark PRIVATE suspopt_solvers benchmark::benchmark)
-target_compile_definitions(synthesis_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
-suspopt_strict_warnings(synthesis_benchmark)
+if(SUSPOPT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(sweep_benchmark sweep_benchmark.cc)
+  target_link_libraries(sweep_benchmark PRIVATE suspopt_core benchmark::benchmark)
+  target_compile_definitions(sweep_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  suspopt_strict_warnings(sweep_benchmark)
+
+  add_executable(synthesis_benchmark synthesis_benchmark.cc)
+  target_link_libraries(synthesis_benchmark PRIVATE suspopt_solvers benchmark::benchmark)
+  target_compile_definitions(synthesis_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  suspopt_strict_warnings(synthesis_benchmark)
+endif()

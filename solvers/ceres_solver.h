@@ -1,15 +1,18 @@
 // Ceres Levenberg–Marquardt for least-squares problems, with bounds.
 #pragma once
 
+#include <limits>
+
 #include "core/solver.h"
 
 namespace suspopt {
 
+// Tolerances at machine epsilon, as Ceres' own NIST example: stop only when nothing changes.
 struct CeresOptions {
-  int max_iterations = 200;
-  double function_tolerance = 1e-14;
-  double gradient_tolerance = 1e-16;
-  double parameter_tolerance = 1e-14;
+  int max_iterations = 1000;
+  double function_tolerance = std::numeric_limits<double>::epsilon();
+  double gradient_tolerance = std::numeric_limits<double>::epsilon();
+  double parameter_tolerance = std::numeric_limits<double>::epsilon();
 };
 
 // Minimises ½‖r(x)‖² with Ceres' Levenberg–Marquardt (dense QR) using the problem's exact

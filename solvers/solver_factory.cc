@@ -4,12 +4,29 @@
 #include "solvers/ceres_solver.h"
 #include "solvers/ipopt_solver.h"
 #include "solvers/linearized_least_squares.h"
+#include "solvers/nlopt_solver.h"
+#include "solvers/portfolio_solver.h"
 
 namespace suspopt {
 
-std::vector<std::string> SolverNames() { return {"lls", "ceres", "ipopt"}; }
+std::vector<std::string> SolverNames() {
+  std::vector<std::string> names = {"lls", "ceres", "ipopt"};
+  for (const std::string& algorithm : NloptSolver::Algorithms()) names.push_back("nlopt-" + algorithm);
+  names.push_back("ceres+nlopt-bobyqa");  // the NIST portfolio; any A+B of these works
+  return names;
+}
 
 std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings& settings) {
+  if (const std::size_t plus = name.find('+'); plus != std::string::npos) {
+    std::vector<std::unique_ptr<Solver>> members;
+    std::size_t begin = 0;
+    while (begin <= name.size()) {
+      const std::size_t end = std::min(name.find('+', begin), name.size());
+      members.push_back(MakeSolver(name.substr(begin, end - begin), settings));
+      begin = end + 1;
+    }
+    return std::make_unique<PortfolioSolver>(std::move(members));
+  }
   if (name == "lls") return std::make_unique<LinearizedLeastSquares>();
   if (name == "ceres") {
     CeresOptions options;
@@ -20,6 +37,12 @@ std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings
     IpoptOptions options;
     if (settings.max_iterations > 0) options.max_iterations = settings.max_iterations;
     return std::make_unique<IpoptSolver>(options);
+  }
+  if (name.rfind("nlopt-", 0) == 0) {
+    NloptOptions options;
+    options.algorithm = name.substr(6);
+    if (settings.max_iterations > 0) options.max_evaluations = settings.max_iterations;
+    return std::make_unique<NloptSolver>(options);
   }
   std::string known;
   for (const std::string& n : SolverNames()) {

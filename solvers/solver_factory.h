@@ -14,7 +14,9 @@ struct SolverSettings {
   int max_iterations = 0;
 };
 
-// "lls", "ceres" or "ipopt"; throws InputError naming the known solvers otherwise.
+// "lls", "ceres", "ipopt" or "nlopt-ALGORITHM" (slsqp, cobyla, bobyqa, isres, crs2); throws
+// InputError naming the known solvers otherwise. For NLopt max_iterations limits evaluations.
+// "A+B+..." makes a PortfolioSolver of those solvers.
 std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings& settings = {});
 std::vector<std::string> SolverNames();
 

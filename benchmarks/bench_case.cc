@@ -1,0 +1,175 @@
+#include "benchmarks/bench_case.h"
+
+#include <cmath>
+#include <memory>
+
+#include "core/error.h"
+#include "core/mechanism_file.h"
+#include "problems/hs_problems.h"
+#include "problems/mechanism_synthesis.h"
+#include "problems/nist_problem.h"
+
+namespace suspopt::bench {
+namespace {
+
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+double NumberOr(const nlohmann::json& j, double fallback) {
+  return j.is_number() ? j.get<double>() : fallback;
+}
+
+void Fill(const SolverSummary& s, RunRecord& record) {
+  record.status = ToString(s.status);
+  record.message = s.message;
+  record.cost = s.final_cost;
+  record.iterations = s.iterations;
+  record.evaluations = s.residual_evaluations;
+}
+
+std::vector<BenchCase> NistSuite(const SuiteData& data) {
+  std::vector<BenchCase> cases;
+  for (const std::string& name : NistDatasetNames()) {
+    auto dataset = std::make_shared<NistDataset>(ReadNistDataset(data.nist_dir + "/" + name + ".dat"));
+    for (int start = 1; start <= 2; ++start) {
+      auto problem = std::make_shared<NistProblem>(*dataset, start);
+      BenchCase c;
+      c.suite = "nist";
+      c.problem = name;
+      c.start = std::to_string(start);
+      c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
+      c.run = [problem](const Solver& solver, RunRecord& record) {
+        const SolverSummary s = solver.Solve(*problem);
+        Fill(s, record);
+        const double lre = LogRelativeError(s.parameters, problem->dataset().certified);
+        record.quality = {{"lre", lre}};
+        record.solved = lre >= 4.0;
+        // NIST's RSS is Σ r², Ceres' cost ½ Σ r².
+        record.cost = 2.0 * s.final_cost;
+      };
+      cases.push_back(std::move(c));
+    }
+  }
+  return cases;
+}
+
+std::vector<BenchCase> HsSuite() {
+  std::vector<BenchCase> cases;
+  for (const std::string& name : HsProblemNames()) {
+    std::shared_ptr<HsProblem> problem = MakeHsProblem(name);
+    BenchCase c;
+    c.suite = "hs";
+    c.problem = name;
+    c.start = "x0";
+    c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
+    c.run = [problem](const Solver& solver, RunRecord& record) {
+      const SolverSummary s = solver.Solve(*problem);
+      Fill(s, record);
+      const double error = std::isfinite(s.final_cost) ? HsObjectiveError(*problem, s.final_cost)
+                                                        : std::numeric_limits<double>::infinity();
+      record.quality = {{"f_error", Number(error)}, {"constraint_violation", Number(s.constraint_violation)}};
+      record.solved = error <= 1e-6 && s.constraint_violation <= 1e-8;
+    };
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+std::vector<BenchCase> SuspensionSuite(const SuiteData& data) {
+  std::vector<BenchCase> cases;
+  const auto add = [&](const std::string& file, const std::string& start, SynthesisOptions options,
+                       double tolerance) {
+    auto mechanism = std::make_shared<Mechanism>(LoadMechanism(data.examples_dir + "/" + file));
+    BenchCase c;
+    c.suite = "suspension";
+    c.problem = mechanism->name() + (options.scale ? "/roundtrip" : "/paper_q");
+    c.start = start;
+    c.unsupported = [](const Solver&) { return std::string(); };
+    c.run = [mechanism, options, tolerance](const Solver& solver, RunRecord& record) {
+      const SynthesisResult r = Synthesize(*mechanism, solver, options);
+      record.status = r.status;
+      record.message = r.message;
+      record.cost = 0.0;
+      record.iterations = 0;
+      record.evaluations = 0;
+      for (const FitOutcome& f : r.fits) {
+        record.cost += std::isfinite(f.summary.final_cost) ? f.summary.final_cost : 0.0;
+        record.iterations += f.summary.iterations;
+        record.evaluations += f.summary.residual_evaluations;
+      }
+      nlohmann::json rms = nlohmann::json::object();
+      double worst = 0.0;
+      for (const CriterionOutcome& criterion : r.criteria) {
+        rms[criterion.name] = criterion.rms_deviation;
+        worst = std::max(worst, criterion.max_deviation);
+      }
+      record.quality = {{"rms_deviation", rms}, {"max_deviation", worst}};
+      record.solved = r.ok() && worst <= tolerance;
+    };
+    cases.push_back(std::move(c));
+  };
+  // The paper's case with its q: solved when every fit converges and the result assembles.
+  add("paper_3link_rear.yaml", "initial", {}, std::numeric_limits<double>::infinity());
+  for (const char* file : {"paper_3link_rear.yaml", "double_wishbone_front.yaml", "five_link_rear.yaml",
+                           "trailing_arm_rear.yaml", "sr_wishbone_front.yaml",
+                           "parallelogram_wishbone.yaml"}) {
+    SynthesisOptions options;
+    options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0};
+    options.start_offset_mm = 20.0;
+    add(file, "offset_20mm", options, 1e-6);
+  }
+  return cases;
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const RunRecord& r) {
+  return {{"suite", r.suite},
+          {"problem", r.problem},
+          {"start", r.start},
+          {"solver", r.solver},
+          {"options", r.options},
+          {"status", r.status},
+          {"message", r.message},
+          {"solved", r.solved},
+          {"cost", Number(r.cost)},
+          {"quality", r.quality},
+          {"iterations", r.iterations},
+          {"evaluations", r.evaluations},
+          {"time_s", {{"median", r.time_median_s}, {"min", r.time_min_s}, {"max", r.time_max_s}}}};
+}
+
+RunRecord RunRecordFromJson(const nlohmann::json& j) {
+  RunRecord r;
+  r.suite = j.at("suite");
+  r.problem = j.at("problem");
+  r.start = j.at("start");
+  r.solver = j.at("solver");
+  r.options = j.at("options");
+  r.status = j.at("status");
+  r.message = j.at("message");
+  r.solved = j.at("solved");
+  r.cost = NumberOr(j.at("cost"), std::numeric_limits<double>::quiet_NaN());
+  r.quality = j.at("quality");
+  r.iterations = j.at("iterations");
+  r.evaluations = j.at("evaluations");
+  r.time_median_s = j.at("time_s").at("median");
+  r.time_min_s = j.at("time_s").at("min");
+  r.time_max_s = j.at("time_s").at("max");
+  return r;
+}
+
+std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data) {
+  if (suite == "nist") return NistSuite(data);
+  if (suite == "hs") return HsSuite();
+  if (suite == "suspension") return SuspensionSuite(data);
+  if (suite == "all") {
+    std::vector<BenchCase> all;
+    for (const char* name : {"nist", "hs", "suspension"}) {
+      for (BenchCase& c : MakeSuite(name, data)) all.push_back(std::move(c));
+    }
+    return all;
+  }
+  throw InputError("unknown suite '" + suite + "' (expected nist, hs, suspension or all)");
+}
+
+}  // namespace suspopt::bench

@@ -1,0 +1,221 @@
+#include "benchmarks/bench_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace suspopt::bench {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string Csv(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+std::string Fixed(double v, const char* format) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
+  return buffer;
+}
+
+double QualityNumber(const nlohmann::json& q, const char* key) {
+  return q.contains(key) && q[key].is_number() ? q[key].get<double>() : std::nan("");
+}
+
+std::string Quote(const std::string& path) {
+  std::string out = "'";
+  for (char c : path) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+std::vector<ProfileCurve> PerformanceProfile(const std::vector<RunRecord>& runs) {
+  std::vector<std::string> solvers;
+  std::map<std::string, std::map<std::string, double>> times;  // case → solver → time
+  for (const RunRecord& r : runs) {
+    if (std::find(solvers.begin(), solvers.end(), r.solver) == solvers.end()) solvers.push_back(r.solver);
+    times[r.suite + "/" + r.problem + "/" + r.start][r.solver] =
+        r.solved ? std::max(r.time_median_s, 1e-9) : kInf;
+  }
+  std::vector<ProfileCurve> curves;
+  for (const std::string& solver : solvers) curves.push_back({solver, {}});
+  for (const auto& [name, by_solver] : times) {
+    double best = kInf;
+    for (const auto& [solver, t] : by_solver) best = std::min(best, t);
+    if (!std::isfinite(best)) continue;  // nobody solved it
+    for (ProfileCurve& curve : curves) {
+      const auto it = by_solver.find(curve.solver);
+      curve.ratios.push_back(it == by_solver.end() ? kInf : it->second / best);
+    }
+  }
+  for (ProfileCurve& curve : curves) std::sort(curve.ratios.begin(), curve.ratios.end());
+  return curves;
+}
+
+std::string SummaryTable(const std::vector<RunRecord>& runs) {
+  struct Row {
+    int runs = 0, solved = 0, unsupported = 0, failed = 0;
+    double quality_sum = 0.0, worst_a = 0.0, worst_b = 0.0, time = 0.0;
+    int quality_count = 0;
+  };
+  std::vector<std::pair<std::string, std::string>> order;
+  std::map<std::pair<std::string, std::string>, Row> rows;
+  for (const RunRecord& r : runs) {
+    const auto key = std::make_pair(r.suite, r.solver);
+    if (!rows.count(key)) order.push_back(key);
+    Row& row = rows[key];
+    if (r.status == "unsupported") {
+      ++row.unsupported;
+      continue;
+    }
+    ++row.runs;
+    row.solved += r.solved;
+    row.failed += r.run_failed();
+    row.time += r.time_median_s;
+    if (r.run_failed()) continue;
+    if (r.suite == "nist") {
+      row.quality_sum += QualityNumber(r.quality, "lre");
+      ++row.quality_count;
+    } else if (r.suite == "hs") {
+      const double e = QualityNumber(r.quality, "f_error");
+      const double v = QualityNumber(r.quality, "constraint_violation");
+      row.worst_a = std::isfinite(e) ? std::max(row.worst_a, e) : kInf;
+      row.worst_b = std::isfinite(v) ? std::max(row.worst_b, v) : kInf;
+    } else {
+      row.worst_a = std::max(row.worst_a, QualityNumber(r.quality, "max_deviation"));
+    }
+  }
+  std::ostringstream out;
+  out << "| suite | solver | runs | solved | unsupported | failed runs | quality | total time |\n"
+      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& key : order) {
+    const Row& row = rows[key];
+    std::string quality = "-";
+    if (row.runs > row.failed) {
+      if (key.first == "nist") {
+        quality = "mean LRE " + Fixed(row.quality_sum / std::max(1, row.quality_count), "%.2f");
+      } else if (key.first == "hs") {
+        quality = "max \\|f − f*\\| " + Fixed(row.worst_a, "%.1e") + ", max violation " +
+                  Fixed(row.worst_b, "%.1e");
+      } else {
+        quality = "max deviation " + Fixed(row.worst_a, "%.2e");
+      }
+    }
+    out << "| " << key.first << " | " << key.second << " | " << row.runs << " | " << row.solved
+        << " | " << row.unsupported << " | " << row.failed << " | " << quality << " | "
+        << Fixed(row.time, "%.3f") << " s |\n";
+  }
+  return out.str();
+}
+
+void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  const auto open = [&](const std::string& name) {
+    std::ofstream out(dir + "/" + name);
+    if (!out) throw InputError("cannot write " + dir + "/" + name);
+    return out;
+  };
+  {
+    nlohmann::json list = nlohmann::json::array();
+    for (const RunRecord& r : runs) list.push_back(ToJson(r));
+    open("results.json") << nlohmann::json{{"runs", list}, {"wall_time_s", wall_time_s}}.dump(1) << "\n";
+  }
+  {
+    std::ofstream csv = open("results.csv");
+    csv << "suite,problem,start,solver,status,solved,cost,lre,f_error,constraint_violation,"
+           "max_deviation,iterations,evaluations,time_median_s,time_min_s,time_max_s,message\n";
+    for (const RunRecord& r : runs) {
+      const auto q = [&](const char* key) {
+        const double v = QualityNumber(r.quality, key);
+        return std::isfinite(v) ? Fixed(v, "%.10g") : std::string();
+      };
+      csv << r.suite << "," << Csv(r.problem) << "," << r.start << "," << r.solver << ","
+          << r.status << "," << (r.solved ? "true" : "false") << ","
+          << (std::isfinite(r.cost) ? Fixed(r.cost, "%.10g") : "") << "," << q("lre") << ","
+          << q("f_error") << "," << q("constraint_violation") << "," << q("max_deviation") << ","
+          << r.iterations << "," << r.evaluations << "," << Fixed(r.time_median_s, "%.6g") << ","
+          << Fixed(r.time_min_s, "%.6g") << "," << Fixed(r.time_max_s, "%.6g") << ","
+          << Csv(r.message) << "\n";
+    }
+  }
+  const std::vector<ProfileCurve> curves = PerformanceProfile(runs);
+  double max_ratio = 2.0;
+  for (const ProfileCurve& c : curves) {
+    for (double r : c.ratios) {
+      if (std::isfinite(r)) max_ratio = std::max(max_ratio, r);
+    }
+  }
+  {
+    std::ofstream data = open("profile.dat");
+    for (const ProfileCurve& c : curves) {
+      data << "# " << c.solver << "\n1 0\n";
+      const double n = static_cast<double>(c.ratios.size());
+      for (std::size_t i = 0; i < c.ratios.size() && std::isfinite(c.ratios[i]); ++i) {
+        data << c.ratios[i] << " " << static_cast<double>(i + 1) / n << "\n";
+      }
+      double solved = 0.0;
+      for (double r : c.ratios) solved += std::isfinite(r);
+      data << 2.0 * max_ratio << " " << (n > 0 ? solved / n : 0.0) << "\n\n\n";
+    }
+  }
+  {
+    std::ofstream script = open("profile.gp");
+    for (const auto& [terminal, file] : {std::pair{"svg size 900,600 dynamic enhanced font 'sans,11'",
+                                                   "profile.svg"},
+                                         std::pair{"pngcairo size 900,600 enhanced font 'sans,10'",
+                                                   "profile.png"}}) {
+      script << "set terminal " << terminal << "\nset output " << Quote(dir + "/" + file) << "\n"
+             << "set title 'Performance profile of time (Dolan-Moré): fraction of cases solved "
+                "within a factor {/Symbol t} of the fastest solver'\n"
+             << "set xlabel 'factor {/Symbol t} of the best time (log scale)'\n"
+             << "set ylabel 'fraction of cases solved'\nset logscale x 2\nset yrange [0:1.05]\n"
+             << "set xrange [1:" << 2.0 * max_ratio << "]\nset grid\nset key bottom right box\n"
+             << "plot ";
+      for (std::size_t i = 0; i < curves.size(); ++i) {
+        script << (i ? ", " : "") << Quote(dir + "/profile.dat") << " index " << i
+               << " using 1:2 with steps lw 2 title '" << curves[i].solver << "'";
+      }
+      script << "\nunset output\n";
+    }
+  }
+  const std::string command = "gnuplot " + Quote(dir + "/profile.gp") + " 2>&1";
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    std::string output;
+    char buffer[512];
+    while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+    if (pclose(pipe) != 0) throw InputError("gnuplot failed on the performance profile: " + output);
+  } else {
+    throw InputError("cannot run gnuplot (install gnuplot-nox)");
+  }
+  int failed = 0, solved = 0, supported = 0;
+  for (const RunRecord& r : runs) {
+    failed += r.run_failed();
+    solved += r.solved;
+    supported += r.status != "unsupported";
+  }
+  std::ofstream md = open("summary.md");
+  md << "# suspopt benchmark study\n\n" << runs.size() << " (case, solver) pairs, " << supported
+     << " run, " << solved << " solved, " << failed << " failed runs (crash, time-out or error); "
+     << "wall time " << Fixed(wall_time_s, "%.1f") << " s.\n\n"
+     << SummaryTable(runs) << "\n"
+     << "Solved: NIST LRE ≥ 4; HS |f − f*| ≤ 1e-6 (relative, absolute where f* = 0) and constraint "
+        "violation ≤ 1e-8; suspension: every fit converged, the result assembles over the travel "
+        "and (round trips) the achieved curves match the imposed ones within 1e-6 mm / 1e-6°. "
+        "Total time: the sum of the runs' median times.\n\n"
+     << "![performance profile](profile.svg)\n";
+}
+
+}  // namespace suspopt::bench

@@ -1,0 +1,29 @@
+// Reports of a benchmark study: results.json, results.csv, summary.md and the performance profile.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "benchmarks/bench_case.h"
+
+namespace suspopt::bench {
+
+// Writes DIR/results.json ({"runs": [...]}), DIR/results.csv, DIR/summary.md and the Dolan–Moré
+// performance profile of time DIR/profile.svg and DIR/profile.png (gnuplot). `wall_time_s` is the
+// study's total, shown in the summary. Throws InputError when a file cannot be written or gnuplot
+// fails.
+void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const std::string& dir);
+
+// The summary table (Markdown) alone: per suite and solver the runs, solved, unsupported and
+// failed counts, the mean quality and the total time.
+std::string SummaryTable(const std::vector<RunRecord>& runs);
+
+// Dolan–Moré profile: for each solver the sorted ratios t_ps / min_s t_ps over the cases that some
+// solver solved (a run that did not solve has ratio infinity).
+struct ProfileCurve {
+  std::string solver;
+  std::vector<double> ratios;  // ascending; infinity for unsolved
+};
+std::vector<ProfileCurve> PerformanceProfile(const std::vector<RunRecord>& runs);
+
+}  // namespace suspopt::bench

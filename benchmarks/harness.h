@@ -1,0 +1,26 @@
+// The benchmark harness: every case × every solver, each run isolated in a child process.
+#pragma once
+
+#include <iosfwd>
+#include <vector>
+
+#include "benchmarks/bench_case.h"
+#include "core/solver.h"
+
+namespace suspopt::bench {
+
+struct HarnessOptions {
+  int repeat = 1;             // runs per (case, solver); times are their median, min and max
+  double time_limit_s = 30.0; // per (case, solver), all repeats together
+};
+
+// Runs every supported (case, solver) pair in a forked child process, so that a crash (a signal),
+// a hang (killed at the time limit) or an exception inside a solver becomes a failed run and the
+// grid carries on; unsupported pairs are recorded without running. Ipopt's thread-unsafety does not
+// matter either: each run has a process of its own. `progress`, when not null, gets one updating
+// line per run. Returns the records in case-major order.
+std::vector<RunRecord> RunGrid(const std::vector<BenchCase>& cases,
+                               const std::vector<const Solver*>& solvers,
+                               const HarnessOptions& options, std::ostream* progress);
+
+}  // namespace suspopt::bench

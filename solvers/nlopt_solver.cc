@@ -1,0 +1,237 @@
+#include "solvers/nlopt_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <nlopt.hpp>
+
+#include "core/error.h"
+
+namespace suspopt {
+namespace {
+
+struct Algorithm {
+  const char* name;
+  nlopt::algorithm id;
+  bool gradient;
+  bool constraints;
+  bool global;
+};
+
+constexpr Algorithm kAlgorithms[] = {
+    {"slsqp", nlopt::LD_SLSQP, true, true, false},
+    {"cobyla", nlopt::LN_COBYLA, false, true, false},
+    {"bobyqa", nlopt::LN_BOBYQA, false, false, false},
+    {"isres", nlopt::GN_ISRES, false, true, true},
+    {"crs2", nlopt::GN_CRS2_LM, false, false, true},
+};
+
+const Algorithm& Find(const std::string& name) {
+  for (const Algorithm& a : kAlgorithms) {
+    if (name == a.name) return a;
+  }
+  throw InputError("unknown NLopt algorithm '" + name + "' (expected slsqp, cobyla, bobyqa, isres or crs2)");
+}
+
+// One scalar row of the NLopt constraints: sign · (c_index − bound) ≤ 0 (or = 0).
+struct Row {
+  int index;
+  double sign;
+  double bound;
+};
+
+struct Context {
+  const Problem* problem;
+  std::vector<Row> inequality;
+  std::vector<Row> equality;
+  int objective_evaluations = 0;
+  int gradient_evaluations = 0;
+  bool evaluation_failed = false;
+};
+
+double ObjectiveCallback(unsigned n, const double* x, double* gradient, void* data) {
+  auto* context = static_cast<Context*>(data);
+  ++context->objective_evaluations;
+  if (gradient != nullptr) ++context->gradient_evaluations;
+  double value = 0.0;
+  if (!context->problem->Objective(x, &value, gradient) || !std::isfinite(value)) {
+    context->evaluation_failed = true;
+    throw nlopt::forced_stop();
+  }
+  (void)n;
+  return value;
+}
+
+void ConstraintRows(const Context& context, const std::vector<Row>& rows, unsigned n,
+                    double* result, const double* x, double* gradient) {
+  const Problem& problem = *context.problem;
+  const int m = problem.constraint_count();
+  std::vector<double> c(static_cast<std::size_t>(m));
+  std::vector<double> jacobian(gradient != nullptr ? static_cast<std::size_t>(m) * n : 0);
+  if (!problem.Constraints(x, c.data(), gradient != nullptr ? jacobian.data() : nullptr)) {
+    throw nlopt::forced_stop();
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const Row& row = rows[r];
+    result[r] = row.sign * (c[static_cast<std::size_t>(row.index)] - row.bound);
+    if (gradient != nullptr) {
+      for (unsigned j = 0; j < n; ++j) {
+        gradient[r * n + j] = row.sign * jacobian[static_cast<std::size_t>(row.index) * n + j];
+      }
+    }
+  }
+}
+
+void InequalityCallback(unsigned m, double* result, unsigned n, const double* x, double* gradient,
+                        void* data) {
+  (void)m;
+  const auto* context = static_cast<const Context*>(data);
+  ConstraintRows(*context, context->inequality, n, result, x, gradient);
+}
+
+void EqualityCallback(unsigned m, double* result, unsigned n, const double* x, double* gradient,
+                      void* data) {
+  (void)m;
+  const auto* context = static_cast<const Context*>(data);
+  ConstraintRows(*context, context->equality, n, result, x, gradient);
+}
+
+}  // namespace
+
+NloptSolver::NloptSolver(NloptOptions options) : options_(std::move(options)) {
+  Find(options_.algorithm);  // validates the name
+}
+
+const std::vector<std::string>& NloptSolver::Algorithms() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Algorithm& a : kAlgorithms) n.emplace_back(a.name);
+    return n;
+  }();
+  return names;
+}
+
+bool NloptSolver::handles_constraints() const { return Find(options_.algorithm).constraints; }
+
+std::string NloptSolver::Unsupported(const Problem& problem) const {
+  const Algorithm& a = Find(options_.algorithm);
+  if (problem.parameter_count() == 0) return "the problem has no parameters";
+  if (a.gradient && !problem.has_derivatives()) {
+    return name() + " needs exact gradients; '" + problem.name() + "' has none";
+  }
+  if (!a.constraints && problem.has_constraints()) {
+    return name() + " handles bounds only; '" + problem.name() + "' has general constraints";
+  }
+  if (a.global && !(problem.lower_bounds().allFinite() && problem.upper_bounds().allFinite())) {
+    return name() + " is a global method and needs finite bounds on every parameter; '" +
+           problem.name() + "' has unbounded ones";
+  }
+  return {};
+}
+
+nlohmann::json NloptSolver::options() const {
+  const Algorithm& a = Find(options_.algorithm);
+  return {{"algorithm", a.name},
+          {"max_evaluations", options_.max_evaluations > 0 ? options_.max_evaluations
+                                                           : (a.global ? 200000 : 20000)},
+          {"xtol_rel", options_.relative_x_tolerance},
+          {"ftol_rel", options_.relative_f_tolerance},
+          {"constraint_tolerance", options_.constraint_tolerance},
+          {"seed", options_.seed},
+          {"iterations_are_evaluations", true}};
+}
+
+SolverSummary NloptSolver::Solve(const Problem& problem) const {
+  const auto started = std::chrono::steady_clock::now();
+  SolverSummary summary;
+  summary.solver = name();
+  summary.problem = problem.name();
+  if (std::string why = Unsupported(problem); !why.empty()) {
+    summary.status = SolverStatus::kUnsupported;
+    summary.message = why;
+    return summary;
+  }
+  const Algorithm& a = Find(options_.algorithm);
+  const auto n = static_cast<unsigned>(problem.parameter_count());
+  const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
+  Eigen::VectorXd start = problem.start().cwiseMax(lower).cwiseMin(upper);
+  problem.Objective(start.data(), &summary.initial_cost, nullptr);
+
+  Context context{&problem, {}, {}};
+  if (problem.has_constraints()) {
+    const Eigen::VectorXd cl = problem.constraint_lower(), cu = problem.constraint_upper();
+    for (int i = 0; i < problem.constraint_count(); ++i) {
+      if (cl[i] == cu[i]) {
+        context.equality.push_back({i, 1.0, cl[i]});
+        continue;
+      }
+      if (std::isfinite(cl[i])) context.inequality.push_back({i, -1.0, cl[i]});
+      if (std::isfinite(cu[i])) context.inequality.push_back({i, 1.0, cu[i]});
+    }
+  }
+  std::vector<double> x(start.data(), start.data() + start.size());
+  double value = 0.0;
+  try {
+    nlopt::srand(options_.seed);
+    nlopt::opt opt(a.id, n);
+    opt.set_lower_bounds(std::vector<double>(lower.data(), lower.data() + lower.size()));
+    opt.set_upper_bounds(std::vector<double>(upper.data(), upper.data() + upper.size()));
+    opt.set_min_objective(ObjectiveCallback, &context);
+    if (!context.inequality.empty()) {
+      opt.add_inequality_mconstraint(
+          InequalityCallback, &context,
+          std::vector<double>(context.inequality.size(), options_.constraint_tolerance));
+    }
+    if (!context.equality.empty()) {
+      opt.add_equality_mconstraint(
+          EqualityCallback, &context,
+          std::vector<double>(context.equality.size(), options_.constraint_tolerance));
+    }
+    opt.set_xtol_rel(options_.relative_x_tolerance);
+    opt.set_ftol_rel(options_.relative_f_tolerance);
+    opt.set_maxeval(options_.max_evaluations > 0 ? options_.max_evaluations
+                                                 : (a.global ? 200000 : 20000));
+    const nlopt::result result = opt.optimize(x, value);
+    switch (result) {
+      case nlopt::MAXEVAL_REACHED:
+      case nlopt::MAXTIME_REACHED:
+        summary.status = SolverStatus::kIterationLimit;
+        summary.message = "evaluation limit reached";
+        break;
+      case nlopt::FTOL_REACHED:
+        summary.status = SolverStatus::kConverged;
+        summary.message = "relative f tolerance reached";
+        break;
+      case nlopt::XTOL_REACHED:
+        summary.status = SolverStatus::kConverged;
+        summary.message = "relative x tolerance reached";
+        break;
+      default:
+        summary.status = SolverStatus::kConverged;
+        summary.message = "success";
+    }
+  } catch (const nlopt::roundoff_limited&) {
+    summary.status = SolverStatus::kConverged;
+    summary.message = "roundoff-limited: no further progress possible in floating point";
+  } catch (const nlopt::forced_stop&) {
+    summary.status = SolverStatus::kNumericalFailure;
+    summary.message = "the problem could not be evaluated (NaN or domain error)";
+  } catch (const std::exception& e) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = std::string("NLopt failed: ") + e.what();
+  }
+  summary.parameters = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  if (!problem.Objective(summary.parameters.data(), &summary.final_cost, nullptr)) {
+    summary.final_cost = std::numeric_limits<double>::quiet_NaN();
+  }
+  summary.residual_evaluations = context.objective_evaluations;
+  summary.jacobian_evaluations = context.gradient_evaluations;
+  summary.iterations = context.objective_evaluations;
+  summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace suspopt

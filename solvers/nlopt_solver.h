@@ -1,0 +1,42 @@
+// NLopt algorithms: gradient-based SLSQP, derivative-free COBYLA and BOBYQA, global ISRES and CRS2.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/solver.h"
+
+namespace suspopt {
+
+struct NloptOptions {
+  std::string algorithm = "slsqp";  // slsqp, cobyla, bobyqa, isres, crs2
+  int max_evaluations = 0;          // 0: 20000 for local, 200000 for global algorithms
+  double relative_x_tolerance = 1e-12;
+  double relative_f_tolerance = 1e-15;
+  double constraint_tolerance = 1e-10;
+  unsigned seed = 20261213;         // global algorithms are stochastic: fixed for repeatability
+};
+
+// Minimises the problem's objective (½‖r‖² for least squares) with NLopt. Constraints
+// lower ≤ c(x) ≤ upper become NLopt equality (lower = upper) and inequality (c − upper ≤ 0,
+// lower − c ≤ 0) constraints; the start is clipped into the bounds. Declines what an algorithm
+// cannot do: constraints for BOBYQA and CRS2, unbounded variables for ISRES and CRS2, a problem
+// without exact derivatives for SLSQP. NLopt counts evaluations, not iterations: `iterations`
+// reports objective evaluations.
+class NloptSolver final : public Solver {
+ public:
+  explicit NloptSolver(NloptOptions options = {});
+  std::string name() const override { return "nlopt-" + options_.algorithm; }
+  std::string Unsupported(const Problem& problem) const override;
+  bool handles_constraints() const override;
+  SolverSummary Solve(const Problem& problem) const override;
+  nlohmann::json options() const override;
+
+  // The algorithm names this adapter offers.
+  static const std::vector<std::string>& Algorithms();
+
+ private:
+  NloptOptions options_;
+};
+
+}  // namespace suspopt

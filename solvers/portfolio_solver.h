@@ -1,0 +1,28 @@
+// A portfolio of solvers: run each, keep the best result.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/solver.h"
+
+namespace suspopt {
+
+// Runs every member that supports the problem, in order, and returns the converged result with
+// the lowest final cost (when none converged, the lowest cost of all). Costs are comparable since
+// every member minimises the same objective. The record sums the members' iterations, evaluations
+// and time, and its message says what each member reached. Its name is the members' joined by '+'.
+class PortfolioSolver final : public Solver {
+ public:
+  explicit PortfolioSolver(std::vector<std::unique_ptr<Solver>> members);
+  std::string name() const override;
+  std::string Unsupported(const Problem& problem) const override;
+  bool handles_constraints() const override;
+  SolverSummary Solve(const Problem& problem) const override;
+  nlohmann::json options() const override;
+
+ private:
+  std::vector<std::unique_ptr<Solver>> members_;
+};
+
+}  // namespace suspopt
