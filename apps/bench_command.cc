@@ -1,5 +1,7 @@
 #include "apps/bench_command.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -52,7 +54,8 @@ int RunBench(const BenchOptions& options) {
   harness.repeat = options.repeat;
   harness.time_limit_s = options.time_limit_s;
   const std::vector<bench::RunRecord> runs =
-      bench::RunGrid(cases, solvers, harness, options.quiet ? nullptr : &std::cerr);
+      bench::RunGrid(cases, solvers, harness, options.quiet ? nullptr : &std::cerr,
+                     isatty(STDERR_FILENO) != 0);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   bench::WriteReports(runs, wall, options.out);
   int failed = 0;

@@ -106,7 +106,8 @@ RunRecord Collect(pid_t child, int fd, RunRecord record, double time_limit_s) {
 
 std::vector<RunRecord> RunGrid(const std::vector<BenchCase>& cases,
                                const std::vector<const Solver*>& solvers,
-                               const HarnessOptions& options, std::ostream* progress) {
+                               const HarnessOptions& options, std::ostream* progress,
+                               bool progress_is_terminal) {
   std::vector<RunRecord> records;
   const std::size_t total = cases.size() * solvers.size();
   std::size_t failed = 0;
@@ -143,16 +144,18 @@ std::vector<RunRecord> RunGrid(const std::vector<BenchCase>& cases,
       }
       if (record.run_failed()) ++failed;
       records.push_back(std::move(record));
-      if (progress != nullptr) {
+      const bool last = records.size() == total;
+      if (progress != nullptr && (progress_is_terminal || records.size() % 25 == 0 || last)) {
         const RunRecord& r = records.back();
-        *progress << "\r[" << records.size() << "/" << total << "] " << r.suite << " " << r.problem
-                  << " (" << r.start << ") " << r.solver << ": " << r.status
-                  << (r.solved ? ", solved" : "") << (failed ? ", failed runs: " + std::to_string(failed) : "")
-                  << "\033[K" << std::flush;
+        *progress << (progress_is_terminal ? "\r" : "") << "[" << records.size() << "/" << total
+                  << "] " << r.suite << " " << r.problem << " (" << r.start << ") " << r.solver
+                  << ": " << r.status << (r.solved ? ", solved" : "")
+                  << (failed ? ", failed runs: " + std::to_string(failed) : "")
+                  << (progress_is_terminal ? "\033[K" : "\n") << std::flush;
       }
     }
   }
-  if (progress != nullptr) *progress << "\n";
+  if (progress != nullptr && progress_is_terminal) *progress << "\n";
   return records;
 }
 
