@@ -131,7 +131,7 @@ TEST(JointFitProblemTest, EnvelopeBecomesLinearConstraints) {
 
 TEST(JointFitProblemTest, RejectsDegenerateInput) {
   JointFitSpec few = SphereSpec();
-  few.trajectories[0] = few.trajectories[0].leftCols(3);
+  few.trajectories[0] = few.trajectories[0].leftCols(3).eval();  // eval: no aliasing
   EXPECT_THROW(JointFitProblem{few}, InputError);
   JointFitSpec still = SphereSpec();
   still.trajectories[0] = Eigen::Matrix3Xd::Constant(3, 10, 1.0);
