@@ -34,6 +34,15 @@ std::string SolverSummary::BriefReport() const {
   return line;
 }
 
+SolverSummary StartSummary(const Solver& solver, const Problem& problem) {
+  SolverSummary summary;
+  summary.solver = solver.name();
+  summary.problem = problem.name();
+  summary.message = solver.Unsupported(problem);
+  if (!summary.message.empty()) summary.status = SolverStatus::kUnsupported;
+  return summary;
+}
+
 nlohmann::json ToJson(const SolverSummary& s) {
   const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
   return {{"solver", s.solver},

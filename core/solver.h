@@ -44,6 +44,12 @@ struct SolverSummary {
 
 nlohmann::json ToJson(const SolverSummary& summary);
 
+class Solver;
+
+// The record a solve starts from: solver and problem named and, when `solver` declines `problem`,
+// status kUnsupported with the reason (the adapter then returns it without running).
+SolverSummary StartSummary(const Solver& solver, const Problem& problem);
+
 // A solver adapter. Adapters are immutable after construction and hold their options.
 class Solver {
  public:

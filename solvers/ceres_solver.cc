@@ -64,14 +64,8 @@ nlohmann::json CeresSolver::options() const {
 
 SolverSummary CeresSolver::Solve(const Problem& problem) const {
   const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary;
-  summary.solver = name();
-  summary.problem = problem.name();
-  if (std::string why = Unsupported(problem); !why.empty()) {
-    summary.status = SolverStatus::kUnsupported;
-    summary.message = why;
-    return summary;
-  }
+  SolverSummary summary = StartSummary(*this, problem);
+  if (summary.status == SolverStatus::kUnsupported) return summary;
   Eigen::VectorXd x = problem.start();
   const Eigen::VectorXd lower = problem.lower_bounds();
   const Eigen::VectorXd upper = problem.upper_bounds();

@@ -230,14 +230,8 @@ nlohmann::json IpoptSolver::options() const {
 
 SolverSummary IpoptSolver::Solve(const Problem& problem) const {
   const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary;
-  summary.solver = name();
-  summary.problem = problem.name();
-  if (std::string why = Unsupported(problem); !why.empty()) {
-    summary.status = SolverStatus::kUnsupported;
-    summary.message = why;
-    return summary;
-  }
+  SolverSummary summary = StartSummary(*this, problem);
+  if (summary.status == SolverStatus::kUnsupported) return summary;
   const Eigen::VectorXd start = problem.start();
   problem.Objective(start.data(), &summary.initial_cost, nullptr);
   Ipopt::SmartPtr<ProblemNlp> nlp = new ProblemNlp(problem);

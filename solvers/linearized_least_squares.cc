@@ -21,15 +21,9 @@ nlohmann::json LinearizedLeastSquares::options() const {
 
 SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
   const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary;
-  summary.solver = name();
-  summary.problem = problem.name();
+  SolverSummary summary = StartSummary(*this, problem);
+  if (summary.status == SolverStatus::kUnsupported) return summary;
   const auto* fit = dynamic_cast<const JointFitProblem*>(&problem);
-  if (fit == nullptr) {
-    summary.status = SolverStatus::kUnsupported;
-    summary.message = Unsupported(problem);
-    return summary;
-  }
   const Eigen::VectorXd start = fit->start();
   fit->Objective(start.data(), &summary.initial_cost, nullptr);
 

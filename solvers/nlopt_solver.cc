@@ -144,14 +144,8 @@ nlohmann::json NloptSolver::options() const {
 
 SolverSummary NloptSolver::Solve(const Problem& problem) const {
   const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary;
-  summary.solver = name();
-  summary.problem = problem.name();
-  if (std::string why = Unsupported(problem); !why.empty()) {
-    summary.status = SolverStatus::kUnsupported;
-    summary.message = why;
-    return summary;
-  }
+  SolverSummary summary = StartSummary(*this, problem);
+  if (summary.status == SolverStatus::kUnsupported) return summary;
   const Algorithm& a = Find(options_.algorithm);
   const auto n = static_cast<unsigned>(problem.parameter_count());
   const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();

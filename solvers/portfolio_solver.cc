@@ -43,12 +43,8 @@ nlohmann::json PortfolioSolver::options() const {
 }
 
 SolverSummary PortfolioSolver::Solve(const Problem& problem) const {
-  SolverSummary best;
-  best.solver = name();
-  best.problem = problem.name();
-  best.status = SolverStatus::kUnsupported;
-  best.message = Unsupported(problem);
-  if (!best.message.empty()) return best;
+  SolverSummary best = StartSummary(*this, problem);
+  if (best.status == SolverStatus::kUnsupported) return best;
   const auto better = [](const SolverSummary& a, const SolverSummary& b) {
     if (a.converged() != b.converged()) return a.converged();
     const double ca = std::isfinite(a.final_cost) ? a.final_cost : INFINITY;

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <csignal>
 #include <cstdlib>
 #include <thread>
 
@@ -25,8 +24,7 @@ class MisbehavingSolver final : public Solver {
   SolverSummary Solve(const Problem&) const override {
     switch (mode_) {
       case Mode::kCrash:
-        std::raise(SIGSEGV);
-        break;
+        std::abort();  // as MUMPS does when two Ipopt solves run at once
       case Mode::kHang:
         while (true) std::this_thread::sleep_for(std::chrono::seconds(1));
       case Mode::kThrow:
@@ -71,7 +69,7 @@ TEST(HarnessTest, CrashesHangsAndExceptionsAreFailedRunsAndTheGridGoesOn) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   ASSERT_EQ(runs.size(), 4u);
   EXPECT_EQ(runs[0].status, "crashed");
-  EXPECT_NE(runs[0].message.find("signal 11"), std::string::npos) << runs[0].message;
+  EXPECT_NE(runs[0].message.find("signal 6"), std::string::npos) << runs[0].message;
   EXPECT_EQ(runs[1].status, "timeout");
   EXPECT_EQ(runs[2].status, "error");
   EXPECT_NE(runs[2].message.find("solver exploded"), std::string::npos);
