@@ -27,7 +27,8 @@ struct AnalyzeOptions {
 };
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 int RunAnalyze(const AnalyzeOptions& options) {
@@ -91,7 +92,8 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
                   "the previous positions: secant, quadratic, cubic")
       ->check(CLI::IsMember({"previous", "secant", "quadratic", "cubic"}))
       ->capture_default_str();
-  cmd->add_option("--tolerance", options->tolerance_mm, "Newton tolerance on update and residual, mm")
+  cmd->add_option("--tolerance", options->tolerance_mm,
+                  "Newton tolerance on update and residual, mm")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("--quiet", options->quiet, "Do not print the table");

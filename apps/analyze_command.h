@@ -6,8 +6,8 @@
 
 namespace suspopt::cli {
 
-// Adds the subcommand to `app`; `*run` is set to the action to call after parsing, which returns the
-// process exit status.
+// Adds the subcommand to `app`; `*run` is set to the action to call after parsing, which returns
+// the process exit status.
 void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run);
 
 }  // namespace suspopt::cli

@@ -33,7 +33,8 @@ struct BenchOptions {
 
 int RunBench(const BenchOptions& options) {
   if (!std::filesystem::is_directory(options.data + "/nist")) {
-    throw InputError("no NIST data in " + options.data + " (give --data DIR holding nist/ and hs/)");
+    throw InputError("no NIST data in " + options.data +
+                     " (give --data DIR holding nist/ and hs/)");
   }
   const auto started = std::chrono::steady_clock::now();
   std::vector<bench::BenchCase> cases =
@@ -53,10 +54,10 @@ int RunBench(const BenchOptions& options) {
   bench::HarnessOptions harness;
   harness.repeat = options.repeat;
   harness.time_limit_s = options.time_limit_s;
-  const std::vector<bench::RunRecord> runs =
-      bench::RunGrid(cases, solvers, harness, options.quiet ? nullptr : &std::cerr,
-                     isatty(STDERR_FILENO) != 0);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const std::vector<bench::RunRecord> runs = bench::RunGrid(
+      cases, solvers, harness, options.quiet ? nullptr : &std::cerr, isatty(STDERR_FILENO) != 0);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   bench::WriteReports(runs, wall, options.out);
   int failed = 0;
   for (const bench::RunRecord& r : runs) failed += r.run_failed();
@@ -76,14 +77,16 @@ int RunBench(const BenchOptions& options) {
 void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Solver comparison study: every problem of a suite with every solver, each run in a "
-               "process of its own, with JSON/CSV/Markdown reports and a performance profile");
+      "bench",
+      "Solver comparison study: every problem of a suite with every solver, each run in a "
+      "process of its own, with JSON/CSV/Markdown reports and a performance profile");
   cmd->add_option("--suite", options->suite, "nist, hs, suspension or all")
       ->check(CLI::IsMember({"nist", "hs", "suspension", "all"}))
       ->capture_default_str();
-  cmd->add_option("--solvers", options->solvers,
-                  "Comma-separated solvers: lls, ceres, ipopt, nlopt-{slsqp,cobyla,bobyqa,isres,crs2}, "
-                  "or a portfolio A+B (the best of both)")
+  cmd->add_option(
+         "--solvers", options->solvers,
+         "Comma-separated solvers: lls, ceres, ipopt, nlopt-{slsqp,cobyla,bobyqa,isres,crs2}, "
+         "or a portfolio A+B (the best of both)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--repeat", options->repeat, "Runs per (problem, solver) for the timing")

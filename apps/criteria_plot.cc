@@ -59,10 +59,9 @@ void PlotCriteria(const std::vector<SynthesisResult>& results, const std::string
     }
   }
   std::ostringstream title;
-  title << first.mechanism << ": initial, imposed and achieved variations (q_E " << first.scale.track
-        << ", q_L " << first.scale.wheelbase << ", q_{/Symbol g} " << first.scale.camber
-        << ", q_{/Symbol d} "
-        << first.scale.toe << ")";
+  title << first.mechanism << ": initial, imposed and achieved variations (q_E "
+        << first.scale.track << ", q_L " << first.scale.wheelbase << ", q_{/Symbol g} "
+        << first.scale.camber << ", q_{/Symbol d} " << first.scale.toe << ")";
   const char* panels[4][2] = {{"track variation dE", "dE [mm]"},
                               {"wheelbase variation dL", "dL [mm]"},
                               {"toe variation d{/Symbol d}", "d{/Symbol d} [deg]"},

@@ -61,8 +61,8 @@ int RunSynthesize(const SynthesizeOptions& options) {
     if (options.scale.size() != 4) {
       throw InputError("--scale needs four numbers: track,wheelbase,camber,toe");
     }
-    synthesis.scale = ScaleCoefficients{options.scale[0], options.scale[1], options.scale[2],
-                                        options.scale[3]};
+    synthesis.scale =
+        ScaleCoefficients{options.scale[0], options.scale[1], options.scale[2], options.scale[3]};
     for (double q : options.scale) {
       if (!(q >= 0.0 && q <= 1.0)) throw InputError("--scale coefficients must lie in [0, 1]");
     }
@@ -118,14 +118,16 @@ void AddSynthesizeCommand(CLI::App& app, std::function<int()>* run) {
       ->capture_default_str();
   cmd->add_option("--out", options->out,
                   "Write the synthesized mechanism file (RESULT.SOLVER.yaml for several solvers)");
-  cmd->add_option("--report", options->report, "Write the JSON report (REPORT.SOLVER.json likewise)");
+  cmd->add_option("--report", options->report,
+                  "Write the JSON report (REPORT.SOLVER.json likewise)");
   cmd->add_option("--plot", options->plot,
                   "Draw the criteria over the travel to FILE.svg and FILE.png (gnuplot)");
   cmd->add_option("--scale", options->scale,
                   "Override the scale coefficients: track,wheelbase,camber,toe")
       ->delimiter(',');
-  cmd->add_flag("--unguarded", options->unguarded,
-                "Let every joint move in all directions, even undetermined ones (RS revolute axis)");
+  cmd->add_flag(
+      "--unguarded", options->unguarded,
+      "Let every joint move in all directions, even undetermined ones (RS revolute axis)");
   cmd->add_option("--max-move", options->max_move_mm,
                   "Guarded: the largest correction of a joint along a free direction, mm")
       ->check(CLI::PositiveNumber)

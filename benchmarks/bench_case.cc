@@ -29,7 +29,8 @@ void Fill(const SolverSummary& s, RunRecord& record) {
 std::vector<BenchCase> NistSuite(const SuiteData& data) {
   std::vector<BenchCase> cases;
   for (const std::string& name : NistDatasetNames()) {
-    auto dataset = std::make_shared<NistDataset>(ReadNistDataset(data.nist_dir + "/" + name + ".dat"));
+    auto dataset =
+        std::make_shared<NistDataset>(ReadNistDataset(data.nist_dir + "/" + name + ".dat"));
     for (int start = 1; start <= 2; ++start) {
       auto problem = std::make_shared<NistProblem>(*dataset, start);
       BenchCase c;
@@ -65,8 +66,9 @@ std::vector<BenchCase> HsSuite() {
       const SolverSummary s = solver.Solve(*problem);
       Fill(s, record);
       const double error = std::isfinite(s.final_cost) ? HsObjectiveError(*problem, s.final_cost)
-                                                        : std::numeric_limits<double>::infinity();
-      record.quality = {{"f_error", Number(error)}, {"constraint_violation", Number(s.constraint_violation)}};
+                                                       : std::numeric_limits<double>::infinity();
+      record.quality = {{"f_error", Number(error)},
+                        {"constraint_violation", Number(s.constraint_violation)}};
       record.solved = error <= 1e-6 && s.constraint_violation <= 1e-8;
     };
     cases.push_back(std::move(c));
@@ -109,9 +111,9 @@ std::vector<BenchCase> SuspensionSuite(const SuiteData& data) {
   };
   // The paper's case with its q: solved when every fit converges and the result assembles.
   add("paper_3link_rear.yaml", "initial", {}, std::numeric_limits<double>::infinity());
-  for (const char* file : {"paper_3link_rear.yaml", "double_wishbone_front.yaml", "five_link_rear.yaml",
-                           "trailing_arm_rear.yaml", "sr_wishbone_front.yaml",
-                           "parallelogram_wishbone.yaml"}) {
+  for (const char* file :
+       {"paper_3link_rear.yaml", "double_wishbone_front.yaml", "five_link_rear.yaml",
+        "trailing_arm_rear.yaml", "sr_wishbone_front.yaml", "parallelogram_wishbone.yaml"}) {
     SynthesisOptions options;
     options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0};
     options.start_offset_mm = 20.0;

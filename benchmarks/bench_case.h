@@ -19,7 +19,8 @@ struct RunRecord {
   std::string solver;
   nlohmann::json options = nlohmann::json::object();
   // The solver's status (converged, iteration_limit, ...), "unsupported", or a failure of the run
-  // itself: "crashed" (killed by a signal), "timeout" (past the time limit), "error" (an exception).
+  // itself: "crashed" (killed by a signal), "timeout" (past the time limit), "error" (an
+  // exception).
   std::string status = "error";
   std::string message;
   bool solved = false;
@@ -32,7 +33,9 @@ struct RunRecord {
   double time_max_s = 0.0;
 
   // The run failed as a run (not as a solve): the harness caught a crash, hang or exception.
-  bool run_failed() const { return status == "crashed" || status == "timeout" || status == "error"; }
+  bool run_failed() const {
+    return status == "crashed" || status == "timeout" || status == "error";
+  }
 };
 
 nlohmann::json ToJson(const RunRecord& record);

@@ -46,7 +46,8 @@ std::vector<ProfileCurve> PerformanceProfile(const std::vector<RunRecord>& runs)
   std::vector<std::string> solvers;
   std::map<std::string, std::map<std::string, double>> times;  // case → solver → time
   for (const RunRecord& r : runs) {
-    if (std::find(solvers.begin(), solvers.end(), r.solver) == solvers.end()) solvers.push_back(r.solver);
+    if (std::find(solvers.begin(), solvers.end(), r.solver) == solvers.end())
+      solvers.push_back(r.solver);
     times[r.suite + "/" + r.problem + "/" + r.start][r.solver] =
         r.solved ? std::max(r.time_median_s, 1e-9) : kInf;
   }
@@ -131,7 +132,8 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
   {
     nlohmann::json list = nlohmann::json::array();
     for (const RunRecord& r : runs) list.push_back(ToJson(r));
-    open("results.json") << nlohmann::json{{"runs", list}, {"wall_time_s", wall_time_s}}.dump(1) << "\n";
+    open("results.json") << nlohmann::json{{"runs", list}, {"wall_time_s", wall_time_s}}.dump(1)
+                         << "\n";
   }
   {
     std::ofstream csv = open("results.csv");
@@ -173,10 +175,9 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
   }
   {
     std::ofstream script = open("profile.gp");
-    for (const auto& [terminal, file] : {std::pair{"svg size 900,600 dynamic enhanced font 'sans,11'",
-                                                   "profile.svg"},
-                                         std::pair{"pngcairo size 900,600 enhanced font 'sans,10'",
-                                                   "profile.png"}}) {
+    for (const auto& [terminal, file] :
+         {std::pair{"svg size 900,600 dynamic enhanced font 'sans,11'", "profile.svg"},
+          std::pair{"pngcairo size 900,600 enhanced font 'sans,10'", "profile.png"}}) {
       script << "set terminal " << terminal << "\nset output " << Quote(dir + "/" + file) << "\n"
              << "set title 'Performance profile of time (Dolan-Moré): fraction of cases solved "
                 "within a factor {/Symbol t} of the fastest solver'\n"
@@ -207,8 +208,9 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
     supported += r.status != "unsupported";
   }
   std::ofstream md = open("summary.md");
-  md << "# suspopt benchmark study\n\n" << runs.size() << " (case, solver) pairs, " << supported
-     << " run, " << solved << " solved, " << failed << " failed runs (crash, time-out or error); "
+  md << "# suspopt benchmark study\n\n"
+     << runs.size() << " (case, solver) pairs, " << supported << " run, " << solved << " solved, "
+     << failed << " failed runs (crash, time-out or error); "
      << "wall time " << Fixed(wall_time_s, "%.1f") << " s.\n\n"
      << SummaryTable(runs) << "\n"
      << "Solved: NIST LRE ≥ 4; HS |f − f*| ≤ 1e-6 (relative, absolute where f* = 0) and constraint "

@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <iomanip>
 #include <ostream>
@@ -32,8 +32,9 @@ using Clock = std::chrono::steady_clock;
     std::sort(times.begin(), times.end());
     record.time_min_s = times.front();
     record.time_max_s = times.back();
-    record.time_median_s = times.size() % 2 ? times[times.size() / 2]
-                                            : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
+    record.time_median_s = times.size() % 2
+                               ? times[times.size() / 2]
+                               : 0.5 * (times[times.size() / 2 - 1] + times[times.size() / 2]);
   } catch (const std::exception& e) {
     record.status = "error";
     record.message = std::string("exception: ") + e.what();
@@ -89,8 +90,8 @@ RunRecord Collect(pid_t child, int fd, RunRecord record, double time_limit_s) {
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || text.empty()) {
     record.status = "error";
-    record.message = "the run exited with status " + std::to_string(WEXITSTATUS(status)) +
-                     " without a result";
+    record.message =
+        "the run exited with status " + std::to_string(WEXITSTATUS(status)) + " without a result";
     return record;
   }
   try {

@@ -30,9 +30,9 @@ void Sweep(benchmark::State& state, const std::string& file, suspopt::Predictor 
   for (int n : sweep.factorizations) factorizations += n;
   state.counters["lu_per_position"] = factorizations / positions;
   state.counters["newton_iter_per_position"] = iterations / positions;
-  state.counters["time_per_position"] = benchmark::Counter(
-      positions * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time_per_position"] =
+      benchmark::Counter(positions * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void SweepAndCurves(benchmark::State& state, const std::string& file) {

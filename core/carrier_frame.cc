@@ -10,8 +10,9 @@ CarrierFrame::CarrierFrame(const CarrierPose& pose) {
   const Vec3 axis = pose.gs - pose.gd;
   const double axis_length = axis.norm();
   if (!(axis_length > kMinSeparationMm)) {
-    throw InputError("carrier points G_s and G_d coincide: the reference point projects onto the "
-                     "wheel centre along the spin axis; choose another reference_point");
+    throw InputError(
+        "carrier points G_s and G_d coincide: the reference point projects onto the "
+        "wheel centre along the spin axis; choose another reference_point");
   }
   const Vec3 yp = axis / axis_length;
   // Eq. 6: P on the line G_s G_d with (P − G) · (G_d − G_s) = 0.
@@ -19,8 +20,9 @@ CarrierFrame::CarrierFrame(const CarrierPose& pose) {
   const Vec3 to_g = pose.g - origin_;
   const double height = to_g.norm();
   if (!(height > kMinSeparationMm)) {
-    throw InputError("carrier point G lies on the spin axis: the reference point is level with the "
-                     "wheel axis; choose another reference_point");
+    throw InputError(
+        "carrier point G lies on the spin axis: the reference point is level with the "
+        "wheel axis; choose another reference_point");
   }
   const Vec3 zp = to_g / height;
   rotation_.col(0) = yp.cross(zp);

@@ -11,12 +11,23 @@
 namespace suspopt {
 namespace {
 
-constexpr const char* kColumns[] = {
-    "travel_mm",         "toe_deg",           "camber_deg",        "d_toe_deg",
-    "d_camber_deg",      "dE_mm",             "dL_mm",             "wheel_center_x_mm",
-    "wheel_center_y_mm", "wheel_center_z_mm", "contact_x_mm",      "contact_y_mm",
-    "contact_z_mm",      "toe_in_deg",        "camber_conv_deg",   "max_residual_mm",
-    "iterations"};
+constexpr const char* kColumns[] = {"travel_mm",
+                                    "toe_deg",
+                                    "camber_deg",
+                                    "d_toe_deg",
+                                    "d_camber_deg",
+                                    "dE_mm",
+                                    "dL_mm",
+                                    "wheel_center_x_mm",
+                                    "wheel_center_y_mm",
+                                    "wheel_center_z_mm",
+                                    "contact_x_mm",
+                                    "contact_y_mm",
+                                    "contact_z_mm",
+                                    "toe_in_deg",
+                                    "camber_conv_deg",
+                                    "max_residual_mm",
+                                    "iterations"};
 constexpr std::size_t kColumnCount = std::size(kColumns);
 
 std::array<double, kColumnCount> Row(const KinematicCurves& c, std::size_t i) {
@@ -80,24 +91,25 @@ nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
     }
     columns[kColumns[k]] = std::move(values);
   }
-  return {{"mechanism", mechanism.name()},
-          {"complete", sweep.complete()},
-          {"reached_mm", {sweep.grid.travel[sweep.first_solved], sweep.grid.travel[sweep.last_solved]}},
-          {"requested_mm", {sweep.grid.travel.front(), sweep.grid.travel.back()}},
-          {"status", sweep.complete() ? std::string("complete") : sweep.Describe()},
-          {"positions", curves.size()},
-          {"columns", std::move(columns)}};
+  return {
+      {"mechanism", mechanism.name()},
+      {"complete", sweep.complete()},
+      {"reached_mm", {sweep.grid.travel[sweep.first_solved], sweep.grid.travel[sweep.last_solved]}},
+      {"requested_mm", {sweep.grid.travel.front(), sweep.grid.travel.back()}},
+      {"status", sweep.complete() ? std::string("complete") : sweep.Describe()},
+      {"positions", curves.size()},
+      {"columns", std::move(columns)}};
 }
 
 void WriteCurvesTable(const Mechanism& mechanism, const KinematicCurves& curves, double every_mm,
                       std::ostream& out) {
   char line[256];
   out << mechanism.name() << ": kinematic functions over the wheel travel\n";
-  std::snprintf(line, sizeof line, "%9s %10s %10s %9s %9s %10s %10s %11s %9s\n", "travel",
-                "d_toe", "d_camber", "dE", "dL", "toe_in", "camber", "max_resid", "newton");
+  std::snprintf(line, sizeof line, "%9s %10s %10s %9s %9s %10s %10s %11s %9s\n", "travel", "d_toe",
+                "d_camber", "dE", "dL", "toe_in", "camber", "max_resid", "newton");
   out << line;
-  std::snprintf(line, sizeof line, "%9s %10s %10s %9s %9s %10s %10s %11s %9s\n", "mm", "deg",
-                "deg", "mm", "mm", "deg", "deg", "mm", "iter");
+  std::snprintf(line, sizeof line, "%9s %10s %10s %9s %9s %10s %10s %11s %9s\n", "mm", "deg", "deg",
+                "mm", "mm", "deg", "deg", "mm", "iter");
   out << line;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const double t = curves.travel[i];
@@ -110,10 +122,11 @@ void WriteCurvesTable(const Mechanism& mechanism, const KinematicCurves& curves,
                   curves.max_residual_mm[i], curves.iterations[i]);
     out << line;
   }
-  std::snprintf(line, sizeof line,
-                "max |variation|: toe %.4f deg, camber %.4f deg, track %.3f mm, wheelbase %.3f mm\n",
-                MaxAbs(curves.d_delta) * kDegPerRad, MaxAbs(curves.d_gamma) * kDegPerRad,
-                MaxAbs(curves.dE), MaxAbs(curves.dL));
+  std::snprintf(
+      line, sizeof line,
+      "max |variation|: toe %.4f deg, camber %.4f deg, track %.3f mm, wheelbase %.3f mm\n",
+      MaxAbs(curves.d_delta) * kDegPerRad, MaxAbs(curves.d_gamma) * kDegPerRad, MaxAbs(curves.dE),
+      MaxAbs(curves.dL));
   out << line;
 }
 

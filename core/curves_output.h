@@ -1,8 +1,8 @@
 // Writers for the kinematic curves of `suspopt analyze` (DESIGN.md "Command line").
 #pragma once
 
-#include <nlohmann/json_fwd.hpp>
 #include <iosfwd>
+#include <nlohmann/json_fwd.hpp>
 
 #include "core/kinematic_functions.h"
 #include "core/mechanism.h"

@@ -24,7 +24,8 @@ FrameConvention FrameConvention::Parse(std::string_view x_word, std::string_view
                      key + ".y");
   }
   // forward × left = up; flipping exactly one of the two axes makes the frame left-handed.
-  const bool right_handed = (frame.x == LongitudinalAxis::kForward) == (frame.y == LateralAxis::kLeft);
+  const bool right_handed =
+      (frame.x == LongitudinalAxis::kForward) == (frame.y == LateralAxis::kLeft);
   if (!right_handed) {
     throw InputError("frame {x: " + std::string(x_word) + ", y: " + std::string(y_word) +
                          "} with z up is left-handed; use {x: forward, y: left} or "

@@ -27,7 +27,9 @@ struct FrameConvention {
   Vec3 Left() const { return Vec3(0.0, y == LateralAxis::kLeft ? 1.0 : -1.0, 0.0); }
   static Vec3 Up() { return Vec3::UnitZ(); }
 
-  std::string_view XWord() const { return x == LongitudinalAxis::kForward ? "forward" : "rearward"; }
+  std::string_view XWord() const {
+    return x == LongitudinalAxis::kForward ? "forward" : "rearward";
+  }
   std::string_view YWord() const { return y == LateralAxis::kLeft ? "left" : "right"; }
 };
 

@@ -27,8 +27,7 @@ ImposedTrajectory ImposeTrajectory(const Mechanism& mechanism, const SweepData& 
     // Eq. 1 inverted: G_d − G_s ∝ (tan δ, 1, tan γ) up to the sign of its Y component.
     const double delta = design_kinematics.delta + imposed.d_delta[i];
     const double gamma = design_kinematics.gamma + imposed.d_gamma[i];
-    const Vec3 gs_to_gd =
-        lateral_sign * Vec3(std::tan(delta), 1.0, std::tan(gamma)).normalized();
+    const Vec3 gs_to_gd = lateral_sign * Vec3(std::tan(delta), 1.0, std::tan(gamma)).normalized();
     const Vec3 spin_axis = -mechanism.axis_orientation() * gs_to_gd;  // outboard
     // Eq. 3 inverted: K = G_s + w(a), with w the wheel radius toward the ground in the wheel plane.
     const Vec3 to_contact =

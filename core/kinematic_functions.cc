@@ -12,8 +12,8 @@ WheelKinematics ComputeWheelKinematics(const Mechanism& mechanism, const Carrier
   k.wheel_center = pose.gs;
   k.spin_axis = -mechanism.axis_orientation() * axis_gd_gs.normalized();
   const Vec3 up = FrameConvention::Up();
-  k.contact = pose.gs - mechanism.wheel_radius() *
-                            (up - up.dot(k.spin_axis) * k.spin_axis).normalized();
+  k.contact =
+      pose.gs - mechanism.wheel_radius() * (up - up.dot(k.spin_axis) * k.spin_axis).normalized();
   const Vec3& o = mechanism.outboard();
   const Vec3 f = mechanism.frame().Forward();
   k.camber = std::atan2(-k.spin_axis.dot(up), k.spin_axis.dot(o));

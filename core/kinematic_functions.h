@@ -20,7 +20,8 @@ struct WheelKinematics {
   Vec3 contact = Vec3::Zero();
   Vec3 spin_axis = Vec3::UnitY();  // unit, outboard
   // Conventional, frame-independent angles, radians, with o outboard, f forward, u up:
-  // camber = atan2(−a·u, a·o) (+ = top of wheel leans outboard), toe = atan2(a·f, a·o) (+ = toe-in).
+  // camber = atan2(−a·u, a·o) (+ = top of wheel leans outboard), toe = atan2(a·f, a·o) (+ =
+  // toe-in).
   double camber = 0.0;
   double toe_in = 0.0;
 };

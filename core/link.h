@@ -34,8 +34,8 @@ struct ChassisJoint {
 struct Link {
   std::string name;
   LinkType type = LinkType::kSS;
-  std::vector<ChassisJoint> chassis;     // ChassisJointCount(type) joints
-  std::vector<std::string> carrier;      // CarrierPointCount(type) carrier point names
+  std::vector<ChassisJoint> chassis;  // ChassisJointCount(type) joints
+  std::vector<std::string> carrier;   // CarrierPointCount(type) carrier point names
 
   std::string JointId(std::size_t joint) const { return name + "." + chassis[joint].name; }
 };

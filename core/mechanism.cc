@@ -87,8 +87,9 @@ void Mechanism::ValidateNames() {
     std::set<std::string> joint_names;
     for (const ChassisJoint& joint : link.chassis) {
       if (!joint_names.insert(joint.name).second) {
-        throw InputError("link '" + link.name + "' has two chassis joints named '" + joint.name + "'",
-                         key + ".chassis");
+        throw InputError(
+            "link '" + link.name + "' has two chassis joints named '" + joint.name + "'",
+            key + ".chassis");
       }
       RequireFinite(joint.position, "chassis joint '" + link.name + "." + joint.name + "'",
                     key + ".chassis." + joint.name);
@@ -100,15 +101,20 @@ void Mechanism::ValidateNames() {
                          key + ".carrier");
       }
     }
-    if (joints == 2 && (link.chassis[0].position - link.chassis[1].position).norm() < kCoincidentMm) {
+    if (joints == 2 &&
+        (link.chassis[0].position - link.chassis[1].position).norm() < kCoincidentMm) {
       throw InputError("the two chassis joints of " + type + " link '" + link.name +
                            "' coincide at " + Format(link.chassis[0].position) +
                            ": they do not define a revolute axis",
                        key + ".chassis");
     }
     if (points == 2) {
-      const Vec3& a = description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[0]))].position;
-      const Vec3& b = description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[1]))].position;
+      const Vec3& a =
+          description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[0]))]
+              .position;
+      const Vec3& b =
+          description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[1]))]
+              .position;
       if ((a - b).norm() < kCoincidentMm) {
         throw InputError("the two carrier points of " + type + " link '" + link.name +
                              "' coincide: they do not define a revolute axis",
@@ -128,9 +134,9 @@ void Mechanism::ValidateNames() {
   }
   reference_point_ = FindCarrierPoint(description_.reference_point);
   if (reference_point_ < 0) {
-    throw InputError("reference_point '" + description_.reference_point +
-                         "' is not in the carrier block",
-                     "reference_point");
+    throw InputError(
+        "reference_point '" + description_.reference_point + "' is not in the carrier block",
+        "reference_point");
   }
 }
 
@@ -208,8 +214,11 @@ void Mechanism::BuildConstraints() {
     const Link& link = description_.links[l];
     const int first_joint = static_cast<int>(chassis_joints_.size());
     for (std::size_t j = 0; j < link.chassis.size(); ++j) {
-      chassis_joints_.push_back(
-          {link.JointId(j), static_cast<int>(l), static_cast<int>(j), link.chassis[j].position, {}});
+      chassis_joints_.push_back({link.JointId(j),
+                                 static_cast<int>(l),
+                                 static_cast<int>(j),
+                                 link.chassis[j].position,
+                                 {}});
     }
     for (const std::string& point_name : link.carrier) {
       const int point = FindCarrierPoint(point_name);
@@ -219,11 +228,12 @@ void Mechanism::BuildConstraints() {
         c.chassis_joint = first_joint + static_cast<int>(j);
         c.chassis = link.chassis[j].position;
         c.triad = carrier_triad_[static_cast<std::size_t>(point)];
-        c.length = (description_.carrier[static_cast<std::size_t>(point)].position - c.chassis).norm();
+        c.length =
+            (description_.carrier[static_cast<std::size_t>(point)].position - c.chassis).norm();
         if (c.length < kCoincidentMm) {
           throw InputError("link '" + link.name + "' has zero length: carrier point '" +
-                               point_name + "' coincides with chassis joint '" +
-                               link.JointId(j) + "'",
+                               point_name + "' coincides with chassis joint '" + link.JointId(j) +
+                               "'",
                            "links." + link.name);
         }
       }
@@ -249,24 +259,23 @@ void Mechanism::ResolveEnvelopes() {
   }
   auto box_around = [](const Vec3& center, const Vec3& half_width, const std::string& key) {
     if (!half_width.allFinite() || (half_width.array() < 0.0).any()) {
-      throw InputError("envelope half_width must be finite and non-negative, got " +
-                           Format(half_width),
-                       key);
+      throw InputError(
+          "envelope half_width must be finite and non-negative, got " + Format(half_width), key);
     }
     return Box{center - half_width, center + half_width};
   };
   if (synthesis.default_half_width) {
     for (ChassisJointInfo& joint : chassis_joints_) {
-      joint.envelope = box_around(joint.position, *synthesis.default_half_width,
-                                  "synthesis.envelope.default");
+      joint.envelope =
+          box_around(joint.position, *synthesis.default_half_width, "synthesis.envelope.default");
     }
   }
   for (const auto& [id, envelope] : synthesis.joint_envelopes) {
     const std::string key = "synthesis.envelope." + id;
     const int index = FindChassisJoint(id);
     if (index < 0) {
-      throw InputError("envelope for '" + id + "', which is not a chassis joint (expected link.joint)",
-                       key);
+      throw InputError(
+          "envelope for '" + id + "', which is not a chassis joint (expected link.joint)", key);
     }
     ChassisJointInfo& joint = chassis_joints_[static_cast<std::size_t>(index)];
     if (envelope.half_width.has_value() == envelope.box.has_value()) {
@@ -280,9 +289,9 @@ void Mechanism::ResolveEnvelopes() {
         throw InputError("envelope of '" + id + "' has a NaN bound", key);
       }
       if ((box.min.array() > box.max.array()).any()) {
-        throw InputError("envelope of '" + id + "' has min " + Format(box.min) + " > max " +
-                             Format(box.max),
-                         key);
+        throw InputError(
+            "envelope of '" + id + "' has min " + Format(box.min) + " > max " + Format(box.max),
+            key);
       }
       joint.envelope = box;
     }
@@ -291,8 +300,8 @@ void Mechanism::ResolveEnvelopes() {
     const double violation = joint.envelope.Violation(joint.position);
     if (violation > Box::kTolerance) {
       std::ostringstream distance;
-    distance << violation;
-    throw InputError("the initial position " + Format(joint.position) + " of '" + joint.id +
+      distance << violation;
+      throw InputError("the initial position " + Format(joint.position) + " of '" + joint.id +
                            "' lies " + distance.str() + " mm outside its envelope",
                        "synthesis.envelope." + joint.id);
     }

@@ -37,8 +37,8 @@ class Mechanism {
   // Validates `description` and precomputes the design pose, the carrier coordinates and the link
   // lengths. Throws InputError, whose key() names the offending entry, for: non-finite numbers,
   // unknown or duplicate names, a wrong number of joints or carrier points for a link type,
-  // coincident joints, zero-length links, mobility ≠ 1, a degenerate wheel or reference point, a bad
-  // travel range or a bad synthesis block.
+  // coincident joints, zero-length links, mobility ≠ 1, a degenerate wheel or reference point, a
+  // bad travel range or a bad synthesis block.
   explicit Mechanism(MechanismDescription description);
 
   const MechanismDescription& description() const { return description_; }
@@ -50,7 +50,8 @@ class Mechanism {
 
   // Unit spin axis at design position, pointing outboard.
   const Vec3& spin_axis() const { return spin_axis_; }
-  // Unit lateral vector pointing outboard (the wheel's side follows from the sign of its centre's Y).
+  // Unit lateral vector pointing outboard (the wheel's side follows from the sign of its centre's
+  // Y).
   const Vec3& outboard() const { return outboard_; }
   // +1 when G_s − G_d points outboard along the spin axis, −1 otherwise; constant over the motion.
   double axis_orientation() const { return axis_orientation_; }

@@ -131,7 +131,11 @@ void CheckText(std::string_view text, const std::string& source) {
   // Reject invalid UTF-8: a binary file would otherwise surface as an odd parse error.
   for (std::size_t i = 0; i < text.size();) {
     const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t extra = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xE ? 2 : (c >> 3) == 0x1E ? 3 : 9;
+    std::size_t extra = c < 0x80           ? 0
+                        : (c >> 5) == 0x6  ? 1
+                        : (c >> 4) == 0xE  ? 2
+                        : (c >> 3) == 0x1E ? 3
+                                           : 9;
     if (extra == 9 || i + extra >= text.size()) {
       throw InputError(source + ": not UTF-8 text (binary data?): not a YAML mechanism file");
     }
@@ -183,14 +187,17 @@ Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
   const YAML::Node type_node = r.Require(node, entries, key, "type");
   const std::string type = r.String(type_node, key + ".type");
   const auto parsed = ParseLinkType(type);
-  if (!parsed) r.Fail(type_node, key + ".type", "unknown link type '" + type + "' (expected SS, RS, SR or RR)");
+  if (!parsed)
+    r.Fail(type_node, key + ".type",
+           "unknown link type '" + type + "' (expected SS, RS, SR or RR)");
   link.type = *parsed;
   const YAML::Node chassis = r.Require(node, entries, key, "chassis");
   for (const auto& [name, point] : r.Entries(chassis, key + ".chassis")) {
     link.chassis.push_back({name, r.Point(point, key + ".chassis." + name)});
   }
   const YAML::Node carrier = r.Require(node, entries, key, "carrier");
-  if (!carrier.IsSequence()) r.Fail(carrier, key + ".carrier", "expected a list of carrier point names");
+  if (!carrier.IsSequence())
+    r.Fail(carrier, key + ".carrier", "expected a list of carrier point names");
   r.Record(key + ".carrier", carrier);
   for (const auto& point : carrier) link.carrier.push_back(r.String(point, key + ".carrier"));
   return link;
@@ -204,7 +211,8 @@ EnvelopeDescription ParseEnvelope(Reader& r, const YAML::Node& node, const std::
   }
   const auto min = Reader::Find(entries, "min");
   const auto max = Reader::Find(entries, "max");
-  if (min.has_value() != max.has_value()) r.Fail(node, key, "an explicit box needs both min and max");
+  if (min.has_value() != max.has_value())
+    r.Fail(node, key, "an explicit box needs both min and max");
   if (min) envelope.box = Box{r.Point(*min, key + ".min"), r.Point(*max, key + ".max")};
   if (envelope.half_width.has_value() == envelope.box.has_value()) {
     r.Fail(node, key, "expected either {half_width: [x, y, z]} or {min: [..], max: [..]}");
@@ -248,9 +256,11 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
   } catch (const YAML::ParserException& e) {
     throw InputError(r.Where(e.mark.line + 1, "") + "YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) r.Fail(root, "", "expected a mechanism (a YAML mapping with name, frame, ...)");
-  const auto entries = r.Entries(root, "", {"name", "frame", "wheel", "carrier", "reference_point",
-                                            "links", "travel", "synthesis"});
+  if (!root.IsMap())
+    r.Fail(root, "", "expected a mechanism (a YAML mapping with name, frame, ...)");
+  const auto entries = r.Entries(
+      root, "",
+      {"name", "frame", "wheel", "carrier", "reference_point", "links", "travel", "synthesis"});
   MechanismDescription d;
   d.name = r.String(r.Require(root, entries, "", "name"), "name");
 
@@ -286,7 +296,8 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
   d.travel.to = r.Number(r.Require(travel, t, "travel", "to"), "travel.to");
   d.travel.step = r.Number(r.Require(travel, t, "travel", "step"), "travel.step");
 
-  if (auto synthesis = Reader::Find(entries, "synthesis")) d.synthesis = ParseSynthesis(r, *synthesis);
+  if (auto synthesis = Reader::Find(entries, "synthesis"))
+    d.synthesis = ParseSynthesis(r, *synthesis);
   return d;
 }
 
@@ -364,15 +375,15 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out) {
   }
   e << YAML::EndSeq;
   e << YAML::Key << "travel" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "from"
-    << YAML::Value << d.travel.from << YAML::Key << "to" << YAML::Value << d.travel.to
-    << YAML::Key << "step" << YAML::Value << d.travel.step << YAML::EndMap;
+    << YAML::Value << d.travel.from << YAML::Key << "to" << YAML::Value << d.travel.to << YAML::Key
+    << "step" << YAML::Value << d.travel.step << YAML::EndMap;
   if (d.synthesis) {
     const SynthesisDescription& s = *d.synthesis;
     e << YAML::Key << "synthesis" << YAML::Value << YAML::BeginMap;
-    e << YAML::Key << "scale" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-      << "track" << YAML::Value << s.q_track << YAML::Key << "wheelbase" << YAML::Value
-      << s.q_wheelbase << YAML::Key << "camber" << YAML::Value << s.q_camber << YAML::Key << "toe"
-      << YAML::Value << s.q_toe << YAML::EndMap;
+    e << YAML::Key << "scale" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "track"
+      << YAML::Value << s.q_track << YAML::Key << "wheelbase" << YAML::Value << s.q_wheelbase
+      << YAML::Key << "camber" << YAML::Value << s.q_camber << YAML::Key << "toe" << YAML::Value
+      << s.q_toe << YAML::EndMap;
     if (s.default_half_width || !s.joint_envelopes.empty()) {
       e << YAML::Key << "envelope" << YAML::Value << YAML::BeginMap;
       if (s.default_half_width) {

@@ -12,8 +12,8 @@ namespace suspopt {
 
 // Parses mechanism YAML text. `source` names it in messages (a file path). Throws InputError whose
 // message reads "SOURCE:LINE: KEY: what was expected" for an empty or binary text, a YAML syntax
-// error, a missing or unknown key, a value of the wrong type, a NaN or infinite number or an unknown
-// link type. Does not check the mechanism's consistency: see LoadMechanism.
+// error, a missing or unknown key, a value of the wrong type, a NaN or infinite number or an
+// unknown link type. Does not check the mechanism's consistency: see LoadMechanism.
 MechanismDescription ParseMechanismDescription(std::string_view text, const std::string& source);
 
 // Reads, parses and validates a mechanism file into a Mechanism. Errors found by the validation

@@ -74,8 +74,8 @@ std::string ToString(PositionStatus status) {
   return "unknown";
 }
 
-PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs, const NewtonOptions& options,
-                               CarrierPose* pose) {
+PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
+                               const NewtonOptions& options, CarrierPose* pose) {
   PositionSolution solution;
   pose->gs.z() = z_gs;
   ConstraintResidual residual;

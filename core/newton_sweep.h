@@ -51,15 +51,15 @@ struct PositionSolution {
   int factorizations = 0;        // LU factorisations of the Jacobian
   double max_residual_mm = 0.0;  // at the returned pose
   double last_step_mm = 0.0;
-  double pivot_ratio = 1.0;      // min/max |pivot| of the last LU, a cheap conditioning measure
-  int determinant_sign = 0;      // sign of det(∂F/∂x) at the last factorisation
+  double pivot_ratio = 1.0;  // min/max |pivot| of the last LU, a cheap conditioning measure
+  int determinant_sign = 0;  // sign of det(∂F/∂x) at the last factorisation
 };
 
 // Solves the eight equations for the pose with Z_Gs = `z_gs`, starting from `*pose` (its
 // gs.z() is overwritten). On return `*pose` holds the last iterate; it is a solution only when the
 // status is kConverged. Allocates nothing.
-PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs, const NewtonOptions& options,
-                               CarrierPose* pose);
+PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
+                               const NewtonOptions& options, CarrierPose* pose);
 
 // How the sweep ended in one direction (bump or rebound) from design.
 struct SweepEnd {

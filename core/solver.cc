@@ -44,12 +44,15 @@ SolverSummary StartSummary(const Solver& solver, const Problem& problem) {
 }
 
 nlohmann::json ToJson(const SolverSummary& s) {
-  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  const auto number = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
   return {{"solver", s.solver},
           {"problem", s.problem},
           {"status", ToString(s.status)},
           {"message", s.message},
-          {"parameters", std::vector<double>(s.parameters.data(), s.parameters.data() + s.parameters.size())},
+          {"parameters",
+           std::vector<double>(s.parameters.data(), s.parameters.data() + s.parameters.size())},
           {"initial_cost", number(s.initial_cost)},
           {"final_cost", number(s.final_cost)},
           {"constraint_violation", number(s.constraint_violation)},

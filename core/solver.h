@@ -38,7 +38,8 @@ struct SolverSummary {
   double wall_time_s = 0.0;
 
   bool converged() const { return status == SolverStatus::kConverged; }
-  // One line for people: "ceres on fit:lower_arm.front: converged, cost 1.2e-12 → ..., 7 iterations".
+  // One line for people: "ceres on fit:lower_arm.front: converged, cost 1.2e-12 → ..., 7
+  // iterations".
   std::string BriefReport() const;
 };
 

@@ -12,9 +12,10 @@ TravelGrid TravelGrid::FromRange(const TravelRange& range) {
   }
   if (!(range.step > 0.0)) throw InputError("travel step must be positive", "travel.step");
   if (!(range.from <= 0.0 && range.to >= 0.0 && range.from < range.to)) {
-    throw InputError("travel must run from a value ≤ 0 to a value ≥ 0 with from < to: the sweep "
-                     "starts at the design position dz = 0",
-                     "travel");
+    throw InputError(
+        "travel must run from a value ≤ 0 to a value ≥ 0 with from < to: the sweep "
+        "starts at the design position dz = 0",
+        "travel");
   }
   if ((range.to - range.from) / range.step > 1e6) {
     throw InputError("travel would have more than a million positions; use a larger step",
@@ -25,7 +26,8 @@ TravelGrid TravelGrid::FromRange(const TravelRange& range) {
   TravelGrid grid;
   const auto below = static_cast<long>(std::floor(-range.from / range.step + 1e-9));
   const auto above = static_cast<long>(std::floor(range.to / range.step + 1e-9));
-  if (-range.from - static_cast<double>(below) * range.step > snap) grid.travel.push_back(range.from);
+  if (-range.from - static_cast<double>(below) * range.step > snap)
+    grid.travel.push_back(range.from);
   for (long k = -below; k <= above; ++k) grid.travel.push_back(static_cast<double>(k) * range.step);
   if (range.to - static_cast<double>(above) * range.step > snap) grid.travel.push_back(range.to);
   for (std::size_t i = 0; i < grid.travel.size(); ++i) {

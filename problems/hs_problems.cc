@@ -25,8 +25,14 @@ struct Hs6 {
   static std::vector<double> cl() { return {0.0}; }
   static std::vector<double> cu() { return {0.0}; }
   static std::vector<bool> linear() { return {false}; }
-  template <typename T> static T f(const T* x) { return (1.0 - x[0]) * (1.0 - x[0]); }
-  template <typename T> static void c(const T* x, T* g) { g[0] = 10.0 * (x[1] - x[0] * x[0]); }
+  template <typename T>
+  static T f(const T* x) {
+    return (1.0 - x[0]) * (1.0 - x[0]);
+  }
+  template <typename T>
+  static void c(const T* x, T* g) {
+    g[0] = 10.0 * (x[1] - x[0] * x[0]);
+  }
 };
 
 struct Hs14 {
@@ -39,10 +45,12 @@ struct Hs14 {
   static std::vector<double> cl() { return {0.0, 0.0}; }
   static std::vector<double> cu() { return {kInf, 0.0}; }
   static std::vector<bool> linear() { return {false, true}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     return (x[0] - 2.0) * (x[0] - 2.0) + (x[1] - 1.0) * (x[1] - 1.0);
   }
-  template <typename T> static void c(const T* x, T* g) {
+  template <typename T>
+  static void c(const T* x, T* g) {
     g[0] = 1.0 - x[0] * x[0] / 4.0 - x[1] * x[1];
     g[1] = x[0] - 2.0 * x[1] + 1.0;
   }
@@ -58,8 +66,14 @@ struct Hs21 {
   static std::vector<double> cl() { return {0.0}; }
   static std::vector<double> cu() { return {kInf}; }
   static std::vector<bool> linear() { return {true}; }
-  template <typename T> static T f(const T* x) { return 0.01 * x[0] * x[0] + x[1] * x[1] - 100.0; }
-  template <typename T> static void c(const T* x, T* g) { g[0] = 10.0 * x[0] - x[1] - 10.0; }
+  template <typename T>
+  static T f(const T* x) {
+    return 0.01 * x[0] * x[0] + x[1] * x[1] - 100.0;
+  }
+  template <typename T>
+  static void c(const T* x, T* g) {
+    g[0] = 10.0 * x[0] - x[1] - 10.0;
+  }
 };
 
 struct Hs24 {
@@ -72,10 +86,12 @@ struct Hs24 {
   static std::vector<double> cl() { return {0.0, 0.0, 0.0}; }
   static std::vector<double> cu() { return {kInf, kInf, kInf}; }
   static std::vector<bool> linear() { return {true, true, true}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     return ((x[0] - 3.0) * (x[0] - 3.0) - 9.0) * x[1] * x[1] * x[1] / (27.0 * kSqrt3);
   }
-  template <typename T> static void c(const T* x, T* g) {
+  template <typename T>
+  static void c(const T* x, T* g) {
     g[0] = x[0] / kSqrt3 - x[1];
     g[1] = x[0] + kSqrt3 * x[1];
     g[2] = 6.0 - x[0] - kSqrt3 * x[1];
@@ -92,10 +108,14 @@ struct Hs28 {
   static std::vector<double> cl() { return {1.0}; }
   static std::vector<double> cu() { return {1.0}; }
   static std::vector<bool> linear() { return {true}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     return (x[0] + x[1]) * (x[0] + x[1]) + (x[1] + x[2]) * (x[1] + x[2]);
   }
-  template <typename T> static void c(const T* x, T* g) { g[0] = x[0] + 2.0 * x[1] + 3.0 * x[2]; }
+  template <typename T>
+  static void c(const T* x, T* g) {
+    g[0] = x[0] + 2.0 * x[1] + 3.0 * x[2];
+  }
 };
 
 struct Hs35 {
@@ -108,11 +128,15 @@ struct Hs35 {
   static std::vector<double> cl() { return {0.0}; }
   static std::vector<double> cu() { return {kInf}; }
   static std::vector<bool> linear() { return {true}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     return 9.0 - 8.0 * x[0] - 6.0 * x[1] - 4.0 * x[2] + 2.0 * x[0] * x[0] + 2.0 * x[1] * x[1] +
            x[2] * x[2] + 2.0 * x[0] * x[1] + 2.0 * x[0] * x[2];
   }
-  template <typename T> static void c(const T* x, T* g) { g[0] = 3.0 - x[0] - x[1] - 2.0 * x[2]; }
+  template <typename T>
+  static void c(const T* x, T* g) {
+    g[0] = 3.0 - x[0] - x[1] - 2.0 * x[2];
+  }
 };
 
 struct Hs38 {
@@ -125,14 +149,16 @@ struct Hs38 {
   static std::vector<double> cl() { return {}; }
   static std::vector<double> cu() { return {}; }
   static std::vector<bool> linear() { return {}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     const T a = x[1] - x[0] * x[0], b = x[3] - x[2] * x[2];
     return 100.0 * a * a + (1.0 - x[0]) * (1.0 - x[0]) + 90.0 * b * b +
            (1.0 - x[2]) * (1.0 - x[2]) +
            10.1 * ((x[1] - 1.0) * (x[1] - 1.0) + (x[3] - 1.0) * (x[3] - 1.0)) +
            19.8 * (x[1] - 1.0) * (x[3] - 1.0);
   }
-  template <typename T> static void c(const T*, T*) {}
+  template <typename T>
+  static void c(const T*, T*) {}
 };
 
 struct Hs43 {
@@ -145,11 +171,13 @@ struct Hs43 {
   static std::vector<double> cl() { return {0.0, 0.0, 0.0}; }
   static std::vector<double> cu() { return {kInf, kInf, kInf}; }
   static std::vector<bool> linear() { return {false, false, false}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     return x[0] * x[0] + x[1] * x[1] + 2.0 * x[2] * x[2] + x[3] * x[3] - 5.0 * x[0] - 5.0 * x[1] -
            21.0 * x[2] + 7.0 * x[3];
   }
-  template <typename T> static void c(const T* x, T* g) {
+  template <typename T>
+  static void c(const T* x, T* g) {
     g[0] = 8.0 - x[0] * x[0] - x[1] * x[1] - x[2] * x[2] - x[3] * x[3] - x[0] + x[1] - x[2] + x[3];
     g[1] = 10.0 - x[0] * x[0] - 2.0 * x[1] * x[1] - x[2] * x[2] - 2.0 * x[3] * x[3] + x[0] + x[3];
     g[2] = 5.0 - 2.0 * x[0] * x[0] - x[1] * x[1] - x[2] * x[2] - 2.0 * x[0] + x[1] + x[3];
@@ -166,11 +194,13 @@ struct Hs48 {
   static std::vector<double> cl() { return {5.0, -3.0}; }
   static std::vector<double> cu() { return {5.0, -3.0}; }
   static std::vector<bool> linear() { return {true, true}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     return (x[0] - 1.0) * (x[0] - 1.0) + (x[1] - x[2]) * (x[1] - x[2]) +
            (x[3] - x[4]) * (x[3] - x[4]);
   }
-  template <typename T> static void c(const T* x, T* g) {
+  template <typename T>
+  static void c(const T* x, T* g) {
     g[0] = x[0] + x[1] + x[2] + x[3] + x[4];
     g[1] = x[2] - 2.0 * (x[3] + x[4]);
   }
@@ -186,11 +216,13 @@ struct Hs51 {
   static std::vector<double> cl() { return {4.0, 0.0, 0.0}; }
   static std::vector<double> cu() { return {4.0, 0.0, 0.0}; }
   static std::vector<bool> linear() { return {true, true, true}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     return (x[0] - x[1]) * (x[0] - x[1]) + (x[1] + x[2] - 2.0) * (x[1] + x[2] - 2.0) +
            (x[3] - 1.0) * (x[3] - 1.0) + (x[4] - 1.0) * (x[4] - 1.0);
   }
-  template <typename T> static void c(const T* x, T* g) {
+  template <typename T>
+  static void c(const T* x, T* g) {
     g[0] = x[0] + 3.0 * x[1];
     g[1] = x[2] + x[3] - 2.0 * x[4];
     g[2] = x[1] - x[4];
@@ -207,8 +239,12 @@ struct Hs71 {
   static std::vector<double> cl() { return {25.0, 40.0}; }
   static std::vector<double> cu() { return {kInf, 40.0}; }
   static std::vector<bool> linear() { return {false, false}; }
-  template <typename T> static T f(const T* x) { return x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2]; }
-  template <typename T> static void c(const T* x, T* g) {
+  template <typename T>
+  static T f(const T* x) {
+    return x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2];
+  }
+  template <typename T>
+  static void c(const T* x, T* g) {
     g[0] = x[0] * x[1] * x[2] * x[3];
     g[1] = x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3];
   }
@@ -224,11 +260,13 @@ struct Hs76 {
   static std::vector<double> cl() { return {0.0, 0.0, 0.0}; }
   static std::vector<double> cu() { return {kInf, kInf, kInf}; }
   static std::vector<bool> linear() { return {true, true, true}; }
-  template <typename T> static T f(const T* x) {
+  template <typename T>
+  static T f(const T* x) {
     return x[0] * x[0] + 0.5 * x[1] * x[1] + x[2] * x[2] + 0.5 * x[3] * x[3] - x[0] * x[2] +
            x[2] * x[3] - x[0] - 3.0 * x[1] + x[2] - x[3];
   }
-  template <typename T> static void c(const T* x, T* g) {
+  template <typename T>
+  static void c(const T* x, T* g) {
     g[0] = 5.0 - x[0] - 2.0 * x[1] - x[2] - x[3];
     g[1] = 4.0 - 3.0 * x[0] - x[1] - 2.0 * x[2] + x[3];
     g[2] = x[1] + 4.0 * x[2] - 1.5;

@@ -56,7 +56,8 @@ Vec3 RevoluteAxisOfCircles(const std::vector<Eigen::Matrix3Xd>& trajectories) {
 
 JointFitProblem::JointFitProblem(JointFitSpec spec) : spec_(std::move(spec)) {
   if (!(spec_.max_move_mm > 0.0)) {
-    throw InputError("joint " + spec_.joint_id + ": the bound on the joint's move must be positive");
+    throw InputError("joint " + spec_.joint_id +
+                     ": the bound on the joint's move must be positive");
   }
   if (spec_.trajectories.empty()) {
     throw InputError("joint " + spec_.joint_id + ": no carrier point trajectory to fit");
@@ -64,7 +65,8 @@ JointFitProblem::JointFitProblem(JointFitSpec spec) : spec_(std::move(spec)) {
   for (std::size_t j = 0; j < spec_.trajectories.size(); ++j) {
     const Eigen::Matrix3Xd& t = spec_.trajectories[j];
     if (t.cols() < 4) {
-      throw InputError("joint " + spec_.joint_id + ": a sphere fit needs at least 4 positions, got " +
+      throw InputError("joint " + spec_.joint_id +
+                       ": a sphere fit needs at least 4 positions, got " +
                        std::to_string(t.cols()));
     }
     if (!t.allFinite()) throw InputError("joint " + spec_.joint_id + ": non-finite trajectory");
@@ -100,8 +102,7 @@ JointFitProblem::JointFitProblem(JointFitSpec spec) : spec_(std::move(spec)) {
 }
 
 Vec3 JointFitProblem::Joint(const double* x) const {
-  return spec_.base_joint +
-         free_basis_ * Eigen::Map<const Eigen::VectorXd>(x, free_dimensions());
+  return spec_.base_joint + free_basis_ * Eigen::Map<const Eigen::VectorXd>(x, free_dimensions());
 }
 
 Eigen::VectorXd JointFitProblem::ParametersFor(const Vec3& joint) const {
@@ -163,8 +164,8 @@ bool JointFitProblem::LagrangianHessian(const double* x, double objective_factor
     }
   }
   const int n = parameter_count();
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(hessian, n, n) =
-      objective_factor * free_basis_.transpose() * h * free_basis_;
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      hessian, n, n) = objective_factor * free_basis_.transpose() * h * free_basis_;
   return true;
 }
 

@@ -14,12 +14,12 @@
 namespace suspopt {
 
 struct JointFitSpec {
-  std::string joint_id;                         // "link.joint"
-  std::vector<std::string> carrier_points;      // the carrier points attached to this joint
-  std::vector<Eigen::Matrix3Xd> trajectories;   // their imposed positions, one column per pose
-  Vec3 base_joint = Vec3::Zero();               // start point and base of the correction
-  Box envelope;                                 // where the joint may go
-  bool enforce_envelope = false;                // state the envelope as constraints
+  std::string joint_id;                        // "link.joint"
+  std::vector<std::string> carrier_points;     // the carrier points attached to this joint
+  std::vector<Eigen::Matrix3Xd> trajectories;  // their imposed positions, one column per pose
+  Vec3 base_joint = Vec3::Zero();              // start point and base of the correction
+  Box envelope;                                // where the joint may go
+  bool enforce_envelope = false;               // state the envelope as constraints
   // The joint is one of an R pair (RS, RR): its trajectories are circles about the revolute axis,
   // along which a sphere centre is undetermined.
   bool revolute = false;
@@ -38,11 +38,12 @@ struct JointFitSpec {
 //   ½ Σ_j Σ_k (|M_jk − c| − l_j)².
 // The lengths are eliminated (variable projection): for a given c the best l_j is the mean of
 // |M_jk − c| over k, so the residuals are r_jk = |M_jk − c| − mean_k |M_jk − c| and the
-// parameters are the joint's only, u with c = c0 + Q u, c0 the base joint and Q an orthonormal basis
-// of the directions the joint may move in (all three when unguarded). This has the same minimiser
-// and removes the near-collinearity of c and l that makes the full problem a curved valley.
-// Derivatives are exact, by automatic differentiation of the residual. With enforce_envelope,
-// three linear constraints keep c inside the envelope box; guarded, |u_i| ≤ max_move_mm.
+// parameters are the joint's only, u with c = c0 + Q u, c0 the base joint and Q an orthonormal
+// basis of the directions the joint may move in (all three when unguarded). This has the same
+// minimiser and removes the near-collinearity of c and l that makes the full problem a curved
+// valley. Derivatives are exact, by automatic differentiation of the residual. With
+// enforce_envelope, three linear constraints keep c inside the envelope box; guarded, |u_i| ≤
+// max_move_mm.
 class JointFitProblem final : public Problem {
  public:
   // Throws InputError when there are fewer than 4 positions or a trajectory does not move.

@@ -56,8 +56,9 @@ MechanismDescription WithJoints(const Mechanism& mechanism, const std::vector<Ve
   MechanismDescription d = mechanism.description();
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const ChassisJointInfo& info = mechanism.chassis_joints()[j];
-    d.links[static_cast<std::size_t>(info.link)].chassis[static_cast<std::size_t>(info.joint)].position =
-        joints[j];
+    d.links[static_cast<std::size_t>(info.link)]
+        .chassis[static_cast<std::size_t>(info.joint)]
+        .position = joints[j];
   }
   if (d.synthesis) {
     d.synthesis->default_half_width.reset();
@@ -65,7 +66,8 @@ MechanismDescription WithJoints(const Mechanism& mechanism, const std::vector<Ve
     for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
       // A joint outside its envelope (a solver that does not enforce it) drops the envelope, which
       // would otherwise make the file invalid; the report says it is outside.
-      const Vec3& joint = joints[static_cast<std::size_t>(&info - mechanism.chassis_joints().data())];
+      const Vec3& joint =
+          joints[static_cast<std::size_t>(&info - mechanism.chassis_joints().data())];
       if (info.envelope.IsBounded() && info.envelope.Violation(joint) <= Box::kTolerance) {
         d.synthesis->joint_envelopes.emplace_back(info.id, EnvelopeDescription{{}, info.envelope});
       }
@@ -90,8 +92,9 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
   SweepData initial(TravelGrid::FromRange(mechanism.description().travel));
   RunSweep(mechanism, options.newton, initial);
   if (!initial.complete()) {
-    throw InputError(mechanism.name() + ": the initial mechanism cannot be analysed over its travel: " +
-                     initial.Describe());
+    throw InputError(
+        mechanism.name() +
+        ": the initial mechanism cannot be analysed over its travel: " + initial.Describe());
   }
   result.initial = ComputeKinematicCurves(mechanism, initial);
   // 2–4. Targets, imposed poses, carrier-point trajectories.
@@ -188,10 +191,11 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
   const KinematicCurves& i = result.initial;
   const ImposedTrajectory& f = result.imposed;
   const KinematicCurves& a = result.achieved;
-  result.criteria = {Compare("track", "mm", i.dE, f.dE, a.dE, offset_index, 1.0),
-                     Compare("wheelbase", "mm", i.dL, f.dL, a.dL, offset_index, 1.0),
-                     Compare("toe", "deg", i.d_delta, f.d_delta, a.d_delta, offset_index, kDegPerRad),
-                     Compare("camber", "deg", i.d_gamma, f.d_gamma, a.d_gamma, offset_index, kDegPerRad)};
+  result.criteria = {
+      Compare("track", "mm", i.dE, f.dE, a.dE, offset_index, 1.0),
+      Compare("wheelbase", "mm", i.dL, f.dL, a.dL, offset_index, 1.0),
+      Compare("toe", "deg", i.d_delta, f.d_delta, a.d_delta, offset_index, kDegPerRad),
+      Compare("camber", "deg", i.d_gamma, f.d_gamma, a.d_gamma, offset_index, kDegPerRad)};
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
@@ -201,13 +205,14 @@ nlohmann::json ToJson(const SynthesisResult& r) {
   const auto point = [](const Vec3& p) { return nlohmann::json::array({p.x(), p.y(), p.z()}); };
   nlohmann::json criteria = nlohmann::json::object();
   for (const CriterionOutcome& c : r.criteria) {
-    criteria[c.name] = {{"unit", c.unit},
-                        {"initial_max", c.initial_max},
-                        {"imposed_max", c.imposed_max},
-                        {"achieved_max", c.achieved_max},
-                        {"rms_deviation", c.rms_deviation},
-                        {"max_deviation", c.max_deviation},
-                        {"reduction", c.initial_max > 0.0 ? 1.0 - c.achieved_max / c.initial_max : 0.0}};
+    criteria[c.name] = {
+        {"unit", c.unit},
+        {"initial_max", c.initial_max},
+        {"imposed_max", c.imposed_max},
+        {"achieved_max", c.achieved_max},
+        {"rms_deviation", c.rms_deviation},
+        {"max_deviation", c.max_deviation},
+        {"reduction", c.initial_max > 0.0 ? 1.0 - c.achieved_max / c.initial_max : 0.0}};
   }
   nlohmann::json joints = nlohmann::json::array();
   for (const JointOutcome& j : r.joints) {
@@ -221,18 +226,21 @@ nlohmann::json ToJson(const SynthesisResult& r) {
   }
   nlohmann::json fits = nlohmann::json::array();
   for (const FitOutcome& f : r.fits) {
-    nlohmann::json fit = {{"joint", f.joint},
-                          {"singular_values", point(f.singular_values)},
-                          {"condition_ratio", f.singular_values(0) > 0.0 ? f.singular_values(2) / f.singular_values(0) : 0.0},
-                          {"frozen_directions", f.frozen_directions},
-                          {"at_move_limit", f.at_move_limit},
-                          {"frozen", [&] {
-                             nlohmann::json list = nlohmann::json::array();
-                             for (const Vec3& d : f.frozen) list.push_back(point(d));
-                             return list;
-                           }()},
-                          {"rms_residual_mm", f.rms_residual_mm},
-                          {"solver_record", ToJson(f.summary)}};
+    nlohmann::json fit = {
+        {"joint", f.joint},
+        {"singular_values", point(f.singular_values)},
+        {"condition_ratio",
+         f.singular_values(0) > 0.0 ? f.singular_values(2) / f.singular_values(0) : 0.0},
+        {"frozen_directions", f.frozen_directions},
+        {"at_move_limit", f.at_move_limit},
+        {"frozen",
+         [&] {
+           nlohmann::json list = nlohmann::json::array();
+           for (const Vec3& d : f.frozen) list.push_back(point(d));
+           return list;
+         }()},
+        {"rms_residual_mm", f.rms_residual_mm},
+        {"solver_record", ToJson(f.summary)}};
     if (f.revolute_axis) fit["revolute_axis"] = point(*f.revolute_axis);
     fits.push_back(std::move(fit));
   }
@@ -242,8 +250,11 @@ nlohmann::json ToJson(const SynthesisResult& r) {
           {"status", r.status},
           {"message", r.message},
           {"guarded", r.guarded},
-          {"scale", {{"track", r.scale.track}, {"wheelbase", r.scale.wheelbase},
-                     {"camber", r.scale.camber}, {"toe", r.scale.toe}}},
+          {"scale",
+           {{"track", r.scale.track},
+            {"wheelbase", r.scale.wheelbase},
+            {"camber", r.scale.camber},
+            {"toe", r.scale.toe}}},
           {"wall_time_s", r.wall_time_s},
           {"criteria", std::move(criteria)},
           {"joints", std::move(joints)},
@@ -259,7 +270,8 @@ void WriteSynthesisTable(const SynthesisResult& r, std::ostream& out) {
                 "unit", "initial", "imposed", "achieved", "reduction", "rms_dev", "max_dev");
   out << line;
   for (const CriterionOutcome& c : r.criteria) {
-    const double reduction = c.initial_max > 0.0 ? 100.0 * (1.0 - c.achieved_max / c.initial_max) : 0.0;
+    const double reduction =
+        c.initial_max > 0.0 ? 100.0 * (1.0 - c.achieved_max / c.initial_max) : 0.0;
     std::snprintf(line, sizeof line, "  %-10s %4s %10.4f %10.4f %10.4f %9.1f%% %10.2e %10.2e\n",
                   c.name.c_str(), c.unit.c_str(), c.initial_max, c.imposed_max, c.achieved_max,
                   reduction, c.rms_deviation, c.max_deviation);
@@ -272,8 +284,10 @@ void WriteSynthesisTable(const SynthesisResult& r, std::ostream& out) {
     const JointOutcome& o = r.joints[j];
     const FitOutcome& f = r.fits[j];
     char initial[64], result[64];
-    std::snprintf(initial, sizeof initial, "(%.2f, %.2f, %.2f)", o.initial.x(), o.initial.y(), o.initial.z());
-    std::snprintf(result, sizeof result, "(%.2f, %.2f, %.2f)", o.result.x(), o.result.y(), o.result.z());
+    std::snprintf(initial, sizeof initial, "(%.2f, %.2f, %.2f)", o.initial.x(), o.initial.y(),
+                  o.initial.z());
+    std::snprintf(result, sizeof result, "(%.2f, %.2f, %.2f)", o.result.x(), o.result.y(),
+                  o.result.z());
     std::snprintf(line, sizeof line, "  %-18s %28s %28s %8.2f %7s %9.2e %7d %6s\n", o.id.c_str(),
                   initial, result, o.moved_mm, o.inside_envelope ? "yes" : "NO",
                   f.singular_values(0) > 0.0 ? f.singular_values(2) / f.singular_values(0) : 0.0,

@@ -30,8 +30,8 @@ struct SynthesisOptions {
   NewtonOptions newton;
 };
 
-// Per criterion, over the travel: max |·| of the initial, imposed and achieved variation and the RMS
-// and max |achieved − imposed|.
+// Per criterion, over the travel: max |·| of the initial, imposed and achieved variation and the
+// RMS and max |achieved − imposed|.
 struct CriterionOutcome {
   std::string name;  // track, wheelbase, toe, camber
   std::string unit;  // mm or deg
@@ -58,7 +58,7 @@ struct FitOutcome {
   int frozen_directions = 0;
   std::vector<Vec3> frozen;  // the frozen directions (unit): the joint is not determined along them
   std::optional<Vec3> revolute_axis;
-  bool at_move_limit = false;  // the guard's bound on the correction is active
+  bool at_move_limit = false;    // the guard's bound on the correction is active
   double rms_residual_mm = 0.0;  // RMS of |M − c| − l at the solution
   SolverSummary summary;
 };
@@ -70,7 +70,8 @@ struct SynthesisResult {
   ScaleCoefficients scale;
   bool guarded = true;
   // "converged"; "fit_failed" (a solver did not converge); "achieved_incomplete" (the synthesized
-  // mechanism cannot assemble over the whole travel); "invalid_result" (it is not a valid mechanism).
+  // mechanism cannot assemble over the whole travel); "invalid_result" (it is not a valid
+  // mechanism).
   std::string status = "converged";
   std::string message;
   MechanismDescription synthesized;

@@ -27,7 +27,8 @@ NistDataset ReadNistDataset(const std::string& path) {
   NistDataset d;
   const std::size_t slash = path.find_last_of('/');
   d.name = path.substr(slash == std::string::npos ? 0 : slash + 1);
-  if (d.name.size() > 4 && d.name.compare(d.name.size() - 4, 4, ".dat") == 0) d.name.resize(d.name.size() - 4);
+  if (d.name.size() > 4 && d.name.compare(d.name.size() - 4, 4, ".dat") == 0)
+    d.name.resize(d.name.size() - 4);
 
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) {

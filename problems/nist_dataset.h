@@ -8,12 +8,12 @@
 namespace suspopt {
 
 struct NistDataset {
-  std::string name;                     // file name without .dat, e.g. "Misra1a"
+  std::string name;                       // file name without .dat, e.g. "Misra1a"
   std::array<Eigen::VectorXd, 2> starts;  // start 1 (far), start 2 (near)
-  Eigen::VectorXd certified;            // certified parameter values
-  Eigen::VectorXd certified_sd;         // their standard deviations
-  double certified_rss = 0.0;           // certified residual sum of squares
-  Eigen::MatrixXd x;                    // observations × predictors (Nelson has two)
+  Eigen::VectorXd certified;              // certified parameter values
+  Eigen::VectorXd certified_sd;           // their standard deviations
+  double certified_rss = 0.0;             // certified residual sum of squares
+  Eigen::MatrixXd x;                      // observations × predictors (Nelson has two)
   Eigen::VectorXd y;
 
   int parameter_count() const { return static_cast<int>(certified.size()); }

@@ -10,9 +10,27 @@ namespace suspopt {
 namespace {
 
 enum Model {
-  kBennett5, kBoxBOD, kChwirut, kDanWood, kENSO, kEckerle4, kGauss, kRationalCubic, kKirby2,
-  kLanczos, kMGH09, kMGH10, kMGH17, kMisra1a, kMisra1b, kMisra1c, kMisra1d, kNelson, kRat42,
-  kRat43, kRoszman1,
+  kBennett5,
+  kBoxBOD,
+  kChwirut,
+  kDanWood,
+  kENSO,
+  kEckerle4,
+  kGauss,
+  kRationalCubic,
+  kKirby2,
+  kLanczos,
+  kMGH09,
+  kMGH10,
+  kMGH17,
+  kMisra1a,
+  kMisra1b,
+  kMisra1c,
+  kMisra1d,
+  kNelson,
+  kRat42,
+  kRat43,
+  kRoszman1,
 };
 
 struct ModelInfo {
@@ -22,15 +40,15 @@ struct ModelInfo {
 };
 
 constexpr ModelInfo kModels[] = {
-    {"Bennett5", kBennett5, 3}, {"BoxBOD", kBoxBOD, 2},     {"Chwirut1", kChwirut, 3},
-    {"Chwirut2", kChwirut, 3},  {"DanWood", kDanWood, 2},   {"ENSO", kENSO, 9},
-    {"Eckerle4", kEckerle4, 3}, {"Gauss1", kGauss, 8},      {"Gauss2", kGauss, 8},
+    {"Bennett5", kBennett5, 3}, {"BoxBOD", kBoxBOD, 2},       {"Chwirut1", kChwirut, 3},
+    {"Chwirut2", kChwirut, 3},  {"DanWood", kDanWood, 2},     {"ENSO", kENSO, 9},
+    {"Eckerle4", kEckerle4, 3}, {"Gauss1", kGauss, 8},        {"Gauss2", kGauss, 8},
     {"Gauss3", kGauss, 8},      {"Hahn1", kRationalCubic, 7}, {"Kirby2", kKirby2, 5},
-    {"Lanczos1", kLanczos, 6},  {"Lanczos2", kLanczos, 6},  {"Lanczos3", kLanczos, 6},
-    {"MGH09", kMGH09, 4},       {"MGH10", kMGH10, 3},       {"MGH17", kMGH17, 5},
-    {"Misra1a", kMisra1a, 2},   {"Misra1b", kMisra1b, 2},   {"Misra1c", kMisra1c, 2},
-    {"Misra1d", kMisra1d, 2},   {"Nelson", kNelson, 3},     {"Rat42", kRat42, 3},
-    {"Rat43", kRat43, 4},       {"Roszman1", kRoszman1, 4}, {"Thurber", kRationalCubic, 7},
+    {"Lanczos1", kLanczos, 6},  {"Lanczos2", kLanczos, 6},    {"Lanczos3", kLanczos, 6},
+    {"MGH09", kMGH09, 4},       {"MGH10", kMGH10, 3},         {"MGH17", kMGH17, 5},
+    {"Misra1a", kMisra1a, 2},   {"Misra1b", kMisra1b, 2},     {"Misra1c", kMisra1c, 2},
+    {"Misra1d", kMisra1d, 2},   {"Nelson", kNelson, 3},       {"Rat42", kRat42, 3},
+    {"Rat43", kRat43, 4},       {"Roszman1", kRoszman1, 4},   {"Thurber", kRationalCubic, 7},
 };
 
 // The certified models of the StRD pages, templated for automatic differentiation.
@@ -40,33 +58,50 @@ T Evaluate(Model model, const T* b, const double* xs) {
   const double x = xs[0];
   const double pi = std::numbers::pi;
   switch (model) {
-    case kBennett5: return b[0] * exp(-log(b[1] + x) / b[2]);  // b1 (b2 + x)^(−1/b3)
-    case kBoxBOD: return b[0] * (1.0 - exp(-b[1] * x));
-    case kChwirut: return exp(-b[0] * x) / (b[1] + b[2] * x);
-    case kDanWood: return b[0] * exp(b[1] * std::log(x));  // b1 x^b2
+    case kBennett5:
+      return b[0] * exp(-log(b[1] + x) / b[2]);  // b1 (b2 + x)^(−1/b3)
+    case kBoxBOD:
+      return b[0] * (1.0 - exp(-b[1] * x));
+    case kChwirut:
+      return exp(-b[0] * x) / (b[1] + b[2] * x);
+    case kDanWood:
+      return b[0] * exp(b[1] * std::log(x));  // b1 x^b2
     case kENSO:
       return b[0] + b[1] * cos(2.0 * pi * x / 12.0) + b[2] * sin(2.0 * pi * x / 12.0) +
              b[4] * cos(2.0 * pi * x / b[3]) + b[5] * sin(2.0 * pi * x / b[3]) +
              b[7] * cos(2.0 * pi * x / b[6]) + b[8] * sin(2.0 * pi * x / b[6]);
-    case kEckerle4: return (b[0] / b[1]) * exp(-0.5 * ((x - b[2]) / b[1]) * ((x - b[2]) / b[1]));
+    case kEckerle4:
+      return (b[0] / b[1]) * exp(-0.5 * ((x - b[2]) / b[1]) * ((x - b[2]) / b[1]));
     case kGauss:
       return b[0] * exp(-b[1] * x) + b[2] * exp(-(x - b[3]) * (x - b[3]) / (b[4] * b[4])) +
              b[5] * exp(-(x - b[6]) * (x - b[6]) / (b[7] * b[7]));
     case kRationalCubic:
       return (b[0] + b[1] * x + b[2] * x * x + b[3] * x * x * x) /
              (1.0 + b[4] * x + b[5] * x * x + b[6] * x * x * x);
-    case kKirby2: return (b[0] + b[1] * x + b[2] * x * x) / (1.0 + b[3] * x + b[4] * x * x);
-    case kLanczos: return b[0] * exp(-b[1] * x) + b[2] * exp(-b[3] * x) + b[4] * exp(-b[5] * x);
-    case kMGH09: return b[0] * (x * x + x * b[1]) / (x * x + x * b[2] + b[3]);
-    case kMGH10: return b[0] * exp(b[1] / (x + b[2]));
-    case kMGH17: return b[0] + b[1] * exp(-x * b[3]) + b[2] * exp(-x * b[4]);
-    case kMisra1a: return b[0] * (1.0 - exp(-b[1] * x));
-    case kMisra1b: return b[0] * (1.0 - pow(1.0 + b[1] * x / 2.0, -2.0));
-    case kMisra1c: return b[0] * (1.0 - pow(1.0 + 2.0 * b[1] * x, -0.5));
-    case kMisra1d: return b[0] * b[1] * x * pow(1.0 + b[1] * x, -1.0);
-    case kNelson: return b[0] - b[1] * x * exp(-b[2] * xs[1]);
-    case kRat42: return b[0] / (1.0 + exp(b[1] - b[2] * x));
-    case kRat43: return b[0] / exp(log(1.0 + exp(b[1] - b[2] * x)) / b[3]);
+    case kKirby2:
+      return (b[0] + b[1] * x + b[2] * x * x) / (1.0 + b[3] * x + b[4] * x * x);
+    case kLanczos:
+      return b[0] * exp(-b[1] * x) + b[2] * exp(-b[3] * x) + b[4] * exp(-b[5] * x);
+    case kMGH09:
+      return b[0] * (x * x + x * b[1]) / (x * x + x * b[2] + b[3]);
+    case kMGH10:
+      return b[0] * exp(b[1] / (x + b[2]));
+    case kMGH17:
+      return b[0] + b[1] * exp(-x * b[3]) + b[2] * exp(-x * b[4]);
+    case kMisra1a:
+      return b[0] * (1.0 - exp(-b[1] * x));
+    case kMisra1b:
+      return b[0] * (1.0 - pow(1.0 + b[1] * x / 2.0, -2.0));
+    case kMisra1c:
+      return b[0] * (1.0 - pow(1.0 + 2.0 * b[1] * x, -0.5));
+    case kMisra1d:
+      return b[0] * b[1] * x * pow(1.0 + b[1] * x, -1.0);
+    case kNelson:
+      return b[0] - b[1] * x * exp(-b[2] * xs[1]);
+    case kRat42:
+      return b[0] / (1.0 + exp(b[1] - b[2] * x));
+    case kRat43:
+      return b[0] / exp(log(1.0 + exp(b[1] - b[2] * x)) / b[3]);
     case kRoszman1:
       // arctan[b3/(x − b4)] on the branch (0, π), which the certified values need (x < b4 here).
       return b[0] - b[1] * x - atan2(b[2], x - b[3]) / pi;

@@ -19,7 +19,9 @@ class NistProblem final : public Problem {
 
   std::string name() const override { return "nist:" + dataset_.name; }
   int parameter_count() const override { return dataset_.parameter_count(); }
-  Eigen::VectorXd start() const override { return dataset_.starts[static_cast<std::size_t>(start_ - 1)]; }
+  Eigen::VectorXd start() const override {
+    return dataset_.starts[static_cast<std::size_t>(start_ - 1)];
+  }
   int residual_count() const override { return dataset_.observation_count(); }
   bool Residuals(const double* b, double* residuals, double* jacobian) const override;
   bool has_derivatives() const override { return true; }

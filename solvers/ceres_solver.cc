@@ -47,9 +47,12 @@ SolverStatus StatusOf(ceres::TerminationType type) {
 }  // namespace
 
 std::string CeresSolver::Unsupported(const Problem& problem) const {
-  if (!problem.is_least_squares()) return "ceres solves least-squares problems; '" + problem.name() + "' has a scalar objective";
-  if (!problem.has_derivatives()) return "ceres here needs exact derivatives; '" + problem.name() + "' has none";
-  if (problem.has_constraints()) return "ceres handles bounds only; '" + problem.name() + "' has general constraints";
+  if (!problem.is_least_squares())
+    return "ceres solves least-squares problems; '" + problem.name() + "' has a scalar objective";
+  if (!problem.has_derivatives())
+    return "ceres here needs exact derivatives; '" + problem.name() + "' has none";
+  if (problem.has_constraints())
+    return "ceres handles bounds only; '" + problem.name() + "' has general constraints";
   return {};
 }
 

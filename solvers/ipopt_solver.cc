@@ -159,25 +159,44 @@ SolverStatus StatusOf(Ipopt::ApplicationReturnStatus status) {
 
 std::string MessageOf(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Ipopt::Solve_Succeeded: return "optimal solution found";
-    case Ipopt::Solved_To_Acceptable_Level: return "solved to acceptable level";
-    case Ipopt::Infeasible_Problem_Detected: return "infeasible problem detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "search direction becomes too small";
-    case Ipopt::Diverging_Iterates: return "diverging iterates";
-    case Ipopt::User_Requested_Stop: return "user requested stop";
-    case Ipopt::Feasible_Point_Found: return "feasible point found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "maximum number of iterations exceeded";
-    case Ipopt::Restoration_Failed: return "restoration phase failed";
-    case Ipopt::Error_In_Step_Computation: return "error in step computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "maximum CPU time exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "not enough degrees of freedom";
-    case Ipopt::Invalid_Problem_Definition: return "invalid problem definition";
-    case Ipopt::Invalid_Option: return "invalid option";
-    case Ipopt::Invalid_Number_Detected: return "invalid number (NaN or Inf) detected";
-    case Ipopt::Unrecoverable_Exception: return "unrecoverable exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "non-Ipopt exception thrown";
-    case Ipopt::Insufficient_Memory: return "insufficient memory";
-    case Ipopt::Internal_Error: return "internal error";
+    case Ipopt::Solve_Succeeded:
+      return "optimal solution found";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "solved to acceptable level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "infeasible problem detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "search direction becomes too small";
+    case Ipopt::Diverging_Iterates:
+      return "diverging iterates";
+    case Ipopt::User_Requested_Stop:
+      return "user requested stop";
+    case Ipopt::Feasible_Point_Found:
+      return "feasible point found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "maximum number of iterations exceeded";
+    case Ipopt::Restoration_Failed:
+      return "restoration phase failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "error in step computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "maximum CPU time exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "not enough degrees of freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "invalid problem definition";
+    case Ipopt::Invalid_Option:
+      return "invalid option";
+    case Ipopt::Invalid_Number_Detected:
+      return "invalid number (NaN or Inf) detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "unrecoverable exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "non-Ipopt exception thrown";
+    case Ipopt::Insufficient_Memory:
+      return "insufficient memory";
+    case Ipopt::Internal_Error:
+      return "internal error";
   }
   return "unknown Ipopt status";
 }
@@ -216,7 +235,8 @@ IpoptSolver::~IpoptSolver() {
 }
 
 std::string IpoptSolver::Unsupported(const Problem& problem) const {
-  if (!problem.has_derivatives()) return "ipopt here needs exact derivatives; '" + problem.name() + "' has none";
+  if (!problem.has_derivatives())
+    return "ipopt here needs exact derivatives; '" + problem.name() + "' has none";
   return {};
 }
 
@@ -245,7 +265,8 @@ SolverSummary IpoptSolver::Solve(const Problem& problem) const {
     }
     app->Options()->SetStringValue("hessian_approximation",
                                    problem.has_hessian() ? "exact" : "limited-memory");
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
+    const Ipopt::ApplicationReturnStatus status =
+        app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
     summary.status = StatusOf(status);
     summary.message = MessageOf(status);
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
@@ -261,8 +282,8 @@ SolverSummary IpoptSolver::Solve(const Problem& problem) const {
   summary.residual_evaluations = nlp->objective_evaluations;
   summary.jacobian_evaluations = nlp->gradient_evaluations;
   if (nlp->solution.size() == static_cast<std::size_t>(problem.parameter_count())) {
-    summary.parameters = Eigen::Map<const Eigen::VectorXd>(nlp->solution.data(),
-                                                           static_cast<Eigen::Index>(nlp->solution.size()));
+    summary.parameters = Eigen::Map<const Eigen::VectorXd>(
+        nlp->solution.data(), static_cast<Eigen::Index>(nlp->solution.size()));
     summary.final_cost = nlp->final_objective;
     summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
   } else {

@@ -30,7 +30,7 @@ SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
   Eigen::MatrixX3d rows;  // a_k, b_k, c_k
   Eigen::VectorXd rhs;    // L_k
   LinearizedSphereSystem(fit->spec().trajectories, &rows, &rhs);
-  const Vec3 base = -2.0 * fit->spec().base_joint;         // X', Y', Z'
+  const Vec3 base = -2.0 * fit->spec().base_joint;           // X', Y', Z'
   const Eigen::VectorXd d = rhs - rows * base;               // eq. 12
   const Eigen::MatrixXd reduced = rows * fit->free_basis();  // δ = Q η
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(reduced, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -41,7 +41,8 @@ SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
   const auto correction = [&](double lambda) {  // damped: σ / (σ² + λ²) instead of 1 / σ
     Eigen::VectorXd eta = Eigen::VectorXd::Zero(sigma.size());
     for (Eigen::Index i = 0; i < sigma.size(); ++i) {
-      if (sigma(i) > rank_floor) eta(i) = beta(i) * sigma(i) / (sigma(i) * sigma(i) + lambda * lambda);
+      if (sigma(i) > rank_floor)
+        eta(i) = beta(i) * sigma(i) / (sigma(i) * sigma(i) + lambda * lambda);
     }
     return Vec3(fit->free_basis() * (svd.matrixV() * eta));
   };
@@ -60,7 +61,7 @@ SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
     }
     delta = correction(hi);
   }
-  const Vec3 joint = -0.5 * (base + delta);                   // eq. 17–18
+  const Vec3 joint = -0.5 * (base + delta);  // eq. 17–18
 
   summary.parameters = fit->ParametersFor(joint);
   summary.residual_evaluations = 2;

@@ -31,7 +31,8 @@ const Algorithm& Find(const std::string& name) {
   for (const Algorithm& a : kAlgorithms) {
     if (name == a.name) return a;
   }
-  throw InputError("unknown NLopt algorithm '" + name + "' (expected slsqp, cobyla, bobyqa, isres or crs2)");
+  throw InputError("unknown NLopt algorithm '" + name +
+                   "' (expected slsqp, cobyla, bobyqa, isres or crs2)");
 }
 
 // One scalar row of the NLopt constraints: sign · (c_index − bound) ≤ 0 (or = 0).
@@ -133,8 +134,8 @@ std::string NloptSolver::Unsupported(const Problem& problem) const {
 nlohmann::json NloptSolver::options() const {
   const Algorithm& a = Find(options_.algorithm);
   return {{"algorithm", a.name},
-          {"max_evaluations", options_.max_evaluations > 0 ? options_.max_evaluations
-                                                           : (a.global ? 200000 : 20000)},
+          {"max_evaluations",
+           options_.max_evaluations > 0 ? options_.max_evaluations : (a.global ? 200000 : 20000)},
           {"xtol_rel", options_.relative_x_tolerance},
           {"ftol_rel", options_.relative_f_tolerance},
           {"constraint_tolerance", options_.constraint_tolerance},
@@ -215,7 +216,8 @@ SolverSummary NloptSolver::Solve(const Problem& problem) const {
     summary.status = SolverStatus::kFailed;
     summary.message = std::string("NLopt failed: ") + e.what();
   }
-  summary.parameters = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+  summary.parameters =
+      Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
   if (!problem.Objective(summary.parameters.data(), &summary.final_cost, nullptr)) {
     summary.final_cost = std::numeric_limits<double>::quiet_NaN();
   }

@@ -14,7 +14,7 @@ struct NloptOptions {
   double relative_x_tolerance = 1e-12;
   double relative_f_tolerance = 1e-15;
   double constraint_tolerance = 1e-10;
-  unsigned seed = 20261213;         // global algorithms are stochastic: fixed for repeatability
+  unsigned seed = 20261213;  // global algorithms are stochastic: fixed for repeatability
 };
 
 // Minimises the problem's objective (½‖r‖² for least squares) with NLopt. Constraints

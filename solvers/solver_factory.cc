@@ -11,7 +11,8 @@ namespace suspopt {
 
 std::vector<std::string> SolverNames() {
   std::vector<std::string> names = {"lls", "ceres", "ipopt"};
-  for (const std::string& algorithm : NloptSolver::Algorithms()) names.push_back("nlopt-" + algorithm);
+  for (const std::string& algorithm : NloptSolver::Algorithms())
+    names.push_back("nlopt-" + algorithm);
   names.push_back("ceres+nlopt-bobyqa");  // the NIST portfolio; any A+B of these works
   return names;
 }

@@ -25,7 +25,8 @@ RunRecord MakeRun(const std::string& problem, const std::string& solver, bool so
 // Two problems: a solves both (1 s, 4 s), b solves the first in 2 s and fails the second.
 TEST(BenchReportTest, PerformanceProfileRatios) {
   const std::vector<RunRecord> runs = {MakeRun("p1", "a", true, 1.0), MakeRun("p1", "b", true, 2.0),
-                                       MakeRun("p2", "a", true, 4.0), MakeRun("p2", "b", false, 1.0)};
+                                       MakeRun("p2", "a", true, 4.0),
+                                       MakeRun("p2", "b", false, 1.0)};
   const std::vector<ProfileCurve> curves = PerformanceProfile(runs);
   ASSERT_EQ(curves.size(), 2u);
   EXPECT_EQ(curves[0].solver, "a");
@@ -37,17 +38,19 @@ TEST(BenchReportTest, PerformanceProfileRatios) {
 TEST(BenchReportTest, WritesAllReports) {
   const std::string dir = ::testing::TempDir() + "/suspopt_bench_report";
   std::filesystem::remove_all(dir);
-  const std::vector<RunRecord> runs = {MakeRun("p1", "a", true, 1.0), MakeRun("p1", "b", false, 2.0)};
+  const std::vector<RunRecord> runs = {MakeRun("p1", "a", true, 1.0),
+                                       MakeRun("p1", "b", false, 2.0)};
   WriteReports(runs, 3.0, dir);
-  for (const char* file : {"results.json", "results.csv", "summary.md", "profile.svg", "profile.png"}) {
+  for (const char* file :
+       {"results.json", "results.csv", "summary.md", "profile.svg", "profile.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
   }
   std::ifstream json_file(dir + "/results.json");
   const nlohmann::json results = nlohmann::json::parse(json_file);
   ASSERT_EQ(results["runs"].size(), 2u);
   const auto& first = results["runs"][0];
-  for (const char* key : {"suite", "problem", "start", "solver", "options", "status", "solved", "cost",
-                          "quality", "iterations", "evaluations", "time_s"}) {
+  for (const char* key : {"suite", "problem", "start", "solver", "options", "status", "solved",
+                          "cost", "quality", "iterations", "evaluations", "time_s"}) {
     EXPECT_TRUE(first.contains(key)) << key;
   }
   EXPECT_EQ(first["time_s"]["median"], 1.0);

@@ -18,8 +18,8 @@ std::size_t CountLines(const std::string& text) {
 
 TEST(CliAnalyzeTest, PaperCaseWritesTheTableAndTheCsv) {
   const std::string csv = Scratch() + "/paper.csv";
-  const auto r = RunCli("analyze " + testing::ExamplePath("paper_3link_rear.yaml") + " --out " + csv,
-                        Scratch());
+  const auto r = RunCli(
+      "analyze " + testing::ExamplePath("paper_3link_rear.yaml") + " --out " + csv, Scratch());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   EXPECT_NE(r.stdout_text.find("paper-3link-rear: kinematic functions"), std::string::npos);
   EXPECT_NE(r.stdout_text.find("max |variation|"), std::string::npos);

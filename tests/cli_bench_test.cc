@@ -14,14 +14,17 @@ using testing::Scratch;
 
 TEST(CliBenchTest, HsStudyWritesTheReports) {
   const std::string dir = Scratch();
-  const auto r = RunCli("bench --suite hs --solvers ipopt,nlopt-slsqp,nlopt-bobyqa --repeat 2 --out " +
-                            dir + "/study",
-                        dir);
+  const auto r =
+      RunCli("bench --suite hs --solvers ipopt,nlopt-slsqp,nlopt-bobyqa --repeat 2 --out " + dir +
+                 "/study",
+             dir);
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  EXPECT_NE(r.stdout_text.find("| hs | ipopt | 12 | 12 | 0 | 0 |"), std::string::npos) << r.stdout_text;
+  EXPECT_NE(r.stdout_text.find("| hs | ipopt | 12 | 12 | 0 | 0 |"), std::string::npos)
+      << r.stdout_text;
   EXPECT_NE(r.stdout_text.find("| hs | nlopt-bobyqa | 1 |"), std::string::npos) << r.stdout_text;
   EXPECT_NE(r.stderr_text.find("[36/36]"), std::string::npos) << r.stderr_text;  // progress
-  const nlohmann::json results = nlohmann::json::parse(testing::ReadFile(dir + "/study/results.json"));
+  const nlohmann::json results =
+      nlohmann::json::parse(testing::ReadFile(dir + "/study/results.json"));
   EXPECT_EQ(results["runs"].size(), 36u);
   for (const char* file : {"results.csv", "summary.md", "profile.svg", "profile.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/study/" + file)) << file;
@@ -31,9 +34,9 @@ TEST(CliBenchTest, HsStudyWritesTheReports) {
 // Every run past a tiny time limit is killed: the study finishes and its status says so.
 TEST(CliBenchTest, FailedRunsGiveAFailingStatus) {
   const std::string dir = Scratch();
-  const auto r = RunCli("bench --suite hs --solvers ipopt --time-limit 0.000001 --quiet --out " + dir +
-                            "/study",
-                        dir);
+  const auto r = RunCli(
+      "bench --suite hs --solvers ipopt --time-limit 0.000001 --quiet --out " + dir + "/study",
+      dir);
   EXPECT_EQ(r.exit_code, 5);
   EXPECT_NE(r.stderr_text.find("12 run(s) failed"), std::string::npos) << r.stderr_text;
   const std::string csv = testing::ReadFile(dir + "/study/results.csv");

@@ -29,8 +29,8 @@ TEST(CliSynthesizeTest, WritesAMechanismTheAnalysisLoadsAndAReport) {
   EXPECT_EQ(report["status"], "converged");
   for (const char* criterion : {"track", "wheelbase", "toe", "camber"}) {
     const auto& c = report["criteria"][criterion];
-    for (const char* field : {"unit", "initial_max", "imposed_max", "achieved_max", "rms_deviation",
-                              "max_deviation"}) {
+    for (const char* field :
+         {"unit", "initial_max", "imposed_max", "achieved_max", "rms_deviation", "max_deviation"}) {
       EXPECT_TRUE(c.contains(field)) << criterion << "." << field;
     }
     EXPECT_LT(c["achieved_max"].get<double>(), c["initial_max"].get<double>()) << criterion;
@@ -46,7 +46,8 @@ TEST(CliSynthesizeTest, WritesAMechanismTheAnalysisLoadsAndAReport) {
   EXPECT_EQ(report["fits"][0]["solver_record"]["status"], "converged");
   EXPECT_GT(report["fits"][0]["solver_record"]["iterations"].get<int>(), 0);
 
-  const auto analysis = RunCli("analyze " + dir + "/result.yaml --quiet --out " + dir + "/a.csv", dir);
+  const auto analysis =
+      RunCli("analyze " + dir + "/result.yaml --quiet --out " + dir + "/a.csv", dir);
   EXPECT_EQ(analysis.exit_code, 0) << analysis.stderr_text;
 }
 
@@ -102,26 +103,34 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadSynthesis{"missing synthesis block", "--quiet", PaperWithSynthesis(""),
                      "no synthesis block", 1},
-        BadSynthesis{"q above 1", "--quiet",
-                     PaperWithSynthesis("synthesis:\n  scale: {track: 1.5, wheelbase: 0.05, camber: 0.3, toe: 0.05}\n"),
-                     "scale coefficient track = 1.5 is outside [0, 1]", 1},
-        BadSynthesis{"q missing", "--quiet",
-                     PaperWithSynthesis("synthesis:\n  scale: {track: 0.5, wheelbase: 0.05, camber: 0.3}\n"),
-                     "missing required key 'toe'", 1},
-        BadSynthesis{"envelope min > max", "--quiet",
-                     PaperWithSynthesis("synthesis:\n  scale: {track: 0.5, wheelbase: 0.05, camber: 0.3, toe: 0.05}\n"
-                                        "  envelope:\n    toe_link.inner: {min: [-100, 350, 0], max: [-200, 250, -80]}\n"),
-                     "has min [-100, 350, 0] > max [-200, 250, -80]", 1},
-        BadSynthesis{"envelope excludes the joint", "--quiet",
-                     PaperWithSynthesis("synthesis:\n  scale: {track: 0.5, wheelbase: 0.05, camber: 0.3, toe: 0.05}\n"
-                                        "  envelope:\n    lower_arm.front: {min: [0, 0, 0], max: [10, 10, 10]}\n"),
-                     "lies 297.71 mm outside its envelope", 1},
+        BadSynthesis{
+            "q above 1", "--quiet",
+            PaperWithSynthesis(
+                "synthesis:\n  scale: {track: 1.5, wheelbase: 0.05, camber: 0.3, toe: 0.05}\n"),
+            "scale coefficient track = 1.5 is outside [0, 1]", 1},
+        BadSynthesis{
+            "q missing", "--quiet",
+            PaperWithSynthesis("synthesis:\n  scale: {track: 0.5, wheelbase: 0.05, camber: 0.3}\n"),
+            "missing required key 'toe'", 1},
+        BadSynthesis{
+            "envelope min > max", "--quiet",
+            PaperWithSynthesis(
+                "synthesis:\n  scale: {track: 0.5, wheelbase: 0.05, camber: 0.3, toe: 0.05}\n"
+                "  envelope:\n    toe_link.inner: {min: [-100, 350, 0], max: [-200, 250, -80]}\n"),
+            "has min [-100, 350, 0] > max [-200, 250, -80]", 1},
+        BadSynthesis{
+            "envelope excludes the joint", "--quiet",
+            PaperWithSynthesis(
+                "synthesis:\n  scale: {track: 0.5, wheelbase: 0.05, camber: 0.3, toe: 0.05}\n"
+                "  envelope:\n    lower_arm.front: {min: [0, 0, 0], max: [10, 10, 10]}\n"),
+            "lies 297.71 mm outside its envelope", 1},
         BadSynthesis{"iteration limit", kPaper + " --solver ceres --max-iterations 1 --quiet", "",
                      "fit_failed: ceres on fit:lower_arm.rear: iteration_limit", 4},
-        BadSynthesis{"ipopt iteration limit", kPaper + " --solver ipopt --max-iterations 2 --quiet", "",
-                     "ipopt: fit_failed: ipopt on fit:lower_arm.rear: iteration_limit", 4},
+        BadSynthesis{"ipopt iteration limit", kPaper + " --solver ipopt --max-iterations 2 --quiet",
+                     "", "ipopt: fit_failed: ipopt on fit:lower_arm.rear: iteration_limit", 4},
         BadSynthesis{"unknown solver", kPaper + " --solver simplex", "", "simplex", 2},
-        BadSynthesis{"bad scale option", kPaper + " --scale 0.5,0.5", "", "--scale needs four numbers", 1}));
+        BadSynthesis{"bad scale option", kPaper + " --scale 0.5,0.5", "",
+                     "--scale needs four numbers", 1}));
 
 }  // namespace
 }  // namespace suspopt

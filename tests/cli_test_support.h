@@ -1,13 +1,12 @@
 // Runs the suspopt executable for end-to-end tests.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
-#include <gtest/gtest.h>
-
 #include <array>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -36,7 +35,8 @@ inline CommandResult RunCli(const std::string& args, const std::string& scratch)
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer;
   std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.stdout_text.append(buffer.data(), n);
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.stdout_text.append(buffer.data(), n);
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   result.stderr_text = ReadFile(err);
@@ -50,7 +50,8 @@ inline std::string Scratch() {
   for (char& c : name) {
     if (c == '/' || c == ' ') c = '_';
   }
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / ("suspopt_" + name);
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / ("suspopt_" + name);
   std::filesystem::create_directories(dir);
   return dir.string();
 }

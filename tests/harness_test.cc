@@ -66,7 +66,8 @@ TEST(HarnessTest, CrashesHangsAndExceptionsAreFailedRunsAndTheGridGoesOn) {
   const auto started = std::chrono::steady_clock::now();
   const std::vector<RunRecord> runs =
       RunGrid({RosenbrockCase()}, {&crasher, &hanger, &thrower, ceres.get()}, options, nullptr);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   ASSERT_EQ(runs.size(), 4u);
   EXPECT_EQ(runs[0].status, "crashed");
   EXPECT_NE(runs[0].message.find("signal 6"), std::string::npos) << runs[0].message;
@@ -94,7 +95,8 @@ TEST(HarnessTest, UnsupportedPairsAreRecordedWithoutRunning) {
 // The bar for NIST: Ceres LM solves at least 53 of the 54 runs with mean LRE ≥ 9; the
 // portfolio ceres+nlopt-bobyqa solves all 54.
 TEST(HarnessTest, NistSuiteWithCeresAndThePortfolio) {
-  const std::vector<BenchCase> cases = MakeSuite("nist", {std::string(SUSPOPT_DATA_DIR) + "/nist", ""});
+  const std::vector<BenchCase> cases =
+      MakeSuite("nist", {std::string(SUSPOPT_DATA_DIR) + "/nist", ""});
   ASSERT_EQ(cases.size(), 54u);
   const auto ceres = MakeSolver("ceres");
   const auto portfolio = MakeSolver("ceres+nlopt-bobyqa");

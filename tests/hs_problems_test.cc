@@ -53,7 +53,8 @@ TEST_P(HsProblemsTest, IpoptAndSlsqpReachTheOptimum) {
   const auto problem = MakeHsProblem(GetParam());
   const IpoptSolver ipopt;
   const NloptSolver slsqp;
-  for (const Solver* solver : {static_cast<const Solver*>(&ipopt), static_cast<const Solver*>(&slsqp)}) {
+  for (const Solver* solver :
+       {static_cast<const Solver*>(&ipopt), static_cast<const Solver*>(&slsqp)}) {
     const SolverSummary s = solver->Solve(*problem);
     EXPECT_TRUE(s.converged()) << s.BriefReport();
     EXPECT_LE(HsObjectiveError(*problem, s.final_cost), 1e-6) << s.BriefReport();

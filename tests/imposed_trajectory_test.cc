@@ -47,7 +47,8 @@ TEST_P(ImposedTrajectoryTest, PosesRealiseTheScaledTargets) {
     EXPECT_NEAR(k.contact.x() - design.contact.x(), q.wheelbase * a.curves.dL[i], 1e-9);
     EXPECT_NEAR(k.delta - design.delta, q.toe * a.curves.d_delta[i], 1e-12);
     EXPECT_NEAR(k.gamma - design.gamma, q.camber * a.curves.d_gamma[i], 1e-12);
-    EXPECT_NEAR(imposed.poses[i].gs.z() - mechanism.design_pose().gs.z(), a.curves.travel[i], 1e-12);
+    EXPECT_NEAR(imposed.poses[i].gs.z() - mechanism.design_pose().gs.z(), a.curves.travel[i],
+                1e-12);
     const RigidBodyDistances d = DistancesOf(imposed.poses[i]);
     EXPECT_NEAR(d.g_gd, rigid.g_gd, 1e-9);
     EXPECT_NEAR(d.g_gs, rigid.g_gs, 1e-9);
@@ -56,12 +57,14 @@ TEST_P(ImposedTrajectoryTest, PosesRealiseTheScaledTargets) {
   EXPECT_NEAR(imposed.dE.front(), q.track * a.curves.dE.front(), 1e-15);
 }
 
-INSTANTIATE_TEST_SUITE_P(Examples, ImposedTrajectoryTest, ::testing::ValuesIn(testing::ExampleFiles()));
+INSTANTIATE_TEST_SUITE_P(Examples, ImposedTrajectoryTest,
+                         ::testing::ValuesIn(testing::ExampleFiles()));
 
 TEST(ImposedTrajectoryTest, CarrierPointTrajectoryStartsAtTheDesignPoint) {
   const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
   const Analysis a = Analyse(mechanism);
-  const ImposedTrajectory imposed = ImposeTrajectory(mechanism, a.sweep, a.curves, {0.5, 0.5, 0.5, 0.5});
+  const ImposedTrajectory imposed =
+      ImposeTrajectory(mechanism, a.sweep, a.curves, {0.5, 0.5, 0.5, 0.5});
   const Eigen::Matrix3Xd t = CarrierPointTrajectory(mechanism, imposed.poses, 0);
   ASSERT_EQ(t.cols(), 161);
   EXPECT_LT((t.col(80) - mechanism.carrier_points()[0].position).norm(), 1e-9);

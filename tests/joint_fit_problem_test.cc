@@ -15,7 +15,8 @@ Eigen::Matrix3Xd SpherePath(const Vec3& centre, double radius, int count) {
   for (int k = 0; k < count; ++k) {
     const double a = -0.4 + 0.8 * k / (count - 1);
     const double b = 0.3 * std::sin(3.0 * a);
-    points.col(k) = centre + radius * Vec3(std::sin(b), std::cos(a) * std::cos(b), std::sin(a) * std::cos(b));
+    points.col(k) =
+        centre + radius * Vec3(std::sin(b), std::cos(a) * std::cos(b), std::sin(a) * std::cos(b));
   }
   return points;
 }

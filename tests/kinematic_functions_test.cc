@@ -14,9 +14,9 @@ TEST(KinematicFunctionsTest, StaticAnglesAreReproducedAtDesign) {
     double camber_deg;
     double toe_deg;
   };
-  for (const Case& c : {Case{"double_wishbone_front.yaml", 0.8, 0.0},
-                        Case{"five_link_rear.yaml", -1.0, 0.2},
-                        Case{"sr_wishbone_front.yaml", -0.5, 0.1}}) {
+  for (const Case& c :
+       {Case{"double_wishbone_front.yaml", 0.8, 0.0}, Case{"five_link_rear.yaml", -1.0, 0.2},
+        Case{"sr_wishbone_front.yaml", -0.5, 0.1}}) {
     const Mechanism mechanism = testing::LoadExample(c.file);
     const WheelKinematics k = ComputeWheelKinematics(mechanism, mechanism.design_pose());
     EXPECT_NEAR(k.camber * kDegPerRad, c.camber_deg, 1e-12) << c.file;
@@ -30,7 +30,8 @@ TEST(KinematicFunctionsTest, ContactPointLiesInTheWheelPlaneAtRadiusBelowTheCent
   const Vec3 to_contact = k.contact - k.wheel_center;
   EXPECT_NEAR(to_contact.norm(), mechanism.wheel_radius(), 1e-12);
   EXPECT_NEAR(to_contact.dot(k.spin_axis), 0.0, 1e-12);
-  // The lowest point of the wheel circle: orthogonal to the horizontal direction in the wheel plane.
+  // The lowest point of the wheel circle: orthogonal to the horizontal direction in the wheel
+  // plane.
   EXPECT_NEAR(to_contact.dot(k.spin_axis.cross(Vec3::UnitZ())), 0.0, 1e-12);
   EXPECT_LT(to_contact.z(), -0.99 * mechanism.wheel_radius());
 }

@@ -24,7 +24,8 @@ JointFitSpec Sphere(const Vec3& base) {
 }
 
 TEST(LinearizedLeastSquaresTest, RecoversASphereCentreFromAnyBase) {
-  for (const Vec3& base : {Vec3(10.0, 300.0, -40.0), Vec3(30.0, 280.0, -20.0), Vec3(-60.0, 150.0, 50.0)}) {
+  for (const Vec3& base :
+       {Vec3(10.0, 300.0, -40.0), Vec3(30.0, 280.0, -20.0), Vec3(-60.0, 150.0, 50.0)}) {
     const JointFitProblem problem(Sphere(base));
     const SolverSummary s = LinearizedLeastSquares().Solve(problem);
     ASSERT_EQ(s.status, SolverStatus::kConverged) << s.BriefReport();

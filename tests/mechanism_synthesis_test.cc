@@ -62,8 +62,10 @@ TEST_P(RoundTripTest, RecoversTheMechanism) {
   for (std::size_t i = 0; i < result.achieved.size(); ++i) {
     EXPECT_NEAR(result.achieved.dE[i], result.initial.dE[i], 1e-6);
     EXPECT_NEAR(result.achieved.dL[i], result.initial.dL[i], 1e-6);
-    EXPECT_NEAR(result.achieved.d_delta[i] * kDegPerRad, result.initial.d_delta[i] * kDegPerRad, 1e-6);
-    EXPECT_NEAR(result.achieved.d_gamma[i] * kDegPerRad, result.initial.d_gamma[i] * kDegPerRad, 1e-6);
+    EXPECT_NEAR(result.achieved.d_delta[i] * kDegPerRad, result.initial.d_delta[i] * kDegPerRad,
+                1e-6);
+    EXPECT_NEAR(result.achieved.d_gamma[i] * kDegPerRad, result.initial.d_gamma[i] * kDegPerRad,
+                1e-6);
   }
   for (const CriterionOutcome& c : result.criteria) EXPECT_LT(c.max_deviation, 1e-6) << c.name;
 }
@@ -151,8 +153,10 @@ TEST(MechanismSynthesisTest, SynthesizedFileLoadsAndReproducesTheAchievedCurves)
   }
   // The envelopes stay where they were (explicit boxes around the initial joints).
   for (std::size_t j = 0; j < reloaded.chassis_joints().size(); ++j) {
-    EXPECT_LT((reloaded.chassis_joints()[j].envelope.min - mechanism.chassis_joints()[j].envelope.min).norm(),
-              1e-9);
+    EXPECT_LT(
+        (reloaded.chassis_joints()[j].envelope.min - mechanism.chassis_joints()[j].envelope.min)
+            .norm(),
+        1e-9);
   }
 }
 

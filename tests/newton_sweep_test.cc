@@ -75,9 +75,11 @@ TEST_P(ExampleSweepTest, SweepingToPlus80AndBackGivesTheSameState) {
   const double z0 = mechanism.design_pose().gs.z();
   NewtonOptions options;
   for (std::size_t i = forward.grid.size(); i-- > 0;) {
-    const PositionSolution s = SolvePosition(mechanism, z0 + forward.grid.travel[i], options, &pose);
+    const PositionSolution s =
+        SolvePosition(mechanism, z0 + forward.grid.travel[i], options, &pose);
     ASSERT_EQ(s.status, PositionStatus::kConverged) << "travel " << forward.grid.travel[i];
-    EXPECT_LT(MaxPoseDifference(pose, forward.poses[i]), 1e-9) << "travel " << forward.grid.travel[i];
+    EXPECT_LT(MaxPoseDifference(pose, forward.poses[i]), 1e-9)
+        << "travel " << forward.grid.travel[i];
   }
   EXPECT_LT(MaxPoseDifference(pose, mechanism.design_pose()), 1e-9);
 }
@@ -93,8 +95,8 @@ TEST_P(ExampleSweepTest, AllPredictorsReachTheSamePoses) {
   const SweepData reference = SweepOver(mechanism, travel, options);
   ASSERT_TRUE(reference.complete());
   std::vector<double> mean_iterations;
-  for (Predictor predictor : {Predictor::kPrevious, Predictor::kSecant, Predictor::kQuadratic,
-                              Predictor::kCubic}) {
+  for (Predictor predictor :
+       {Predictor::kPrevious, Predictor::kSecant, Predictor::kQuadratic, Predictor::kCubic}) {
     options.predictor = predictor;
     const SweepData sweep = SweepOver(mechanism, travel, options);
     ASSERT_TRUE(sweep.complete());
@@ -185,7 +187,8 @@ TEST(NewtonSweepTest, SweepDataIsReusable) {
   RunSweep(mechanism, {}, sweep);
   const std::vector<CarrierPose> first = sweep.poses;
   RunSweep(mechanism, {}, sweep);
-  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(MaxPoseDifference(first[i], sweep.poses[i]), 0.0);
+  for (std::size_t i = 0; i < first.size(); ++i)
+    EXPECT_EQ(MaxPoseDifference(first[i], sweep.poses[i]), 0.0);
 }
 
 }  // namespace

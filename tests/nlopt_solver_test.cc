@@ -43,7 +43,8 @@ TEST(NloptSolverTest, GlobalMethodFindsTheBoundedOptimum) {
 }
 
 TEST(NloptSolverTest, DeclinesWhatAnAlgorithmCannotDo) {
-  EXPECT_NE(Nlopt("bobyqa").Unsupported(testing::Hs071Problem()).find("bounds only"), std::string::npos);
+  EXPECT_NE(Nlopt("bobyqa").Unsupported(testing::Hs071Problem()).find("bounds only"),
+            std::string::npos);
   EXPECT_NE(Nlopt("isres").Unsupported(testing::RosenbrockProblem()).find("finite bounds"),
             std::string::npos);
   EXPECT_EQ(Nlopt("crs2").Solve(testing::RosenbrockProblem()).status, SolverStatus::kUnsupported);
@@ -51,7 +52,8 @@ TEST(NloptSolverTest, DeclinesWhatAnAlgorithmCannotDo) {
 }
 
 TEST(NloptSolverTest, ReportsTheEvaluationLimitAndFailures) {
-  EXPECT_EQ(Nlopt("cobyla", 5).Solve(testing::Hs071Problem()).status, SolverStatus::kIterationLimit);
+  EXPECT_EQ(Nlopt("cobyla", 5).Solve(testing::Hs071Problem()).status,
+            SolverStatus::kIterationLimit);
   const SolverSummary failed = Nlopt("slsqp").Solve(testing::FailingProblem());
   EXPECT_FALSE(failed.converged()) << failed.BriefReport();
 }

@@ -33,9 +33,7 @@ TEST(TravelGridTest, OneSidedRange) {
 
 class BadTravelTest : public ::testing::TestWithParam<TravelRange> {};
 
-TEST_P(BadTravelTest, IsRejected) {
-  EXPECT_THROW(TravelGrid::FromRange(GetParam()), InputError);
-}
+TEST_P(BadTravelTest, IsRejected) { EXPECT_THROW(TravelGrid::FromRange(GetParam()), InputError); }
 
 INSTANTIATE_TEST_SUITE_P(
     All, BadTravelTest,
