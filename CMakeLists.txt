@@ -14,7 +14,7 @@ option(SUSPOPT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON
 option(SUSPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 include(GNUInstallDirs)
-include(cmake/SuspoptWarnings.cmake)
+include(cmake/SuspoptTargets.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -45,7 +45,7 @@ add_library(suspopt::suspopt ALIAS suspopt)
 target_link_libraries(suspopt INTERFACE suspopt_core suspopt_problems suspopt_solvers)
 
 include(CMakePackageConfigHelpers)
-install(TARGETS suspopt suspopt_core suspopt_problems suspopt_solvers EXPORT suspoptTargets
+install(TARGETS suspopt suspopt_core suspopt_problems suspopt_solvers suspopt_bench EXPORT suspoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_INCLUDEDIR}/suspopt)

@@ -1,12 +1,9 @@
 # The benchmark harness library (suites, isolated runs, reports) used by `suspopt bench`.
-add_library(suspopt_bench STATIC
+suspopt_library(suspopt_bench bench
   bench_case.cc
   bench_report.cc
   harness.cc)
-add_library(suspopt::bench ALIAS suspopt_bench)
-set_target_properties(suspopt_bench PROPERTIES EXPORT_NAME bench POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(suspopt_bench PUBLIC suspopt_solvers)
-suspopt_strict_warnings(suspopt_bench)
 
 if(SUSPOPT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
