@@ -28,6 +28,7 @@ struct SynthesizeOptions {
   bool unguarded = false;
   double max_move_mm = 200.0;
   int max_iterations = 0;
+  bool in_process = false;
   bool quiet = false;
 };
 
@@ -71,7 +72,7 @@ int RunSynthesize(const SynthesizeOptions& options) {
   const bool several = options.solvers.size() > 1;
   int exit_code = kSuccess;
   for (const std::string& name : options.solvers) {
-    const std::unique_ptr<Solver> solver = MakeSolver(name, {options.max_iterations});
+    const std::unique_ptr<Solver> solver = MakeSolver(name, {options.max_iterations, !options.in_process});
     SynthesisResult result = Synthesize(mechanism, *solver, synthesis);
     if (const std::string path = PathFor(options.out, name, several); !path.empty()) {
       std::ofstream out(path);
@@ -135,6 +136,9 @@ void AddSynthesizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--max-iterations", options->max_iterations,
                   "Iteration limit of the iterative solvers (default: their own)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--in-process", options->in_process,
+                "Run Ipopt in this process (faster) instead of a child process per fit (a crash "
+                "inside MUMPS is then fatal instead of a reported failure)");
   cmd->add_flag("--quiet", options->quiet, "Do not print the summary tables");
   cmd->callback([options, run] { *run = [options] { return RunSynthesize(*options); }; });
 }

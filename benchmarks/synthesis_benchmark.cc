@@ -11,10 +11,10 @@
 
 namespace {
 
-void Synthesis(benchmark::State& state, const std::string& solver_name) {
+void Synthesis(benchmark::State& state, const std::string& solver_name, bool isolate_ipopt) {
   const suspopt::Mechanism mechanism =
       suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/paper_3link_rear.yaml");
-  const auto solver = suspopt::MakeSolver(solver_name);
+  const auto solver = suspopt::MakeSolver(solver_name, {0, isolate_ipopt});
   double fit_seconds = 0.0;
   int iterations = 0;
   for (auto _ : state) {
@@ -34,8 +34,10 @@ void Synthesis(benchmark::State& state, const std::string& solver_name) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(Synthesis, lls, "lls")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Synthesis, ceres, "ceres")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Synthesis, ipopt, "ipopt")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Synthesis, lls, "lls", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Synthesis, ceres, "ceres", true)->Unit(benchmark::kMillisecond);
+// Wall time: the fits run in child processes, which the CPU column does not see.
+BENCHMARK_CAPTURE(Synthesis, ipopt, "ipopt", true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(Synthesis, ipopt_in_process, "ipopt", false)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -1,6 +1,7 @@
 #include "core/solver.h"
 
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 namespace suspopt {
@@ -32,6 +33,33 @@ std::string SolverSummary::BriefReport() const {
                 constraint_violation, iterations, residual_evaluations, jacobian_evaluations,
                 wall_time_s * 1e3, message.c_str());
   return line;
+}
+
+SolverSummary SolverSummaryFromJson(const nlohmann::json& j) {
+  const auto number = [](const nlohmann::json& v) {
+    return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  };
+  SolverSummary s;
+  s.solver = j.at("solver");
+  s.problem = j.at("problem");
+  const std::string status = j.at("status");
+  for (SolverStatus candidate :
+       {SolverStatus::kConverged, SolverStatus::kIterationLimit, SolverStatus::kInfeasible,
+        SolverStatus::kNumericalFailure, SolverStatus::kUnsupported, SolverStatus::kFailed}) {
+    if (ToString(candidate) == status) s.status = candidate;
+  }
+  s.message = j.at("message");
+  const std::vector<double> parameters = j.at("parameters");
+  s.parameters = Eigen::Map<const Eigen::VectorXd>(parameters.data(),
+                                                   static_cast<Eigen::Index>(parameters.size()));
+  s.initial_cost = number(j.at("initial_cost"));
+  s.final_cost = number(j.at("final_cost"));
+  s.constraint_violation = number(j.at("constraint_violation"));
+  s.iterations = j.at("iterations");
+  s.residual_evaluations = j.at("residual_evaluations");
+  s.jacobian_evaluations = j.at("jacobian_evaluations");
+  s.wall_time_s = j.at("wall_time_s");
+  return s;
 }
 
 SolverSummary StartSummary(const Solver& solver, const Problem& problem) {

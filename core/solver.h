@@ -44,6 +44,9 @@ struct SolverSummary {
 };
 
 nlohmann::json ToJson(const SolverSummary& summary);
+// The inverse of ToJson (null numbers read as NaN). Throws nlohmann::json exceptions on a
+// malformed record.
+SolverSummary SolverSummaryFromJson(const nlohmann::json& json);
 
 class Solver;
 

@@ -5,6 +5,7 @@ find_package(NLopt CONFIG REQUIRED HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/
 suspopt_library(suspopt_solvers solvers
   ceres_solver.cc
   ipopt_solver.cc
+  isolated_solver.cc
   linearized_least_squares.cc
   nlopt_solver.cc
   portfolio_solver.cc

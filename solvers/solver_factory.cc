@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "solvers/ceres_solver.h"
 #include "solvers/ipopt_solver.h"
+#include "solvers/isolated_solver.h"
 #include "solvers/linearized_least_squares.h"
 #include "solvers/nlopt_solver.h"
 #include "solvers/portfolio_solver.h"
@@ -37,7 +38,10 @@ std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings
   if (name == "ipopt") {
     IpoptOptions options;
     if (settings.max_iterations > 0) options.max_iterations = settings.max_iterations;
-    return std::make_unique<IpoptSolver>(options);
+    auto ipopt = std::make_unique<IpoptSolver>(options);
+    if (!settings.isolate_ipopt) return ipopt;
+    // MUMPS can abort the process: each Ipopt solve runs in a child of its own.
+    return std::make_unique<IsolatedSolver>(std::move(ipopt));
   }
   if (name.rfind("nlopt-", 0) == 0) {
     NloptOptions options;
