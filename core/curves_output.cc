@@ -51,6 +51,11 @@ std::array<double, kColumnCount> Row(const KinematicCurves& c, std::size_t i) {
           static_cast<double>(c.iterations[i])};
 }
 
+// Rounds what would print as −0 to 0 at `decimals` decimals.
+double Printable(double v, int decimals) {
+  return std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v;
+}
+
 double MaxAbs(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -116,10 +121,11 @@ void WriteCurvesTable(const Mechanism& mechanism, const KinematicCurves& curves,
     const double phase = std::remainder(t, every_mm);
     if (i != 0 && i + 1 != curves.size() && std::abs(phase) > 1e-9) continue;
     const WheelKinematics& w = curves.wheel[i];
-    std::snprintf(line, sizeof line, "%9.2f %10.4f %10.4f %9.3f %9.3f %10.4f %10.4f %11.2e %9d\n",
-                  t, curves.d_delta[i] * kDegPerRad, curves.d_gamma[i] * kDegPerRad, curves.dE[i],
-                  curves.dL[i], w.toe_in * kDegPerRad, w.camber * kDegPerRad,
-                  curves.max_residual_mm[i], curves.iterations[i]);
+    std::snprintf(
+        line, sizeof line, "%9.2f %10.4f %10.4f %9.3f %9.3f %10.4f %10.4f %11.2e %9d\n", t,
+        Printable(curves.d_delta[i] * kDegPerRad, 4), Printable(curves.d_gamma[i] * kDegPerRad, 4),
+        Printable(curves.dE[i], 3), Printable(curves.dL[i], 3), Printable(w.toe_in * kDegPerRad, 4),
+        Printable(w.camber * kDegPerRad, 4), curves.max_residual_mm[i], curves.iterations[i]);
     out << line;
   }
   std::snprintf(
