@@ -1,24 +1,13 @@
 #include "apps/criteria_plot.h"
 
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/gnuplot.h"
 
 namespace suspopt::cli {
-namespace {
-
-// Shell-quotes a path for the gnuplot script (single quotes, as gnuplot strings).
-std::string Quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
-
 void PlotCriteria(const std::vector<SynthesisResult>& results, const std::string& path_stem) {
   if (results.empty()) return;
   const SynthesisResult& first = results.front();
@@ -71,7 +60,7 @@ void PlotCriteria(const std::vector<SynthesisResult>& results, const std::string
   for (int p = 0; p < 4; ++p) {
     plots << "set title '" << panels[p][0] << "'\nset xlabel 'wheel travel dz [mm]'\nset ylabel '"
           << panels[p][1] << "'\n";
-    plots << "plot " << Quoted(data_path) << " using 1:" << 2 + p
+    plots << "plot " << GnuplotString(data_path) << " using 1:" << 2 + p
           << " with lines lw 2 lc rgb 'black' title 'initial', '' using 1:" << 6 + p
           << " with lines lw 2 dt 2 lc rgb '#777777' title 'imposed'";
     for (std::size_t s = 0; s < results.size(); ++s) {
@@ -87,22 +76,13 @@ void PlotCriteria(const std::vector<SynthesisResult>& results, const std::string
     for (const auto& [terminal, extension] :
          {std::pair{"svg size 1200,900 dynamic enhanced font 'sans,11'", ".svg"},
           std::pair{"pngcairo size 1200,900 enhanced font 'sans,10'", ".png"}}) {
-      script << "set terminal " << terminal << "\nset output " << Quoted(path_stem + extension)
-             << "\nset multiplot layout 2,2 title " << Quoted(title.str())
-             << "\nset grid\nset key top left box opaque\n"
+      script << "set terminal " << terminal << "\nset output "
+             << GnuplotString(path_stem + extension) << "\nset multiplot layout 2,2 title "
+             << GnuplotString(title.str()) << "\nset grid\nset key top left box opaque\n"
              << plots.str() << "unset multiplot\nunset output\n";
     }
   }
-  const std::string command = "gnuplot " + Quoted(script_path) + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw InputError("cannot run gnuplot (install gnuplot-nox)");
-  std::string output;
-  char buffer[512];
-  while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  if (status != 0) {
-    throw InputError("gnuplot failed on " + script_path + (output.empty() ? "" : ": " + output));
-  }
+  RunGnuplot(script_path);
 }
 
 }  // namespace suspopt::cli

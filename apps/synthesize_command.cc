@@ -72,7 +72,8 @@ int RunSynthesize(const SynthesizeOptions& options) {
   const bool several = options.solvers.size() > 1;
   int exit_code = kSuccess;
   for (const std::string& name : options.solvers) {
-    const std::unique_ptr<Solver> solver = MakeSolver(name, {options.max_iterations, !options.in_process});
+    const std::unique_ptr<Solver> solver =
+        MakeSolver(name, {options.max_iterations, !options.in_process});
     SynthesisResult result = Synthesize(mechanism, *solver, synthesis);
     if (const std::string path = PathFor(options.out, name, several); !path.empty()) {
       std::ofstream out(path);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/gnuplot.h"
 
 namespace suspopt::bench {
 namespace {
@@ -32,12 +33,6 @@ std::string Fixed(double v, const char* format) {
 
 double QualityNumber(const nlohmann::json& q, const char* key) {
   return q.contains(key) && q[key].is_number() ? q[key].get<double>() : std::nan("");
-}
-
-std::string Quote(const std::string& path) {
-  std::string out = "'";
-  for (char c : path) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
 }
 
 }  // namespace
@@ -178,7 +173,8 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
     for (const auto& [terminal, file] :
          {std::pair{"svg size 900,600 dynamic enhanced font 'sans,11'", "profile.svg"},
           std::pair{"pngcairo size 900,600 enhanced font 'sans,10'", "profile.png"}}) {
-      script << "set terminal " << terminal << "\nset output " << Quote(dir + "/" + file) << "\n"
+      script << "set terminal " << terminal << "\nset output " << GnuplotString(dir + "/" + file)
+             << "\n"
              << "set title 'Performance profile of time (Dolan-Moré): fraction of cases solved "
                 "within a factor {/Symbol t} of the fastest solver'\n"
              << "set xlabel 'factor {/Symbol t} of the best time (log scale)'\n"
@@ -186,21 +182,13 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
              << "set xrange [1:" << 2.0 * max_ratio << "]\nset grid\nset key bottom right box\n"
              << "plot ";
       for (std::size_t i = 0; i < curves.size(); ++i) {
-        script << (i ? ", " : "") << Quote(dir + "/profile.dat") << " index " << i
+        script << (i ? ", " : "") << GnuplotString(dir + "/profile.dat") << " index " << i
                << " using 1:2 with steps lw 2 title '" << curves[i].solver << "'";
       }
       script << "\nunset output\n";
     }
   }
-  const std::string command = "gnuplot " + Quote(dir + "/profile.gp") + " 2>&1";
-  if (FILE* pipe = popen(command.c_str(), "r")) {
-    std::string output;
-    char buffer[512];
-    while (fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-    if (pclose(pipe) != 0) throw InputError("gnuplot failed on the performance profile: " + output);
-  } else {
-    throw InputError("cannot run gnuplot (install gnuplot-nox)");
-  }
+  RunGnuplot(dir + "/profile.gp");
   int failed = 0, solved = 0, supported = 0;
   for (const RunRecord& r : runs) {
     failed += r.run_failed();

@@ -3,6 +3,7 @@ suspopt_library(suspopt_core core
   constraint_equations.cc
   curves_output.cc
   frame_convention.cc
+  gnuplot.cc
   imposed_trajectory.cc
   kinematic_functions.cc
   link.cc

@@ -56,12 +56,6 @@ double Printable(double v, int decimals) {
   return std::abs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v;
 }
 
-double MaxAbs(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
-}
-
 }  // namespace
 
 void WriteCurvesCsv(const KinematicCurves& curves, std::ostream& out) {
@@ -131,8 +125,8 @@ void WriteCurvesTable(const Mechanism& mechanism, const KinematicCurves& curves,
   std::snprintf(
       line, sizeof line,
       "max |variation|: toe %.4f deg, camber %.4f deg, track %.3f mm, wheelbase %.3f mm\n",
-      MaxAbs(curves.d_delta) * kDegPerRad, MaxAbs(curves.d_gamma) * kDegPerRad, MaxAbs(curves.dE),
-      MaxAbs(curves.dL));
+      MaxAbsVariation(curves.d_delta) * kDegPerRad, MaxAbsVariation(curves.d_gamma) * kDegPerRad,
+      MaxAbsVariation(curves.dE), MaxAbsVariation(curves.dL));
   out << line;
 }
 

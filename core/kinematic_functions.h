@@ -1,6 +1,8 @@
 // Kinematic functions of the wheel at one pose and over a sweep (paper, eq. 1–3).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/carrier_pose.h"
@@ -47,5 +49,12 @@ struct KinematicCurves {
 
 // Requires a sweep whose design position converged.
 KinematicCurves ComputeKinematicCurves(const Mechanism& mechanism, const SweepData& sweep);
+
+// The largest |value| of a curve (0 for an empty one): a criterion's variation over the travel.
+inline double MaxAbsVariation(const std::vector<double>& curve) {
+  double largest = 0.0;
+  for (double v : curve) largest = std::max(largest, std::abs(v));
+  return largest;
+}
 
 }  // namespace suspopt

@@ -23,12 +23,6 @@ ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& op
   return {synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber, synthesis->q_toe};
 }
 
-double MaxAbs(const std::vector<double>& v, double scale = 1.0) {
-  double m = 0.0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m * scale;
-}
-
 // Compares the achieved curve with the imposed one where both exist (the achieved analysis may
 // have stopped early); `offset` is the index of the achieved curve's first travel in the imposed.
 CriterionOutcome Compare(const char* name, const char* unit, const std::vector<double>& initial,
@@ -37,9 +31,9 @@ CriterionOutcome Compare(const char* name, const char* unit, const std::vector<d
   CriterionOutcome c;
   c.name = name;
   c.unit = unit;
-  c.initial_max = MaxAbs(initial, scale);
-  c.imposed_max = MaxAbs(imposed, scale);
-  c.achieved_max = MaxAbs(achieved, scale);
+  c.initial_max = MaxAbsVariation(initial) * scale;
+  c.imposed_max = MaxAbsVariation(imposed) * scale;
+  c.achieved_max = MaxAbsVariation(achieved) * scale;
   double sum = 0.0;
   for (std::size_t i = 0; i < achieved.size(); ++i) {
     const double deviation = (achieved[i] - imposed[offset + i]) * scale;

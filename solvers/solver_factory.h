@@ -19,8 +19,8 @@ struct SolverSettings {
 
 // "lls", "ceres", "ipopt" or "nlopt-ALGORITHM" (slsqp, cobyla, bobyqa, isres, crs2); throws
 // InputError naming the known solvers otherwise. For NLopt max_iterations limits evaluations.
-// "A+B+..." makes a PortfolioSolver of those solvers. "ipopt" comes wrapped in an IsolatedSolver, so
-// that an abort inside MUMPS is a failed solve rather than a dead process.
+// "A+B+..." makes a PortfolioSolver of those solvers. "ipopt" comes wrapped in an IsolatedSolver,
+// so that an abort inside MUMPS is a failed solve rather than a dead process.
 std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings& settings = {});
 std::vector<std::string> SolverNames();
 

@@ -1,0 +1,115 @@
+#include "solvers/child_process.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+namespace suspopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+[[noreturn]] void ChildMain(const std::function<std::string()>& work, int fd) {
+  std::string text;
+  try {
+    text = work();
+  } catch (...) {
+    _exit(2);
+  }
+  for (std::size_t written = 0; written < text.size();) {
+    const ssize_t n = write(fd, text.data() + written, text.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) _exit(3);
+    written += static_cast<std::size_t>(n);
+  }
+  close(fd);
+  _exit(0);
+}
+
+}  // namespace
+
+std::string ChildOutcome::Describe(double time_limit_s) const {
+  switch (kind) {
+    case Kind::kFinished:
+      return "finished";
+    case Kind::kSignaled:
+      return "killed by signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
+    case Kind::kFailed:
+      return "exited with status " + std::to_string(exit_code) + " without a result";
+    case Kind::kTimedOut:
+      return "killed after the time limit of " + std::to_string(time_limit_s) + " s";
+    case Kind::kNotStarted:
+      return error;
+  }
+  return error;
+}
+
+ChildOutcome RunInChild(const std::function<std::string()>& work, double time_limit_s) {
+  ChildOutcome outcome;
+  int fds[2];
+  if (pipe(fds) != 0) {
+    outcome.error = std::string("pipe() failed: ") + std::strerror(errno);
+    return outcome;
+  }
+  const pid_t child = fork();
+  if (child < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    outcome.error = std::string("fork() failed: ") + std::strerror(errno);
+    return outcome;
+  }
+  if (child == 0) {
+    close(fds[0]);
+    ChildMain(work, fds[1]);
+  }
+  close(fds[1]);
+  const bool limited = std::isfinite(time_limit_s);
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(limited ? time_limit_s : 0.0));
+  bool timed_out = false;
+  char buffer[65536];
+  while (true) {
+    int wait_ms = -1;
+    if (limited) {
+      const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
+      if (left <= 0.0) {
+        timed_out = true;
+        break;
+      }
+      wait_ms = static_cast<int>(std::ceil(left * 1000.0));
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = poll(&p, 1, wait_ms);
+    if (ready <= 0) continue;  // EINTR or the timeout: re-checks the deadline
+    const ssize_t n = read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;  // EOF: the child finished or died
+    outcome.output.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(fds[0]);
+  if (timed_out) kill(child, SIGKILL);
+  int status = 0;
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (timed_out) {
+    outcome.kind = ChildOutcome::Kind::kTimedOut;
+  } else if (WIFSIGNALED(status)) {
+    outcome.kind = ChildOutcome::Kind::kSignaled;
+    outcome.signal = WTERMSIG(status);
+  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || outcome.output.empty()) {
+    outcome.kind = ChildOutcome::Kind::kFailed;
+    outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  } else {
+    outcome.kind = ChildOutcome::Kind::kFinished;
+  }
+  return outcome;
+}
+
+}  // namespace suspopt
