@@ -1,17 +1,19 @@
 #include "apps/analyze_command.h"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "apps/exit_codes.h"
+#include "apps/option_checks.h"
 #include "apps/travel_option.h"
 #include "core/curves_output.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
 #include "core/newton_sweep.h"
+#include "core/output_file.h"
 
 namespace suspopt::cli {
 namespace {
@@ -19,6 +21,7 @@ namespace {
 struct AnalyzeOptions {
   std::string mechanism;
   std::string travel;
+  bool travel_given = false;
   std::string out;
   double every_mm = 10.0;
   std::string predictor = "cubic";
@@ -32,8 +35,9 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 }
 
 int RunAnalyze(const AnalyzeOptions& options) {
+  if (!options.out.empty()) CheckOutputPaths({options.mechanism}, {options.out});
   const Mechanism mechanism = [&] {
-    if (options.travel.empty()) return LoadMechanism(options.mechanism);
+    if (!options.travel_given) return LoadMechanism(options.mechanism);
     MechanismDescription description = LoadMechanism(options.mechanism).description();
     description.travel = ParseTravelOption(options.travel);
     return Mechanism(std::move(description));
@@ -54,14 +58,13 @@ int RunAnalyze(const AnalyzeOptions& options) {
   }
   const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
   if (!options.out.empty()) {
-    std::ofstream out(options.out);
-    if (!out) throw InputError("cannot write " + options.out);
+    std::ostringstream out;
     if (EndsWith(options.out, ".json")) {
       out << CurvesToJson(mechanism, sweep, curves).dump(1) << "\n";
     } else {
       WriteCurvesCsv(curves, out);
     }
-    if (!out) throw InputError("error writing " + options.out);
+    WriteOutputFile(options.out, out.str());
   }
   if (!options.quiet) WriteCurvesTable(mechanism, curves, options.every_mm, std::cout);
   if (!sweep.complete()) {
@@ -80,12 +83,14 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
       "Kinematic analysis: sweep the wheel travel with the paper's Newton method and report toe, "
       "camber, track (dE) and wheelbase (dL) variations");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML)")->required();
-  cmd->add_option("--travel", options->travel,
-                  "Override the travel as FROM:TO:STEP in mm (write --travel=-80:80:1)");
+  CLI::Option* travel =
+      cmd->add_option("--travel", options->travel,
+                      "Override the travel as FROM:TO:STEP in mm (write --travel=-80:80:1)")
+          ->check(TravelValue());
   cmd->add_option("--out", options->out,
                   "Write the curves to FILE.csv, or FILE.json (by extension)");
   cmd->add_option("--every", options->every_mm, "Table row spacing on stdout, mm")
-      ->check(CLI::PositiveNumber)
+      ->check(FiniteNumber(0.0, 1e4))
       ->capture_default_str();
   cmd->add_option("--predictor", options->predictor,
                   "First guess at each position: previous (the paper), or extrapolated from "
@@ -94,10 +99,13 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
       ->capture_default_str();
   cmd->add_option("--tolerance", options->tolerance_mm,
                   "Newton tolerance on update and residual, mm")
-      ->check(CLI::PositiveNumber)
+      ->check(FiniteNumber(0.0, 1.0))
       ->capture_default_str();
   cmd->add_flag("--quiet", options->quiet, "Do not print the table");
-  cmd->callback([options, run] { *run = [options] { return RunAnalyze(*options); }; });
+  cmd->callback([options, run, travel] {
+    options->travel_given = travel->count() > 0;
+    *run = [options] { return RunAnalyze(*options); };
+  });
 }
 
 }  // namespace suspopt::cli

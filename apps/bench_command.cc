@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "apps/exit_codes.h"
+#include "apps/option_checks.h"
 #include "benchmarks/bench_report.h"
 #include "benchmarks/harness.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "solvers/solver_factory.h"
 
 namespace suspopt::cli {
@@ -32,6 +34,19 @@ struct BenchOptions {
 };
 
 int RunBench(const BenchOptions& options) {
+  CheckOutputPaths({options.data, options.examples}, {options.out});
+  std::vector<std::unique_ptr<Solver>> owned;
+  std::vector<const Solver*> solvers;
+  for (const std::string& name : options.solvers) {
+    try {
+      owned.push_back(MakeSolver(name));
+    } catch (const InputError& e) {
+      throw UsageError(std::string("--solvers: ") + e.what());
+    }
+    solvers.push_back(owned.back().get());
+  }
+  // Before the runs, not after them: a study must not end in an unwritable directory.
+  CheckWritableDirectory(options.out);
   if (!std::filesystem::is_directory(options.data + "/nist")) {
     throw InputError("no NIST data in " + options.data +
                      " (give --data DIR holding nist/ and hs/)");
@@ -44,12 +59,6 @@ int RunBench(const BenchOptions& options) {
       return c.problem.find(options.filter) == std::string::npos;
     });
     if (cases.empty()) throw InputError("--filter '" + options.filter + "' matches no problem");
-  }
-  std::vector<std::unique_ptr<Solver>> owned;
-  std::vector<const Solver*> solvers;
-  for (const std::string& name : options.solvers) {
-    owned.push_back(MakeSolver(name));
-    solvers.push_back(owned.back().get());
   }
   bench::HarnessOptions harness;
   harness.repeat = options.repeat;
@@ -90,12 +99,12 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--repeat", options->repeat, "Runs per (problem, solver) for the timing")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Report directory")->capture_default_str();
   cmd->add_option("--time-limit", options->time_limit_s,
                   "Seconds per (problem, solver), all repeats; a run past it is killed")
-      ->check(CLI::PositiveNumber)
+      ->check(FiniteNumber(0.0, 86400.0))
       ->capture_default_str();
   cmd->add_option("--data", options->data, "Directory with nist/ and hs/ reference data")
       ->capture_default_str();

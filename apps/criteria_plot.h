@@ -8,10 +8,15 @@
 
 namespace suspopt::cli {
 
+// The files PlotCriteria writes for `path_stem`: STEM.svg, STEM.png and STEM.gp.
+std::vector<std::string> CriteriaPlotPaths(const std::string& path_stem);
+
 // Draws track, wheelbase, toe and camber variation against travel for one or more synthesis
 // results of the same mechanism (one achieved curve per solver) with gnuplot, writing
-// `path_stem`.svg and `path_stem`.png (plus the data and script beside them). Throws InputError
-// when gnuplot is missing or fails.
+// `path_stem`.svg and `path_stem`.png, and `path_stem`.gp: the script with its data inline, which
+// draws the SVG again (`gnuplot STEM.gp > STEM.svg`). Names reach the script only as gnuplot
+// string literals. Throws InputError when gnuplot is missing or fails, OutputError when a file
+// cannot be written; each file is written atomically (core/output_file.h).
 void PlotCriteria(const std::vector<SynthesisResult>& results, const std::string& path_stem);
 
 }  // namespace suspopt::cli

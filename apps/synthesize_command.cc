@@ -1,6 +1,5 @@
 #include "apps/synthesize_command.h"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,8 +9,11 @@
 
 #include "apps/criteria_plot.h"
 #include "apps/exit_codes.h"
+#include "apps/option_checks.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
+#include "core/names.h"
+#include "core/output_file.h"
 #include "problems/mechanism_synthesis.h"
 #include "solvers/solver_factory.h"
 
@@ -54,38 +56,50 @@ std::string StemOf(const std::string& path) {
 }
 
 int RunSynthesize(const SynthesizeOptions& options) {
-  const Mechanism mechanism = LoadMechanism(options.mechanism);
+  const bool several = options.solvers.size() > 1;
+  {
+    std::vector<std::string> outputs;
+    for (const std::string& name : options.solvers) {
+      for (const std::string& path : {options.out, options.report}) {
+        if (!path.empty()) outputs.push_back(PathFor(path, name, several));
+      }
+    }
+    if (!options.plot.empty()) {
+      for (const std::string& path : CriteriaPlotPaths(StemOf(options.plot))) {
+        outputs.push_back(path);
+      }
+    }
+    CheckOutputPaths({options.mechanism}, outputs);
+  }
   SynthesisOptions synthesis;
   synthesis.guarded = !options.unguarded;
   synthesis.max_move_mm = options.max_move_mm;
   if (!options.scale.empty()) {
     if (options.scale.size() != 4) {
-      throw InputError("--scale needs four numbers: track,wheelbase,camber,toe");
+      throw UsageError("--scale needs four numbers: track,wheelbase,camber,toe");
     }
     synthesis.scale =
         ScaleCoefficients{options.scale[0], options.scale[1], options.scale[2], options.scale[3]};
-    for (double q : options.scale) {
-      if (!(q >= 0.0 && q <= 1.0)) throw InputError("--scale coefficients must lie in [0, 1]");
-    }
   }
+  const Mechanism mechanism = LoadMechanism(options.mechanism);
   std::vector<SynthesisResult> results;
-  const bool several = options.solvers.size() > 1;
   int exit_code = kSuccess;
   for (const std::string& name : options.solvers) {
     const std::unique_ptr<Solver> solver =
         MakeSolver(name, {options.max_iterations, !options.in_process});
     SynthesisResult result = Synthesize(mechanism, *solver, synthesis);
     if (const std::string path = PathFor(options.out, name, several); !path.empty()) {
-      std::ofstream out(path);
-      if (!out) throw InputError("cannot write " + path);
-      out << "# " << mechanism.name() << " synthesized by suspopt with " << name << " ("
-          << result.status << ")\n";
-      WriteMechanismFile(result.synthesized, out);
+      std::ostringstream out;
+      WriteMechanismFile(
+          result.synthesized, out,
+          mechanism.name() + " synthesized by suspopt with " + name + " (" + result.status + ")");
+      WriteOutputFile(path, out.str());
     }
     if (const std::string path = PathFor(options.report, name, several); !path.empty()) {
-      std::ofstream out(path);
-      if (!out) throw InputError("cannot write " + path);
-      out << ToJson(result).dump(1) << "\n";
+      // Solver messages are not ours: what is not UTF-8 is replaced rather than failing late.
+      WriteOutputFile(
+          path,
+          ToJson(result).dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     }
     if (!options.quiet) {
       WriteSynthesisTable(result, std::cout);
@@ -126,17 +140,18 @@ void AddSynthesizeCommand(CLI::App& app, std::function<int()>* run) {
                   "Draw the criteria over the travel to FILE.svg and FILE.png (gnuplot)");
   cmd->add_option("--scale", options->scale,
                   "Override the scale coefficients: track,wheelbase,camber,toe")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(FiniteNumber(0.0, 1.0, true));
   cmd->add_flag(
       "--unguarded", options->unguarded,
       "Let every joint move in all directions, even undetermined ones (RS revolute axis)");
   cmd->add_option("--max-move", options->max_move_mm,
                   "Guarded: the largest correction of a joint along a free direction, mm")
-      ->check(CLI::PositiveNumber)
+      ->check(FiniteNumber(0.0, 1e5))
       ->capture_default_str();
   cmd->add_option("--max-iterations", options->max_iterations,
                   "Iteration limit of the iterative solvers (default: their own)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 10000000));
   cmd->add_flag("--in-process", options->in_process,
                 "Run Ipopt in this process (faster) instead of a child process per fit (a crash "
                 "inside MUMPS is then fatal instead of a reported failure)");

@@ -1,8 +1,11 @@
 #include "apps/travel_option.h"
 
 #include <charconv>
+#include <cmath>
 
 #include "core/error.h"
+#include "core/names.h"
+#include "core/travel_grid.h"
 
 namespace suspopt::cli {
 
@@ -13,12 +16,19 @@ TravelRange ParseTravelOption(const std::string& text) {
   for (int k = 0; k < 3; ++k) {
     const auto [next, error] = std::from_chars(p, end, values[k]);
     const bool separator_ok = k < 2 ? (next != end && *next == ':') : next == end;
-    if (error != std::errc() || !separator_ok) {
-      throw InputError("--travel '" + text + "': expected FROM:TO:STEP in mm, e.g. -80:80:1");
+    if (error != std::errc() || !separator_ok || !std::isfinite(values[k])) {
+      throw UsageError(Quoted(text) +
+                       ": expected FROM:TO:STEP in mm with finite numbers, e.g. -80:80:1");
     }
     p = next + 1;
   }
-  return {values[0], values[1], values[2]};
+  const TravelRange range{values[0], values[1], values[2]};
+  try {
+    TravelGrid::FromRange(range);
+  } catch (const InputError& e) {
+    throw UsageError(Quoted(text) + ": " + e.what());
+  }
+  return range;
 }
 
 }  // namespace suspopt::cli

@@ -10,20 +10,16 @@
 #include <set>
 #include <sstream>
 
+#include "core/csv.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
+#include "core/names.h"
+#include "core/output_file.h"
 
 namespace suspopt::bench {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string Csv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
-  return out + "\"";
-}
 
 std::string Fixed(double v, const char* format) {
   char buffer[64];
@@ -118,35 +114,35 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
 }
 
 void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  const auto open = [&](const std::string& name) {
-    std::ofstream out(dir + "/" + name);
-    if (!out) throw InputError("cannot write " + dir + "/" + name);
-    return out;
-  };
+  CheckWritableDirectory(dir);
+  const auto path = [&](const char* name) { return dir + "/" + name; };
   {
     nlohmann::json list = nlohmann::json::array();
     for (const RunRecord& r : runs) list.push_back(ToJson(r));
-    open("results.json") << nlohmann::json{{"runs", list}, {"wall_time_s", wall_time_s}}.dump(1)
-                         << "\n";
+    // Messages come from solvers and the system: replace what is not UTF-8 instead of failing.
+    WriteOutputFile(path("results.json"),
+                    nlohmann::json{{"runs", list}, {"wall_time_s", wall_time_s}}.dump(
+                        1, ' ', false, nlohmann::json::error_handler_t::replace) +
+                        "\n");
   }
   {
-    std::ofstream csv = open("results.csv");
-    csv << "suite,problem,start,solver,status,solved,cost,lre,f_error,constraint_violation,"
-           "max_deviation,iterations,evaluations,time_median_s,time_min_s,time_max_s,message\n";
+    std::string csv =
+        "suite,problem,start,solver,status,solved,cost,lre,f_error,constraint_violation,"
+        "max_deviation,iterations,evaluations,time_median_s,time_min_s,time_max_s,message\n";
     for (const RunRecord& r : runs) {
       const auto q = [&](const char* key) {
         const double v = QualityNumber(r.quality, key);
         return std::isfinite(v) ? Fixed(v, "%.10g") : std::string();
       };
-      csv << r.suite << "," << Csv(r.problem) << "," << r.start << "," << r.solver << ","
-          << r.status << "," << (r.solved ? "true" : "false") << ","
-          << (std::isfinite(r.cost) ? Fixed(r.cost, "%.10g") : "") << "," << q("lre") << ","
-          << q("f_error") << "," << q("constraint_violation") << "," << q("max_deviation") << ","
-          << r.iterations << "," << r.evaluations << "," << Fixed(r.time_median_s, "%.6g") << ","
-          << Fixed(r.time_min_s, "%.6g") << "," << Fixed(r.time_max_s, "%.6g") << ","
-          << Csv(r.message) << "\n";
+      csv += CsvField(r.suite) + "," + CsvField(r.problem) + "," + CsvField(r.start) + "," +
+             CsvField(r.solver) + "," + CsvField(r.status) + "," + (r.solved ? "true" : "false") +
+             "," + (std::isfinite(r.cost) ? Fixed(r.cost, "%.10g") : "") + "," + q("lre") + "," +
+             q("f_error") + "," + q("constraint_violation") + "," + q("max_deviation") + "," +
+             std::to_string(r.iterations) + "," + std::to_string(r.evaluations) + "," +
+             Fixed(r.time_median_s, "%.6g") + "," + Fixed(r.time_min_s, "%.6g") + "," +
+             Fixed(r.time_max_s, "%.6g") + "," + CsvField(r.message) + "\n";
     }
+    WriteOutputFile(path("results.csv"), csv);
   }
   const std::vector<ProfileCurve> curves = PerformanceProfile(runs);
   double max_ratio = 2.0;
@@ -155,47 +151,51 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
       if (std::isfinite(r)) max_ratio = std::max(max_ratio, r);
     }
   }
-  {
-    std::ofstream data = open("profile.dat");
-    for (const ProfileCurve& c : curves) {
-      data << "# " << c.solver << "\n1 0\n";
-      const double n = static_cast<double>(c.ratios.size());
-      for (std::size_t i = 0; i < c.ratios.size() && std::isfinite(c.ratios[i]); ++i) {
-        data << c.ratios[i] << " " << static_cast<double>(i + 1) / n << "\n";
-      }
-      double solved = 0.0;
-      for (double r : c.ratios) solved += std::isfinite(r);
-      data << 2.0 * max_ratio << " " << (n > 0 ? solved / n : 0.0) << "\n\n\n";
+  // One block per solver (gnuplot's "index"): the profile's steps, ratio and fraction solved.
+  std::string data;
+  for (const ProfileCurve& c : curves) {
+    data += "# " + OneLine(c.solver) + "\n1 0\n";
+    const double n = static_cast<double>(c.ratios.size());
+    for (std::size_t i = 0; i < c.ratios.size() && std::isfinite(c.ratios[i]); ++i) {
+      data +=
+          Fixed(c.ratios[i], "%.10g") + " " + Fixed(static_cast<double>(i + 1) / n, "%.10g") + "\n";
     }
+    double solved = 0.0;
+    for (double r : c.ratios) solved += std::isfinite(r);
+    data +=
+        Fixed(2.0 * max_ratio, "%.10g") + " " + Fixed(n > 0 ? solved / n : 0.0, "%.10g") + "\n\n\n";
   }
-  {
-    std::ofstream script = open("profile.gp");
-    for (const auto& [terminal, file] :
-         {std::pair{"svg size 900,600 dynamic enhanced font 'sans,11'", "profile.svg"},
-          std::pair{"pngcairo size 900,600 enhanced font 'sans,10'", "profile.png"}}) {
-      script << "set terminal " << terminal << "\nset output " << GnuplotString(dir + "/" + file)
-             << "\n"
-             << "set title 'Performance profile of time (Dolan-Moré): fraction of cases solved "
-                "within a factor {/Symbol t} of the fastest solver'\n"
-             << "set xlabel 'factor {/Symbol t} of the best time (log scale)'\n"
-             << "set ylabel 'fraction of cases solved'\nset logscale x 2\nset yrange [0:1.05]\n"
-             << "set xrange [1:" << 2.0 * max_ratio << "]\nset grid\nset key bottom right box\n"
-             << "plot ";
-      for (std::size_t i = 0; i < curves.size(); ++i) {
-        script << (i ? ", " : "") << GnuplotString(dir + "/profile.dat") << " index " << i
-               << " using 1:2 with steps lw 2 title '" << curves[i].solver << "'";
-      }
-      script << "\nunset output\n";
-    }
+  WriteOutputFile(path("profile.dat"), data);
+  std::ostringstream plot;
+  plot << "$profile << EOD\n"
+       << data << "EOD\n"
+       << "set title 'Performance profile of time (Dolan-Moré): fraction of cases solved "
+          "within a factor {/Symbol t} of the fastest solver'\n"
+       << "set xlabel 'factor {/Symbol t} of the best time (log scale)'\n"
+       << "set ylabel 'fraction of cases solved'\nset logscale x 2\nset yrange [0:1.05]\n"
+       << "set xrange [1:" << 2.0 * max_ratio << "]\nset grid\nset key bottom right box\n"
+       << "plot ";
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    plot << (i ? ", " : "") << "$profile index " << i << " using 1:2 with steps lw 2 title "
+         << GnuplotLabel(curves[i].solver);
   }
-  RunGnuplot(dir + "/profile.gp");
+  plot << "\n";
+  const std::string svg_script =
+      "set terminal svg size 900,600 dynamic enhanced font 'sans,11'\n" + plot.str();
+  const std::string svg = RenderGnuplot(svg_script);
+  const std::string png =
+      RenderGnuplot("set terminal pngcairo size 900,600 enhanced font 'sans,10'\n" + plot.str());
+  WriteOutputFile(path("profile.gp"),
+                  "# Redraw the profile: gnuplot profile.gp > profile.svg\n" + svg_script);
+  WriteOutputFile(path("profile.svg"), svg);
+  WriteOutputFile(path("profile.png"), png);
   int failed = 0, solved = 0, supported = 0;
   for (const RunRecord& r : runs) {
     failed += r.run_failed();
     solved += r.solved;
     supported += r.status != "unsupported";
   }
-  std::ofstream md = open("summary.md");
+  std::ostringstream md;
   md << "# suspopt benchmark study\n\n"
      << runs.size() << " (case, solver) pairs, " << supported << " run, " << solved << " solved, "
      << failed << " failed runs (crash, time-out or error); "
@@ -206,6 +206,7 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
         "and (round trips) the achieved curves match the imposed ones within 1e-6 mm / 1e-6°. "
         "Total time: the sum of the runs' median times.\n\n"
      << "![performance profile](profile.svg)\n";
+  WriteOutputFile(path("summary.md"), md.str());
 }
 
 }  // namespace suspopt::bench

@@ -1,18 +1,23 @@
 suspopt_library(suspopt_core core
   carrier_frame.cc
   constraint_equations.cc
+  csv.cc
   curves_output.cc
   frame_convention.cc
   gnuplot.cc
   imposed_trajectory.cc
+  input_file.cc
   kinematic_functions.cc
   link.cc
   mechanism.cc
   mechanism_file.cc
+  names.cc
   newton_sweep.cc
+  output_file.cc
   problem.cc
   solver.cc
-  travel_grid.cc)
+  travel_grid.cc
+  utf8.cc)
 target_include_directories(suspopt_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/suspopt>)

@@ -19,4 +19,18 @@ class InputError : public std::runtime_error {
   std::string key_;
 };
 
+// An output that could not be written: the message names the path and the system's error
+// ("out/report.json: cannot write: No space left on device"). The command exits 1.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A bad command line: an option value out of range, not finite or malformed, or outputs that
+// collide with an input or with each other. The command exits 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace suspopt

@@ -6,6 +6,8 @@
 
 #include "core/carrier_frame.h"
 #include "core/error.h"
+#include "core/input_limits.h"
+#include "core/names.h"
 #include "core/travel_grid.h"
 
 namespace suspopt {
@@ -22,6 +24,19 @@ std::string Format(const Vec3& v) {
 
 void RequireFinite(const Vec3& v, const std::string& what, const std::string& key) {
   if (!v.allFinite()) throw InputError(what + " has a non-finite coordinate " + Format(v), key);
+  if (v.cwiseAbs().maxCoeff() > limits::kMaxCoordinateMm) {
+    std::ostringstream limit;
+    limit << limits::kMaxCoordinateMm;
+    throw InputError(what + " at " + Format(v) + " is beyond the plausible limit of ±" +
+                         limit.str() + " mm per coordinate",
+                     key);
+  }
+}
+
+void RequirePartName(const std::string& name, const std::string& key) {
+  if (const std::string problem = PartNameProblem(name); !problem.empty()) {
+    throw InputError(problem, key);
+  }
 }
 
 }  // namespace
@@ -50,22 +65,31 @@ int Mechanism::FindChassisJoint(std::string_view id) const {
 }
 
 void Mechanism::ValidateNames() {
-  if (description_.name.empty()) throw InputError("mechanism name is empty", "name");
+  if (const std::string problem = MechanismNameProblem(description_.name); !problem.empty()) {
+    throw InputError(problem, "name");
+  }
   std::set<std::string> seen;
   for (const CarrierPoint& point : description_.carrier) {
     const std::string key = "carrier." + point.name;
-    if (point.name.empty()) throw InputError("a carrier point has an empty name", "carrier");
+    RequirePartName(point.name, "carrier");
     if (!seen.insert(point.name).second) {
       throw InputError("carrier point '" + point.name + "' is defined twice", key);
     }
     RequireFinite(point.position, "carrier point '" + point.name + "'", key);
   }
   if (description_.links.empty()) throw InputError("the mechanism has no links", "links");
+  // Every link adds at least one constraint: more than five cannot make mobility 1 (and would
+  // make the checks below quadratic in the number of links).
+  if (description_.links.size() > static_cast<std::size_t>(kConstraintCount)) {
+    throw InputError("the mechanism has " + std::to_string(description_.links.size()) +
+                         " links; a suspension with one degree of freedom has at most 5",
+                     "links");
+  }
   std::set<std::string> link_names;
   int constraint_total = 0;
   for (const Link& link : description_.links) {
     const std::string key = "links." + link.name;
-    if (link.name.empty()) throw InputError("a link has an empty name", "links");
+    RequirePartName(link.name, "links");
     if (!link_names.insert(link.name).second) {
       throw InputError("link '" + link.name + "' is defined twice", key);
     }
@@ -86,6 +110,7 @@ void Mechanism::ValidateNames() {
     }
     std::set<std::string> joint_names;
     for (const ChassisJoint& joint : link.chassis) {
+      RequirePartName(joint.name, key + ".chassis");
       if (!joint_names.insert(joint.name).second) {
         throw InputError(
             "link '" + link.name + "' has two chassis joints named '" + joint.name + "'",
@@ -95,6 +120,7 @@ void Mechanism::ValidateNames() {
                     key + ".chassis." + joint.name);
     }
     for (const std::string& point : link.carrier) {
+      RequirePartName(point, key + ".carrier");
       if (FindCarrierPoint(point) < 0) {
         throw InputError("link '" + link.name + "' uses carrier point '" + point +
                              "', which is not in the carrier block",
@@ -143,8 +169,12 @@ void Mechanism::ValidateNames() {
 void Mechanism::ComputeWheelAxis() {
   const WheelDescription& wheel = description_.wheel;
   RequireFinite(wheel.center, "wheel centre", "wheel.center");
-  if (!std::isfinite(wheel.radius) || wheel.radius <= 0.0) {
-    throw InputError("wheel radius must be a positive number of mm", "wheel.radius");
+  if (!std::isfinite(wheel.radius) || wheel.radius <= 0.0 ||
+      wheel.radius > limits::kMaxWheelRadiusMm) {
+    std::ostringstream limit;
+    limit << limits::kMaxWheelRadiusMm;
+    throw InputError("wheel radius must be a positive number of mm up to " + limit.str(),
+                     "wheel.radius");
   }
   const FrameConvention& frame = description_.frame;
   const double lateral = wheel.center.dot(frame.Left());
@@ -258,9 +288,11 @@ void Mechanism::ResolveEnvelopes() {
     }
   }
   auto box_around = [](const Vec3& center, const Vec3& half_width, const std::string& key) {
-    if (!half_width.allFinite() || (half_width.array() < 0.0).any()) {
-      throw InputError(
-          "envelope half_width must be finite and non-negative, got " + Format(half_width), key);
+    if (!half_width.allFinite() || (half_width.array() < 0.0).any() ||
+        half_width.maxCoeff() > limits::kMaxHalfWidthMm) {
+      throw InputError("envelope half_width must be finite, non-negative and at most 1e5 mm, got " +
+                           Format(half_width),
+                       key);
     }
     return Box{center - half_width, center + half_width};
   };
@@ -270,12 +302,17 @@ void Mechanism::ResolveEnvelopes() {
           box_around(joint.position, *synthesis.default_half_width, "synthesis.envelope.default");
     }
   }
+  std::set<int> given;
   for (const auto& [id, envelope] : synthesis.joint_envelopes) {
     const std::string key = "synthesis.envelope." + id;
     const int index = FindChassisJoint(id);
+    if (index >= 0 && !given.insert(index).second) {
+      throw InputError("two envelopes for '" + id + "'", key);
+    }
     if (index < 0) {
       throw InputError(
-          "envelope for '" + id + "', which is not a chassis joint (expected link.joint)", key);
+          "envelope for " + Quoted(id) + ", which is not a chassis joint (expected link.joint)",
+          key);
     }
     ChassisJointInfo& joint = chassis_joints_[static_cast<std::size_t>(index)];
     if (envelope.half_width.has_value() == envelope.box.has_value()) {
@@ -288,6 +325,8 @@ void Mechanism::ResolveEnvelopes() {
       if (box.min.array().isNaN().any() || box.max.array().isNaN().any()) {
         throw InputError("envelope of '" + id + "' has a NaN bound", key);
       }
+      RequireFinite(box.min, "envelope min of '" + id + "'", key);
+      RequireFinite(box.max, "envelope max of '" + id + "'", key);
       if ((box.min.array() > box.max.array()).any()) {
         throw InputError(
             "envelope of '" + id + "' has min " + Format(box.min) + " > max " + Format(box.max),

@@ -7,9 +7,14 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_set>
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/input_limits.h"
+#include "core/names.h"
+#include "core/utf8.h"
 
 namespace suspopt {
 namespace {
@@ -34,7 +39,8 @@ class Reader {
       where += std::to_string(line);
     }
     where += ": ";
-    if (!key.empty()) where += key + ": ";
+    // Keys can hold text from the file that was refused: keep the message on one line.
+    if (!key.empty()) where += OneLine(key) + ": ";
     return where;
   }
 
@@ -52,27 +58,39 @@ class Reader {
     if (node.IsDefined()) lines_.emplace(key, node.Mark().line + 1);
   }
 
+  // What the keys of a mapping are: fixed words (`allowed`), names of parts (validated by
+  // PartNameProblem), or anything (joint ids, checked later against the mechanism).
+  enum class Keys { kWords, kPartNames, kAny };
+
   // The entries of a mapping, in file order, each recorded under `key.entry`. Fails on anything
-  // but a mapping, on duplicate keys and on keys outside `allowed` (when not empty).
-  std::vector<std::pair<std::string, YAML::Node>> Entries(
-      const YAML::Node& node, const std::string& key,
-      const std::vector<std::string>& allowed = {}) {
+  // but a mapping, on duplicate keys (in linear time: a hash set), on keys outside `allowed`
+  // (kWords) and on invalid names (kPartNames).
+  std::vector<std::pair<std::string, YAML::Node>> Entries(const YAML::Node& node,
+                                                          const std::string& key,
+                                                          const std::vector<std::string>& allowed,
+                                                          Keys keys = Keys::kWords) {
     if (!node.IsMap()) Fail(node, key, "expected a mapping (key: value pairs)");
     std::vector<std::pair<std::string, YAML::Node>> entries;
+    std::unordered_set<std::string> seen;
     for (const auto& entry : node) {
       if (!entry.first.IsScalar()) Fail(entry.first, key, "expected a plain key");
       const std::string name = entry.first.Scalar();
-      const std::string child = key.empty() ? name : key + "." + name;
-      for (const auto& [seen, _] : entries) {
-        if (seen == name) Fail(entry.first, child, "key appears twice");
+      if (keys == Keys::kPartNames) {
+        if (const std::string problem = PartNameProblem(name); !problem.empty()) {
+          Fail(entry.first, key, problem);
+        }
       }
-      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      const std::string child = key.empty() ? name : key + "." + name;
+      if (!seen.insert(name).second) Fail(entry.first, child, "key appears twice");
+      if (keys == Keys::kWords &&
+          std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
         std::string expected;
         for (const std::string& a : allowed) {
           if (!expected.empty()) expected += ", ";
           expected += a;
         }
-        Fail(entry.first, child, "unknown key '" + name + "' (expected one of: " + expected + ")");
+        Fail(entry.first, key,
+             "unknown key " + Quoted(name) + " (expected one of: " + expected + ")");
       }
       Record(child, entry.first);
       entries.emplace_back(name, entry.second);
@@ -95,15 +113,36 @@ class Reader {
     Fail(map, key.empty() ? name : key + "." + name, "missing required key '" + name + "'");
   }
 
+  // A plain (unquoted) or !!float / !!int tagged scalar that reads as a finite number: "260" in
+  // quotes is a string, not a number.
   double Number(const YAML::Node& node, const std::string& key) const {
     if (!node.IsScalar()) Fail(node, key, "expected a number");
     const std::string& text = node.Scalar();
+    const std::string& tag = node.Tag();
+    if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int") {
+      Fail(node, key,
+           "expected a number, got the string " + Quoted(text) +
+               (tag == "!" ? " (a quoted value is text: remove the quotes)" : ""));
+    }
     double value = 0.0;
     if (!YAML::convert<double>::decode(node, value)) {
-      Fail(node, key, "expected a number, got '" + text + "'");
+      Fail(node, key, "expected a number, got " + Quoted(text));
     }
     if (std::isnan(value)) Fail(node, key, "NaN is not a valid number here");
-    if (!std::isfinite(value)) Fail(node, key, "infinite value '" + text + "' is not allowed");
+    if (!std::isfinite(value))
+      Fail(node, key, "infinite value " + Quoted(text) + " is not allowed");
+    return value;
+  }
+
+  // A number with limit ≥ |value|.
+  double Bounded(const YAML::Node& node, const std::string& key, double limit,
+                 const char* what) const {
+    const double value = Number(node, key);
+    if (std::abs(value) > limit) {
+      std::ostringstream text;
+      text << what << " " << value << " is beyond the plausible limit of ±" << limit << " mm";
+      Fail(node, key, text.str());
+    }
     return value;
   }
 
@@ -111,7 +150,9 @@ class Reader {
     if (!node.IsSequence() || node.size() != 3) {
       Fail(node, key, "expected a point [x, y, z] of three numbers in mm");
     }
-    return {Number(node[0], key), Number(node[1], key), Number(node[2], key)};
+    const double limit = limits::kMaxCoordinateMm;
+    return {Bounded(node[0], key, limit, "coordinate"), Bounded(node[1], key, limit, "coordinate"),
+            Bounded(node[2], key, limit, "coordinate")};
   }
 
   std::string String(const YAML::Node& node, const std::string& key) const {
@@ -119,32 +160,34 @@ class Reader {
     return node.Scalar();
   }
 
+  // A part name (link, joint, carrier point): see core/names.h.
+  std::string Name(const YAML::Node& node, const std::string& key) const {
+    std::string name = String(node, key);
+    if (const std::string problem = PartNameProblem(name); !problem.empty()) {
+      Fail(node, key, problem);
+    }
+    return name;
+  }
+
  private:
   std::string source_;
   std::map<std::string, int> lines_;
 };
 
+int LineAt(std::string_view text, std::size_t offset) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
 void CheckText(std::string_view text, const std::string& source) {
-  if (text.find('\0') != std::string_view::npos) {
-    throw InputError(source + ": binary data (NUL bytes): not a YAML mechanism file");
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    throw InputError(source + ":" + std::to_string(LineAt(text, nul)) +
+                     ": binary data (NUL bytes): not a YAML mechanism file");
   }
-  // Reject invalid UTF-8: a binary file would otherwise surface as an odd parse error.
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    std::size_t extra = c < 0x80           ? 0
-                        : (c >> 5) == 0x6  ? 1
-                        : (c >> 4) == 0xE  ? 2
-                        : (c >> 3) == 0x1E ? 3
-                                           : 9;
-    if (extra == 9 || i + extra >= text.size()) {
-      throw InputError(source + ": not UTF-8 text (binary data?): not a YAML mechanism file");
-    }
-    for (std::size_t k = 1; k <= extra; ++k) {
-      if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) {
-        throw InputError(source + ": not UTF-8 text (binary data?): not a YAML mechanism file");
-      }
-    }
-    i += extra + 1;
+  // Strict UTF-8 (no overlong forms, no surrogates): a binary file would otherwise surface as an
+  // odd parse error, and names must be valid text for every output.
+  if (const auto bad = FirstInvalidUtf8(text)) {
+    throw InputError(source + ":" + std::to_string(LineAt(text, *bad)) +
+                     ": not UTF-8 text (an invalid byte sequence): not a YAML mechanism file");
   }
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     throw InputError(source + ": the file is empty");
@@ -154,7 +197,14 @@ void CheckText(std::string_view text, const std::string& source) {
 void ParseWheel(Reader& r, const YAML::Node& node, WheelDescription& wheel) {
   const auto entries = r.Entries(node, "wheel", {"center", "axis_point", "static", "radius"});
   wheel.center = r.Point(r.Require(node, entries, "wheel", "center"), "wheel.center");
-  wheel.radius = r.Number(r.Require(node, entries, "wheel", "radius"), "wheel.radius");
+  const YAML::Node radius = r.Require(node, entries, "wheel", "radius");
+  wheel.radius = r.Number(radius, "wheel.radius");
+  if (!(wheel.radius > 0.0 && wheel.radius <= limits::kMaxWheelRadiusMm)) {
+    std::ostringstream text;
+    text << "wheel radius " << wheel.radius << " mm is outside (0, " << limits::kMaxWheelRadiusMm
+         << "] mm";
+    r.Fail(radius, "wheel.radius", text.str());
+  }
   const auto axis_point = Reader::Find(entries, "axis_point");
   const auto angles = Reader::Find(entries, "static");
   if (axis_point.has_value() == angles.has_value()) {
@@ -176,7 +226,7 @@ Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
   if (node.IsMap()) {
     for (const auto& entry : node) {
       if (entry.first.IsScalar() && entry.first.Scalar() == "name") {
-        link.name = r.String(entry.second, key + ".name");
+        link.name = r.Name(entry.second, key + ".name");
         key = "links." + link.name;
       }
     }
@@ -192,14 +242,15 @@ Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
            "unknown link type '" + type + "' (expected SS, RS, SR or RR)");
   link.type = *parsed;
   const YAML::Node chassis = r.Require(node, entries, key, "chassis");
-  for (const auto& [name, point] : r.Entries(chassis, key + ".chassis")) {
+  for (const auto& [name, point] :
+       r.Entries(chassis, key + ".chassis", {}, Reader::Keys::kPartNames)) {
     link.chassis.push_back({name, r.Point(point, key + ".chassis." + name)});
   }
   const YAML::Node carrier = r.Require(node, entries, key, "carrier");
   if (!carrier.IsSequence())
     r.Fail(carrier, key + ".carrier", "expected a list of carrier point names");
   r.Record(key + ".carrier", carrier);
-  for (const auto& point : carrier) link.carrier.push_back(r.String(point, key + ".carrier"));
+  for (const auto& point : carrier) link.carrier.push_back(r.Name(point, key + ".carrier"));
   return link;
 }
 
@@ -234,7 +285,8 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
   synthesis.q_camber = number("camber");
   synthesis.q_toe = number("toe");
   if (auto envelope = Reader::Find(entries, "envelope")) {
-    for (const auto& [id, value] : r.Entries(*envelope, "synthesis.envelope")) {
+    for (const auto& [id, value] :
+         r.Entries(*envelope, "synthesis.envelope", {}, Reader::Keys::kAny)) {
       const std::string key = "synthesis.envelope." + id;
       if (id == "default") {
         const auto d = r.Entries(value, key, {"half_width"});
@@ -250,19 +302,30 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
 
 MechanismDescription Parse(Reader& r, std::string_view text, const std::string& source) {
   CheckText(text, source);
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(std::string(text));
+    documents = YAML::LoadAll(std::string(text));
   } catch (const YAML::ParserException& e) {
     throw InputError(r.Where(e.mark.line + 1, "") + "YAML syntax error: " + e.msg);
   }
+  if (documents.size() > 1) {
+    const int line = documents[1].Mark().line;
+    throw InputError(r.Where(line >= 0 ? line + 1 : -1, "") +
+                     "a second YAML document (after '---' or '...'): a mechanism file holds one");
+  }
+  if (documents.empty()) throw InputError(source + ": the file is empty");
+  const YAML::Node root = documents.front();
   if (!root.IsMap())
     r.Fail(root, "", "expected a mechanism (a YAML mapping with name, frame, ...)");
   const auto entries = r.Entries(
       root, "",
       {"name", "frame", "wheel", "carrier", "reference_point", "links", "travel", "synthesis"});
   MechanismDescription d;
-  d.name = r.String(r.Require(root, entries, "", "name"), "name");
+  const YAML::Node name = r.Require(root, entries, "", "name");
+  d.name = r.String(name, "name");
+  if (const std::string problem = MechanismNameProblem(d.name); !problem.empty()) {
+    r.Fail(name, "name", problem);
+  }
 
   const YAML::Node frame = r.Require(root, entries, "", "frame");
   const auto axes = r.Entries(frame, "frame", {"x", "y"});
@@ -277,13 +340,14 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
   ParseWheel(r, r.Require(root, entries, "", "wheel"), d.wheel);
 
   const YAML::Node carrier = r.Require(root, entries, "", "carrier");
-  for (const auto& [name, point] : r.Entries(carrier, "carrier")) {
-    d.carrier.push_back({name, r.Point(point, "carrier." + name)});
+  for (const auto& [point_name, point] :
+       r.Entries(carrier, "carrier", {}, Reader::Keys::kPartNames)) {
+    d.carrier.push_back({point_name, r.Point(point, "carrier." + point_name)});
   }
   if (d.carrier.empty()) r.Fail(carrier, "carrier", "no carrier points");
 
   if (auto reference = Reader::Find(entries, "reference_point")) {
-    d.reference_point = r.String(*reference, "reference_point");
+    d.reference_point = r.Name(*reference, "reference_point");
   }
 
   const YAML::Node links = r.Require(root, entries, "", "links");
@@ -292,8 +356,10 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
 
   const YAML::Node travel = r.Require(root, entries, "", "travel");
   const auto t = r.Entries(travel, "travel", {"from", "to", "step"});
-  d.travel.from = r.Number(r.Require(travel, t, "travel", "from"), "travel.from");
-  d.travel.to = r.Number(r.Require(travel, t, "travel", "to"), "travel.to");
+  d.travel.from = r.Bounded(r.Require(travel, t, "travel", "from"), "travel.from",
+                            limits::kMaxTravelMm, "travel");
+  d.travel.to =
+      r.Bounded(r.Require(travel, t, "travel", "to"), "travel.to", limits::kMaxTravelMm, "travel");
   d.travel.step = r.Number(r.Require(travel, t, "travel", "step"), "travel.step");
 
   if (auto synthesis = Reader::Find(entries, "synthesis"))
@@ -319,17 +385,15 @@ Mechanism ParseMechanism(std::string_view text, const std::string& source) {
 }
 
 Mechanism LoadMechanism(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the mechanism file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the mechanism file");
-  return ParseMechanism(text.str(), path);
+  return ParseMechanism(ReadInputFile(path, "mechanism file"), path);
 }
 
-void WriteMechanismFile(const MechanismDescription& d, std::ostream& out) {
+void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
+                        std::string_view comment) {
   YAML::Emitter e;
   e.SetDoublePrecision(12);
+  // The emitter starts every line of a comment with '#': text cannot escape into the document.
+  if (!comment.empty()) e << YAML::Comment(OneLine(comment));
   const auto point = [&e](const Vec3& p) {
     e << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << p.z() << YAML::EndSeq;
   };

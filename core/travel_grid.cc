@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/input_limits.h"
 
 namespace suspopt {
 
@@ -11,6 +12,9 @@ TravelGrid TravelGrid::FromRange(const TravelRange& range) {
     throw InputError("travel from, to and step must be finite numbers", "travel");
   }
   if (!(range.step > 0.0)) throw InputError("travel step must be positive", "travel.step");
+  if (std::abs(range.from) > limits::kMaxTravelMm || std::abs(range.to) > limits::kMaxTravelMm) {
+    throw InputError("travel from and to must lie within ±10000 mm", "travel");
+  }
   if (!(range.from <= 0.0 && range.to >= 0.0 && range.from < range.to)) {
     throw InputError(
         "travel must run from a value ≤ 0 to a value ≥ 0 with from < to: the sweep "

@@ -107,9 +107,9 @@ INSTANTIATE_TEST_SUITE_P(
     Table, CliAnalyzeBadInputTest,
     ::testing::Values(
         BadCommand{"missing file", "/nonexistent.yaml", "", "cannot open the mechanism file", 1},
-        BadCommand{"bad travel option", kExample + " --travel=a:b", "", "expected FROM:TO:STEP", 1},
+        BadCommand{"bad travel option", kExample + " --travel=a:b", "", "expected FROM:TO:STEP", 2},
         BadCommand{"travel without design", kExample + " --travel=10:20:1", "",
-                   "travel must run from a value ≤ 0", 1},
+                   "travel must run from a value ≤ 0", 2},
         BadCommand{"bad predictor", kExample + " --predictor newton", "", "predictor", 2},
         BadCommand{"empty file", "", " \n", "bad.yaml: the file is empty", 1},
         BadCommand{"binary file", "", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16),

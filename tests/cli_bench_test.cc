@@ -47,7 +47,7 @@ TEST(CliBenchTest, BadOptions) {
   const std::string dir = Scratch();
   EXPECT_EQ(RunCli("bench --suite everything", dir).exit_code, 2);
   const auto unknown = RunCli("bench --suite hs --solvers simplex --quiet --out " + dir, dir);
-  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_EQ(unknown.exit_code, 2);
   EXPECT_NE(unknown.stderr_text.find("unknown solver 'simplex'"), std::string::npos);
   const auto data = RunCli("bench --data /nonexistent --quiet --out " + dir, dir);
   EXPECT_EQ(data.exit_code, 1);

@@ -130,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "", "ipopt: fit_failed: ipopt on fit:lower_arm.rear: iteration_limit", 4},
         BadSynthesis{"unknown solver", kPaper + " --solver simplex", "", "simplex", 2},
         BadSynthesis{"bad scale option", kPaper + " --scale 0.5,0.5", "",
-                     "--scale needs four numbers", 1}));
+                     "--scale needs four numbers", 2}));
 
 }  // namespace
 }  // namespace suspopt

@@ -184,7 +184,7 @@ INSTANTIATE_TEST_SUITE_P(
             Replace(kV, "  radius: 260.0", "  radius: 260.0\n  static: {camber: 1.0, toe: 0.0}"),
             "exactly one of 'axis_point' and 'static'", 4},
         BadInput{"negative radius", Replace(kV, "radius: 260.0", "radius: -260.0"),
-                 "wheel radius must be a positive number", 6},
+                 "wheel radius -260 mm is outside (0, 10000] mm", 6},
         BadInput{"travel without design", Replace(kV, "from: -80.0", "from: 10.0"),
                  "travel must run from a value ≤ 0", 25},
         BadInput{"zero step", Replace(kV, "step: 1.0", "step: 0"), "travel step must be positive",
@@ -221,8 +221,8 @@ INSTANTIATE_TEST_SUITE_P(
                  std::string("\x7f"
                              "ELF\x02\x01\x01\0\0\0",
                              10),
-                 "binary data", 0},
-        BadInput{"invalid UTF-8", std::string("name: \xff\xfe\n"), "not UTF-8 text", 0}));
+                 "binary data", 1},
+        BadInput{"invalid UTF-8", std::string("name: \xff\xfe\n"), "not UTF-8 text", 1}));
 
 TEST(MechanismFileTest, MissingFileIsReported) {
   try {

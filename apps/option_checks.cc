@@ -1,0 +1,85 @@
+#include "apps/option_checks.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "apps/travel_option.h"
+#include "core/error.h"
+#include "core/names.h"
+
+namespace suspopt::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool SameFile(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) {
+    const bool same = fs::equivalent(a, b, ec);
+    if (!ec) return same;
+  }
+  const fs::path pa = fs::weakly_canonical(fs::absolute(a, ec), ec);
+  const fs::path pb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+  return pa == pb;
+}
+
+}  // namespace
+
+CLI::Validator FiniteNumber(double min, double max, bool min_inclusive) {
+  std::ostringstream description;
+  description << "NUMBER in " << (min_inclusive ? "[" : "(") << min << ", " << max << "]";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
+          return "expected a finite number, got " + Quoted(text);
+        }
+        if (value > max || value < min || (!min_inclusive && value == min)) {
+          std::ostringstream out;
+          out << "the value " << value << " is outside " << (min_inclusive ? "[" : "(") << min
+              << ", " << max << "]";
+          return out.str();
+        }
+        return {};
+      },
+      description.str());
+}
+
+CLI::Validator TravelValue() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          ParseTravelOption(text);
+        } catch (const UsageError& e) {
+          return e.what();
+        }
+        return {};
+      },
+      "FROM:TO:STEP");
+}
+
+void CheckOutputPaths(const std::vector<std::string>& inputs,
+                      const std::vector<std::string>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const std::string& out = outputs[i];
+    if (out.empty()) throw UsageError("an output path is empty");
+    if (OneLine(out) != out) {
+      throw UsageError("output path " + Quoted(out) + " contains a control character");
+    }
+    for (const std::string& in : inputs) {
+      if (SameFile(in, out)) {
+        throw UsageError("output " + Quoted(out) + " is the input file " + Quoted(in) +
+                         ": choose another path");
+      }
+    }
+    for (std::size_t k = 0; k < i; ++k) {
+      if (SameFile(outputs[k], out)) {
+        throw UsageError("outputs " + Quoted(outputs[k]) + " and " + Quoted(out) +
+                         " are the same file: choose different paths");
+      }
+    }
+  }
+}
+
+}  // namespace suspopt::cli

@@ -1,0 +1,23 @@
+// Checks of option values shared by every command: numbers and output paths.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace suspopt::cli {
+
+// A CLI11 validator: the value reads as a finite number with `min` < value ≤ `max` (or `min` ≤
+// value when `min_inclusive`). CLI11's own PositiveNumber and Range let NaN through.
+CLI::Validator FiniteNumber(double min, double max, bool min_inclusive = false);
+
+// A CLI11 validator for FROM:TO:STEP (apps/travel_option.h).
+CLI::Validator TravelValue();
+
+// Refuses (UsageError, exit 2) outputs that are empty, hold control characters, name the same
+// file as one of `inputs` or as another output (compared by file identity where both exist,
+// else by their absolute, normalised paths).
+void CheckOutputPaths(const std::vector<std::string>& inputs,
+                      const std::vector<std::string>& outputs);
+
+}  // namespace suspopt::cli

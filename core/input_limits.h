@@ -1,0 +1,29 @@
+// Plausibility limits on what a mechanism file (or a program's MechanismDescription) may hold.
+// Values outside them are refused with an error that names the key: they are typos or hostile
+// input, never a suspension, and letting them through turns tables and solvers into garbage.
+// The README ("Robustness and security") states the same numbers.
+#pragma once
+
+#include <cstddef>
+
+namespace suspopt::limits {
+
+// Largest input file the readers accept (mechanism files, NIST datasets): 16 MiB. A real
+// mechanism file is a few kB; the limit bounds the parser's time and memory.
+inline constexpr std::size_t kMaxInputFileBytes = std::size_t{16} << 20;
+
+// |coordinate| of any point (wheel, carrier, chassis, envelope box), mm.
+inline constexpr double kMaxCoordinateMm = 1e5;
+// Wheel radius: 0 < r ≤ this, mm.
+inline constexpr double kMaxWheelRadiusMm = 1e4;
+// |travel from|, |travel to|, mm.
+inline constexpr double kMaxTravelMm = 1e4;
+// Envelope half widths: 0 ≤ h ≤ this, mm.
+inline constexpr double kMaxHalfWidthMm = 1e5;
+
+// Names of links, chassis joints, carrier points, dampers: 1 to this many bytes.
+inline constexpr std::size_t kMaxNameBytes = 64;
+// The mechanism's own name: 1 to this many bytes of printable UTF-8.
+inline constexpr std::size_t kMaxMechanismNameBytes = 128;
+
+}  // namespace suspopt::limits
