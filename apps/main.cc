@@ -33,14 +33,50 @@ void HoldStandardDescriptors() {
   }
 }
 
-// Standard output is an output like any other: a full disk or a closed pipe is an error.
-int CheckStandardOutput(int code) {
+// std::cout's buffer: writes to descriptor 1 and keeps the first error, so that a full disk or a
+// closed descriptor is reported with the system's own reason.
+class StandardOutputBuffer : public std::streambuf {
+ public:
+  StandardOutputBuffer() { setp(buffer_, buffer_ + sizeof buffer_); }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (Drain() != 0) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return Drain(); }
+
+ private:
+  int Drain() {
+    for (const char* p = pbase(); p < pptr();) {
+      const ssize_t n = write(STDOUT_FILENO, p, static_cast<std::size_t>(pptr() - p));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        if (error_ == 0) error_ = n < 0 ? errno : EIO;
+        break;
+      }
+      p += n;
+    }
+    setp(buffer_, buffer_ + sizeof buffer_);
+    return error_ == 0 ? 0 : -1;
+  }
+
+  char buffer_[8192];
+  int error_ = 0;
+};
+
+// Standard output is an output like any other: a full disk or a closed descriptor is an error.
+int CheckStandardOutput(StandardOutputBuffer& buffer, int code) {
   std::cout.flush();
-  errno = 0;
-  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
-  if (!failed) return code;
-  const int error = errno != 0 ? errno : EIO;
-  std::cerr << "suspopt: cannot write to standard output: " << std::strerror(error) << "\n";
+  std::cout.rdbuf(nullptr);
+  if (buffer.error() == 0) return code;
+  std::cerr << "suspopt: cannot write to standard output: " << std::strerror(buffer.error())
+            << "\n";
   return code == suspopt::cli::kSuccess ? suspopt::cli::kInputError : code;
 }
 
@@ -48,6 +84,8 @@ int CheckStandardOutput(int code) {
 
 int main(int argc, char** argv) {
   HoldStandardDescriptors();
+  StandardOutputBuffer standard_output;
+  std::cout.rdbuf(&standard_output);
   CLI::App app{"suspopt: kinematic analysis and multi-criteria synthesis of wheel suspensions"};
   app.require_subcommand(1);
   std::function<int()> run;
@@ -57,19 +95,19 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return CheckStandardOutput(app.exit(e));
+    return CheckStandardOutput(standard_output, app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return CheckStandardOutput(app.exit(e));
+    return CheckStandardOutput(standard_output, app.exit(e));
   } catch (const CLI::ParseError& e) {
     std::cerr << "suspopt: " << suspopt::OneLine(e.what()) << " (see suspopt --help)\n";
-    return suspopt::cli::kUsageError;
+    return CheckStandardOutput(standard_output, suspopt::cli::kUsageError);
   }
   int code = suspopt::cli::kSuccess;
   try {
     code = run();
   } catch (const suspopt::UsageError& e) {
     std::cerr << "suspopt: " << e.what() << " (see suspopt --help)\n";
-    return suspopt::cli::kUsageError;
+    return CheckStandardOutput(standard_output, suspopt::cli::kUsageError);
   } catch (const suspopt::InputError& e) {
     std::cerr << "suspopt: " << e.what() << "\n";
     code = suspopt::cli::kInputError;
@@ -80,5 +118,5 @@ int main(int argc, char** argv) {
     std::cerr << "suspopt: internal error: " << suspopt::OneLine(e.what()) << "\n";
     code = suspopt::cli::kInputError;
   }
-  return CheckStandardOutput(code);
+  return CheckStandardOutput(standard_output, code);
 }

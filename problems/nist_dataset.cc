@@ -1,81 +1,165 @@
 #include "problems/nist_dataset.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/names.h"
 
 namespace suspopt {
 namespace {
 
-std::vector<double> NumbersIn(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<double> numbers;
-  double value;
-  while (in >> value) numbers.push_back(value);
-  return numbers;
+std::vector<std::string_view> Tokens(std::string_view text) {
+  std::vector<std::string_view> tokens;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+    const std::size_t begin = i;
+    while (i < text.size() && text[i] != ' ' && text[i] != '\t') ++i;
+    if (i > begin) tokens.push_back(text.substr(begin, i - begin));
+  }
+  return tokens;
+}
+
+// The whole token as a finite number ("15.00E0", "-1.5e-3", "+2"), else nullopt.
+std::optional<double> Number(std::string_view token) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (error != std::errc() || end != token.data() + token.size() || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+// The leading count of a header line such as "  2 Predictors (x1 = time; x2 = temperature)".
+std::optional<long> LeadingCount(std::string_view line, std::string_view word) {
+  const std::vector<std::string_view> tokens = Tokens(line);
+  for (std::size_t k = 0; k + 1 < tokens.size(); ++k) {
+    if (tokens[k + 1].rfind(word, 0) != 0) continue;
+    long value = 0;
+    const auto [end, error] =
+        std::from_chars(tokens[k].data(), tokens[k].data() + tokens[k].size(), value);
+    if (error == std::errc() && end == tokens[k].data() + tokens[k].size()) return value;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
 
 NistDataset ReadNistDataset(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the NIST dataset");
+  const std::string text = ReadInputFile(path, "NIST dataset");
   NistDataset d;
   const std::size_t slash = path.find_last_of('/');
   d.name = path.substr(slash == std::string::npos ? 0 : slash + 1);
   if (d.name.size() > 4 && d.name.compare(d.name.size() - 4, 4, ".dat") == 0)
     d.name.resize(d.name.size() - 4);
 
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
+  std::vector<std::string_view> lines;
+  for (std::size_t begin = 0; begin < text.size();) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + begin, end - begin);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     lines.push_back(line);
+    begin = end + 1;
   }
   // The data follow the last line that starts with "Data:" (the first is in the description).
   std::size_t data_line = lines.size();
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].rfind("Data:", 0) == 0) data_line = i;
   }
+  constexpr long kMaxCount = 1000000;
+  std::optional<long> predictors, observations, parameter_count;
   std::vector<std::array<double, 4>> parameters;
   std::vector<std::vector<double>> rows;
   bool have_rss = false;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string& line = lines[i];
-    const auto fail = [&](const std::string& what) -> void {
+    const std::string_view line = lines[i];
+    const auto fail = [&](const std::string& what) {
       throw InputError(path + ":" + std::to_string(i + 1) + ": " + what);
     };
     if (i > data_line) {
-      if (line.find_first_not_of(" \t") == std::string::npos) continue;
-      const std::vector<double> values = NumbersIn(line);
-      if (values.size() < 2 || (!rows.empty() && values.size() != rows.front().size())) {
-        fail("expected a data row 'y x...' with the same number of columns as the first");
+      const std::vector<std::string_view> tokens = Tokens(line);
+      if (tokens.empty()) continue;
+      if (!predictors) fail("data before the header's 'N Predictor' line");
+      const auto columns = static_cast<std::size_t>(*predictors + 1);
+      if (tokens.size() != columns) {
+        fail("expected a data row of " + std::to_string(columns) + " numbers (y and " +
+             std::to_string(*predictors) + " predictor" + (*predictors > 1 ? "s" : "") +
+             "), found " + std::to_string(tokens.size()) + " fields");
       }
-      rows.push_back(values);
+      std::vector<double> row;
+      for (const std::string_view token : tokens) {
+        const auto value = Number(token);
+        if (!value) fail("expected a finite number, got " + Quoted(token));
+        row.push_back(*value);
+      }
+      if (observations && static_cast<long>(rows.size()) >= *observations) {
+        fail("more data rows than the " + std::to_string(*observations) +
+             " observations the header states");
+      }
+      rows.push_back(std::move(row));
       continue;
     }
+    if (!predictors) predictors = LeadingCount(line, "Predictor");
+    if (!parameter_count) parameter_count = LeadingCount(line, "Parameters");
     const std::size_t first = line.find_first_not_of(' ');
-    if (first != std::string::npos && line[first] == 'b' && first + 1 < line.size() &&
+    if (first != std::string_view::npos && line[first] == 'b' && first + 1 < line.size() &&
         std::isdigit(static_cast<unsigned char>(line[first + 1])) &&
-        line.find('=') != std::string::npos) {
-      const std::vector<double> values = NumbersIn(line.substr(line.find('=') + 1));
-      if (values.size() != 4) fail("expected 'bK = start1 start2 certified sd'");
-      const int index = std::stoi(line.substr(first + 1));
-      if (index != static_cast<int>(parameters.size()) + 1) fail("parameters out of order");
-      parameters.push_back({values[0], values[1], values[2], values[3]});
+        line.find('=') != std::string_view::npos) {
+      const std::string_view label = line.substr(first + 1, line.find('=') - first - 1);
+      long index = 0;
+      const std::string_view digits = Tokens(label).empty() ? label : Tokens(label).front();
+      const auto [end, error] =
+          std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      if (error != std::errc() || end != digits.data() + digits.size()) {
+        fail("expected a parameter label b1, b2, ..., got " + Quoted(line.substr(first)));
+      }
+      if (index != static_cast<long>(parameters.size()) + 1) fail("parameters out of order");
+      const std::vector<std::string_view> tokens = Tokens(line.substr(line.find('=') + 1));
+      if (tokens.size() != 4) fail("expected 'bK = start1 start2 certified sd'");
+      std::array<double, 4> values{};
+      for (std::size_t k = 0; k < 4; ++k) {
+        const auto value = Number(tokens[k]);
+        if (!value) fail("expected a finite number, got " + Quoted(tokens[k]));
+        values[k] = *value;
+      }
+      parameters.push_back(values);
     } else if (line.rfind("Residual Sum of Squares:", 0) == 0) {
-      const std::vector<double> values = NumbersIn(line.substr(24));
-      if (values.size() != 1) fail("expected the certified residual sum of squares");
-      d.certified_rss = values[0];
+      const std::vector<std::string_view> tokens = Tokens(line.substr(24));
+      const auto value = tokens.size() == 1 ? Number(tokens[0]) : std::nullopt;
+      if (!value) fail("expected the certified residual sum of squares");
+      d.certified_rss = *value;
       have_rss = true;
+    } else if (line.rfind("Number of Observations:", 0) == 0) {
+      const std::vector<std::string_view> tokens = Tokens(line.substr(23));
+      const auto value = tokens.size() == 1 ? Number(tokens[0]) : std::nullopt;
+      if (!value || *value < 1 || *value > kMaxCount || *value != std::floor(*value)) {
+        fail("expected the number of observations (1 to a million)");
+      }
+      observations = static_cast<long>(*value);
     }
   }
+  if (!predictors || *predictors < 1 || *predictors > 9) {
+    throw InputError(path + ": no header line 'N Predictor(s)' with 1 ≤ N ≤ 9");
+  }
   if (parameters.empty()) throw InputError(path + ": no parameter lines 'bK = ...'");
+  if (parameter_count && *parameter_count != static_cast<long>(parameters.size())) {
+    throw InputError(path + ": the header states " + std::to_string(*parameter_count) +
+                     " parameters, the file lists " + std::to_string(parameters.size()));
+  }
   if (!have_rss) throw InputError(path + ": no 'Residual Sum of Squares' line");
-  if (rows.empty()) throw InputError(path + ": no data after 'Data:'");
+  if (!observations) throw InputError(path + ": no 'Number of Observations' line");
+  if (static_cast<long>(rows.size()) != *observations) {
+    throw InputError(path + ": " + std::to_string(rows.size()) + " data rows after 'Data:', " +
+                     "the header states " + std::to_string(*observations) + " observations");
+  }
   const auto p = static_cast<Eigen::Index>(parameters.size());
   for (auto& start : d.starts) start.resize(p);
   d.certified.resize(p);
@@ -88,13 +172,13 @@ NistDataset ReadNistDataset(const std::string& path) {
     d.certified_sd(i) = v[3];
   }
   const auto n = static_cast<Eigen::Index>(rows.size());
-  const auto predictors = static_cast<Eigen::Index>(rows.front().size()) - 1;
-  d.x.resize(n, predictors);
+  const auto columns = static_cast<Eigen::Index>(*predictors);
+  d.x.resize(n, columns);
   d.y.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& row = rows[static_cast<std::size_t>(i)];
     d.y(i) = row[0];
-    for (Eigen::Index k = 0; k < predictors; ++k) d.x(i, k) = row[static_cast<std::size_t>(k) + 1];
+    for (Eigen::Index k = 0; k < columns; ++k) d.x(i, k) = row[static_cast<std::size_t>(k) + 1];
   }
   return d;
 }

@@ -21,7 +21,9 @@ struct NistDataset {
 };
 
 // Reads a NIST StRD .dat file: the parameter lines "bK = start1 start2 certified sd", the certified
-// residual sum of squares and the data after the "Data:" line. Throws InputError naming the file
+// residual sum of squares, the header counts of predictors, parameters and observations and the
+// data after the "Data:" line: every row has 1 + predictors finite numbers and nothing else, and
+// there are as many rows as observations. Throws InputError naming the file
 // and line when a part is missing or malformed.
 NistDataset ReadNistDataset(const std::string& path);
 

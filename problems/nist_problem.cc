@@ -124,6 +124,11 @@ NistProblem::NistProblem(NistDataset dataset, int start)
     : dataset_(std::move(dataset)), start_(start), model_(-1) {
   for (const ModelInfo& m : kModels) {
     if (dataset_.name == m.dataset) {
+      const int predictors = m.model == kNelson ? 2 : 1;
+      if (dataset_.x.cols() != predictors) {
+        throw InputError(dataset_.name + ": the model has " + std::to_string(predictors) +
+                         " predictor(s), the file " + std::to_string(dataset_.x.cols()));
+      }
       if (m.parameters != dataset_.parameter_count()) {
         throw InputError(dataset_.name + ": the model has " + std::to_string(m.parameters) +
                          " parameters, the file " + std::to_string(dataset_.parameter_count()));
@@ -145,7 +150,8 @@ bool NistProblem::Residuals(const double* b, double* residuals, double* jacobian
     for (int k = 0; k < p; ++k) duals[static_cast<std::size_t>(k)] = Dual(b[k], p, k);
   }
   for (int i = 0; i < residual_count(); ++i) {
-    const double xs[2] = {dataset_.x(i, 0), dataset_.x.cols() > 1 ? dataset_.x(i, 1) : 0.0};
+    // Only Nelson has a second predictor; the constructor checked the columns.
+    const double xs[2] = {dataset_.x(i, 0), model == kNelson ? dataset_.x(i, 1) : 0.0};
     const double y = log_y ? std::log(dataset_.y(i)) : dataset_.y(i);
     if (jacobian == nullptr) {
       residuals[i] = y - Evaluate<double>(model, b, xs);

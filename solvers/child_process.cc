@@ -2,6 +2,8 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,11 +11,28 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <algorithm>
 
 namespace suspopt {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The child dies with its parent (SIGKILL when the forking thread ends, even by kill -9), and
+// keeps the time limit on its own: a wall-clock alarm and a CPU-time limit one second past it, so
+// that a child whose parent is gone, or stopped, still ends.
+void BindToParent(pid_t parent, double time_limit_s) {
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(4);  // the parent died before prctl took effect
+  if (std::isfinite(time_limit_s) && time_limit_s > 0.0) {
+    const double seconds = std::min(std::ceil(time_limit_s) + 1.0, 1e6);
+    signal(SIGALRM, SIG_DFL);
+    alarm(static_cast<unsigned>(seconds));
+    const auto cpu = static_cast<rlim_t>(seconds);
+    const rlimit limit{cpu, cpu + 1};
+    setrlimit(RLIMIT_CPU, &limit);
+  }
+}
 
 [[noreturn]] void ChildMain(const std::function<std::string()>& work, int fd) {
   std::string text;
@@ -57,6 +76,7 @@ ChildOutcome RunInChild(const std::function<std::string()>& work, double time_li
     outcome.error = std::string("pipe() failed: ") + std::strerror(errno);
     return outcome;
   }
+  const pid_t parent = getpid();
   const pid_t child = fork();
   if (child < 0) {
     close(fds[0]);
@@ -66,6 +86,7 @@ ChildOutcome RunInChild(const std::function<std::string()>& work, double time_li
   }
   if (child == 0) {
     close(fds[0]);
+    BindToParent(parent, time_limit_s);
     ChildMain(work, fds[1]);
   }
   close(fds[1]);

@@ -29,7 +29,9 @@ struct ChildOutcome {
 // Forks; the child runs `work` and writes its return value through a pipe, then _exits (no
 // destructors or atexit handlers run in it). The parent reads until the child closes the pipe or
 // `time_limit_s` passes (then the child is killed with SIGKILL), and reaps it. A crash, a hang or
-// an exception in `work` thus cannot take the calling process down.
+// an exception in `work` thus cannot take the calling process down. The child cannot outlive the
+// caller either: it is killed when the calling thread dies (PR_SET_PDEATHSIG), and it holds the
+// time limit itself (SIGALRM and RLIMIT_CPU one second past it) should the parent stop watching.
 ChildOutcome RunInChild(const std::function<std::string()>& work,
                         double time_limit_s = std::numeric_limits<double>::infinity());
 
