@@ -1,0 +1,91 @@
+#include "core/output_file.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+
+#include "cli_test_support.h"
+#include "core/error.h"
+
+namespace suspopt {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadFile;
+using testing::Scratch;
+
+std::size_t EntryCount(const std::string& dir) {
+  return static_cast<std::size_t>(
+      std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+TEST(OutputFileTest, ReplacesTheFileWhole) {
+  const std::string dir = Scratch();
+  const std::string path = dir + "/out.txt";
+  fs::remove(path);
+  WriteOutputFile(path, "first\n");
+  EXPECT_EQ(ReadFile(path), "first\n");
+  fs::permissions(path, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  struct stat before {};
+  stat(path.c_str(), &before);
+  WriteOutputFile(path, "second\n");
+  struct stat after {};
+  stat(path.c_str(), &after);
+  EXPECT_EQ(ReadFile(path), "second\n");
+  EXPECT_NE(before.st_ino, after.st_ino);    // renamed over, not truncated in place
+  EXPECT_EQ(before.st_mode, after.st_mode);  // keeps the mode of the file it replaces
+  EXPECT_EQ(EntryCount(dir), 1u);            // no temporary file left
+}
+
+TEST(OutputFileTest, WritesThroughASymbolicLinkToItsTarget) {
+  const std::string dir = Scratch();
+  fs::remove(dir + "/link.txt");
+  WriteOutputFile(dir + "/target.txt", "old");
+  fs::create_symlink("target.txt", dir + "/link.txt");
+  WriteOutputFile(dir + "/link.txt", "new");
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.txt"));
+  EXPECT_EQ(ReadFile(dir + "/target.txt"), "new");
+}
+
+struct FailingWrite {
+  const char* label;
+  std::string path;
+  const char* message;
+};
+
+void PrintTo(const FailingWrite& c, std::ostream* os) { *os << c.label; }
+
+class OutputFileErrorTest : public ::testing::TestWithParam<FailingWrite> {};
+
+TEST_P(OutputFileErrorTest, ThrowsWithThePathAndTheSystemError) {
+  try {
+    WriteOutputFile(GetParam().path, "content");
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), GetParam().path + ": cannot write: " + GetParam().message);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, OutputFileErrorTest,
+    ::testing::Values(FailingWrite{"full device", "/dev/full", "No space left on device"},
+                      FailingWrite{"missing directory", "/nonexistent/dir/out.txt",
+                                   "No such file or directory"},
+                      FailingWrite{"a directory", "/tmp", "Is a directory"},
+                      FailingWrite{"below a file", "/etc/hostname/out.txt", "Not a directory"}));
+
+TEST(OutputFileTest, WritesInPlaceWhatIsNotARegularFile) {
+  EXPECT_NO_THROW(WriteOutputFile("/dev/null", "discarded"));
+}
+
+TEST(OutputFileTest, ChecksADirectoryBeforeUse) {
+  const std::string dir = Scratch() + "/a/b";
+  EXPECT_NO_THROW(CheckWritableDirectory(dir));
+  EXPECT_TRUE(fs::is_directory(dir));
+  EXPECT_EQ(EntryCount(dir), 0u);
+  EXPECT_THROW(CheckWritableDirectory("/dev/null/study"), OutputError);
+}
+
+}  // namespace
+}  // namespace suspopt
