@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SUSPOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SUSPOPT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(SUSPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SUSPOPT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with ASan and UBSan)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/SuspoptTargets.cmake)
@@ -28,6 +29,15 @@ if(SUSPOPT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(SUSPOPT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SUSPOPT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(problems)
 add_subdirectory(solvers)
@@ -37,6 +47,9 @@ add_subdirectory(apps)
 if(SUSPOPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SUSPOPT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Umbrella target: what programs linking the library use.

@@ -1,5 +1,6 @@
 #include "core/mechanism_file.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -174,6 +175,49 @@ class Reader {
   std::map<std::string, int> lines_;
 };
 
+// Counts documents without building them; only the start of the second one is kept.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { line_ = mark.line; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  int line() const { return line_; }
+
+ private:
+  int line_ = -1;
+};
+
+// The 1-based line where a second YAML document starts, 0 when there is none. Two calls of
+// HandleNextDocument at most: yaml-cpp 0.7's LoadAll loops forever, allocating, on input such as
+// "," (its issue #1040), so it is not used.
+int SecondDocumentLine(std::string_view text) {
+  std::istringstream in{std::string(text)};
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  if (!parser.HandleNextDocument(starts)) return 0;
+  if (!parser.HandleNextDocument(starts)) return 0;
+  // The mark can lie on the previous document's last line: report the separator's line.
+  int line = 0;
+  for (std::size_t begin = 0; begin < text.size(); ++line) {
+    const std::size_t end = std::min(text.find('\n', begin), text.size());
+    const std::string_view row = text.substr(begin, end - begin);
+    if (line >= starts.line() && (row.rfind("---", 0) == 0 || row.rfind("...", 0) == 0)) {
+      return line + 1;
+    }
+    begin = end + 1;
+  }
+  return std::max(starts.line(), 0) + 1;
+}
+
 int LineAt(std::string_view text, std::size_t offset) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
 }
@@ -302,21 +346,20 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
 
 MechanismDescription Parse(Reader& r, std::string_view text, const std::string& source) {
   CheckText(text, source);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  int second_document = 0;  // its line, 0 when there is none
   try {
-    documents = YAML::LoadAll(std::string(text));
+    root = YAML::Load(std::string(text));
+    second_document = SecondDocumentLine(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(r.Where(e.mark.line + 1, "") + "YAML syntax error: " + e.msg);
   }
-  if (documents.size() > 1) {
-    const int line = documents[1].Mark().line;
-    throw InputError(r.Where(line >= 0 ? line + 1 : -1, "") +
-                     "a second YAML document (after '---' or '...'): a mechanism file holds one");
-  }
-  if (documents.empty()) throw InputError(source + ": the file is empty");
-  const YAML::Node root = documents.front();
   if (!root.IsMap())
     r.Fail(root, "", "expected a mechanism (a YAML mapping with name, frame, ...)");
+  if (second_document != 0) {
+    throw InputError(r.Where(second_document, "") +
+                     "a second YAML document (after '---' or '...'): a mechanism file holds one");
+  }
   const auto entries = r.Entries(
       root, "",
       {"name", "frame", "wheel", "carrier", "reference_point", "links", "travel", "synthesis"});

@@ -53,7 +53,10 @@ std::optional<long> LeadingCount(std::string_view line, std::string_view word) {
 }  // namespace
 
 NistDataset ReadNistDataset(const std::string& path) {
-  const std::string text = ReadInputFile(path, "NIST dataset");
+  return ParseNistDataset(ReadInputFile(path, "NIST dataset"), path);
+}
+
+NistDataset ParseNistDataset(std::string_view text, const std::string& path) {
   NistDataset d;
   const std::size_t slash = path.find_last_of('/');
   d.name = path.substr(slash == std::string::npos ? 0 : slash + 1);

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <string_view>
 
 namespace suspopt {
 
@@ -26,6 +27,10 @@ struct NistDataset {
 // there are as many rows as observations. Throws InputError naming the file
 // and line when a part is missing or malformed.
 NistDataset ReadNistDataset(const std::string& path);
+
+// The same from the text of such a file; `path` names it in messages and its file name (less
+// ".dat") is the dataset's name.
+NistDataset ParseNistDataset(std::string_view text, const std::string& path);
 
 // Log relative error of `estimate` against the certified values: the minimum over parameters of
 // −log10(|b − b_cert| / |b_cert|), clipped to [0, 11] (11 for an exact match).

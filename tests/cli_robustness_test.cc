@@ -382,7 +382,7 @@ INSTANTIATE_TEST_SUITE_P(
              kPaper + "---\nname: other\n",
              kAnalyze,
              1,
-             "mech.yaml:44: a second YAML document",
+             "mech.yaml:43: a second YAML document",
              {}},
         Case{"garbage after ...",
              kPaper + "...\ngarbage\n",
