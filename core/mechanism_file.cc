@@ -1,5 +1,6 @@
 #include "core/mechanism_file.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -351,6 +352,9 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
   try {
     root = YAML::Load(std::string(text));
     second_document = SecondDocumentLine(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(r.Where(e.mark.line + 1, "") + "nested " + std::to_string(e.depth()) +
+                     " levels deep, beyond yaml-cpp's limit");
   } catch (const YAML::ParserException& e) {
     throw InputError(r.Where(e.mark.line + 1, "") + "YAML syntax error: " + e.msg);
   }

@@ -494,10 +494,10 @@ INSTANTIATE_TEST_SUITE_P(
              "big.yaml: larger than 16 MiB",
              {"big.yaml"}},
         Case{"deep nesting",
-             "name: " + std::string(100000, '[') + "\n",
+             "name: " + std::string(100000, '[') + std::string(100000, ']'),
              kAnalyze,
              1,
-             "mech.yaml",
+             "mech.yaml:1: nested 500 levels deep, beyond yaml-cpp's limit",
              {}}));
 
 // --- 6. Options ---------------------------------------------------------------------------------
