@@ -16,13 +16,6 @@ namespace {
 
 using testing::ReadFile;
 
-bool Ended(pid_t pid) {
-  const std::string stat = ReadFile("/proc/" + std::to_string(pid) + "/stat");
-  const std::size_t paren = stat.rfind(')');
-  return stat.empty() || (paren != std::string::npos && paren + 2 < stat.size() &&
-                          (stat[paren + 2] == 'Z' || stat[paren + 2] == 'X'));
-}
-
 TEST(ChildProcessTest, ReturnsTheWorkOutput) {
   const ChildOutcome outcome = RunInChild([] { return std::string("result"); }, 10.0);
   EXPECT_EQ(outcome.kind, ChildOutcome::Kind::kFinished);
@@ -68,7 +61,7 @@ TEST(ChildProcessTest, TheChildHoldsTheLimitWithoutItsParent) {
   bool ended = false;
   for (int k = 0; k < 100 && !ended; ++k) {  // the limit plus one second, with margin: 5 s
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    ended = Ended(child);
+    ended = testing::ProcessEnded(child);
   }
   EXPECT_TRUE(ended) << "the child ran on past its limit";
   kill(parent, SIGKILL);
@@ -104,7 +97,7 @@ TEST(ChildProcessTest, TheChildDiesWithItsParent) {
   bool ended = false;
   for (int k = 0; k < 40 && !ended; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    ended = Ended(child);
+    ended = testing::ProcessEnded(child);
   }
   EXPECT_TRUE(ended);
   if (!ended) kill(child, SIGKILL);

@@ -32,12 +32,6 @@ const std::string kPaper = ReadFile(testing::ExamplePath("paper_3link_rear.yaml"
 // Where the payloads try to create files: outside every test's directory.
 std::string Marker() { return "/tmp/suspopt_pwned_" + std::to_string(getpid()); }
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos) throw std::logic_error("test edit not found: " + from);
-  return text.replace(at, from.size(), to);
-}
-
 // A YAML double-quoted scalar: the payloads travel through the file exactly.
 std::string YamlQuoted(const std::string& text) {
   std::string out = "\"";
@@ -111,7 +105,7 @@ void Check(const Case& c) {
 // --- 1. Names: validated on input, quoted on output -------------------------------------------
 
 std::string WithName(const std::string& name) {
-  return Replace(kPaper, "name: paper-3link-rear", "name: " + YamlQuoted(name));
+  return testing::Replaced(kPaper, "name: paper-3link-rear", "name: " + YamlQuoted(name));
 }
 
 class HostileNameTest : public ::testing::TestWithParam<Case> {};
@@ -157,20 +151,21 @@ INSTANTIATE_TEST_SUITE_P(
              "129 bytes long, more than the limit of 128",
              {}},
         Case{"link name with newline",
-             Replace(kPaper, "name: toe_link", "name: " + YamlQuoted("toe\n!touch " + Marker())),
+             testing::Replaced(kPaper, "name: toe_link",
+                               "name: " + YamlQuoted("toe\n!touch " + Marker())),
              kSynthesizeAll,
              1,
              "contains '\\n'",
              {}},
         Case{"joint name with a quote",
-             Replace(kPaper, "{inner: [", "{\"in'ner\": ["),
+             testing::Replaced(kPaper, "{inner: [", "{\"in'ner\": ["),
              kSynthesizeAll,
              1,
              "contains '''",
              {}},
         Case{"carrier point with a space",
-             Replace(Replace(kPaper, "  toe_link_outer:", "  \"toe link\":"),
-                     "carrier: [toe_link_outer]", "carrier: [\"toe link\"]"),
+             testing::Replaced(testing::Replaced(kPaper, "  toe_link_outer:", "  \"toe link\":"),
+                               "carrier: [toe_link_outer]", "carrier: [\"toe link\"]"),
              kSynthesizeAll,
              1,
              "contains ' '",
@@ -391,55 +386,55 @@ INSTANTIATE_TEST_SUITE_P(
              "a second YAML document",
              {}},
         Case{"overlong UTF-8",
-             Replace(kPaper, "# Case study", "# Case \xC0\xAF study"),
+             testing::Replaced(kPaper, "# Case study", "# Case \xC0\xAF study"),
              kAnalyze,
              1,
              "mech.yaml:1: not UTF-8 text",
              {}},
         Case{"encoded surrogate",
-             Replace(kPaper, "(assumed)", "(\xED\xA0\x80)"),
+             testing::Replaced(kPaper, "(assumed)", "(\xED\xA0\x80)"),
              kAnalyze,
              1,
              "mech.yaml:17: not UTF-8 text",
              {}},
         Case{"above U+10FFFF",
-             Replace(kPaper, "(assumed)", "(\xF4\x90\x80\x80)"),
+             testing::Replaced(kPaper, "(assumed)", "(\xF4\x90\x80\x80)"),
              kAnalyze,
              1,
              "not UTF-8 text",
              {}},
         Case{"quoted number",
-             Replace(kPaper, "radius: 260.0", "radius: \"260\""),
+             testing::Replaced(kPaper, "radius: 260.0", "radius: \"260\""),
              kAnalyze,
              1,
              "mech.yaml:19: wheel.radius: expected a number, got the string '260'",
              {}},
         Case{"dotted link name",
-             Replace(kPaper, "name: lower_arm", "name: lower.arm"),
+             testing::Replaced(kPaper, "name: lower_arm", "name: lower.arm"),
              kAnalyze,
              1,
              "mech.yaml:26: links[0].name: the name 'lower.arm' contains '.'",
              {}},
         Case{"dotted joint name",
-             Replace(kPaper, "{rear: [-158.54", "{arm.rear: [-158.54"),
+             testing::Replaced(kPaper, "{rear: [-158.54", "{arm.rear: [-158.54"),
              kAnalyze,
              1,
              "links.lower_arm.chassis: the name 'arm.rear' contains '.'",
              {}},
         Case{"empty joint name",
-             Replace(kPaper, "{inner: [", "{\"\": ["),
+             testing::Replaced(kPaper, "{inner: [", "{\"\": ["),
              kAnalyze,
              1,
              "links.toe_link.chassis: the name is empty",
              {}},
         Case{"wheel radius 1e300",
-             Replace(kPaper, "radius: 260.0", "radius: 1e300"),
+             testing::Replaced(kPaper, "radius: 260.0", "radius: 1e300"),
              kAnalyze,
              1,
              "mech.yaml:19: wheel.radius: wheel radius 1e+300 mm is outside (0, 10000] mm",
              {}},
         Case{"coordinate beyond 1e5 mm",
-             Replace(kPaper, "[0.0, 600.0, 0.0]", "[0.0, 6e5, 0.0]"),
+             testing::Replaced(kPaper, "[0.0, 600.0, 0.0]", "[0.0, 6e5, 0.0]"),
              kAnalyze,
              1,
              "wheel.center: coordinate 600000 is beyond the plausible limit",
@@ -468,7 +463,8 @@ std::string ManyCarrierPoints(int count, bool duplicate_last) {
     points += "  extra_" + std::to_string(duplicate_last && k == count - 1 ? 0 : k) +
               ": [1.0, 500.0, 1.0]\n";
   }
-  return Replace(kPaper, "carrier:                            #", "carrier:\n" + points + "#");
+  return testing::Replaced(kPaper, "carrier:                            #",
+                           "carrier:\n" + points + "#");
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -600,15 +596,6 @@ std::vector<pid_t> ChildrenOf(pid_t pid) {
   return children;
 }
 
-// Gone, or a zombie waiting for a reaper: either way it no longer runs.
-bool Ended(pid_t pid) {
-  const std::string stat = ReadFile("/proc/" + std::to_string(pid) + "/stat");
-  if (stat.empty()) return true;
-  const std::size_t paren = stat.rfind(')');
-  return paren != std::string::npos && paren + 2 < stat.size() &&
-         (stat[paren + 2] == 'Z' || stat[paren + 2] == 'X');
-}
-
 TEST(OrphanTest, KillingBenchEndsItsRun) {
   const std::string dir = Scratch();
   const pid_t bench = fork();
@@ -631,7 +618,7 @@ TEST(OrphanTest, KillingBenchEndsItsRun) {
   bool ended = false;
   for (int k = 0; k < 100 && !ended; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    ended = Ended(runs.front());
+    ended = testing::ProcessEnded(runs.front());
   }
   EXPECT_TRUE(ended) << "run " << runs.front() << " outlived its parent";
   if (!ended) kill(runs.front(), SIGKILL);

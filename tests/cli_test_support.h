@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace suspopt::testing {
@@ -58,6 +59,22 @@ inline std::string Scratch() {
 
 inline void WriteFile(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
+}
+
+// `text` with the first `from` replaced by `to`; throws when `from` is not in it (a test edit
+// that no longer applies must not pass silently).
+inline std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) throw std::logic_error("test edit not found: " + from);
+  return text.replace(at, from.size(), to);
+}
+
+// True when process `pid` no longer runs: gone, or a zombie waiting for its reaper.
+inline bool ProcessEnded(int pid) {
+  const std::string stat = ReadFile("/proc/" + std::to_string(pid) + "/stat");
+  const std::size_t paren = stat.rfind(')');
+  return stat.empty() || (paren != std::string::npos && paren + 2 < stat.size() &&
+                          (stat[paren + 2] == 'Z' || stat[paren + 2] == 'X'));
 }
 
 }  // namespace suspopt::testing

@@ -18,12 +18,6 @@ std::string DataPath(const std::string& name) {
 const std::string kMisra = ReadFile(DataPath("Misra1a"));
 const std::string kNelson = ReadFile(DataPath("Nelson"));
 
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  if (at == std::string::npos) throw std::logic_error("test edit not found: " + from);
-  return text.replace(at, from.size(), to);
-}
-
 struct CorruptFile {
   const char* label;
   std::string name;  // the file name (the dataset's name decides the model)
@@ -51,33 +45,35 @@ INSTANTIATE_TEST_SUITE_P(
     Table, CorruptNistTest,
     ::testing::Values(
         CorruptFile{"a row without its predictor", "Misra1a",
-                    Replace(kMisra, "      10.07E0      77.6E0", "      10.07E0"),
+                    testing::Replaced(kMisra, "      10.07E0      77.6E0", "      10.07E0"),
                     "61: expected a data row of 2 numbers (y and 1 predictor), found 1 fields"},
-        CorruptFile{"an extra column", "Misra1a",
-                    Replace(kMisra, "      10.07E0      77.6E0", "      10.07E0      77.6E0  3"),
-                    "61: expected a data row of 2 numbers"},
-        CorruptFile{"a word in a row", "Misra1a",
-                    Replace(kMisra, "      10.07E0      77.6E0", "      10.07E0      77.6x"),
-                    "61: expected a finite number, got '77.6x'"},
+        CorruptFile{
+            "an extra column", "Misra1a",
+            testing::Replaced(kMisra, "      10.07E0      77.6E0", "      10.07E0      77.6E0  3"),
+            "61: expected a data row of 2 numbers"},
+        CorruptFile{
+            "a word in a row", "Misra1a",
+            testing::Replaced(kMisra, "      10.07E0      77.6E0", "      10.07E0      77.6x"),
+            "61: expected a finite number, got '77.6x'"},
         CorruptFile{"NaN in a row", "Misra1a",
-                    Replace(kMisra, "      10.07E0      77.6E0", "      nan      77.6E0"),
+                    testing::Replaced(kMisra, "      10.07E0      77.6E0", "      nan      77.6E0"),
                     "61: expected a finite number, got 'nan'"},
         CorruptFile{"a huge parameter index", "Misra1a",
-                    Replace(kMisra, "  b1 =   500", "  b99999999999999999999 =   500"),
+                    testing::Replaced(kMisra, "  b1 =   500", "  b99999999999999999999 =   500"),
                     "41: expected a parameter label b1, b2, ..."},
         CorruptFile{"parameters out of order", "Misra1a",
-                    Replace(kMisra, "  b2 =     0.0001", "  b3 =     0.0001"),
+                    testing::Replaced(kMisra, "  b2 =     0.0001", "  b3 =     0.0001"),
                     "42: parameters out of order"},
         CorruptFile{"a missing row", "Misra1a",
-                    Replace(kMisra, "      10.07E0      77.6E0\r\n", ""),
+                    testing::Replaced(kMisra, "      10.07E0      77.6E0\r\n", ""),
                     " 13 data rows after 'Data:', the header states 14 observations"},
         CorruptFile{"a row too many", "Misra1a", kMisra + "  1.0  2.0\n",
                     "75: more data rows than the 14 observations"},
         CorruptFile{"no predictor count", "Misra1a",
-                    Replace(kMisra, "1 Predictor Variable", "one predictor variable"),
+                    testing::Replaced(kMisra, "1 Predictor Variable", "one predictor variable"),
                     "61: data before the header's 'N Predictor' line"},
         CorruptFile{"Nelson with one predictor", "Nelson",
-                    Replace(kNelson, "2 Predictors", "1 Predictor"),
+                    testing::Replaced(kNelson, "2 Predictors", "1 Predictor"),
                     "61: expected a data row of 2 numbers"}));
 
 TEST(NistDatasetTest, ADirectoryIsNotADataset) {
