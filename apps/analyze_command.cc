@@ -48,7 +48,8 @@ int RunAnalyze(const AnalyzeOptions& options) {
                      : options.predictor == "secant"    ? Predictor::kSecant
                      : options.predictor == "quadratic" ? Predictor::kQuadratic
                                                         : Predictor::kCubic;
-  SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
+  SweepData sweep(TravelGrid::FromRange(mechanism.description().travel),
+                  /*with_velocities=*/!options.out.empty());
   RunSweep(mechanism, newton, sweep);
   if (!sweep.design_solved) {
     std::cerr << "suspopt analyze: " << options.mechanism
@@ -59,10 +60,11 @@ int RunAnalyze(const AnalyzeOptions& options) {
   const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
   if (!options.out.empty()) {
     std::ostringstream out;
+    const ChannelTable table = ComputeChannelTable(mechanism, sweep, KinematicChannels());
     if (EndsWith(options.out, ".json")) {
-      out << CurvesToJson(mechanism, sweep, curves).dump(1) << "\n";
+      out << CurvesToJson(mechanism, sweep, table).dump(1) << "\n";
     } else {
-      WriteCurvesCsv(curves, out);
+      WriteCurvesCsv(table, sweep, out);
     }
     WriteOutputFile(options.out, out.str());
   }

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/channel.h"
 #include "core/kinematic_functions.h"
 #include "core/mechanism_file.h"
 #include "core/newton_sweep.h"
@@ -45,6 +46,21 @@ void SweepAndCurves(benchmark::State& state, const std::string& file) {
   }
 }
 
+// The analysis with every channel of `analyze --out`: the sweep with pose velocities (one more
+// factorisation per position) and the channel table, rates included. Compare with
+// SweepAndCurves: the paper's functions alone.
+void SweepAndChannels(benchmark::State& state, const std::string& file) {
+  const suspopt::Mechanism mechanism =
+      suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file);
+  suspopt::SweepData sweep(suspopt::TravelGrid::FromRange(mechanism.description().travel),
+                           /*with_velocities=*/true);
+  for (auto _ : state) {
+    suspopt::RunSweep(mechanism, {}, sweep);
+    benchmark::DoNotOptimize(
+        suspopt::ComputeChannelTable(mechanism, sweep, suspopt::KinematicChannels()));
+  }
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(Sweep, paper_3link_cubic, "paper_3link_rear.yaml", suspopt::Predictor::kCubic)
@@ -62,6 +78,8 @@ BENCHMARK_CAPTURE(Sweep, five_link_cubic, "five_link_rear.yaml", suspopt::Predic
 BENCHMARK_CAPTURE(Sweep, five_link_previous, "five_link_rear.yaml", suspopt::Predictor::kPrevious)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndCurves, paper_3link, "paper_3link_rear.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(SweepAndChannels, paper_3link, "paper_3link_rear.yaml")
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

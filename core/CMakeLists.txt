@@ -1,5 +1,6 @@
 suspopt_library(suspopt_core core
   carrier_frame.cc
+  channel.cc
   constraint_equations.cc
   csv.cc
   curves_output.cc

@@ -7,48 +7,44 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace suspopt {
 namespace {
 
-constexpr const char* kColumns[] = {"travel_mm",
-                                    "toe_deg",
-                                    "camber_deg",
-                                    "d_toe_deg",
-                                    "d_camber_deg",
-                                    "dE_mm",
-                                    "dL_mm",
-                                    "wheel_center_x_mm",
-                                    "wheel_center_y_mm",
-                                    "wheel_center_z_mm",
-                                    "contact_x_mm",
-                                    "contact_y_mm",
-                                    "contact_z_mm",
-                                    "toe_in_deg",
-                                    "camber_conv_deg",
-                                    "max_residual_mm",
-                                    "iterations"};
-constexpr std::size_t kColumnCount = std::size(kColumns);
+// The output columns in order: travel, value channels, the solver's two, rate channels.
+struct Column {
+  std::string_view name;
+  const Channel* channel;  // nullptr for travel_mm, max_residual_mm, iterations
+  int table_index;
+};
 
-std::array<double, kColumnCount> Row(const KinematicCurves& c, std::size_t i) {
-  const WheelKinematics& w = c.wheel[i];
-  return {c.travel[i],
-          w.delta * kDegPerRad,
-          w.gamma * kDegPerRad,
-          c.d_delta[i] * kDegPerRad,
-          c.d_gamma[i] * kDegPerRad,
-          c.dE[i],
-          c.dL[i],
-          w.wheel_center.x(),
-          w.wheel_center.y(),
-          w.wheel_center.z(),
-          w.contact.x(),
-          w.contact.y(),
-          w.contact.z(),
-          w.toe_in * kDegPerRad,
-          w.camber * kDegPerRad,
-          c.max_residual_mm[i],
-          static_cast<double>(c.iterations[i])};
+std::vector<Column> ColumnsOf(const ChannelTable& table) {
+  std::vector<Column> columns = {{"travel_mm", nullptr, -1}};
+  for (const Channel::Kind kind : {Channel::Kind::kValue, Channel::Kind::kRate}) {
+    for (std::size_t c = 0; c < table.channels.size(); ++c) {
+      if (table.channels[c]->kind == kind) {
+        columns.push_back({table.channels[c]->name, table.channels[c], static_cast<int>(c)});
+      }
+    }
+    if (kind == Channel::Kind::kValue) {
+      columns.push_back({"max_residual_mm", nullptr, -1});
+      columns.push_back({"iterations", nullptr, -1});
+    }
+  }
+  return columns;
+}
+
+double ValueAt(const Column& column, const ChannelTable& table, const SweepData& sweep,
+               std::size_t i) {
+  if (column.channel != nullptr) {
+    return table.columns[static_cast<std::size_t>(column.table_index)][i];
+  }
+  const std::size_t position = sweep.first_solved + i;
+  if (column.name == "travel_mm") return table.travel[i];
+  if (column.name == "max_residual_mm") return sweep.max_residual_mm[position];
+  return sweep.iterations[position];
 }
 
 // Rounds what would print as −0 to 0 at `decimals` decimals.
@@ -58,17 +54,18 @@ double Printable(double v, int decimals) {
 
 }  // namespace
 
-void WriteCurvesCsv(const KinematicCurves& curves, std::ostream& out) {
-  for (std::size_t k = 0; k < kColumnCount; ++k) out << (k ? "," : "") << kColumns[k];
+void WriteCurvesCsv(const ChannelTable& table, const SweepData& sweep, std::ostream& out) {
+  const std::vector<Column> columns = ColumnsOf(table);
+  for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? "," : "") << columns[k].name;
   out << "\n";
   char buffer[32];
-  for (std::size_t i = 0; i < curves.size(); ++i) {
-    const auto row = Row(curves, i);
-    for (std::size_t k = 0; k < kColumnCount; ++k) {
-      if (k + 1 == kColumnCount) {
-        std::snprintf(buffer, sizeof buffer, "%d", curves.iterations[i]);
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const double v = ValueAt(columns[k], table, sweep, i);
+      if (columns[k].name == "iterations") {
+        std::snprintf(buffer, sizeof buffer, "%d", static_cast<int>(v));
       } else {
-        std::snprintf(buffer, sizeof buffer, "%.12g", row[k]);
+        std::snprintf(buffer, sizeof buffer, "%.12g", v);
       }
       out << (k ? "," : "") << buffer;
     }
@@ -77,18 +74,24 @@ void WriteCurvesCsv(const KinematicCurves& curves, std::ostream& out) {
 }
 
 nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
-                            const KinematicCurves& curves) {
+                            const ChannelTable& table) {
   nlohmann::json columns = nlohmann::json::object();
-  for (std::size_t k = 0; k < kColumnCount; ++k) {
+  nlohmann::json units = nlohmann::json::object();
+  for (const Column& column : ColumnsOf(table)) {
     nlohmann::json values = nlohmann::json::array();
-    for (std::size_t i = 0; i < curves.size(); ++i) {
-      if (k + 1 == kColumnCount) {
-        values.push_back(curves.iterations[i]);
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const double v = ValueAt(column, table, sweep, i);
+      if (column.name == "iterations") {
+        values.push_back(static_cast<int>(v));
       } else {
-        values.push_back(Row(curves, i)[k]);
+        values.push_back(v);
       }
     }
-    columns[kColumns[k]] = std::move(values);
+    const std::string name(column.name);
+    columns[name] = std::move(values);
+    if (column.channel != nullptr) {
+      units[name] = {{"unit", column.channel->unit}, {"definition", column.channel->definition}};
+    }
   }
   return {
       {"mechanism", mechanism.name()},
@@ -96,7 +99,8 @@ nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
       {"reached_mm", {sweep.grid.travel[sweep.first_solved], sweep.grid.travel[sweep.last_solved]}},
       {"requested_mm", {sweep.grid.travel.front(), sweep.grid.travel.back()}},
       {"status", sweep.complete() ? std::string("complete") : sweep.Describe()},
-      {"positions", curves.size()},
+      {"positions", table.size()},
+      {"channels", std::move(units)},
       {"columns", std::move(columns)}};
 }
 

@@ -4,21 +4,23 @@
 #include <iosfwd>
 #include <nlohmann/json_fwd.hpp>
 
+#include "core/channel.h"
 #include "core/kinematic_functions.h"
 #include "core/mechanism.h"
 #include "core/newton_sweep.h"
 
 namespace suspopt {
 
-// One CSV row per solved position with the columns of DESIGN.md, in mm and degrees:
-// travel_mm, toe_deg, camber_deg (the paper's δ, γ), d_toe_deg, d_camber_deg, dE_mm, dL_mm,
-// wheel_center_{x,y,z}_mm, contact_{x,y,z}_mm, toe_in_deg, camber_conv_deg (conventional),
-// max_residual_mm, iterations.
-void WriteCurvesCsv(const KinematicCurves& curves, std::ostream& out);
+// One CSV row per solved position: travel_mm, the table's value channels (for KinematicChannels
+// the columns of DESIGN.md: toe_deg, camber_deg, d_toe_deg, d_camber_deg, dE_mm, dL_mm,
+// wheel_center_{x,y,z}_mm, contact_{x,y,z}_mm, toe_in_deg, camber_conv_deg), the solver's
+// max_residual_mm and iterations, then the rate channels (camber_gain_deg_per_mm, ...).
+void WriteCurvesCsv(const ChannelTable& table, const SweepData& sweep, std::ostream& out);
 
-// The same columns as arrays, plus the mechanism name and the sweep's reached range and status.
+// The same columns as arrays, plus the mechanism name, the sweep's reached range and status, and
+// each column's unit and definition.
 nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
-                            const KinematicCurves& curves);
+                            const ChannelTable& table);
 
 // A fixed-width table for people: every `every_mm` of travel (and the ends), then the largest
 // variation of each criterion over the travel.

@@ -124,9 +124,26 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
   }
 }
 
-SweepData::SweepData(TravelGrid travel_grid)
+CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose) {
+  ConstraintResidual residual;
+  ConstraintJacobian jacobian;
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian);
+  UnknownJacobian unknown;
+  SelectUnknownColumns(jacobian, &unknown);
+  const Eigen::PartialPivLU<UnknownJacobian> lu(unknown);
+  const Eigen::Matrix<double, kUnknowns, 1> dx = lu.solve(-jacobian.col(kDriverColumn));
+  CarrierPose velocity;
+  velocity.g = dx.segment<3>(0);
+  velocity.gs = Vec3(dx(3), dx(4), 1.0);
+  velocity.gd = dx.segment<3>(5);
+  return velocity;
+}
+
+SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)
     : grid(std::move(travel_grid)),
+      with_velocities(velocities_wanted),
       poses(grid.size()),
+      velocities(velocities_wanted ? grid.size() : 0),
       iterations(grid.size(), 0),
       factorizations(grid.size(), 0),
       max_residual_mm(grid.size(), 0.0),
@@ -156,6 +173,9 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
   CarrierPose pose = mechanism.design_pose();  // eq. 24: the design position as first guess
   const PositionSolution at_design = SolvePosition(mechanism, z0, options, &pose);
   data.poses[design] = pose;
+  if (data.with_velocities && at_design.status == PositionStatus::kConverged) {
+    data.velocities[design] = PoseVelocity(mechanism, pose);
+  }
   data.iterations[design] = at_design.iterations;
   data.factorizations[design] = at_design.factorizations;
   data.max_residual_mm[design] = at_design.max_residual_mm;
@@ -188,6 +208,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
       }
       previous_sign = solution.determinant_sign;
       data.poses[k] = guess;
+      if (data.with_velocities) data.velocities[k] = PoseVelocity(mechanism, guess);
       data.iterations[k] = solution.iterations;
       data.factorizations[k] = solution.factorizations;
       data.max_residual_mm[k] = solution.max_residual_mm;

@@ -61,6 +61,11 @@ struct PositionSolution {
 PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
                                const NewtonOptions& options, CarrierPose* pose);
 
+// The pose velocity at a solved `pose`: d pose / d travel (mm per mm; gs.z() is 1), the tangent
+// −(∂F/∂x)⁻¹ ∂F/∂z of the implicit function theorem, from one exact Jacobian and LU factorisation
+// at `pose` itself. Allocates nothing.
+CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose);
+
 // How the sweep ended in one direction (bump or rebound) from design.
 struct SweepEnd {
   bool complete = true;
@@ -72,10 +77,14 @@ struct SweepEnd {
 // Per-sweep workspace and results (Pinocchio's Data): allocated once for a grid, reused by every
 // RunSweep on it. Position i of the grid is solved when first_solved ≤ i ≤ last_solved.
 struct SweepData {
-  explicit SweepData(TravelGrid grid);
+  // `with_velocities`: RunSweep also stores each solved position's PoseVelocity (one more
+  // factorisation per position), which the rate channels (camber gain, bump steer, ...) read.
+  explicit SweepData(TravelGrid grid, bool with_velocities = false);
 
   TravelGrid grid;
+  bool with_velocities = false;
   std::vector<CarrierPose> poses;
+  std::vector<CarrierPose> velocities;  // empty unless with_velocities
   std::vector<int> iterations;
   std::vector<int> factorizations;
   std::vector<double> max_residual_mm;

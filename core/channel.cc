@@ -1,0 +1,214 @@
+#include "core/channel.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace suspopt {
+namespace {
+
+double Value(double x) { return x; }
+double Value(const Dual& x) { return x.value(); }
+
+template <typename T>
+WheelState<T> StateOf(const Mechanism& mechanism, const Vec3Of<T>& gs, const Vec3Of<T>& gd) {
+  using std::atan2, std::sqrt;
+  WheelState<T> w;
+  const Vec3Of<T> axis = gd - gs;
+  // atan(x/y) as atan2(s·x, s·y) with s the sign of y: the same angle, and Eigen's AutoDiff has
+  // atan2 but no atan.
+  const double s = Value(axis.y()) < 0.0 ? -1.0 : 1.0;
+  w.delta = atan2(T(s * axis.x()), T(s * axis.y()));
+  w.gamma = atan2(T(s * axis.z()), T(s * axis.y()));
+  w.center = gs;
+  const T length = sqrt(T(axis.squaredNorm()));
+  const Vec3Of<T> a = axis * T(-mechanism.axis_orientation()) / length;  // unit, outboard
+  const Vec3Of<T> up = FrameConvention::Up().cast<T>();
+  const Vec3Of<T> down_in_plane = up - a.dot(up) * a;
+  const T down_norm = sqrt(T(down_in_plane.squaredNorm()));
+  w.contact = gs - down_in_plane * T(T(mechanism.wheel_radius()) / down_norm);
+  const Vec3Of<T> o = mechanism.outboard().cast<T>();
+  const Vec3Of<T> f = mechanism.frame().Forward().cast<T>();
+  w.camber = atan2(T(-a.dot(up)), T(a.dot(o)));
+  w.toe_in = atan2(T(a.dot(f)), T(a.dot(o)));
+  w.lateral_contact = w.contact.dot(o);
+  return w;
+}
+
+Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
+  Vec3Of<Dual> v;
+  for (int k = 0; k < 3; ++k) {
+    v(k) = Dual(value(k), Eigen::Matrix<double, 1, 1>(derivative(k)));
+  }
+  return v;
+}
+
+// Each channel is one template, instantiated for double (its value) and Dual (its rate).
+template <typename T>
+T ToeDeg(const ChannelContext&, const WheelState<T>& w) {
+  return w.delta * kDegPerRad;
+}
+template <typename T>
+T CamberDeg(const ChannelContext&, const WheelState<T>& w) {
+  return w.gamma * kDegPerRad;
+}
+template <typename T>
+T DToeDeg(const ChannelContext& c, const WheelState<T>& w) {
+  return (w.delta - c.design.delta) * kDegPerRad;
+}
+template <typename T>
+T DCamberDeg(const ChannelContext& c, const WheelState<T>& w) {
+  return (w.gamma - c.design.gamma) * kDegPerRad;
+}
+template <typename T>
+T TrackMm(const ChannelContext& c, const WheelState<T>& w) {
+  return w.contact.y() - c.design.contact.y();
+}
+template <typename T>
+T WheelbaseMm(const ChannelContext& c, const WheelState<T>& w) {
+  return w.contact.x() - c.design.contact.x();
+}
+template <typename T>
+T CenterXMm(const ChannelContext&, const WheelState<T>& w) {
+  return w.center.x();
+}
+template <typename T>
+T CenterYMm(const ChannelContext&, const WheelState<T>& w) {
+  return w.center.y();
+}
+template <typename T>
+T CenterZMm(const ChannelContext&, const WheelState<T>& w) {
+  return w.center.z();
+}
+template <typename T>
+T ContactXMm(const ChannelContext&, const WheelState<T>& w) {
+  return w.contact.x();
+}
+template <typename T>
+T ContactYMm(const ChannelContext&, const WheelState<T>& w) {
+  return w.contact.y();
+}
+template <typename T>
+T ContactZMm(const ChannelContext&, const WheelState<T>& w) {
+  return w.contact.z();
+}
+template <typename T>
+T ToeInDeg(const ChannelContext&, const WheelState<T>& w) {
+  return w.toe_in * kDegPerRad;
+}
+template <typename T>
+T CamberConvDeg(const ChannelContext&, const WheelState<T>& w) {
+  return w.camber * kDegPerRad;
+}
+template <typename T>
+T LateralContactMm(const ChannelContext&, const WheelState<T>& w) {
+  return w.lateral_contact;
+}
+
+const Channel kChannels[] = {
+    Channel{"toe_deg", "deg",
+            "the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), in the file's frame",
+            Channel::Kind::kValue, &ToeDeg<double>, &ToeDeg<Dual>},
+    Channel{"camber_deg", "deg",
+            "the paper's camber γ = atan((Z_Gd − Z_Gs)/(Y_Gd − Y_Gs)), in the file's frame",
+            Channel::Kind::kValue, &CamberDeg<double>, &CamberDeg<Dual>},
+    Channel{"d_toe_deg", "deg", "δ − δ at design (the paper's criterion)", Channel::Kind::kValue,
+            &DToeDeg<double>, &DToeDeg<Dual>},
+    Channel{"d_camber_deg", "deg", "γ − γ at design (the paper's criterion)", Channel::Kind::kValue,
+            &DCamberDeg<double>, &DCamberDeg<Dual>},
+    Channel{"dE_mm", "mm", "track variation Y_K − Y_K at design, K the contact point (the paper's)",
+            Channel::Kind::kValue, &TrackMm<double>, &TrackMm<Dual>},
+    Channel{"dL_mm", "mm", "wheelbase variation X_K − X_K at design (the paper's)",
+            Channel::Kind::kValue, &WheelbaseMm<double>, &WheelbaseMm<Dual>},
+    Channel{"wheel_center_x_mm", "mm", "X of the wheel centre G_s", Channel::Kind::kValue,
+            &CenterXMm<double>, &CenterXMm<Dual>},
+    Channel{"wheel_center_y_mm", "mm", "Y of the wheel centre G_s", Channel::Kind::kValue,
+            &CenterYMm<double>, &CenterYMm<Dual>},
+    Channel{"wheel_center_z_mm", "mm", "Z of the wheel centre G_s", Channel::Kind::kValue,
+            &CenterZMm<double>, &CenterZMm<Dual>},
+    Channel{"contact_x_mm", "mm", "X of K, the lowest point of the wheel circle",
+            Channel::Kind::kValue, &ContactXMm<double>, &ContactXMm<Dual>},
+    Channel{"contact_y_mm", "mm", "Y of the contact point K", Channel::Kind::kValue,
+            &ContactYMm<double>, &ContactYMm<Dual>},
+    Channel{"contact_z_mm", "mm", "Z of the contact point K", Channel::Kind::kValue,
+            &ContactZMm<double>, &ContactZMm<Dual>},
+    Channel{"toe_in_deg", "deg",
+            "toe atan2(a·f, a·o) in top view, a the spin axis, o outboard, f forward; "
+            "+ = toe-in",
+            Channel::Kind::kValue, &ToeInDeg<double>, &ToeInDeg<Dual>},
+    Channel{"camber_conv_deg", "deg",
+            "camber atan2(−a·u, a·o) in front view, u up; + = top of the wheel leans "
+            "outboard",
+            Channel::Kind::kValue, &CamberConvDeg<double>, &CamberConvDeg<Dual>},
+    Channel{"camber_gain_deg_per_mm", "deg/mm",
+            "d camber_conv_deg / d travel; + = camber grows (top leans out more) in bump",
+            Channel::Kind::kRate, &CamberConvDeg<double>, &CamberConvDeg<Dual>},
+    Channel{"bump_steer_deg_per_mm", "deg/mm",
+            "d toe_in_deg / d travel; + = the wheel toes in as it rises", Channel::Kind::kRate,
+            &ToeInDeg<double>, &ToeInDeg<Dual>},
+    Channel{"track_rate_mm_per_mm", "mm/mm",
+            "d (K·o) / d travel, the contact point's outboard motion per mm of bump; + = "
+            "outboard",
+            Channel::Kind::kRate, &LateralContactMm<double>, &LateralContactMm<Dual>},
+};
+
+}  // namespace
+
+WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose) {
+  return StateOf<double>(mechanism, pose.gs, pose.gd);
+}
+
+WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
+                                   const CarrierPose& velocity) {
+  return StateOf<Dual>(mechanism, Seeded(pose.gs, velocity.gs), Seeded(pose.gd, velocity.gd));
+}
+
+std::span<const Channel> KinematicChannels() { return kChannels; }
+
+const Channel* FindChannel(std::string_view name) {
+  for (const Channel& c : kChannels) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+const std::vector<double>& ChannelTable::column(std::string_view name) const {
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    if (channels[c]->name == name) return columns[c];
+  }
+  throw std::out_of_range("no channel '" + std::string(name) + "' in the table");
+}
+
+ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sweep,
+                                 std::span<const Channel> channels) {
+  ChannelTable table;
+  bool rates = false;
+  for (const Channel& c : channels) {
+    table.channels.push_back(&c);
+    rates = rates || c.kind == Channel::Kind::kRate;
+  }
+  if (rates && !sweep.with_velocities) {
+    throw std::logic_error("rate channels need a sweep with velocities (SweepData)");
+  }
+  const ChannelContext context{mechanism,
+                               ComputeWheelState(mechanism, sweep.poses[sweep.grid.design_index])};
+  const std::size_t n = sweep.solved_count();
+  table.travel.reserve(n);
+  table.columns.assign(channels.size(), std::vector<double>());
+  for (auto& column : table.columns) column.reserve(n);
+  for (std::size_t i = sweep.first_solved; i <= sweep.last_solved; ++i) {
+    table.travel.push_back(sweep.grid.travel[i]);
+    const WheelState<double> state = ComputeWheelState(mechanism, sweep.poses[i]);
+    WheelState<Dual> moving;
+    if (rates) moving = ComputeWheelState(mechanism, sweep.poses[i], sweep.velocities[i]);
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      const Channel& channel = channels[c];
+      table.columns[c].push_back(channel.kind == Channel::Kind::kValue
+                                     ? channel.value(context, state)
+                                     : channel.dual(context, moving).derivatives()(0));
+    }
+  }
+  return table;
+}
+
+}  // namespace suspopt
