@@ -60,7 +60,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
   const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
   if (!options.out.empty()) {
     std::ostringstream out;
-    const ChannelTable table = ComputeChannelTable(mechanism, sweep, KinematicChannels());
+    const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
     if (EndsWith(options.out, ".json")) {
       out << CurvesToJson(mechanism, sweep, table).dump(1) << "\n";
     } else {

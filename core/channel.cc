@@ -11,7 +11,16 @@ double Value(double x) { return x; }
 double Value(const Dual& x) { return x.value(); }
 
 template <typename T>
-WheelState<T> StateOf(const Mechanism& mechanism, const Vec3Of<T>& gs, const Vec3Of<T>& gd) {
+Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
+                    const Vec3& triad) {
+  const Vec3Of<T> e1 = gd - gs;
+  const Vec3Of<T> e2 = g - gs;
+  return gs + e1 * T(triad.x()) + e2 * T(triad.y()) + e1.cross(e2) * T(triad.z());
+}
+
+template <typename T>
+WheelState<T> StateOf(const Mechanism& mechanism, const Vec3Of<T>& g, const Vec3Of<T>& gs,
+                      const Vec3Of<T>& gd) {
   using std::atan2, std::sqrt;
   WheelState<T> w;
   const Vec3Of<T> axis = gd - gs;
@@ -23,6 +32,7 @@ WheelState<T> StateOf(const Mechanism& mechanism, const Vec3Of<T>& gs, const Vec
   w.center = gs;
   const T length = sqrt(T(axis.squaredNorm()));
   const Vec3Of<T> a = axis * T(-mechanism.axis_orientation()) / length;  // unit, outboard
+  w.spin_axis = a;
   const Vec3Of<T> up = FrameConvention::Up().cast<T>();
   const Vec3Of<T> down_in_plane = up - a.dot(up) * a;
   const T down_norm = sqrt(T(down_in_plane.squaredNorm()));
@@ -32,6 +42,11 @@ WheelState<T> StateOf(const Mechanism& mechanism, const Vec3Of<T>& gs, const Vec
   w.camber = atan2(T(-a.dot(up)), T(a.dot(o)));
   w.toe_in = atan2(T(a.dot(f)), T(a.dot(o)));
   w.lateral_contact = w.contact.dot(o);
+  w.kingpin_lower = w.kingpin_upper = Vec3Of<T>::Zero();
+  if (const SteeringBallJoints joints = FindSteeringBallJoints(mechanism); joints.found()) {
+    w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
+    w.kingpin_upper = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
+  }
   return w;
 }
 
@@ -105,6 +120,66 @@ T LateralContactMm(const ChannelContext&, const WheelState<T>& w) {
   return w.lateral_contact;
 }
 
+// The steering axis, unit and pointing up, and where it crosses the horizontal plane at height z.
+template <typename T>
+Vec3Of<T> SteeringDirection(const WheelState<T>& w) {
+  using std::sqrt;
+  const Vec3Of<T> d = w.kingpin_upper - w.kingpin_lower;
+  return d * T(T(1.0) / sqrt(T(d.squaredNorm())));
+}
+template <typename T>
+Vec3Of<T> SteeringAxisAt(const WheelState<T>& w, const T& z) {
+  const Vec3Of<T> s = SteeringDirection(w);
+  return w.kingpin_lower + s * T((z - w.kingpin_lower.z()) / s.z());
+}
+// The wheel's heading: the horizontal direction in the wheel plane (⊥ the spin axis), pointing
+// forward.
+template <typename T>
+Vec3Of<T> Heading(const ChannelContext& c, const WheelState<T>& w) {
+  using std::sqrt;
+  const Vec3Of<T> a = w.spin_axis.cross(FrameConvention::Up().cast<T>());
+  const Vec3Of<T> f = c.mechanism.frame().Forward().cast<T>();
+  const double sign = Value(T(a.dot(f))) < 0.0 ? -1.0 : 1.0;
+  return a * T(T(sign) / sqrt(T(a.squaredNorm())));
+}
+template <typename T>
+T CasterDeg(const ChannelContext& c, const WheelState<T>& w) {
+  using std::atan2;
+  const Vec3Of<T> s = SteeringDirection(w);
+  return atan2(T(-s.dot(c.mechanism.frame().Forward().cast<T>())), s.z()) * kDegPerRad;
+}
+template <typename T>
+T KpiDeg(const ChannelContext& c, const WheelState<T>& w) {
+  using std::atan2;
+  const Vec3Of<T> s = SteeringDirection(w);
+  return atan2(T(-s.dot(c.mechanism.outboard().cast<T>())), s.z()) * kDegPerRad;
+}
+template <typename T>
+T CasterOffsetMm(const ChannelContext& c, const WheelState<T>& w) {
+  const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
+  return T((p - w.contact).dot(c.mechanism.frame().Forward().cast<T>()));
+}
+template <typename T>
+T ScrubRadiusMm(const ChannelContext& c, const WheelState<T>& w) {
+  const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
+  return T((w.contact - p).dot(c.mechanism.outboard().cast<T>()));
+}
+template <typename T>
+T MechanicalTrailMm(const ChannelContext& c, const WheelState<T>& w) {
+  const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
+  return T((p - w.contact).dot(Heading(c, w)));
+}
+template <typename T>
+T KingpinOffsetWcMm(const ChannelContext& c, const WheelState<T>& w) {
+  const Vec3Of<T> q = SteeringAxisAt(w, w.center.z());
+  return T((w.center - q).dot(c.mechanism.outboard().cast<T>()));
+}
+template <typename T>
+T HubTrailMm(const ChannelContext& c, const WheelState<T>& w) {
+  const Vec3Of<T> q = SteeringAxisAt(w, w.center.z());
+  return T((q - w.center).dot(c.mechanism.frame().Forward().cast<T>()));
+}
+
 const Channel kChannels[] = {
     Channel{"toe_deg", "deg",
             "the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), in the file's frame",
@@ -140,6 +215,32 @@ const Channel kChannels[] = {
             "camber atan2(−a·u, a·o) in front view, u up; + = top of the wheel leans "
             "outboard",
             Channel::Kind::kValue, &CamberConvDeg<double>, &CamberConvDeg<Dual>},
+    Channel{"caster_deg", "deg",
+            "caster: the steering axis s (through the outer ball joints, upward) in side view, "
+            "atan2(−s·f, s·u); + = top of the axis leans rearward",
+            Channel::Kind::kValue, &CasterDeg<double>, &CasterDeg<Dual>, true},
+    Channel{"kpi_deg", "deg",
+            "kingpin inclination: s in front view, atan2(−s·o, s·u); + = top of the axis leans "
+            "inboard",
+            Channel::Kind::kValue, &KpiDeg<double>, &KpiDeg<Dual>, true},
+    Channel{"caster_offset_mm", "mm",
+            "(P − K)·f, P where the steering axis meets the ground (the horizontal plane through "
+            "K); + = P ahead of the contact point",
+            Channel::Kind::kValue, &CasterOffsetMm<double>, &CasterOffsetMm<Dual>, true},
+    Channel{"scrub_radius_mm", "mm",
+            "kingpin offset at the ground (K − P)·o; + = the axis meets the ground inboard of K",
+            Channel::Kind::kValue, &ScrubRadiusMm<double>, &ScrubRadiusMm<Dual>, true},
+    Channel{"kingpin_offset_wc_mm", "mm",
+            "(G_s − Q)·o, Q the steering axis at wheel-centre height; + = the axis passes inboard "
+            "of the wheel centre",
+            Channel::Kind::kValue, &KingpinOffsetWcMm<double>, &KingpinOffsetWcMm<Dual>, true},
+    Channel{"mechanical_trail_mm", "mm",
+            "(P − K)·h, h the wheel's forward heading (horizontal, in the wheel plane); + = P "
+            "ahead of K along the wheel",
+            Channel::Kind::kValue, &MechanicalTrailMm<double>, &MechanicalTrailMm<Dual>, true},
+    Channel{"hub_trail_mm", "mm",
+            "(Q − G_s)·f, the steering axis ahead of the wheel centre at its height; + = ahead",
+            Channel::Kind::kValue, &HubTrailMm<double>, &HubTrailMm<Dual>, true},
     Channel{"camber_gain_deg_per_mm", "deg/mm",
             "d camber_conv_deg / d travel; + = camber grows (top leans out more) in bump",
             Channel::Kind::kRate, &CamberConvDeg<double>, &CamberConvDeg<Dual>},
@@ -155,15 +256,41 @@ const Channel kChannels[] = {
 }  // namespace
 
 WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose) {
-  return StateOf<double>(mechanism, pose.gs, pose.gd);
+  return StateOf<double>(mechanism, pose.g, pose.gs, pose.gd);
 }
 
 WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
                                    const CarrierPose& velocity) {
-  return StateOf<Dual>(mechanism, Seeded(pose.gs, velocity.gs), Seeded(pose.gd, velocity.gd));
+  return StateOf<Dual>(mechanism, Seeded(pose.g, velocity.g), Seeded(pose.gs, velocity.gs),
+                       Seeded(pose.gd, velocity.gd));
 }
 
 std::span<const Channel> KinematicChannels() { return kChannels; }
+
+SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism) {
+  int points[2];
+  int count = 0;
+  for (const Link& link : mechanism.links()) {
+    if (link.type != LinkType::kRS) continue;
+    if (count == 2) return {};
+    points[count++] = mechanism.FindCarrierPoint(link.carrier[0]);
+  }
+  if (count != 2) return {};
+  const auto height = [&](int p) {
+    return mechanism.carrier_points()[static_cast<std::size_t>(p)].position.z();
+  };
+  if (height(points[0]) > height(points[1])) std::swap(points[0], points[1]);
+  return {points[0], points[1]};
+}
+
+std::vector<Channel> ApplicableChannels(const Mechanism& mechanism) {
+  const bool steering = FindSteeringBallJoints(mechanism).found();
+  std::vector<Channel> channels;
+  for (const Channel& c : kChannels) {
+    if (!c.needs_steering_axis || steering) channels.push_back(c);
+  }
+  return channels;
+}
 
 const Channel* FindChannel(std::string_view name) {
   for (const Channel& c : kChannels) {
@@ -174,7 +301,7 @@ const Channel* FindChannel(std::string_view name) {
 
 const std::vector<double>& ChannelTable::column(std::string_view name) const {
   for (std::size_t c = 0; c < channels.size(); ++c) {
-    if (channels[c]->name == name) return columns[c];
+    if (channels[c].name == name) return columns[c];
   }
   throw std::out_of_range("no channel '" + std::string(name) + "' in the table");
 }
@@ -184,11 +311,18 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
   ChannelTable table;
   bool rates = false;
   for (const Channel& c : channels) {
-    table.channels.push_back(&c);
+    table.channels.push_back(c);
     rates = rates || c.kind == Channel::Kind::kRate;
   }
   if (rates && !sweep.with_velocities) {
     throw std::logic_error("rate channels need a sweep with velocities (SweepData)");
+  }
+  const bool steering = FindSteeringBallJoints(mechanism).found();
+  for (const Channel& c : channels) {
+    if (c.needs_steering_axis && !steering) {
+      throw std::logic_error(std::string(c.name) +
+                             " needs a steering axis through two outer ball joints (two RS arms)");
+    }
   }
   const ChannelContext context{mechanism,
                                ComputeWheelState(mechanism, sweep.poses[sweep.grid.design_index])};

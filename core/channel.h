@@ -31,14 +31,29 @@ using Vec3Of = Eigen::Matrix<T, 3, 1>;
 // quantities the kinematic channels are made of, each computed once per position.
 template <typename T>
 struct WheelState {
-  T delta;            // the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), rad
-  T gamma;            // the paper's camber γ = atan((Z_Gd − Z_Gs)/(Y_Gd − Y_Gs)), rad
-  Vec3Of<T> center;   // G_s, mm
-  Vec3Of<T> contact;  // K = G_s − r·unit(e_z − (e_z·a) a), mm
-  T camber;           // atan2(−a·u, a·o), rad; + = top of the wheel leans outboard
-  T toe_in;           // atan2(a·f, a·o), rad; + = toe-in
-  T lateral_contact;  // K·o, mm: the contact point's outboard coordinate
+  T delta;              // the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), rad
+  T gamma;              // the paper's camber γ = atan((Z_Gd − Z_Gs)/(Y_Gd − Y_Gs)), rad
+  Vec3Of<T> center;     // G_s, mm
+  Vec3Of<T> contact;    // K = G_s − r·unit(e_z − (e_z·a) a), mm
+  Vec3Of<T> spin_axis;  // a: the unit spin axis, pointing outboard
+  T camber;             // atan2(−a·u, a·o), rad; + = top of the wheel leans outboard
+  T toe_in;             // atan2(a·f, a·o), rad; + = toe-in
+  T lateral_contact;    // K·o, mm: the contact point's outboard coordinate
+  // The steering (kingpin) axis through the lower and upper outer ball joints, where the
+  // mechanism has them (SteeringBallJoints); zero otherwise.
+  Vec3Of<T> kingpin_lower;
+  Vec3Of<T> kingpin_upper;
 };
+
+// The carrier points the steering axis runs through: the outer ball joints of the two RS arms
+// (lower first, by height at design). Not found unless the mechanism has exactly two RS links;
+// the steering channels then do not apply (the instantaneous screw axis will stand in for them).
+struct SteeringBallJoints {
+  int lower = -1;  // carrier point indices
+  int upper = -1;
+  bool found() const { return lower >= 0; }
+};
+SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism);
 
 // What a channel reads besides the state: the mechanism and its state at the design position.
 struct ChannelContext {
@@ -57,6 +72,7 @@ struct Channel {
   Kind kind = Kind::kValue;
   double (*value)(const ChannelContext&, const WheelState<double>&) = nullptr;
   Dual (*dual)(const ChannelContext&, const WheelState<Dual>&) = nullptr;
+  bool needs_steering_axis = false;  // applies only where SteeringBallJoints are found
 };
 
 // The wheel's state at `pose`; with Dual, `velocity` seeds the derivative (d/d travel).
@@ -72,11 +88,15 @@ std::span<const Channel> KinematicChannels();
 // The channel named `name`, or nullptr.
 const Channel* FindChannel(std::string_view name);
 
+// The kinematic channels that apply to `mechanism`, in the same order.
+std::vector<Channel> ApplicableChannels(const Mechanism& mechanism);
+
 // The channels' values over the solved part of a sweep: column c holds channels[c] at every
-// solved position, ascending in travel. Rate channels need a sweep with velocities (SweepData's
-// with_velocities); they throw std::logic_error otherwise.
+// solved position, ascending in travel. Throws std::logic_error for rate channels without a sweep
+// with velocities (SweepData's with_velocities) and for channels that do not apply to the
+// mechanism (see ApplicableChannels).
 struct ChannelTable {
-  std::vector<const Channel*> channels;
+  std::vector<Channel> channels;  // copies: the table does not depend on the caller's list
   std::vector<double> travel;
   std::vector<std::vector<double>> columns;
 

@@ -24,8 +24,8 @@ std::vector<Column> ColumnsOf(const ChannelTable& table) {
   std::vector<Column> columns = {{"travel_mm", nullptr, -1}};
   for (const Channel::Kind kind : {Channel::Kind::kValue, Channel::Kind::kRate}) {
     for (std::size_t c = 0; c < table.channels.size(); ++c) {
-      if (table.channels[c]->kind == kind) {
-        columns.push_back({table.channels[c]->name, table.channels[c], static_cast<int>(c)});
+      if (table.channels[c].kind == kind) {
+        columns.push_back({table.channels[c].name, &table.channels[c], static_cast<int>(c)});
       }
     }
     if (kind == Channel::Kind::kValue) {

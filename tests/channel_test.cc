@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cli_test_support.h"
 #include "core/kinematic_functions.h"
+#include "core/mechanism_file.h"
 #include "test_support.h"
 
 namespace suspopt {
@@ -23,7 +25,7 @@ TEST(ChannelTest, ValuesAreTheKinematicFunctions) {
     const Mechanism mechanism = testing::LoadExample(file);
     const SweepData sweep = Sweep(mechanism, NewtonOptions{});
     const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
-    const ChannelTable table = ComputeChannelTable(mechanism, sweep, KinematicChannels());
+    const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
     ASSERT_EQ(table.size(), curves.size()) << file;
     for (std::size_t i = 0; i < curves.size(); ++i) {
       const WheelKinematics& w = curves.wheel[i];
@@ -53,7 +55,7 @@ TEST(ChannelTest, RatesMatchCentralDifferences) {
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
     const SweepData sweep = Sweep(mechanism, tight);
-    const ChannelTable table = ComputeChannelTable(mechanism, sweep, KinematicChannels());
+    const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
     double worst = 0.0;
     for (std::size_t i = 0; i < table.size(); ++i) {
       const std::size_t k = sweep.first_solved + i;
@@ -99,7 +101,8 @@ TEST(ChannelTest, RatesNeedVelocities) {
   const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
   SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
   RunSweep(mechanism, NewtonOptions{}, sweep);
-  EXPECT_THROW(ComputeChannelTable(mechanism, sweep, KinematicChannels()), std::logic_error);
+  EXPECT_THROW(ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism)),
+               std::logic_error);
 }
 
 // The parallelogram: the carrier translates, so camber and toe do not change and their rates are
@@ -108,7 +111,7 @@ TEST(ChannelTest, RatesNeedVelocities) {
 TEST(ChannelTest, ParallelogramRatesInClosedForm) {
   const Mechanism mechanism = testing::LoadExample("parallelogram_wishbone.yaml");
   const SweepData sweep = Sweep(mechanism, NewtonOptions{});
-  const ChannelTable table = ComputeChannelTable(mechanism, sweep, KinematicChannels());
+  const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
   for (std::size_t i = 0; i < table.size(); ++i) {
     const double dz = table.travel[i];
     EXPECT_NEAR(table.column("camber_gain_deg_per_mm")[i], 0.0, 1e-9);
@@ -117,6 +120,74 @@ TEST(ChannelTest, ParallelogramRatesInClosedForm) {
                 1e-9)
         << dz;
   }
+}
+
+// A steering axis built by hand: the parallelogram with its upper ball joint moved 20 mm back and
+// 20 mm in, so that the axis from (0, 700, −100) runs along (−20, −20, 200). Caster and kingpin
+// inclination are atan(0.1); the axis meets the ground (z = −300, the contact point K =
+// (0, 750, −300)) at P = (20, 720, −300) and the wheel-centre height at Q = (−10, 690, 0).
+TEST(ChannelTest, SteeringAxisInClosedForm) {
+  std::string text = testing::ReadFile(testing::ExamplePath("parallelogram_wishbone.yaml"));
+  text = testing::Replaced(text, "upper_ball: [0.0, 700.0, 100.0]",
+                           "upper_ball: [-20.0, 680.0, 100.0]");
+  const Mechanism mechanism = ParseMechanism(text, "steering.yaml");
+  ASSERT_TRUE(FindSteeringBallJoints(mechanism).found());
+  const SweepData sweep = Sweep(mechanism, NewtonOptions{});
+  const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
+  const std::size_t design = sweep.grid.design_index - sweep.first_solved;
+  const double angle = std::atan(0.1) * kDegPerRad;
+  EXPECT_NEAR(table.column("caster_deg")[design], angle, 1e-9);
+  EXPECT_NEAR(table.column("kpi_deg")[design], angle, 1e-9);
+  EXPECT_NEAR(table.column("caster_offset_mm")[design], 20.0, 1e-9);
+  EXPECT_NEAR(table.column("mechanical_trail_mm")[design], 20.0, 1e-9);  // the wheel points ahead
+  EXPECT_NEAR(table.column("scrub_radius_mm")[design], 30.0, 1e-9);
+  EXPECT_NEAR(table.column("kingpin_offset_wc_mm")[design], 60.0, 1e-9);
+  EXPECT_NEAR(table.column("hub_trail_mm")[design], -10.0, 1e-9);
+}
+
+// The same axis mirrored to the right-hand side and written in the other frame convention gives
+// the same values: the definitions are frame-independent.
+TEST(ChannelTest, SteeringChannelsAreFrameIndependent) {
+  std::string left = testing::ReadFile(testing::ExamplePath("double_wishbone_front.yaml"));
+  const Mechanism a = ParseMechanism(left, "left.yaml");
+  // {x: rearward, y: right}: x → −x, y → −y keeps the same physical points.
+  std::string right =
+      testing::Replaced(left, "frame: {x: forward, y: left}", "frame: {x: rearward, y: right}");
+  const auto flip = [&](const std::string& from, const std::string& to) {
+    right = testing::Replaced(right, from, to);
+  };
+  flip("center: [0.0, 768.0, 0.0]", "center: [0.0, -768.0, 0.0]");
+  flip("[13.0, 737.0, -145.0]", "[-13.0, -737.0, -145.0]");
+  flip("[-25.0, 680.0, 162.0]", "[25.0, -680.0, 162.0]");
+  flip("[-137.0, 690.0, -88.0]", "[137.0, -690.0, -88.0]");
+  flip("rear: [-251.0, 320.0, -80.0], front: [148.0, 320.0, -94.0]",
+       "rear: [251.0, -320.0, -80.0], front: [-148.0, -320.0, -94.0]");
+  flip("rear: [-105.0, 435.0, 196.0], front: [122.0, 435.0, 230.0]",
+       "rear: [105.0, -435.0, 196.0], front: [-122.0, -435.0, 230.0]");
+  flip("rack: [-150.0, 380.0, -38.0]", "rack: [150.0, -380.0, -38.0]");
+  const Mechanism b = ParseMechanism(right, "right.yaml");
+  const SweepData sa = Sweep(a, NewtonOptions{});
+  const SweepData sb = Sweep(b, NewtonOptions{});
+  const ChannelTable ta = ComputeChannelTable(a, sa, ApplicableChannels(a));
+  const ChannelTable tb = ComputeChannelTable(b, sb, ApplicableChannels(b));
+  ASSERT_EQ(ta.size(), tb.size());
+  for (const char* name :
+       {"caster_deg", "kpi_deg", "caster_offset_mm", "scrub_radius_mm", "kingpin_offset_wc_mm",
+        "mechanical_trail_mm", "hub_trail_mm", "camber_conv_deg", "toe_in_deg",
+        "camber_gain_deg_per_mm", "bump_steer_deg_per_mm", "track_rate_mm_per_mm"}) {
+    for (std::size_t i = 0; i < ta.size(); ++i) {
+      EXPECT_NEAR(ta.column(name)[i], tb.column(name)[i], 1e-9) << name << " at " << ta.travel[i];
+    }
+  }
+}
+
+TEST(ChannelTest, SteeringChannelsApplyOnlyWithTwoBallJoints) {
+  const Mechanism five = testing::LoadExample("five_link_rear.yaml");
+  EXPECT_FALSE(FindSteeringBallJoints(five).found());
+  for (const Channel& c : ApplicableChannels(five)) EXPECT_FALSE(c.needs_steering_axis) << c.name;
+  SweepData sweep(TravelGrid::FromRange(five.description().travel), true);
+  RunSweep(five, NewtonOptions{}, sweep);
+  EXPECT_THROW(ComputeChannelTable(five, sweep, KinematicChannels()), std::logic_error);
 }
 
 }  // namespace
