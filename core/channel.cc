@@ -19,8 +19,8 @@ Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd
 }
 
 template <typename T>
-WheelState<T> StateOf(const Mechanism& mechanism, const Vec3Of<T>& g, const Vec3Of<T>& gs,
-                      const Vec3Of<T>& gd) {
+WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                      const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd) {
   using std::atan2, std::sqrt;
   WheelState<T> w;
   const Vec3Of<T> axis = gd - gs;
@@ -43,7 +43,7 @@ WheelState<T> StateOf(const Mechanism& mechanism, const Vec3Of<T>& g, const Vec3
   w.toe_in = atan2(T(a.dot(f)), T(a.dot(o)));
   w.lateral_contact = w.contact.dot(o);
   w.kingpin_lower = w.kingpin_upper = Vec3Of<T>::Zero();
-  if (const SteeringBallJoints joints = FindSteeringBallJoints(mechanism); joints.found()) {
+  if (joints.found()) {
     w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
     w.kingpin_upper = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
   }
@@ -256,14 +256,27 @@ const Channel kChannels[] = {
 }  // namespace
 
 WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose) {
-  return StateOf<double>(mechanism, pose.g, pose.gs, pose.gd);
+  return StateOf<double>(mechanism, FindSteeringBallJoints(mechanism), pose.g, pose.gs, pose.gd);
 }
 
 WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
                                    const CarrierPose& velocity) {
-  return StateOf<Dual>(mechanism, Seeded(pose.g, velocity.g), Seeded(pose.gs, velocity.gs),
-                       Seeded(pose.gd, velocity.gd));
+  return StateOf<Dual>(mechanism, FindSteeringBallJoints(mechanism), Seeded(pose.g, velocity.g),
+                       Seeded(pose.gs, velocity.gs), Seeded(pose.gd, velocity.gd));
 }
+
+namespace {
+
+Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().value(), v.y().value(), v.z().value()}; }
+
+WheelState<double> ValuesOf(const WheelState<Dual>& w) {
+  return {w.delta.value(),          w.gamma.value(),           ValuesOf(w.center),
+          ValuesOf(w.contact),      ValuesOf(w.spin_axis),     w.camber.value(),
+          w.toe_in.value(),         w.lateral_contact.value(), ValuesOf(w.kingpin_lower),
+          ValuesOf(w.kingpin_upper)};
+}
+
+}  // namespace
 
 std::span<const Channel> KinematicChannels() { return kChannels; }
 
@@ -317,24 +330,35 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
   if (rates && !sweep.with_velocities) {
     throw std::logic_error("rate channels need a sweep with velocities (SweepData)");
   }
-  const bool steering = FindSteeringBallJoints(mechanism).found();
   for (const Channel& c : channels) {
-    if (c.needs_steering_axis && !steering) {
+    if (c.needs_steering_axis && !FindSteeringBallJoints(mechanism).found()) {
       throw std::logic_error(std::string(c.name) +
                              " needs a steering axis through two outer ball joints (two RS arms)");
     }
   }
+  // Found once: the per-position states below only read it.
+  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
+  const CarrierPose& design = sweep.poses[sweep.grid.design_index];
   const ChannelContext context{mechanism,
-                               ComputeWheelState(mechanism, sweep.poses[sweep.grid.design_index])};
+                               StateOf<double>(mechanism, joints, design.g, design.gs, design.gd)};
   const std::size_t n = sweep.solved_count();
   table.travel.reserve(n);
   table.columns.assign(channels.size(), std::vector<double>());
   for (auto& column : table.columns) column.reserve(n);
   for (std::size_t i = sweep.first_solved; i <= sweep.last_solved; ++i) {
     table.travel.push_back(sweep.grid.travel[i]);
-    const WheelState<double> state = ComputeWheelState(mechanism, sweep.poses[i]);
+    const CarrierPose& p = sweep.poses[i];
     WheelState<Dual> moving;
-    if (rates) moving = ComputeWheelState(mechanism, sweep.poses[i], sweep.velocities[i]);
+    WheelState<double> state;
+    if (rates) {
+      // One evaluation for both: the values of the Dual state are the double state.
+      const CarrierPose& v = sweep.velocities[i];
+      moving = StateOf<Dual>(mechanism, joints, Seeded(p.g, v.g), Seeded(p.gs, v.gs),
+                             Seeded(p.gd, v.gd));
+      state = ValuesOf(moving);
+    } else {
+      state = StateOf<double>(mechanism, joints, p.g, p.gs, p.gd);
+    }
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const Channel& channel = channels[c];
       table.columns[c].push_back(channel.kind == Channel::Kind::kValue

@@ -20,19 +20,30 @@ struct Column {
   int table_index;
 };
 
+// DESIGN.md's columns first (travel, the paper's and the conventional functions, the solver's
+// two), then the rest of the table's channels in registry order: values, then rates.
 std::vector<Column> ColumnsOf(const ChannelTable& table) {
   std::vector<Column> columns = {{"travel_mm", nullptr, -1}};
+  std::vector<Column> extended;
+  bool solver_columns = false;
   for (const Channel::Kind kind : {Channel::Kind::kValue, Channel::Kind::kRate}) {
     for (std::size_t c = 0; c < table.channels.size(); ++c) {
-      if (table.channels[c].kind == kind) {
-        columns.push_back({table.channels[c].name, &table.channels[c], static_cast<int>(c)});
+      const Channel& channel = table.channels[c];
+      if (channel.kind != kind) continue;
+      (solver_columns ? extended : columns)
+          .push_back({channel.name, &channel, static_cast<int>(c)});
+      if (channel.name == "camber_conv_deg") {
+        columns.push_back({"max_residual_mm", nullptr, -1});
+        columns.push_back({"iterations", nullptr, -1});
+        solver_columns = true;
       }
     }
-    if (kind == Channel::Kind::kValue) {
-      columns.push_back({"max_residual_mm", nullptr, -1});
-      columns.push_back({"iterations", nullptr, -1});
-    }
   }
+  if (!solver_columns) {
+    columns.push_back({"max_residual_mm", nullptr, -1});
+    columns.push_back({"iterations", nullptr, -1});
+  }
+  columns.insert(columns.end(), extended.begin(), extended.end());
   return columns;
 }
 

@@ -11,10 +11,10 @@
 
 namespace suspopt {
 
-// One CSV row per solved position: travel_mm, the table's value channels (for KinematicChannels
-// the columns of DESIGN.md: toe_deg, camber_deg, d_toe_deg, d_camber_deg, dE_mm, dL_mm,
-// wheel_center_{x,y,z}_mm, contact_{x,y,z}_mm, toe_in_deg, camber_conv_deg), the solver's
-// max_residual_mm and iterations, then the rate channels (camber_gain_deg_per_mm, ...).
+// One CSV row per solved position: first the columns of DESIGN.md — travel_mm, toe_deg,
+// camber_deg, d_toe_deg, d_camber_deg, dE_mm, dL_mm, wheel_center_{x,y,z}_mm,
+// contact_{x,y,z}_mm, toe_in_deg, camber_conv_deg, max_residual_mm, iterations — then the table's
+// other channels in registry order (the steering axis where it applies, then the rates).
 void WriteCurvesCsv(const ChannelTable& table, const SweepData& sweep, std::ostream& out);
 
 // The same columns as arrays, plus the mechanism name, the sweep's reached range and status, and

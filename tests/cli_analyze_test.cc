@@ -27,8 +27,9 @@ TEST(CliAnalyzeTest, PaperCaseWritesTheTableAndTheCsv) {
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "travel_mm,toe_deg,camber_deg,d_toe_deg,d_camber_deg,dE_mm,dL_mm,wheel_center_x_mm,"
             "wheel_center_y_mm,wheel_center_z_mm,contact_x_mm,contact_y_mm,contact_z_mm,toe_in_deg,"
-            "camber_conv_deg,max_residual_mm,iterations,camber_gain_deg_per_mm,"
-            "bump_steer_deg_per_mm,track_rate_mm_per_mm");
+            "camber_conv_deg,max_residual_mm,iterations,caster_deg,kpi_deg,caster_offset_mm,"
+            "scrub_radius_mm,kingpin_offset_wc_mm,mechanical_trail_mm,hub_trail_mm,"
+            "camber_gain_deg_per_mm,bump_steer_deg_per_mm,track_rate_mm_per_mm");
   EXPECT_EQ(CountLines(text), 162u);  // header + 161 positions
   EXPECT_NE(text.find("\n-80,"), std::string::npos);
   EXPECT_NE(text.find("\n80,"), std::string::npos);
