@@ -1,6 +1,7 @@
 #include "core/channel.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -42,6 +43,8 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   w.camber = atan2(T(-a.dot(up)), T(a.dot(o)));
   w.toe_in = atan2(T(a.dot(f)), T(a.dot(o)));
   w.lateral_contact = w.contact.dot(o);
+  w.g = g;
+  w.gd = gd;
   w.kingpin_lower = w.kingpin_upper = Vec3Of<T>::Zero();
   if (joints.found()) {
     w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
@@ -49,6 +52,8 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   }
   return w;
 }
+
+Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().value(), v.y().value(), v.z().value()}; }
 
 Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
   Vec3Of<Dual> v;
@@ -180,6 +185,71 @@ T HubTrailMm(const ChannelContext& c, const WheelState<T>& w) {
   return T((q - w.center).dot(c.mechanism.frame().Forward().cast<T>()));
 }
 
+// First-order kinematics of the carrier, from a state with velocities (d/d travel): the angular
+// velocity ω = ½ Σ b_i × ḃ_i of an orthonormal carrier triad b_i, and the velocity of G_s.
+struct Twist {
+  Vec3 omega;
+  Vec3 v_center;
+  Vec3 center;
+};
+
+Vec3 Derivative(const Vec3Of<Dual>& v) {
+  return {v.x().derivatives()(0), v.y().derivatives()(0), v.z().derivatives()(0)};
+}
+
+Twist TwistOf(const WheelState<Dual>& w) {
+  using std::sqrt;
+  const Vec3Of<Dual> e1 = w.gd - w.center;
+  const Vec3Of<Dual> e2 = w.g - w.center;
+  const Vec3Of<Dual> b1 = e1 * Dual(Dual(1.0) / sqrt(Dual(e1.squaredNorm())));
+  const Vec3Of<Dual> r2 = e2 - b1 * Dual(e2.dot(b1));
+  const Vec3Of<Dual> b2 = r2 * Dual(Dual(1.0) / sqrt(Dual(r2.squaredNorm())));
+  const Vec3Of<Dual> b3 = b1.cross(b2);
+  Vec3 omega = Vec3::Zero();
+  for (const Vec3Of<Dual>* b : {&b1, &b2, &b3}) omega += 0.5 * ValuesOf(*b).cross(Derivative(*b));
+  return {omega, Derivative(w.center), ValuesOf(w.center)};
+}
+
+// The front-view instant centre: the point of the plane X = X_Gs whose velocity has no Y and Z
+// components (G_s + (0, −v_z/ω_x, v_y/ω_x)); at infinity (±inf) when ω_x = 0.
+// Below this rotation rate (rad per mm of travel) the view's motion is a translation: the instant
+// centre is at infinity, reported as +inf in both coordinates (never 0/0).
+constexpr double kNoRotation = 1e-12;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+Vec3 FrontViewCentre(const Twist& t) {
+  if (!(std::abs(t.omega.x()) > kNoRotation)) return Vec3(t.center.x(), kInfinity, kInfinity);
+  return t.center + Vec3(0.0, -t.v_center.z() / t.omega.x(), t.v_center.y() / t.omega.x());
+}
+// The side-view instant centre in the plane Y = Y_Gs: G_s + (v_z/ω_y, 0, −v_x/ω_y).
+Vec3 SideViewCentre(const Twist& t) {
+  if (!(std::abs(t.omega.y()) > kNoRotation)) return Vec3(kInfinity, t.center.y(), kInfinity);
+  return t.center + Vec3(t.v_center.z() / t.omega.y(), 0.0, -t.v_center.x() / t.omega.y());
+}
+
+Dual FvicY(const ChannelContext&, const WheelState<Dual>& w) {
+  return Dual(FrontViewCentre(TwistOf(w)).y());
+}
+Dual FvicZ(const ChannelContext&, const WheelState<Dual>& w) {
+  return Dual(FrontViewCentre(TwistOf(w)).z());
+}
+Dual SvicX(const ChannelContext&, const WheelState<Dual>& w) {
+  return Dual(SideViewCentre(TwistOf(w)).x());
+}
+Dual SvicZ(const ChannelContext&, const WheelState<Dual>& w) {
+  return Dual(SideViewCentre(TwistOf(w)).z());
+}
+// The kinematic roll centre of a symmetric axle: where the line from the contact point K through
+// the front-view instant centre crosses the car's centre plane (Y = 0), as a height above the
+// ground (the horizontal plane through K). That line is normal, in front view, to the velocity of
+// the carrier point at K, so it is defined even when the instant centre is at infinity.
+Dual RollCentreHeight(const ChannelContext&, const WheelState<Dual>& w) {
+  const Twist t = TwistOf(w);
+  const Vec3 k = ValuesOf(w.contact);
+  const Vec3 v_k = t.v_center + t.omega.cross(k - t.center);
+  return Dual(k.y() * v_k.y() / v_k.z());
+}
+
 const Channel kChannels[] = {
     Channel{"toe_deg", "deg",
             "the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), in the file's frame",
@@ -241,6 +311,22 @@ const Channel kChannels[] = {
     Channel{"hub_trail_mm", "mm",
             "(Q − G_s)·f, the steering axis ahead of the wheel centre at its height; + = ahead",
             Channel::Kind::kValue, &HubTrailMm<double>, &HubTrailMm<Dual>, true},
+    Channel{"roll_centre_height_mm", "mm",
+            "height above the ground of the line from K through the front-view instant centre "
+            "where it crosses the centre plane Y = 0 (symmetric axle); + = above the ground",
+            Channel::Kind::kFirstOrder, nullptr, &RollCentreHeight},
+    Channel{"fvic_y_mm", "mm",
+            "Y of the front-view instant centre of the carrier (in the plane X = X_Gs); inf when "
+            "the carrier does not rotate in front view (the centre is at infinity)",
+            Channel::Kind::kFirstOrder, nullptr, &FvicY},
+    Channel{"fvic_z_mm", "mm", "Z of the front-view instant centre", Channel::Kind::kFirstOrder,
+            nullptr, &FvicZ},
+    Channel{"svic_x_mm", "mm",
+            "X of the side-view instant centre (in the plane Y = Y_Gs); inf when the carrier does "
+            "not rotate in side view",
+            Channel::Kind::kFirstOrder, nullptr, &SvicX},
+    Channel{"svic_z_mm", "mm", "Z of the side-view instant centre", Channel::Kind::kFirstOrder,
+            nullptr, &SvicZ},
     Channel{"camber_gain_deg_per_mm", "deg/mm",
             "d camber_conv_deg / d travel; + = camber grows (top leans out more) in bump",
             Channel::Kind::kRate, &CamberConvDeg<double>, &CamberConvDeg<Dual>},
@@ -267,13 +353,21 @@ WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose
 
 namespace {
 
-Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().value(), v.y().value(), v.z().value()}; }
-
 WheelState<double> ValuesOf(const WheelState<Dual>& w) {
-  return {w.delta.value(),          w.gamma.value(),           ValuesOf(w.center),
-          ValuesOf(w.contact),      ValuesOf(w.spin_axis),     w.camber.value(),
-          w.toe_in.value(),         w.lateral_contact.value(), ValuesOf(w.kingpin_lower),
-          ValuesOf(w.kingpin_upper)};
+  WheelState<double> v;
+  v.delta = w.delta.value();
+  v.gamma = w.gamma.value();
+  v.center = ValuesOf(w.center);
+  v.contact = ValuesOf(w.contact);
+  v.spin_axis = ValuesOf(w.spin_axis);
+  v.camber = w.camber.value();
+  v.toe_in = w.toe_in.value();
+  v.lateral_contact = w.lateral_contact.value();
+  v.kingpin_lower = ValuesOf(w.kingpin_lower);
+  v.kingpin_upper = ValuesOf(w.kingpin_upper);
+  v.g = ValuesOf(w.g);
+  v.gd = ValuesOf(w.gd);
+  return v;
 }
 
 }  // namespace
@@ -325,10 +419,10 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
   bool rates = false;
   for (const Channel& c : channels) {
     table.channels.push_back(c);
-    rates = rates || c.kind == Channel::Kind::kRate;
+    rates = rates || c.kind != Channel::Kind::kValue;
   }
   if (rates && !sweep.with_velocities) {
-    throw std::logic_error("rate channels need a sweep with velocities (SweepData)");
+    throw std::logic_error("rate and first-order channels need a sweep with velocities");
   }
   for (const Channel& c : channels) {
     if (c.needs_steering_axis && !FindSteeringBallJoints(mechanism).found()) {
@@ -361,9 +455,19 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
     }
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const Channel& channel = channels[c];
-      table.columns[c].push_back(channel.kind == Channel::Kind::kValue
-                                     ? channel.value(context, state)
-                                     : channel.dual(context, moving).derivatives()(0));
+      double value = 0.0;
+      switch (channel.kind) {
+        case Channel::Kind::kValue:
+          value = channel.value(context, state);
+          break;
+        case Channel::Kind::kRate:
+          value = channel.dual(context, moving).derivatives()(0);
+          break;
+        case Channel::Kind::kFirstOrder:
+          value = channel.dual(context, moving).value();
+          break;
+      }
+      table.columns[c].push_back(value);
     }
   }
   return table;

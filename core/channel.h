@@ -43,6 +43,9 @@ struct WheelState {
   // mechanism has them (SteeringBallJoints); zero otherwise.
   Vec3Of<T> kingpin_lower;
   Vec3Of<T> kingpin_upper;
+  // The other two pose points, for the carrier's angular velocity (first-order channels).
+  Vec3Of<T> g;
+  Vec3Of<T> gd;
 };
 
 // The carrier points the steering axis runs through: the outer ball joints of the two RS arms
@@ -63,14 +66,16 @@ struct ChannelContext {
 
 struct Channel {
   enum class Kind {
-    kValue,  // the quantity at the pose
-    kRate,   // d quantity / d travel, exact
+    kValue,       // the quantity at the pose
+    kRate,        // d quantity / d travel, exact
+    kFirstOrder,  // a quantity of the pose and its velocity (instant centres, roll centre)
   };
   std::string_view name;        // column name, e.g. "camber_gain_deg_per_mm"
   std::string_view unit;        // "mm", "deg", "deg/mm", "mm/mm"
   std::string_view definition;  // one line: how it is computed and its sign
   Kind kind = Kind::kValue;
   double (*value)(const ChannelContext&, const WheelState<double>&) = nullptr;
+  // kRate: the derivative part is the channel; kFirstOrder: the value part is (`value` is null).
   Dual (*dual)(const ChannelContext&, const WheelState<Dual>&) = nullptr;
   bool needs_steering_axis = false;  // applies only where SteeringBallJoints are found
 };

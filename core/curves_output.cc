@@ -26,7 +26,8 @@ std::vector<Column> ColumnsOf(const ChannelTable& table) {
   std::vector<Column> columns = {{"travel_mm", nullptr, -1}};
   std::vector<Column> extended;
   bool solver_columns = false;
-  for (const Channel::Kind kind : {Channel::Kind::kValue, Channel::Kind::kRate}) {
+  for (const Channel::Kind kind :
+       {Channel::Kind::kValue, Channel::Kind::kFirstOrder, Channel::Kind::kRate}) {
     for (std::size_t c = 0; c < table.channels.size(); ++c) {
       const Channel& channel = table.channels[c];
       if (channel.kind != kind) continue;

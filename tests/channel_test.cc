@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "cli_test_support.h"
+#include "core/carrier_frame.h"
 #include "core/kinematic_functions.h"
 #include "core/mechanism_file.h"
 #include "test_support.h"
@@ -178,6 +179,99 @@ TEST(ChannelTest, SteeringChannelsAreFrameIndependent) {
     for (std::size_t i = 0; i < ta.size(); ++i) {
       EXPECT_NEAR(ta.column(name)[i], tb.column(name)[i], 1e-9) << name << " at " << ta.travel[i];
     }
+  }
+}
+
+// The instant centres against an independent reference: the carrier point that sits at the
+// instant centre has, by central differences of its positions at z ± h (its triad coordinates
+// held), no velocity in that view. Every position of every example where the centre is finite.
+TEST(ChannelTest, InstantCentresHaveNoVelocityInTheirView) {
+  NewtonOptions tight;
+  tight.tolerance_mm = 1e-12;
+  tight.refactor_above_mm = 0.0;
+  constexpr double h = 0.01;
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism mechanism = testing::LoadExample(file);
+    const SweepData sweep = Sweep(mechanism, tight);
+    const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
+    int checked = 0;
+    for (std::size_t i = 0; i < table.size(); i += 10) {
+      const std::size_t k = sweep.first_solved + i;
+      const double z = mechanism.design_pose().gs.z() + sweep.grid.travel[k];
+      CarrierPose plus = sweep.poses[k], minus = sweep.poses[k];
+      ASSERT_EQ(SolvePosition(mechanism, z + h, tight, &plus).status, PositionStatus::kConverged);
+      ASSERT_EQ(SolvePosition(mechanism, z - h, tight, &minus).status, PositionStatus::kConverged);
+      const auto velocity_of = [&](const Vec3& point) {
+        const Vec3 triad = TriadCoordinates(sweep.poses[k], point);
+        return Vec3((PointFromTriad(plus, triad) - PointFromTriad(minus, triad)) / (2 * h));
+      };
+      const Vec3 front(table.column("wheel_center_x_mm")[i], table.column("fvic_y_mm")[i],
+                       table.column("fvic_z_mm")[i]);
+      if (front.allFinite() && front.norm() < 1e5) {
+        const Vec3 v = velocity_of(front);
+        EXPECT_LT(std::hypot(v.y(), v.z()), 1e-6) << file << " front view at " << table.travel[i];
+        ++checked;
+      }
+      const Vec3 side(table.column("svic_x_mm")[i], table.column("wheel_center_y_mm")[i],
+                      table.column("svic_z_mm")[i]);
+      if (side.allFinite() && side.norm() < 1e5) {
+        const Vec3 v = velocity_of(side);
+        EXPECT_LT(std::hypot(v.x(), v.z()), 1e-6) << file << " side view at " << table.travel[i];
+        ++checked;
+      }
+    }
+    if (file != "parallelogram_wishbone.yaml") {
+      EXPECT_GT(checked, 0) << file;
+    }
+  }
+}
+
+// The parallelogram translates: both instant centres are at infinity and the roll centre follows
+// from the wheel centre's circle, h = K_y · v_y / v_z = −(350 + s) dz / s with s = sqrt(400² −
+// dz²).
+TEST(ChannelTest, ParallelogramRollCentreInClosedForm) {
+  const Mechanism mechanism = testing::LoadExample("parallelogram_wishbone.yaml");
+  const SweepData sweep = Sweep(mechanism, NewtonOptions{});
+  const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const double dz = table.travel[i];
+    const double s = std::sqrt(400.0 * 400.0 - dz * dz);
+    EXPECT_NEAR(table.column("roll_centre_height_mm")[i], -(350.0 + s) * dz / s, 1e-8) << dz;
+    EXPECT_TRUE(std::isinf(table.column("fvic_y_mm")[i]) &&
+                std::isinf(table.column("fvic_z_mm")[i]));
+    EXPECT_TRUE(std::isinf(table.column("svic_x_mm")[i]) &&
+                std::isinf(table.column("svic_z_mm")[i]));
+  }
+}
+
+// A swing axle: the carrier turns about the longitudinal axis through the origin (an RR link on
+// that axis, the toe link's inner joint on it too). The front-view instant centre is the pivot
+// (0, 0) at every position, and the roll centre lies on the line from K through it, at the
+// pivot's height: h = 0 − K_z.
+TEST(ChannelTest, SwingAxleInClosedForm) {
+  const Mechanism mechanism = ParseMechanism(R"(name: swing-axle
+frame: {x: forward, y: left}
+wheel: {center: [0.0, 700.0, 0.0], axis_point: [0.0, 650.0, 0.0], radius: 300.0}
+carrier:
+  axle_upper: [0.0, 600.0, 90.0]
+  axle_lower: [0.0, 600.0, -90.0]
+  toe_outer: [-120.0, 600.0, 0.0]
+reference_point: axle_lower
+links:
+  - {name: axle, type: RR, chassis: {front: [150.0, 0.0, 0.0], rear: [-150.0, 0.0, 0.0]}, carrier: [axle_upper, axle_lower]}
+  - {name: toe_link, type: SS, chassis: {inner: [-120.0, 0.0, 0.0]}, carrier: [toe_outer]}
+travel: {from: -60.0, to: 60.0, step: 5.0}
+)",
+                                             "swing.yaml");
+  const SweepData sweep = Sweep(mechanism, NewtonOptions{});
+  ASSERT_TRUE(sweep.complete()) << sweep.Describe();
+  const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    EXPECT_NEAR(table.column("fvic_y_mm")[i], 0.0, 1e-8) << table.travel[i];
+    EXPECT_NEAR(table.column("fvic_z_mm")[i], 0.0, 1e-8) << table.travel[i];
+    EXPECT_NEAR(table.column("roll_centre_height_mm")[i], -table.column("contact_z_mm")[i], 1e-8)
+        << table.travel[i];
+    EXPECT_TRUE(std::isinf(table.column("svic_x_mm")[i]));  // no pitch
   }
 }
 
