@@ -1,15 +1,38 @@
 #include "core/channel.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace suspopt {
 namespace {
 
 double Value(double x) { return x; }
 double Value(const Dual& x) { return x.value(); }
+
+Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().value(), v.y().value(), v.z().value()}; }
+
+Vec3 Derivative(const Vec3Of<Dual>& v) {
+  return {v.x().derivatives()(0), v.y().derivatives()(0), v.z().derivatives()(0)};
+}
+
+// The angular velocity ω of a rigid motion from two carrier vectors and their rates, ė_i = ω × e_i:
+// the least-squares solution of Σ [e_i]×ᵀ[e_i]× ω = Σ e_i × ė_i, exact for a rigid motion and
+// well posed while e1 and e2 are not parallel (they span the carrier triad).
+Vec3 AngularVelocity(const Vec3Of<Dual>& g, const Vec3Of<Dual>& gs, const Vec3Of<Dual>& gd) {
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Vec3 rhs = Vec3::Zero();
+  for (const Vec3Of<Dual>* point : {&gd, &g}) {
+    const Vec3 e = ValuesOf(*point) - ValuesOf(gs);
+    const Vec3 rate = Derivative(*point) - Derivative(gs);
+    normal += e.squaredNorm() * Eigen::Matrix3d::Identity() - e * e.transpose();
+    rhs += e.cross(rate);
+  }
+  return normal.ldlt().solve(rhs);
+}
 
 template <typename T>
 Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
@@ -45,6 +68,10 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   w.lateral_contact = w.contact.dot(o);
   w.g = g;
   w.gd = gd;
+  if constexpr (std::is_same_v<T, Dual>) {
+    w.omega = AngularVelocity(g, gs, gd);
+    w.center_velocity = Derivative(gs);
+  }
   w.kingpin_lower = w.kingpin_upper = Vec3Of<T>::Zero();
   if (joints.found()) {
     w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
@@ -52,8 +79,6 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   }
   return w;
 }
-
-Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().value(), v.y().value(), v.z().value()}; }
 
 Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
   Vec3Of<Dual> v;
@@ -185,68 +210,40 @@ T HubTrailMm(const ChannelContext& c, const WheelState<T>& w) {
   return T((q - w.center).dot(c.mechanism.frame().Forward().cast<T>()));
 }
 
-// First-order kinematics of the carrier, from a state with velocities (d/d travel): the angular
-// velocity ω = ½ Σ b_i × ḃ_i of an orthonormal carrier triad b_i, and the velocity of G_s.
-struct Twist {
-  Vec3 omega;
-  Vec3 v_center;
-  Vec3 center;
-};
-
-Vec3 Derivative(const Vec3Of<Dual>& v) {
-  return {v.x().derivatives()(0), v.y().derivatives()(0), v.z().derivatives()(0)};
-}
-
-Twist TwistOf(const WheelState<Dual>& w) {
-  using std::sqrt;
-  const Vec3Of<Dual> e1 = w.gd - w.center;
-  const Vec3Of<Dual> e2 = w.g - w.center;
-  const Vec3Of<Dual> b1 = e1 * Dual(Dual(1.0) / sqrt(Dual(e1.squaredNorm())));
-  const Vec3Of<Dual> r2 = e2 - b1 * Dual(e2.dot(b1));
-  const Vec3Of<Dual> b2 = r2 * Dual(Dual(1.0) / sqrt(Dual(r2.squaredNorm())));
-  const Vec3Of<Dual> b3 = b1.cross(b2);
-  Vec3 omega = Vec3::Zero();
-  for (const Vec3Of<Dual>* b : {&b1, &b2, &b3}) omega += 0.5 * ValuesOf(*b).cross(Derivative(*b));
-  return {omega, Derivative(w.center), ValuesOf(w.center)};
-}
-
-// The front-view instant centre: the point of the plane X = X_Gs whose velocity has no Y and Z
-// components (G_s + (0, −v_z/ω_x, v_y/ω_x)); at infinity (±inf) when ω_x = 0.
 // Below this rotation rate (rad per mm of travel) the view's motion is a translation: the instant
 // centre is at infinity, reported as +inf in both coordinates (never 0/0).
 constexpr double kNoRotation = 1e-12;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-Vec3 FrontViewCentre(const Twist& t) {
-  if (!(std::abs(t.omega.x()) > kNoRotation)) return Vec3(t.center.x(), kInfinity, kInfinity);
-  return t.center + Vec3(0.0, -t.v_center.z() / t.omega.x(), t.v_center.y() / t.omega.x());
+Vec3 FrontViewCentre(const WheelState<Dual>& w) {
+  const Vec3 c = ValuesOf(w.center);
+  const Vec3& v = w.center_velocity;
+  if (!(std::abs(w.omega.x()) > kNoRotation)) return Vec3(c.x(), kInfinity, kInfinity);
+  return c + Vec3(0.0, -v.z() / w.omega.x(), v.y() / w.omega.x());
 }
 // The side-view instant centre in the plane Y = Y_Gs: G_s + (v_z/ω_y, 0, −v_x/ω_y).
-Vec3 SideViewCentre(const Twist& t) {
-  if (!(std::abs(t.omega.y()) > kNoRotation)) return Vec3(kInfinity, t.center.y(), kInfinity);
-  return t.center + Vec3(t.v_center.z() / t.omega.y(), 0.0, -t.v_center.x() / t.omega.y());
+Vec3 SideViewCentre(const WheelState<Dual>& w) {
+  const Vec3 c = ValuesOf(w.center);
+  const Vec3& v = w.center_velocity;
+  if (!(std::abs(w.omega.y()) > kNoRotation)) return Vec3(kInfinity, c.y(), kInfinity);
+  return c + Vec3(v.z() / w.omega.y(), 0.0, -v.x() / w.omega.y());
 }
 
 Dual FvicY(const ChannelContext&, const WheelState<Dual>& w) {
-  return Dual(FrontViewCentre(TwistOf(w)).y());
+  return Dual(FrontViewCentre(w).y());
 }
 Dual FvicZ(const ChannelContext&, const WheelState<Dual>& w) {
-  return Dual(FrontViewCentre(TwistOf(w)).z());
+  return Dual(FrontViewCentre(w).z());
 }
-Dual SvicX(const ChannelContext&, const WheelState<Dual>& w) {
-  return Dual(SideViewCentre(TwistOf(w)).x());
-}
-Dual SvicZ(const ChannelContext&, const WheelState<Dual>& w) {
-  return Dual(SideViewCentre(TwistOf(w)).z());
-}
+Dual SvicX(const ChannelContext&, const WheelState<Dual>& w) { return Dual(SideViewCentre(w).x()); }
+Dual SvicZ(const ChannelContext&, const WheelState<Dual>& w) { return Dual(SideViewCentre(w).z()); }
 // The kinematic roll centre of a symmetric axle: where the line from the contact point K through
 // the front-view instant centre crosses the car's centre plane (Y = 0), as a height above the
 // ground (the horizontal plane through K). That line is normal, in front view, to the velocity of
 // the carrier point at K, so it is defined even when the instant centre is at infinity.
 Dual RollCentreHeight(const ChannelContext&, const WheelState<Dual>& w) {
-  const Twist t = TwistOf(w);
   const Vec3 k = ValuesOf(w.contact);
-  const Vec3 v_k = t.v_center + t.omega.cross(k - t.center);
+  const Vec3 v_k = w.center_velocity + w.omega.cross(k - ValuesOf(w.center));
   return Dual(k.y() * v_k.y() / v_k.z());
 }
 

@@ -43,9 +43,14 @@ struct WheelState {
   // mechanism has them (SteeringBallJoints); zero otherwise.
   Vec3Of<T> kingpin_lower;
   Vec3Of<T> kingpin_upper;
-  // The other two pose points, for the carrier's angular velocity (first-order channels).
+  // The other two pose points.
   Vec3Of<T> g;
   Vec3Of<T> gd;
+  // With Dual only (zero for double): the carrier's twist along the pose velocity, its angular
+  // velocity ω (rad per mm of travel; ė = ω × e for every carrier vector e) and the velocity of
+  // G_s (mm/mm). Computed once per state for the first-order channels.
+  Vec3 omega = Vec3::Zero();
+  Vec3 center_velocity = Vec3::Zero();
 };
 
 // The carrier points the steering axis runs through: the outer ball joints of the two RS arms

@@ -75,7 +75,8 @@ std::string ToString(PositionStatus status) {
 }
 
 PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
-                               const NewtonOptions& options, CarrierPose* pose) {
+                               const NewtonOptions& options, CarrierPose* pose,
+                               CarrierPose* velocity) {
   PositionSolution solution;
   pose->gs.z() = z_gs;
   ConstraintResidual residual;
@@ -94,6 +95,22 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
     }
     if (solution.max_residual_mm <= options.tolerance_mm && last_step <= options.tolerance_mm) {
       solution.status = PositionStatus::kConverged;
+      if (velocity != nullptr) {
+        // Converged with a step, so `lu` holds a factorisation from this solve.
+        EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian);
+        SelectUnknownColumns(jacobian, &unknown_jacobian);
+        const Eigen::Matrix<double, kUnknowns, 1> rhs = -jacobian.col(kDriverColumn);
+        Eigen::Matrix<double, kUnknowns, 1> dx =
+            solution.factorizations > 0 ? lu.solve(rhs) : Eigen::Matrix<double, kUnknowns, 1>();
+        if (solution.factorizations > 0) {
+          dx += lu.solve(rhs - unknown_jacobian * dx);  // one refinement with the exact Jacobian
+        } else {
+          dx = Eigen::PartialPivLU<UnknownJacobian>(unknown_jacobian).solve(rhs);
+        }
+        velocity->g = dx.segment<3>(0);
+        velocity->gs = Vec3(dx(3), dx(4), 1.0);
+        velocity->gd = dx.segment<3>(5);
+      }
       return solution;
     }
     if (iteration == options.max_iterations) {
@@ -171,11 +188,9 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
   data.first_solved = data.last_solved = design;
 
   CarrierPose pose = mechanism.design_pose();  // eq. 24: the design position as first guess
-  const PositionSolution at_design = SolvePosition(mechanism, z0, options, &pose);
+  const PositionSolution at_design = SolvePosition(
+      mechanism, z0, options, &pose, data.with_velocities ? &data.velocities[design] : nullptr);
   data.poses[design] = pose;
-  if (data.with_velocities && at_design.status == PositionStatus::kConverged) {
-    data.velocities[design] = PoseVelocity(mechanism, pose);
-  }
   data.iterations[design] = at_design.iterations;
   data.factorizations[design] = at_design.factorizations;
   data.max_residual_mm[design] = at_design.max_residual_mm;
@@ -196,8 +211,9 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
       const auto k = static_cast<std::size_t>(i);
       const std::size_t prev = k - static_cast<std::size_t>(direction);
       CarrierPose guess = Predict(data, options.predictor, k, direction);
-      PositionSolution solution =
-          SolvePosition(mechanism, z0 + data.grid.travel[k], options, &guess);
+      CarrierPose velocity;
+      PositionSolution solution = SolvePosition(mechanism, z0 + data.grid.travel[k], options,
+                                                &guess, data.with_velocities ? &velocity : nullptr);
       if (solution.status == PositionStatus::kConverged && solution.determinant_sign != 0 &&
           solution.determinant_sign != previous_sign) {
         solution.status = PositionStatus::kBranchChange;
@@ -208,7 +224,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
       }
       previous_sign = solution.determinant_sign;
       data.poses[k] = guess;
-      if (data.with_velocities) data.velocities[k] = PoseVelocity(mechanism, guess);
+      if (data.with_velocities) data.velocities[k] = velocity;
       data.iterations[k] = solution.iterations;
       data.factorizations[k] = solution.factorizations;
       data.max_residual_mm[k] = solution.max_residual_mm;

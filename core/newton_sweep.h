@@ -59,7 +59,12 @@ struct PositionSolution {
 // gs.z() is overwritten). On return `*pose` holds the last iterate; it is a solution only when the
 // status is kConverged. Allocates nothing.
 PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
-                               const NewtonOptions& options, CarrierPose* pose);
+                               const NewtonOptions& options, CarrierPose* pose,
+                               CarrierPose* velocity = nullptr);
+// With `velocity`, a converged solve also returns the pose velocity d pose / d travel: the
+// tangent −(∂F/∂x)⁻¹ ∂F/∂z from Newton's own factorisation, refined once against the exact
+// Jacobian at the solution (the factorisation may be a few sub-micrometre updates old), which
+// makes it PoseVelocity to rounding at a fraction of a second factorisation's cost.
 
 // The pose velocity at a solved `pose`: d pose / d travel (mm per mm; gs.z() is 1), the tangent
 // −(∂F/∂x)⁻¹ ∂F/∂z of the implicit function theorem, from one exact Jacobian and LU factorisation

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -85,6 +86,23 @@ TEST(ChannelTest, RatesMatchCentralDifferences) {
     char text[32];
     std::snprintf(text, sizeof text, "%.2e", worst);
     RecordProperty(file, text);  // the worst relative error, for the record
+  }
+}
+
+// The sweep's velocities (Newton's factorisation, refined once) are PoseVelocity's (a fresh
+// factorisation at the solution) to rounding.
+TEST(ChannelTest, SweepVelocitiesAreThoseOfAFreshFactorisation) {
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism mechanism = testing::LoadExample(file);
+    const SweepData sweep = Sweep(mechanism, NewtonOptions{});
+    for (std::size_t k = sweep.first_solved; k <= sweep.last_solved; ++k) {
+      const CarrierPose fresh = PoseVelocity(mechanism, sweep.poses[k]);
+      const CarrierPose& v = sweep.velocities[k];
+      const double error =
+          std::max({(fresh.g - v.g).cwiseAbs().maxCoeff(), (fresh.gs - v.gs).cwiseAbs().maxCoeff(),
+                    (fresh.gd - v.gd).cwiseAbs().maxCoeff()});
+      EXPECT_LT(error, 1e-12) << file << " at " << sweep.grid.travel[k];
+    }
   }
 }
 
