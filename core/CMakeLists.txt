@@ -15,6 +15,7 @@ suspopt_library(suspopt_core core
   names.cc
   newton_sweep.cc
   output_file.cc
+  pose_sensitivity.cc
   problem.cc
   solver.cc
   travel_grid.cc

@@ -403,6 +403,24 @@ const Channel* FindChannel(std::string_view name) {
   return nullptr;
 }
 
+double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
+                             const CarrierPose& pose, const CarrierPose& direction) {
+  if (channel.kind != Channel::Kind::kValue) {
+    throw std::logic_error(std::string(channel.name) + " is not a value channel");
+  }
+  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
+  if (channel.needs_steering_axis && !joints.found()) {
+    throw std::logic_error(std::string(channel.name) + " needs a steering axis");
+  }
+  const CarrierPose& design = mechanism.design_pose();
+  const ChannelContext context{mechanism,
+                               StateOf<double>(mechanism, joints, design.g, design.gs, design.gd)};
+  const WheelState<Dual> moving =
+      StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g), Seeded(pose.gs, direction.gs),
+                    Seeded(pose.gd, direction.gd));
+  return channel.dual(context, moving).derivatives()(0);
+}
+
 const std::vector<double>& ChannelTable::column(std::string_view name) const {
   for (std::size_t c = 0; c < channels.size(); ++c) {
     if (channels[c].name == name) return columns[c];

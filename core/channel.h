@@ -101,6 +101,13 @@ const Channel* FindChannel(std::string_view name);
 // The kinematic channels that apply to `mechanism`, in the same order.
 std::vector<Channel> ApplicableChannels(const Mechanism& mechanism);
 
+// The derivative of value channel `channel` at `pose` along the pose direction `direction` (a
+// pose velocity, or a column of PoseSensitivity as a CarrierPose): its Dual evaluator with the
+// pose seeded by `direction`, exact. Throws std::logic_error for rate and first-order channels
+// (they would need second derivatives) and for channels that do not apply to the mechanism.
+double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
+                             const CarrierPose& pose, const CarrierPose& direction);
+
 // The channels' values over the solved part of a sweep: column c holds channels[c] at every
 // solved position, ascending in travel. Throws std::logic_error for rate channels without a sweep
 // with velocities (SweepData's with_velocities) and for channels that do not apply to the

@@ -1,0 +1,23 @@
+// Pose sensitivities: how a solved pose moves when a chassis joint moves (the whole-mechanism
+// optimisation's derivatives, DESIGN.md "Whole-mechanism optimisation").
+#pragma once
+
+#include <Eigen/Core>
+
+#include "core/carrier_pose.h"
+#include "core/mechanism.h"
+
+namespace suspopt {
+
+// ∂pose/∂c at a solved `pose` (any travel) for chassis joint `joint` (an index into
+// Mechanism::chassis_joints()), by the implicit function theorem: −(∂F/∂x)⁻¹ ∂F/∂c, one LU
+// factorisation and three back-substitutions. The link lengths are those of the design position,
+// so they move with the joint: with d = M − c and l = |M₀ − c| (M₀ the carrier point at design),
+// ∂F/∂c = −d/l + (|d|² + l²)/(2 l²) · (M₀ − c)/l, which at a solution (|d| = l) is (M₀ − M)/l.
+// Returns the 9 × 3 matrix whose rows are X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd (the Z_Gs row,
+// the driver, is zero) and whose columns are the joint's x, y, z. At the design position it is
+// zero: the design pose does not depend on the chassis joints. Allocates nothing.
+Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const CarrierPose& pose,
+                                            int joint);
+
+}  // namespace suspopt
