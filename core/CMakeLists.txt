@@ -2,6 +2,7 @@ suspopt_library(suspopt_core core
   carrier_frame.cc
   channel.cc
   constraint_equations.cc
+  criterion.cc
   csv.cc
   curves_output.cc
   frame_convention.cc

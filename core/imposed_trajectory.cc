@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "core/carrier_frame.h"
 
@@ -44,6 +46,27 @@ ImposedTrajectory ImposeTrajectory(const Mechanism& mechanism, const SweepData& 
     pose.g = pose.gs + turn * (before.g - before.gs);
   }
   return imposed;
+}
+
+double ScaleCoefficients::Of(std::string_view criterion) const {
+  if (criterion == "track") return track;
+  if (criterion == "wheelbase") return wheelbase;
+  if (criterion == "toe") return toe;
+  if (criterion == "camber") return camber;
+  throw std::out_of_range("no scale coefficient for criterion '" + std::string(criterion) + "'");
+}
+
+std::vector<double> ImposedTrajectory::Target(std::string_view criterion) const {
+  const auto in_degrees = [](std::vector<double> radians) {
+    for (double& v : radians) v *= kDegPerRad;
+    return radians;
+  };
+  if (criterion == "track") return dE;
+  if (criterion == "wheelbase") return dL;
+  if (criterion == "toe") return in_degrees(d_delta);
+  if (criterion == "camber") return in_degrees(d_gamma);
+  throw std::out_of_range("the paper's trajectory imposes no criterion '" + std::string(criterion) +
+                          "'");
 }
 
 Eigen::Matrix3Xd CarrierPointTrajectory(const Mechanism& mechanism,

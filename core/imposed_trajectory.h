@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string_view>
 #include <vector>
 
 #include "core/carrier_pose.h"
@@ -18,6 +19,9 @@ struct ScaleCoefficients {
   double wheelbase = 1.0;
   double camber = 1.0;
   double toe = 1.0;
+
+  // q of the paper criterion `criterion` (core/criterion.h); throws std::out_of_range otherwise.
+  double Of(std::string_view criterion) const;
 };
 
 // Targets and carrier poses at every travel position of the initial analysis.
@@ -30,6 +34,9 @@ struct ImposedTrajectory {
   std::vector<CarrierPose> poses;
 
   std::size_t size() const { return travel.size(); }
+  // The target curve of the paper criterion `criterion` in its channel's unit (mm or degrees);
+  // throws std::out_of_range for any other name.
+  std::vector<double> Target(std::string_view criterion) const;
 };
 
 // Builds the imposed poses in closed form, position by position: the spin axis direction from the

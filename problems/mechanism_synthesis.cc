@@ -7,11 +7,22 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "core/channel.h"
+#include "core/criterion.h"
 #include "core/error.h"
 #include "problems/joint_fit_problem.h"
 
 namespace suspopt {
 namespace {
+
+// The channels the criteria read.
+std::vector<Channel> CriteriaChannels() {
+  std::vector<Channel> channels;
+  for (const Criterion& criterion : PaperCriteria()) {
+    channels.push_back(*FindChannel(criterion.channel));
+  }
+  return channels;
+}
 
 ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& options) {
   if (options.scale) return *options.scale;
@@ -25,18 +36,18 @@ ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& op
 
 // Compares the achieved curve with the imposed one where both exist (the achieved analysis may
 // have stopped early); `offset` is the index of the achieved curve's first travel in the imposed.
-CriterionOutcome Compare(const char* name, const char* unit, const std::vector<double>& initial,
+CriterionOutcome Compare(const Criterion& criterion, const std::vector<double>& initial,
                          const std::vector<double>& imposed, const std::vector<double>& achieved,
-                         std::size_t offset, double scale) {
+                         std::size_t offset) {
   CriterionOutcome c;
-  c.name = name;
-  c.unit = unit;
-  c.initial_max = MaxAbsVariation(initial) * scale;
-  c.imposed_max = MaxAbsVariation(imposed) * scale;
-  c.achieved_max = MaxAbsVariation(achieved) * scale;
+  c.name = std::string(criterion.name);
+  c.unit = std::string(criterion.unit);
+  c.initial_max = MaxAbsVariation(initial);
+  c.imposed_max = MaxAbsVariation(imposed);
+  c.achieved_max = MaxAbsVariation(achieved);
   double sum = 0.0;
   for (std::size_t i = 0; i < achieved.size(); ++i) {
-    const double deviation = (achieved[i] - imposed[offset + i]) * scale;
+    const double deviation = achieved[i] - imposed[offset + i];
     sum += deviation * deviation;
     c.max_deviation = std::max(c.max_deviation, std::abs(deviation));
   }
@@ -91,6 +102,10 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
         ": the initial mechanism cannot be analysed over its travel: " + initial.Describe());
   }
   result.initial = ComputeKinematicCurves(mechanism, initial);
+  const ChannelTable initial_table = ComputeChannelTable(mechanism, initial, CriteriaChannels());
+  // Empty columns unless the synthesized mechanism can be analysed (then the report says why).
+  ChannelTable achieved_table{
+      CriteriaChannels(), {}, std::vector<std::vector<double>>(PaperCriteria().size())};
   // 2–4. Targets, imposed poses, carrier-point trajectories.
   result.imposed = ImposeTrajectory(mechanism, initial, result.initial, result.scale);
   std::vector<Eigen::Matrix3Xd> trajectories;
@@ -170,6 +185,7 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
     RunSweep(synthesized, options.newton, achieved);
     if (achieved.design_solved) {
       result.achieved = ComputeKinematicCurves(synthesized, achieved);
+      achieved_table = ComputeChannelTable(synthesized, achieved, CriteriaChannels());
       offset_index = achieved.first_solved;
     }
     if (!achieved.complete() && result.ok()) {
@@ -182,14 +198,11 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
       result.message = std::string("the synthesized mechanism is not valid: ") + e.what();
     }
   }
-  const KinematicCurves& i = result.initial;
-  const ImposedTrajectory& f = result.imposed;
-  const KinematicCurves& a = result.achieved;
-  result.criteria = {
-      Compare("track", "mm", i.dE, f.dE, a.dE, offset_index, 1.0),
-      Compare("wheelbase", "mm", i.dL, f.dL, a.dL, offset_index, 1.0),
-      Compare("toe", "deg", i.d_delta, f.d_delta, a.d_delta, offset_index, kDegPerRad),
-      Compare("camber", "deg", i.d_gamma, f.d_gamma, a.d_gamma, offset_index, kDegPerRad)};
+  for (const Criterion& criterion : PaperCriteria()) {
+    result.criteria.push_back(Compare(criterion, initial_table.column(criterion.channel),
+                                      result.imposed.Target(criterion.name),
+                                      achieved_table.column(criterion.channel), offset_index));
+  }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -75,7 +75,7 @@ struct SynthesisResult {
   std::string status = "converged";
   std::string message;
   MechanismDescription synthesized;
-  std::array<CriterionOutcome, 4> criteria;
+  std::vector<CriterionOutcome> criteria;  // one per criterion of PaperCriteria(), in its order
   std::vector<JointOutcome> joints;
   std::vector<FitOutcome> fits;
   KinematicCurves initial;

@@ -1,0 +1,28 @@
+// Synthesis criteria as data: each is the variation of a channel (core/channel.h) over the
+// travel, with the scale of its residuals. Reports, tables and plots iterate over the list; a new
+// criterion (caster, kingpin inclination, ...) is a new entry once its targets can be imposed.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+namespace suspopt {
+
+struct Criterion {
+  std::string_view name;     // the report's key and the scale coefficient's: "track"
+  std::string_view channel;  // the channel it reads, a variation from design: "dE_mm"
+  std::string_view unit;     // the channel's unit: "mm" or "deg"
+  // A deviation of this size is one unit of residual in the whole-mechanism problems (DESIGN.md:
+  // 1 mm for track and wheelbase, 0.1° for toe and camber).
+  double tolerance = 1.0;
+};
+
+// The paper's four criteria, in report order: track (dE_mm), wheelbase (dL_mm), toe (d_toe_deg)
+// and camber (d_camber_deg). The paper's closed-form imposed trajectory (core/imposed_trajectory.h)
+// imposes exactly these.
+std::span<const Criterion> PaperCriteria();
+
+// The criterion named `name`, or nullptr.
+const Criterion* FindCriterion(std::string_view name);
+
+}  // namespace suspopt

@@ -1,0 +1,39 @@
+#include "core/criterion.h"
+
+#include <gtest/gtest.h>
+
+#include "core/channel.h"
+#include "core/imposed_trajectory.h"
+
+namespace suspopt {
+namespace {
+
+// Each criterion reads a value channel that exists, in that channel's unit.
+TEST(CriterionTest, EveryCriterionReadsAValueChannel) {
+  ASSERT_EQ(PaperCriteria().size(), 4u);
+  for (const Criterion& c : PaperCriteria()) {
+    const Channel* channel = FindChannel(c.channel);
+    ASSERT_NE(channel, nullptr) << c.name;
+    EXPECT_EQ(channel->kind, Channel::Kind::kValue) << c.name;
+    EXPECT_EQ(channel->unit, c.unit) << c.name;
+    EXPECT_GT(c.tolerance, 0.0);
+    EXPECT_EQ(FindCriterion(c.name), &c);
+  }
+  EXPECT_EQ(FindCriterion("caster"), nullptr);
+}
+
+TEST(CriterionTest, ScaleCoefficientsAndTargetsByName) {
+  const ScaleCoefficients q{0.5, 0.05, 0.3, 0.1};
+  EXPECT_EQ(q.Of("track"), 0.5);
+  EXPECT_EQ(q.Of("wheelbase"), 0.05);
+  EXPECT_EQ(q.Of("camber"), 0.3);
+  EXPECT_EQ(q.Of("toe"), 0.1);
+  EXPECT_THROW(q.Of("caster"), std::out_of_range);
+  ImposedTrajectory imposed;
+  imposed.d_delta = {0.01};
+  EXPECT_NEAR(imposed.Target("toe")[0], 0.01 * kDegPerRad, 1e-15);
+  EXPECT_THROW(imposed.Target("caster"), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace suspopt
