@@ -34,73 +34,68 @@ TEST(ChildProcessTest, TheParentKillsAChildPastTheLimit) {
   EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(10));
 }
 
-// The parent is stopped (it cannot watch the clock): the child keeps the limit by itself.
-TEST(ChildProcessTest, TheChildHoldsTheLimitWithoutItsParent) {
+// A forked "parent" that runs RunInChild with a child that waits forever, limited to
+// `time_limit_s`; returns both pids (child 0 when it did not report in 4 s).
+struct Family {
+  pid_t parent = 0;
+  pid_t child = 0;
+};
+
+Family StartFamily(double time_limit_s) {
   const std::string pid_file = testing::Scratch() + "/child.pid";
   std::remove(pid_file.c_str());
-  const pid_t parent = fork();
-  ASSERT_GE(parent, 0);
-  if (parent == 0) {
+  Family family;
+  family.parent = fork();
+  if (family.parent == 0) {
     RunInChild(
         [&] {
           std::ofstream(pid_file) << getpid() << "\n";
           while (true) pause();
           return std::string();
         },
-        1.0);
+        time_limit_s);
     _exit(0);
   }
-  pid_t child = 0;
-  for (int k = 0; k < 200 && child == 0; ++k) {
+  for (int k = 0; k < 200 && family.child == 0; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const std::string text = ReadFile(pid_file);
-    if (!text.empty() && text.back() == '\n') child = std::stoi(text);
+    if (!text.empty() && text.back() == '\n') family.child = std::stoi(text);
   }
-  ASSERT_GT(child, 0);
-  kill(parent, SIGSTOP);
-  bool ended = false;
-  for (int k = 0; k < 100 && !ended; ++k) {  // the limit plus one second, with margin: 5 s
+  return family;
+}
+
+// Polls for at most `seconds` whether `pid` has ended.
+bool EndsWithin(pid_t pid, double seconds) {
+  for (int k = 0; k < static_cast<int>(seconds * 20); ++k) {
+    if (testing::ProcessEnded(pid)) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    ended = testing::ProcessEnded(child);
   }
+  return testing::ProcessEnded(pid);
+}
+
+// The parent is stopped (it cannot watch the clock): the child keeps the limit by itself.
+TEST(ChildProcessTest, TheChildHoldsTheLimitWithoutItsParent) {
+  const Family family = StartFamily(1.0);
+  ASSERT_GT(family.parent, 0);
+  ASSERT_GT(family.child, 0);
+  kill(family.parent, SIGSTOP);
+  const bool ended = EndsWithin(family.child, 5.0);  // the limit plus one second, with margin
   EXPECT_TRUE(ended) << "the child ran on past its limit";
-  kill(parent, SIGKILL);
-  waitpid(parent, nullptr, 0);
-  if (!ended) kill(child, SIGKILL);
+  kill(family.parent, SIGKILL);
+  waitpid(family.parent, nullptr, 0);
+  if (!ended) kill(family.child, SIGKILL);
 }
 
 // kill -9 of the parent ends the child at once.
 TEST(ChildProcessTest, TheChildDiesWithItsParent) {
-  const std::string pid_file = testing::Scratch() + "/child.pid";
-  std::remove(pid_file.c_str());
-  const pid_t parent = fork();
-  ASSERT_GE(parent, 0);
-  if (parent == 0) {
-    RunInChild(
-        [&] {
-          std::ofstream(pid_file) << getpid() << "\n";
-          while (true) pause();
-          return std::string();
-        },
-        3600.0);
-    _exit(0);
-  }
-  pid_t child = 0;
-  for (int k = 0; k < 200 && child == 0; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const std::string text = ReadFile(pid_file);
-    if (!text.empty() && text.back() == '\n') child = std::stoi(text);
-  }
-  ASSERT_GT(child, 0);
-  kill(parent, SIGKILL);
-  waitpid(parent, nullptr, 0);
-  bool ended = false;
-  for (int k = 0; k < 40 && !ended; ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    ended = testing::ProcessEnded(child);
-  }
+  const Family family = StartFamily(3600.0);
+  ASSERT_GT(family.parent, 0);
+  ASSERT_GT(family.child, 0);
+  kill(family.parent, SIGKILL);
+  waitpid(family.parent, nullptr, 0);
+  const bool ended = EndsWithin(family.child, 2.0);
   EXPECT_TRUE(ended);
-  if (!ended) kill(child, SIGKILL);
+  if (!ended) kill(family.child, SIGKILL);
 }
 
 }  // namespace

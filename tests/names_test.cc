@@ -17,13 +17,17 @@ void PrintTo(const NameCase& c, std::ostream* os) { *os << c.label; }
 
 class PartNameTest : public ::testing::TestWithParam<NameCase> {};
 
-TEST_P(PartNameTest, FollowsTheRules) {
-  const std::string problem = PartNameProblem(GetParam().name);
-  if (*GetParam().problem == '\0') {
+// `problem` is empty where the case expects a valid name, else holds the expected text.
+void ExpectProblem(const std::string& problem, const NameCase& c) {
+  if (*c.problem == '\0') {
     EXPECT_EQ(problem, "");
   } else {
-    EXPECT_NE(problem.find(GetParam().problem), std::string::npos) << problem;
+    EXPECT_NE(problem.find(c.problem), std::string::npos) << problem;
   }
+}
+
+TEST_P(PartNameTest, FollowsTheRules) {
+  ExpectProblem(PartNameProblem(GetParam().name), GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -42,12 +46,7 @@ INSTANTIATE_TEST_SUITE_P(
 class MechanismNameTest : public ::testing::TestWithParam<NameCase> {};
 
 TEST_P(MechanismNameTest, FollowsTheRules) {
-  const std::string problem = MechanismNameProblem(GetParam().name);
-  if (*GetParam().problem == '\0') {
-    EXPECT_EQ(problem, "");
-  } else {
-    EXPECT_NE(problem.find(GetParam().problem), std::string::npos) << problem;
-  }
+  ExpectProblem(MechanismNameProblem(GetParam().name), GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(

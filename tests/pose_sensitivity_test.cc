@@ -30,13 +30,30 @@ Mechanism Moved(const Mechanism& mechanism, int joint, const Vec3& delta) {
   return Mechanism(std::move(d));
 }
 
+// The tight solve options of the central differences below.
+NewtonOptions Tight() {
+  NewtonOptions tight;
+  tight.tolerance_mm = 1e-12;
+  tight.refactor_above_mm = 0.0;
+  return tight;
+}
+
+// Solves `*plus` and `*minus` (each starting from itself) at their own Z_Gs with chassis joint
+// `joint` moved by +step and −step; false when either does not converge.
+bool SolveMoved(const Mechanism& mechanism, int joint, const Vec3& step, CarrierPose* plus,
+                CarrierPose* minus) {
+  const NewtonOptions tight = Tight();
+  return SolvePosition(Moved(mechanism, joint, step), plus->gs.z(), tight, plus).status ==
+             PositionStatus::kConverged &&
+         SolvePosition(Moved(mechanism, joint, -step), minus->gs.z(), tight, minus).status ==
+             PositionStatus::kConverged;
+}
+
 // Against central differences of re-solved poses (the mechanism rebuilt with the joint moved by
 // ± h, solved at the same travel from the same pose to 1e-12 mm): every joint of every example, at
 // every tenth position. h = 1e-3 mm: truncation ~1e-9, rounding ~1e-9 relative.
 TEST(PoseSensitivityTest, MatchesCentralDifferences) {
-  NewtonOptions tight;
-  tight.tolerance_mm = 1e-12;
-  tight.refactor_above_mm = 0.0;
+  const NewtonOptions tight = Tight();
   constexpr double h = 1e-3;
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
@@ -49,11 +66,7 @@ TEST(PoseSensitivityTest, MatchesCentralDifferences) {
         const Eigen::Matrix<double, 9, 3> exact = PoseSensitivity(mechanism, pose, j);
         for (int axis = 0; axis < 3; ++axis) {
           CarrierPose plus = pose, minus = pose;
-          const Vec3 step = h * Vec3::Unit(axis);
-          ASSERT_EQ(SolvePosition(Moved(mechanism, j, step), pose.gs.z(), tight, &plus).status,
-                    PositionStatus::kConverged);
-          ASSERT_EQ(SolvePosition(Moved(mechanism, j, -step), pose.gs.z(), tight, &minus).status,
-                    PositionStatus::kConverged);
+          ASSERT_TRUE(SolveMoved(mechanism, j, h * Vec3::Unit(axis), &plus, &minus));
           const Eigen::Matrix<double, 9, 1> difference =
               (AsVector(plus) - AsVector(minus)) / (2.0 * h);
           const double error = (exact.col(axis) - difference).cwiseAbs().maxCoeff();
@@ -93,9 +106,7 @@ TEST(PoseSensitivityTest, ARevoluteJointAlongItsAxisChangesNothing) {
 // Criterion derivatives: the value channels' directional derivatives along the sensitivity
 // columns, against central differences of the channels of the re-solved poses.
 TEST(PoseSensitivityTest, ChannelDerivativesMatchCentralDifferences) {
-  NewtonOptions tight;
-  tight.tolerance_mm = 1e-12;
-  tight.refactor_above_mm = 0.0;
+  const NewtonOptions tight = Tight();
   constexpr double h = 1e-3;
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
@@ -111,11 +122,7 @@ TEST(PoseSensitivityTest, ChannelDerivativesMatchCentralDifferences) {
           const CarrierPose direction{s.col(axis).segment<3>(0), s.col(axis).segment<3>(3),
                                       s.col(axis).segment<3>(6)};
           CarrierPose plus = pose, minus = pose;
-          const Vec3 step = h * Vec3::Unit(axis);
-          ASSERT_EQ(SolvePosition(Moved(mechanism, j, step), pose.gs.z(), tight, &plus).status,
-                    PositionStatus::kConverged);
-          ASSERT_EQ(SolvePosition(Moved(mechanism, j, -step), pose.gs.z(), tight, &minus).status,
-                    PositionStatus::kConverged);
+          ASSERT_TRUE(SolveMoved(mechanism, j, h * Vec3::Unit(axis), &plus, &minus));
           const WheelState<double> wp = ComputeWheelState(mechanism, plus);
           const WheelState<double> wm = ComputeWheelState(mechanism, minus);
           for (const Channel& channel : ApplicableChannels(mechanism)) {
