@@ -5,6 +5,7 @@ suspopt_library(suspopt_core core
   criterion.cc
   csv.cc
   curves_output.cc
+  forked_child.cc
   frame_convention.cc
   gnuplot.cc
   imposed_trajectory.cc

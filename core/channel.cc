@@ -72,10 +72,12 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
     w.omega = AngularVelocity(g, gs, gd);
     w.center_velocity = Derivative(gs);
   }
-  w.kingpin_lower = w.kingpin_upper = Vec3Of<T>::Zero();
+  w.kingpin_lower = w.kingpin_upper = w.kingpin_direction = Vec3Of<T>::Zero();
   if (joints.found()) {
     w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
     w.kingpin_upper = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
+    const Vec3Of<T> d = w.kingpin_upper - w.kingpin_lower;
+    w.kingpin_direction = d * T(T(1.0) / sqrt(T(d.squaredNorm())));
   }
   return w;
 }
@@ -150,16 +152,22 @@ T LateralContactMm(const ChannelContext&, const WheelState<T>& w) {
   return w.lateral_contact;
 }
 
-// The steering axis, unit and pointing up, and where it crosses the horizontal plane at height z.
-template <typename T>
-Vec3Of<T> SteeringDirection(const WheelState<T>& w) {
-  using std::sqrt;
-  const Vec3Of<T> d = w.kingpin_upper - w.kingpin_lower;
-  return d * T(T(1.0) / sqrt(T(d.squaredNorm())));
+// The state at `pose`, and the state at `pose` seeded with the pose direction `direction`.
+WheelState<double> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                           const CarrierPose& pose) {
+  return StateOf<double>(mechanism, joints, pose.g, pose.gs, pose.gd);
 }
+WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                         const CarrierPose& pose, const CarrierPose& direction) {
+  return StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g),
+                       Seeded(pose.gs, direction.gs), Seeded(pose.gd, direction.gd));
+}
+
+// Where the steering axis (through the lower ball joint along kingpin_direction) crosses the
+// horizontal plane at height z.
 template <typename T>
 Vec3Of<T> SteeringAxisAt(const WheelState<T>& w, const T& z) {
-  const Vec3Of<T> s = SteeringDirection(w);
+  const Vec3Of<T>& s = w.kingpin_direction;
   return w.kingpin_lower + s * T((z - w.kingpin_lower.z()) / s.z());
 }
 // The wheel's heading: the horizontal direction in the wheel plane (⊥ the spin axis), pointing
@@ -175,13 +183,13 @@ Vec3Of<T> Heading(const ChannelContext& c, const WheelState<T>& w) {
 template <typename T>
 T CasterDeg(const ChannelContext& c, const WheelState<T>& w) {
   using std::atan2;
-  const Vec3Of<T> s = SteeringDirection(w);
+  const Vec3Of<T>& s = w.kingpin_direction;
   return atan2(T(-s.dot(c.mechanism.frame().Forward().cast<T>())), s.z()) * kDegPerRad;
 }
 template <typename T>
 T KpiDeg(const ChannelContext& c, const WheelState<T>& w) {
   using std::atan2;
-  const Vec3Of<T> s = SteeringDirection(w);
+  const Vec3Of<T>& s = w.kingpin_direction;
   return atan2(T(-s.dot(c.mechanism.outboard().cast<T>())), s.z()) * kDegPerRad;
 }
 template <typename T>
@@ -339,13 +347,12 @@ const Channel kChannels[] = {
 }  // namespace
 
 WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose) {
-  return StateOf<double>(mechanism, FindSteeringBallJoints(mechanism), pose.g, pose.gs, pose.gd);
+  return StateAt(mechanism, FindSteeringBallJoints(mechanism), pose);
 }
 
 WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
                                    const CarrierPose& velocity) {
-  return StateOf<Dual>(mechanism, FindSteeringBallJoints(mechanism), Seeded(pose.g, velocity.g),
-                       Seeded(pose.gs, velocity.gs), Seeded(pose.gd, velocity.gd));
+  return StateAt(mechanism, FindSteeringBallJoints(mechanism), pose, velocity);
 }
 
 namespace {
@@ -362,6 +369,7 @@ WheelState<double> ValuesOf(const WheelState<Dual>& w) {
   v.lateral_contact = w.lateral_contact.value();
   v.kingpin_lower = ValuesOf(w.kingpin_lower);
   v.kingpin_upper = ValuesOf(w.kingpin_upper);
+  v.kingpin_direction = ValuesOf(w.kingpin_direction);
   v.g = ValuesOf(w.g);
   v.gd = ValuesOf(w.gd);
   return v;
@@ -403,22 +411,26 @@ const Channel* FindChannel(std::string_view name) {
   return nullptr;
 }
 
+namespace {
+
+void RequireApplies(const Channel& channel, const SteeringBallJoints& joints) {
+  if (channel.needs_steering_axis && !joints.found()) {
+    throw std::logic_error(std::string(channel.name) +
+                           " needs a steering axis through two outer ball joints (two RS arms)");
+  }
+}
+
+}  // namespace
+
 double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
                              const CarrierPose& pose, const CarrierPose& direction) {
   if (channel.kind != Channel::Kind::kValue) {
     throw std::logic_error(std::string(channel.name) + " is not a value channel");
   }
   const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
-  if (channel.needs_steering_axis && !joints.found()) {
-    throw std::logic_error(std::string(channel.name) + " needs a steering axis");
-  }
-  const CarrierPose& design = mechanism.design_pose();
-  const ChannelContext context{mechanism,
-                               StateOf<double>(mechanism, joints, design.g, design.gs, design.gd)};
-  const WheelState<Dual> moving =
-      StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g), Seeded(pose.gs, direction.gs),
-                    Seeded(pose.gd, direction.gd));
-  return channel.dual(context, moving).derivatives()(0);
+  RequireApplies(channel, joints);
+  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
+  return channel.dual(context, StateAt(mechanism, joints, pose, direction)).derivatives()(0);
 }
 
 const std::vector<double>& ChannelTable::column(std::string_view name) const {
@@ -430,43 +442,34 @@ const std::vector<double>& ChannelTable::column(std::string_view name) const {
 
 ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sweep,
                                  std::span<const Channel> channels) {
+  // Found once: the per-position states below only read it.
+  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
   ChannelTable table;
   bool rates = false;
   for (const Channel& c : channels) {
+    RequireApplies(c, joints);
     table.channels.push_back(c);
     rates = rates || c.kind != Channel::Kind::kValue;
   }
   if (rates && !sweep.with_velocities) {
     throw std::logic_error("rate and first-order channels need a sweep with velocities");
   }
-  for (const Channel& c : channels) {
-    if (c.needs_steering_axis && !FindSteeringBallJoints(mechanism).found()) {
-      throw std::logic_error(std::string(c.name) +
-                             " needs a steering axis through two outer ball joints (two RS arms)");
-    }
-  }
-  // Found once: the per-position states below only read it.
-  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
-  const CarrierPose& design = sweep.poses[sweep.grid.design_index];
   const ChannelContext context{mechanism,
-                               StateOf<double>(mechanism, joints, design.g, design.gs, design.gd)};
+                               StateAt(mechanism, joints, sweep.poses[sweep.grid.design_index])};
   const std::size_t n = sweep.solved_count();
   table.travel.reserve(n);
   table.columns.assign(channels.size(), std::vector<double>());
   for (auto& column : table.columns) column.reserve(n);
   for (std::size_t i = sweep.first_solved; i <= sweep.last_solved; ++i) {
     table.travel.push_back(sweep.grid.travel[i]);
-    const CarrierPose& p = sweep.poses[i];
     WheelState<Dual> moving;
     WheelState<double> state;
     if (rates) {
       // One evaluation for both: the values of the Dual state are the double state.
-      const CarrierPose& v = sweep.velocities[i];
-      moving = StateOf<Dual>(mechanism, joints, Seeded(p.g, v.g), Seeded(p.gs, v.gs),
-                             Seeded(p.gd, v.gd));
+      moving = StateAt(mechanism, joints, sweep.poses[i], sweep.velocities[i]);
       state = ValuesOf(moving);
     } else {
-      state = StateOf<double>(mechanism, joints, p.g, p.gs, p.gd);
+      state = StateAt(mechanism, joints, sweep.poses[i]);
     }
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const Channel& channel = channels[c];

@@ -43,6 +43,7 @@ struct WheelState {
   // mechanism has them (SteeringBallJoints); zero otherwise.
   Vec3Of<T> kingpin_lower;
   Vec3Of<T> kingpin_upper;
+  Vec3Of<T> kingpin_direction;  // unit(upper − lower), pointing up
   // The other two pose points.
   Vec3Of<T> g;
   Vec3Of<T> gd;

@@ -17,6 +17,25 @@ using ConstraintResidual = Eigen::Matrix<double, kUnknowns, 1>;
 using ConstraintJacobian = Eigen::Matrix<double, kUnknowns, kPoseCoordinates>;
 inline constexpr int kDriverColumn = 5;  // Z_Gs
 
+// The unknowns x = (X_G Y_G Z_G X_Gs Y_Gs X_Gd Y_Gd Z_Gd): every pose coordinate but the driver.
+using UnknownVector = Eigen::Matrix<double, kUnknowns, 1>;
+using UnknownJacobian = Eigen::Matrix<double, kUnknowns, kUnknowns>;
+
+// ∂F/∂x: the columns of `full` for the unknowns.
+inline UnknownJacobian UnknownColumns(const ConstraintJacobian& full) {
+  UnknownJacobian unknown;
+  unknown.leftCols<kDriverColumn>() = full.leftCols<kDriverColumn>();
+  unknown.rightCols<kUnknowns - kDriverColumn>() =
+      full.rightCols<kPoseCoordinates - kDriverColumn - 1>();
+  return unknown;
+}
+
+// The pose coordinates of unknowns `x`, with `driver` as Z_Gs (0 for a derivative of the pose
+// with respect to anything but the travel, 1 for the pose velocity).
+inline CarrierPose PoseOfUnknowns(const UnknownVector& x, double driver) {
+  return {x.segment<3>(0), Vec3(x(3), x(4), driver), x.segment<3>(5)};
+}
+
 // Evaluates at `pose` the residuals F_1..F_3 (rigid-body distances, eq. 4) and F_4..F_8 (link
 // constraints, eq. 23), each written as (|A − B|² − d²) / (2 d): the paper's equation divided by a
 // constant, so the roots and the Newton iterates are the paper's while the residual reads as a

@@ -1,19 +1,15 @@
 #include "core/gnuplot.h"
 
 #include <fcntl.h>
-#include <poll.h>
-#include <signal.h>
 #include <sys/mman.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
-#include <cmath>
 #include <cstring>
 
 #include "core/error.h"
+#include "core/forked_child.h"
 #include "core/names.h"
 
 namespace suspopt {
@@ -92,17 +88,16 @@ std::string RenderGnuplot(std::string_view script, double time_limit_s) {
   if (input.fd < 0 || messages.fd < 0) throw InputError(SystemError("cannot run gnuplot"));
   int out[2];
   if (pipe2(out, O_CLOEXEC) != 0) throw InputError(SystemError("cannot run gnuplot: pipe"));
-  Fd read_end(out[0]);
   const pid_t parent = getpid();
   const pid_t child = fork();
   if (child < 0) {
+    close(out[0]);
     close(out[1]);
     throw InputError(SystemError("cannot run gnuplot: fork"));
   }
   if (child == 0) {
     // Dies with this process; gets the script on stdin, draws on stdout, talks on stderr.
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(127);
+    DieWithParent(parent, 127);
     if (dup2(input.fd, STDIN_FILENO) < 0 || dup2(out[1], STDOUT_FILENO) < 0 ||
         dup2(messages.fd, STDERR_FILENO) < 0) {
       _exit(127);
@@ -113,30 +108,10 @@ std::string RenderGnuplot(std::string_view script, double time_limit_s) {
     _exit(127);
   }
   close(out[1]);
-  using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(time_limit_s));
-  std::string image;
-  bool timed_out = false;
-  char buffer[65536];
-  while (true) {
-    const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
-    if (left <= 0.0) {
-      timed_out = true;
-      break;
-    }
-    pollfd p{read_end.fd, POLLIN, 0};
-    if (poll(&p, 1, static_cast<int>(std::ceil(left * 1000.0))) <= 0) continue;
-    const ssize_t n = read(read_end.fd, buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    image.append(buffer, static_cast<std::size_t>(n));
-  }
-  if (timed_out) kill(child, SIGKILL);
-  int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (timed_out) {
+  const ChildExit finished = CollectChild(child, out[0], time_limit_s);
+  const int status = finished.status;
+  const std::string& image = finished.output;
+  if (finished.timed_out) {
     throw InputError("gnuplot did not finish within " + std::to_string(time_limit_s) + " s");
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {

@@ -10,16 +10,18 @@
 namespace suspopt {
 namespace {
 
-using UnknownJacobian = Eigen::Matrix<double, kUnknowns, kUnknowns>;
-
-// The unknowns x = (X_G Y_G Z_G X_Gs Y_Gs X_Gd Y_Gd Z_Gd): every pose column but Z_Gs.
-void SelectUnknownColumns(const ConstraintJacobian& full, UnknownJacobian* unknown) {
-  unknown->leftCols<kDriverColumn>() = full.leftCols<kDriverColumn>();
-  unknown->rightCols<kUnknowns - kDriverColumn>() =
-      full.rightCols<kPoseCoordinates - kDriverColumn - 1>();
+// The pose velocity −(∂F/∂x)⁻¹ ∂F/∂z from `lu`, a factorisation of ∂F/∂x at or near the pose,
+// refined once against `jacobian`, the exact one at the pose: with a factorisation a few
+// sub-micrometre Newton updates old the refinement brings it to rounding.
+CarrierPose RefinedVelocity(const Eigen::PartialPivLU<UnknownJacobian>& lu,
+                            const ConstraintJacobian& jacobian) {
+  const UnknownVector rhs = -jacobian.col(kDriverColumn);
+  UnknownVector dx = lu.solve(rhs);
+  dx += lu.solve(rhs - UnknownColumns(jacobian) * dx);
+  return PoseOfUnknowns(dx, 1.0);
 }
 
-void ApplyStep(const Eigen::Matrix<double, kUnknowns, 1>& step, CarrierPose* pose) {
+void ApplyStep(const UnknownVector& step, CarrierPose* pose) {
   pose->g += step.segment<3>(0);
   pose->gs.x() += step(3);
   pose->gs.y() += step(4);
@@ -81,7 +83,6 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
   pose->gs.z() = z_gs;
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
-  UnknownJacobian unknown_jacobian;
   Eigen::PartialPivLU<UnknownJacobian> lu;
   double last_step = std::numeric_limits<double>::infinity();
   for (int iteration = 0;; ++iteration) {
@@ -96,20 +97,10 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
     if (solution.max_residual_mm <= options.tolerance_mm && last_step <= options.tolerance_mm) {
       solution.status = PositionStatus::kConverged;
       if (velocity != nullptr) {
-        // Converged with a step, so `lu` holds a factorisation from this solve.
         EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian);
-        SelectUnknownColumns(jacobian, &unknown_jacobian);
-        const Eigen::Matrix<double, kUnknowns, 1> rhs = -jacobian.col(kDriverColumn);
-        Eigen::Matrix<double, kUnknowns, 1> dx =
-            solution.factorizations > 0 ? lu.solve(rhs) : Eigen::Matrix<double, kUnknowns, 1>();
-        if (solution.factorizations > 0) {
-          dx += lu.solve(rhs - unknown_jacobian * dx);  // one refinement with the exact Jacobian
-        } else {
-          dx = Eigen::PartialPivLU<UnknownJacobian>(unknown_jacobian).solve(rhs);
-        }
-        velocity->g = dx.segment<3>(0);
-        velocity->gs = Vec3(dx(3), dx(4), 1.0);
-        velocity->gd = dx.segment<3>(5);
+        // Converged without a step (an exact start): there is no factorisation yet.
+        if (solution.factorizations == 0) lu.compute(UnknownColumns(jacobian));
+        *velocity = RefinedVelocity(lu, jacobian);
       }
       return solution;
     }
@@ -118,8 +109,7 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
       return solution;
     }
     if (refactor) {
-      SelectUnknownColumns(jacobian, &unknown_jacobian);
-      lu.compute(unknown_jacobian);
+      lu.compute(UnknownColumns(jacobian));
       ++solution.factorizations;
       const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
       solution.pivot_ratio = pivots.minCoeff() / pivots.maxCoeff();
@@ -130,7 +120,7 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
         return solution;
       }
     }
-    const Eigen::Matrix<double, kUnknowns, 1> step = lu.solve(-residual);
+    const UnknownVector step = lu.solve(-residual);
     last_step = step.cwiseAbs().maxCoeff();
     solution.last_step_mm = last_step;
     if (!(last_step <= options.max_step_mm)) {
@@ -145,15 +135,9 @@ CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose) {
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
   EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian);
-  UnknownJacobian unknown;
-  SelectUnknownColumns(jacobian, &unknown);
-  const Eigen::PartialPivLU<UnknownJacobian> lu(unknown);
-  const Eigen::Matrix<double, kUnknowns, 1> dx = lu.solve(-jacobian.col(kDriverColumn));
-  CarrierPose velocity;
-  velocity.g = dx.segment<3>(0);
-  velocity.gs = Vec3(dx(3), dx(4), 1.0);
-  velocity.gd = dx.segment<3>(5);
-  return velocity;
+  const UnknownVector dx = Eigen::PartialPivLU<UnknownJacobian>(UnknownColumns(jacobian))
+                               .solve(-jacobian.col(kDriverColumn));
+  return PoseOfUnknowns(dx, 1.0);
 }
 
 SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)

@@ -12,10 +12,6 @@ Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const Ca
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
   EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian);
-  Eigen::Matrix<double, kUnknowns, kUnknowns> unknown;
-  unknown.leftCols<kDriverColumn>() = jacobian.leftCols<kDriverColumn>();
-  unknown.rightCols<kUnknowns - kDriverColumn>() =
-      jacobian.rightCols<kPoseCoordinates - kDriverColumn - 1>();
   // ∂F/∂c: only the distance rows of this joint (rows 3.. follow Mechanism::constraints()).
   Eigen::Matrix<double, kUnknowns, 3> d_f = Eigen::Matrix<double, kUnknowns, 3>::Zero();
   int row = 3;
@@ -32,12 +28,12 @@ Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const Ca
     ++row;
   }
   const Eigen::Matrix<double, kUnknowns, 3> dx =
-      Eigen::PartialPivLU<Eigen::Matrix<double, kUnknowns, kUnknowns>>(unknown).solve(-d_f);
+      Eigen::PartialPivLU<UnknownJacobian>(UnknownColumns(jacobian)).solve(-d_f);
   Eigen::Matrix<double, 9, 3> sensitivity;
-  sensitivity.topRows<kDriverColumn>() = dx.topRows<kDriverColumn>();
-  sensitivity.row(kDriverColumn).setZero();
-  sensitivity.bottomRows<kPoseCoordinates - kDriverColumn - 1>() =
-      dx.bottomRows<kUnknowns - kDriverColumn>();
+  for (int axis = 0; axis < 3; ++axis) {
+    const CarrierPose column = PoseOfUnknowns(dx.col(axis), 0.0);
+    sensitivity.col(axis) << column.g, column.gs, column.gd;
+  }
   return sensitivity;
 }
 

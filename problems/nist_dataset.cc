@@ -118,7 +118,8 @@ NistDataset ParseNistDataset(std::string_view text, const std::string& path) {
         line.find('=') != std::string_view::npos) {
       const std::string_view label = line.substr(first + 1, line.find('=') - first - 1);
       long index = 0;
-      const std::string_view digits = Tokens(label).empty() ? label : Tokens(label).front();
+      const std::vector<std::string_view> label_tokens = Tokens(label);
+      const std::string_view digits = label_tokens.empty() ? label : label_tokens.front();
       const auto [end, error] =
           std::from_chars(digits.data(), digits.data() + digits.size(), index);
       if (error != std::errc() || end != digits.data() + digits.size()) {

@@ -1,29 +1,25 @@
 #include "solvers/child_process.h"
 
-#include <poll.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 
+#include "core/forked_child.h"
+
 namespace suspopt {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The child dies with its parent (SIGKILL when the forking thread ends, even by kill -9), and
 // keeps the time limit on its own: a wall-clock alarm and a CPU-time limit one second past it, so
 // that a child whose parent is gone, or stopped, still ends.
 void BindToParent(pid_t parent, double time_limit_s) {
-  prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (getppid() != parent) _exit(4);  // the parent died before prctl took effect
+  DieWithParent(parent, 4);
   if (std::isfinite(time_limit_s) && time_limit_s > 0.0) {
     const double seconds = std::min(std::ceil(time_limit_s) + 1.0, 1e6);
     signal(SIGALRM, SIG_DFL);
@@ -90,36 +86,10 @@ ChildOutcome RunInChild(const std::function<std::string()>& work, double time_li
     ChildMain(work, fds[1]);
   }
   close(fds[1]);
-  const bool limited = std::isfinite(time_limit_s);
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(limited ? time_limit_s : 0.0));
-  bool timed_out = false;
-  char buffer[65536];
-  while (true) {
-    int wait_ms = -1;
-    if (limited) {
-      const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
-      if (left <= 0.0) {
-        timed_out = true;
-        break;
-      }
-      wait_ms = static_cast<int>(std::ceil(left * 1000.0));
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = poll(&p, 1, wait_ms);
-    if (ready <= 0) continue;  // EINTR or the timeout: re-checks the deadline
-    const ssize_t n = read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // EOF: the child finished or died
-    outcome.output.append(buffer, static_cast<std::size_t>(n));
-  }
-  close(fds[0]);
-  if (timed_out) kill(child, SIGKILL);
-  int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (timed_out) {
+  ChildExit finished = CollectChild(child, fds[0], time_limit_s);
+  outcome.output = std::move(finished.output);
+  const int status = finished.status;
+  if (finished.timed_out) {
     outcome.kind = ChildOutcome::Kind::kTimedOut;
   } else if (WIFSIGNALED(status)) {
     outcome.kind = ChildOutcome::Kind::kSignaled;

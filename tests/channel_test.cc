@@ -21,6 +21,17 @@ SweepData Sweep(const Mechanism& mechanism, const NewtonOptions& options) {
   return sweep;
 }
 
+// The poses at travel ± h around solved position k of `sweep`, solved tightly from it; false when
+// either does not converge.
+bool SolveAround(const Mechanism& mechanism, const SweepData& sweep, std::size_t k, double h,
+                 CarrierPose* plus, CarrierPose* minus) {
+  const NewtonOptions tight = testing::TightNewtonOptions();
+  const double z = mechanism.design_pose().gs.z() + sweep.grid.travel[k];
+  *plus = *minus = sweep.poses[k];
+  return SolvePosition(mechanism, z + h, tight, plus).status == PositionStatus::kConverged &&
+         SolvePosition(mechanism, z - h, tight, minus).status == PositionStatus::kConverged;
+}
+
 // The value channels are the kinematic functions of kinematic_functions.h, to rounding.
 TEST(ChannelTest, ValuesAreTheKinematicFunctions) {
   for (const std::string& file : testing::ExampleFiles()) {
@@ -46,9 +57,7 @@ TEST(ChannelTest, ValuesAreTheKinematicFunctions) {
 // position of every example. The positions at z ± h are solved to 1e-12 mm; with h = 0.01 mm the
 // truncation error is below 1e-9 and the rounding error about 1e-10.
 TEST(ChannelTest, RatesMatchCentralDifferences) {
-  NewtonOptions tight;
-  tight.tolerance_mm = 1e-12;
-  tight.refactor_above_mm = 0.0;
+  const NewtonOptions tight = testing::TightNewtonOptions();
   const std::pair<const char*, const char*> rates[] = {
       {"camber_gain_deg_per_mm", "camber_conv_deg"},
       {"bump_steer_deg_per_mm", "toe_in_deg"},
@@ -61,10 +70,8 @@ TEST(ChannelTest, RatesMatchCentralDifferences) {
     double worst = 0.0;
     for (std::size_t i = 0; i < table.size(); ++i) {
       const std::size_t k = sweep.first_solved + i;
-      const double z = mechanism.design_pose().gs.z() + sweep.grid.travel[k];
-      CarrierPose plus = sweep.poses[k], minus = sweep.poses[k];
-      ASSERT_EQ(SolvePosition(mechanism, z + h, tight, &plus).status, PositionStatus::kConverged);
-      ASSERT_EQ(SolvePosition(mechanism, z - h, tight, &minus).status, PositionStatus::kConverged);
+      CarrierPose plus, minus;
+      ASSERT_TRUE(SolveAround(mechanism, sweep, k, h, &plus, &minus));
       const WheelState<double> wp = ComputeWheelState(mechanism, plus);
       const WheelState<double> wm = ComputeWheelState(mechanism, minus);
       const ChannelContext context{mechanism, ComputeWheelState(mechanism, sweep.poses[k])};
@@ -204,9 +211,7 @@ TEST(ChannelTest, SteeringChannelsAreFrameIndependent) {
 // instant centre has, by central differences of its positions at z ± h (its triad coordinates
 // held), no velocity in that view. Every position of every example where the centre is finite.
 TEST(ChannelTest, InstantCentresHaveNoVelocityInTheirView) {
-  NewtonOptions tight;
-  tight.tolerance_mm = 1e-12;
-  tight.refactor_above_mm = 0.0;
+  const NewtonOptions tight = testing::TightNewtonOptions();
   constexpr double h = 0.01;
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
@@ -215,10 +220,8 @@ TEST(ChannelTest, InstantCentresHaveNoVelocityInTheirView) {
     int checked = 0;
     for (std::size_t i = 0; i < table.size(); i += 10) {
       const std::size_t k = sweep.first_solved + i;
-      const double z = mechanism.design_pose().gs.z() + sweep.grid.travel[k];
-      CarrierPose plus = sweep.poses[k], minus = sweep.poses[k];
-      ASSERT_EQ(SolvePosition(mechanism, z + h, tight, &plus).status, PositionStatus::kConverged);
-      ASSERT_EQ(SolvePosition(mechanism, z - h, tight, &minus).status, PositionStatus::kConverged);
+      CarrierPose plus, minus;
+      ASSERT_TRUE(SolveAround(mechanism, sweep, k, h, &plus, &minus));
       const auto velocity_of = [&](const Vec3& point) {
         const Vec3 triad = TriadCoordinates(sweep.poses[k], point);
         return Vec3((PointFromTriad(plus, triad) - PointFromTriad(minus, triad)) / (2 * h));

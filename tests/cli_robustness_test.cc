@@ -49,17 +49,8 @@ std::string YamlQuoted(const std::string& text) {
 // Runs `command` (a shell command line that uses $S for the suspopt executable) in `dir`.
 testing::CommandResult Shell(const std::string& command, const std::string& dir) {
   const std::string err = dir + "/.stderr";
-  const std::string line =
-      "cd '" + dir + "' && export S='" + SUSPOPT_CLI + "' && { " + command + " ; } 2>'" + err + "'";
-  testing::CommandResult result;
-  FILE* pipe = popen(line.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.stdout_text.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.stderr_text = ReadFile(err);
+  testing::CommandResult result = testing::RunShell(
+      "cd '" + dir + "' && export S='" + SUSPOPT_CLI + "' && { " + command + " ; }", err);
   fs::remove(err);
   return result;
 }

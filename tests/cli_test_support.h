@@ -27,12 +27,11 @@ inline std::string ReadFile(const std::string& path) {
   return text.str();
 }
 
-// Runs `suspopt ARGS` through the shell; stdout and stderr are captured separately.
-inline CommandResult RunCli(const std::string& args, const std::string& scratch) {
-  const std::string err = scratch + "/stderr.txt";
-  const std::string command = std::string(SUSPOPT_CLI) + " " + args + " 2>" + err;
+// Runs `command_line` through the shell with its stderr sent to `stderr_path`; stdout and
+// stderr come back separately.
+inline CommandResult RunShell(const std::string& command_line, const std::string& stderr_path) {
   CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
+  FILE* pipe = popen((command_line + " 2>'" + stderr_path + "'").c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer;
   std::size_t n;
@@ -40,8 +39,13 @@ inline CommandResult RunCli(const std::string& args, const std::string& scratch)
     result.stdout_text.append(buffer.data(), n);
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.stderr_text = ReadFile(err);
+  result.stderr_text = ReadFile(stderr_path);
   return result;
+}
+
+// Runs `suspopt ARGS` through the shell; stdout and stderr are captured separately.
+inline CommandResult RunCli(const std::string& args, const std::string& scratch) {
+  return RunShell(std::string(SUSPOPT_CLI) + " " + args, scratch + "/stderr.txt");
 }
 
 // A scratch directory of the running test's own: ctest runs tests in parallel.

@@ -30,19 +30,11 @@ Mechanism Moved(const Mechanism& mechanism, int joint, const Vec3& delta) {
   return Mechanism(std::move(d));
 }
 
-// The tight solve options of the central differences below.
-NewtonOptions Tight() {
-  NewtonOptions tight;
-  tight.tolerance_mm = 1e-12;
-  tight.refactor_above_mm = 0.0;
-  return tight;
-}
-
 // Solves `*plus` and `*minus` (each starting from itself) at their own Z_Gs with chassis joint
 // `joint` moved by +step and −step; false when either does not converge.
 bool SolveMoved(const Mechanism& mechanism, int joint, const Vec3& step, CarrierPose* plus,
                 CarrierPose* minus) {
-  const NewtonOptions tight = Tight();
+  const NewtonOptions tight = testing::TightNewtonOptions();
   return SolvePosition(Moved(mechanism, joint, step), plus->gs.z(), tight, plus).status ==
              PositionStatus::kConverged &&
          SolvePosition(Moved(mechanism, joint, -step), minus->gs.z(), tight, minus).status ==
@@ -53,7 +45,7 @@ bool SolveMoved(const Mechanism& mechanism, int joint, const Vec3& step, Carrier
 // ± h, solved at the same travel from the same pose to 1e-12 mm): every joint of every example, at
 // every tenth position. h = 1e-3 mm: truncation ~1e-9, rounding ~1e-9 relative.
 TEST(PoseSensitivityTest, MatchesCentralDifferences) {
-  const NewtonOptions tight = Tight();
+  const NewtonOptions tight = testing::TightNewtonOptions();
   constexpr double h = 1e-3;
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
@@ -106,7 +98,7 @@ TEST(PoseSensitivityTest, ARevoluteJointAlongItsAxisChangesNothing) {
 // Criterion derivatives: the value channels' directional derivatives along the sensitivity
 // columns, against central differences of the channels of the re-solved poses.
 TEST(PoseSensitivityTest, ChannelDerivativesMatchCentralDifferences) {
-  const NewtonOptions tight = Tight();
+  const NewtonOptions tight = testing::TightNewtonOptions();
   constexpr double h = 1e-3;
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);

@@ -6,6 +6,7 @@
 
 #include "core/mechanism.h"
 #include "core/mechanism_file.h"
+#include "core/newton_sweep.h"
 
 namespace suspopt::testing {
 
@@ -20,6 +21,15 @@ inline const std::vector<std::string>& ExampleFiles() {
       "paper_3link_rear.yaml",  "double_wishbone_front.yaml", "five_link_rear.yaml",
       "trailing_arm_rear.yaml", "sr_wishbone_front.yaml",     "parallelogram_wishbone.yaml"};
   return files;
+}
+
+// Newton options for central-difference references: converged to 1e-12 mm, a fresh
+// factorisation at every iteration.
+inline NewtonOptions TightNewtonOptions() {
+  NewtonOptions tight;
+  tight.tolerance_mm = 1e-12;
+  tight.refactor_above_mm = 0.0;
+  return tight;
 }
 
 }  // namespace suspopt::testing
