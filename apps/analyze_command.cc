@@ -1,6 +1,10 @@
 #include "apps/analyze_command.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -22,6 +26,8 @@ struct AnalyzeOptions {
   std::string mechanism;
   std::string travel;
   bool travel_given = false;
+  std::string rack;
+  bool rack_given = false;
   std::string out;
   double every_mm = 10.0;
   std::string predictor = "cubic";
@@ -32,6 +38,162 @@ struct AnalyzeOptions {
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The rows of `table` whose rack lies in [from, to].
+ChannelTable RowsInRackRange(const ChannelTable& table, const TravelRange& range) {
+  ChannelTable rows = table;
+  rows.travel.clear();
+  rows.rack.clear();
+  rows.max_residual_mm.clear();
+  rows.iterations.clear();
+  for (auto& column : rows.columns) column.clear();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (table.rack[i] < range.from - 1e-9 || table.rack[i] > range.to + 1e-9) continue;
+    rows.travel.push_back(table.travel[i]);
+    rows.rack.push_back(table.rack[i]);
+    rows.max_residual_mm.push_back(table.max_residual_mm[i]);
+    rows.iterations.push_back(table.iterations[i]);
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      rows.columns[c].push_back(table.columns[c][i]);
+    }
+  }
+  return rows;
+}
+
+// ackermann_pct of every row of `rows`, from `all`, which holds the mirrored rack −s at the same
+// travel (the other wheel of a symmetric axle at rack s steers by −steer(−s)).
+void AddAckermann(const Mechanism& mechanism, const ChannelTable& all, ChannelTable& rows) {
+  Channel ackermann{"ackermann_pct", "%",
+                    "100 (δ_i − δ_o)/(δ_i − δ_o,ideal), δ_i and δ_o the inner and outer road-wheel "
+                    "angles of the symmetric axle (the other wheel at rack s steers −steer(−s)), "
+                    "cot δ_o,ideal = cot δ_i + track/wheelbase; nan within 0.01° of straight ahead",
+                    Channel::Kind::kFirstOrder};
+  const std::vector<double>& steer_all = all.column("steer_deg");
+  const std::vector<double>& steer = rows.column("steer_deg");
+  const double ratio = *mechanism.vehicle()->track / mechanism.vehicle()->wheelbase;
+  std::vector<double> column;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    double other = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t j = 0; j < all.size(); ++j) {
+      if (std::abs(all.rack[j] + rows.rack[i]) < 1e-9 &&
+          std::abs(all.travel[j] - rows.travel[i]) < 1e-9) {
+        other = -steer_all[j];
+      }
+    }
+    const double a = std::abs(steer[i]) * kRadPerDeg, b = std::abs(other) * kRadPerDeg;
+    const double inner = std::max(a, b), outer = std::min(a, b);
+    double value = std::numeric_limits<double>::quiet_NaN();
+    if (inner > 0.01 * kRadPerDeg && steer[i] * other > 0.0) {
+      const double ideal = std::atan(1.0 / (1.0 / std::tan(inner) + ratio));
+      value = 100.0 * (inner - outer) / (inner - ideal);
+    }
+    column.push_back(value);
+  }
+  rows.channels.push_back(std::move(ackermann));
+  rows.columns.push_back(std::move(column));
+}
+
+void WriteRackTable(const Mechanism& mechanism, const ChannelTable& table, double every_mm,
+                    std::ostream& out) {
+  char line[256];
+  out << mechanism.name() << ": steering over the rack travel\n";
+  std::snprintf(line, sizeof line, "%9s %9s %10s %10s %10s %10s\n", "travel", "rack", "steer",
+                "toe_in", "camber", "ackermann");
+  out << line;
+  std::snprintf(line, sizeof line, "%9s %9s %10s %10s %10s %10s\n", "mm", "mm", "deg", "deg", "deg",
+                "%");
+  out << line;
+  const bool ackermann = !table.channels.empty() && table.channels.back().name == "ackermann_pct";
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const double phase = std::remainder(table.rack[i], every_mm);
+    const bool end = i == 0 || i + 1 == table.size() || table.travel[i] != table.travel[i - 1] ||
+                     table.travel[i] != table.travel[i + 1];
+    if (!end && std::abs(phase) > 1e-9) continue;
+    std::snprintf(line, sizeof line, "%9.2f %9.2f %10.4f %10.4f %10.4f %10.2f\n", table.travel[i],
+                  table.rack[i], table.column("steer_deg")[i], table.column("toe_in_deg")[i],
+                  table.column("camber_conv_deg")[i],
+                  ackermann ? table.columns.back()[i] : std::numeric_limits<double>::quiet_NaN());
+    out << line;
+  }
+}
+
+void WriteTable(const std::string& path, const Mechanism& mechanism, const SweepData* sweep,
+                const ChannelTable& table) {
+  std::ostringstream out;
+  if (EndsWith(path, ".json")) {
+    nlohmann::json json =
+        sweep != nullptr ? CurvesToJson(mechanism, *sweep, table) : CurvesToJson(mechanism, table);
+    out << json.dump(1) << "\n";
+  } else {
+    WriteCurvesCsv(table, out);
+  }
+  WriteOutputFile(path, out.str());
+}
+
+// `analyze --rack`: the rack swept at design travel, or with --travel a grid (one travel sweep
+// per rack position, each started from the rack sweep's pose). The rack is swept over the range
+// mirrored about 0 as well, for the other wheel's angle (Ackermann).
+int RunRackAnalysis(const AnalyzeOptions& options, const Mechanism& mechanism,
+                    const NewtonOptions& newton) {
+  if (!mechanism.steering()) {
+    throw InputError(options.mechanism + ": --rack needs a steering block in the mechanism file");
+  }
+  const TravelRange requested = options.rack.empty() ? mechanism.description().steering->travel
+                                                     : ParseTravelOption(options.rack);
+  const double reach = std::max(-requested.from, requested.to);
+  SweepData rack(TravelGrid::FromRange({-reach, reach, requested.step}), /*with_velocities=*/true);
+  rack.input = SweepInput::kRack;
+  RunSweep(mechanism, newton, rack);
+  if (!rack.design_solved) {
+    std::cerr << "suspopt analyze: " << options.mechanism
+              << ": the design position does not solve: " << ToString(rack.bump.failure.status)
+              << "\n";
+    return kIncompleteSweep;
+  }
+  const std::vector<Channel> channels = ApplicableChannels(mechanism);
+  ChannelTable all = ComputeChannelTable(mechanism, rack, channels);
+  bool complete = true;
+  std::string incomplete;
+  const double reached_from = rack.grid.travel[rack.first_solved];
+  const double reached_to = rack.grid.travel[rack.last_solved];
+  if (reached_from > requested.from + 1e-9 || reached_to < requested.to - 1e-9) {
+    complete = false;
+    incomplete = rack.Describe();
+  }
+  if (options.travel_given) {
+    // One travel sweep per rack position; the design row of each is its rack sweep position.
+    ChannelTable grid;
+    bool first = true;
+    for (std::size_t k = rack.first_solved; k <= rack.last_solved; ++k) {
+      SweepData sweep(TravelGrid::FromRange(mechanism.description().travel), true);
+      sweep.rack_mm = rack.grid.travel[k];
+      sweep.start = rack.poses[k];
+      RunSweep(mechanism, newton, sweep);
+      if (!sweep.complete() && complete) {
+        complete = false;
+        incomplete = "at rack " + std::to_string(rack.grid.travel[k]) + " mm: " + sweep.Describe();
+      }
+      if (!sweep.design_solved) continue;
+      const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
+      if (first) {
+        grid = table;
+        first = false;
+      } else {
+        grid.Append(table);
+      }
+    }
+    all = grid;
+  }
+  ChannelTable rows = RowsInRackRange(all, requested);
+  if (mechanism.vehicle() && mechanism.vehicle()->track) AddAckermann(mechanism, all, rows);
+  if (!options.out.empty()) WriteTable(options.out, mechanism, nullptr, rows);
+  if (!options.quiet) WriteRackTable(mechanism, rows, options.every_mm, std::cout);
+  if (!complete) {
+    std::cerr << "suspopt analyze: " << options.mechanism << ": " << incomplete << "\n";
+    return kIncompleteSweep;
+  }
+  return kSuccess;
 }
 
 int RunAnalyze(const AnalyzeOptions& options) {
@@ -48,6 +210,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
                      : options.predictor == "secant"    ? Predictor::kSecant
                      : options.predictor == "quadratic" ? Predictor::kQuadratic
                                                         : Predictor::kCubic;
+  if (options.rack_given) return RunRackAnalysis(options, mechanism, newton);
   SweepData sweep(TravelGrid::FromRange(mechanism.description().travel),
                   /*with_velocities=*/!options.out.empty());
   RunSweep(mechanism, newton, sweep);
@@ -59,14 +222,8 @@ int RunAnalyze(const AnalyzeOptions& options) {
   }
   const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
   if (!options.out.empty()) {
-    std::ostringstream out;
     const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
-    if (EndsWith(options.out, ".json")) {
-      out << CurvesToJson(mechanism, sweep, table).dump(1) << "\n";
-    } else {
-      WriteCurvesCsv(table, sweep, out);
-    }
-    WriteOutputFile(options.out, out.str());
+    WriteTable(options.out, mechanism, &sweep, table);
   }
   if (!options.quiet) WriteCurvesTable(mechanism, curves, options.every_mm, std::cout);
   if (!sweep.complete()) {
@@ -89,6 +246,11 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
       cmd->add_option("--travel", options->travel,
                       "Override the travel as FROM:TO:STEP in mm (write --travel=-80:80:1)")
           ->check(TravelValue());
+  CLI::Option* rack =
+      cmd->add_option("--rack", options->rack,
+                      "Sweep the steering rack as FROM:TO:STEP in mm (empty: the file's "
+                      "steering.travel) at design travel; with --travel, a grid travel × rack")
+          ->expected(0, 1);
   cmd->add_option("--out", options->out,
                   "Write the curves to FILE.csv, or FILE.json (by extension)");
   cmd->add_option("--every", options->every_mm, "Table row spacing on stdout, mm")
@@ -104,8 +266,9 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
       ->check(FiniteNumber(0.0, 1.0))
       ->capture_default_str();
   cmd->add_flag("--quiet", options->quiet, "Do not print the table");
-  cmd->callback([options, run, travel] {
+  cmd->callback([options, run, travel, rack] {
     options->travel_given = travel->count() > 0;
+    options->rack_given = rack->count() > 0;
     *run = [options] { return RunAnalyze(*options); };
   });
 }

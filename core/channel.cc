@@ -22,16 +22,30 @@ Vec3 Derivative(const Vec3Of<Dual>& v) {
 // The angular velocity ω of a rigid motion from two carrier vectors and their rates, ė_i = ω × e_i:
 // the least-squares solution of Σ [e_i]×ᵀ[e_i]× ω = Σ e_i × ė_i, exact for a rigid motion and
 // well posed while e1 and e2 are not parallel (they span the carrier triad).
-Vec3 AngularVelocity(const Vec3Of<Dual>& g, const Vec3Of<Dual>& gs, const Vec3Of<Dual>& gd) {
+// The same system gives the angular acceleration α from ë_i = α × e_i + ω × ė_i with the rates
+// ë_i − ω × ė_i, and the rotation rate of any other motion of the carrier (the rack's).
+Vec3 RotationRate(const CarrierPose& pose, const CarrierPose& rate, const Vec3& omega,
+                  const CarrierPose* first_rate) {
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Vec3 rhs = Vec3::Zero();
-  for (const Vec3Of<Dual>* point : {&gd, &g}) {
-    const Vec3 e = ValuesOf(*point) - ValuesOf(gs);
-    const Vec3 rate = Derivative(*point) - Derivative(gs);
-    normal += e.squaredNorm() * Eigen::Matrix3d::Identity() - e * e.transpose();
-    rhs += e.cross(rate);
+  const Vec3 e[2] = {pose.gd - pose.gs, pose.g - pose.gs};
+  const Vec3 r[2] = {rate.gd - rate.gs, rate.g - rate.gs};
+  for (int i = 0; i < 2; ++i) {
+    Vec3 target = r[i];
+    if (first_rate != nullptr) {
+      const Vec3 first[2] = {first_rate->gd - first_rate->gs, first_rate->g - first_rate->gs};
+      target -= omega.cross(first[i]);
+    }
+    normal += e[i].squaredNorm() * Eigen::Matrix3d::Identity() - e[i] * e[i].transpose();
+    rhs += e[i].cross(target);
   }
   return normal.ldlt().solve(rhs);
+}
+
+Vec3 AngularVelocity(const Vec3Of<Dual>& g, const Vec3Of<Dual>& gs, const Vec3Of<Dual>& gd) {
+  const CarrierPose pose{ValuesOf(g), ValuesOf(gs), ValuesOf(gd)};
+  const CarrierPose rate{Derivative(g), Derivative(gs), Derivative(gd)};
+  return RotationRate(pose, rate, Vec3::Zero(), nullptr);
 }
 
 template <typename T>
@@ -75,7 +89,9 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   w.kingpin_lower = w.kingpin_upper = w.kingpin_direction = Vec3Of<T>::Zero();
   if (joints.found()) {
     w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
-    w.kingpin_upper = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
+    w.kingpin_upper = joints.top_mount
+                          ? Vec3Of<T>(joints.top_mount->cast<T>())
+                          : FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
     const Vec3Of<T> d = w.kingpin_upper - w.kingpin_lower;
     w.kingpin_direction = d * T(T(1.0) / sqrt(T(d.squaredNorm())));
   }
@@ -92,63 +108,63 @@ Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
 
 // Each channel is one template, instantiated for double (its value) and Dual (its rate).
 template <typename T>
-T ToeDeg(const ChannelContext&, const WheelState<T>& w) {
+T ToeDeg(const ChannelContext&, const WheelState<T>& w, int) {
   return w.delta * kDegPerRad;
 }
 template <typename T>
-T CamberDeg(const ChannelContext&, const WheelState<T>& w) {
+T CamberDeg(const ChannelContext&, const WheelState<T>& w, int) {
   return w.gamma * kDegPerRad;
 }
 template <typename T>
-T DToeDeg(const ChannelContext& c, const WheelState<T>& w) {
+T DToeDeg(const ChannelContext& c, const WheelState<T>& w, int) {
   return (w.delta - c.design.delta) * kDegPerRad;
 }
 template <typename T>
-T DCamberDeg(const ChannelContext& c, const WheelState<T>& w) {
+T DCamberDeg(const ChannelContext& c, const WheelState<T>& w, int) {
   return (w.gamma - c.design.gamma) * kDegPerRad;
 }
 template <typename T>
-T TrackMm(const ChannelContext& c, const WheelState<T>& w) {
+T TrackMm(const ChannelContext& c, const WheelState<T>& w, int) {
   return w.contact.y() - c.design.contact.y();
 }
 template <typename T>
-T WheelbaseMm(const ChannelContext& c, const WheelState<T>& w) {
+T WheelbaseMm(const ChannelContext& c, const WheelState<T>& w, int) {
   return w.contact.x() - c.design.contact.x();
 }
 template <typename T>
-T CenterXMm(const ChannelContext&, const WheelState<T>& w) {
+T CenterXMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.center.x();
 }
 template <typename T>
-T CenterYMm(const ChannelContext&, const WheelState<T>& w) {
+T CenterYMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.center.y();
 }
 template <typename T>
-T CenterZMm(const ChannelContext&, const WheelState<T>& w) {
+T CenterZMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.center.z();
 }
 template <typename T>
-T ContactXMm(const ChannelContext&, const WheelState<T>& w) {
+T ContactXMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.contact.x();
 }
 template <typename T>
-T ContactYMm(const ChannelContext&, const WheelState<T>& w) {
+T ContactYMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.contact.y();
 }
 template <typename T>
-T ContactZMm(const ChannelContext&, const WheelState<T>& w) {
+T ContactZMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.contact.z();
 }
 template <typename T>
-T ToeInDeg(const ChannelContext&, const WheelState<T>& w) {
+T ToeInDeg(const ChannelContext&, const WheelState<T>& w, int) {
   return w.toe_in * kDegPerRad;
 }
 template <typename T>
-T CamberConvDeg(const ChannelContext&, const WheelState<T>& w) {
+T CamberConvDeg(const ChannelContext&, const WheelState<T>& w, int) {
   return w.camber * kDegPerRad;
 }
 template <typename T>
-T LateralContactMm(const ChannelContext&, const WheelState<T>& w) {
+T LateralContactMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.lateral_contact;
 }
 
@@ -161,6 +177,38 @@ WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& j
                          const CarrierPose& pose, const CarrierPose& direction) {
   return StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g),
                        Seeded(pose.gs, direction.gs), Seeded(pose.gd, direction.gd));
+}
+
+// Below this rotation rate (rad per mm of input) a motion is a translation.
+constexpr double kNoRotation = 1e-12;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The state along the travel with every derivative of the pose: the angular acceleration, and
+// for a mechanism without ball joints the steering axis as the instantaneous screw axis of the
+// carrier's motion under the rack (at fixed wheel-centre height): direction ω_r/|ω_r| (upward),
+// through G_s + ω_r × v_r / |ω_r|², v_r the rack velocity of G_s.
+WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                         const CarrierPose& pose, const PoseDerivatives& derivatives) {
+  WheelState<Dual> w = StateAt(mechanism, joints, pose, derivatives.velocity);
+  w.alpha = RotationRate(pose, derivatives.acceleration, w.omega, &derivatives.velocity);
+  w.center_acceleration = derivatives.acceleration.gs;
+  if (!joints.found() && mechanism.steering()) {
+    const Vec3 omega = RotationRate(pose, derivatives.rack_velocity, Vec3::Zero(), nullptr);
+    const double rate = omega.norm();
+    Vec3 point = Vec3::Constant(kNaN), direction = Vec3::Constant(kNaN);
+    if (rate > kNoRotation) {
+      direction = omega / rate;
+      if (direction.z() < 0.0) direction = -direction;
+      point = pose.gs + omega.cross(derivatives.rack_velocity.gs) / (rate * rate);
+    }
+    for (int k = 0; k < 3; ++k) {
+      w.kingpin_lower(k) = Dual(point(k));
+      w.kingpin_upper(k) = Dual(point(k) + direction(k));
+      w.kingpin_direction(k) = Dual(direction(k));
+    }
+  }
+  return w;
 }
 
 // Where the steering axis (through the lower ball joint along kingpin_direction) crosses the
@@ -181,48 +229,45 @@ Vec3Of<T> Heading(const ChannelContext& c, const WheelState<T>& w) {
   return a * T(T(sign) / sqrt(T(a.squaredNorm())));
 }
 template <typename T>
-T CasterDeg(const ChannelContext& c, const WheelState<T>& w) {
+T CasterDeg(const ChannelContext& c, const WheelState<T>& w, int) {
   using std::atan2;
   const Vec3Of<T>& s = w.kingpin_direction;
   return atan2(T(-s.dot(c.mechanism.frame().Forward().cast<T>())), s.z()) * kDegPerRad;
 }
 template <typename T>
-T KpiDeg(const ChannelContext& c, const WheelState<T>& w) {
+T KpiDeg(const ChannelContext& c, const WheelState<T>& w, int) {
   using std::atan2;
   const Vec3Of<T>& s = w.kingpin_direction;
   return atan2(T(-s.dot(c.mechanism.outboard().cast<T>())), s.z()) * kDegPerRad;
 }
 template <typename T>
-T CasterOffsetMm(const ChannelContext& c, const WheelState<T>& w) {
+T CasterOffsetMm(const ChannelContext& c, const WheelState<T>& w, int) {
   const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
   return T((p - w.contact).dot(c.mechanism.frame().Forward().cast<T>()));
 }
 template <typename T>
-T ScrubRadiusMm(const ChannelContext& c, const WheelState<T>& w) {
+T ScrubRadiusMm(const ChannelContext& c, const WheelState<T>& w, int) {
   const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
   return T((w.contact - p).dot(c.mechanism.outboard().cast<T>()));
 }
 template <typename T>
-T MechanicalTrailMm(const ChannelContext& c, const WheelState<T>& w) {
+T MechanicalTrailMm(const ChannelContext& c, const WheelState<T>& w, int) {
   const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
   return T((p - w.contact).dot(Heading(c, w)));
 }
 template <typename T>
-T KingpinOffsetWcMm(const ChannelContext& c, const WheelState<T>& w) {
+T KingpinOffsetWcMm(const ChannelContext& c, const WheelState<T>& w, int) {
   const Vec3Of<T> q = SteeringAxisAt(w, w.center.z());
   return T((w.center - q).dot(c.mechanism.outboard().cast<T>()));
 }
 template <typename T>
-T HubTrailMm(const ChannelContext& c, const WheelState<T>& w) {
+T HubTrailMm(const ChannelContext& c, const WheelState<T>& w, int) {
   const Vec3Of<T> q = SteeringAxisAt(w, w.center.z());
   return T((q - w.center).dot(c.mechanism.frame().Forward().cast<T>()));
 }
 
-// Below this rotation rate (rad per mm of travel) the view's motion is a translation: the instant
-// centre is at infinity, reported as +inf in both coordinates (never 0/0).
-constexpr double kNoRotation = 1e-12;
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
+// The instant centre of a view whose motion is a translation is at infinity, reported as +inf in
+// both coordinates (never 0/0).
 Vec3 FrontViewCentre(const WheelState<Dual>& w) {
   const Vec3 c = ValuesOf(w.center);
   const Vec3& v = w.center_velocity;
@@ -237,22 +282,106 @@ Vec3 SideViewCentre(const WheelState<Dual>& w) {
   return c + Vec3(v.z() / w.omega.y(), 0.0, -v.x() / w.omega.y());
 }
 
-Dual FvicY(const ChannelContext&, const WheelState<Dual>& w) {
+Dual FvicY(const ChannelContext&, const WheelState<Dual>& w, int) {
   return Dual(FrontViewCentre(w).y());
 }
-Dual FvicZ(const ChannelContext&, const WheelState<Dual>& w) {
+Dual FvicZ(const ChannelContext&, const WheelState<Dual>& w, int) {
   return Dual(FrontViewCentre(w).z());
 }
-Dual SvicX(const ChannelContext&, const WheelState<Dual>& w) { return Dual(SideViewCentre(w).x()); }
-Dual SvicZ(const ChannelContext&, const WheelState<Dual>& w) { return Dual(SideViewCentre(w).z()); }
+Dual SvicX(const ChannelContext&, const WheelState<Dual>& w, int) {
+  return Dual(SideViewCentre(w).x());
+}
+Dual SvicZ(const ChannelContext&, const WheelState<Dual>& w, int) {
+  return Dual(SideViewCentre(w).z());
+}
 // The kinematic roll centre of a symmetric axle: where the line from the contact point K through
 // the front-view instant centre crosses the car's centre plane (Y = 0), as a height above the
 // ground (the horizontal plane through K). That line is normal, in front view, to the velocity of
 // the carrier point at K, so it is defined even when the instant centre is at infinity.
-Dual RollCentreHeight(const ChannelContext&, const WheelState<Dual>& w) {
+Dual RollCentreHeight(const ChannelContext&, const WheelState<Dual>& w, int) {
   const Vec3 k = ValuesOf(w.contact);
   const Vec3 v_k = w.center_velocity + w.omega.cross(k - ValuesOf(w.center));
   return Dual(k.y() * v_k.y() / v_k.z());
+}
+// Its derivative along the travel, h = K_y v_y / v_z with v the velocity of the carrier point at
+// K: dK is the contact point's own motion; dv = a_c + α × (K − G_s) + ω × (dK − v_c).
+Dual RollCentreMigration(const ChannelContext&, const WheelState<Dual>& w, int) {
+  const Vec3 c = ValuesOf(w.center);
+  const Vec3 k = ValuesOf(w.contact);
+  const Vec3 dk = Derivative(w.contact);
+  const Vec3 v = w.center_velocity + w.omega.cross(k - c);
+  const Vec3 dv =
+      w.center_acceleration + w.alpha.cross(k - c) + w.omega.cross(dk - w.center_velocity);
+  return Dual(dk.y() * v.y() / v.z() + k.y() * (dv.y() * v.z() - v.y() * dv.z()) / (v.z() * v.z()));
+}
+
+// Anti-geometry (after Milliken, Race Car Vehicle Dynamics, ch. 17): the force of a wheel acts on
+// the carrier at P — the contact point with outboard brakes, the wheel centre for a drive torque
+// reacted by the chassis (half shafts) — and the side-view line from P to the instant centre is
+// normal to P's path, so tan θ = −(v_P · s)/(v_P · u), s the horizontal direction towards the
+// car's middle (rearward at the front axle, forward at the rear) and u up; θ > 0 when the
+// instant centre lies above the ground on the car's side. The percentage is 100 tan θ L/h times
+// the axle's share of the force; defined also when the instant centre is at infinity.
+double TanTheta(const ChannelContext& c, const Vec3& velocity) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  const Vec3 forward = c.mechanism.frame().Forward();
+  const Vec3 s = vehicle.axle == Axle::kFront ? Vec3(-forward) : forward;
+  return -velocity.dot(s) / velocity.dot(FrameConvention::Up());
+}
+Vec3 ContactPointVelocity(const WheelState<Dual>& w) {
+  return w.center_velocity + w.omega.cross(ValuesOf(w.contact) - ValuesOf(w.center));
+}
+double AntiPercent(const ChannelContext& c, double tan_theta, double share) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  return 100.0 * tan_theta * vehicle.wheelbase / vehicle.cg_height * share;
+}
+Dual AntiDive(const ChannelContext& c, const WheelState<Dual>& w, int) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  return Dual(AntiPercent(c, TanTheta(c, ContactPointVelocity(w)), vehicle.brake_front_fraction));
+}
+Dual AntiSquat(const ChannelContext& c, const WheelState<Dual>& w, int) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  return Dual(AntiPercent(c, TanTheta(c, w.center_velocity), 1.0 - vehicle.drive_front_fraction));
+}
+Dual AntiLift(const ChannelContext& c, const WheelState<Dual>& w, int) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  if (vehicle.axle == Axle::kFront) {
+    return Dual(AntiPercent(c, TanTheta(c, w.center_velocity), vehicle.drive_front_fraction));
+  }
+  return Dual(
+      AntiPercent(c, TanTheta(c, ContactPointVelocity(w)), 1.0 - vehicle.brake_front_fraction));
+}
+
+// The road-wheel steer angle: the heading's rotation about the vertical from design, + = the wheel
+// turns to the left (ISO 8855, counter-clockwise seen from above). Toe-in turns a left wheel to
+// the right, so steer = −(toe_in − toe_in at design) on the left and + on the right.
+template <typename T>
+T SteerDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  const double left = c.mechanism.outboard().dot(c.mechanism.frame().Left()) > 0.0 ? 1.0 : -1.0;
+  return (w.toe_in - c.design.toe_in) * T(-left * kDegPerRad);
+}
+
+// A damper's lower end: a carrier point (triad coordinates), or a point of a link's body.
+template <typename T>
+Vec3Of<T> DamperPoint(const ChannelContext& c, const WheelState<T>& w, int damper) {
+  const DamperInfo& d = c.mechanism.dampers()[static_cast<std::size_t>(damper)];
+  if (d.link < 0) return FromTriad(w.g, w.center, w.gd, d.coefficients);
+  const auto at = [&](const BodyPoint& p) -> Vec3Of<T> {
+    if (p.carrier_point < 0) return p.fixed.cast<T>();
+    return FromTriad(w.g, w.center, w.gd, c.mechanism.carrier_triad(p.carrier_point));
+  };
+  const Vec3Of<T> o = at(d.frame[0]);
+  const Vec3Of<T> e1 = at(d.frame[1]) - o;
+  const Vec3Of<T> e2 = at(d.frame[2]) - o;
+  return o + e1 * T(d.coefficients.x()) + e2 * T(d.coefficients.y()) +
+         e1.cross(e2) * T(d.coefficients.z());
+}
+template <typename T>
+T DamperLengthMm(const ChannelContext& c, const WheelState<T>& w, int damper) {
+  using std::sqrt;
+  const Vec3Of<T> d = c.mechanism.dampers()[static_cast<std::size_t>(damper)].chassis.cast<T>() -
+                      DamperPoint(c, w, damper);
+  return sqrt(T(d.squaredNorm()));
 }
 
 const Channel kChannels[] = {
@@ -293,29 +422,37 @@ const Channel kChannels[] = {
     Channel{"caster_deg", "deg",
             "caster: the steering axis s (through the outer ball joints, upward) in side view, "
             "atan2(−s·f, s·u); + = top of the axis leans rearward",
-            Channel::Kind::kValue, &CasterDeg<double>, &CasterDeg<Dual>, true},
+            Channel::Kind::kValue, &CasterDeg<double>, &CasterDeg<Dual>, Channel::kSteeringAxis},
     Channel{"kpi_deg", "deg",
             "kingpin inclination: s in front view, atan2(−s·o, s·u); + = top of the axis leans "
             "inboard",
-            Channel::Kind::kValue, &KpiDeg<double>, &KpiDeg<Dual>, true},
+            Channel::Kind::kValue, &KpiDeg<double>, &KpiDeg<Dual>, Channel::kSteeringAxis},
     Channel{"caster_offset_mm", "mm",
             "(P − K)·f, P where the steering axis meets the ground (the horizontal plane through "
             "K); + = P ahead of the contact point",
-            Channel::Kind::kValue, &CasterOffsetMm<double>, &CasterOffsetMm<Dual>, true},
+            Channel::Kind::kValue, &CasterOffsetMm<double>, &CasterOffsetMm<Dual>,
+            Channel::kSteeringAxis},
     Channel{"scrub_radius_mm", "mm",
             "kingpin offset at the ground (K − P)·o; + = the axis meets the ground inboard of K",
-            Channel::Kind::kValue, &ScrubRadiusMm<double>, &ScrubRadiusMm<Dual>, true},
+            Channel::Kind::kValue, &ScrubRadiusMm<double>, &ScrubRadiusMm<Dual>,
+            Channel::kSteeringAxis},
     Channel{"kingpin_offset_wc_mm", "mm",
             "(G_s − Q)·o, Q the steering axis at wheel-centre height; + = the axis passes inboard "
             "of the wheel centre",
-            Channel::Kind::kValue, &KingpinOffsetWcMm<double>, &KingpinOffsetWcMm<Dual>, true},
+            Channel::Kind::kValue, &KingpinOffsetWcMm<double>, &KingpinOffsetWcMm<Dual>,
+            Channel::kSteeringAxis},
     Channel{"mechanical_trail_mm", "mm",
             "(P − K)·h, h the wheel's forward heading (horizontal, in the wheel plane); + = P "
             "ahead of K along the wheel",
-            Channel::Kind::kValue, &MechanicalTrailMm<double>, &MechanicalTrailMm<Dual>, true},
+            Channel::Kind::kValue, &MechanicalTrailMm<double>, &MechanicalTrailMm<Dual>,
+            Channel::kSteeringAxis},
     Channel{"hub_trail_mm", "mm",
             "(Q − G_s)·f, the steering axis ahead of the wheel centre at its height; + = ahead",
-            Channel::Kind::kValue, &HubTrailMm<double>, &HubTrailMm<Dual>, true},
+            Channel::Kind::kValue, &HubTrailMm<double>, &HubTrailMm<Dual>, Channel::kSteeringAxis},
+    Channel{"steer_deg", "deg",
+            "road-wheel steer angle: the heading's rotation about the vertical from design; + = "
+            "the wheel turns left (counter-clockwise seen from above)",
+            Channel::Kind::kValue, &SteerDeg<double>, &SteerDeg<Dual>, Channel::kRack},
     Channel{"roll_centre_height_mm", "mm",
             "height above the ground of the line from K through the front-view instant centre "
             "where it crosses the centre plane Y = 0 (symmetric axle); + = above the ground",
@@ -332,6 +469,22 @@ const Channel kChannels[] = {
             Channel::Kind::kFirstOrder, nullptr, &SvicX},
     Channel{"svic_z_mm", "mm", "Z of the side-view instant centre", Channel::Kind::kFirstOrder,
             nullptr, &SvicZ},
+    Channel{"rc_migration_mm_per_mm", "mm/mm",
+            "d roll_centre_height_mm / d travel, exact (from the pose's second derivative); + = "
+            "the roll centre rises as the wheel rises",
+            Channel::Kind::kFirstOrder, nullptr, &RollCentreMigration},
+    Channel{"anti_dive_pct", "%",
+            "front axle, braking (outboard brakes): 100 tan θ L/h · brake_front_fraction, θ the "
+            "side-view angle of the contact point's force line; + = the front resists dive",
+            Channel::Kind::kFirstOrder, nullptr, &AntiDive, Channel::kFrontAxle},
+    Channel{"anti_squat_pct", "%",
+            "rear axle, driving (drive torque reacted by the chassis): 100 tan θ L/h · (1 − "
+            "drive_front_fraction), θ from the wheel centre's path; + = the rear resists squat",
+            Channel::Kind::kFirstOrder, nullptr, &AntiSquat, Channel::kRearAxle},
+    Channel{"anti_lift_pct", "%",
+            "front axle driving (from the wheel centre's path, drive_front_fraction) or rear axle "
+            "braking (from the contact point's, 1 − brake_front_fraction); + = resists lift",
+            Channel::Kind::kFirstOrder, nullptr, &AntiLift, Channel::kVehicle},
     Channel{"camber_gain_deg_per_mm", "deg/mm",
             "d camber_conv_deg / d travel; + = camber grows (top leans out more) in bump",
             Channel::Kind::kRate, &CamberConvDeg<double>, &CamberConvDeg<Dual>},
@@ -351,8 +504,8 @@ WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPo
 }
 
 WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
-                                   const CarrierPose& velocity) {
-  return StateAt(mechanism, FindSteeringBallJoints(mechanism), pose, velocity);
+                                   const PoseDerivatives& derivatives) {
+  return StateAt(mechanism, FindSteeringBallJoints(mechanism), pose, derivatives);
 }
 
 namespace {
@@ -375,6 +528,31 @@ WheelState<double> ValuesOf(const WheelState<Dual>& w) {
   return v;
 }
 
+std::vector<Channel> DamperChannels(const Mechanism& mechanism) {
+  std::vector<Channel> channels;
+  for (std::size_t d = 0; d < mechanism.dampers().size(); ++d) {
+    const std::string& name = mechanism.dampers()[d].name;
+    Channel length{name + "_length_mm",
+                   "mm",
+                   "length of damper '" + name + "' from its chassis point to its lower end",
+                   Channel::Kind::kValue,
+                   &DamperLengthMm<double>,
+                   &DamperLengthMm<Dual>,
+                   Channel::kNothing,
+                   static_cast<int>(d)};
+    Channel ratio = length;
+    ratio.name = name + "_motion_ratio";
+    ratio.unit = "mm/mm";
+    ratio.definition = "d " + name +
+                       "_length_mm / d travel: the damper's length change per mm of wheel "
+                       "travel; − = it shortens in bump";
+    ratio.kind = Channel::Kind::kRate;
+    channels.push_back(std::move(length));
+    channels.push_back(std::move(ratio));
+  }
+  return channels;
+}
+
 }  // namespace
 
 std::span<const Channel> KinematicChannels() { return kChannels; }
@@ -382,25 +560,59 @@ std::span<const Channel> KinematicChannels() { return kChannels; }
 SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism) {
   int points[2];
   int count = 0;
+  const Link* strut = nullptr;
   for (const Link& link : mechanism.links()) {
+    if (link.type == LinkType::kStrut) strut = &link;
     if (link.type != LinkType::kRS) continue;
     if (count == 2) return {};
     points[count++] = mechanism.FindCarrierPoint(link.carrier[0]);
+  }
+  if (strut != nullptr) {
+    if (count != 1) return {};
+    return {points[0], -1, strut->chassis[0].position};
   }
   if (count != 2) return {};
   const auto height = [&](int p) {
     return mechanism.carrier_points()[static_cast<std::size_t>(p)].position.z();
   };
   if (height(points[0]) > height(points[1])) std::swap(points[0], points[1]);
-  return {points[0], points[1]};
+  return {points[0], points[1], std::nullopt};
+}
+
+SteeringAxisKind SteeringAxisOf(const Mechanism& mechanism) {
+  if (FindSteeringBallJoints(mechanism).found()) return SteeringAxisKind::kBallJoints;
+  return mechanism.steering() ? SteeringAxisKind::kScrewAxis : SteeringAxisKind::kNone;
+}
+
+std::string WhyNotApplicable(const Mechanism& mechanism, const Channel& channel) {
+  const auto& vehicle = mechanism.vehicle();
+  if ((channel.needs & Channel::kSteeringAxis) &&
+      SteeringAxisOf(mechanism) == SteeringAxisKind::kNone) {
+    return channel.name +
+           " needs a steering axis: two outer ball joints (two RS arms, or a strut and one RS "
+           "arm) or a steering rack (for the screw axis)";
+  }
+  if ((channel.needs & Channel::kRack) && !mechanism.steering()) {
+    return channel.name + " needs a steering rack (the steering block)";
+  }
+  if ((channel.needs & Channel::kVehicle) && !vehicle) {
+    return channel.name + " needs the vehicle block";
+  }
+  if ((channel.needs & Channel::kFrontAxle) && !(vehicle && vehicle->axle == Axle::kFront)) {
+    return channel.name + " needs a vehicle block with axle: front";
+  }
+  if ((channel.needs & Channel::kRearAxle) && !(vehicle && vehicle->axle == Axle::kRear)) {
+    return channel.name + " needs a vehicle block with axle: rear";
+  }
+  return {};
 }
 
 std::vector<Channel> ApplicableChannels(const Mechanism& mechanism) {
-  const bool steering = FindSteeringBallJoints(mechanism).found();
   std::vector<Channel> channels;
   for (const Channel& c : kChannels) {
-    if (!c.needs_steering_axis || steering) channels.push_back(c);
+    if (WhyNotApplicable(mechanism, c).empty()) channels.push_back(c);
   }
+  for (Channel& c : DamperChannels(mechanism)) channels.push_back(std::move(c));
   return channels;
 }
 
@@ -413,11 +625,17 @@ const Channel* FindChannel(std::string_view name) {
 
 namespace {
 
-void RequireApplies(const Channel& channel, const SteeringBallJoints& joints) {
-  if (channel.needs_steering_axis && !joints.found()) {
-    throw std::logic_error(std::string(channel.name) +
-                           " needs a steering axis through two outer ball joints (two RS arms)");
+void RequireApplies(const Mechanism& mechanism, const Channel& channel) {
+  if (const std::string why = WhyNotApplicable(mechanism, channel); !why.empty()) {
+    throw std::logic_error(why);
   }
+}
+
+// The steering channels of a screw axis read the rack velocity: they are first-order.
+bool NeedsDerivatives(const Mechanism& mechanism, const Channel& channel) {
+  return channel.kind != Channel::Kind::kValue ||
+         ((channel.needs & Channel::kSteeringAxis) &&
+          SteeringAxisOf(mechanism) == SteeringAxisKind::kScrewAxis);
 }
 
 }  // namespace
@@ -425,12 +643,17 @@ void RequireApplies(const Channel& channel, const SteeringBallJoints& joints) {
 double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
                              const CarrierPose& pose, const CarrierPose& direction) {
   if (channel.kind != Channel::Kind::kValue) {
-    throw std::logic_error(std::string(channel.name) + " is not a value channel");
+    throw std::logic_error(channel.name + " is not a value channel");
+  }
+  RequireApplies(mechanism, channel);
+  if (NeedsDerivatives(mechanism, channel)) {
+    throw std::logic_error(channel.name +
+                           " reads the screw axis, itself a derivative: no directional derivative");
   }
   const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
-  RequireApplies(channel, joints);
   const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
-  return channel.dual(context, StateAt(mechanism, joints, pose, direction)).derivatives()(0);
+  return channel.dual(context, StateAt(mechanism, joints, pose, direction), channel.argument)
+      .derivatives()(0);
 }
 
 const std::vector<double>& ChannelTable::column(std::string_view name) const {
@@ -440,6 +663,20 @@ const std::vector<double>& ChannelTable::column(std::string_view name) const {
   throw std::out_of_range("no channel '" + std::string(name) + "' in the table");
 }
 
+void ChannelTable::Append(const ChannelTable& other) {
+  if (other.channels.size() != channels.size()) {
+    throw std::logic_error("ChannelTable::Append: the tables hold different channels");
+  }
+  travel.insert(travel.end(), other.travel.begin(), other.travel.end());
+  rack.insert(rack.end(), other.rack.begin(), other.rack.end());
+  max_residual_mm.insert(max_residual_mm.end(), other.max_residual_mm.begin(),
+                         other.max_residual_mm.end());
+  iterations.insert(iterations.end(), other.iterations.begin(), other.iterations.end());
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    columns[c].insert(columns[c].end(), other.columns[c].begin(), other.columns[c].end());
+  }
+}
+
 ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sweep,
                                  std::span<const Channel> channels) {
   // Found once: the per-position states below only read it.
@@ -447,26 +684,30 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
   ChannelTable table;
   bool rates = false;
   for (const Channel& c : channels) {
-    RequireApplies(c, joints);
+    RequireApplies(mechanism, c);
     table.channels.push_back(c);
-    rates = rates || c.kind != Channel::Kind::kValue;
+    rates = rates || NeedsDerivatives(mechanism, c);
   }
   if (rates && !sweep.with_velocities) {
-    throw std::logic_error("rate and first-order channels need a sweep with velocities");
+    throw std::logic_error(
+        "rate and first-order channels (and a screw axis) need a sweep with velocities");
   }
-  const ChannelContext context{mechanism,
-                               StateAt(mechanism, joints, sweep.poses[sweep.grid.design_index])};
+  // The reference state is the design position's (travel 0, rack 0), whatever the sweep.
+  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
   const std::size_t n = sweep.solved_count();
   table.travel.reserve(n);
   table.columns.assign(channels.size(), std::vector<double>());
   for (auto& column : table.columns) column.reserve(n);
   for (std::size_t i = sweep.first_solved; i <= sweep.last_solved; ++i) {
-    table.travel.push_back(sweep.grid.travel[i]);
+    table.travel.push_back(sweep.TravelAt(i));
+    if (mechanism.steering()) table.rack.push_back(sweep.RackAt(i));
+    table.max_residual_mm.push_back(sweep.max_residual_mm[i]);
+    table.iterations.push_back(sweep.iterations[i]);
     WheelState<Dual> moving;
     WheelState<double> state;
     if (rates) {
       // One evaluation for both: the values of the Dual state are the double state.
-      moving = StateAt(mechanism, joints, sweep.poses[i], sweep.velocities[i]);
+      moving = StateAt(mechanism, joints, sweep.poses[i], sweep.derivatives[i]);
       state = ValuesOf(moving);
     } else {
       state = StateAt(mechanism, joints, sweep.poses[i]);
@@ -476,13 +717,13 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
       double value = 0.0;
       switch (channel.kind) {
         case Channel::Kind::kValue:
-          value = channel.value(context, state);
+          value = channel.value(context, state, channel.argument);
           break;
         case Channel::Kind::kRate:
-          value = channel.dual(context, moving).derivatives()(0);
+          value = channel.dual(context, moving, channel.argument).derivatives()(0);
           break;
         case Channel::Kind::kFirstOrder:
-          value = channel.dual(context, moving).value();
+          value = channel.dual(context, moving, channel.argument).value();
           break;
       }
       table.columns[c].push_back(value);

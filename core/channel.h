@@ -4,13 +4,16 @@
 // channels instead of fixed fields, so a new quantity (caster, kingpin inclination, ...) is one
 // entry in the registry, not a change to every writer.
 //
-// Two kinds: a value channel reads the pose; a rate channel is the exact derivative of a quantity
-// with respect to the wheel travel, evaluated in forward mode along the pose velocity
-// (PoseVelocity: the implicit-function tangent, no finite differences).
+// Three kinds: a value channel reads the pose; a rate channel is the exact derivative of a
+// quantity with respect to the wheel travel, evaluated in forward mode along the pose velocity
+// (the implicit-function tangent, no finite differences); a first-order channel reads the pose
+// and its derivatives (instant centres, roll centre and its migration, anti-geometry).
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <unsupported/Eigen/AutoDiff>
 #include <vector>
@@ -52,17 +55,27 @@ struct WheelState {
   // G_s (mm/mm). Computed once per state for the first-order channels.
   Vec3 omega = Vec3::Zero();
   Vec3 center_velocity = Vec3::Zero();
+  // With Dual and the pose's second derivative: the angular acceleration dω/d travel and the
+  // acceleration of G_s (zero otherwise).
+  Vec3 alpha = Vec3::Zero();
+  Vec3 center_acceleration = Vec3::Zero();
 };
 
-// The carrier points the steering axis runs through: the outer ball joints of the two RS arms
-// (lower first, by height at design). Not found unless the mechanism has exactly two RS links;
-// the steering channels then do not apply (the instantaneous screw axis will stand in for them).
+// The points the steering axis runs through: the outer ball joints of the two RS arms (lower
+// first, by height at design), or a strut's top mount and the ball joint of its one RS arm. Not
+// found otherwise: with a steering rack the instantaneous screw axis of the carrier's motion
+// under the rack stands in (SteeringAxisKind::kScrewAxis); without one the steering channels do
+// not apply.
 struct SteeringBallJoints {
-  int lower = -1;  // carrier point indices
-  int upper = -1;
+  int lower = -1;                 // carrier point index
+  int upper = -1;                 // carrier point index; -1 with a strut
+  std::optional<Vec3> top_mount;  // the strut's top mount (fixed in the chassis)
   bool found() const { return lower >= 0; }
 };
 SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism);
+
+enum class SteeringAxisKind { kNone, kBallJoints, kScrewAxis };
+SteeringAxisKind SteeringAxisOf(const Mechanism& mechanism);
 
 // What a channel reads besides the state: the mechanism and its state at the design position.
 struct ChannelContext {
@@ -74,53 +87,77 @@ struct Channel {
   enum class Kind {
     kValue,       // the quantity at the pose
     kRate,        // d quantity / d travel, exact
-    kFirstOrder,  // a quantity of the pose and its velocity (instant centres, roll centre)
+    kFirstOrder,  // a quantity of the pose and its derivatives (instant centres, roll centre)
   };
-  std::string_view name;        // column name, e.g. "camber_gain_deg_per_mm"
-  std::string_view unit;        // "mm", "deg", "deg/mm", "mm/mm"
-  std::string_view definition;  // one line: how it is computed and its sign
+  // What a channel needs of the mechanism beyond the carrier (a bit set).
+  enum Needs : unsigned {
+    kNothing = 0,
+    kSteeringAxis = 1,  // a steering axis (SteeringAxisOf ≠ kNone)
+    kRack = 2,          // a steering rack
+    kFrontAxle = 4,     // a vehicle block with axle: front
+    kRearAxle = 8,      // a vehicle block with axle: rear
+    kVehicle = 16,      // a vehicle block
+  };
+  std::string name;        // column name, e.g. "camber_gain_deg_per_mm"
+  std::string_view unit;   // "mm", "deg", "deg/mm", "mm/mm", "%"
+  std::string definition;  // one line: how it is computed and its sign
   Kind kind = Kind::kValue;
-  double (*value)(const ChannelContext&, const WheelState<double>&) = nullptr;
-  // kRate: the derivative part is the channel; kFirstOrder: the value part is (`value` is null).
-  Dual (*dual)(const ChannelContext&, const WheelState<Dual>&) = nullptr;
-  bool needs_steering_axis = false;  // applies only where SteeringBallJoints are found
+  // Evaluators: `argument` is the channel's own (a damper's index); the Dual one gives a rate
+  // channel its derivative and a first-order channel its value (`value` is then null).
+  double (*value)(const ChannelContext&, const WheelState<double>&, int argument) = nullptr;
+  Dual (*dual)(const ChannelContext&, const WheelState<Dual>&, int argument) = nullptr;
+  unsigned needs = kNothing;
+  int argument = -1;
 };
 
-// The wheel's state at `pose`; with Dual, `velocity` seeds the derivative (d/d travel).
+// The wheel's state at `pose`; with Dual, `derivatives` seed it (d/d travel; the steering axis of
+// a mechanism without ball joints is the screw axis of derivatives.rack_velocity).
 WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose);
 WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
-                                   const CarrierPose& velocity);
+                                   const PoseDerivatives& derivatives);
 
-// Every channel of the kinematic analysis, in the column order of `analyze --out`: the paper's
-// and the conventional angles and positions (value channels), then the rates (camber gain, bump
-// steer, track rate).
+// Every channel of the kinematic analysis that does not depend on the mechanism's own parts, in
+// the column order of `analyze --out`: the paper's and the conventional angles and positions
+// (value channels), the steering axis, instant centres and anti-geometry (first-order), then the
+// rates (camber gain, bump steer, track rate).
 std::span<const Channel> KinematicChannels();
 
-// The channel named `name`, or nullptr.
+// The channel named `name` among KinematicChannels(), or nullptr.
 const Channel* FindChannel(std::string_view name);
 
-// The kinematic channels that apply to `mechanism`, in the same order.
+// The kinematic channels that apply to `mechanism`, in the same order, then one length and one
+// motion-ratio channel per damper (NAME_length_mm, NAME_motion_ratio).
 std::vector<Channel> ApplicableChannels(const Mechanism& mechanism);
+
+// Whether `channel` applies to `mechanism` (its needs are met); the reason when it does not.
+std::string WhyNotApplicable(const Mechanism& mechanism, const Channel& channel);
 
 // The derivative of value channel `channel` at `pose` along the pose direction `direction` (a
 // pose velocity, or a column of PoseSensitivity as a CarrierPose): its Dual evaluator with the
 // pose seeded by `direction`, exact. Throws std::logic_error for rate and first-order channels
-// (they would need second derivatives) and for channels that do not apply to the mechanism.
+// (they would need second derivatives), for channels that do not apply to the mechanism and for
+// the steering channels of a screw axis (it is itself a derivative).
 double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
                              const CarrierPose& pose, const CarrierPose& direction);
 
 // The channels' values over the solved part of a sweep: column c holds channels[c] at every
-// solved position, ascending in travel. Throws std::logic_error for rate channels without a sweep
-// with velocities (SweepData's with_velocities) and for channels that do not apply to the
-// mechanism (see ApplicableChannels).
+// solved position, ascending in the swept input, with the inputs and the solver's record of each
+// position. Throws std::logic_error for rate and first-order channels (and the steering channels
+// of a screw axis) without a sweep with velocities (SweepData's with_velocities) and for channels
+// that do not apply to the mechanism (see ApplicableChannels).
 struct ChannelTable {
   std::vector<Channel> channels;  // copies: the table does not depend on the caller's list
   std::vector<double> travel;
+  std::vector<double> rack;  // empty unless the mechanism has a steering rack
+  std::vector<double> max_residual_mm;
+  std::vector<int> iterations;
   std::vector<std::vector<double>> columns;
 
   std::size_t size() const { return travel.size(); }
   // The column of channel `name`; throws std::out_of_range when the table does not hold it.
   const std::vector<double>& column(std::string_view name) const;
+  // Appends the rows of `other`, a table of the same channels (a grid sweep, one rack at a time).
+  void Append(const ChannelTable& other);
 };
 
 // Requires a sweep whose design position converged.

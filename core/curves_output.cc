@@ -16,7 +16,7 @@ namespace {
 // The output columns in order: travel, value channels, the solver's two, rate channels.
 struct Column {
   std::string_view name;
-  const Channel* channel;  // nullptr for travel_mm, max_residual_mm, iterations
+  const Channel* channel;  // nullptr for travel_mm, rack_mm, max_residual_mm, iterations
   int table_index;
 };
 
@@ -24,6 +24,7 @@ struct Column {
 // two), then the rest of the table's channels in registry order: values, then rates.
 std::vector<Column> ColumnsOf(const ChannelTable& table) {
   std::vector<Column> columns = {{"travel_mm", nullptr, -1}};
+  if (!table.rack.empty()) columns.push_back({"rack_mm", nullptr, -1});
   std::vector<Column> extended;
   bool solver_columns = false;
   for (const Channel::Kind kind :
@@ -48,15 +49,14 @@ std::vector<Column> ColumnsOf(const ChannelTable& table) {
   return columns;
 }
 
-double ValueAt(const Column& column, const ChannelTable& table, const SweepData& sweep,
-               std::size_t i) {
+double ValueAt(const Column& column, const ChannelTable& table, std::size_t i) {
   if (column.channel != nullptr) {
     return table.columns[static_cast<std::size_t>(column.table_index)][i];
   }
-  const std::size_t position = sweep.first_solved + i;
   if (column.name == "travel_mm") return table.travel[i];
-  if (column.name == "max_residual_mm") return sweep.max_residual_mm[position];
-  return sweep.iterations[position];
+  if (column.name == "rack_mm") return table.rack[i];
+  if (column.name == "max_residual_mm") return table.max_residual_mm[i];
+  return table.iterations[i];
 }
 
 // Rounds what would print as −0 to 0 at `decimals` decimals.
@@ -66,14 +66,14 @@ double Printable(double v, int decimals) {
 
 }  // namespace
 
-void WriteCurvesCsv(const ChannelTable& table, const SweepData& sweep, std::ostream& out) {
+void WriteCurvesCsv(const ChannelTable& table, std::ostream& out) {
   const std::vector<Column> columns = ColumnsOf(table);
   for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? "," : "") << columns[k].name;
   out << "\n";
   char buffer[32];
   for (std::size_t i = 0; i < table.size(); ++i) {
     for (std::size_t k = 0; k < columns.size(); ++k) {
-      const double v = ValueAt(columns[k], table, sweep, i);
+      const double v = ValueAt(columns[k], table, i);
       if (columns[k].name == "iterations") {
         std::snprintf(buffer, sizeof buffer, "%d", static_cast<int>(v));
       } else {
@@ -85,14 +85,13 @@ void WriteCurvesCsv(const ChannelTable& table, const SweepData& sweep, std::ostr
   }
 }
 
-nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
-                            const ChannelTable& table) {
+nlohmann::json CurvesToJson(const Mechanism& mechanism, const ChannelTable& table) {
   nlohmann::json columns = nlohmann::json::object();
   nlohmann::json units = nlohmann::json::object();
   for (const Column& column : ColumnsOf(table)) {
     nlohmann::json values = nlohmann::json::array();
     for (std::size_t i = 0; i < table.size(); ++i) {
-      const double v = ValueAt(column, table, sweep, i);
+      const double v = ValueAt(column, table, i);
       if (column.name == "iterations") {
         values.push_back(static_cast<int>(v));
       } else {
@@ -105,15 +104,21 @@ nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
       units[name] = {{"unit", column.channel->unit}, {"definition", column.channel->definition}};
     }
   }
-  return {
-      {"mechanism", mechanism.name()},
-      {"complete", sweep.complete()},
-      {"reached_mm", {sweep.grid.travel[sweep.first_solved], sweep.grid.travel[sweep.last_solved]}},
-      {"requested_mm", {sweep.grid.travel.front(), sweep.grid.travel.back()}},
-      {"status", sweep.complete() ? std::string("complete") : sweep.Describe()},
-      {"positions", table.size()},
-      {"channels", std::move(units)},
-      {"columns", std::move(columns)}};
+  return {{"mechanism", mechanism.name()},
+          {"positions", table.size()},
+          {"channels", std::move(units)},
+          {"columns", std::move(columns)}};
+}
+
+nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
+                            const ChannelTable& table) {
+  nlohmann::json json = CurvesToJson(mechanism, table);
+  json["complete"] = sweep.complete();
+  json["reached_mm"] = {sweep.grid.travel[sweep.first_solved],
+                        sweep.grid.travel[sweep.last_solved]};
+  json["requested_mm"] = {sweep.grid.travel.front(), sweep.grid.travel.back()};
+  json["status"] = sweep.complete() ? std::string("complete") : sweep.Describe();
+  return json;
 }
 
 void WriteCurvesTable(const Mechanism& mechanism, const KinematicCurves& curves, double every_mm,

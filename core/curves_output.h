@@ -11,16 +11,18 @@
 
 namespace suspopt {
 
-// One CSV row per solved position: first the columns of DESIGN.md — travel_mm, toe_deg,
-// camber_deg, d_toe_deg, d_camber_deg, dE_mm, dL_mm, wheel_center_{x,y,z}_mm,
-// contact_{x,y,z}_mm, toe_in_deg, camber_conv_deg, max_residual_mm, iterations — then the table's
-// other channels in registry order (the steering axis where it applies, then the rates).
-void WriteCurvesCsv(const ChannelTable& table, const SweepData& sweep, std::ostream& out);
+// One CSV row per solved position: first the columns of DESIGN.md — travel_mm (then rack_mm with
+// a steering rack), toe_deg, camber_deg, d_toe_deg, d_camber_deg, dE_mm, dL_mm,
+// wheel_center_{x,y,z}_mm, contact_{x,y,z}_mm, toe_in_deg, camber_conv_deg, max_residual_mm,
+// iterations — then the table's other channels in registry order (values, first-order, rates).
+void WriteCurvesCsv(const ChannelTable& table, std::ostream& out);
 
 // The same columns as arrays, plus the mechanism name, the sweep's reached range and status, and
 // each column's unit and definition.
 nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
                             const ChannelTable& table);
+// Without the sweep's record: a table gathered from several sweeps (a rack sweep, a grid).
+nlohmann::json CurvesToJson(const Mechanism& mechanism, const ChannelTable& table);
 
 // A fixed-width table for people: every `every_mm` of travel (and the ends), then the largest
 // variation of each criterion over the travel.

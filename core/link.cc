@@ -12,6 +12,8 @@ std::string_view ToString(LinkType type) {
       return "SR";
     case LinkType::kRR:
       return "RR";
+    case LinkType::kStrut:
+      return "strut";
   }
   return "?";
 }
@@ -21,6 +23,7 @@ std::optional<LinkType> ParseLinkType(std::string_view word) {
   if (word == "RS") return LinkType::kRS;
   if (word == "SR") return LinkType::kSR;
   if (word == "RR") return LinkType::kRR;
+  if (word == "strut") return LinkType::kStrut;
   return std::nullopt;
 }
 

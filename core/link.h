@@ -11,18 +11,21 @@
 namespace suspopt {
 
 // First letter: the chassis side, second: the carrier side. S = spherical joint, R = revolute
-// joint materialised by two spherical joints.
-enum class LinkType { kSS, kRS, kSR, kRR };
+// joint materialised by two spherical joints. kStrut: a McPherson strut, its top mount (one chassis
+// joint) kept on an axis fixed in the carrier through one carrier point (two equations).
+enum class LinkType { kSS, kRS, kSR, kRR, kStrut };
 
 std::string_view ToString(LinkType type);
-// "SS", "RS", "SR" or "RR"; nullopt otherwise.
+// "SS", "RS", "SR", "RR" or "strut"; nullopt otherwise.
 std::optional<LinkType> ParseLinkType(std::string_view word);
 
 // Number of chassis joints (1 for S, 2 for R) and carrier points of a link type.
 int ChassisJointCount(LinkType type);
 int CarrierPointCount(LinkType type);
-// Scalar constraints a link adds: one constant distance per (chassis joint, carrier point) pair.
+// Scalar constraints a link adds: one constant distance per (chassis joint, carrier point) pair;
+// two for a strut (the top mount on the axis).
 inline int ConstraintCount(LinkType type) {
+  if (type == LinkType::kStrut) return 2;
   return ChassisJointCount(type) * CarrierPointCount(type);
 }
 

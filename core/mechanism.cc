@@ -1,5 +1,7 @@
 #include "core/mechanism.h"
 
+#include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -48,6 +50,9 @@ Mechanism::Mechanism(MechanismDescription description) : description_(std::move(
   BuildConstraints();
   ResolveEnvelopes();
   ValidateTravel();
+  ResolveSteering();
+  ResolveDampers();
+  ValidateVehicle();
 }
 
 int Mechanism::FindCarrierPoint(std::string_view name) const {
@@ -152,7 +157,7 @@ void Mechanism::ValidateNames() {
   if (constraint_total != kConstraintCount) {
     throw InputError("the links add up to " + std::to_string(constraint_total) +
                          " constraints; a suspension with one degree of freedom (the wheel "
-                         "travel) needs exactly 5 (SS = 1, RS = SR = 2, RR = 4)",
+                         "travel) needs exactly 5 (SS = 1, RS = SR = strut = 2, RR = 4)",
                      "links");
   }
   if (description_.reference_point.empty()) {
@@ -250,10 +255,38 @@ void Mechanism::BuildConstraints() {
                                  link.chassis[j].position,
                                  {}});
     }
+    if (link.type == LinkType::kStrut) {
+      // The axis through the carrier point and the top mount at design, fixed in the carrier: its
+      // two unit normals, n1 ⊥ the coordinate axis least aligned with it, n2 = u × n1.
+      const int point = FindCarrierPoint(link.carrier[0]);
+      const Vec3& m = description_.carrier[static_cast<std::size_t>(point)].position;
+      const Vec3& top = link.chassis[0].position;
+      if ((top - m).norm() < kCoincidentMm) {
+        throw InputError("strut '" + link.name + "' has no axis: its top mount '" +
+                             link.JointId(0) + "' coincides with carrier point '" +
+                             link.carrier[0] + "'",
+                         "links." + link.name);
+      }
+      const Vec3 u = (top - m).normalized();
+      Eigen::Index least = 0;
+      u.cwiseAbs().minCoeff(&least);
+      const Vec3 n1 = u.cross(Vec3::Unit(least)).normalized();
+      const Vec3 n2 = u.cross(n1);
+      for (const Vec3& n : {n1, n2}) {
+        PositionConstraint& c = constraints_[next++];
+        c.kind = PositionConstraint::Kind::kPointOnLine;
+        c.carrier_point = point;
+        c.chassis_joint = first_joint;
+        c.chassis = top;
+        c.triad = carrier_triad_[static_cast<std::size_t>(point)];
+        c.normal_triad = TriadCoordinates(design_pose_, design_pose_.gs + n);
+      }
+      continue;
+    }
     for (const std::string& point_name : link.carrier) {
       const int point = FindCarrierPoint(point_name);
       for (std::size_t j = 0; j < link.chassis.size(); ++j) {
-        DistanceConstraint& c = constraints_[next++];
+        PositionConstraint& c = constraints_[next++];
         c.carrier_point = point;
         c.chassis_joint = first_joint + static_cast<int>(j);
         c.chassis = link.chassis[j].position;
@@ -348,5 +381,135 @@ void Mechanism::ResolveEnvelopes() {
 }
 
 void Mechanism::ValidateTravel() const { TravelGrid::FromRange(description_.travel); }
+
+void Mechanism::ResolveSteering() {
+  if (!description_.steering) return;
+  const SteeringDescription& steering = *description_.steering;
+  const int joint = FindChassisJoint(steering.joint);
+  if (joint < 0) {
+    throw InputError("steering joint " + Quoted(steering.joint) +
+                         " is not a chassis joint (expected link.joint)",
+                     "steering.joint");
+  }
+  const ChassisJointInfo& info = chassis_joints_[static_cast<std::size_t>(joint)];
+  if (description_.links[static_cast<std::size_t>(info.link)].type == LinkType::kStrut) {
+    throw InputError("steering joint '" + steering.joint +
+                         "' is a strut's top mount: the rack moves a tie rod's inner joint",
+                     "steering.joint");
+  }
+  if (!steering.direction.allFinite() || steering.direction.norm() < 1e-9) {
+    throw InputError("steering direction " + Format(steering.direction) +
+                         " has zero length (or is not finite): the rack needs a direction",
+                     "steering.direction");
+  }
+  try {
+    TravelGrid::FromRange(steering.travel);
+  } catch (const InputError& e) {
+    throw InputError(std::string("rack ") + e.what(), "steering.travel");
+  }
+  steering_ = SteeringRack{joint, steering.direction.normalized()};
+  for (PositionConstraint& c : constraints_) {
+    if (c.chassis_joint == joint) c.rack_direction = steering_->direction;
+  }
+}
+
+void Mechanism::ResolveDampers() {
+  dampers_.clear();
+  std::set<std::string> names;
+  for (const DamperDescription& damper : description_.dampers) {
+    const std::string key = "dampers." + damper.name;
+    RequirePartName(damper.name, "dampers");
+    if (!names.insert(damper.name).second) {
+      throw InputError("damper '" + damper.name + "' is defined twice", key);
+    }
+    RequireFinite(damper.chassis, "damper '" + damper.name + "' chassis point", key + ".chassis");
+    RequireFinite(damper.point, "damper '" + damper.name + "' point", key + ".point");
+    if ((damper.chassis - damper.point).norm() < kCoincidentMm) {
+      throw InputError("damper '" + damper.name + "' has zero length", key);
+    }
+    DamperInfo info;
+    info.name = damper.name;
+    info.chassis = damper.chassis;
+    info.design_length = (damper.chassis - damper.point).norm();
+    if (damper.on == "carrier") {
+      info.coefficients = TriadCoordinates(design_pose_, damper.point);
+      dampers_.push_back(info);
+      continue;
+    }
+    const auto link = std::find_if(description_.links.begin(), description_.links.end(),
+                                   [&](const Link& l) { return l.name == damper.on; });
+    if (link == description_.links.end()) {
+      throw InputError("damper '" + damper.name + "' is on " + Quoted(damper.on) +
+                           ", which is neither 'carrier' nor a link",
+                       key + ".on");
+    }
+    if (link->type == LinkType::kStrut) {
+      throw InputError("damper '" + damper.name + "' is on strut '" + link->name +
+                           "': the strut's lower body is the carrier (on: carrier)",
+                       key + ".on");
+    }
+    info.link = static_cast<int>(link - description_.links.begin());
+    // The link's body: a chassis joint as origin, a carrier point and the second joint or point.
+    const auto carrier_of = [&](const std::string& name) {
+      return BodyPoint{FindCarrierPoint(name), {}};
+    };
+    info.frame[0] = BodyPoint{-1, link->chassis[0].position};
+    info.frame[1] = carrier_of(link->carrier[0]);
+    info.frame[2] = link->chassis.size() == 2   ? BodyPoint{-1, link->chassis[1].position}
+                    : link->carrier.size() == 2 ? carrier_of(link->carrier[1])
+                                                : info.frame[0];
+    const auto at_design = [&](const BodyPoint& p) {
+      return p.carrier_point < 0
+                 ? p.fixed
+                 : description_.carrier[static_cast<std::size_t>(p.carrier_point)].position;
+    };
+    const Vec3 o = at_design(info.frame[0]);
+    const Vec3 e1 = at_design(info.frame[1]) - o;
+    const Vec3 e2 = at_design(info.frame[2]) - o;
+    if (link->type == LinkType::kSS) {
+      // A ball-jointed rod spins freely about its axis: only a point on the axis moves with it.
+      const double along = (damper.point - o).dot(e1) / e1.squaredNorm();
+      const double off = (damper.point - o - along * e1).norm();
+      if (off > 1e-6 * std::max(1.0, e1.norm())) {
+        std::ostringstream distance;
+        distance << off;
+        throw InputError("damper '" + damper.name + "' is " + distance.str() +
+                             " mm off the axis of SS link '" + link->name +
+                             "', which spins freely about it: put the point on the axis",
+                         key + ".point");
+      }
+      info.coefficients = Vec3(along, 0.0, 0.0);
+    } else {
+      Eigen::Matrix3d basis;
+      basis << e1, e2, e1.cross(e2);
+      info.coefficients = basis.partialPivLu().solve(damper.point - o);
+    }
+    dampers_.push_back(info);
+  }
+}
+
+void Mechanism::ValidateVehicle() const {
+  if (!description_.vehicle) return;
+  const VehicleDescription& v = *description_.vehicle;
+  const auto positive = [](double value, const char* key, const char* what) {
+    if (!std::isfinite(value) || value <= 0.0 || value > limits::kMaxCoordinateMm) {
+      std::ostringstream text;
+      text << what << " " << value << " mm must be positive (and at most 1e5 mm)";
+      throw InputError(text.str(), key);
+    }
+  };
+  positive(v.wheelbase, "vehicle.wheelbase", "wheelbase");
+  positive(v.cg_height, "vehicle.cg_height", "centre-of-gravity height");
+  if (v.track) positive(*v.track, "vehicle.track", "track");
+  const auto fraction = [](double value, const char* key) {
+    if (!std::isfinite(value) || value < 0.0 || value > 1.0) {
+      std::ostringstream text;
+      text << "fraction " << value << " is outside [0, 1]";
+      throw InputError(text.str(), key);
+    }
+  };
+  fraction(v.brake_front_fraction, "vehicle.brake_front_fraction");
+  fraction(v.drive_front_fraction, "vehicle.drive_front_fraction");
+}
 
 }  // namespace suspopt

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,13 +14,46 @@
 
 namespace suspopt {
 
-// One constant distance between a chassis joint and a carrier point (eq. 8, 23).
-struct DistanceConstraint {
+// One scalar position equation between a chassis joint and a carrier point: a constant distance
+// (eq. 8, 23), or one of the two equations that keep a strut's top mount on its axis.
+struct PositionConstraint {
+  enum class Kind {
+    kDistance,     // |M − C| = length
+    kPointOnLine,  // n · (C − M) = 0, n a unit normal of the strut axis fixed in the carrier
+  };
+  Kind kind = Kind::kDistance;
   int carrier_point = 0;  // index into Mechanism::carrier_points()
   int chassis_joint = 0;  // index into Mechanism::chassis_joints()
   Vec3 chassis = Vec3::Zero();
   Vec3 triad = Vec3::Zero();  // the carrier point's TriadCoordinates
-  double length = 0.0;
+  double length = 0.0;        // kDistance
+  // kPointOnLine: n = a e1 + b e2 + c (e1 × e2) with (a, b, c) = normal_triad, e1 = G_d − G_s,
+  // e2 = G − G_s (a carrier-fixed direction, unit at design and so at every pose).
+  Vec3 normal_triad = Vec3::Zero();
+  // The rack direction (unit) when the chassis joint moves with the steering rack, else zero: the
+  // joint is at chassis + rack_mm · rack_direction.
+  Vec3 rack_direction = Vec3::Zero();
+};
+
+// A point of a moving body given by three points of it: o + α (p1 − o) + β (p2 − o) +
+// γ (p1 − o) × (p2 − o), each point fixed in the chassis or a carrier point.
+struct BodyPoint {
+  int carrier_point = -1;  // -1: the fixed point `fixed`
+  Vec3 fixed = Vec3::Zero();
+};
+struct DamperInfo {
+  std::string name;
+  Vec3 chassis = Vec3::Zero();
+  int link = -1;  // -1: on the carrier (`coefficients` are then the point's triad coordinates)
+  std::array<BodyPoint, 3> frame;  // o, p1, p2 of the link (p2 = o for an SS link)
+  Vec3 coefficients = Vec3::Zero();
+  double design_length = 0.0;
+};
+
+// The steering rack, resolved: which chassis joint it moves, along which unit direction.
+struct SteeringRack {
+  int joint = -1;  // index into Mechanism::chassis_joints()
+  Vec3 direction = Vec3::UnitY();
 };
 
 struct ChassisJointInfo {
@@ -37,8 +71,8 @@ class Mechanism {
   // Validates `description` and precomputes the design pose, the carrier coordinates and the link
   // lengths. Throws InputError, whose key() names the offending entry, for: non-finite numbers,
   // unknown or duplicate names, a wrong number of joints or carrier points for a link type,
-  // coincident joints, zero-length links, mobility ≠ 1, a degenerate wheel or reference point, a
-  // bad travel range or a bad synthesis block.
+  // coincident joints, zero-length links or strut axes, mobility ≠ 1, a degenerate wheel or
+  // reference point, a bad travel range, a bad steering, dampers, vehicle or synthesis block.
   explicit Mechanism(MechanismDescription description);
 
   const MechanismDescription& description() const { return description_; }
@@ -62,10 +96,14 @@ class Mechanism {
   // Constant coordinates of carrier point i in the carrier frame (eq. 5) and in the triad basis.
   const Vec3& carrier_local(int i) const { return carrier_local_[static_cast<std::size_t>(i)]; }
   const Vec3& carrier_triad(int i) const { return carrier_triad_[static_cast<std::size_t>(i)]; }
-  const std::array<DistanceConstraint, kConstraintCount>& constraints() const {
+  // The five position equations of the links, in link order (a strut's two are consecutive).
+  const std::array<PositionConstraint, kConstraintCount>& constraints() const {
     return constraints_;
   }
   const std::vector<ChassisJointInfo>& chassis_joints() const { return chassis_joints_; }
+  const std::optional<SteeringRack>& steering() const { return steering_; }
+  const std::vector<DamperInfo>& dampers() const { return dampers_; }
+  const std::optional<VehicleDescription>& vehicle() const { return description_.vehicle; }
 
   // Index of a carrier point or chassis joint ("link.joint") by name; -1 when absent.
   int FindCarrierPoint(std::string_view name) const;
@@ -78,6 +116,9 @@ class Mechanism {
   void BuildConstraints();
   void ResolveEnvelopes();
   void ValidateTravel() const;
+  void ResolveSteering();
+  void ResolveDampers();
+  void ValidateVehicle() const;
 
   MechanismDescription description_;
   Vec3 spin_axis_ = Vec3::UnitY();
@@ -88,8 +129,10 @@ class Mechanism {
   RigidBodyDistances rigid_distances_;
   std::vector<Vec3> carrier_local_;
   std::vector<Vec3> carrier_triad_;
-  std::array<DistanceConstraint, kConstraintCount> constraints_{};
+  std::array<PositionConstraint, kConstraintCount> constraints_{};
   std::vector<ChassisJointInfo> chassis_joints_;
+  std::optional<SteeringRack> steering_;
+  std::vector<DamperInfo> dampers_;
 };
 
 }  // namespace suspopt

@@ -71,6 +71,35 @@ struct SynthesisDescription {
   std::vector<std::pair<std::string, EnvelopeDescription>> joint_envelopes;  // by "link.joint"
 };
 
+// A steering rack: chassis joint `joint` ("link.joint") moves by rack_mm · unit(direction); the
+// rack travel (from, to, step, mm; 0 inside) is swept by `analyze --rack`.
+struct SteeringDescription {
+  std::string joint;
+  Vec3 direction = Vec3::UnitY();
+  TravelRange travel{-30.0, 30.0, 1.0};
+};
+
+// A spring or damper: from a chassis point to a point on the carrier or on a link (`on` is
+// "carrier" or a link's name), both at design position, mm.
+struct DamperDescription {
+  std::string name;
+  Vec3 chassis = Vec3::Zero();
+  std::string on = "carrier";
+  Vec3 point = Vec3::Zero();
+};
+
+enum class Axle { kFront, kRear };
+
+// The car around the suspension, for the anti-geometry and Ackermann (mm; fractions in [0, 1]).
+struct VehicleDescription {
+  Axle axle = Axle::kFront;
+  double wheelbase = 0.0;
+  double cg_height = 0.0;
+  double brake_front_fraction = 0.0;  // of the braking force, on the front axle
+  double drive_front_fraction = 0.0;  // of the driving force, on the front axle
+  std::optional<double> track;        // of the analysed axle, for ackermann_pct
+};
+
 struct MechanismDescription {
   std::string name;
   FrameConvention frame;
@@ -79,6 +108,9 @@ struct MechanismDescription {
   std::string reference_point;  // M1; empty: the first carrier point of the first link
   std::vector<Link> links;
   TravelRange travel;
+  std::optional<SteeringDescription> steering;
+  std::vector<DamperDescription> dampers;
+  std::optional<VehicleDescription> vehicle;
   std::optional<SynthesisDescription> synthesis;
 };
 

@@ -284,7 +284,7 @@ Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
   const auto parsed = ParseLinkType(type);
   if (!parsed)
     r.Fail(type_node, key + ".type",
-           "unknown link type '" + type + "' (expected SS, RS, SR or RR)");
+           "unknown link type '" + type + "' (expected SS, RS, SR, RR or strut)");
   link.type = *parsed;
   const YAML::Node chassis = r.Require(node, entries, key, "chassis");
   for (const auto& [name, point] :
@@ -314,6 +314,75 @@ EnvelopeDescription ParseEnvelope(Reader& r, const YAML::Node& node, const std::
     r.Fail(node, key, "expected either {half_width: [x, y, z]} or {min: [..], max: [..]}");
   }
   return envelope;
+}
+
+TravelRange ParseRange(Reader& r, const YAML::Node& node, const std::string& key) {
+  const auto t = r.Entries(node, key, {"from", "to", "step"});
+  TravelRange range;
+  range.from =
+      r.Bounded(r.Require(node, t, key, "from"), key + ".from", limits::kMaxTravelMm, key.c_str());
+  range.to =
+      r.Bounded(r.Require(node, t, key, "to"), key + ".to", limits::kMaxTravelMm, key.c_str());
+  range.step = r.Number(r.Require(node, t, key, "step"), key + ".step");
+  return range;
+}
+
+SteeringDescription ParseSteering(Reader& r, const YAML::Node& node) {
+  const auto entries = r.Entries(node, "steering", {"joint", "direction", "travel"});
+  SteeringDescription steering;
+  steering.joint = r.String(r.Require(node, entries, "steering", "joint"), "steering.joint");
+  steering.direction =
+      r.Point(r.Require(node, entries, "steering", "direction"), "steering.direction");
+  steering.travel =
+      ParseRange(r, r.Require(node, entries, "steering", "travel"), "steering.travel");
+  return steering;
+}
+
+std::vector<DamperDescription> ParseDampers(Reader& r, const YAML::Node& node) {
+  if (!node.IsSequence()) r.Fail(node, "dampers", "expected a list of dampers");
+  std::vector<DamperDescription> dampers;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node item = node[i];
+    std::string key = "dampers[" + std::to_string(i) + "]";
+    DamperDescription damper;
+    const auto entries = r.Entries(item, key, {"name", "chassis", "on", "point"});
+    damper.name = r.Name(r.Require(item, entries, key, "name"), key + ".name");
+    key = "dampers." + damper.name;
+    r.Record(key, item);
+    damper.chassis = r.Point(r.Require(item, entries, key, "chassis"), key + ".chassis");
+    if (auto on = Reader::Find(entries, "on")) {
+      r.Record(key + ".on", *on);
+      damper.on = r.String(*on, key + ".on");
+    }
+    damper.point = r.Point(r.Require(item, entries, key, "point"), key + ".point");
+    r.Record(key + ".chassis", item["chassis"]);
+    r.Record(key + ".point", item["point"]);
+    dampers.push_back(std::move(damper));
+  }
+  return dampers;
+}
+
+VehicleDescription ParseVehicle(Reader& r, const YAML::Node& node) {
+  const auto entries = r.Entries(
+      node, "vehicle",
+      {"axle", "wheelbase", "cg_height", "brake_front_fraction", "drive_front_fraction", "track"});
+  VehicleDescription vehicle;
+  const YAML::Node axle = r.Require(node, entries, "vehicle", "axle");
+  const std::string word = r.String(axle, "vehicle.axle");
+  if (word != "front" && word != "rear") {
+    r.Fail(axle, "vehicle.axle", "axle must be front or rear, got " + Quoted(word));
+  }
+  vehicle.axle = word == "front" ? Axle::kFront : Axle::kRear;
+  const auto number = [&](const char* name) {
+    return r.Number(r.Require(node, entries, "vehicle", name), std::string("vehicle.") + name);
+  };
+  vehicle.wheelbase = number("wheelbase");
+  vehicle.cg_height = number("cg_height");
+  vehicle.brake_front_fraction = number("brake_front_fraction");
+  vehicle.drive_front_fraction = number("drive_front_fraction");
+  if (auto track = Reader::Find(entries, "track"))
+    vehicle.track = r.Number(*track, "vehicle.track");
+  return vehicle;
 }
 
 SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
@@ -364,9 +433,9 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
     throw InputError(r.Where(second_document, "") +
                      "a second YAML document (after '---' or '...'): a mechanism file holds one");
   }
-  const auto entries = r.Entries(
-      root, "",
-      {"name", "frame", "wheel", "carrier", "reference_point", "links", "travel", "synthesis"});
+  const auto entries = r.Entries(root, "",
+                                 {"name", "frame", "wheel", "carrier", "reference_point", "links",
+                                  "travel", "steering", "dampers", "vehicle", "synthesis"});
   MechanismDescription d;
   const YAML::Node name = r.Require(root, entries, "", "name");
   d.name = r.String(name, "name");
@@ -401,13 +470,10 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
   if (!links.IsSequence() || links.size() == 0) r.Fail(links, "links", "expected a list of links");
   for (std::size_t i = 0; i < links.size(); ++i) d.links.push_back(ParseLink(r, links[i], i));
 
-  const YAML::Node travel = r.Require(root, entries, "", "travel");
-  const auto t = r.Entries(travel, "travel", {"from", "to", "step"});
-  d.travel.from = r.Bounded(r.Require(travel, t, "travel", "from"), "travel.from",
-                            limits::kMaxTravelMm, "travel");
-  d.travel.to =
-      r.Bounded(r.Require(travel, t, "travel", "to"), "travel.to", limits::kMaxTravelMm, "travel");
-  d.travel.step = r.Number(r.Require(travel, t, "travel", "step"), "travel.step");
+  d.travel = ParseRange(r, r.Require(root, entries, "", "travel"), "travel");
+  if (auto steering = Reader::Find(entries, "steering")) d.steering = ParseSteering(r, *steering);
+  if (auto dampers = Reader::Find(entries, "dampers")) d.dampers = ParseDampers(r, *dampers);
+  if (auto vehicle = Reader::Find(entries, "vehicle")) d.vehicle = ParseVehicle(r, *vehicle);
 
   if (auto synthesis = Reader::Find(entries, "synthesis"))
     d.synthesis = ParseSynthesis(r, *synthesis);
@@ -488,6 +554,41 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
   e << YAML::Key << "travel" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "from"
     << YAML::Value << d.travel.from << YAML::Key << "to" << YAML::Value << d.travel.to << YAML::Key
     << "step" << YAML::Value << d.travel.step << YAML::EndMap;
+  const auto range = [&e](const TravelRange& t) {
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "from" << YAML::Value << t.from << YAML::Key
+      << "to" << YAML::Value << t.to << YAML::Key << "step" << YAML::Value << t.step
+      << YAML::EndMap;
+  };
+  if (d.steering) {
+    e << YAML::Key << "steering" << YAML::Value << YAML::BeginMap << YAML::Key << "joint"
+      << YAML::Value << d.steering->joint << YAML::Key << "direction" << YAML::Value;
+    point(d.steering->direction);
+    e << YAML::Key << "travel" << YAML::Value;
+    range(d.steering->travel);
+    e << YAML::EndMap;
+  }
+  if (!d.dampers.empty()) {
+    e << YAML::Key << "dampers" << YAML::Value << YAML::BeginSeq;
+    for (const DamperDescription& damper : d.dampers) {
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << damper.name
+        << YAML::Key << "chassis" << YAML::Value;
+      point(damper.chassis);
+      e << YAML::Key << "on" << YAML::Value << damper.on << YAML::Key << "point" << YAML::Value;
+      point(damper.point);
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
+  if (d.vehicle) {
+    const VehicleDescription& v = *d.vehicle;
+    e << YAML::Key << "vehicle" << YAML::Value << YAML::BeginMap << YAML::Key << "axle"
+      << YAML::Value << (v.axle == Axle::kFront ? "front" : "rear") << YAML::Key << "wheelbase"
+      << YAML::Value << v.wheelbase << YAML::Key << "cg_height" << YAML::Value << v.cg_height
+      << YAML::Key << "brake_front_fraction" << YAML::Value << v.brake_front_fraction << YAML::Key
+      << "drive_front_fraction" << YAML::Value << v.drive_front_fraction;
+    if (v.track) e << YAML::Key << "track" << YAML::Value << *v.track;
+    e << YAML::EndMap;
+  }
   if (d.synthesis) {
     const SynthesisDescription& s = *d.synthesis;
     e << YAML::Key << "synthesis" << YAML::Value << YAML::BeginMap;

@@ -10,15 +10,28 @@
 namespace suspopt {
 namespace {
 
-// The pose velocity −(∂F/∂x)⁻¹ ∂F/∂z from `lu`, a factorisation of ∂F/∂x at or near the pose,
-// refined once against `jacobian`, the exact one at the pose: with a factorisation a few
-// sub-micrometre Newton updates old the refinement brings it to rounding.
-CarrierPose RefinedVelocity(const Eigen::PartialPivLU<UnknownJacobian>& lu,
-                            const ConstraintJacobian& jacobian) {
-  const UnknownVector rhs = -jacobian.col(kDriverColumn);
+// One derivative −(∂F/∂x)⁻¹ rhs from `lu`, a factorisation of ∂F/∂x at or near the pose, refined
+// once against `jacobian`, the exact one at the pose: with a factorisation a few sub-micrometre
+// Newton updates old the refinement brings it to rounding.
+UnknownVector Refined(const Eigen::PartialPivLU<UnknownJacobian>& lu,
+                      const ConstraintJacobian& jacobian, const UnknownVector& rhs) {
   UnknownVector dx = lu.solve(rhs);
   dx += lu.solve(rhs - UnknownColumns(jacobian) * dx);
-  return PoseOfUnknowns(dx, 1.0);
+  return dx;
+}
+
+PoseDerivatives DerivativesFrom(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm,
+                                const Eigen::PartialPivLU<UnknownJacobian>& lu,
+                                const ConstraintJacobian& jacobian) {
+  PoseDerivatives d;
+  d.velocity = PoseOfUnknowns(Refined(lu, jacobian, -jacobian.col(kDriverColumn)), 1.0);
+  d.acceleration = PoseOfUnknowns(
+      Refined(lu, jacobian, -ConstraintCurvature(mechanism, pose, d.velocity, rack_mm)), 0.0);
+  d.rack_velocity =
+      mechanism.steering()
+          ? PoseOfUnknowns(Refined(lu, jacobian, -RackColumn(mechanism, pose, rack_mm)), 0.0)
+          : CarrierPose{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  return d;
 }
 
 void ApplyStep(const UnknownVector& step, CarrierPose* pose) {
@@ -78,7 +91,7 @@ std::string ToString(PositionStatus status) {
 
 PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
                                const NewtonOptions& options, CarrierPose* pose,
-                               CarrierPose* velocity) {
+                               PoseDerivatives* derivatives, double rack_mm) {
   PositionSolution solution;
   pose->gs.z() = z_gs;
   ConstraintResidual residual;
@@ -87,7 +100,8 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
   double last_step = std::numeric_limits<double>::infinity();
   for (int iteration = 0;; ++iteration) {
     const bool refactor = last_step > options.refactor_above_mm;
-    EvaluateConstraintEquations(mechanism, *pose, &residual, refactor ? &jacobian : nullptr);
+    EvaluateConstraintEquations(mechanism, *pose, &residual, refactor ? &jacobian : nullptr,
+                                rack_mm);
     solution.iterations = iteration;
     solution.max_residual_mm = residual.cwiseAbs().maxCoeff();
     if (!std::isfinite(solution.max_residual_mm)) {
@@ -96,11 +110,11 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
     }
     if (solution.max_residual_mm <= options.tolerance_mm && last_step <= options.tolerance_mm) {
       solution.status = PositionStatus::kConverged;
-      if (velocity != nullptr) {
-        EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian);
+      if (derivatives != nullptr) {
+        EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian, rack_mm);
         // Converged without a step (an exact start): there is no factorisation yet.
         if (solution.factorizations == 0) lu.compute(UnknownColumns(jacobian));
-        *velocity = RefinedVelocity(lu, jacobian);
+        *derivatives = DerivativesFrom(mechanism, *pose, rack_mm, lu, jacobian);
       }
       return solution;
     }
@@ -131,20 +145,29 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
   }
 }
 
-CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose) {
+CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm) {
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
-  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian);
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
   const UnknownVector dx = Eigen::PartialPivLU<UnknownJacobian>(UnknownColumns(jacobian))
                                .solve(-jacobian.col(kDriverColumn));
   return PoseOfUnknowns(dx, 1.0);
+}
+
+PoseDerivatives ComputePoseDerivatives(const Mechanism& mechanism, const CarrierPose& pose,
+                                       double rack_mm) {
+  ConstraintResidual residual;
+  ConstraintJacobian jacobian;
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
+  const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
+  return DerivativesFrom(mechanism, pose, rack_mm, lu, jacobian);
 }
 
 SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)
     : grid(std::move(travel_grid)),
       with_velocities(velocities_wanted),
       poses(grid.size()),
-      velocities(velocities_wanted ? grid.size() : 0),
+      derivatives(velocities_wanted ? grid.size() : 0),
       iterations(grid.size(), 0),
       factorizations(grid.size(), 0),
       max_residual_mm(grid.size(), 0.0),
@@ -153,8 +176,9 @@ SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)
 
 std::string SweepData::Describe() const {
   std::ostringstream out;
-  out << "reached travel " << grid.travel[first_solved] << " to " << grid.travel[last_solved]
-      << " mm of " << grid.travel.front() << " to " << grid.travel.back() << " mm";
+  out << "reached " << (input == SweepInput::kTravel ? "travel " : "rack ")
+      << grid.travel[first_solved] << " to " << grid.travel[last_solved] << " mm of "
+      << grid.travel.front() << " to " << grid.travel.back() << " mm";
   for (const auto* end : {&rebound, &bump}) {
     if (end->complete) continue;
     out << "; at " << end->failed_travel_mm << " mm: " << ToString(end->failure.status)
@@ -167,13 +191,20 @@ std::string SweepData::Describe() const {
 void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepData& data) {
   const std::size_t design = data.grid.design_index;
   const double z0 = mechanism.design_pose().gs.z();
+  const bool rack_sweep = data.input == SweepInput::kRack;
   data.bump = SweepEnd{};
   data.rebound = SweepEnd{};
   data.first_solved = data.last_solved = design;
+  // Solves position k from `guess` at the inputs of the grid.
+  const auto solve = [&](std::size_t k, CarrierPose* guess, PoseDerivatives* derivatives) {
+    return SolvePosition(mechanism, z0 + data.TravelAt(k), options, guess, derivatives,
+                         data.RackAt(k));
+  };
 
-  CarrierPose pose = mechanism.design_pose();  // eq. 24: the design position as first guess
-  const PositionSolution at_design = SolvePosition(
-      mechanism, z0, options, &pose, data.with_velocities ? &data.velocities[design] : nullptr);
+  // eq. 24: the design position as first guess
+  CarrierPose pose = data.start.value_or(mechanism.design_pose());
+  const PositionSolution at_design =
+      solve(design, &pose, data.with_velocities ? &data.derivatives[design] : nullptr);
   data.poses[design] = pose;
   data.iterations[design] = at_design.iterations;
   data.factorizations[design] = at_design.factorizations;
@@ -195,9 +226,10 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
       const auto k = static_cast<std::size_t>(i);
       const std::size_t prev = k - static_cast<std::size_t>(direction);
       CarrierPose guess = Predict(data, options.predictor, k, direction);
-      CarrierPose velocity;
-      PositionSolution solution = SolvePosition(mechanism, z0 + data.grid.travel[k], options,
-                                                &guess, data.with_velocities ? &velocity : nullptr);
+      // The predictor extrapolates Z_Gs too; a rack sweep holds it.
+      if (rack_sweep) guess.gs.z() = z0 + data.travel_mm;
+      PoseDerivatives derivatives;
+      PositionSolution solution = solve(k, &guess, data.with_velocities ? &derivatives : nullptr);
       if (solution.status == PositionStatus::kConverged && solution.determinant_sign != 0 &&
           solution.determinant_sign != previous_sign) {
         solution.status = PositionStatus::kBranchChange;
@@ -208,7 +240,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
       }
       previous_sign = solution.determinant_sign;
       data.poses[k] = guess;
-      if (data.with_velocities) data.velocities[k] = velocity;
+      if (data.with_velocities) data.derivatives[k] = derivatives;
       data.iterations[k] = solution.iterations;
       data.factorizations[k] = solution.factorizations;
       data.max_residual_mm[k] = solution.max_residual_mm;
@@ -219,5 +251,4 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
   sweep_direction(+1, data.bump, data.last_solved);
   sweep_direction(-1, data.rebound, data.first_solved);
 }
-
 }  // namespace suspopt

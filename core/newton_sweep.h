@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,21 +56,32 @@ struct PositionSolution {
   int determinant_sign = 0;  // sign of det(∂F/∂x) at the last factorisation
 };
 
-// Solves the eight equations for the pose with Z_Gs = `z_gs`, starting from `*pose` (its
-// gs.z() is overwritten). On return `*pose` holds the last iterate; it is a solution only when the
-// status is kConverged. Allocates nothing.
+// The derivatives of a solved pose with respect to the inputs, from the implicit function theorem
+// (∂F/∂x ẋ = −∂F/∂input; ∂F/∂x ẍ = −D²F[ṗ, ṗ] for the second order along the travel).
+struct PoseDerivatives {
+  CarrierPose velocity;       // d pose / d travel (mm per mm; gs.z() is 1)
+  CarrierPose acceleration;   // d² pose / d travel² (per mm; gs.z() is 0)
+  CarrierPose rack_velocity;  // d pose / d rack at fixed travel (zero without a steering rack)
+};
+
+// Solves the eight equations for the pose with Z_Gs = `z_gs` and the rack at `rack_mm`, starting
+// from `*pose` (its gs.z() is overwritten). On return `*pose` holds the last iterate; it is a
+// solution only when the status is kConverged. Allocates nothing.
+// With `derivatives`, a converged solve also returns the pose's derivatives from Newton's own
+// factorisation, each refined once against the exact Jacobian at the solution (the factorisation
+// may be a few sub-micrometre updates old), which makes them PoseVelocity's to rounding at a
+// fraction of a second factorisation's cost.
 PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
                                const NewtonOptions& options, CarrierPose* pose,
-                               CarrierPose* velocity = nullptr);
-// With `velocity`, a converged solve also returns the pose velocity d pose / d travel: the
-// tangent −(∂F/∂x)⁻¹ ∂F/∂z from Newton's own factorisation, refined once against the exact
-// Jacobian at the solution (the factorisation may be a few sub-micrometre updates old), which
-// makes it PoseVelocity to rounding at a fraction of a second factorisation's cost.
+                               PoseDerivatives* derivatives = nullptr, double rack_mm = 0.0);
 
 // The pose velocity at a solved `pose`: d pose / d travel (mm per mm; gs.z() is 1), the tangent
 // −(∂F/∂x)⁻¹ ∂F/∂z of the implicit function theorem, from one exact Jacobian and LU factorisation
 // at `pose` itself. Allocates nothing.
-CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose);
+CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm = 0.0);
+// All derivatives at a solved `pose`, from one fresh factorisation (the reference for the sweep's).
+PoseDerivatives ComputePoseDerivatives(const Mechanism& mechanism, const CarrierPose& pose,
+                                       double rack_mm = 0.0);
 
 // How the sweep ended in one direction (bump or rebound) from design.
 struct SweepEnd {
@@ -79,33 +91,51 @@ struct SweepEnd {
   PositionSolution failure;       // the failed solve, when !complete
 };
 
+// Which input a sweep varies; the other stays at SweepData's fixed value.
+enum class SweepInput {
+  kTravel,  // the wheel travel (the paper's sweep), at rack_mm
+  kRack,    // the steering rack, at travel_mm
+};
+
 // Per-sweep workspace and results (Pinocchio's Data): allocated once for a grid, reused by every
 // RunSweep on it. Position i of the grid is solved when first_solved ≤ i ≤ last_solved.
 struct SweepData {
-  // `with_velocities`: RunSweep also stores each solved position's PoseVelocity (one more
-  // factorisation per position), which the rate channels (camber gain, bump steer, ...) read.
+  // `with_velocities`: RunSweep also stores each solved position's PoseDerivatives (from Newton's
+  // factorisation), which the rate and first-order channels (camber gain, roll centre, ...) read.
   explicit SweepData(TravelGrid grid, bool with_velocities = false);
 
-  TravelGrid grid;
+  TravelGrid grid;  // values of the swept input, mm; design_index is where it is 0
+  SweepInput input = SweepInput::kTravel;
+  double travel_mm = 0.0;  // the fixed travel of a rack sweep
+  double rack_mm = 0.0;    // the fixed rack of a travel sweep
+  // The first guess at grid.design_index; the design pose when empty (enough at rack 0).
+  std::optional<CarrierPose> start;
   bool with_velocities = false;
   std::vector<CarrierPose> poses;
-  std::vector<CarrierPose> velocities;  // empty unless with_velocities
+  std::vector<PoseDerivatives> derivatives;  // empty unless with_velocities
   std::vector<int> iterations;
   std::vector<int> factorizations;
   std::vector<double> max_residual_mm;
   std::size_t first_solved = 0;
   std::size_t last_solved = 0;
   bool design_solved = false;
-  SweepEnd bump;
-  SweepEnd rebound;
+  SweepEnd bump;     // towards larger values of the input
+  SweepEnd rebound;  // towards smaller values
 
   bool complete() const { return bump.complete && rebound.complete; }
   std::size_t solved_count() const { return last_solved - first_solved + 1; }
-  // One line for a user: the reached travel range and why each incomplete direction stopped.
+  // The inputs at position i.
+  double TravelAt(std::size_t i) const {
+    return input == SweepInput::kTravel ? grid.travel[i] : travel_mm;
+  }
+  double RackAt(std::size_t i) const {
+    return input == SweepInput::kRack ? grid.travel[i] : rack_mm;
+  }
+  // One line for a user: the reached range and why each incomplete direction stopped.
   std::string Describe() const;
 };
 
-// Sweeps the travel from design outward, bump first, then rebound; every position starts from the
+// Sweeps the input from its zero outward, up first, then down; every position starts from the
 // predictor's guess. A position that fails ends its direction (recorded in data.bump/rebound); the
 // design position itself failing (a singular design) ends both. Allocates nothing.
 void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepData& data);

@@ -16,8 +16,10 @@ namespace suspopt {
 // ∂F/∂c = −d/l + (|d|² + l²)/(2 l²) · (M₀ − c)/l, which at a solution (|d| = l) is (M₀ − M)/l.
 // Returns the 9 × 3 matrix whose rows are X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd (the Z_Gs row,
 // the driver, is zero) and whose columns are the joint's x, y, z. At the design position it is
-// zero: the design pose does not depend on the chassis joints. Allocates nothing.
+// zero: the design pose does not depend on the chassis joints. A strut's top mount T: its axis is
+// defined at design through T, so ∂F/∂T = n + (∂n/∂T)ᵀ (T − M). `rack_mm`: the pose's rack
+// position. Allocates nothing.
 Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const CarrierPose& pose,
-                                            int joint);
+                                            int joint, double rack_mm = 0.0);
 
 }  // namespace suspopt

@@ -104,8 +104,9 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
   result.initial = ComputeKinematicCurves(mechanism, initial);
   const ChannelTable initial_table = ComputeChannelTable(mechanism, initial, CriteriaChannels());
   // Empty columns unless the synthesized mechanism can be analysed (then the report says why).
-  ChannelTable achieved_table{
-      CriteriaChannels(), {}, std::vector<std::vector<double>>(PaperCriteria().size())};
+  ChannelTable achieved_table;
+  achieved_table.channels = CriteriaChannels();
+  achieved_table.columns.resize(PaperCriteria().size());
   // 2–4. Targets, imposed poses, carrier-point trajectories.
   result.imposed = ImposeTrajectory(mechanism, initial, result.initial, result.scale);
   std::vector<Eigen::Matrix3Xd> trajectories;

@@ -81,7 +81,7 @@ TEST(ChannelTest, RatesMatchCentralDifferences) {
           difference = (wp.lateral_contact - wm.lateral_contact) / (2 * h);
         } else {
           const Channel* base = FindChannel(of);
-          difference = (base->value(context, wp) - base->value(context, wm)) / (2 * h);
+          difference = (base->value(context, wp, -1) - base->value(context, wm, -1)) / (2 * h);
         }
         const double exact = table.column(rate)[i];
         const double error = std::abs(exact - difference);
@@ -104,7 +104,7 @@ TEST(ChannelTest, SweepVelocitiesAreThoseOfAFreshFactorisation) {
     const SweepData sweep = Sweep(mechanism, NewtonOptions{});
     for (std::size_t k = sweep.first_solved; k <= sweep.last_solved; ++k) {
       const CarrierPose fresh = PoseVelocity(mechanism, sweep.poses[k]);
-      const CarrierPose& v = sweep.velocities[k];
+      const CarrierPose& v = sweep.derivatives[k].velocity;
       const double error =
           std::max({(fresh.g - v.g).cwiseAbs().maxCoeff(), (fresh.gs - v.gs).cwiseAbs().maxCoeff(),
                     (fresh.gd - v.gd).cwiseAbs().maxCoeff()});
@@ -299,7 +299,9 @@ travel: {from: -60.0, to: 60.0, step: 5.0}
 TEST(ChannelTest, SteeringChannelsApplyOnlyWithTwoBallJoints) {
   const Mechanism five = testing::LoadExample("five_link_rear.yaml");
   EXPECT_FALSE(FindSteeringBallJoints(five).found());
-  for (const Channel& c : ApplicableChannels(five)) EXPECT_FALSE(c.needs_steering_axis) << c.name;
+  for (const Channel& c : ApplicableChannels(five)) {
+    EXPECT_FALSE(c.needs & Channel::kSteeringAxis) << c.name;
+  }
   SweepData sweep(TravelGrid::FromRange(five.description().travel), true);
   RunSweep(five, NewtonOptions{}, sweep);
   EXPECT_THROW(ComputeChannelTable(five, sweep, KinematicChannels()), std::logic_error);

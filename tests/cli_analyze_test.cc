@@ -29,7 +29,7 @@ TEST(CliAnalyzeTest, PaperCaseWritesTheTableAndTheCsv) {
             "wheel_center_y_mm,wheel_center_z_mm,contact_x_mm,contact_y_mm,contact_z_mm,toe_in_deg,"
             "camber_conv_deg,max_residual_mm,iterations,caster_deg,kpi_deg,caster_offset_mm,"
             "scrub_radius_mm,kingpin_offset_wc_mm,mechanical_trail_mm,hub_trail_mm,"
-            "roll_centre_height_mm,fvic_y_mm,fvic_z_mm,svic_x_mm,svic_z_mm,"
+            "roll_centre_height_mm,fvic_y_mm,fvic_z_mm,svic_x_mm,svic_z_mm,rc_migration_mm_per_mm,"
             "camber_gain_deg_per_mm,bump_steer_deg_per_mm,track_rate_mm_per_mm");
   EXPECT_EQ(CountLines(text), 162u);  // header + 161 positions
   EXPECT_NE(text.find("\n-80,"), std::string::npos);

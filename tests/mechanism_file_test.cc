@@ -159,7 +159,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"left-handed frame",
                  Replace(kV, "{x: forward, y: left}", "{x: forward, y: right}"), "left-handed", 2},
         BadInput{"unknown link type", Replace(kV, "type: SS", "type: SP"),
-                 "unknown link type 'SP' (expected SS, RS, SR or RR)", 18},
+                 "unknown link type 'SP' (expected SS, RS, SR, RR or strut)", 18},
         BadInput{"unknown key", Replace(kV, "  radius: 260.0", "  radius: 260.0\n  radiuss: 3"),
                  "unknown key 'radiuss'", 7},
         BadInput{"duplicate key",

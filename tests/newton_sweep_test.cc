@@ -57,9 +57,14 @@ TEST_P(ExampleSweepTest, InvariantsHoldAtEveryPosition) {
     EXPECT_NEAR(d.g_gs, design.g_gs, 1e-9);
     EXPECT_NEAR(d.gd_gs, design.gd_gs, 1e-9);
     const CarrierFrame frame(pose);
-    for (const DistanceConstraint& c : mechanism.constraints()) {
+    for (const PositionConstraint& c : mechanism.constraints()) {
       const Vec3 m = frame.ToGlobal(mechanism.carrier_local(c.carrier_point));
-      EXPECT_NEAR((m - c.chassis).norm(), c.length, 1e-9)
+      // A strut's top mount stays on the axis: n · (C − M) = 0 for both carrier-fixed normals.
+      const double error =
+          c.kind == PositionConstraint::Kind::kDistance
+              ? (m - c.chassis).norm() - c.length
+              : (PointFromTriad(pose, c.normal_triad) - pose.gs).dot(c.chassis - m);
+      EXPECT_NEAR(error, 0.0, 1e-9)
           << "travel " << sweep.grid.travel[i] << " joint "
           << mechanism.chassis_joints()[static_cast<std::size_t>(c.chassis_joint)].id;
     }

@@ -120,8 +120,9 @@ TEST(PoseSensitivityTest, ChannelDerivativesMatchCentralDifferences) {
           for (const Channel& channel : ApplicableChannels(mechanism)) {
             if (channel.kind != Channel::Kind::kValue) continue;
             const double exact = DirectionalDerivative(mechanism, channel, pose, direction);
-            const double difference =
-                (channel.value(context, wp) - channel.value(context, wm)) / (2.0 * h);
+            const double difference = (channel.value(context, wp, channel.argument) -
+                                       channel.value(context, wm, channel.argument)) /
+                                      (2.0 * h);
             EXPECT_LE(std::abs(exact - difference), std::max(1e-6 * std::abs(exact), 1e-8))
                 << file << " " << channel.name << " joint " << j << " axis " << axis;
           }
