@@ -7,10 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "core/carrier_frame.h"
 #include "core/channel.h"
 #include "core/criterion.h"
 #include "core/error.h"
 #include "problems/joint_fit_problem.h"
+#include "problems/line_fit_problem.h"
 
 namespace suspopt {
 namespace {
@@ -120,44 +122,82 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
   std::vector<Vec3> joints;
   for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
     const Link& link = mechanism.links()[static_cast<std::size_t>(info.link)];
-    JointFitSpec spec;
-    spec.joint_id = info.id;
-    for (const std::string& point : link.carrier) {
-      spec.carrier_points.push_back(point);
-      spec.trajectories.push_back(
-          trajectories[static_cast<std::size_t>(mechanism.FindCarrierPoint(point))]);
-    }
-    spec.base_joint = info.position + offset;
-    spec.envelope = info.envelope;
-    spec.enforce_envelope = solver.handles_constraints() && info.envelope.IsBounded();
-    spec.revolute = link.chassis.size() == 2;
-    spec.guarded = options.guarded;
-    spec.rcond = options.rcond;
-    spec.max_move_mm = options.max_move_mm;
-    if (spec.enforce_envelope) {
-      // The start must be feasible for an interior-point method: clamp the offset start.
-      spec.base_joint = spec.base_joint.cwiseMax(info.envelope.min).cwiseMin(info.envelope.max);
-    }
-    const JointFitProblem problem(std::move(spec));
-
+    const bool enforce = solver.handles_constraints() && info.envelope.IsBounded();
     FitOutcome fit;
     fit.joint = info.id;
-    fit.singular_values = problem.singular_values();
-    fit.frozen_directions = static_cast<int>(problem.frozen_basis().cols());
-    for (Eigen::Index d = 0; d < problem.frozen_basis().cols(); ++d) {
-      fit.frozen.push_back(problem.frozen_basis().col(d));
-    }
-    fit.revolute_axis = problem.revolute_axis();
-    fit.summary = solver.Solve(problem);
     Vec3 joint = info.position;
-    if (fit.summary.parameters.size() == problem.parameter_count()) {
-      joint = problem.Joint(fit.summary.parameters.data());
-      const Eigen::VectorXd u = fit.summary.parameters.head(problem.free_dimensions());
-      const double bound = (1.0 - 1e-6) * problem.max_move_mm();
-      fit.at_move_limit = u.size() > 0 && (u.cwiseAbs().maxCoeff() >= bound || u.norm() >= bound);
-      Eigen::VectorXd r(problem.residual_count());
-      if (problem.Residuals(fit.summary.parameters.data(), r.data(), nullptr)) {
-        fit.rms_residual_mm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+    std::optional<JointFitProblem> sphere_fit;
+    std::optional<LineFitProblem> line_fit;
+    if (link.type == LinkType::kStrut) {
+      // The axis lines of the imposed poses, fixed in the carrier as in the initial design.
+      LineFitSpec spec;
+      spec.joint_id = info.id;
+      int row = 0;  // a strut's two rows: the first normal, then the second
+      for (const PositionConstraint& c : mechanism.constraints()) {
+        if (c.chassis_joint != &info - mechanism.chassis_joints().data()) continue;
+        std::vector<Vec3>& normals = row++ == 0 ? spec.normals1 : spec.normals2;
+        for (const CarrierPose& pose : result.imposed.poses) {
+          normals.push_back(PointFromTriad(pose, c.normal_triad) - pose.gs);
+        }
+        if (spec.points.empty()) {
+          for (const CarrierPose& pose : result.imposed.poses) {
+            spec.points.push_back(PointFromTriad(pose, c.triad));
+          }
+        }
+      }
+      spec.base_joint = info.position + offset;
+      spec.envelope = info.envelope;
+      spec.enforce_envelope = enforce;
+      if (enforce) {
+        spec.base_joint = spec.base_joint.cwiseMax(info.envelope.min).cwiseMin(info.envelope.max);
+      }
+      line_fit.emplace(std::move(spec));
+      fit.singular_values = line_fit->singular_values();
+      fit.summary = solver.Solve(*line_fit);
+      if (fit.summary.parameters.size() == 3) {
+        joint = line_fit->Joint(fit.summary.parameters.data());
+        Eigen::VectorXd r(line_fit->residual_count());
+        if (line_fit->Residuals(fit.summary.parameters.data(), r.data(), nullptr)) {
+          fit.rms_residual_mm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size() / 2));
+        }
+      }
+    } else {
+      JointFitSpec spec;
+      spec.joint_id = info.id;
+      for (const std::string& point : link.carrier) {
+        spec.carrier_points.push_back(point);
+        spec.trajectories.push_back(
+            trajectories[static_cast<std::size_t>(mechanism.FindCarrierPoint(point))]);
+      }
+      spec.base_joint = info.position + offset;
+      spec.envelope = info.envelope;
+      spec.enforce_envelope = enforce;
+      spec.revolute = link.chassis.size() == 2;
+      spec.guarded = options.guarded;
+      spec.rcond = options.rcond;
+      spec.max_move_mm = options.max_move_mm;
+      if (spec.enforce_envelope) {
+        // The start must be feasible for an interior-point method: clamp the offset start.
+        spec.base_joint = spec.base_joint.cwiseMax(info.envelope.min).cwiseMin(info.envelope.max);
+      }
+      sphere_fit.emplace(std::move(spec));
+      const JointFitProblem& problem = *sphere_fit;
+      fit.singular_values = problem.singular_values();
+      fit.frozen_directions = static_cast<int>(problem.frozen_basis().cols());
+      for (Eigen::Index d = 0; d < problem.frozen_basis().cols(); ++d) {
+        fit.frozen.push_back(problem.frozen_basis().col(d));
+      }
+      fit.revolute_axis = problem.revolute_axis();
+      fit.summary = solver.Solve(problem);
+      if (fit.summary.parameters.size() == problem.parameter_count()) {
+        joint = problem.Joint(fit.summary.parameters.data());
+        const Eigen::VectorXd u = fit.summary.parameters.head(problem.free_dimensions());
+        const double bound = (1.0 - 1e-6) * problem.max_move_mm();
+        fit.at_move_limit = u.size() > 0 && (u.cwiseAbs().maxCoeff() >= bound || u.norm() >= bound);
+        Eigen::VectorXd r(problem.residual_count());
+        if (problem.Residuals(fit.summary.parameters.data(), r.data(), nullptr)) {
+          fit.rms_residual_mm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+        }
       }
     }
     if (!fit.summary.converged() && result.ok()) {
@@ -171,7 +211,7 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
     outcome.moved_mm = (joint - info.position).norm();
     outcome.envelope_violation_mm = info.envelope.Violation(joint);
     outcome.inside_envelope = outcome.envelope_violation_mm <= Box::kTolerance;
-    outcome.envelope_enforced = problem.constraint_count() > 0;
+    outcome.envelope_enforced = enforce;
     result.joints.push_back(outcome);
     result.fits.push_back(std::move(fit));
     joints.push_back(joint);

@@ -6,11 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include "problems/joint_fit_problem.h"
+#include "problems/line_fit_problem.h"
 
 namespace suspopt {
 
 std::string LinearizedLeastSquares::Unsupported(const Problem& problem) const {
   if (dynamic_cast<const JointFitProblem*>(&problem) != nullptr) return {};
+  if (dynamic_cast<const LineFitProblem*>(&problem) != nullptr) return {};
   return "the linearized least squares (paper, eq. 9-22) solves chassis-joint fits only; '" +
          problem.name() + "' is not one";
 }
@@ -23,6 +25,27 @@ SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
   const auto started = std::chrono::steady_clock::now();
   SolverSummary summary = StartSummary(*this, problem);
   if (summary.status == SolverStatus::kUnsupported) return summary;
+  if (const auto* line = dynamic_cast<const LineFitProblem*>(&problem)) {
+    // A strut's top mount: the residuals are linear, A x − b, so one least-squares solve.
+    const Eigen::VectorXd start = line->start();
+    line->Objective(start.data(), &summary.initial_cost, nullptr);
+    summary.parameters =
+        line->rows().jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(line->rhs());
+    summary.residual_evaluations = 2;
+    summary.iterations = 1;
+    if (!line->Objective(summary.parameters.data(), &summary.final_cost, nullptr) ||
+        !summary.parameters.allFinite()) {
+      summary.status = SolverStatus::kNumericalFailure;
+      summary.message = "the linear system gave a non-finite joint";
+    } else {
+      summary.status = SolverStatus::kConverged;
+      summary.message = "linear least squares for the point closest to the strut axis lines";
+    }
+    summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
+    summary.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return summary;
+  }
   const auto* fit = dynamic_cast<const JointFitProblem*>(&problem);
   const Eigen::VectorXd start = fit->start();
   fit->Objective(start.data(), &summary.initial_cost, nullptr);

@@ -18,7 +18,9 @@ TEST_P(ConstraintEquationsTest, ResidualVanishesAtDesign) {
   const Mechanism mechanism = testing::LoadExample(GetParam());
   ConstraintResidual f;
   EvaluateConstraintEquations(mechanism, mechanism.design_pose(), &f, nullptr);
-  EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-12);
+  // A strut row is a ~500 mm lever times a normal recovered from triad coordinates (rounding of
+  // ~1e-15 relative, amplified by the triad's conditioning): a few 1e-12 mm.
+  EXPECT_LT(f.cwiseAbs().maxCoeff(), 1e-11);
 }
 
 // The analytic Jacobian against central differences of the residual away from the solution

@@ -80,6 +80,25 @@ std::vector<RoundTripCase> RoundTripCases() {
 
 INSTANTIATE_TEST_SUITE_P(Examples, RoundTripTest, ::testing::ValuesIn(RoundTripCases()));
 
+// The strut's top mount is a linear fit (the point closest to the carrier-fixed axis lines of the
+// imposed poses): every solver recovers it from 20 mm off, the envelope enforced where it can be.
+TEST(MechanismSynthesisTest, StrutTopMountIsRecoveredByEverySolver) {
+  const Mechanism mechanism = testing::LoadExample("mcpherson_front.yaml");
+  SynthesisOptions options;
+  options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0};
+  options.start_offset_mm = 20.0;
+  const int top = mechanism.FindChassisJoint("strut.top");
+  ASSERT_GE(top, 0);
+  for (const char* name : {"lls", "ceres", "ipopt"}) {
+    const SynthesisResult result = Synthesize(mechanism, *MakeSolver(name), options);
+    const auto j = static_cast<std::size_t>(top);
+    EXPECT_TRUE(result.fits[j].summary.converged()) << name << ": " << result.message;
+    EXPECT_LT((result.joints[j].result - mechanism.chassis_joints()[j].position).norm(), 1e-6)
+        << name;
+    EXPECT_LT(result.fits[j].rms_residual_mm, 1e-9) << name;
+  }
+}
+
 class PaperCaseTest : public ::testing::TestWithParam<std::string> {};
 
 // The paper's q on the paper's case: every solver converges, improves every criterion, and ipopt

@@ -136,7 +136,8 @@ TEST(PoseSensitivityTest, IsZeroAtDesign) {
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
     for (int j = 0; j < static_cast<int>(mechanism.chassis_joints().size()); ++j) {
-      EXPECT_LT(PoseSensitivity(mechanism, mechanism.design_pose(), j).cwiseAbs().maxCoeff(), 1e-12)
+      // 1e-11: the design residual of a strut row is a few 1e-12 mm (constraint_equations_test).
+      EXPECT_LT(PoseSensitivity(mechanism, mechanism.design_pose(), j).cwiseAbs().maxCoeff(), 1e-11)
           << file;
     }
   }

@@ -19,7 +19,8 @@ inline Mechanism LoadExample(const std::string& file) { return LoadMechanism(Exa
 inline const std::vector<std::string>& ExampleFiles() {
   static const std::vector<std::string> files = {
       "paper_3link_rear.yaml",  "double_wishbone_front.yaml", "five_link_rear.yaml",
-      "trailing_arm_rear.yaml", "sr_wishbone_front.yaml",     "parallelogram_wishbone.yaml"};
+      "trailing_arm_rear.yaml", "sr_wishbone_front.yaml",     "parallelogram_wishbone.yaml",
+      "mcpherson_front.yaml"};
   return files;
 }
 
