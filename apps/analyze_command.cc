@@ -13,6 +13,7 @@
 #include "apps/exit_codes.h"
 #include "apps/option_checks.h"
 #include "apps/travel_option.h"
+#include "core/ackermann.h"
 #include "core/curves_output.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
@@ -59,39 +60,6 @@ ChannelTable RowsInRackRange(const ChannelTable& table, const TravelRange& range
     }
   }
   return rows;
-}
-
-// ackermann_pct of every row of `rows`, from `all`, which holds the mirrored rack −s at the same
-// travel (the other wheel of a symmetric axle at rack s steers by −steer(−s)).
-void AddAckermann(const Mechanism& mechanism, const ChannelTable& all, ChannelTable& rows) {
-  Channel ackermann{"ackermann_pct", "%",
-                    "100 (δ_i − δ_o)/(δ_i − δ_o,ideal), δ_i and δ_o the inner and outer road-wheel "
-                    "angles of the symmetric axle (the other wheel at rack s steers −steer(−s)), "
-                    "cot δ_o,ideal = cot δ_i + track/wheelbase; nan within 0.01° of straight ahead",
-                    Channel::Kind::kFirstOrder};
-  const std::vector<double>& steer_all = all.column("steer_deg");
-  const std::vector<double>& steer = rows.column("steer_deg");
-  const double ratio = *mechanism.vehicle()->track / mechanism.vehicle()->wheelbase;
-  std::vector<double> column;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    double other = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t j = 0; j < all.size(); ++j) {
-      if (std::abs(all.rack[j] + rows.rack[i]) < 1e-9 &&
-          std::abs(all.travel[j] - rows.travel[i]) < 1e-9) {
-        other = -steer_all[j];
-      }
-    }
-    const double a = std::abs(steer[i]) * kRadPerDeg, b = std::abs(other) * kRadPerDeg;
-    const double inner = std::max(a, b), outer = std::min(a, b);
-    double value = std::numeric_limits<double>::quiet_NaN();
-    if (inner > 0.01 * kRadPerDeg && steer[i] * other > 0.0) {
-      const double ideal = std::atan(1.0 / (1.0 / std::tan(inner) + ratio));
-      value = 100.0 * (inner - outer) / (inner - ideal);
-    }
-    column.push_back(value);
-  }
-  rows.channels.push_back(std::move(ackermann));
-  rows.columns.push_back(std::move(column));
 }
 
 void WriteRackTable(const Mechanism& mechanism, const ChannelTable& table, double every_mm,
@@ -186,7 +154,7 @@ int RunRackAnalysis(const AnalyzeOptions& options, const Mechanism& mechanism,
     all = grid;
   }
   ChannelTable rows = RowsInRackRange(all, requested);
-  if (mechanism.vehicle() && mechanism.vehicle()->track) AddAckermann(mechanism, all, rows);
+  if (mechanism.vehicle() && mechanism.vehicle()->track) AddAckermannColumn(mechanism, all, rows);
   if (!options.out.empty()) WriteTable(options.out, mechanism, nullptr, rows);
   if (!options.quiet) WriteRackTable(mechanism, rows, options.every_mm, std::cout);
   if (!complete) {

@@ -1,4 +1,5 @@
 suspopt_library(suspopt_core core
+  ackermann.cc
   carrier_frame.cc
   channel.cc
   constraint_equations.cc

@@ -96,6 +96,69 @@ TEST(ChannelTest, RatesMatchCentralDifferences) {
   }
 }
 
+// Every rate channel of every example (the dampers' motion ratios included) against central
+// differences of its own value, and the roll-centre migration (from the pose's second
+// derivative) against central differences of the roll-centre height, at every position.
+TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
+  constexpr double h = 0.01;
+  const Channel* height = FindChannel("roll_centre_height_mm");
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism mechanism = testing::LoadExample(file);
+    const SweepData sweep = Sweep(mechanism, testing::TightNewtonOptions());
+    const std::vector<Channel> channels = ApplicableChannels(mechanism);
+    const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
+    const ChannelContext context{mechanism, ComputeWheelState(mechanism, mechanism.design_pose())};
+    int checked = 0;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const std::size_t k = sweep.first_solved + i;
+      CarrierPose plus, minus;
+      ASSERT_TRUE(SolveAround(mechanism, sweep, k, h, &plus, &minus));
+      const WheelState<double> wp = ComputeWheelState(mechanism, plus);
+      const WheelState<double> wm = ComputeWheelState(mechanism, minus);
+      for (const Channel& c : channels) {
+        double difference;
+        if (c.kind == Channel::Kind::kRate) {
+          difference =
+              (c.value(context, wp, c.argument) - c.value(context, wm, c.argument)) / (2 * h);
+        } else if (c.name == "rc_migration_mm_per_mm") {
+          const auto at = [&](const CarrierPose& pose) {
+            const WheelState<Dual> w =
+                ComputeWheelState(mechanism, pose, ComputePoseDerivatives(mechanism, pose));
+            return height->dual(context, w, -1).value();
+          };
+          difference = (at(plus) - at(minus)) / (2 * h);
+        } else {
+          continue;
+        }
+        const double exact = table.column(c.name)[i];
+        EXPECT_LE(std::abs(exact - difference), std::max(1e-6 * std::abs(exact), 1e-8))
+            << file << " " << c.name << " at " << table.travel[i] << " mm";
+        ++checked;
+      }
+    }
+    EXPECT_GE(checked, 4 * static_cast<int>(table.size())) << file;
+  }
+}
+
+// The sweep's derivatives (Newton's factorisation, refined once) are those of a fresh
+// factorisation at the solution, to rounding.
+TEST(ChannelTest, SweepDerivativesAreThoseOfAFreshFactorisation) {
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism mechanism = testing::LoadExample(file);
+    const SweepData sweep = Sweep(mechanism, NewtonOptions{});
+    for (std::size_t k = sweep.first_solved; k <= sweep.last_solved; ++k) {
+      const PoseDerivatives fresh = ComputePoseDerivatives(mechanism, sweep.poses[k]);
+      const PoseDerivatives& d = sweep.derivatives[k];
+      const auto gap = [](const CarrierPose& a, const CarrierPose& b) {
+        return std::max({(a.g - b.g).cwiseAbs().maxCoeff(), (a.gs - b.gs).cwiseAbs().maxCoeff(),
+                         (a.gd - b.gd).cwiseAbs().maxCoeff()});
+      };
+      EXPECT_LT(gap(fresh.acceleration, d.acceleration), 1e-12) << file << " at " << k;
+      EXPECT_LT(gap(fresh.rack_velocity, d.rack_velocity), 1e-12) << file << " at " << k;
+    }
+  }
+}
+
 // The sweep's velocities (Newton's factorisation, refined once) are PoseVelocity's (a fresh
 // factorisation at the solution) to rounding.
 TEST(ChannelTest, SweepVelocitiesAreThoseOfAFreshFactorisation) {

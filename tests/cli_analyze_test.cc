@@ -36,6 +36,51 @@ TEST(CliAnalyzeTest, PaperCaseWritesTheTableAndTheCsv) {
   EXPECT_NE(text.find("\n80,"), std::string::npos);
 }
 
+// The McPherson example: every extended column (strut steering axis, dampers, anti-geometry).
+TEST(CliAnalyzeTest, McPhersonWritesTheExtendedColumns) {
+  const std::string csv = Scratch() + "/mcpherson.csv";
+  const auto r = RunCli("analyze " + testing::ExamplePath("mcpherson_front.yaml") + " --out " + csv,
+                        Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const std::string text = testing::ReadFile(csv);
+  const std::string header = text.substr(0, text.find('\n'));
+  EXPECT_EQ(header.rfind("travel_mm,rack_mm,toe_deg,", 0), 0u) << header;
+  for (const char* column :
+       {"caster_deg", "kpi_deg", "scrub_radius_mm", "steer_deg", "strut_damper_length_mm",
+        "arb_link_length_mm", "rc_migration_mm_per_mm", "anti_dive_pct", "anti_lift_pct",
+        "strut_damper_motion_ratio", "arb_link_motion_ratio"}) {
+    EXPECT_NE(header.find(std::string(",") + column), std::string::npos) << column;
+  }
+  EXPECT_EQ(header.find("anti_squat_pct"), std::string::npos);  // a front axle
+  EXPECT_EQ(CountLines(text), 162u);
+}
+
+// --rack sweeps the rack at design travel, with --travel a grid; lock-up is the reached range,
+// exit 3; a mechanism without a steering block is an input error.
+TEST(CliAnalyzeTest, RackSweepsGridsAndLockUp) {
+  const std::string mcpherson = testing::ExamplePath("mcpherson_front.yaml");
+  const std::string csv = Scratch() + "/rack.csv";
+  auto r = RunCli("analyze " + mcpherson + " --rack=-20:20:5 --out " + csv, Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_NE(r.stdout_text.find("steering over the rack travel"), std::string::npos);
+  std::string text = testing::ReadFile(csv);
+  EXPECT_EQ(CountLines(text), 10u);  // header + 9 rack positions
+  EXPECT_NE(text.find(",ackermann_pct"), std::string::npos);
+  r = RunCli("analyze " + mcpherson + " --rack=-20:20:10 --travel=-40:40:10 --quiet --out " + csv,
+             Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  text = testing::ReadFile(csv);
+  EXPECT_EQ(CountLines(text), 1u + 5u * 9u);
+  r = RunCli("analyze " + mcpherson + " --rack=-200:200:5 --quiet", Scratch());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.stderr_text.find("reached rack -110 to"), std::string::npos) << r.stderr_text;
+  r = RunCli("analyze " + testing::ExamplePath("paper_3link_rear.yaml") + " --rack", Scratch());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.stderr_text.find("--rack needs a steering block"), std::string::npos);
+  r = RunCli("analyze " + mcpherson + " --rack=5:3:1", Scratch());
+  EXPECT_EQ(r.exit_code, 2) << r.stderr_text;
+}
+
 TEST(CliAnalyzeTest, JsonHasTheSameColumns) {
   const std::string out = Scratch() + "/paper.json";
   const auto r = RunCli("analyze " + testing::ExamplePath("paper_3link_rear.yaml") +

@@ -222,7 +222,68 @@ INSTANTIATE_TEST_SUITE_P(
                              "ELF\x02\x01\x01\0\0\0",
                              10),
                  "binary data", 1},
-        BadInput{"invalid UTF-8", std::string("name: \xff\xfe\n"), "not UTF-8 text", 1}));
+        BadInput{"invalid UTF-8", std::string("name: \xff\xfe\n"), "not UTF-8 text", 1},
+        // The strut, steering, dampers and vehicle blocks.
+        BadInput{"strut with two chassis points",
+                 Replace(kV, "type: SS\n    chassis: {inner: [-146.39, 300.0, -40.14]}",
+                         "type: strut\n    chassis: {top: [-146.39, 300.0, 500.0], low: [0, 300, "
+                         "0]}"),
+                 "link 'toe_link' of type strut needs 1 chassis joint, found 2", 19},
+        BadInput{"strut without an axis",
+                 Replace(Replace(kV, "type: SS\n    chassis: {inner: [-146.39, 300.0, -40.14]}",
+                                 "type: strut\n    chassis: {top: [-70.0, 565.0, -45.0]}"),
+                         "type: RS\n    chassis: {rear: [-151.41, 316.19, 80.05], front: "
+                         "[197.14, 320.51, 84.56]}",
+                         "type: SS\n    chassis: {rear: [-151.41, 316.19, 80.05]}"),
+                 "strut 'toe_link' has no axis", 17},
+        BadInput{"damper on an unknown link",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\ndampers:\n  - {name: d1, "
+                         "chassis: [0, 400, 300], on: wishbone, "
+                         "point: [0, 550, 0]}\n"),
+                 "damper 'd1' is on 'wishbone', which is neither 'carrier' nor a link", 27},
+        BadInput{"damper off an SS rod's axis",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\ndampers:\n  - {name: d1, "
+                         "chassis: [0, 400, 300], on: toe_link, "
+                         "point: [-100, 400, 0]}\n"),
+                 "off the axis of SS link 'toe_link'", 27},
+        BadInput{"rack direction of zero length",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\nsteering: {joint: "
+                         "toe_link.inner, direction: [0, 0, 0], travel: "
+                         "{from: -30, to: 30, step: 1}}\n"),
+                 "steering direction [0, 0, 0] has zero length", 26},
+        BadInput{"rack on an unknown joint",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\nsteering: {joint: "
+                         "tie_rod.inner, direction: [0, 1, 0], travel: "
+                         "{from: -30, to: 30, step: 1}}\n"),
+                 "steering joint 'tie_rod.inner' is not a chassis joint", 26},
+        BadInput{"rack travel without 0",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\nsteering: {joint: "
+                         "toe_link.inner, direction: [0, 1, 0], travel: "
+                         "{from: 5, to: 30, step: 1}}\n"),
+                 "rack ", 26},
+        BadInput{"vehicle with a negative wheelbase",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\nvehicle: {axle: front, "
+                         "wheelbase: -2600, cg_height: 500, "
+                         "brake_front_fraction: 0.6, drive_front_fraction: 0}\n"),
+                 "wheelbase -2600 mm must be positive", 26},
+        BadInput{"vehicle with an unknown axle",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\nvehicle: {axle: middle, "
+                         "wheelbase: 2600, cg_height: 500, "
+                         "brake_front_fraction: 0.6, drive_front_fraction: 0}\n"),
+                 "axle must be front or rear, got 'middle'", 26},
+        BadInput{"brake fraction above 1",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\nvehicle: {axle: rear, "
+                         "wheelbase: 2600, cg_height: 500, "
+                         "brake_front_fraction: 1.5, drive_front_fraction: 0}\n"),
+                 "fraction 1.5 is outside [0, 1]", 26}));
 
 TEST(MechanismFileTest, MissingFileIsReported) {
   try {
