@@ -57,7 +57,7 @@ void SweepAndChannels(benchmark::State& state, const std::string& file) {
   for (auto _ : state) {
     suspopt::RunSweep(mechanism, {}, sweep);
     benchmark::DoNotOptimize(
-        suspopt::ComputeChannelTable(mechanism, sweep, suspopt::KinematicChannels()));
+        suspopt::ComputeChannelTable(mechanism, sweep, suspopt::ApplicableChannels(mechanism)));
   }
 }
 
@@ -80,6 +80,10 @@ BENCHMARK_CAPTURE(Sweep, five_link_previous, "five_link_rear.yaml", suspopt::Pre
 BENCHMARK_CAPTURE(SweepAndCurves, paper_3link, "paper_3link_rear.yaml")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndChannels, paper_3link, "paper_3link_rear.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(SweepAndCurves, mcpherson, "mcpherson_front.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(SweepAndChannels, mcpherson, "mcpherson_front.yaml")
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
