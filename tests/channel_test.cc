@@ -236,6 +236,51 @@ TEST(ChannelTest, SteeringAxisInClosedForm) {
 
 // The same axis mirrored to the right-hand side and written in the other frame convention gives
 // the same values: the definitions are frame-independent.
+// Every example, the McPherson's strut, rack, dampers and vehicle included, described in the frame
+// {x: rearward, y: right} (x → −x, y → −y: the same physical points) gives the same physical
+// channels at every position.
+TEST(ChannelTest, PhysicalChannelsOfEveryExampleAreFrameIndependent) {
+  const auto flip = [](const Vec3& p) { return Vec3(-p.x(), -p.y(), p.z()); };
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism a = testing::LoadExample(file);
+    MechanismDescription d = a.description();
+    d.frame = FrameConvention::Parse("rearward", "right");
+    d.wheel.center = flip(d.wheel.center);
+    if (d.wheel.axis_point) d.wheel.axis_point = flip(*d.wheel.axis_point);
+    for (CarrierPoint& p : d.carrier) p.position = flip(p.position);
+    for (Link& link : d.links) {
+      for (ChassisJoint& j : link.chassis) j.position = flip(j.position);
+    }
+    if (d.steering) d.steering->direction = flip(d.steering->direction);
+    for (DamperDescription& damper : d.dampers) {
+      damper.chassis = flip(damper.chassis);
+      damper.point = flip(damper.point);
+    }
+    d.synthesis.reset();
+    const Mechanism b(d);
+    const SweepData sa = Sweep(a, NewtonOptions{}), sb = Sweep(b, NewtonOptions{});
+    const ChannelTable ta = ComputeChannelTable(a, sa, ApplicableChannels(a));
+    const ChannelTable tb = ComputeChannelTable(b, sb, ApplicableChannels(b));
+    ASSERT_EQ(ta.size(), tb.size()) << file;
+    int compared = 0;
+    for (const Channel& c : ApplicableChannels(a)) {
+      const std::string& n = c.name;
+      const bool frame_bound = n == "toe_deg" || n == "camber_deg" || n == "d_camber_deg" ||
+                               n.find("_x_mm") != std::string::npos ||
+                               n.find("_y_mm") != std::string::npos || n == "dE_mm" || n == "dL_mm";
+      if (frame_bound) continue;
+      for (std::size_t i = 0; i < ta.size(); ++i) {
+        const double x = ta.column(n)[i], y = tb.column(n)[i];
+        if (std::isinf(x) && std::isinf(y)) continue;
+        EXPECT_NEAR(x, y, 1e-8 * std::max(1.0, std::abs(x)))
+            << file << " " << n << " at " << ta.travel[i];
+      }
+      ++compared;
+    }
+    EXPECT_GE(compared, 8) << file;
+  }
+}
+
 TEST(ChannelTest, SteeringChannelsAreFrameIndependent) {
   std::string left = testing::ReadFile(testing::ExamplePath("double_wishbone_front.yaml"));
   const Mechanism a = ParseMechanism(left, "left.yaml");
