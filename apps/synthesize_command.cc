@@ -71,6 +71,7 @@ int RunSynthesize(const SynthesizeOptions& options) {
     }
     CheckOutputPaths({options.mechanism}, outputs);
   }
+  const Mechanism mechanism = LoadMechanism(options.mechanism);
   SynthesisOptions synthesis;
   synthesis.guarded = !options.unguarded;
   synthesis.max_move_mm = options.max_move_mm;
@@ -78,10 +79,15 @@ int RunSynthesize(const SynthesizeOptions& options) {
     if (options.scale.size() != 4) {
       throw UsageError("--scale needs four numbers: track,wheelbase,camber,toe");
     }
-    synthesis.scale =
-        ScaleCoefficients{options.scale[0], options.scale[1], options.scale[2], options.scale[3]};
+    // The file's steering criterion, if any, stays.
+    const auto& file = mechanism.description().synthesis;
+    synthesis.scale = ScaleCoefficients{options.scale[0],
+                                        options.scale[1],
+                                        options.scale[2],
+                                        options.scale[3],
+                                        file ? file->steering : std::string(),
+                                        file ? file->q_steering : 1.0};
   }
-  const Mechanism mechanism = LoadMechanism(options.mechanism);
   std::vector<SynthesisResult> results;
   int exit_code = kSuccess;
   for (const std::string& name : options.solvers) {

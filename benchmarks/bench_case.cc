@@ -115,7 +115,7 @@ std::vector<BenchCase> SuspensionSuite(const SuiteData& data) {
        {"paper_3link_rear.yaml", "double_wishbone_front.yaml", "five_link_rear.yaml",
         "trailing_arm_rear.yaml", "sr_wishbone_front.yaml", "parallelogram_wishbone.yaml"}) {
     SynthesisOptions options;
-    options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0};
+    options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0, {}, 1.0};
     options.start_offset_mm = 20.0;
     add(file, "offset_20mm", options, 1e-6);
   }

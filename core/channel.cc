@@ -23,30 +23,31 @@ Vec3 Derivative(const Vec3Of<Dual>& v) {
 // the least-squares solution of Σ [e_i]×ᵀ[e_i]× ω = Σ e_i × ė_i, exact for a rigid motion and
 // well posed while e1 and e2 are not parallel (they span the carrier triad).
 // The same system gives the angular acceleration α from ë_i = α × e_i + ω × ė_i with the rates
-// ë_i − ω × ė_i, and the rotation rate of any other motion of the carrier (the rack's).
-Vec3 RotationRate(const CarrierPose& pose, const CarrierPose& rate, const Vec3& omega,
-                  const CarrierPose* first_rate) {
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  Vec3 rhs = Vec3::Zero();
-  const Vec3 e[2] = {pose.gd - pose.gs, pose.g - pose.gs};
-  const Vec3 r[2] = {rate.gd - rate.gs, rate.g - rate.gs};
-  for (int i = 0; i < 2; ++i) {
-    Vec3 target = r[i];
-    if (first_rate != nullptr) {
-      const Vec3 first[2] = {first_rate->gd - first_rate->gs, first_rate->g - first_rate->gs};
-      target -= omega.cross(first[i]);
-    }
-    normal += e[i].squaredNorm() * Eigen::Matrix3d::Identity() - e[i] * e[i].transpose();
-    rhs += e[i].cross(target);
+// ë_i − ω × ė_i, and the rotation rate of any other motion of the carrier (the rack's): one
+// factorisation of the normal matrix per pose serves them all.
+class RotationRates {
+ public:
+  explicit RotationRates(const CarrierPose& pose) : e_{pose.gd - pose.gs, pose.g - pose.gs} {
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    for (const Vec3& e : e_)
+      normal += e.squaredNorm() * Eigen::Matrix3d::Identity() - e * e.transpose();
+    ldlt_.compute(normal);
   }
-  return normal.ldlt().solve(rhs);
-}
+  // ω with ė_i = ω × e_i for the pose rate `rate`.
+  Vec3 Of(const CarrierPose& rate) const {
+    return ldlt_.solve(e_[0].cross(rate.gd - rate.gs) + e_[1].cross(rate.g - rate.gs));
+  }
+  // α for the second rate `acceleration`, given ω and the first rate `velocity`.
+  Vec3 Of(const CarrierPose& acceleration, const Vec3& omega, const CarrierPose& velocity) const {
+    const Vec3 r0 = acceleration.gd - acceleration.gs - omega.cross(velocity.gd - velocity.gs);
+    const Vec3 r1 = acceleration.g - acceleration.gs - omega.cross(velocity.g - velocity.gs);
+    return ldlt_.solve(e_[0].cross(r0) + e_[1].cross(r1));
+  }
 
-Vec3 AngularVelocity(const Vec3Of<Dual>& g, const Vec3Of<Dual>& gs, const Vec3Of<Dual>& gd) {
-  const CarrierPose pose{ValuesOf(g), ValuesOf(gs), ValuesOf(gd)};
-  const CarrierPose rate{Derivative(g), Derivative(gs), Derivative(gd)};
-  return RotationRate(pose, rate, Vec3::Zero(), nullptr);
-}
+ private:
+  Vec3 e_[2];
+  Eigen::LDLT<Eigen::Matrix3d> ldlt_;
+};
 
 template <typename T>
 Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
@@ -82,10 +83,7 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   w.lateral_contact = w.contact.dot(o);
   w.g = g;
   w.gd = gd;
-  if constexpr (std::is_same_v<T, Dual>) {
-    w.omega = AngularVelocity(g, gs, gd);
-    w.center_velocity = Derivative(gs);
-  }
+  if constexpr (std::is_same_v<T, Dual>) w.center_velocity = Derivative(gs);
   w.kingpin_lower = w.kingpin_upper = w.kingpin_direction = Vec3Of<T>::Zero();
   if (joints.found()) {
     w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
@@ -174,9 +172,16 @@ WheelState<double> StateAt(const Mechanism& mechanism, const SteeringBallJoints&
   return StateOf<double>(mechanism, joints, pose.g, pose.gs, pose.gd);
 }
 WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                         const CarrierPose& pose, const CarrierPose& direction,
+                         const RotationRates& rates) {
+  WheelState<Dual> w = StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g),
+                                     Seeded(pose.gs, direction.gs), Seeded(pose.gd, direction.gd));
+  w.omega = rates.Of(direction);
+  return w;
+}
+WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
                          const CarrierPose& pose, const CarrierPose& direction) {
-  return StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g),
-                       Seeded(pose.gs, direction.gs), Seeded(pose.gd, direction.gd));
+  return StateAt(mechanism, joints, pose, direction, RotationRates(pose));
 }
 
 // Below this rotation rate (rad per mm of input) a motion is a translation.
@@ -190,11 +195,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // through G_s + ω_r × v_r / |ω_r|², v_r the rack velocity of G_s.
 WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
                          const CarrierPose& pose, const PoseDerivatives& derivatives) {
-  WheelState<Dual> w = StateAt(mechanism, joints, pose, derivatives.velocity);
-  w.alpha = RotationRate(pose, derivatives.acceleration, w.omega, &derivatives.velocity);
+  const RotationRates rates(pose);
+  WheelState<Dual> w = StateAt(mechanism, joints, pose, derivatives.velocity, rates);
+  w.alpha = rates.Of(derivatives.acceleration, w.omega, derivatives.velocity);
   w.center_acceleration = derivatives.acceleration.gs;
   if (!joints.found() && mechanism.steering()) {
-    const Vec3 omega = RotationRate(pose, derivatives.rack_velocity, Vec3::Zero(), nullptr);
+    const Vec3 omega = rates.Of(derivatives.rack_velocity);
     const double rate = omega.norm();
     Vec3 point = Vec3::Constant(kNaN), direction = Vec3::Constant(kNaN);
     if (rate > kNoRotation) {

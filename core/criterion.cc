@@ -10,13 +10,22 @@ constexpr Criterion kPaperCriteria[] = {
     {"camber", "d_camber_deg", "deg", 0.1},
 };
 
+constexpr Criterion kSteeringCriteria[] = {
+    {"caster", "caster_deg", "deg", 0.1, true},
+    {"kpi", "kpi_deg", "deg", 0.1, true},
+    {"scrub_radius", "scrub_radius_mm", "mm", 1.0, true},
+};
+
 }  // namespace
 
 std::span<const Criterion> PaperCriteria() { return kPaperCriteria; }
+std::span<const Criterion> SteeringCriteria() { return kSteeringCriteria; }
 
 const Criterion* FindCriterion(std::string_view name) {
-  for (const Criterion& c : kPaperCriteria) {
-    if (c.name == name) return &c;
+  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
+    for (const Criterion& c : list) {
+      if (c.name == name) return &c;
+    }
   }
   return nullptr;
 }

@@ -15,6 +15,8 @@ struct Criterion {
   // A deviation of this size is one unit of residual in the whole-mechanism problems (DESIGN.md:
   // 1 mm for track and wheelbase, 0.1° for toe and camber).
   double tolerance = 1.0;
+  // The channel is an absolute value (caster_deg): the criterion is its variation from design.
+  bool from_design = false;
 };
 
 // The paper's four criteria, in report order: track (dE_mm), wheelbase (dL_mm), toe (d_toe_deg)
@@ -22,7 +24,14 @@ struct Criterion {
 // imposes exactly these.
 std::span<const Criterion> PaperCriteria();
 
-// The criterion named `name`, or nullptr.
+// The steering-axis criteria (the paper's conclusion names caster and kingpin inclination as the
+// next ones): caster (caster_deg), kpi (kpi_deg) and scrub_radius (scrub_radius_mm), each the
+// variation from design. The per-joint synthesis imposes caster, through the rotation about the
+// spin axis that the paper's four leave free (it turns the kingpin in side view); kpi and the
+// scrub radius follow the camber there, and are targets for a whole-mechanism optimisation.
+std::span<const Criterion> SteeringCriteria();
+
+// The criterion named `name` among both lists, or nullptr.
 const Criterion* FindCriterion(std::string_view name);
 
 }  // namespace suspopt

@@ -6,8 +6,72 @@
 #include <string>
 
 #include "core/carrier_frame.h"
+#include "core/channel.h"
+#include "core/criterion.h"
+#include "core/error.h"
 
 namespace suspopt {
+
+namespace {
+
+// Turns each imposed pose about its spin axis (through G_s and G_d, which stay) until the steering
+// criterion's channel has its imposed value: design + q · (initial − design).
+void ImposeSteeringCriterion(const Mechanism& mechanism, const SweepData& initial,
+                             const ScaleCoefficients& q, ImposedTrajectory& imposed) {
+  const Criterion* criterion = FindCriterion(q.steering);
+  // Only caster: the rotation about the (nearly lateral) spin axis turns the kingpin in side
+  // view; kpi and the scrub radius follow the camber and the ball joints' carrier positions.
+  if (criterion == nullptr || criterion->name != "caster") {
+    throw InputError("the per-joint synthesis can impose caster as a steering criterion, not '" +
+                         q.steering + "' (kpi and scrub_radius follow the camber)",
+                     "synthesis.scale");
+  }
+  if (!FindSteeringBallJoints(mechanism).found()) {
+    throw InputError("the steering criterion '" + q.steering +
+                         "' needs a steering axis through two outer ball joints (two RS arms, or "
+                         "a strut and one RS arm)",
+                     "synthesis.scale." + q.steering);
+  }
+  const Channel& channel = *FindChannel(criterion->channel);
+  const ChannelContext context{mechanism, ComputeWheelState(mechanism, mechanism.design_pose())};
+  const auto value = [&](const CarrierPose& pose) {
+    return channel.value(context, ComputeWheelState(mechanism, pose), channel.argument);
+  };
+  const double design = value(mechanism.design_pose());
+  imposed.steering_criterion = q.steering;
+  for (std::size_t i = 0; i < imposed.size(); ++i) {
+    const double before = value(initial.poses[initial.first_solved + i]);
+    const double target = design + q.q_steering * (before - design);
+    imposed.steering.push_back(target - design);
+    CarrierPose& pose = imposed.poses[i];
+    const Vec3 axis = (pose.gd - pose.gs).normalized();
+    const Vec3 arm = pose.g - pose.gs;
+    const auto turned = [&](double angle) {
+      return CarrierPose{pose.gs + Eigen::AngleAxisd(angle, axis) * arm, pose.gs, pose.gd};
+    };
+    double angle = 0.0;
+    bool converged = false;
+    for (int k = 0; k < 30 && !converged; ++k) {
+      const CarrierPose p = turned(angle);
+      const double f = value(p) - target;
+      // d pose / d angle: G turns about the axis; G_s and G_d stay.
+      const CarrierPose direction{axis.cross(p.g - p.gs), Vec3::Zero(), Vec3::Zero()};
+      const double slope = DirectionalDerivative(mechanism, channel, p, direction);
+      converged = std::abs(f) < 1e-12 * std::max(1.0, std::abs(target));
+      if (!converged) angle -= f / slope;
+      if (!std::isfinite(angle) || std::abs(angle) > 1.5) break;
+    }
+    if (!converged) {
+      throw InputError("no rotation about the spin axis gives " + std::string(criterion->name) +
+                           " its imposed value at travel " + std::to_string(imposed.travel[i]) +
+                           " mm",
+                       "synthesis.scale." + q.steering);
+    }
+    pose = turned(angle);
+  }
+}
+
+}  // namespace
 
 ImposedTrajectory ImposeTrajectory(const Mechanism& mechanism, const SweepData& initial,
                                    const KinematicCurves& curves, const ScaleCoefficients& q) {
@@ -45,6 +109,7 @@ ImposedTrajectory ImposeTrajectory(const Mechanism& mechanism, const SweepData& 
         Eigen::Quaterniond::FromTwoVectors((before.gd - before.gs).normalized(), gs_to_gd);
     pose.g = pose.gs + turn * (before.g - before.gs);
   }
+  if (!q.steering.empty()) ImposeSteeringCriterion(mechanism, initial, q, imposed);
   return imposed;
 }
 
@@ -53,6 +118,7 @@ double ScaleCoefficients::Of(std::string_view criterion) const {
   if (criterion == "wheelbase") return wheelbase;
   if (criterion == "toe") return toe;
   if (criterion == "camber") return camber;
+  if (!steering.empty() && criterion == steering) return q_steering;
   throw std::out_of_range("no scale coefficient for criterion '" + std::string(criterion) + "'");
 }
 
@@ -65,6 +131,7 @@ std::vector<double> ImposedTrajectory::Target(std::string_view criterion) const 
   if (criterion == "wheelbase") return dL;
   if (criterion == "toe") return in_degrees(d_delta);
   if (criterion == "camber") return in_degrees(d_gamma);
+  if (!steering_criterion.empty() && criterion == steering_criterion) return steering;
   throw std::out_of_range("the paper's trajectory imposes no criterion '" + std::string(criterion) +
                           "'");
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -19,8 +20,13 @@ struct ScaleCoefficients {
   double wheelbase = 1.0;
   double camber = 1.0;
   double toe = 1.0;
+  // A steering criterion (core/criterion.h SteeringCriteria) and its q; empty: the rotation about
+  // the spin axis follows the initial design. The per-joint synthesis imposes caster only: that
+  // rotation turns the kingpin in side view, while kpi and the scrub radius follow the camber.
+  std::string steering;
+  double q_steering = 1.0;
 
-  // q of the paper criterion `criterion` (core/criterion.h); throws std::out_of_range otherwise.
+  // q of criterion `criterion` (core/criterion.h); throws std::out_of_range otherwise.
   double Of(std::string_view criterion) const;
 };
 
@@ -32,6 +38,9 @@ struct ImposedTrajectory {
   std::vector<double> d_delta;  // dδ^f = q_δ · dδ^i, radians
   std::vector<double> d_gamma;  // dγ^f = q_γ · dγ^i, radians
   std::vector<CarrierPose> poses;
+  // The steering criterion's target variation from design (its channel's unit), when one is given.
+  std::vector<double> steering;
+  std::string steering_criterion;  // its name, empty when none
 
   std::size_t size() const { return travel.size(); }
   // The target curve of the paper criterion `criterion` in its channel's unit (mm or degrees);
@@ -43,8 +52,11 @@ struct ImposedTrajectory {
 // imposed δ and γ (eq. 1) and the rigid distance |G_d G_s|; G_s from the imposed X_K, Y_K (eq. 3)
 // and Z_Gs (the travel); the remaining rotation about the spin axis, which the four criteria leave
 // free (the paper's "sixth motion"), from the initial mechanism at the same travel (the smallest
-// rotation that turns the initial axis into the imposed one). `initial` must be a complete sweep
-// and `curves` its kinematic functions. With all q = 1 the poses are the initial ones.
+// rotation that turns the initial axis into the imposed one) — or, with a steering criterion in
+// `q`, the rotation that gives its imposed value (Newton on the angle, exact derivative). `initial`
+// must be a complete sweep and `curves` its kinematic functions. With all q = 1 the poses are the
+// initial ones. Throws InputError when the steering criterion needs two outer ball joints that
+// the mechanism lacks, or no rotation gives its target.
 ImposedTrajectory ImposeTrajectory(const Mechanism& mechanism, const SweepData& initial,
                                    const KinematicCurves& curves, const ScaleCoefficients& q);
 

@@ -307,10 +307,12 @@ void Mechanism::BuildConstraints() {
 void Mechanism::ResolveEnvelopes() {
   if (!description_.synthesis) return;
   const SynthesisDescription& synthesis = *description_.synthesis;
-  const std::pair<const char*, double> scales[] = {{"track", synthesis.q_track},
-                                                   {"wheelbase", synthesis.q_wheelbase},
-                                                   {"camber", synthesis.q_camber},
-                                                   {"toe", synthesis.q_toe}};
+  const std::pair<const char*, double> scales[] = {
+      {"track", synthesis.q_track},
+      {"wheelbase", synthesis.q_wheelbase},
+      {"camber", synthesis.q_camber},
+      {"toe", synthesis.q_toe},
+      {synthesis.steering.c_str(), synthesis.q_steering}};
   for (const auto& [criterion, q] : scales) {
     if (!std::isfinite(q) || q < 0.0 || q > 1.0) {
       std::ostringstream value;

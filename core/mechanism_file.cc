@@ -389,7 +389,9 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
   const auto entries = r.Entries(node, "synthesis", {"scale", "envelope"});
   SynthesisDescription synthesis;
   const YAML::Node scale = r.Require(node, entries, "synthesis", "scale");
-  const auto q = r.Entries(scale, "synthesis.scale", {"track", "wheelbase", "camber", "toe"});
+  const auto q =
+      r.Entries(scale, "synthesis.scale",
+                {"track", "wheelbase", "camber", "toe", "caster", "kpi", "scrub_radius"});
   const auto number = [&](const char* name) {
     return r.Number(r.Require(scale, q, "synthesis.scale", name),
                     std::string("synthesis.scale.") + name);
@@ -398,6 +400,24 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
   synthesis.q_wheelbase = number("wheelbase");
   synthesis.q_camber = number("camber");
   synthesis.q_toe = number("toe");
+  for (const char* steering : {"caster", "kpi", "scrub_radius"}) {
+    if (auto value = Reader::Find(q, steering)) {
+      const std::string key = std::string("synthesis.scale.") + steering;
+      if (!synthesis.steering.empty()) {
+        r.Fail(*value, key, "only one steering criterion can be imposed");
+      }
+      if (std::string_view(steering) != "caster") {
+        r.Fail(*value, key,
+               std::string(steering) +
+                   " is set by the camber and where the ball joints sit on the carrier: the "
+                   "rotation that the paper's four criteria leave free turns the kingpin in side "
+                   "view only, so the per-joint synthesis can impose caster but not kpi or "
+                   "scrub_radius");
+      }
+      synthesis.steering = steering;
+      synthesis.q_steering = r.Number(*value, key);
+    }
+  }
   if (auto envelope = Reader::Find(entries, "envelope")) {
     for (const auto& [id, value] :
          r.Entries(*envelope, "synthesis.envelope", {}, Reader::Keys::kAny)) {
@@ -595,7 +615,9 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
     e << YAML::Key << "scale" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "track"
       << YAML::Value << s.q_track << YAML::Key << "wheelbase" << YAML::Value << s.q_wheelbase
       << YAML::Key << "camber" << YAML::Value << s.q_camber << YAML::Key << "toe" << YAML::Value
-      << s.q_toe << YAML::EndMap;
+      << s.q_toe;
+    if (!s.steering.empty()) e << YAML::Key << s.steering << YAML::Value << s.q_steering;
+    e << YAML::EndMap;
     if (s.default_half_width || !s.joint_envelopes.empty()) {
       e << YAML::Key << "envelope" << YAML::Value << YAML::BeginMap;
       if (s.default_half_width) {

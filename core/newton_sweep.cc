@@ -10,26 +10,28 @@
 namespace suspopt {
 namespace {
 
-// One derivative −(∂F/∂x)⁻¹ rhs from `lu`, a factorisation of ∂F/∂x at or near the pose, refined
-// once against `jacobian`, the exact one at the pose: with a factorisation a few sub-micrometre
-// Newton updates old the refinement brings it to rounding.
+// A derivative −(∂F/∂x)⁻¹ rhs from `lu`, a factorisation of ∂F/∂x at or near the pose, refined
+// once against `unknown`, the exact ∂F/∂x at the pose: with a factorisation a few sub-micrometre
+// Newton updates old the refinement brings it to rounding. (Vector right-hand sides: Eigen's
+// matrix solve takes a blocked path that costs more than two vector solves at this size.)
 UnknownVector Refined(const Eigen::PartialPivLU<UnknownJacobian>& lu,
-                      const ConstraintJacobian& jacobian, const UnknownVector& rhs) {
+                      const UnknownJacobian& unknown, const UnknownVector& rhs) {
   UnknownVector dx = lu.solve(rhs);
-  dx += lu.solve(rhs - UnknownColumns(jacobian) * dx);
+  dx += lu.solve(rhs - unknown * dx);
   return dx;
 }
 
 PoseDerivatives DerivativesFrom(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm,
                                 const Eigen::PartialPivLU<UnknownJacobian>& lu,
                                 const ConstraintJacobian& jacobian) {
+  const UnknownJacobian unknown = UnknownColumns(jacobian);
   PoseDerivatives d;
-  d.velocity = PoseOfUnknowns(Refined(lu, jacobian, -jacobian.col(kDriverColumn)), 1.0);
+  d.velocity = PoseOfUnknowns(Refined(lu, unknown, -jacobian.col(kDriverColumn)), 1.0);
   d.acceleration = PoseOfUnknowns(
-      Refined(lu, jacobian, -ConstraintCurvature(mechanism, pose, d.velocity, rack_mm)), 0.0);
+      Refined(lu, unknown, -ConstraintCurvature(mechanism, pose, d.velocity, rack_mm)), 0.0);
   d.rack_velocity =
       mechanism.steering()
-          ? PoseOfUnknowns(Refined(lu, jacobian, -RackColumn(mechanism, pose, rack_mm)), 0.0)
+          ? PoseOfUnknowns(Refined(lu, unknown, -RackColumn(mechanism, pose, rack_mm)), 0.0)
           : CarrierPose{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   return d;
 }
@@ -100,8 +102,11 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
   double last_step = std::numeric_limits<double>::infinity();
   for (int iteration = 0;; ++iteration) {
     const bool refactor = last_step > options.refactor_above_mm;
-    EvaluateConstraintEquations(mechanism, *pose, &residual, refactor ? &jacobian : nullptr,
-                                rack_mm);
+    // After an update below the tolerance this is most likely the converged evaluation: with
+    // derivatives wanted, take the exact Jacobian now rather than evaluate again.
+    const bool final_jacobian = derivatives != nullptr && last_step <= options.tolerance_mm;
+    EvaluateConstraintEquations(mechanism, *pose, &residual,
+                                refactor || final_jacobian ? &jacobian : nullptr, rack_mm);
     solution.iterations = iteration;
     solution.max_residual_mm = residual.cwiseAbs().maxCoeff();
     if (!std::isfinite(solution.max_residual_mm)) {
@@ -111,7 +116,8 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
     if (solution.max_residual_mm <= options.tolerance_mm && last_step <= options.tolerance_mm) {
       solution.status = PositionStatus::kConverged;
       if (derivatives != nullptr) {
-        EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian, rack_mm);
+        if (!final_jacobian)
+          EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian, rack_mm);
         // Converged without a step (an exact start): there is no factorisation yet.
         if (solution.factorizations == 0) lu.compute(UnknownColumns(jacobian));
         *derivatives = DerivativesFrom(mechanism, *pose, rack_mm, lu, jacobian);

@@ -17,13 +17,28 @@
 namespace suspopt {
 namespace {
 
+// The criteria of a synthesis: the paper's four and the imposed steering criterion, if any.
+std::vector<Criterion> CriteriaOf(const ScaleCoefficients& scale) {
+  std::vector<Criterion> criteria(PaperCriteria().begin(), PaperCriteria().end());
+  if (!scale.steering.empty()) criteria.push_back(*FindCriterion(scale.steering));
+  return criteria;
+}
+
 // The channels the criteria read.
-std::vector<Channel> CriteriaChannels() {
+std::vector<Channel> CriteriaChannels(const std::vector<Criterion>& criteria) {
   std::vector<Channel> channels;
-  for (const Criterion& criterion : PaperCriteria()) {
-    channels.push_back(*FindChannel(criterion.channel));
-  }
+  for (const Criterion& criterion : criteria) channels.push_back(*FindChannel(criterion.channel));
   return channels;
+}
+
+// The criterion's curve from a table: its channel, less the design value for a from_design one.
+std::vector<double> CriterionCurve(const Criterion& criterion, const ChannelTable& table,
+                                   double design) {
+  std::vector<double> curve = table.column(criterion.channel);
+  if (criterion.from_design) {
+    for (double& v : curve) v -= design;
+  }
+  return curve;
 }
 
 ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& options) {
@@ -33,7 +48,8 @@ ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& op
     throw InputError(mechanism.name() +
                      ": no synthesis block: the scale coefficients (synthesis.scale) are needed");
   }
-  return {synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber, synthesis->q_toe};
+  return {synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber,
+          synthesis->q_toe,   synthesis->steering,    synthesis->q_steering};
 }
 
 // Compares the achieved curve with the imposed one where both exist (the achieved analysis may
@@ -104,11 +120,13 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
         ": the initial mechanism cannot be analysed over its travel: " + initial.Describe());
   }
   result.initial = ComputeKinematicCurves(mechanism, initial);
-  const ChannelTable initial_table = ComputeChannelTable(mechanism, initial, CriteriaChannels());
+  const std::vector<Criterion> criteria = CriteriaOf(result.scale);
+  const ChannelTable initial_table =
+      ComputeChannelTable(mechanism, initial, CriteriaChannels(criteria));
   // Empty columns unless the synthesized mechanism can be analysed (then the report says why).
   ChannelTable achieved_table;
-  achieved_table.channels = CriteriaChannels();
-  achieved_table.columns.resize(PaperCriteria().size());
+  achieved_table.channels = CriteriaChannels(criteria);
+  achieved_table.columns.resize(criteria.size());
   // 2–4. Targets, imposed poses, carrier-point trajectories.
   result.imposed = ImposeTrajectory(mechanism, initial, result.initial, result.scale);
   std::vector<Eigen::Matrix3Xd> trajectories;
@@ -226,7 +244,7 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
     RunSweep(synthesized, options.newton, achieved);
     if (achieved.design_solved) {
       result.achieved = ComputeKinematicCurves(synthesized, achieved);
-      achieved_table = ComputeChannelTable(synthesized, achieved, CriteriaChannels());
+      achieved_table = ComputeChannelTable(synthesized, achieved, CriteriaChannels(criteria));
       offset_index = achieved.first_solved;
     }
     if (!achieved.complete() && result.ok()) {
@@ -239,10 +257,14 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
       result.message = std::string("the synthesized mechanism is not valid: ") + e.what();
     }
   }
-  for (const Criterion& criterion : PaperCriteria()) {
-    result.criteria.push_back(Compare(criterion, initial_table.column(criterion.channel),
+  // The design values: the initial mechanism's (the achieved one has the same design pose).
+  const std::size_t design_row = initial.grid.design_index - initial.first_solved;
+  for (const Criterion& criterion : criteria) {
+    const double design = initial_table.column(criterion.channel)[design_row];
+    result.criteria.push_back(Compare(criterion, CriterionCurve(criterion, initial_table, design),
                                       result.imposed.Target(criterion.name),
-                                      achieved_table.column(criterion.channel), offset_index));
+                                      CriterionCurve(criterion, achieved_table, design),
+                                      offset_index));
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -303,6 +325,10 @@ nlohmann::json ToJson(const SynthesisResult& r) {
             {"wheelbase", r.scale.wheelbase},
             {"camber", r.scale.camber},
             {"toe", r.scale.toe}}},
+          {"steering_criterion",
+           r.scale.steering.empty()
+               ? nlohmann::json(nullptr)
+               : nlohmann::json{{"name", r.scale.steering}, {"q", r.scale.q_steering}}},
           {"wall_time_s", r.wall_time_s},
           {"criteria", std::move(criteria)},
           {"joints", std::move(joints)},
@@ -313,7 +339,9 @@ void WriteSynthesisTable(const SynthesisResult& r, std::ostream& out) {
   char line[256];
   out << r.mechanism << " synthesized with " << r.solver << " (q: track " << r.scale.track
       << ", wheelbase " << r.scale.wheelbase << ", camber " << r.scale.camber << ", toe "
-      << r.scale.toe << "): " << r.status << (r.message.empty() ? "" : " - " + r.message) << "\n";
+      << r.scale.toe << (r.scale.steering.empty() ? "" : ", " + r.scale.steering + " ")
+      << (r.scale.steering.empty() ? "" : std::to_string(r.scale.q_steering).substr(0, 4))
+      << "): " << r.status << (r.message.empty() ? "" : " - " + r.message) << "\n";
   std::snprintf(line, sizeof line, "  %-10s %4s %10s %10s %10s %10s %10s %10s\n", "criterion",
                 "unit", "initial", "imposed", "achieved", "reduction", "rms_dev", "max_dev");
   out << line;

@@ -11,19 +11,24 @@ namespace {
 // Each criterion reads a value channel that exists, in that channel's unit.
 TEST(CriterionTest, EveryCriterionReadsAValueChannel) {
   ASSERT_EQ(PaperCriteria().size(), 4u);
-  for (const Criterion& c : PaperCriteria()) {
-    const Channel* channel = FindChannel(c.channel);
-    ASSERT_NE(channel, nullptr) << c.name;
-    EXPECT_EQ(channel->kind, Channel::Kind::kValue) << c.name;
-    EXPECT_EQ(channel->unit, c.unit) << c.name;
-    EXPECT_GT(c.tolerance, 0.0);
-    EXPECT_EQ(FindCriterion(c.name), &c);
+  ASSERT_EQ(SteeringCriteria().size(), 3u);
+  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
+    for (const Criterion& c : list) {
+      const Channel* channel = FindChannel(c.channel);
+      ASSERT_NE(channel, nullptr) << c.name;
+      EXPECT_EQ(channel->kind, Channel::Kind::kValue) << c.name;
+      EXPECT_EQ(channel->unit, c.unit) << c.name;
+      EXPECT_GT(c.tolerance, 0.0);
+      EXPECT_EQ(FindCriterion(c.name), &c);
+      // The paper's channels are variations already; the steering ones are absolute.
+      EXPECT_EQ(c.from_design, list.data() == SteeringCriteria().data()) << c.name;
+    }
   }
-  EXPECT_EQ(FindCriterion("caster"), nullptr);
+  EXPECT_EQ(FindCriterion("no_such_criterion"), nullptr);
 }
 
 TEST(CriterionTest, ScaleCoefficientsAndTargetsByName) {
-  const ScaleCoefficients q{0.5, 0.05, 0.3, 0.1};
+  const ScaleCoefficients q{0.5, 0.05, 0.3, 0.1, {}, 1.0};
   EXPECT_EQ(q.Of("track"), 0.5);
   EXPECT_EQ(q.Of("wheelbase"), 0.05);
   EXPECT_EQ(q.Of("camber"), 0.3);

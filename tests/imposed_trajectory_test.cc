@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "core/channel.h"
+#include "core/criterion.h"
+#include "core/error.h"
 #include "test_support.h"
 
 namespace suspopt {
@@ -37,7 +40,7 @@ TEST_P(ImposedTrajectoryTest, UnitScaleGivesTheInitialPoses) {
 TEST_P(ImposedTrajectoryTest, PosesRealiseTheScaledTargets) {
   const Mechanism mechanism = testing::LoadExample(GetParam());
   const Analysis a = Analyse(mechanism);
-  const ScaleCoefficients q{0.5, 0.05, 0.3, 0.05};
+  const ScaleCoefficients q{0.5, 0.05, 0.3, 0.05, {}, 1.0};
   const ImposedTrajectory imposed = ImposeTrajectory(mechanism, a.sweep, a.curves, q);
   const WheelKinematics design = ComputeWheelKinematics(mechanism, mechanism.design_pose());
   const RigidBodyDistances rigid = mechanism.rigid_distances();
@@ -64,10 +67,69 @@ TEST(ImposedTrajectoryTest, CarrierPointTrajectoryStartsAtTheDesignPoint) {
   const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
   const Analysis a = Analyse(mechanism);
   const ImposedTrajectory imposed =
-      ImposeTrajectory(mechanism, a.sweep, a.curves, {0.5, 0.5, 0.5, 0.5});
+      ImposeTrajectory(mechanism, a.sweep, a.curves, {0.5, 0.5, 0.5, 0.5, {}, 1.0});
   const Eigen::Matrix3Xd t = CarrierPointTrajectory(mechanism, imposed.poses, 0);
   ASSERT_EQ(t.cols(), 161);
   EXPECT_LT((t.col(80) - mechanism.carrier_points()[0].position).norm(), 1e-9);
+}
+
+// A steering criterion turns each imposed pose about its spin axis until the criterion has its
+// imposed value; the paper's four, which that rotation leaves alone, keep theirs.
+TEST(ImposedTrajectoryTest, SteeringCriterionIsImposedByTheSixthRotation) {
+  const Mechanism mechanism = testing::LoadExample("double_wishbone_front.yaml");
+  SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
+  RunSweep(mechanism, NewtonOptions{}, sweep);
+  ASSERT_TRUE(sweep.complete());
+  const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
+  const ChannelContext context{mechanism, ComputeWheelState(mechanism, mechanism.design_pose())};
+  for (const char* name : {"caster"}) {
+    const ScaleCoefficients plain{0.5, 0.5, 0.5, 0.5, {}, 1.0};
+    const ScaleCoefficients steered{0.5, 0.5, 0.5, 0.5, name, 0.25};
+    const ImposedTrajectory a = ImposeTrajectory(mechanism, sweep, curves, plain);
+    const ImposedTrajectory b = ImposeTrajectory(mechanism, sweep, curves, steered);
+    const Channel& channel = *FindChannel(FindCriterion(name)->channel);
+    const auto value = [&](const CarrierPose& pose) {
+      return channel.value(context, ComputeWheelState(mechanism, pose), -1);
+    };
+    const double design = value(mechanism.design_pose());
+    double largest = 0.0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const double initial = value(sweep.poses[sweep.first_solved + i]);
+      EXPECT_NEAR(value(b.poses[i]) - design, 0.25 * (initial - design), 1e-9) << name << " " << i;
+      EXPECT_NEAR(b.Target(name)[i], 0.25 * (initial - design), 1e-12);
+      largest = std::max(largest, std::abs(initial - design));
+      const WheelKinematics wa = ComputeWheelKinematics(mechanism, a.poses[i]);
+      const WheelKinematics wb = ComputeWheelKinematics(mechanism, b.poses[i]);
+      EXPECT_NEAR((wa.contact - wb.contact).norm(), 0.0, 1e-9) << name;
+      EXPECT_NEAR(wa.delta, wb.delta, 1e-12) << name;
+      EXPECT_NEAR(wa.gamma, wb.gamma, 1e-12) << name;
+    }
+    EXPECT_GT(largest, 0.1) << name << ": the criterion varies over the travel";
+  }
+}
+
+TEST(ImposedTrajectoryTest, KpiCannotBeImposedPerJoint) {
+  const Mechanism mechanism = testing::LoadExample("double_wishbone_front.yaml");
+  SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
+  RunSweep(mechanism, NewtonOptions{}, sweep);
+  const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
+  EXPECT_THROW(ImposeTrajectory(mechanism, sweep, curves, {1.0, 1.0, 1.0, 1.0, "kpi", 0.5}),
+               InputError);
+}
+
+TEST(ImposedTrajectoryTest, SteeringCriterionNeedsBallJoints) {
+  const Mechanism mechanism = testing::LoadExample("five_link_rear.yaml");
+  SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
+  RunSweep(mechanism, NewtonOptions{}, sweep);
+  const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
+  try {
+    ImposeTrajectory(mechanism, sweep, curves, {1.0, 1.0, 1.0, 1.0, "caster", 0.5});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs a steering axis through two outer ball joints"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

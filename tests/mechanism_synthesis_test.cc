@@ -32,7 +32,7 @@ class RoundTripTest : public ::testing::TestWithParam<RoundTripCase> {};
 TEST_P(RoundTripTest, RecoversTheMechanism) {
   const Mechanism mechanism = testing::LoadExample(GetParam().file);
   SynthesisOptions options;
-  options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0};
+  options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0, {}, 1.0};
   options.start_offset_mm = 20.0;
   const auto solver = MakeSolver(GetParam().solver);
   const SynthesisResult result = Synthesize(mechanism, *solver, options);
@@ -85,7 +85,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, RoundTripTest, ::testing::ValuesIn(RoundTripC
 TEST(MechanismSynthesisTest, StrutTopMountIsRecoveredByEverySolver) {
   const Mechanism mechanism = testing::LoadExample("mcpherson_front.yaml");
   SynthesisOptions options;
-  options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0};
+  options.scale = ScaleCoefficients{1.0, 1.0, 1.0, 1.0, {}, 1.0};
   options.start_offset_mm = 20.0;
   const int top = mechanism.FindChassisJoint("strut.top");
   ASSERT_GE(top, 0);
@@ -184,6 +184,24 @@ TEST(MechanismSynthesisTest, IterationLimitIsAFailedFit) {
   const SynthesisResult result = Synthesize(mechanism, *MakeSolver("ceres", {1}), {});
   EXPECT_EQ(result.status, "fit_failed");
   EXPECT_NE(result.message.find("iteration_limit"), std::string::npos) << result.message;
+}
+
+// Caster as a fifth criterion: imposed through the rotation about the spin axis, reported with
+// the paper's four, and reduced as asked.
+TEST(MechanismSynthesisTest, CasterIsASynthesisCriterion) {
+  const Mechanism mechanism = testing::LoadExample("double_wishbone_front.yaml");
+  SynthesisOptions options;
+  options.scale = ScaleCoefficients{0.5, 0.5, 0.5, 0.3, "caster", 0.3};
+  const SynthesisResult result = Synthesize(mechanism, *MakeSolver("lls"), options);
+  ASSERT_TRUE(result.ok()) << result.message;
+  ASSERT_EQ(result.criteria.size(), 5u);
+  const CriterionOutcome& caster = result.criteria.back();
+  EXPECT_EQ(caster.name, "caster");
+  EXPECT_EQ(caster.unit, "deg");
+  EXPECT_NEAR(caster.imposed_max, 0.3 * caster.initial_max, 1e-9);
+  EXPECT_GT(caster.initial_max, 1.0);
+  EXPECT_LT(caster.achieved_max, 0.5 * caster.initial_max);
+  EXPECT_EQ(ToJson(result)["criteria"].count("caster"), 1u);
 }
 
 TEST(MechanismSynthesisTest, MissingSynthesisBlockIsAnInputError) {
