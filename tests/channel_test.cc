@@ -404,6 +404,40 @@ travel: {from: -60.0, to: 60.0, step: 5.0}
   }
 }
 
+// The trailing arm turns about its fixed pivot axis A + t d, so the point of the axis in any plane
+// y = const has no velocity: the side-view instant centre is where the axis meets y = Y_Gs, and the
+// force line of a point P of the carrier is normal to P's path through the axis point at y = Y_P.
+// Anti-squat (the wheel centre) and anti-lift (the contact point, braking) by hand from it.
+TEST(ChannelTest, TrailingArmAntiGeometryInClosedForm) {
+  std::string text = testing::ReadFile(testing::ExamplePath("trailing_arm_rear.yaml"));
+  text +=
+      "vehicle: {axle: rear, wheelbase: 2600.0, cg_height: 500.0, brake_front_fraction: 0.7, "
+      "drive_front_fraction: 0.0}\n";
+  const Mechanism mechanism = ParseMechanism(text, "trailing.yaml");
+  const SweepData sweep = Sweep(mechanism, NewtonOptions{});
+  ASSERT_TRUE(sweep.complete());
+  const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
+  const Vec3 a(450.0, 380.0, 10.0), d = Vec3(430.0, 560.0, 15.0) - a;
+  const auto axis_at = [&](double y) -> Vec3 { return a + d * ((y - a.y()) / d.y()); };
+  const double factor = 100.0 * 2600.0 / 500.0;
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Vec3 c(table.column("wheel_center_x_mm")[i], table.column("wheel_center_y_mm")[i],
+                 table.column("wheel_center_z_mm")[i]);
+    const Vec3 k(table.column("contact_x_mm")[i], table.column("contact_y_mm")[i],
+                 table.column("contact_z_mm")[i]);
+    const Vec3 s = axis_at(c.y());
+    EXPECT_NEAR(table.column("svic_x_mm")[i], s.x(), 1e-8) << table.travel[i];
+    EXPECT_NEAR(table.column("svic_z_mm")[i], s.z(), 1e-8) << table.travel[i];
+    // Rear axle: s = forward; the instant centre ahead of and above P gives θ > 0.
+    const double squat = factor * (s.z() - c.z()) / (s.x() - c.x()) * 1.0;
+    const Vec3 sk = axis_at(k.y());
+    const double lift = factor * (sk.z() - k.z()) / (sk.x() - k.x()) * (1.0 - 0.7);
+    EXPECT_NEAR(table.column("anti_squat_pct")[i], squat, 1e-8) << table.travel[i];
+    EXPECT_NEAR(table.column("anti_lift_pct")[i], lift, 1e-8) << table.travel[i];
+  }
+  EXPECT_THROW(table.column("anti_dive_pct"), std::out_of_range);  // a rear axle
+}
+
 TEST(ChannelTest, SteeringChannelsApplyOnlyWithTwoBallJoints) {
   const Mechanism five = testing::LoadExample("five_link_rear.yaml");
   EXPECT_FALSE(FindSteeringBallJoints(five).found());
