@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <string>
+#include <vector>
 
 #include "core/channel.h"
 #include "core/kinematic_functions.h"
@@ -46,6 +47,24 @@ void SweepAndCurves(benchmark::State& state, const std::string& file) {
   }
 }
 
+// The paper's columns of `analyze --out` alone (DESIGN.md's: travel, the paper's and the
+// conventional angles, track, wheelbase, wheel centre and contact point), through the same
+// channel table: the baseline of the extended report's cost.
+void SweepAndPaperColumns(benchmark::State& state, const std::string& file) {
+  const suspopt::Mechanism mechanism =
+      suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file);
+  std::vector<suspopt::Channel> paper;
+  for (const suspopt::Channel& c : suspopt::KinematicChannels()) {
+    paper.push_back(c);
+    if (c.name == "camber_conv_deg") break;
+  }
+  suspopt::SweepData sweep(suspopt::TravelGrid::FromRange(mechanism.description().travel));
+  for (auto _ : state) {
+    suspopt::RunSweep(mechanism, {}, sweep);
+    benchmark::DoNotOptimize(suspopt::ComputeChannelTable(mechanism, sweep, paper));
+  }
+}
+
 // The analysis with every channel of `analyze --out`: the sweep with pose velocities (one more
 // factorisation per position) and the channel table, rates included. Compare with
 // SweepAndCurves: the paper's functions alone.
@@ -79,9 +98,12 @@ BENCHMARK_CAPTURE(Sweep, five_link_previous, "five_link_rear.yaml", suspopt::Pre
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndCurves, paper_3link, "paper_3link_rear.yaml")
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(SweepAndPaperColumns, paper_3link, "paper_3link_rear.yaml")
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndChannels, paper_3link, "paper_3link_rear.yaml")
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(SweepAndCurves, mcpherson, "mcpherson_front.yaml")
+BENCHMARK_CAPTURE(SweepAndCurves, mcpherson, "mcpherson_front.yaml")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(SweepAndPaperColumns, mcpherson, "mcpherson_front.yaml")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndChannels, mcpherson, "mcpherson_front.yaml")
     ->Unit(benchmark::kMicrosecond);

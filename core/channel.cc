@@ -11,13 +11,11 @@ namespace suspopt {
 namespace {
 
 double Value(double x) { return x; }
-double Value(const Dual& x) { return x.value(); }
+double Value(const Dual& x) { return x.a; }
 
-Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().value(), v.y().value(), v.z().value()}; }
+Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().a, v.y().a, v.z().a}; }
 
-Vec3 Derivative(const Vec3Of<Dual>& v) {
-  return {v.x().derivatives()(0), v.y().derivatives()(0), v.z().derivatives()(0)};
-}
+Vec3 Derivative(const Vec3Of<Dual>& v) { return {v.x().v(0), v.y().v(0), v.z().v(0)}; }
 
 // The angular velocity ω of a rigid motion from two carrier vectors and their rates, ė_i = ω × e_i:
 // the least-squares solution of Σ [e_i]×ᵀ[e_i]× ω = Σ e_i × ė_i, exact for a rigid motion and
@@ -518,14 +516,14 @@ namespace {
 
 WheelState<double> ValuesOf(const WheelState<Dual>& w) {
   WheelState<double> v;
-  v.delta = w.delta.value();
-  v.gamma = w.gamma.value();
+  v.delta = w.delta.a;
+  v.gamma = w.gamma.a;
   v.center = ValuesOf(w.center);
   v.contact = ValuesOf(w.contact);
   v.spin_axis = ValuesOf(w.spin_axis);
-  v.camber = w.camber.value();
-  v.toe_in = w.toe_in.value();
-  v.lateral_contact = w.lateral_contact.value();
+  v.camber = w.camber.a;
+  v.toe_in = w.toe_in.a;
+  v.lateral_contact = w.lateral_contact.a;
   v.kingpin_lower = ValuesOf(w.kingpin_lower);
   v.kingpin_upper = ValuesOf(w.kingpin_upper);
   v.kingpin_direction = ValuesOf(w.kingpin_direction);
@@ -658,8 +656,7 @@ double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
   }
   const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
   const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
-  return channel.dual(context, StateAt(mechanism, joints, pose, direction), channel.argument)
-      .derivatives()(0);
+  return channel.dual(context, StateAt(mechanism, joints, pose, direction), channel.argument).v(0);
 }
 
 const std::vector<double>& ChannelTable::column(std::string_view name) const {
@@ -726,10 +723,10 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
           value = channel.value(context, state, channel.argument);
           break;
         case Channel::Kind::kRate:
-          value = channel.dual(context, moving, channel.argument).derivatives()(0);
+          value = channel.dual(context, moving, channel.argument).v(0);
           break;
         case Channel::Kind::kFirstOrder:
-          value = channel.dual(context, moving, channel.argument).value();
+          value = channel.dual(context, moving, channel.argument).a;
           break;
       }
       table.columns[c].push_back(value);

@@ -10,12 +10,13 @@
 // and its derivatives (instant centres, roll centre and its migration, anti-geometry).
 #pragma once
 
+#include <ceres/jet.h>
+
 #include <Eigen/Core>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
-#include <unsupported/Eigen/AutoDiff>
 #include <vector>
 
 #include "core/carrier_pose.h"
@@ -24,8 +25,12 @@
 
 namespace suspopt {
 
-// A number with one directional derivative (d/d travel here; d/d parameter for sensitivities).
-using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+// A number with one directional derivative (d/d travel here; d/d parameter for sensitivities):
+// Ceres' Jet, whose arithmetic and atan2/sqrt compile to a few scalar operations (Eigen's
+// AutoDiffScalar measured about twice as slow on the channel table).
+using Dual = ceres::Jet<double, 1>;
+inline double ValueOf(const Dual& x) { return x.a; }
+inline double DerivativeOf(const Dual& x) { return x.v(0); }
 
 template <typename T>
 using Vec3Of = Eigen::Matrix<T, 3, 1>;

@@ -124,7 +124,7 @@ TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
           const auto at = [&](const CarrierPose& pose) {
             const WheelState<Dual> w =
                 ComputeWheelState(mechanism, pose, ComputePoseDerivatives(mechanism, pose));
-            return height->dual(context, w, -1).value();
+            return ValueOf(height->dual(context, w, -1));
           };
           difference = (at(plus) - at(minus)) / (2 * h);
         } else {
