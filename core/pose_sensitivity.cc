@@ -39,52 +39,82 @@ StrutNormals StrutNormalDerivatives(const Vec3& top, const Vec3& point) {
 
 }  // namespace
 
+namespace {
+
+// ∂F/∂c of constraint row `c` at `pose`: a length defined at design moves with its joint; a strut
+// axis defined at design through its top mount turns with it.
+Vec3 RowDerivative(const Mechanism& mechanism, const PositionConstraint& c, const CarrierPose& pose,
+                   double rack_mm, bool first_strut_row) {
+  const Vec3 m = PointFromTriad(pose, c.triad);
+  const Vec3 m0 = mechanism.carrier_points()[static_cast<std::size_t>(c.carrier_point)].position;
+  const Vec3 chassis = c.chassis + rack_mm * c.rack_direction;
+  if (c.kind == PositionConstraint::Kind::kDistance) {
+    const Vec3 d = m - chassis;
+    const double l = c.length;
+    return -d / l + (d.squaredNorm() + l * l) / (2.0 * l * l) * (m0 - c.chassis) / l;
+  }
+  // F = n · (T − M) with n = R n₀(T): R maps design directions to the pose (through the triad
+  // coordinates).
+  const Vec3 n = PointFromTriad(pose, c.normal_triad) - pose.gs;
+  const StrutNormals normals = StrutNormalDerivatives(c.chassis, m0);
+  const Eigen::Matrix3d& d_n0 = first_strut_row ? normals.d_n1 : normals.d_n2;
+  Eigen::Matrix3d d_n;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 triad =
+        TriadCoordinates(mechanism.design_pose(), mechanism.design_pose().gs + d_n0.col(k));
+    d_n.col(k) = PointFromTriad(pose, triad) - pose.gs;
+  }
+  return n + d_n.transpose() * (chassis - m);
+}
+
+// ∂F/∂c for all joints: 8 × 3 joints.
+Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> ConstraintJointDerivatives(
+    const Mechanism& mechanism, const CarrierPose& pose, double rack_mm) {
+  const int joints = static_cast<int>(mechanism.chassis_joints().size());
+  Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> d_f =
+      Eigen::Matrix<double, kUnknowns, Eigen::Dynamic>::Zero(kUnknowns, 3 * joints);
+  int row = 3;
+  int previous_joint = -1;
+  for (const PositionConstraint& c : mechanism.constraints()) {
+    // A strut's two rows are consecutive, the first with the first normal.
+    const bool first_strut_row = c.chassis_joint != previous_joint;
+    d_f.block<1, 3>(row, 3 * c.chassis_joint) =
+        RowDerivative(mechanism, c, pose, rack_mm, first_strut_row).transpose();
+    previous_joint = c.kind == PositionConstraint::Kind::kPointOnLine ? c.chassis_joint : -1;
+    ++row;
+  }
+  return d_f;
+}
+
+Eigen::Matrix<double, 9, Eigen::Dynamic> SensitivitiesFrom(
+    const Eigen::Matrix<double, kUnknowns, Eigen::Dynamic>& dx) {
+  Eigen::Matrix<double, 9, Eigen::Dynamic> sensitivity(9, dx.cols());
+  for (Eigen::Index col = 0; col < dx.cols(); ++col) {
+    const CarrierPose column = PoseOfUnknowns(dx.col(col), 0.0);
+    sensitivity.col(col) << column.g, column.gs, column.gd;
+  }
+  return sensitivity;
+}
+
+}  // namespace
+
 Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const CarrierPose& pose,
                                             int joint, double rack_mm) {
+  return PoseSensitivities(mechanism, pose, rack_mm).middleCols<3>(3 * joint);
+}
+
+Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mechanism,
+                                                           const CarrierPose& pose,
+                                                           double rack_mm) {
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
   EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
-  // ∂F/∂c: only the rows of this joint (rows 3.. follow Mechanism::constraints()).
-  Eigen::Matrix<double, kUnknowns, 3> d_f = Eigen::Matrix<double, kUnknowns, 3>::Zero();
-  int row = 3;
-  bool first_strut_row = true;
-  for (const PositionConstraint& c : mechanism.constraints()) {
-    if (c.chassis_joint == joint) {
-      const Vec3 m = PointFromTriad(pose, c.triad);
-      const Vec3 m0 =
-          mechanism.carrier_points()[static_cast<std::size_t>(c.carrier_point)].position;
-      const Vec3 chassis = c.chassis + rack_mm * c.rack_direction;
-      if (c.kind == PositionConstraint::Kind::kDistance) {
-        const Vec3 d = m - chassis;
-        const double l = c.length;
-        d_f.row(row) =
-            (-d / l + (d.squaredNorm() + l * l) / (2.0 * l * l) * (m0 - c.chassis) / l).transpose();
-      } else {
-        // F = n · (T − M) with n = R n₀(T): the axis is defined at design through T, so its normals
-        // turn with T; R maps design directions to the pose (through the triad coordinates).
-        const Vec3 n = PointFromTriad(pose, c.normal_triad) - pose.gs;
-        const StrutNormals normals = StrutNormalDerivatives(c.chassis, m0);
-        const Eigen::Matrix3d& d_n0 = first_strut_row ? normals.d_n1 : normals.d_n2;
-        Eigen::Matrix3d d_n;
-        for (int k = 0; k < 3; ++k) {
-          const Vec3 triad =
-              TriadCoordinates(mechanism.design_pose(), mechanism.design_pose().gs + d_n0.col(k));
-          d_n.col(k) = PointFromTriad(pose, triad) - pose.gs;
-        }
-        d_f.row(row) = (n + d_n.transpose() * (chassis - m)).transpose();
-        first_strut_row = !first_strut_row;
-      }
-    }
-    ++row;
-  }
-  const Eigen::Matrix<double, kUnknowns, 3> dx =
-      Eigen::PartialPivLU<UnknownJacobian>(UnknownColumns(jacobian)).solve(-d_f);
-  Eigen::Matrix<double, 9, 3> sensitivity;
-  for (int axis = 0; axis < 3; ++axis) {
-    const CarrierPose column = PoseOfUnknowns(dx.col(axis), 0.0);
-    sensitivity.col(axis) << column.g, column.gs, column.gd;
-  }
-  return sensitivity;
+  const Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> d_f =
+      ConstraintJointDerivatives(mechanism, pose, rack_mm);
+  const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
+  Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> dx(kUnknowns, d_f.cols());
+  for (Eigen::Index col = 0; col < d_f.cols(); ++col) dx.col(col) = lu.solve(-d_f.col(col));
+  return SensitivitiesFrom(dx);
 }
 
 }  // namespace suspopt

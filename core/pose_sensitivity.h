@@ -18,8 +18,14 @@ namespace suspopt {
 // the driver, is zero) and whose columns are the joint's x, y, z. At the design position it is
 // zero: the design pose does not depend on the chassis joints. A strut's top mount T: its axis is
 // defined at design through T, so ∂F/∂T = n + (∂n/∂T)ᵀ (T − M). `rack_mm`: the pose's rack
-// position. Allocates nothing.
+// position.
 Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const CarrierPose& pose,
                                             int joint, double rack_mm = 0.0);
+
+// ∂pose/∂c for every chassis joint at once: one factorisation, 3 × joints back-substitutions.
+// Column 3 j + k is joint j's coordinate k (the columns of PoseSensitivity(…, j)).
+Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mechanism,
+                                                           const CarrierPose& pose,
+                                                           double rack_mm = 0.0);
 
 }  // namespace suspopt

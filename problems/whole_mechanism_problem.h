@@ -1,0 +1,92 @@
+// The whole mechanism as one least-squares problem (DESIGN.md "Whole-mechanism optimisation"):
+// every chassis joint at once, residuals the weighted deviations of the criteria from their
+// targets at every position, exact derivatives through the pose sensitivities.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/criterion.h"
+#include "core/imposed_trajectory.h"
+#include "core/mechanism.h"
+#include "core/newton_sweep.h"
+#include "core/problem.h"
+
+namespace suspopt {
+
+// One criterion's target: its curve over the mechanism's travel grid (the criterion's channel,
+// as a variation from design for a from_design criterion) and its weight.
+struct CriterionTarget {
+  Criterion criterion;
+  std::vector<double> target;
+  double weight = 1.0;
+};
+
+// Targets from the scale coefficients, as in the paper: q × the initial variation.
+std::vector<CriterionTarget> TargetsFromScale(const Mechanism& mechanism,
+                                              const ScaleCoefficients& q,
+                                              const NewtonOptions& newton = {});
+
+struct WholeMechanismSpec {
+  std::vector<CriterionTarget> targets;
+  // Where every chassis joint starts (one per Mechanism::chassis_joints()); empty: the design's.
+  std::vector<Vec3> start;
+  bool bounded = true;  // the envelopes as parameter bounds
+  NewtonOptions newton;
+};
+
+// Parameters: the chassis joints' coordinates, without the one a joint of an R pair (RS, RR) can
+// slide along its revolute axis without changing anything: for those the coordinate most aligned
+// with the initial axis stays at its initial value. Residuals, for each target c and position i:
+//   w_c (achieved_ci − target_ci) / tolerance_c.
+// A design that is not a valid mechanism or cannot assemble at some position is outside the
+// domain: Residuals returns false (nothing throws, nothing turns NaN). The Jacobian is exact: the
+// criteria's gradients with respect to the pose (forward mode) times the pose sensitivities
+// (PoseSensitivities, the implicit function theorem with lengths defined at design).
+class WholeMechanismProblem final : public Problem {
+ public:
+  // Throws InputError when a target's curve does not match the travel grid, or a start lies
+  // outside its envelope with bounds on.
+  WholeMechanismProblem(const Mechanism& mechanism, WholeMechanismSpec spec);
+
+  std::string name() const override { return "whole:" + mechanism_.name(); }
+  int parameter_count() const override { return static_cast<int>(layout_.size()); }
+  Eigen::VectorXd start() const override;
+  int residual_count() const override { return residual_count_; }
+  bool Residuals(const double* x, double* residuals, double* jacobian) const override;
+  bool has_derivatives() const override { return true; }
+  Eigen::VectorXd lower_bounds() const override;
+  Eigen::VectorXd upper_bounds() const override;
+
+  // The chassis joints at parameters x, and the mechanism they make (throws InputError when they
+  // do not make one).
+  std::vector<Vec3> Joints(const double* x) const;
+  MechanismDescription DescriptionAt(const double* x) const;
+  std::size_t positions() const { return grid_size_; }
+  const std::vector<CriterionTarget>& targets() const { return spec_.targets; }
+
+ private:
+  struct Coordinate {
+    int joint;
+    int axis;  // 0, 1, 2
+  };
+  const Mechanism& mechanism_;
+  WholeMechanismSpec spec_;
+  std::vector<Coordinate> layout_;
+  std::size_t grid_size_ = 0;
+  int residual_count_ = 0;
+};
+
+// Per target: the RMS over the positions of (achieved − target)/tolerance; and over all targets.
+struct WeightedDeviation {
+  std::vector<double> per_criterion;
+  double total = 0.0;
+};
+// Of `mechanism` against `targets` (the travel grids must match); throws InputError when the
+// mechanism cannot assemble over its travel.
+WeightedDeviation WeightedRmsDeviation(const Mechanism& mechanism,
+                                       const std::vector<CriterionTarget>& targets,
+                                       const NewtonOptions& newton = {});
+
+}  // namespace suspopt
