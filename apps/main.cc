@@ -13,6 +13,7 @@
 #include "apps/analyze_command.h"
 #include "apps/bench_command.h"
 #include "apps/exit_codes.h"
+#include "apps/optimize_command.h"
 #include "apps/synthesize_command.h"
 #include "core/error.h"
 #include "core/names.h"
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   suspopt::cli::AddAnalyzeCommand(app, &run);
   suspopt::cli::AddSynthesizeCommand(app, &run);
+  suspopt::cli::AddOptimizeCommand(app, &run);
   suspopt::cli::AddBenchCommand(app, &run);
   try {
     app.parse(argc, argv);
