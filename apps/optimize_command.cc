@@ -77,9 +77,7 @@ int RunOptimize(const OptimizeOptions& options) {
     throw InputError(options.mechanism +
                      ": no synthesis block: the scale coefficients and envelopes are needed");
   }
-  const ScaleCoefficients q{synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber,
-                            synthesis->q_toe,   synthesis->steering,    synthesis->q_steering};
-  const std::vector<CriterionTarget> targets = TargetsFromScale(mechanism, q);
+  const std::vector<CriterionTarget> targets = TargetsFromSynthesis(mechanism, *synthesis);
 
   // Starts: the design, and the per-joint synthesis (Ipopt, envelopes enforced) projected into
   // the envelopes.
@@ -89,7 +87,18 @@ int RunOptimize(const OptimizeOptions& options) {
     std::vector<Vec3> design;
     for (const ChassisJointInfo& j : mechanism.chassis_joints()) design.push_back(j.position);
     starts.emplace_back("design", design);
-    const SynthesisResult per_joint = Synthesize(mechanism, *MakeSolver("ipopt"), {});
+    // The per-joint start imposes what it can: the paper's four and caster.
+    SynthesisOptions per_joint_options;
+    per_joint_options.scale = ScaleCoefficients{
+        synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber, synthesis->q_toe, {}, 1.0};
+    for (const auto& [name, value] : synthesis->steering_scales) {
+      if (name == "caster") {
+        per_joint_options.scale->steering = name;
+        per_joint_options.scale->q_steering = value;
+      }
+    }
+    const SynthesisResult per_joint =
+        Synthesize(mechanism, *MakeSolver("ipopt"), per_joint_options);
     try {
       per_joint_deviation = WeightedRmsDeviation(Mechanism(per_joint.synthesized), targets);
     } catch (const InputError&) {

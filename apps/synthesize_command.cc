@@ -79,14 +79,17 @@ int RunSynthesize(const SynthesizeOptions& options) {
     if (options.scale.size() != 4) {
       throw UsageError("--scale needs four numbers: track,wheelbase,camber,toe");
     }
-    // The file's steering criterion, if any, stays.
-    const auto& file = mechanism.description().synthesis;
-    synthesis.scale = ScaleCoefficients{options.scale[0],
-                                        options.scale[1],
-                                        options.scale[2],
-                                        options.scale[3],
-                                        file ? file->steering : std::string(),
-                                        file ? file->q_steering : 1.0};
+    // The file's caster criterion, if any, stays.
+    synthesis.scale = ScaleCoefficients{
+        options.scale[0], options.scale[1], options.scale[2], options.scale[3], {}, 1.0};
+    if (const auto& file = mechanism.description().synthesis) {
+      for (const auto& [name, q] : file->steering_scales) {
+        if (name == "caster") {
+          synthesis.scale->steering = name;
+          synthesis.scale->q_steering = q;
+        }
+      }
+    }
   }
   std::vector<SynthesisResult> results;
   int exit_code = kSuccess;

@@ -307,13 +307,13 @@ void Mechanism::BuildConstraints() {
 void Mechanism::ResolveEnvelopes() {
   if (!description_.synthesis) return;
   const SynthesisDescription& synthesis = *description_.synthesis;
-  const std::pair<const char*, double> scales[] = {
-      {"track", synthesis.q_track},
-      {"wheelbase", synthesis.q_wheelbase},
-      {"camber", synthesis.q_camber},
-      {"toe", synthesis.q_toe},
-      {synthesis.steering.c_str(), synthesis.q_steering}};
-  for (const auto& [criterion, q] : scales) {
+  const std::pair<const char*, double> scales[] = {{"track", synthesis.q_track},
+                                                   {"wheelbase", synthesis.q_wheelbase},
+                                                   {"camber", synthesis.q_camber},
+                                                   {"toe", synthesis.q_toe}};
+  std::vector<std::pair<const char*, double>> all(std::begin(scales), std::end(scales));
+  for (const auto& [name, q] : synthesis.steering_scales) all.emplace_back(name.c_str(), q);
+  for (const auto& [criterion, q] : all) {
     if (!std::isfinite(q) || q < 0.0 || q > 1.0) {
       std::ostringstream value;
       value << q;

@@ -67,9 +67,9 @@ struct SynthesisDescription {
   double q_wheelbase = 1.0;
   double q_camber = 1.0;
   double q_toe = 1.0;
-  // At most one steering criterion (caster, kpi or scrub_radius) and its q; empty: none.
-  std::string steering;
-  double q_steering = 1.0;
+  // Steering criteria (caster, kpi, scrub_radius) and their q, in file order. The per-joint
+  // synthesis imposes caster only; the whole-mechanism optimisation takes all three.
+  std::vector<std::pair<std::string, double>> steering_scales;
   std::optional<Vec3> default_half_width;
   std::vector<std::pair<std::string, EnvelopeDescription>> joint_envelopes;  // by "link.joint"
 };

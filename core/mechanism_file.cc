@@ -403,19 +403,7 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
   for (const char* steering : {"caster", "kpi", "scrub_radius"}) {
     if (auto value = Reader::Find(q, steering)) {
       const std::string key = std::string("synthesis.scale.") + steering;
-      if (!synthesis.steering.empty()) {
-        r.Fail(*value, key, "only one steering criterion can be imposed");
-      }
-      if (std::string_view(steering) != "caster") {
-        r.Fail(*value, key,
-               std::string(steering) +
-                   " is set by the camber and where the ball joints sit on the carrier: the "
-                   "rotation that the paper's four criteria leave free turns the kingpin in side "
-                   "view only, so the per-joint synthesis can impose caster but not kpi or "
-                   "scrub_radius");
-      }
-      synthesis.steering = steering;
-      synthesis.q_steering = r.Number(*value, key);
+      synthesis.steering_scales.emplace_back(steering, r.Number(*value, key));
     }
   }
   if (auto envelope = Reader::Find(entries, "envelope")) {
@@ -616,7 +604,7 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
       << YAML::Value << s.q_track << YAML::Key << "wheelbase" << YAML::Value << s.q_wheelbase
       << YAML::Key << "camber" << YAML::Value << s.q_camber << YAML::Key << "toe" << YAML::Value
       << s.q_toe;
-    if (!s.steering.empty()) e << YAML::Key << s.steering << YAML::Value << s.q_steering;
+    for (const auto& [name, q] : s.steering_scales) e << YAML::Key << name << YAML::Value << q;
     e << YAML::EndMap;
     if (s.default_half_width || !s.joint_envelopes.empty()) {
       e << YAML::Key << "envelope" << YAML::Value << YAML::BeginMap;

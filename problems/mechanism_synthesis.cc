@@ -48,8 +48,21 @@ ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& op
     throw InputError(mechanism.name() +
                      ": no synthesis block: the scale coefficients (synthesis.scale) are needed");
   }
-  return {synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber,
-          synthesis->q_toe,   synthesis->steering,    synthesis->q_steering};
+  ScaleCoefficients q{
+      synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber, synthesis->q_toe, {}, 1.0};
+  for (const auto& [name, value] : synthesis->steering_scales) {
+    if (name != "caster") {
+      throw InputError(mechanism.name() + ": synthesis.scale." + name + ": " + name +
+                           " is set by the camber and where the ball joints sit on the carrier: "
+                           "the rotation that the paper's four criteria leave free turns the "
+                           "kingpin in side view only, so the per-joint synthesis can impose "
+                           "caster but not kpi or scrub_radius (suspopt optimize can)",
+                       "synthesis.scale." + name);
+    }
+    q.steering = name;
+    q.q_steering = value;
+  }
+  return q;
 }
 
 // Compares the achieved curve with the imposed one where both exist (the achieved analysis may

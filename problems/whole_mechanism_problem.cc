@@ -29,9 +29,12 @@ std::vector<std::vector<double>> CurvesOf(const Mechanism& mechanism, const Swee
 
 }  // namespace
 
-std::vector<CriterionTarget> TargetsFromScale(const Mechanism& mechanism,
-                                              const ScaleCoefficients& q,
-                                              const NewtonOptions& newton) {
+namespace {
+
+// q × the initial variation of each criterion.
+std::vector<CriterionTarget> ScaledTargets(const Mechanism& mechanism,
+                                           const std::vector<std::pair<Criterion, double>>& scales,
+                                           const NewtonOptions& newton) {
   SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
   RunSweep(mechanism, newton, sweep);
   if (!sweep.complete()) {
@@ -39,14 +42,44 @@ std::vector<CriterionTarget> TargetsFromScale(const Mechanism& mechanism,
                      "travel: " + sweep.Describe());
   }
   std::vector<CriterionTarget> targets;
-  for (const Criterion& c : PaperCriteria()) targets.push_back({c, {}, 1.0});
-  if (!q.steering.empty()) targets.push_back({*FindCriterion(q.steering), {}, 1.0});
+  for (const auto& [criterion, q] : scales) {
+    const Channel* channel = FindChannel(criterion.channel);
+    if (const std::string why = WhyNotApplicable(mechanism, *channel); !why.empty()) {
+      throw InputError(mechanism.name() + ": criterion " + std::string(criterion.name) + ": " + why,
+                       "synthesis.scale." + std::string(criterion.name));
+    }
+    targets.push_back({criterion, {}, 1.0});
+  }
   const std::vector<std::vector<double>> curves = CurvesOf(mechanism, sweep, targets);
   for (std::size_t c = 0; c < targets.size(); ++c) {
-    const double scale = q.Of(targets[c].criterion.name);
-    for (const double v : curves[c]) targets[c].target.push_back(scale * v);
+    for (const double v : curves[c]) targets[c].target.push_back(scales[c].second * v);
   }
   return targets;
+}
+
+}  // namespace
+
+std::vector<CriterionTarget> TargetsFromScale(const Mechanism& mechanism,
+                                              const ScaleCoefficients& q,
+                                              const NewtonOptions& newton) {
+  std::vector<std::pair<Criterion, double>> scales;
+  for (const Criterion& c : PaperCriteria()) scales.emplace_back(c, q.Of(c.name));
+  if (!q.steering.empty()) scales.emplace_back(*FindCriterion(q.steering), q.q_steering);
+  return ScaledTargets(mechanism, scales, newton);
+}
+
+std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
+                                                  const SynthesisDescription& synthesis,
+                                                  const NewtonOptions& newton) {
+  std::vector<std::pair<Criterion, double>> scales = {
+      {*FindCriterion("track"), synthesis.q_track},
+      {*FindCriterion("wheelbase"), synthesis.q_wheelbase},
+      {*FindCriterion("toe"), synthesis.q_toe},
+      {*FindCriterion("camber"), synthesis.q_camber}};
+  for (const auto& [name, q] : synthesis.steering_scales) {
+    scales.emplace_back(*FindCriterion(name), q);
+  }
+  return ScaledTargets(mechanism, scales, newton);
 }
 
 WholeMechanismProblem::WholeMechanismProblem(const Mechanism& mechanism, WholeMechanismSpec spec)

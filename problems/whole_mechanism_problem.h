@@ -28,6 +28,12 @@ std::vector<CriterionTarget> TargetsFromScale(const Mechanism& mechanism,
                                               const ScaleCoefficients& q,
                                               const NewtonOptions& newton = {});
 
+// Targets from a synthesis block: the paper's four and every steering criterion it scales
+// (caster, kpi, scrub_radius; they need a steering axis, else InputError).
+std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
+                                                  const SynthesisDescription& synthesis,
+                                                  const NewtonOptions& newton = {});
+
 struct WholeMechanismSpec {
   std::vector<CriterionTarget> targets;
   // Where every chassis joint starts (one per Mechanism::chassis_joints()); empty: the design's.

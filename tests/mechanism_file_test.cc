@@ -278,8 +278,6 @@ INSTANTIATE_TEST_SUITE_P(
                          "wheelbase: 2600, cg_height: 500, "
                          "brake_front_fraction: 0.6, drive_front_fraction: 0}\n"),
                  "axle must be front or rear, got 'middle'", 26},
-        BadInput{"kpi as a synthesis criterion", Replace(kV, "toe: 0.05}", "toe: 0.05, kpi: 0.5}"),
-                 "the per-joint synthesis can impose caster but not kpi", 27},
         BadInput{"caster scale above 1", Replace(kV, "toe: 0.05}", "toe: 0.05, caster: 1.5}"),
                  "scale coefficient caster = 1.5 is outside [0, 1]", -1},
         BadInput{"brake fraction above 1",

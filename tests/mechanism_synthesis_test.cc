@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "cli_test_support.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
 #include "solvers/solver_factory.h"
@@ -202,6 +203,20 @@ TEST(MechanismSynthesisTest, CasterIsASynthesisCriterion) {
   EXPECT_GT(caster.initial_max, 1.0);
   EXPECT_LT(caster.achieved_max, 0.5 * caster.initial_max);
   EXPECT_EQ(ToJson(result)["criteria"].count("caster"), 1u);
+}
+
+// kpi (and scrub_radius) follow the camber in the per-joint synthesis: refused, with the reason.
+TEST(MechanismSynthesisTest, KpiIsRefusedPerJoint) {
+  std::string text = testing::ReadFile(testing::ExamplePath("mcpherson_front.yaml"));
+  text.replace(text.find("toe: 0.2}"), 9, "toe: 0.2, kpi: 0.5}");
+  const Mechanism mechanism = ParseMechanism(text, "kpi.yaml");
+  try {
+    Synthesize(mechanism, *MakeSolver("lls"), {});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("can impose caster but not kpi"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(MechanismSynthesisTest, MissingSynthesisBlockIsAnInputError) {
