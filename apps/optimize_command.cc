@@ -141,16 +141,7 @@ int RunOptimize(const OptimizeOptions& options) {
     return kSolverFailure;
   }
   const MechanismDescription result = best_problem->DescriptionAt(best->summary.parameters.data());
-  MechanismDescription with_envelopes = result;
-  if (with_envelopes.synthesis) {
-    for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
-      if (info.envelope.IsBounded()) {
-        with_envelopes.synthesis->joint_envelopes.emplace_back(
-            info.id, EnvelopeDescription{{}, info.envelope});
-      }
-    }
-  }
-  const Mechanism optimized(with_envelopes);
+  const Mechanism optimized(result);
   const WeightedDeviation achieved = WeightedRmsDeviation(optimized, targets);
 
   nlohmann::json criteria = nlohmann::json::object();
@@ -220,8 +211,7 @@ int RunOptimize(const OptimizeOptions& options) {
   if (!options.report.empty()) WriteOutputFile(options.report, report.dump(1) + "\n");
   if (!options.out.empty()) {
     std::ostringstream file;
-    WriteMechanismFile(with_envelopes, file,
-                       "optimized by suspopt optimize with " + best->summary.solver);
+    WriteMechanismFile(result, file, "optimized by suspopt optimize with " + best->summary.solver);
     WriteOutputFile(options.out, file.str());
   }
   if (!options.quiet) std::cout << table.str();

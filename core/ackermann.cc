@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -27,14 +28,20 @@ void AddAckermannColumn(const Mechanism& mechanism, const ChannelTable& all, Cha
   }
   const std::vector<double>& steer_all = all.column("steer_deg");
   const std::vector<double>& steer = rows.column("steer_deg");
-  // steer at (travel, rack) in `all`.
+  // steer at (travel, rack) in `all`, looked up by the inputs rounded to 1e-9 mm (the grids' values
+  // are multiples of their steps, so a position and its mirror round alike): a grid of n rows
+  // costs n log n, not n².
+  const auto key = [](double travel, double rack) {
+    return std::pair<long long, long long>(std::llround(travel * 1e9), std::llround(rack * 1e9));
+  };
+  std::map<std::pair<long long, long long>, double> steer_at;
+  for (std::size_t j = 0; j < all.size(); ++j) {
+    steer_at.emplace(key(all.travel[j], all.rack[j]), steer_all[j]);
+  }
   const auto find = [&](double travel, double rack) -> std::optional<double> {
-    for (std::size_t j = 0; j < all.size(); ++j) {
-      if (std::abs(all.rack[j] - rack) < 1e-9 && std::abs(all.travel[j] - travel) < 1e-9) {
-        return steer_all[j];
-      }
-    }
-    return std::nullopt;
+    const auto it = steer_at.find(key(travel, rack));
+    if (it == steer_at.end()) return std::nullopt;
+    return it->second;
   };
   std::vector<double> column;
   column.reserve(rows.size());

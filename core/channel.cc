@@ -644,8 +644,11 @@ bool NeedsDerivatives(const Mechanism& mechanism, const Channel& channel) {
 
 }  // namespace
 
-double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
-                             const CarrierPose& pose, const CarrierPose& direction) {
+namespace {
+
+// A channel that has a derivative along a pose direction: a value channel that applies and does
+// not read a screw axis.
+void RequireDifferentiable(const Mechanism& mechanism, const Channel& channel) {
   if (channel.kind != Channel::Kind::kValue) {
     throw std::logic_error(channel.name + " is not a value channel");
   }
@@ -654,9 +657,36 @@ double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
     throw std::logic_error(channel.name +
                            " reads the screw axis, itself a derivative: no directional derivative");
   }
+}
+
+}  // namespace
+
+double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
+                             const CarrierPose& pose, const CarrierPose& direction) {
+  RequireDifferentiable(mechanism, channel);
   const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
   const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
   return channel.dual(context, StateAt(mechanism, joints, pose, direction), channel.argument).v(0);
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 9> PoseGradients(const Mechanism& mechanism,
+                                                       std::span<const Channel* const> channels,
+                                                       const CarrierPose& pose) {
+  for (const Channel* channel : channels) RequireDifferentiable(mechanism, *channel);
+  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
+  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
+  const RotationRates rates(pose);
+  Eigen::Matrix<double, Eigen::Dynamic, 9> gradient(static_cast<Eigen::Index>(channels.size()), 9);
+  for (int k = 0; k < 9; ++k) {
+    const Eigen::Matrix<double, 9, 1> unit = Eigen::Matrix<double, 9, 1>::Unit(k);
+    const CarrierPose direction{unit.segment<3>(0), unit.segment<3>(3), unit.segment<3>(6)};
+    const WheelState<Dual> state = StateAt(mechanism, joints, pose, direction, rates);
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      gradient(static_cast<Eigen::Index>(c), k) =
+          channels[c]->dual(context, state, channels[c]->argument).v(0);
+    }
+  }
+  return gradient;
 }
 
 const std::vector<double>& ChannelTable::column(std::string_view name) const {

@@ -145,6 +145,14 @@ std::string WhyNotApplicable(const Mechanism& mechanism, const Channel& channel)
 double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
                              const CarrierPose& pose, const CarrierPose& direction);
 
+// The gradients of `channels` with respect to the pose at `pose`: row c, column k the derivative of
+// channels[c] along pose coordinate k (X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd), exact: one
+// forward-mode state per coordinate, the design state and the carrier's rotation solve built once.
+// Throws as DirectionalDerivative does.
+Eigen::Matrix<double, Eigen::Dynamic, 9> PoseGradients(const Mechanism& mechanism,
+                                                       std::span<const Channel* const> channels,
+                                                       const CarrierPose& pose);
+
 // The channels' values over the solved part of a sweep: column c holds channels[c] at every
 // solved position, ascending in the swept input, with the inputs and the solver's record of each
 // position. Throws std::logic_error for rate and first-order channels (and the steering channels

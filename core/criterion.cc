@@ -21,6 +21,16 @@ constexpr Criterion kSteeringCriteria[] = {
 std::span<const Criterion> PaperCriteria() { return kPaperCriteria; }
 std::span<const Criterion> SteeringCriteria() { return kSteeringCriteria; }
 
+std::vector<double> CriterionCurve(const Criterion& criterion, const ChannelTable& table,
+                                   std::size_t design_row) {
+  std::vector<double> curve = table.column(criterion.channel);
+  if (criterion.from_design && !curve.empty()) {
+    const double at_design = curve.at(design_row);
+    for (double& v : curve) v -= at_design;
+  }
+  return curve;
+}
+
 const Criterion* FindCriterion(std::string_view name) {
   for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
     for (const Criterion& c : list) {

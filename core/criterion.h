@@ -3,8 +3,12 @@
 // criterion (caster, kingpin inclination, ...) is a new entry once its targets can be imposed.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <string_view>
+#include <vector>
+
+#include "core/channel.h"
 
 namespace suspopt {
 
@@ -30,6 +34,12 @@ std::span<const Criterion> PaperCriteria();
 // spin axis that the paper's four leave free (it turns the kingpin in side view); kpi and the
 // scrub radius follow the camber there, and are targets for a whole-mechanism optimisation.
 std::span<const Criterion> SteeringCriteria();
+
+// The criterion's curve from a channel table that holds its channel: the column, less its value at
+// `design_row` (the table's row of the design position) for a from_design criterion. An empty
+// column (a sweep that did not solve) gives an empty curve.
+std::vector<double> CriterionCurve(const Criterion& criterion, const ChannelTable& table,
+                                   std::size_t design_row);
 
 // The criterion named `name` among both lists, or nullptr.
 const Criterion* FindCriterion(std::string_view name);

@@ -382,6 +382,28 @@ void Mechanism::ResolveEnvelopes() {
   }
 }
 
+MechanismDescription WithChassisJoints(const Mechanism& mechanism,
+                                       const std::vector<Vec3>& joints) {
+  MechanismDescription d = mechanism.description();
+  const std::vector<ChassisJointInfo>& infos = mechanism.chassis_joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    d.links[static_cast<std::size_t>(infos[j].link)]
+        .chassis[static_cast<std::size_t>(infos[j].joint)]
+        .position = joints[j];
+  }
+  if (d.synthesis) {
+    d.synthesis->default_half_width.reset();
+    d.synthesis->joint_envelopes.clear();
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const Box& box = infos[j].envelope;
+      if (box.IsBounded() && box.Violation(joints[j]) <= Box::kTolerance) {
+        d.synthesis->joint_envelopes.emplace_back(infos[j].id, EnvelopeDescription{{}, box});
+      }
+    }
+  }
+  return d;
+}
+
 void Mechanism::ValidateTravel() const { TravelGrid::FromRange(description_.travel); }
 
 void Mechanism::ResolveSteering() {

@@ -135,4 +135,10 @@ class Mechanism {
   std::vector<DamperInfo> dampers_;
 };
 
+// `mechanism`'s description with its chassis joints (in chassis_joints() order) moved to
+// `joints`. The envelopes become explicit boxes, so that they stay where the chassis can hold the
+// joints rather than following them; a joint outside its envelope drops it (the file would
+// otherwise be invalid; reports say the joint is outside).
+MechanismDescription WithChassisJoints(const Mechanism& mechanism, const std::vector<Vec3>& joints);
+
 }  // namespace suspopt

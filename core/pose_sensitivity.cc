@@ -96,25 +96,34 @@ Eigen::Matrix<double, 9, Eigen::Dynamic> SensitivitiesFrom(
   return sensitivity;
 }
 
-}  // namespace
-
-Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const CarrierPose& pose,
-                                            int joint, double rack_mm) {
-  return PoseSensitivities(mechanism, pose, rack_mm).middleCols<3>(3 * joint);
-}
-
-Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mechanism,
-                                                           const CarrierPose& pose,
-                                                           double rack_mm) {
+// −(∂F/∂x)⁻¹ ∂F/∂c for columns [first, first + count) of ∂F/∂c (joint j's are 3 j .. 3 j + 2).
+Eigen::Matrix<double, 9, Eigen::Dynamic> SensitivityColumns(const Mechanism& mechanism,
+                                                            const CarrierPose& pose, double rack_mm,
+                                                            Eigen::Index first,
+                                                            Eigen::Index count) {
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
   EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
   const Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> d_f =
       ConstraintJointDerivatives(mechanism, pose, rack_mm);
   const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
-  Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> dx(kUnknowns, d_f.cols());
-  for (Eigen::Index col = 0; col < d_f.cols(); ++col) dx.col(col) = lu.solve(-d_f.col(col));
+  Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> dx(kUnknowns, count);
+  for (Eigen::Index col = 0; col < count; ++col) dx.col(col) = lu.solve(-d_f.col(first + col));
   return SensitivitiesFrom(dx);
+}
+
+}  // namespace
+
+Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const CarrierPose& pose,
+                                            int joint, double rack_mm) {
+  return SensitivityColumns(mechanism, pose, rack_mm, 3 * joint, 3);
+}
+
+Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mechanism,
+                                                           const CarrierPose& pose,
+                                                           double rack_mm) {
+  return SensitivityColumns(mechanism, pose, rack_mm, 0,
+                            3 * static_cast<Eigen::Index>(mechanism.chassis_joints().size()));
 }
 
 }  // namespace suspopt

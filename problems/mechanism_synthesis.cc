@@ -31,16 +31,6 @@ std::vector<Channel> CriteriaChannels(const std::vector<Criterion>& criteria) {
   return channels;
 }
 
-// The criterion's curve from a table: its channel, less the design value for a from_design one.
-std::vector<double> CriterionCurve(const Criterion& criterion, const ChannelTable& table,
-                                   double design) {
-  std::vector<double> curve = table.column(criterion.channel);
-  if (criterion.from_design) {
-    for (double& v : curve) v -= design;
-  }
-  return curve;
-}
-
 ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& options) {
   if (options.scale) return *options.scale;
   const auto& synthesis = mechanism.description().synthesis;
@@ -84,32 +74,6 @@ CriterionOutcome Compare(const Criterion& criterion, const std::vector<double>& 
   }
   c.rms_deviation = achieved.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(achieved.size()));
   return c;
-}
-
-// The synthesized file keeps the original envelopes as explicit boxes, so that they stay where
-// the chassis can hold the joints rather than following the moved joints.
-MechanismDescription WithJoints(const Mechanism& mechanism, const std::vector<Vec3>& joints) {
-  MechanismDescription d = mechanism.description();
-  for (std::size_t j = 0; j < joints.size(); ++j) {
-    const ChassisJointInfo& info = mechanism.chassis_joints()[j];
-    d.links[static_cast<std::size_t>(info.link)]
-        .chassis[static_cast<std::size_t>(info.joint)]
-        .position = joints[j];
-  }
-  if (d.synthesis) {
-    d.synthesis->default_half_width.reset();
-    d.synthesis->joint_envelopes.clear();
-    for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
-      // A joint outside its envelope (a solver that does not enforce it) drops the envelope, which
-      // would otherwise make the file invalid; the report says it is outside.
-      const Vec3& joint =
-          joints[static_cast<std::size_t>(&info - mechanism.chassis_joints().data())];
-      if (info.envelope.IsBounded() && info.envelope.Violation(joint) <= Box::kTolerance) {
-        d.synthesis->joint_envelopes.emplace_back(info.id, EnvelopeDescription{{}, info.envelope});
-      }
-    }
-  }
-  return d;
 }
 
 }  // namespace
@@ -249,7 +213,7 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
   }
 
   // 6. Analyse the synthesized mechanism and compare with the imposed curves.
-  result.synthesized = WithJoints(mechanism, joints);
+  result.synthesized = WithChassisJoints(mechanism, joints);
   std::size_t offset_index = 0;
   try {
     const Mechanism synthesized(result.synthesized);
@@ -270,14 +234,13 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
       result.message = std::string("the synthesized mechanism is not valid: ") + e.what();
     }
   }
-  // The design values: the initial mechanism's (the achieved one has the same design pose).
-  const std::size_t design_row = initial.grid.design_index - initial.first_solved;
+  // The same travel grid: the design row of each table is the design index less its first row.
+  const std::size_t design = initial.grid.design_index;
   for (const Criterion& criterion : criteria) {
-    const double design = initial_table.column(criterion.channel)[design_row];
-    result.criteria.push_back(Compare(criterion, CriterionCurve(criterion, initial_table, design),
-                                      result.imposed.Target(criterion.name),
-                                      CriterionCurve(criterion, achieved_table, design),
-                                      offset_index));
+    result.criteria.push_back(
+        Compare(criterion, CriterionCurve(criterion, initial_table, design - initial.first_solved),
+                result.imposed.Target(criterion.name),
+                CriterionCurve(criterion, achieved_table, design - offset_index), offset_index));
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

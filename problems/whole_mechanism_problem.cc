@@ -17,12 +17,10 @@ std::vector<std::vector<double>> CurvesOf(const Mechanism& mechanism, const Swee
   std::vector<Channel> channels;
   for (const CriterionTarget& t : targets) channels.push_back(*FindChannel(t.criterion.channel));
   const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
-  std::vector<std::vector<double>> curves = table.columns;
-  const std::size_t design = sweep.grid.design_index - sweep.first_solved;
-  for (std::size_t c = 0; c < targets.size(); ++c) {
-    if (!targets[c].criterion.from_design) continue;
-    const double at_design = curves[c][design];
-    for (double& v : curves[c]) v -= at_design;
+  std::vector<std::vector<double>> curves;
+  for (const CriterionTarget& t : targets) {
+    curves.push_back(
+        CriterionCurve(t.criterion, table, sweep.grid.design_index - sweep.first_solved));
   }
   return curves;
 }
@@ -137,20 +135,7 @@ std::vector<Vec3> WholeMechanismProblem::Joints(const double* x) const {
 }
 
 MechanismDescription WholeMechanismProblem::DescriptionAt(const double* x) const {
-  MechanismDescription d = mechanism_.description();
-  const std::vector<Vec3> joints = Joints(x);
-  for (std::size_t j = 0; j < joints.size(); ++j) {
-    const ChassisJointInfo& info = mechanism_.chassis_joints()[j];
-    d.links[static_cast<std::size_t>(info.link)]
-        .chassis[static_cast<std::size_t>(info.joint)]
-        .position = joints[j];
-  }
-  // The envelopes stay where the chassis can hold the joints: explicit boxes of the original.
-  if (d.synthesis) {
-    d.synthesis->default_half_width.reset();
-    d.synthesis->joint_envelopes.clear();
-  }
-  return d;
+  return WithChassisJoints(mechanism_, Joints(x));
 }
 
 bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
@@ -187,26 +172,10 @@ bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double
   std::vector<const Channel*> channels;
   for (const CriterionTarget& t : spec_.targets)
     channels.push_back(FindChannel(t.criterion.channel));
-  const ChannelContext context{m, ComputeWheelState(m, m.design_pose())};
-  Eigen::MatrixXd gradient(spec_.targets.size(), 9);  // ∂channel/∂pose coordinate
   for (std::size_t i = 0; i < n; ++i) {
     const CarrierPose& pose = sweep.poses[i];
     const Eigen::Matrix<double, 9, Eigen::Dynamic> s = PoseSensitivities(m, pose);
-    for (int coordinate = 0; coordinate < 9; ++coordinate) {
-      if (coordinate == 5) {  // Z_Gs, the driver: its sensitivity row is zero
-        gradient.col(coordinate).setZero();
-        continue;
-      }
-      PoseDerivatives seed;
-      Eigen::Matrix<double, 9, 1> unit = Eigen::Matrix<double, 9, 1>::Unit(coordinate);
-      seed.velocity = {unit.segment<3>(0), unit.segment<3>(3), unit.segment<3>(6)};
-      const WheelState<Dual> state = ComputeWheelState(m, pose, seed);
-      for (std::size_t c = 0; c < channels.size(); ++c) {
-        gradient(static_cast<Eigen::Index>(c), coordinate) =
-            DerivativeOf(channels[c]->dual(context, state, channels[c]->argument));
-      }
-    }
-    const Eigen::MatrixXd rows = gradient * s;  // targets × 3 joints
+    const Eigen::MatrixXd rows = PoseGradients(m, channels, pose) * s;  // targets × 3 joints
     for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
       const double scale = spec_.targets[c].weight / spec_.targets[c].criterion.tolerance;
       for (int k = 0; k < p; ++k) {

@@ -65,8 +65,8 @@ class WholeMechanismProblem final : public Problem {
   Eigen::VectorXd lower_bounds() const override;
   Eigen::VectorXd upper_bounds() const override;
 
-  // The chassis joints at parameters x, and the mechanism they make (throws InputError when they
-  // do not make one).
+  // The chassis joints at parameters x, and the description of the mechanism they make (the
+  // envelopes as explicit boxes, WithChassisJoints).
   std::vector<Vec3> Joints(const double* x) const;
   MechanismDescription DescriptionAt(const double* x) const;
   std::size_t positions() const { return grid_size_; }

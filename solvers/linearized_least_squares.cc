@@ -21,58 +21,44 @@ nlohmann::json LinearizedLeastSquares::options() const {
   return {{"method", "paper eq. 9-22, minimum-norm SVD correction from the base joint"}};
 }
 
-SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
-  const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary = StartSummary(*this, problem);
-  if (summary.status == SolverStatus::kUnsupported) return summary;
-  if (const auto* line = dynamic_cast<const LineFitProblem*>(&problem)) {
-    // A strut's top mount: the residuals are linear, A x − b, so one least-squares solve.
-    const Eigen::VectorXd start = line->start();
-    line->Objective(start.data(), &summary.initial_cost, nullptr);
-    summary.parameters =
-        line->rows().jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(line->rhs());
-    summary.residual_evaluations = 2;
-    summary.iterations = 1;
-    if (!line->Objective(summary.parameters.data(), &summary.final_cost, nullptr) ||
-        !summary.parameters.allFinite()) {
-      summary.status = SolverStatus::kNumericalFailure;
-      summary.message = "the linear system gave a non-finite joint";
-    } else {
-      summary.status = SolverStatus::kConverged;
-      summary.message = "linear least squares for the point closest to the strut axis lines";
-    }
-    summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
-    summary.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    return summary;
-  }
-  const auto* fit = dynamic_cast<const JointFitProblem*>(&problem);
-  const Eigen::VectorXd start = fit->start();
-  fit->Objective(start.data(), &summary.initial_cost, nullptr);
+namespace {
 
+// A linear solve's outcome: the parameters and, when they are usable, how they were found.
+struct LinearSolution {
+  Eigen::VectorXd parameters;
+  std::string message;
+};
+
+// A strut's top mount: the residuals are linear, A x − b, so one least-squares solve.
+LinearSolution SolveLineFit(const LineFitProblem& line) {
+  return {line.rows().jacobiSvd(Eigen::ComputeThinU | Eigen::ComputeThinV).solve(line.rhs()),
+          "linear least squares for the point closest to the strut axis lines"};
+}
+
+LinearSolution SolveSphereFit(const JointFitProblem& fit) {
   Eigen::MatrixX3d rows;  // a_k, b_k, c_k
   Eigen::VectorXd rhs;    // L_k
-  LinearizedSphereSystem(fit->spec().trajectories, &rows, &rhs);
-  const Vec3 base = -2.0 * fit->spec().base_joint;           // X', Y', Z'
-  const Eigen::VectorXd d = rhs - rows * base;               // eq. 12
-  const Eigen::MatrixXd reduced = rows * fit->free_basis();  // δ = Q η
+  LinearizedSphereSystem(fit.spec().trajectories, &rows, &rhs);
+  const Vec3 base = -2.0 * fit.spec().base_joint;           // X', Y', Z'
+  const Eigen::VectorXd d = rhs - rows * base;              // eq. 12
+  const Eigen::MatrixXd reduced = rows * fit.free_basis();  // δ = Q η
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(reduced, Eigen::ComputeThinU | Eigen::ComputeThinV);
   // Eq. 13–16 in the SVD basis: η = Σ_i (u_iᵀ d / σ_i) v_i, minimum norm. The joint moves by |δ|/2.
   const Eigen::VectorXd beta = svd.matrixU().transpose() * d;
   const Eigen::VectorXd& sigma = svd.singularValues();
-  const double rank_floor = fit->spec().rcond * (sigma.size() ? sigma(0) : 0.0);
+  const double rank_floor = fit.spec().rcond * (sigma.size() ? sigma(0) : 0.0);
   const auto correction = [&](double lambda) {  // damped: σ / (σ² + λ²) instead of 1 / σ
     Eigen::VectorXd eta = Eigen::VectorXd::Zero(sigma.size());
     for (Eigen::Index i = 0; i < sigma.size(); ++i) {
       if (sigma(i) > rank_floor)
         eta(i) = beta(i) * sigma(i) / (sigma(i) * sigma(i) + lambda * lambda);
     }
-    return Vec3(fit->free_basis() * (svd.matrixV() * eta));
+    return Vec3(fit.free_basis() * (svd.matrixV() * eta));
   };
   Vec3 delta = correction(0.0);
   // Guarded: the least-squares correction with |c − c0| ≤ max_move, i.e. the smallest damping λ
   // whose correction fits the ball (|δ| is decreasing in λ; bisection on log λ).
-  const double limit = 2.0 * fit->max_move_mm();  // δ = −2 (c − c0)
+  const double limit = 2.0 * fit.max_move_mm();  // δ = −2 (c − c0)
   bool limited = false;
   if (delta.norm() > limit) {
     limited = true;
@@ -85,23 +71,37 @@ SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
     delta = correction(hi);
   }
   const Vec3 joint = -0.5 * (base + delta);  // eq. 17–18
+  char message[200];
+  std::snprintf(message, sizeof message,
+                "linear solve in %d free direction(s), singular values %.3g..%.3g%s",
+                fit.free_dimensions(), sigma.size() ? sigma(0) : 0.0,
+                sigma.size() ? sigma(sigma.size() - 1) : 0.0,
+                limited ? "; correction limited to max_move (ill-conditioned fit)" : "");
+  return {fit.ParametersFor(joint), message};
+}
 
-  summary.parameters = fit->ParametersFor(joint);
+}  // namespace
+
+SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
+  const auto started = std::chrono::steady_clock::now();
+  SolverSummary summary = StartSummary(*this, problem);
+  if (summary.status == SolverStatus::kUnsupported) return summary;
+  const Eigen::VectorXd start = problem.start();
+  problem.Objective(start.data(), &summary.initial_cost, nullptr);
+  const auto* line = dynamic_cast<const LineFitProblem*>(&problem);
+  LinearSolution solution = line != nullptr
+                                ? SolveLineFit(*line)
+                                : SolveSphereFit(dynamic_cast<const JointFitProblem&>(problem));
+  summary.parameters = std::move(solution.parameters);
   summary.residual_evaluations = 2;
   summary.iterations = 1;
-  if (!fit->Objective(summary.parameters.data(), &summary.final_cost, nullptr) ||
+  if (!problem.Objective(summary.parameters.data(), &summary.final_cost, nullptr) ||
       !summary.parameters.allFinite()) {
     summary.status = SolverStatus::kNumericalFailure;
     summary.message = "the linear system gave a non-finite joint";
   } else {
     summary.status = SolverStatus::kConverged;
-    char message[200];
-    const auto& s = svd.singularValues();
-    std::snprintf(message, sizeof message,
-                  "linear solve in %d free direction(s), singular values %.3g..%.3g%s",
-                  fit->free_dimensions(), s.size() ? s(0) : 0.0, s.size() ? s(s.size() - 1) : 0.0,
-                  limited ? "; correction limited to max_move (ill-conditioned fit)" : "");
-    summary.message = message;
+    summary.message = std::move(solution.message);
   }
   summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
   summary.wall_time_s =

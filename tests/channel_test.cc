@@ -53,52 +53,12 @@ TEST(ChannelTest, ValuesAreTheKinematicFunctions) {
   }
 }
 
-// Every rate channel against central differences of its function over the travel, at every
-// position of every example. The positions at z ± h are solved to 1e-12 mm; with h = 0.01 mm the
-// truncation error is below 1e-9 and the rounding error about 1e-10.
-TEST(ChannelTest, RatesMatchCentralDifferences) {
-  const NewtonOptions tight = testing::TightNewtonOptions();
-  const std::pair<const char*, const char*> rates[] = {
-      {"camber_gain_deg_per_mm", "camber_conv_deg"},
-      {"bump_steer_deg_per_mm", "toe_in_deg"},
-      {"track_rate_mm_per_mm", nullptr}};
-  constexpr double h = 0.01;
-  for (const std::string& file : testing::ExampleFiles()) {
-    const Mechanism mechanism = testing::LoadExample(file);
-    const SweepData sweep = Sweep(mechanism, tight);
-    const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
-    double worst = 0.0;
-    for (std::size_t i = 0; i < table.size(); ++i) {
-      const std::size_t k = sweep.first_solved + i;
-      CarrierPose plus, minus;
-      ASSERT_TRUE(SolveAround(mechanism, sweep, k, h, &plus, &minus));
-      const WheelState<double> wp = ComputeWheelState(mechanism, plus);
-      const WheelState<double> wm = ComputeWheelState(mechanism, minus);
-      const ChannelContext context{mechanism, ComputeWheelState(mechanism, sweep.poses[k])};
-      for (const auto& [rate, of] : rates) {
-        double difference;
-        if (of == nullptr) {
-          difference = (wp.lateral_contact - wm.lateral_contact) / (2 * h);
-        } else {
-          const Channel* base = FindChannel(of);
-          difference = (base->value(context, wp, -1) - base->value(context, wm, -1)) / (2 * h);
-        }
-        const double exact = table.column(rate)[i];
-        const double error = std::abs(exact - difference);
-        worst = std::max(worst, error / std::max(std::abs(exact), 1e-3));
-        EXPECT_LE(error, std::max(1e-6 * std::abs(exact), 1e-9))
-            << file << " " << rate << " at " << table.travel[i] << " mm";
-      }
-    }
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2e", worst);
-    RecordProperty(file, text);  // the worst relative error, for the record
-  }
-}
-
-// Every rate channel of every example (the dampers' motion ratios included) against central
-// differences of its own value, and the roll-centre migration (from the pose's second
-// derivative) against central differences of the roll-centre height, at every position.
+// Every rate channel of every example (camber gain, bump steer, track rate, the dampers' motion
+// ratios) against central differences of its own value, and the roll-centre migration (from the
+// pose's second derivative) against central differences of the roll-centre height, at every
+// position. The positions at z ± h are solved to 1e-12 mm; with h = 0.01 mm the truncation error
+// is below 1e-9 and the rounding error about 1e-10 (the migration differences a first-order
+// channel, whose rounding is ten times that).
 TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
   constexpr double h = 0.01;
   const Channel* height = FindChannel("roll_centre_height_mm");
@@ -109,6 +69,7 @@ TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
     const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
     const ChannelContext context{mechanism, ComputeWheelState(mechanism, mechanism.design_pose())};
     int checked = 0;
+    double worst = 0.0;  // over the rates
     for (std::size_t i = 0; i < table.size(); ++i) {
       const std::size_t k = sweep.first_solved + i;
       CarrierPose plus, minus;
@@ -117,6 +78,7 @@ TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
       const WheelState<double> wm = ComputeWheelState(mechanism, minus);
       for (const Channel& c : channels) {
         double difference;
+        double floor = 1e-9;
         if (c.kind == Channel::Kind::kRate) {
           difference =
               (c.value(context, wp, c.argument) - c.value(context, wm, c.argument)) / (2 * h);
@@ -127,16 +89,24 @@ TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
             return ValueOf(height->dual(context, w, -1));
           };
           difference = (at(plus) - at(minus)) / (2 * h);
+          floor = 1e-8;
         } else {
           continue;
         }
         const double exact = table.column(c.name)[i];
-        EXPECT_LE(std::abs(exact - difference), std::max(1e-6 * std::abs(exact), 1e-8))
+        const double error = std::abs(exact - difference);
+        if (c.kind == Channel::Kind::kRate) {
+          worst = std::max(worst, error / std::max(std::abs(exact), 1e-3));
+        }
+        EXPECT_LE(error, std::max(1e-6 * std::abs(exact), floor))
             << file << " " << c.name << " at " << table.travel[i] << " mm";
         ++checked;
       }
     }
     EXPECT_GE(checked, 4 * static_cast<int>(table.size())) << file;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2e", worst);
+    RecordProperty(file, text);  // the worst relative error of the rates, for the record
   }
 }
 
