@@ -80,6 +80,31 @@ void SweepAndChannels(benchmark::State& state, const std::string& file) {
   }
 }
 
+// The two halves of SweepAndChannels: the sweep with pose derivatives at every position, and
+// the channel table of every applicable channel from a solved sweep.
+void SweepWithDerivatives(benchmark::State& state, const std::string& file) {
+  const suspopt::Mechanism mechanism =
+      suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file);
+  suspopt::SweepData sweep(suspopt::TravelGrid::FromRange(mechanism.description().travel),
+                           /*with_velocities=*/true);
+  for (auto _ : state) {
+    suspopt::RunSweep(mechanism, {}, sweep);
+    benchmark::DoNotOptimize(sweep.derivatives.data());
+    benchmark::ClobberMemory();
+  }
+}
+void ChannelTableOfSolvedSweep(benchmark::State& state, const std::string& file) {
+  const suspopt::Mechanism mechanism =
+      suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file);
+  suspopt::SweepData sweep(suspopt::TravelGrid::FromRange(mechanism.description().travel),
+                           /*with_velocities=*/true);
+  suspopt::RunSweep(mechanism, {}, sweep);
+  const std::vector<suspopt::Channel> channels = suspopt::ApplicableChannels(mechanism);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(suspopt::ComputeChannelTable(mechanism, sweep, channels));
+  }
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(Sweep, paper_3link_cubic, "paper_3link_rear.yaml", suspopt::Predictor::kCubic)
@@ -106,6 +131,15 @@ BENCHMARK_CAPTURE(SweepAndCurves, mcpherson, "mcpherson_front.yaml")->Unit(bench
 BENCHMARK_CAPTURE(SweepAndPaperColumns, mcpherson, "mcpherson_front.yaml")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndChannels, mcpherson, "mcpherson_front.yaml")
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(SweepWithDerivatives, paper_3link, "paper_3link_rear.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ChannelTableOfSolvedSweep, paper_3link, "paper_3link_rear.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(SweepWithDerivatives, mcpherson, "mcpherson_front.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ChannelTableOfSolvedSweep, mcpherson, "mcpherson_front.yaml")
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

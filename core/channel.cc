@@ -1,6 +1,6 @@
 #include "core/channel.h"
 
-#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -25,26 +25,28 @@ Vec3 Derivative(const Vec3Of<Dual>& v) { return {v.x().v(0), v.y().v(0), v.z().v
 // factorisation of the normal matrix per pose serves them all.
 class RotationRates {
  public:
+  // The normal matrix is symmetric positive definite while e1 and e2 are not parallel; its
+  // closed-form 3 × 3 inverse (Eigen's cofactors) costs a fraction of a factorisation and solves.
   explicit RotationRates(const CarrierPose& pose) : e_{pose.gd - pose.gs, pose.g - pose.gs} {
     Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
     for (const Vec3& e : e_)
       normal += e.squaredNorm() * Eigen::Matrix3d::Identity() - e * e.transpose();
-    ldlt_.compute(normal);
+    inverse_ = normal.inverse();
   }
   // ω with ė_i = ω × e_i for the pose rate `rate`.
   Vec3 Of(const CarrierPose& rate) const {
-    return ldlt_.solve(e_[0].cross(rate.gd - rate.gs) + e_[1].cross(rate.g - rate.gs));
+    return inverse_ * (e_[0].cross(rate.gd - rate.gs) + e_[1].cross(rate.g - rate.gs));
   }
   // α for the second rate `acceleration`, given ω and the first rate `velocity`.
   Vec3 Of(const CarrierPose& acceleration, const Vec3& omega, const CarrierPose& velocity) const {
     const Vec3 r0 = acceleration.gd - acceleration.gs - omega.cross(velocity.gd - velocity.gs);
     const Vec3 r1 = acceleration.g - acceleration.gs - omega.cross(velocity.g - velocity.gs);
-    return ldlt_.solve(e_[0].cross(r0) + e_[1].cross(r1));
+    return inverse_ * (e_[0].cross(r0) + e_[1].cross(r1));
   }
 
  private:
   Vec3 e_[2];
-  Eigen::LDLT<Eigen::Matrix3d> ldlt_;
+  Eigen::Matrix3d inverse_;
 };
 
 template <typename T>
@@ -729,15 +731,14 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
   const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
   const std::size_t n = sweep.solved_count();
   table.travel.reserve(n);
-  table.columns.assign(channels.size(), std::vector<double>());
-  for (auto& column : table.columns) column.reserve(n);
-  for (std::size_t i = sweep.first_solved; i <= sweep.last_solved; ++i) {
+  table.columns.assign(channels.size(), std::vector<double>(n));
+  WheelState<Dual> moving;
+  WheelState<double> state;
+  for (std::size_t i = sweep.first_solved, row = 0; i <= sweep.last_solved; ++i, ++row) {
     table.travel.push_back(sweep.TravelAt(i));
     if (mechanism.steering()) table.rack.push_back(sweep.RackAt(i));
     table.max_residual_mm.push_back(sweep.max_residual_mm[i]);
     table.iterations.push_back(sweep.iterations[i]);
-    WheelState<Dual> moving;
-    WheelState<double> state;
     if (rates) {
       // One evaluation for both: the values of the Dual state are the double state.
       moving = StateAt(mechanism, joints, sweep.poses[i], sweep.derivatives[i]);
@@ -747,7 +748,7 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
     }
     for (std::size_t c = 0; c < channels.size(); ++c) {
       const Channel& channel = channels[c];
-      double value = 0.0;
+      double& value = table.columns[c][row];
       switch (channel.kind) {
         case Channel::Kind::kValue:
           value = channel.value(context, state, channel.argument);
@@ -759,7 +760,6 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
           value = channel.dual(context, moving, channel.argument).a;
           break;
       }
-      table.columns[c].push_back(value);
     }
   }
   return table;

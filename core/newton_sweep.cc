@@ -10,29 +10,19 @@
 namespace suspopt {
 namespace {
 
-// A derivative −(∂F/∂x)⁻¹ rhs from `lu`, a factorisation of ∂F/∂x at or near the pose, refined
-// once against `unknown`, the exact ∂F/∂x at the pose: with a factorisation a few sub-micrometre
-// Newton updates old the refinement brings it to rounding. (Vector right-hand sides: Eigen's
-// matrix solve takes a blocked path that costs more than two vector solves at this size.)
-UnknownVector Refined(const Eigen::PartialPivLU<UnknownJacobian>& lu,
-                      const UnknownJacobian& unknown, const UnknownVector& rhs) {
-  UnknownVector dx = lu.solve(rhs);
-  dx += lu.solve(rhs - unknown * dx);
-  return dx;
-}
-
+// The pose derivatives at a converged pose from one factorisation of the exact ∂F/∂x there.
+// (Measured: a fresh 8 × 8 factorisation and three plain solves cost less than refining the
+// solves of Newton's older factorisation, which take two solves each.)
 PoseDerivatives DerivativesFrom(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm,
-                                const Eigen::PartialPivLU<UnknownJacobian>& lu,
                                 const ConstraintJacobian& jacobian) {
-  const UnknownJacobian unknown = UnknownColumns(jacobian);
+  const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
   PoseDerivatives d;
-  d.velocity = PoseOfUnknowns(Refined(lu, unknown, -jacobian.col(kDriverColumn)), 1.0);
-  d.acceleration = PoseOfUnknowns(
-      Refined(lu, unknown, -ConstraintCurvature(mechanism, pose, d.velocity, rack_mm)), 0.0);
-  d.rack_velocity =
-      mechanism.steering()
-          ? PoseOfUnknowns(Refined(lu, unknown, -RackColumn(mechanism, pose, rack_mm)), 0.0)
-          : CarrierPose{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  d.velocity = PoseOfUnknowns(lu.solve(-jacobian.col(kDriverColumn)), 1.0);
+  d.acceleration =
+      PoseOfUnknowns(lu.solve(-ConstraintCurvature(mechanism, pose, d.velocity, rack_mm)), 0.0);
+  d.rack_velocity = mechanism.steering()
+                        ? PoseOfUnknowns(lu.solve(-RackColumn(mechanism, pose, rack_mm)), 0.0)
+                        : CarrierPose{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   return d;
 }
 
@@ -118,9 +108,7 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
       if (derivatives != nullptr) {
         if (!final_jacobian)
           EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian, rack_mm);
-        // Converged without a step (an exact start): there is no factorisation yet.
-        if (solution.factorizations == 0) lu.compute(UnknownColumns(jacobian));
-        *derivatives = DerivativesFrom(mechanism, *pose, rack_mm, lu, jacobian);
+        *derivatives = DerivativesFrom(mechanism, *pose, rack_mm, jacobian);
       }
       return solution;
     }
@@ -165,8 +153,7 @@ PoseDerivatives ComputePoseDerivatives(const Mechanism& mechanism, const Carrier
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
   EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
-  const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
-  return DerivativesFrom(mechanism, pose, rack_mm, lu, jacobian);
+  return DerivativesFrom(mechanism, pose, rack_mm, jacobian);
 }
 
 SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)

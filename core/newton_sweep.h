@@ -67,10 +67,9 @@ struct PoseDerivatives {
 // Solves the eight equations for the pose with Z_Gs = `z_gs` and the rack at `rack_mm`, starting
 // from `*pose` (its gs.z() is overwritten). On return `*pose` holds the last iterate; it is a
 // solution only when the status is kConverged. Allocates nothing.
-// With `derivatives`, a converged solve also returns the pose's derivatives from Newton's own
-// factorisation, each refined once against the exact Jacobian at the solution (the factorisation
-// may be a few sub-micrometre updates old), which makes them PoseVelocity's to rounding at a
-// fraction of a second factorisation's cost.
+// With `derivatives`, a converged solve also returns the pose's derivatives from one fresh
+// factorisation of the exact Jacobian at the solution (measured cheaper than refining the solves
+// of Newton's older factorisation).
 PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
                                const NewtonOptions& options, CarrierPose* pose,
                                PoseDerivatives* derivatives = nullptr, double rack_mm = 0.0);
@@ -79,7 +78,7 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
 // −(∂F/∂x)⁻¹ ∂F/∂z of the implicit function theorem, from one exact Jacobian and LU factorisation
 // at `pose` itself. Allocates nothing.
 CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm = 0.0);
-// All derivatives at a solved `pose`, from one fresh factorisation (the reference for the sweep's).
+// All derivatives at a solved `pose`, from one fresh factorisation (what the sweep stores).
 PoseDerivatives ComputePoseDerivatives(const Mechanism& mechanism, const CarrierPose& pose,
                                        double rack_mm = 0.0);
 

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "cli_test_support.h"
 #include "core/carrier_frame.h"
+#include "core/constraint_equations.h"
 #include "core/kinematic_functions.h"
 #include "core/mechanism_file.h"
 #include "test_support.h"
@@ -110,38 +112,47 @@ TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
   }
 }
 
-// The sweep's derivatives (Newton's factorisation, refined once) are those of a fresh
-// factorisation at the solution, to rounding.
-TEST(ChannelTest, SweepDerivativesAreThoseOfAFreshFactorisation) {
+// The sweep's derivatives solve the implicit-function systems at every solved position of every
+// example, to rounding: ∂F/∂pose · ṗ = 0 (the velocity, with ż_Gs = 1), ∂F/∂pose · p̈ = −D²F[ṗ,
+// ṗ] (the acceleration) and ∂F/∂pose · ṗ_r = −∂F/∂rack (the rack velocity). Checked on the
+// residual of each system with the exact Jacobian and curvature, whatever factorisation solved it.
+TEST(ChannelTest, SweepDerivativesSolveTheirLinearSystems) {
+  const auto coordinates = [](const CarrierPose& p) {
+    Eigen::Matrix<double, kPoseCoordinates, 1> x;
+    x << p.g, p.gs, p.gd;
+    return x;
+  };
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
     const SweepData sweep = Sweep(mechanism, NewtonOptions{});
     for (std::size_t k = sweep.first_solved; k <= sweep.last_solved; ++k) {
-      const PoseDerivatives fresh = ComputePoseDerivatives(mechanism, sweep.poses[k]);
+      const CarrierPose& pose = sweep.poses[k];
       const PoseDerivatives& d = sweep.derivatives[k];
-      const auto gap = [](const CarrierPose& a, const CarrierPose& b) {
-        return std::max({(a.g - b.g).cwiseAbs().maxCoeff(), (a.gs - b.gs).cwiseAbs().maxCoeff(),
-                         (a.gd - b.gd).cwiseAbs().maxCoeff()});
+      ConstraintResidual residual;
+      ConstraintJacobian jacobian;
+      EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian);
+      // Rounding of a product J · x: |J| |x| ε, with 1e3 ε for the eight-term sums and the
+      // factorisation's backward error.
+      const auto bound = [&](const CarrierPose& x) {
+        return 1e3 * std::numeric_limits<double>::epsilon() *
+               (jacobian.cwiseAbs() * coordinates(x).cwiseAbs()).maxCoeff();
       };
-      EXPECT_LT(gap(fresh.acceleration, d.acceleration), 1e-12) << file << " at " << k;
-      EXPECT_LT(gap(fresh.rack_velocity, d.rack_velocity), 1e-12) << file << " at " << k;
-    }
-  }
-}
-
-// The sweep's velocities (Newton's factorisation, refined once) are PoseVelocity's (a fresh
-// factorisation at the solution) to rounding.
-TEST(ChannelTest, SweepVelocitiesAreThoseOfAFreshFactorisation) {
-  for (const std::string& file : testing::ExampleFiles()) {
-    const Mechanism mechanism = testing::LoadExample(file);
-    const SweepData sweep = Sweep(mechanism, NewtonOptions{});
-    for (std::size_t k = sweep.first_solved; k <= sweep.last_solved; ++k) {
-      const CarrierPose fresh = PoseVelocity(mechanism, sweep.poses[k]);
-      const CarrierPose& v = sweep.derivatives[k].velocity;
-      const double error =
-          std::max({(fresh.g - v.g).cwiseAbs().maxCoeff(), (fresh.gs - v.gs).cwiseAbs().maxCoeff(),
-                    (fresh.gd - v.gd).cwiseAbs().maxCoeff()});
-      EXPECT_LT(error, 1e-12) << file << " at " << sweep.grid.travel[k];
+      EXPECT_EQ(d.velocity.gs.z(), 1.0);
+      EXPECT_LT((jacobian * coordinates(d.velocity)).cwiseAbs().maxCoeff(), bound(d.velocity))
+          << file << " at " << k;
+      EXPECT_LT((jacobian * coordinates(d.acceleration) +
+                 ConstraintCurvature(mechanism, pose, d.velocity))
+                    .cwiseAbs()
+                    .maxCoeff(),
+                bound(d.acceleration) + 1e-12)
+          << file << " at " << k;
+      if (mechanism.steering()) {
+        EXPECT_LT((jacobian * coordinates(d.rack_velocity) + RackColumn(mechanism, pose, 0.0))
+                      .cwiseAbs()
+                      .maxCoeff(),
+                  bound(d.rack_velocity) + 1e-12)
+            << file << " at " << k;
+      }
     }
   }
 }
