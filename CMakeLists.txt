@@ -22,6 +22,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Ceres 2.0 REQUIRED)
+# libcsv (Debian libcsv-dev) has no CMake or pkg-config file.
+find_path(SUSPOPT_CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(SUSPOPT_CSV_LIBRARY csv REQUIRED)
 
 if(SUSPOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

@@ -5,6 +5,7 @@ suspopt_library(suspopt_core core
   constraint_equations.cc
   criterion.cc
   csv.cc
+  csv_table.cc
   curves_output.cc
   forked_child.cc
   frame_convention.cc
@@ -27,4 +28,5 @@ target_include_directories(suspopt_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/suspopt>)
 target_link_libraries(suspopt_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                   PRIVATE yaml-cpp)
+                                   PRIVATE yaml-cpp ${SUSPOPT_CSV_LIBRARY})
+target_include_directories(suspopt_core PRIVATE ${SUSPOPT_CSV_INCLUDE_DIR})

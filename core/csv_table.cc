@@ -1,0 +1,111 @@
+#include "core/csv_table.h"
+
+#include <csv.h>
+
+#include <charconv>
+#include <fstream>
+#include <memory>
+#include <set>
+
+#include "core/error.h"
+
+namespace suspopt {
+namespace {
+
+// What libcsv's callbacks fill: the fields of the record being read, then the table.
+struct Reader {
+  CsvTable* table = nullptr;
+  int line = 0;  // the physical line being fed
+  std::vector<std::string> fields;
+  std::string error;  // the first error; the parse continues to the end but keeps nothing
+
+  std::string Where(int field) const {
+    std::string where = table->path + ":" + std::to_string(line) + ": ";
+    if (field >= 0 && static_cast<std::size_t>(field) < table->names.size()) {
+      where += table->names[static_cast<std::size_t>(field)] + ": ";
+    }
+    return where;
+  }
+
+  void EndRecord() {
+    if (!error.empty()) return;
+    if (table->names.empty()) {
+      std::set<std::string> seen;
+      for (std::size_t f = 0; f < fields.size(); ++f) {
+        if (fields[f].empty()) {
+          error = Where(-1) + "column " + std::to_string(f + 1) + " of the header has no name";
+          return;
+        }
+        if (!seen.insert(fields[f]).second) {
+          error = Where(-1) + "column '" + fields[f] + "' appears twice in the header";
+          return;
+        }
+      }
+      table->names = fields;
+      table->columns.assign(fields.size(), {});
+    } else if (fields.size() != table->names.size()) {
+      error = Where(-1) + std::to_string(fields.size()) + " fields where the header has " +
+              std::to_string(table->names.size());
+      return;
+    } else {
+      for (std::size_t f = 0; f < fields.size(); ++f) {
+        const std::string& text = fields[f];
+        double value = 0.0;
+        const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || status != std::errc() || end != text.data() + text.size()) {
+          error = Where(static_cast<int>(f)) + "'" + text + "' is not a number";
+          return;
+        }
+        table->columns[f].push_back(value);
+      }
+      table->lines.push_back(line);
+    }
+    fields.clear();
+  }
+};
+
+void OnField(void* text, std::size_t size, void* data) {
+  static_cast<Reader*>(data)->fields.emplace_back(static_cast<const char*>(text), size);
+}
+void OnRecord(int, void* data) { static_cast<Reader*>(data)->EndRecord(); }
+
+}  // namespace
+
+const std::vector<double>* CsvTable::Find(std::string_view name) const {
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (names[c] == name) return &columns[c];
+  }
+  return nullptr;
+}
+
+CsvTable ReadCsvTable(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read the file");
+  CsvTable table;
+  table.path = path;
+  Reader reader;
+  reader.table = &table;
+  csv_parser parser;
+  if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) {
+    throw std::bad_alloc();
+  }
+  const std::unique_ptr<csv_parser, void (*)(csv_parser*)> owner(&parser, csv_free);
+  // Fed one physical line at a time, so that a record ends on the line being fed.
+  std::string line;
+  while (std::getline(in, line)) {
+    ++reader.line;
+    line += '\n';
+    if (csv_parse(&parser, line.data(), line.size(), OnField, OnRecord, &reader) != line.size()) {
+      throw InputError(reader.Where(-1) + "malformed CSV: " + csv_strerror(csv_error(&parser)));
+    }
+  }
+  if (csv_fini(&parser, OnField, OnRecord, &reader) != 0) {
+    throw InputError(reader.Where(-1) + "malformed CSV: " + csv_strerror(csv_error(&parser)));
+  }
+  if (!reader.error.empty()) throw InputError(reader.error);
+  if (table.names.empty()) throw InputError(path + ": empty file: no header row");
+  if (table.rows() == 0) throw InputError(path + ": no data rows after the header");
+  return table;
+}
+
+}  // namespace suspopt
