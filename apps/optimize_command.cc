@@ -12,14 +12,12 @@
 
 #include "apps/exit_codes.h"
 #include "apps/option_checks.h"
+#include "core/csv_table.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
 #include "core/output_file.h"
 #include "problems/mechanism_synthesis.h"
 #include "problems/whole_mechanism_problem.h"
-#include "solvers/ceres_solver.h"
-#include "solvers/ipopt_solver.h"
-#include "solvers/isolated_solver.h"
 #include "solvers/solver_factory.h"
 
 namespace suspopt::cli {
@@ -30,33 +28,27 @@ struct OptimizeOptions {
   std::vector<std::string> solvers = {"ceres", "ipopt"};
   std::string out;
   std::string report;
-  int max_iterations = 200;
+  std::string targets;  // a CSV of curves; empty: the synthesis block's scaled targets
+  std::string loss = "none";
+  double loss_scale = 1.0;
+  int max_iterations = 1000;
   bool quiet = false;
 };
 
-// The whole-mechanism configurations: tolerances for a problem whose residuals are deviations in
-// units of 1 mm / 0.1° (1e-10 relative is far below what changes a design).
-std::unique_ptr<Solver> MakeWholeSolver(const std::string& name, int max_iterations) {
-  if (name == "ceres") {
-    CeresOptions options;
-    options.max_iterations = max_iterations;
-    options.function_tolerance = 1e-10;
-    options.gradient_tolerance = 1e-10;
-    options.parameter_tolerance = 1e-10;
-    return std::make_unique<CeresSolver>(options);
-  }
-  if (name == "ipopt") {
-    IpoptOptions options;
-    options.max_iterations = max_iterations;
-    options.tolerance = 1e-8;
-    return std::make_unique<IsolatedSolver>(std::make_unique<IpoptSolver>(options));
-  }
-  throw UsageError("optimize: unknown solver '" + name + "' (expected ceres or ipopt)");
+// One row of the deviation table; "-" where there is no per-joint result.
+std::string Row(const std::string& name, const std::string& unit, double initial,
+                std::optional<double> per_joint, double result) {
+  char per_joint_text[32] = "-";
+  if (per_joint) std::snprintf(per_joint_text, sizeof per_joint_text, "%.4f", *per_joint);
+  char line[160];
+  std::snprintf(line, sizeof line, "  %-12s %4s %11.4f %11s %11.4f\n", name.c_str(), unit.c_str(),
+                initial, per_joint_text, result);
+  return line;
 }
 
 struct Candidate {
   std::string start;  // "design" or "per-joint"
-  SolverSummary summary;
+  WholeMechanismSolve solve;
 };
 
 int RunOptimize(const OptimizeOptions& options) {
@@ -65,28 +57,35 @@ int RunOptimize(const OptimizeOptions& options) {
     for (const std::string& path : {options.out, options.report}) {
       if (!path.empty()) outputs.push_back(path);
     }
-    CheckOutputPaths({options.mechanism}, outputs);
+    std::vector<std::string> inputs = {options.mechanism};
+    if (!options.targets.empty()) inputs.push_back(options.targets);
+    CheckOutputPaths(inputs, outputs);
   }
   std::vector<std::unique_ptr<Solver>> solvers;
   for (const std::string& name : options.solvers) {
-    solvers.push_back(MakeWholeSolver(name, options.max_iterations));
+    solvers.push_back(MakeWholeMechanismSolver(name, {options.max_iterations, true}));
   }
+  const RobustLoss loss{ParseRobustLossKind(options.loss), options.loss_scale};
   const Mechanism mechanism = LoadMechanism(options.mechanism);
   const auto& synthesis = mechanism.description().synthesis;
-  if (!synthesis) {
+  if (!synthesis && options.targets.empty()) {
     throw InputError(options.mechanism +
-                     ": no synthesis block: the scale coefficients and envelopes are needed");
+                     ": no synthesis block: the scale coefficients (or --targets) are needed");
   }
-  const std::vector<CriterionTarget> targets = TargetsFromSynthesis(mechanism, *synthesis);
+  const std::vector<CriterionTarget> targets =
+      options.targets.empty() ? TargetsFromSynthesis(mechanism, *synthesis)
+                              : TargetsFromCurves(mechanism, ReadCsvTable(options.targets));
 
-  // Starts: the design, and the per-joint synthesis (Ipopt, envelopes enforced) projected into
-  // the envelopes.
+  // Starts: the design, and for the synthesis block's targets the per-joint synthesis (Ipopt,
+  // envelopes enforced) projected into the envelopes (it imposes scaled curves, not given ones).
   std::vector<std::pair<std::string, std::vector<Vec3>>> starts;
   std::optional<WeightedDeviation> per_joint_deviation;
   {
     std::vector<Vec3> design;
     for (const ChassisJointInfo& j : mechanism.chassis_joints()) design.push_back(j.position);
     starts.emplace_back("design", design);
+  }
+  if (options.targets.empty()) {
     // The per-joint start imposes what it can: the paper's four and caster.
     SynthesisOptions per_joint_options;
     per_joint_options.scale = ScaleCoefficients{
@@ -114,25 +113,25 @@ int RunOptimize(const OptimizeOptions& options) {
   const WeightedDeviation initial = WeightedRmsDeviation(mechanism, targets);
 
   std::optional<Candidate> best;
-  std::optional<WholeMechanismProblem> best_problem;
   std::vector<Candidate> runs;
   for (const auto& solver : solvers) {
     for (const auto& [start_name, start] : starts) {
       WholeMechanismSpec spec;
       spec.targets = targets;
       spec.start = start;
-      const WholeMechanismProblem problem(mechanism, spec);
-      Candidate candidate{start_name, solver->Solve(problem)};
+      spec.loss = loss;
+      Candidate candidate{start_name, SolveWholeMechanism(mechanism, spec, *solver)};
       if (!options.quiet) {
-        std::cerr << "suspopt optimize: " << solver->name() << " from the " << start_name
-                  << " start: " << candidate.summary.BriefReport() << "\n";
+        for (std::size_t k = 0; k < candidate.solve.stages.size(); ++k) {
+          const bool staged = candidate.solve.stages.size() > 1;
+          std::cerr << "suspopt optimize: " << solver->name() << " from the " << start_name
+                    << " start" << (staged ? (k == 0 ? " (least squares)" : " (robust)") : "")
+                    << ": " << candidate.solve.stages[k].BriefReport() << "\n";
+        }
       }
-      const bool usable = candidate.summary.parameters.size() == problem.parameter_count() &&
-                          std::isfinite(candidate.summary.final_cost);
-      if (usable && (!best || candidate.summary.final_cost < best->summary.final_cost)) {
-        best = candidate;
-        best_problem.emplace(mechanism, spec);
-      }
+      const double cost = candidate.solve.final().final_cost;
+      const bool usable = !candidate.solve.joints.empty() && std::isfinite(cost);
+      if (usable && (!best || cost < best->solve.final().final_cost)) best = candidate;
       runs.push_back(std::move(candidate));
     }
   }
@@ -140,16 +139,22 @@ int RunOptimize(const OptimizeOptions& options) {
     std::cerr << "suspopt optimize: " << options.mechanism << ": no solver found a design\n";
     return kSolverFailure;
   }
-  const MechanismDescription result = best_problem->DescriptionAt(best->summary.parameters.data());
+  const SolverSummary& best_summary = best->solve.final();
+  const MechanismDescription result = WithChassisJoints(mechanism, best->solve.joints);
   const Mechanism optimized(result);
   const WeightedDeviation achieved = WeightedRmsDeviation(optimized, targets);
 
   nlohmann::json criteria = nlohmann::json::object();
   char line[256];
   std::ostringstream table;
-  table << mechanism.name() << " optimized with " << best->summary.solver << " (from the "
-        << best->start << " start): " << ToString(best->summary.status) << "\n";
-  std::snprintf(line, sizeof line, "  %-10s %4s %11s %11s %11s\n", "criterion", "unit",
+  table << mechanism.name() << " optimized with " << best_summary.solver << " (from the "
+        << best->start << " start): " << ToString(best_summary.status) << "\n";
+  table << "  targets: "
+        << (options.targets.empty() ? "the synthesis block's scaled curves" : options.targets)
+        << "; loss: " << ToString(loss.kind);
+  if (loss.kind != RobustLoss::Kind::kNone) table << " (scale " << loss.scale << ")";
+  table << "\n";
+  std::snprintf(line, sizeof line, "  %-12s %4s %11s %11s %11s\n", "criterion", "unit",
                 "initial_dev", "per_joint", "result_dev");
   table << line;
   for (std::size_t c = 0; c < targets.size(); ++c) {
@@ -161,15 +166,14 @@ int RunOptimize(const OptimizeOptions& options) {
                        per_joint_deviation ? nlohmann::json(per_joint_deviation->per_criterion[c])
                                            : nlohmann::json(nullptr)},
                       {"weighted_rms_deviation", achieved.per_criterion[c]}};
-    std::snprintf(line, sizeof line, "  %-10s %4s %11.4f %11.4f %11.4f\n", name.c_str(),
-                  std::string(targets[c].criterion.unit).c_str(), initial.per_criterion[c],
-                  per_joint_deviation ? per_joint_deviation->per_criterion[c] : NAN,
-                  achieved.per_criterion[c]);
-    table << line;
+    table << Row(
+        name, std::string(targets[c].criterion.unit), initial.per_criterion[c],
+        per_joint_deviation ? std::optional(per_joint_deviation->per_criterion[c]) : std::nullopt,
+        achieved.per_criterion[c]);
   }
-  std::snprintf(line, sizeof line, "  %-10s %4s %11.4f %11.4f %11.4f\n", "total", "", initial.total,
-                per_joint_deviation ? per_joint_deviation->total : NAN, achieved.total);
-  table << line;
+  table << Row("total", "", initial.total,
+               per_joint_deviation ? std::optional(per_joint_deviation->total) : std::nullopt,
+               achieved.total);
   nlohmann::json joints = nlohmann::json::array();
   std::snprintf(line, sizeof line, "  %-20s %28s %28s %8s %7s\n", "joint", "initial", "result",
                 "moved", "inside");
@@ -193,29 +197,38 @@ int RunOptimize(const OptimizeOptions& options) {
     table << line;
   }
   nlohmann::json run_records = nlohmann::json::array();
-  for (const Candidate& c : runs)
-    run_records.push_back({{"start", c.start}, {"summary", ToJson(c.summary)}});
+  for (const Candidate& c : runs) {
+    for (std::size_t k = 0; k < c.solve.stages.size(); ++k) {
+      const bool staged = c.solve.stages.size() > 1;
+      run_records.push_back({{"start", c.start},
+                             {"stage", staged && k == 1 ? "robust" : "least_squares"},
+                             {"summary", ToJson(c.solve.stages[k])}});
+    }
+  }
   const nlohmann::json report = {
       {"mechanism", mechanism.name()},
-      {"solver", best->summary.solver},
+      {"solver", best_summary.solver},
       {"start", best->start},
-      {"status", ToString(best->summary.status)},
+      {"status", ToString(best_summary.status)},
+      {"targets", options.targets.empty() ? nlohmann::json("synthesis.scale")
+                                          : nlohmann::json(options.targets)},
+      {"loss", {{"kind", std::string(ToString(loss.kind))}, {"scale", loss.scale}}},
       {"criteria", criteria},
       {"weighted_rms_deviation", achieved.total},
       {"initial_weighted_rms_deviation", initial.total},
       {"per_joint_weighted_rms_deviation",
        per_joint_deviation ? nlohmann::json(per_joint_deviation->total) : nlohmann::json(nullptr)},
       {"joints", joints},
-      {"solver_summary", ToJson(best->summary)},
+      {"solver_summary", ToJson(best_summary)},
       {"runs", run_records}};
   if (!options.report.empty()) WriteOutputFile(options.report, report.dump(1) + "\n");
   if (!options.out.empty()) {
     std::ostringstream file;
-    WriteMechanismFile(result, file, "optimized by suspopt optimize with " + best->summary.solver);
+    WriteMechanismFile(result, file, "optimized by suspopt optimize with " + best_summary.solver);
     WriteOutputFile(options.out, file.str());
   }
   if (!options.quiet) std::cout << table.str();
-  return best->summary.converged() ? kSuccess : kSolverFailure;
+  return best_summary.converged() ? kSuccess : kSolverFailure;
 }
 
 }  // namespace
@@ -228,9 +241,22 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
       "the scaled targets of the synthesis block (weighted by 1 mm and 0.1 deg)");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML) with a synthesis block")
       ->required();
-  cmd->add_option("--solver", options->solvers, "Solvers, comma-separated: ceres, ipopt")
+  cmd->add_option("--solver", options->solvers,
+                  "Solvers, comma-separated: ceres, ipopt (Gauss-Newton Hessian), ipopt-lbfgs")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ceres", "ipopt"}))
+      ->check(CLI::IsMember(WholeMechanismSolverNames()))
+      ->capture_default_str();
+  cmd->add_option("--targets", options->targets,
+                  "Fit these curves (CSV with the columns of analyze --out: travel_mm and any of "
+                  "dE_mm, dL_mm, d_toe_deg, d_camber_deg, caster_deg, kpi_deg, scrub_radius_mm) "
+                  "instead of the synthesis block's scaled ones");
+  cmd->add_option("--loss", options->loss, "Robust loss for measured curves: none, huber, cauchy")
+      ->check(CLI::IsMember({"none", "huber", "cauchy"}))
+      ->capture_default_str();
+  cmd->add_option("--loss-scale", options->loss_scale,
+                  "Where the loss starts to cut, in residual units (1 = one tolerance: 1 mm, "
+                  "0.1 deg)")
+      ->check(CLI::PositiveNumber & CLI::Range(1e-9, 1e9))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Write the optimized mechanism file");
   cmd->add_option("--report", options->report, "Write the JSON report");

@@ -49,6 +49,14 @@ class RotationRates {
   Eigen::Matrix3d inverse_;
 };
 
+Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
+  Vec3Of<Dual> v;
+  for (int k = 0; k < 3; ++k) {
+    v(k) = Dual(value(k), Eigen::Matrix<double, 1, 1>(derivative(k)));
+  }
+  return v;
+}
+
 template <typename T>
 Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
                     const Vec3& triad) {
@@ -59,7 +67,8 @@ Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd
 
 template <typename T>
 WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& joints,
-                      const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd) {
+                      const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
+                      const Vec3& top_mount_direction = Vec3::Zero()) {
   using std::atan2, std::sqrt;
   WheelState<T> w;
   const Vec3Of<T> axis = gd - gs;
@@ -87,21 +96,19 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   w.kingpin_lower = w.kingpin_upper = w.kingpin_direction = Vec3Of<T>::Zero();
   if (joints.found()) {
     w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
-    w.kingpin_upper = joints.top_mount
-                          ? Vec3Of<T>(joints.top_mount->cast<T>())
-                          : FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
+    if (joints.top_mount) {
+      if constexpr (std::is_same_v<T, Dual>) {
+        w.kingpin_upper = Seeded(*joints.top_mount, top_mount_direction);
+      } else {
+        w.kingpin_upper = *joints.top_mount;
+      }
+    } else {
+      w.kingpin_upper = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
+    }
     const Vec3Of<T> d = w.kingpin_upper - w.kingpin_lower;
     w.kingpin_direction = d * T(T(1.0) / sqrt(T(d.squaredNorm())));
   }
   return w;
-}
-
-Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
-  Vec3Of<Dual> v;
-  for (int k = 0; k < 3; ++k) {
-    v(k) = Dual(value(k), Eigen::Matrix<double, 1, 1>(derivative(k)));
-  }
-  return v;
 }
 
 // Each channel is one template, instantiated for double (its value) and Dual (its rate).
@@ -173,9 +180,11 @@ WheelState<double> StateAt(const Mechanism& mechanism, const SteeringBallJoints&
 }
 WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
                          const CarrierPose& pose, const CarrierPose& direction,
-                         const RotationRates& rates) {
-  WheelState<Dual> w = StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g),
-                                     Seeded(pose.gs, direction.gs), Seeded(pose.gd, direction.gd));
+                         const RotationRates& rates,
+                         const Vec3& top_mount_direction = Vec3::Zero()) {
+  WheelState<Dual> w =
+      StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g), Seeded(pose.gs, direction.gs),
+                    Seeded(pose.gd, direction.gd), top_mount_direction);
   w.omega = rates.Of(direction);
   return w;
 }
@@ -683,6 +692,27 @@ Eigen::Matrix<double, Eigen::Dynamic, 9> PoseGradients(const Mechanism& mechanis
     const Eigen::Matrix<double, 9, 1> unit = Eigen::Matrix<double, 9, 1>::Unit(k);
     const CarrierPose direction{unit.segment<3>(0), unit.segment<3>(3), unit.segment<3>(6)};
     const WheelState<Dual> state = StateAt(mechanism, joints, pose, direction, rates);
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      gradient(static_cast<Eigen::Index>(c), k) =
+          channels[c]->dual(context, state, channels[c]->argument).v(0);
+    }
+  }
+  return gradient;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 3> TopMountGradients(const Mechanism& mechanism,
+                                                           std::span<const Channel* const> channels,
+                                                           const CarrierPose& pose) {
+  for (const Channel* channel : channels) RequireDifferentiable(mechanism, *channel);
+  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
+  Eigen::Matrix<double, Eigen::Dynamic, 3> gradient =
+      Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(static_cast<Eigen::Index>(channels.size()), 3);
+  if (!joints.top_mount) return gradient;
+  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
+  const RotationRates rates(pose);
+  const CarrierPose still{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  for (int k = 0; k < 3; ++k) {
+    const WheelState<Dual> state = StateAt(mechanism, joints, pose, still, rates, Vec3::Unit(k));
     for (std::size_t c = 0; c < channels.size(); ++c) {
       gradient(static_cast<Eigen::Index>(c), k) =
           channels[c]->dual(context, state, channels[c]->argument).v(0);

@@ -153,6 +153,16 @@ Eigen::Matrix<double, Eigen::Dynamic, 9> PoseGradients(const Mechanism& mechanis
                                                        std::span<const Channel* const> channels,
                                                        const CarrierPose& pose);
 
+// The gradients of `channels` with respect to a strut's top mount (a chassis joint, X Y Z) at
+// fixed `pose`: the steering axis runs through the mount, so the steering channels depend on it
+// directly as well as through the pose. Zero for the other channels and without a strut. Exact
+// (forward mode); throws as DirectionalDerivative does. Note that the design state, which the
+// from-design channels subtract, reads the mount too: the derivative at the design pose is that
+// dependence.
+Eigen::Matrix<double, Eigen::Dynamic, 3> TopMountGradients(const Mechanism& mechanism,
+                                                           std::span<const Channel* const> channels,
+                                                           const CarrierPose& pose);
+
 // The channels' values over the solved part of a sweep: column c holds channels[c] at every
 // solved position, ascending in the swept input, with the inputs and the solver's record of each
 // position. Throws std::logic_error for rate and first-order channels (and the steering channels

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include "core/channel.h"
@@ -19,8 +20,10 @@ std::vector<std::vector<double>> CurvesOf(const Mechanism& mechanism, const Swee
   const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
   std::vector<std::vector<double>> curves;
   for (const CriterionTarget& t : targets) {
+    Criterion criterion = t.criterion;
+    if (t.absolute) criterion.from_design = false;
     curves.push_back(
-        CriterionCurve(t.criterion, table, sweep.grid.design_index - sweep.first_solved));
+        CriterionCurve(criterion, table, sweep.grid.design_index - sweep.first_solved));
   }
   return curves;
 }
@@ -78,6 +81,59 @@ std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
     scales.emplace_back(*FindCriterion(name), q);
   }
   return ScaledTargets(mechanism, scales, newton);
+}
+
+std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const CsvTable& curves) {
+  const std::string& file = curves.path;
+  const std::vector<double>* travel = curves.Find("travel_mm");
+  if (travel == nullptr) {
+    throw InputError(file + ": no travel_mm column (the targets are curves with the columns of " +
+                     "analyze --out)");
+  }
+  const TravelGrid grid = TravelGrid::FromRange(mechanism.description().travel);
+  const auto& range = mechanism.description().travel;
+  std::ostringstream grid_text;
+  grid_text << "the travel grid of " << mechanism.name() << " (" << range.from << " to " << range.to
+            << " mm, step " << range.step << ")";
+  if (curves.rows() != grid.size()) {
+    throw InputError(file + ": " + std::to_string(curves.rows()) + " rows where " +
+                     grid_text.str() + " has " + std::to_string(grid.size()) + " positions");
+  }
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    if (!(std::abs((*travel)[i] - grid.travel[i]) <= 1e-6)) {
+      std::ostringstream message;
+      message << file << ":" << curves.lines[i] << ": travel_mm: " << (*travel)[i] << " where "
+              << grid_text.str() << " has " << grid.travel[i];
+      throw InputError(message.str());
+    }
+  }
+  std::vector<CriterionTarget> targets;
+  std::string expected;
+  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
+    for (const Criterion& criterion : list) {
+      expected += (expected.empty() ? "" : ", ") + std::string(criterion.channel);
+      const std::vector<double>* column = curves.Find(criterion.channel);
+      if (column == nullptr) continue;
+      const std::string where = std::string(criterion.channel) + ": ";
+      if (const std::string why = WhyNotApplicable(mechanism, *FindChannel(criterion.channel));
+          !why.empty()) {
+        throw InputError(file + ": " + where + "not a target for " + mechanism.name() + ": " + why);
+      }
+      for (std::size_t i = 0; i < column->size(); ++i) {
+        if (!std::isfinite((*column)[i])) {
+          std::ostringstream message;
+          message << file << ":" << curves.lines[i] << ": " << where << (*column)[i]
+                  << " is not a finite target";
+          throw InputError(message.str());
+        }
+      }
+      targets.push_back({criterion, *column, 1.0, criterion.from_design});
+    }
+  }
+  if (targets.empty()) {
+    throw InputError(file + ": no criterion column: expected one or more of " + expected);
+  }
+  return targets;
 }
 
 WholeMechanismProblem::WholeMechanismProblem(const Mechanism& mechanism, WholeMechanismSpec spec)
@@ -154,17 +210,21 @@ bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double
   if (!sweep.complete()) return false;
   const std::vector<std::vector<double>> curves = CurvesOf(m, sweep, spec_.targets);
   const std::size_t n = grid_size_;
+  // The loss's chain-rule factor of every residual, for the Jacobian rows.
+  std::vector<double> loss_derivative(static_cast<std::size_t>(residual_count_), 1.0);
   for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
     const CriterionTarget& t = spec_.targets[c];
     const double scale = t.weight / t.criterion.tolerance;
     for (std::size_t i = 0; i < n; ++i) {
-      residuals[c * n + i] = scale * (curves[c][i] - t.target[i]);
+      residuals[c * n + i] =
+          spec_.loss.Apply(scale * (curves[c][i] - t.target[i]), &loss_derivative[c * n + i]);
     }
   }
   if (jacobian == nullptr) return true;
 
   // Row (c, i): scale_c ∂channel_c/∂pose · ∂pose/∂joints at position i, minus the design value's
-  // derivative for a from_design criterion (the design pose does not move: zero).
+  // derivative for a from_design criterion (the design pose does not move: only a direct
+  // dependence on a joint, the strut's top mount below, remains).
   const int p = parameter_count();
   Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> j(
       jacobian, residual_count_, p);
@@ -172,12 +232,31 @@ bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double
   std::vector<const Channel*> channels;
   for (const CriterionTarget& t : spec_.targets)
     channels.push_back(FindChannel(t.criterion.channel));
+  // A strut's top mount is a point of the steering axis: the steering criteria depend on it
+  // directly too, at every position and (from_design criteria) at design.
+  int top_mount = -1;
+  for (std::size_t jt = 0; jt < m.chassis_joints().size(); ++jt) {
+    const Link& link = m.links()[static_cast<std::size_t>(m.chassis_joints()[jt].link)];
+    if (link.type == LinkType::kStrut) top_mount = static_cast<int>(jt);
+  }
+  Eigen::Matrix<double, Eigen::Dynamic, 3> top_at_design;
+  if (top_mount >= 0) {
+    top_at_design = TopMountGradients(m, channels, m.design_pose());
+    for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
+      const CriterionTarget& t = spec_.targets[c];
+      if (!t.criterion.from_design || t.absolute) top_at_design.row(c).setZero();
+    }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const CarrierPose& pose = sweep.poses[i];
     const Eigen::Matrix<double, 9, Eigen::Dynamic> s = PoseSensitivities(m, pose);
-    const Eigen::MatrixXd rows = PoseGradients(m, channels, pose) * s;  // targets × 3 joints
+    Eigen::MatrixXd rows = PoseGradients(m, channels, pose) * s;  // targets × 3 joints
+    if (top_mount >= 0) {
+      rows.middleCols<3>(3 * top_mount) += TopMountGradients(m, channels, pose) - top_at_design;
+    }
     for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
-      const double scale = spec_.targets[c].weight / spec_.targets[c].criterion.tolerance;
+      const double scale = spec_.targets[c].weight / spec_.targets[c].criterion.tolerance *
+                           loss_derivative[c * n + i];
       for (int k = 0; k < p; ++k) {
         const Coordinate& coordinate = layout_[static_cast<std::size_t>(k)];
         j(static_cast<Eigen::Index>(c * n + i), k) =
@@ -208,6 +287,28 @@ Eigen::VectorXd WholeMechanismProblem::upper_bounds() const {
         spec_.bounded ? box.max(layout_[k].axis) : std::numeric_limits<double>::infinity();
   }
   return upper;
+}
+
+WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeMechanismSpec& spec,
+                                        const Solver& solver) {
+  WholeMechanismSolve solve;
+  WholeMechanismSpec stage = spec;
+  if (spec.loss.kind != RobustLoss::Kind::kNone) {
+    stage.loss = RobustLoss{};
+    const WholeMechanismProblem plain(mechanism, stage);
+    solve.stages.push_back(solver.Solve(plain));
+    const SolverSummary& first = solve.stages.back();
+    if (first.parameters.size() == plain.parameter_count() && std::isfinite(first.final_cost)) {
+      stage.start = plain.Joints(first.parameters.data());
+    }
+    stage.loss = spec.loss;
+  }
+  const WholeMechanismProblem problem(mechanism, stage);
+  solve.stages.push_back(solver.Solve(problem));
+  if (solve.final().parameters.size() == problem.parameter_count()) {
+    solve.joints = problem.Joints(solve.final().parameters.data());
+  }
+  return solve;
 }
 
 WeightedDeviation WeightedRmsDeviation(const Mechanism& mechanism,

@@ -8,10 +8,13 @@
 #include <vector>
 
 #include "core/criterion.h"
+#include "core/csv_table.h"
 #include "core/imposed_trajectory.h"
 #include "core/mechanism.h"
 #include "core/newton_sweep.h"
 #include "core/problem.h"
+#include "core/solver.h"
+#include "problems/robust_loss.h"
 
 namespace suspopt {
 
@@ -21,6 +24,9 @@ struct CriterionTarget {
   Criterion criterion;
   std::vector<double> target;
   double weight = 1.0;
+  // The target is the channel's value itself rather than its variation from design (for a
+  // from_design criterion; curves from a file, where the value at design is as uncertain as any).
+  bool absolute = false;
 };
 
 // Targets from the scale coefficients, as in the paper: q × the initial variation.
@@ -34,17 +40,30 @@ std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
                                                   const SynthesisDescription& synthesis,
                                                   const NewtonOptions& newton = {});
 
+// Targets from curves with `analyze --out` columns (measured, or another mechanism's): a
+// travel_mm column equal to the mechanism's travel grid (to 1e-6 mm) and the channel column of
+// every criterion to fit (the paper's four, caster_deg, kpi_deg, scrub_radius_mm: every one
+// present is a target; the steering ones as absolute values). Throws InputError (`FILE:LINE:
+// COLUMN: what` where a row is at fault) for a missing travel_mm, no criterion column, a row count
+// or travel that does not match the grid, a non-finite value in a column used, or a criterion the
+// mechanism has no channel for.
+std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const CsvTable& curves);
+
 struct WholeMechanismSpec {
   std::vector<CriterionTarget> targets;
   // Where every chassis joint starts (one per Mechanism::chassis_joints()); empty: the design's.
   std::vector<Vec3> start;
   bool bounded = true;  // the envelopes as parameter bounds
+  // Applied to every weighted residual (in units of the criterion's tolerance); none by default.
+  RobustLoss loss;
   NewtonOptions newton;
 };
 
 // Parameters: the chassis joints' coordinates, without the one a joint of an R pair (RS, RR) can
 // slide along its revolute axis without changing anything: for those the coordinate most aligned
-// with the initial axis stays at its initial value. Residuals, for each target c and position i:
+// with the initial axis stays at its initial value. (A strut's top mount keeps all three: the
+// strut axis is fixed in the carrier, so the mount's place along it changes the motion.) Residuals,
+// for each target c and position i:
 //   w_c (achieved_ci − target_ci) / tolerance_c.
 // A design that is not a valid mechanism or cannot assemble at some position is outside the
 // domain: Residuals returns false (nothing throws, nothing turns NaN). The Jacobian is exact: the
@@ -83,6 +102,19 @@ class WholeMechanismProblem final : public Problem {
   std::size_t grid_size_ = 0;
   int residual_count_ = 0;
 };
+
+// A solve of the whole-mechanism problem by one solver, in stages: with a robust loss, first
+// without it and then with it from the least-squares result (from far off a robust loss, which
+// grows only linearly, can settle in another basin: measured on the noisy identification fits,
+// where a direct Huber fit of the paper's case ended at 23 σ from the true curves and the staged
+// one at 0.7 σ). `joints` are the last stage's, when it returned parameters.
+struct WholeMechanismSolve {
+  std::vector<SolverSummary> stages;  // the least-squares stage first; the last one decides
+  std::vector<Vec3> joints;           // empty when the last stage returned no parameters
+  const SolverSummary& final() const { return stages.back(); }
+};
+WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeMechanismSpec& spec,
+                                        const Solver& solver);
 
 // Per target: the RMS over the positions of (achieved − target)/tolerance; and over all targets.
 struct WeightedDeviation {

@@ -62,7 +62,8 @@ nlohmann::json CeresSolver::options() const {
           {"max_iterations", options_.max_iterations},
           {"function_tolerance", options_.function_tolerance},
           {"gradient_tolerance", options_.gradient_tolerance},
-          {"parameter_tolerance", options_.parameter_tolerance}};
+          {"parameter_tolerance", options_.parameter_tolerance},
+          {"nonmonotonic_steps", options_.nonmonotonic_steps}};
 }
 
 SolverSummary CeresSolver::Solve(const Problem& problem) const {
@@ -94,6 +95,7 @@ SolverSummary CeresSolver::Solve(const Problem& problem) const {
   options.parameter_tolerance = options_.parameter_tolerance;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
+  options.use_nonmonotonic_steps = options_.nonmonotonic_steps;
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(options, &ceres_problem, &ceres_summary);
 

@@ -13,6 +13,10 @@ struct CeresOptions {
   double function_tolerance = std::numeric_limits<double>::epsilon();
   double gradient_tolerance = std::numeric_limits<double>::epsilon();
   double parameter_tolerance = std::numeric_limits<double>::epsilon();
+  // Ceres' non-monotonic steps: a step may raise the cost for a while. Measured to get the
+  // identification fits of the whole-mechanism problems out of the narrow valleys along their
+  // bounds, where monotonic LM crawls for hundreds of iterations.
+  bool nonmonotonic_steps = false;
 };
 
 // Minimises ½‖r(x)‖² with Ceres' Levenberg–Marquardt (dense QR) using the problem's exact

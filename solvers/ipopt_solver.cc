@@ -20,15 +20,22 @@ double ToIpopt(double bound) { return std::max(-kInfinity, std::min(kInfinity, b
 // The problem seen through Ipopt's TNLP interface; dense constraint Jacobian.
 class ProblemNlp final : public Ipopt::TNLP {
  public:
-  explicit ProblemNlp(const Problem& problem)
-      : problem_(problem), n_(problem.parameter_count()), m_(problem.constraint_count()) {}
+  ProblemNlp(const Problem& problem, bool gauss_newton)
+      : problem_(problem),
+        n_(problem.parameter_count()),
+        m_(problem.constraint_count()),
+        least_squares_(problem.residual_count() > 0 && problem.has_derivatives()),
+        gauss_newton_(gauss_newton && least_squares_) {}
+
+  // Whether Ipopt gets a Hessian from eval_h (else it approximates one by L-BFGS).
+  bool gives_hessian() const { return gauss_newton_ || problem_.has_hessian(); }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
     n = n_;
     m = m_;
     nnz_jac_g = n_ * m_;
-    nnz_h_lag = problem_.has_hessian() ? n_ * (n_ + 1) / 2 : 0;
+    nnz_h_lag = gives_hessian() ? n_ * (n_ + 1) / 2 : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -66,11 +73,21 @@ class ProblemNlp final : public Ipopt::TNLP {
   }
 
   bool eval_f(Index, const Number* x, bool, Number& value) override {
+    if (least_squares_) {
+      if (!Evaluate(x, false)) return false;
+      value = 0.5 * residuals_.squaredNorm();
+      return true;
+    }
     ++objective_evaluations;
     return problem_.Objective(x, &value, nullptr);
   }
 
   bool eval_grad_f(Index, const Number* x, bool, Number* gradient) override {
+    if (least_squares_) {
+      if (!Evaluate(x, true)) return false;
+      Eigen::Map<Eigen::VectorXd>(gradient, n_) = jacobian_.transpose() * residuals_;
+      return true;
+    }
     ++gradient_evaluations;
     double value;
     return problem_.Objective(x, &value, gradient);
@@ -107,6 +124,14 @@ class ProblemNlp final : public Ipopt::TNLP {
       return true;
     }
     ++hessian_evaluations;
+    if (gauss_newton_) {
+      if (!Evaluate(x, true)) return false;
+      const Eigen::MatrixXd h = objective_factor * (jacobian_.transpose() * jacobian_);
+      for (Index i = 0, k = 0; i < n_; ++i) {
+        for (Index j = 0; j <= i; ++j, ++k) values[k] = h(i, j);
+      }
+      return true;
+    }
     std::vector<double> dense(static_cast<std::size_t>(n_ * n_));
     if (!problem_.LagrangianHessian(x, objective_factor, lambda, dense.data())) return false;
     for (Index i = 0, k = 0; i < n_; ++i) {
@@ -131,9 +156,32 @@ class ProblemNlp final : public Ipopt::TNLP {
   double final_objective = 0.0;
 
  private:
+  // The residuals (and with `with_jacobian` the Jacobian) at x, evaluated unless they are the
+  // last ones'; false outside the problem's domain. Counted as the problem's evaluations.
+  bool Evaluate(const Number* x, bool with_jacobian) {
+    const Eigen::Map<const Eigen::VectorXd> point(x, n_);
+    const bool same = valid_ && x_.size() == n_ && x_ == point;
+    if (same && (has_jacobian_ || !with_jacobian)) return true;
+    x_ = point;
+    residuals_.resize(problem_.residual_count());
+    if (with_jacobian) jacobian_.resize(problem_.residual_count(), n_);
+    ++objective_evaluations;
+    if (with_jacobian) ++gradient_evaluations;
+    valid_ = problem_.Residuals(x, residuals_.data(), with_jacobian ? jacobian_.data() : nullptr);
+    has_jacobian_ = valid_ && with_jacobian;
+    return valid_;
+  }
+
   const Problem& problem_;
   const Index n_;
   const Index m_;
+  const bool least_squares_;
+  const bool gauss_newton_;
+  Eigen::VectorXd x_;
+  Eigen::VectorXd residuals_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian_;
+  bool valid_ = false;
+  bool has_jacobian_ = false;
 };
 
 SolverStatus StatusOf(Ipopt::ApplicationReturnStatus status) {
@@ -241,7 +289,13 @@ std::string IpoptSolver::Unsupported(const Problem& problem) const {
 }
 
 nlohmann::json IpoptSolver::options() const {
-  return {{"hessian", "exact where the problem gives one, else limited-memory (L-BFGS)"},
+  const char* hessian = "exact where the problem gives one, else limited-memory (L-BFGS)";
+  if (options_.hessian == IpoptHessian::kGaussNewton) {
+    hessian = "Gauss-Newton for least squares, else exact where given, else L-BFGS";
+  } else if (options_.hessian == IpoptHessian::kLimitedMemory) {
+    hessian = "limited-memory (L-BFGS)";
+  }
+  return {{"hessian", hessian},
           {"linear_solver", "mumps"},
           {"max_iter", options_.max_iterations},
           {"tol", options_.tolerance},
@@ -254,7 +308,9 @@ SolverSummary IpoptSolver::Solve(const Problem& problem) const {
   if (summary.status == SolverStatus::kUnsupported) return summary;
   const Eigen::VectorXd start = problem.start();
   problem.Objective(start.data(), &summary.initial_cost, nullptr);
-  Ipopt::SmartPtr<ProblemNlp> nlp = new ProblemNlp(problem);
+  Ipopt::SmartPtr<ProblemNlp> nlp =
+      new ProblemNlp(problem, options_.hessian == IpoptHessian::kGaussNewton);
+  const bool exact = nlp->gives_hessian() && options_.hessian != IpoptHessian::kLimitedMemory;
   try {
     const std::lock_guard<std::mutex> lock(IpoptMutex());
     const Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = application_->app;
@@ -263,8 +319,7 @@ SolverSummary IpoptSolver::Solve(const Problem& problem) const {
       summary.message = "Ipopt failed to initialise";
       return summary;
     }
-    app->Options()->SetStringValue("hessian_approximation",
-                                   problem.has_hessian() ? "exact" : "limited-memory");
+    app->Options()->SetStringValue("hessian_approximation", exact ? "exact" : "limited-memory");
     const Ipopt::ApplicationReturnStatus status =
         app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
     summary.status = StatusOf(status);

@@ -7,14 +7,23 @@
 
 namespace suspopt {
 
+// What Ipopt uses for the Hessian of the Lagrangian.
+enum class IpoptHessian {
+  kExactOrLimitedMemory,  // the problem's exact Hessian where it gives one, else L-BFGS
+  kGaussNewton,  // for least squares: JᵀJ of ½‖r‖² (constraint curvature left out), else as above
+  kLimitedMemory,  // L-BFGS always
+};
+
 struct IpoptOptions {
   int max_iterations = 500;
   double tolerance = 1e-10;
   double constraint_tolerance = 1e-9;
+  IpoptHessian hessian = IpoptHessian::kExactOrLimitedMemory;
 };
 
-// Solves with Ipopt 3.11 + MUMPS, exact first derivatives, and the exact Hessian of the Lagrangian
-// where the problem gives one (a limited-memory L-BFGS approximation otherwise).
+// Solves with Ipopt 3.11 + MUMPS, exact first derivatives, and the Hessian options.hessian says.
+// A least-squares problem's residuals and Jacobian are evaluated once per iterate and shared by
+// the objective, its gradient and the Gauss–Newton Hessian.
 // MUMPS is not thread-safe: every solve in the process is serialised by a mutex. ipopt.opt files
 // are ignored. Exceptions inside Ipopt and its error returns become a failed status. Declines
 // problems without exact derivatives.

@@ -57,4 +57,31 @@ std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings
   throw InputError("unknown solver '" + name + "' (expected one of: " + known + ")");
 }
 
+std::vector<std::string> WholeMechanismSolverNames() { return {"ceres", "ipopt", "ipopt-lbfgs"}; }
+
+std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
+                                                 const SolverSettings& settings) {
+  const int max_iterations = settings.max_iterations > 0 ? settings.max_iterations : 1000;
+  if (name == "ceres") {
+    CeresOptions options;
+    options.max_iterations = max_iterations;
+    options.function_tolerance = 1e-10;
+    options.gradient_tolerance = 1e-10;
+    options.parameter_tolerance = 1e-10;
+    options.nonmonotonic_steps = true;
+    return std::make_unique<CeresSolver>(options);
+  }
+  if (name == "ipopt" || name == "ipopt-lbfgs") {
+    IpoptOptions options;
+    options.max_iterations = max_iterations;
+    options.tolerance = 1e-8;
+    options.hessian = name == "ipopt" ? IpoptHessian::kGaussNewton : IpoptHessian::kLimitedMemory;
+    auto ipopt = std::make_unique<IpoptSolver>(options);
+    if (!settings.isolate_ipopt) return ipopt;
+    return std::make_unique<IsolatedSolver>(std::move(ipopt));
+  }
+  throw UsageError("optimize: unknown solver '" + name +
+                   "' (expected ceres, ipopt or ipopt-lbfgs)");
+}
+
 }  // namespace suspopt

@@ -5,8 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
+#include <sstream>
 
+#include "cli_test_support.h"
+#include "core/curves_output.h"
 #include "core/error.h"
+#include "solvers/solver_factory.h"
 #include "test_support.h"
 
 namespace suspopt {
@@ -14,45 +19,105 @@ namespace {
 
 const ScaleCoefficients kPaperScale{0.5, 0.05, 0.3, 0.05, {}, 1.0};
 
-// The exact Jacobian (criteria gradients × pose sensitivities) against central differences of
-// the residuals, every row (every criterion at every position) of every example, at a design
-// moved off the initial one so that no residual is zero by construction. Sweeps solved to
-// 1e-12 mm, h = 1e-3 mm: truncation and rounding both below 1e-8 of a residual unit.
+// `mechanism`'s curves as `analyze --out` writes them, read back as targets.
+std::vector<CriterionTarget> CurveTargetsOf(const Mechanism& mechanism, const std::string& path) {
+  SweepData sweep(TravelGrid::FromRange(mechanism.description().travel), true);
+  RunSweep(mechanism, {}, sweep);
+  std::ostringstream out;
+  WriteCurvesCsv(ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism)), out);
+  testing::WriteFile(path, out.str());
+  return TargetsFromCurves(mechanism, ReadCsvTable(path));
+}
+
+// The largest deviation of `problem`'s curves at x from its targets, in each criterion's unit
+// (mm or deg): the residuals times the tolerances, without loss.
+double MaxCurveDeviation(const WholeMechanismProblem& problem, const Eigen::VectorXd& x) {
+  Eigen::VectorXd r(problem.residual_count());
+  if (!problem.Residuals(x.data(), r.data(), nullptr)) return INFINITY;
+  double worst = 0.0;
+  const std::size_t n = problem.positions();
+  for (std::size_t c = 0; c < problem.targets().size(); ++c) {
+    const double tolerance = problem.targets()[c].criterion.tolerance;
+    for (std::size_t i = 0; i < n; ++i) {
+      worst = std::max(worst, std::abs(r(static_cast<Eigen::Index>(c * n + i))) * tolerance);
+    }
+  }
+  return worst;
+}
+
+// The exact Jacobian of `spec`'s problem against central differences of its residuals, every
+// row, at a design moved off the start so that no residual is zero by construction. Sweeps
+// solved to 1e-12 mm, h = 1e-3 mm: truncation and rounding both below 1e-8 of a residual unit.
+void ExpectJacobianMatchesCentralDifferences(const Mechanism& mechanism, WholeMechanismSpec spec,
+                                             const std::string& label) {
+  spec.newton = testing::TightNewtonOptions();
+  spec.bounded = false;
+  const WholeMechanismProblem problem(mechanism, spec);
+  Eigen::VectorXd x = problem.start();
+  for (Eigen::Index k = 0; k < x.size(); ++k) x(k) += 3.0 * std::sin(1.0 + static_cast<double>(k));
+  const int m = problem.residual_count(), n = problem.parameter_count();
+  Eigen::VectorXd r(m);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> j(m, n);
+  ASSERT_TRUE(problem.Residuals(x.data(), r.data(), j.data())) << label;
+  constexpr double h = 1e-3;
+  double worst = 0.0;
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd plus = x, minus = x;
+    plus(k) += h;
+    minus(k) -= h;
+    Eigen::VectorXd rp(m), rm(m);
+    ASSERT_TRUE(problem.Residuals(plus.data(), rp.data(), nullptr));
+    ASSERT_TRUE(problem.Residuals(minus.data(), rm.data(), nullptr));
+    for (int i = 0; i < m; ++i) {
+      // Huber's r̃ has no second derivative at |r| = a: central differences straddling it are
+      // off by O(h); those few rows are left out.
+      if (spec.loss.kind == RobustLoss::Kind::kHuber) {
+        const double a = spec.loss.scale, t = std::abs(r(i));
+        const double raw = t <= a ? t : (t * t + a * a) / (2 * a);
+        if (std::abs(raw - a) < 0.05 * a) continue;
+      }
+      const double difference = (rp(i) - rm(i)) / (2 * h);
+      const double error = std::abs(j(i, k) - difference);
+      worst = std::max(worst, error / std::max(std::abs(j(i, k)), 1e-3));
+      ASSERT_LE(error, std::max(1e-6 * std::abs(j(i, k)), 1e-8))
+          << label << " residual " << i << " parameter " << k;
+    }
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2e", worst);
+  ::testing::Test::RecordProperty(label, text);
+}
+
+// Every example, targets every criterion it has a channel for (the paper's four and, with a
+// steering axis, caster, kpi and scrub radius, through a strut's top mount a parameter itself),
+// with each robust loss (Cauchy everywhere, Huber on both sides of its scale: the residuals here
+// reach tens of units).
 TEST(WholeMechanismProblemTest, JacobianMatchesCentralDifferences) {
   for (const std::string& file : testing::ExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
-    WholeMechanismSpec spec;
-    spec.newton = testing::TightNewtonOptions();
-    spec.targets = TargetsFromScale(mechanism, kPaperScale, spec.newton);
-    spec.bounded = false;
-    const WholeMechanismProblem problem(mechanism, spec);
-    Eigen::VectorXd x = problem.start();
-    for (Eigen::Index k = 0; k < x.size(); ++k)
-      x(k) += 3.0 * std::sin(1.0 + static_cast<double>(k));
-    const int m = problem.residual_count(), n = problem.parameter_count();
-    Eigen::VectorXd r(m);
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> j(m, n);
-    ASSERT_TRUE(problem.Residuals(x.data(), r.data(), j.data())) << file;
-    constexpr double h = 1e-3;
-    double worst = 0.0;
-    for (int k = 0; k < n; ++k) {
-      Eigen::VectorXd plus = x, minus = x;
-      plus(k) += h;
-      minus(k) -= h;
-      Eigen::VectorXd rp(m), rm(m);
-      ASSERT_TRUE(problem.Residuals(plus.data(), rp.data(), nullptr));
-      ASSERT_TRUE(problem.Residuals(minus.data(), rm.data(), nullptr));
-      for (int i = 0; i < m; ++i) {
-        const double difference = (rp(i) - rm(i)) / (2 * h);
-        const double error = std::abs(j(i, k) - difference);
-        worst = std::max(worst, error / std::max(std::abs(j(i, k)), 1e-3));
-        ASSERT_LE(error, std::max(1e-6 * std::abs(j(i, k)), 1e-8))
-            << file << " residual " << i << " parameter " << k;
-      }
+    for (const RobustLoss loss : {RobustLoss{}, RobustLoss{RobustLoss::Kind::kHuber, 2.0},
+                                  RobustLoss{RobustLoss::Kind::kCauchy, 2.0}}) {
+      WholeMechanismSpec spec;
+      spec.loss = loss;
+      spec.targets = CurveTargetsOf(mechanism, testing::Scratch() + "/" + file + ".csv");
+      ExpectJacobianMatchesCentralDifferences(mechanism, spec,
+                                              file + "_" + std::string(ToString(loss.kind)));
     }
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2e", worst);
-    RecordProperty(file, text);
+  }
+}
+
+// Scaled steering targets are variations from design; through a strut's top mount the design
+// value moves with the joint too.
+TEST(WholeMechanismProblemTest, JacobianOfScaledSteeringTargetsMatchesCentralDifferences) {
+  for (const std::string file : {"double_wishbone_front.yaml", "mcpherson_front.yaml"}) {
+    const Mechanism mechanism = testing::LoadExample(file);
+    SynthesisDescription synthesis =
+        mechanism.description().synthesis.value_or(SynthesisDescription{});
+    synthesis.steering_scales = {{"caster", 0.5}, {"kpi", 0.5}, {"scrub_radius", 0.5}};
+    WholeMechanismSpec spec;
+    spec.targets = TargetsFromSynthesis(mechanism, synthesis, testing::TightNewtonOptions());
+    ASSERT_EQ(spec.targets.size(), 7u);
+    ExpectJacobianMatchesCentralDifferences(mechanism, spec, file + "_scaled_steering");
   }
 }
 
@@ -97,6 +162,117 @@ TEST(WholeMechanismProblemTest, TargetsMustMatchTheGrid) {
   spec.targets = TargetsFromScale(mechanism, kPaperScale);
   spec.targets[1].target.pop_back();
   EXPECT_THROW(WholeMechanismProblem(mechanism, spec), InputError);
+}
+
+// `original` with every chassis joint moved by `distance` mm in a direction drawn from `rng`,
+// and envelopes of ±50 mm around the moved joints: what a user who knows the joints to within
+// 20 mm would fit.
+Mechanism Perturbed(const Mechanism& original, double distance, std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  std::vector<Vec3> joints;
+  for (const ChassisJointInfo& j : original.chassis_joints()) {
+    const Vec3 direction(normal(rng), normal(rng), normal(rng));
+    joints.push_back(j.position + distance * direction.normalized());
+  }
+  MechanismDescription description = WithChassisJoints(original, joints);
+  description.synthesis = SynthesisDescription{};
+  description.synthesis->default_half_width = Vec3::Constant(50.0);
+  return Mechanism(std::move(description));
+}
+
+// Identification: every example with every chassis joint moved 20 mm, fitted inside ±50 mm
+// envelopes around the moved joints to the original's `analyze --out` curves (every criterion
+// column it has): Ceres and Ipopt both recover curves equal to the original's to 1e-4 mm /
+// 1e-4° at all 161 positions (the joints need not be the original's: only the curves are
+// observable).
+TEST(WholeMechanismProblemTest, IdentifiesEveryExampleFromItsCurves) {
+  std::mt19937 rng(20261215);
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism original = testing::LoadExample(file);
+    const Mechanism perturbed = Perturbed(original, 20.0, rng);
+    WholeMechanismSpec spec;
+    spec.targets = CurveTargetsOf(original, testing::Scratch() + "/" + file + ".csv");
+    const WholeMechanismProblem problem(perturbed, spec);
+    ASSERT_GT(MaxCurveDeviation(problem, problem.start()), 0.05) << file;
+    for (const std::string name : {"ceres", "ipopt"}) {
+      const SolverSummary summary =
+          MakeWholeMechanismSolver(name, {0, /*isolate_ipopt=*/false})->Solve(problem);
+      ASSERT_EQ(summary.parameters.size(), problem.parameter_count()) << file << " " << name;
+      EXPECT_LT(MaxCurveDeviation(problem, summary.parameters), 1e-4)
+          << file << " " << name << ": " << summary.BriefReport();
+    }
+  }
+}
+
+// The largest deviation of each criterion's curve at x from the targets of `clean`, over the
+// noise level of that criterion (0.05 mm for lengths, 0.01° for angles).
+std::vector<double> DeviationsInNoiseLevels(const WholeMechanismProblem& clean,
+                                            const Eigen::VectorXd& x) {
+  Eigen::VectorXd r(clean.residual_count());
+  EXPECT_TRUE(clean.Residuals(x.data(), r.data(), nullptr));
+  std::vector<double> worst(clean.targets().size(), 0.0);
+  const std::size_t n = clean.positions();
+  for (std::size_t c = 0; c < worst.size(); ++c) {
+    const Criterion& criterion = clean.targets()[c].criterion;
+    const double noise = criterion.unit == "mm" ? 0.05 : 0.01;
+    for (std::size_t i = 0; i < n; ++i) {
+      worst[c] = std::max(worst[c], std::abs(r(static_cast<Eigen::Index>(c * n + i))) *
+                                        criterion.tolerance / noise);
+    }
+  }
+  return worst;
+}
+
+// Measured curves: the original's with Gaussian noise (σ = 0.05 mm, 0.01°) and 5 % gross outliers
+// (a value off by 20 σ to 40 σ, either sign). From 20 mm off, Ceres with the Huber loss (scale
+// 0.2 residual units: 4 σ of a length, 2 σ of an angle; staged after a least-squares fit)
+// recovers every criterion's curve to within 3 σ at every position, on every example, and never
+// worse than the plain loss; the plain loss does not on at least two examples (measured: three of
+// seven past 3 σ, up to 14 σ).
+TEST(WholeMechanismProblemTest, HuberLossRecoversCurvesFromNoisyTargetsWithOutliers) {
+  std::mt19937 rng(515);
+  std::normal_distribution<double> gauss;
+  std::uniform_real_distribution<double> uniform;
+  int plain_failures = 0;
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism original = testing::LoadExample(file);
+    const Mechanism perturbed = Perturbed(original, 20.0, rng);
+    WholeMechanismSpec clean;
+    clean.targets = CurveTargetsOf(original, testing::Scratch() + "/" + file + ".csv");
+    WholeMechanismSpec noisy = clean;
+    for (CriterionTarget& t : noisy.targets) {
+      const double sigma = t.criterion.unit == "mm" ? 0.05 : 0.01;
+      for (double& v : t.target) {
+        v += sigma * gauss(rng);
+        if (uniform(rng) < 0.05)
+          v += (uniform(rng) < 0.5 ? -1 : 1) * sigma * (20 + 20 * uniform(rng));
+      }
+    }
+    double plain_worst = 0.0;
+    for (const auto kind : {RobustLoss::Kind::kNone, RobustLoss::Kind::kHuber}) {
+      noisy.loss = {kind, 0.2};
+      const WholeMechanismSolve solve =
+          SolveWholeMechanism(perturbed, noisy, *MakeWholeMechanismSolver("ceres"));
+      ASSERT_FALSE(solve.joints.empty()) << file;
+      // The fitted joints in the reference problem's parameters.
+      WholeMechanismSpec at = clean;
+      at.start = solve.joints;
+      const WholeMechanismProblem fitted(perturbed, at);
+      const std::vector<double> worst = DeviationsInNoiseLevels(fitted, fitted.start());
+      const double max = *std::max_element(worst.begin(), worst.end());
+      RecordProperty(file + "_" + std::string(ToString(kind)) + "_worst_sigma",
+                     std::to_string(max));
+      if (kind == RobustLoss::Kind::kNone) {
+        plain_worst = max;
+        if (max > 3.0) ++plain_failures;
+      } else {
+        EXPECT_EQ(solve.stages.size(), 2u);
+        EXPECT_LT(max, 3.0) << file << ": " << solve.final().BriefReport();
+        EXPECT_LE(max, plain_worst) << file;
+      }
+    }
+  }
+  EXPECT_GE(plain_failures, 2);
 }
 
 }  // namespace
