@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -28,22 +29,31 @@ struct OptimizeOptions {
   std::vector<std::string> solvers = {"ceres", "ipopt"};
   std::string out;
   std::string report;
-  std::string targets;  // a CSV of curves; empty: the synthesis block's scaled targets
+  std::string targets;    // a CSV of curves; empty: the synthesis block's scaled targets
+  std::string reference;  // curves the result is also compared with (a study's true ones)
   std::string loss = "none";
   double loss_scale = 1.0;
   int max_iterations = 1000;
   bool quiet = false;
 };
 
-// One row of the deviation table; "-" where there is no per-joint result.
+// One row of the deviation table; "-" where there is no per-joint result, nothing where a column
+// does not apply (the total's largest deviation; the reference's, without one).
 std::string Row(const std::string& name, const std::string& unit, double initial,
-                std::optional<double> per_joint, double result) {
-  char per_joint_text[32] = "-";
-  if (per_joint) std::snprintf(per_joint_text, sizeof per_joint_text, "%.4f", *per_joint);
-  char line[160];
-  std::snprintf(line, sizeof line, "  %-12s %4s %11.4f %11s %11.4f\n", name.c_str(), unit.c_str(),
-                initial, per_joint_text, result);
-  return line;
+                std::optional<double> per_joint, double result, std::optional<double> max_abs,
+                std::optional<double> reference_max) {
+  const auto text = [](std::optional<double> v, const char* format) {
+    char buffer[32] = "";
+    if (v) std::snprintf(buffer, sizeof buffer, format, *v);
+    return std::string(buffer);
+  };
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-12s %4s %11.4f %11s %11.4f %11s %11s", name.c_str(),
+                unit.c_str(), initial, per_joint ? text(per_joint, "%.4f").c_str() : "-", result,
+                text(max_abs, "%.3g").c_str(), text(reference_max, "%.3g").c_str());
+  std::string row = line;
+  row.erase(row.find_last_not_of(' ') + 1);
+  return row + "\n";
 }
 
 struct Candidate {
@@ -59,6 +69,7 @@ int RunOptimize(const OptimizeOptions& options) {
     }
     std::vector<std::string> inputs = {options.mechanism};
     if (!options.targets.empty()) inputs.push_back(options.targets);
+    if (!options.reference.empty()) inputs.push_back(options.reference);
     CheckOutputPaths(inputs, outputs);
   }
   std::vector<std::unique_ptr<Solver>> solvers;
@@ -143,6 +154,21 @@ int RunOptimize(const OptimizeOptions& options) {
   const MechanismDescription result = WithChassisJoints(mechanism, best->solve.joints);
   const Mechanism optimized(result);
   const WeightedDeviation achieved = WeightedRmsDeviation(optimized, targets);
+  // The largest deviation from the reference curves, by criterion name.
+  std::map<std::string, double> reference_max;
+  if (!options.reference.empty()) {
+    const std::vector<CriterionTarget> reference =
+        TargetsFromCurves(mechanism, ReadCsvTable(options.reference));
+    const WeightedDeviation from_reference = WeightedRmsDeviation(optimized, reference);
+    for (std::size_t c = 0; c < reference.size(); ++c) {
+      reference_max[std::string(reference[c].criterion.name)] = from_reference.max_abs[c];
+    }
+  }
+  const auto reference_of = [&](const std::string& name) -> std::optional<double> {
+    const auto found = reference_max.find(name);
+    if (found == reference_max.end()) return std::nullopt;
+    return found->second;
+  };
 
   nlohmann::json criteria = nlohmann::json::object();
   char line[256];
@@ -154,26 +180,31 @@ int RunOptimize(const OptimizeOptions& options) {
         << "; loss: " << ToString(loss.kind);
   if (loss.kind != RobustLoss::Kind::kNone) table << " (scale " << loss.scale << ")";
   table << "\n";
-  std::snprintf(line, sizeof line, "  %-12s %4s %11s %11s %11s\n", "criterion", "unit",
-                "initial_dev", "per_joint", "result_dev");
+  std::snprintf(line, sizeof line, "  %-12s %4s %11s %11s %11s %11s%s\n", "criterion", "unit",
+                "initial_dev", "per_joint", "result_dev", "result_max",
+                options.reference.empty() ? "" : "     ref_max");
   table << line;
   for (std::size_t c = 0; c < targets.size(); ++c) {
     const std::string name(targets[c].criterion.name);
-    criteria[name] = {{"unit", std::string(targets[c].criterion.unit)},
-                      {"tolerance", targets[c].criterion.tolerance},
-                      {"initial_weighted_rms_deviation", initial.per_criterion[c]},
-                      {"per_joint_weighted_rms_deviation",
-                       per_joint_deviation ? nlohmann::json(per_joint_deviation->per_criterion[c])
-                                           : nlohmann::json(nullptr)},
-                      {"weighted_rms_deviation", achieved.per_criterion[c]}};
+    criteria[name] = {
+        {"unit", std::string(targets[c].criterion.unit)},
+        {"tolerance", targets[c].criterion.tolerance},
+        {"initial_weighted_rms_deviation", initial.per_criterion[c]},
+        {"per_joint_weighted_rms_deviation",
+         per_joint_deviation ? nlohmann::json(per_joint_deviation->per_criterion[c])
+                             : nlohmann::json(nullptr)},
+        {"weighted_rms_deviation", achieved.per_criterion[c]},
+        {"max_abs_deviation", achieved.max_abs[c]},
+        {"reference_max_abs_deviation",
+         reference_of(name) ? nlohmann::json(*reference_of(name)) : nlohmann::json(nullptr)}};
     table << Row(
         name, std::string(targets[c].criterion.unit), initial.per_criterion[c],
         per_joint_deviation ? std::optional(per_joint_deviation->per_criterion[c]) : std::nullopt,
-        achieved.per_criterion[c]);
+        achieved.per_criterion[c], achieved.max_abs[c], reference_of(name));
   }
   table << Row("total", "", initial.total,
                per_joint_deviation ? std::optional(per_joint_deviation->total) : std::nullopt,
-               achieved.total);
+               achieved.total, std::nullopt, std::nullopt);
   nlohmann::json joints = nlohmann::json::array();
   std::snprintf(line, sizeof line, "  %-20s %28s %28s %8s %7s\n", "joint", "initial", "result",
                 "moved", "inside");
@@ -238,7 +269,7 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   CLI::App* cmd = app.add_subcommand(
       "optimize",
       "Whole-mechanism optimisation: all chassis joints at once, inside their envelopes, towards "
-      "the scaled targets of the synthesis block (weighted by 1 mm and 0.1 deg)");
+      "the scaled targets of the synthesis block or given curves (weighted by 1 mm and 0.1 deg)");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML) with a synthesis block")
       ->required();
   cmd->add_option("--solver", options->solvers,
@@ -250,13 +281,16 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
                   "Fit these curves (CSV with the columns of analyze --out: travel_mm and any of "
                   "dE_mm, dL_mm, d_toe_deg, d_camber_deg, caster_deg, kpi_deg, scrub_radius_mm) "
                   "instead of the synthesis block's scaled ones");
+  cmd->add_option("--reference", options->reference,
+                  "Also report the result's largest deviation from these curves (same format as "
+                  "--targets; e.g. the noise-free curves of an identification study)");
   cmd->add_option("--loss", options->loss, "Robust loss for measured curves: none, huber, cauchy")
       ->check(CLI::IsMember({"none", "huber", "cauchy"}))
       ->capture_default_str();
   cmd->add_option("--loss-scale", options->loss_scale,
                   "Where the loss starts to cut, in residual units (1 = one tolerance: 1 mm, "
                   "0.1 deg)")
-      ->check(CLI::PositiveNumber & CLI::Range(1e-9, 1e9))
+      ->check(FiniteNumber(0.0, 1e9))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Write the optimized mechanism file");
   cmd->add_option("--report", options->report, "Write the JSON report");

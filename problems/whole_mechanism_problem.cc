@@ -1,5 +1,6 @@
 #include "problems/whole_mechanism_problem.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -90,6 +91,15 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
     throw InputError(file + ": no travel_mm column (the targets are curves with the columns of " +
                      "analyze --out)");
   }
+  std::string expected;
+  bool any = false;
+  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
+    for (const Criterion& criterion : list) {
+      expected += (expected.empty() ? "" : ", ") + std::string(criterion.channel);
+      any = any || curves.Find(criterion.channel) != nullptr;
+    }
+  }
+  if (!any) throw InputError(file + ": no criterion column: expected one or more of " + expected);
   const TravelGrid grid = TravelGrid::FromRange(mechanism.description().travel);
   const auto& range = mechanism.description().travel;
   std::ostringstream grid_text;
@@ -108,10 +118,8 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
     }
   }
   std::vector<CriterionTarget> targets;
-  std::string expected;
   for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
     for (const Criterion& criterion : list) {
-      expected += (expected.empty() ? "" : ", ") + std::string(criterion.channel);
       const std::vector<double>* column = curves.Find(criterion.channel);
       if (column == nullptr) continue;
       const std::string where = std::string(criterion.channel) + ": ";
@@ -129,9 +137,6 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
       }
       targets.push_back({criterion, *column, 1.0, criterion.from_design});
     }
-  }
-  if (targets.empty()) {
-    throw InputError(file + ": no criterion column: expected one or more of " + expected);
   }
   return targets;
 }
@@ -324,12 +329,15 @@ WeightedDeviation WeightedRmsDeviation(const Mechanism& mechanism,
   double total = 0.0;
   std::size_t count = 0;
   for (std::size_t c = 0; c < targets.size(); ++c) {
-    double sum = 0.0;
+    double sum = 0.0, max_abs = 0.0;
     for (std::size_t i = 0; i < curves[c].size(); ++i) {
-      const double d = (curves[c][i] - targets[c].target.at(i)) / targets[c].criterion.tolerance;
+      const double e = curves[c][i] - targets[c].target.at(i);
+      const double d = e / targets[c].criterion.tolerance;
       sum += d * d;
+      max_abs = std::max(max_abs, std::abs(e));
     }
     result.per_criterion.push_back(std::sqrt(sum / static_cast<double>(curves[c].size())));
+    result.max_abs.push_back(max_abs);
     total += sum;
     count += curves[c].size();
   }

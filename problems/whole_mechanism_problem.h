@@ -116,9 +116,11 @@ struct WholeMechanismSolve {
 WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeMechanismSpec& spec,
                                         const Solver& solver);
 
-// Per target: the RMS over the positions of (achieved − target)/tolerance; and over all targets.
+// Per target: the RMS over the positions of (achieved − target)/tolerance, and the largest
+// |achieved − target| in the criterion's unit; the RMS over all targets.
 struct WeightedDeviation {
   std::vector<double> per_criterion;
+  std::vector<double> max_abs;  // mm or deg
   double total = 0.0;
 };
 // Of `mechanism` against `targets` (the travel grids must match); throws InputError when the

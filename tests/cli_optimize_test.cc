@@ -1,6 +1,7 @@
 // End-to-end tests of `suspopt optimize`.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
@@ -53,6 +54,134 @@ TEST(CliOptimizeTest, BadInputIsOneLineAndAnExitStatus) {
   const auto none = RunCli("optimize " + plain, Scratch());
   EXPECT_EQ(none.exit_code, 1);
   EXPECT_NE(none.stderr_text.find("no synthesis block"), std::string::npos) << none.stderr_text;
+}
+
+// Identification from a fresh clone: the paper's case with every joint moved 20 mm
+// (examples/identification), fitted to the original's `analyze --out` curves, matches them to
+// 1e-4 mm / 1e-4° in every criterion (all seven: the paper's four and the steering three).
+TEST(CliOptimizeTest, IdentifiesTheShiftedPaperCaseFromItsCurves) {
+  const std::string curves = Scratch() + "/original.csv";
+  const std::string report = Scratch() + "/identified.json";
+  ASSERT_EQ(RunCli("analyze " + testing::ExamplePath("paper_3link_rear.yaml") + " --quiet --out " +
+                       curves,
+                   Scratch())
+                .exit_code,
+            0);
+  const auto r =
+      RunCli("optimize " + testing::ExamplePath("identification/paper_3link_rear_shifted.yaml") +
+                 " --targets " + curves + " --quiet --report " + report,
+             Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const nlohmann::json json = nlohmann::json::parse(testing::ReadFile(report));
+  EXPECT_EQ(json["targets"], curves);
+  EXPECT_EQ(json["criteria"].size(), 7u);
+  for (const auto& [name, criterion] : json["criteria"].items()) {
+    EXPECT_LT(criterion["max_abs_deviation"].get<double>(), 1e-4) << name;
+  }
+  EXPECT_EQ(json["runs"].size(), 2u);  // two solvers, the design start only
+}
+
+// The committed noisy curves (scripts/noisy-curves: σ = 0.05 mm, 0.01°, 5 % outliers of 20-40 σ)
+// of the double wishbone with its joints moved 20 mm: the Huber fit (staged after least squares)
+// stays within 3 σ of the noise-free curves in every criterion, and closer than the plain fit in
+// the worst one.
+TEST(CliOptimizeTest, HuberFitOfNoisyCurvesStaysWithinThreeSigmaOfTheTrueOnes) {
+  const std::string truth = Scratch() + "/truth.csv";
+  ASSERT_EQ(RunCli("analyze " + testing::ExamplePath("double_wishbone_front.yaml") +
+                       " --quiet --out " + truth,
+                   Scratch())
+                .exit_code,
+            0);
+  double worst[2] = {0.0, 0.0};
+  int run = 0;
+  for (const char* loss : {"none", "huber"}) {
+    const std::string report = Scratch() + "/" + loss + ".json";
+    const auto r = RunCli(
+        "optimize " + testing::ExamplePath("identification/double_wishbone_front_shifted.yaml") +
+            " --targets " + testing::ExamplePath("identification/double_wishbone_front_noisy.csv") +
+            " --reference " + truth + " --loss " + loss +
+            " --loss-scale 0.2 --solver ceres --quiet --report " + report,
+        Scratch());
+    ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+    const nlohmann::json json = nlohmann::json::parse(testing::ReadFile(report));
+    EXPECT_EQ(json["loss"]["kind"], loss);
+    EXPECT_EQ(json["runs"].size(), std::string(loss) == "none" ? 1u : 2u);
+    for (const auto& [name, criterion] : json["criteria"].items()) {
+      const double sigma = criterion["unit"] == "mm" ? 0.05 : 0.01;
+      worst[run] =
+          std::max(worst[run], criterion["reference_max_abs_deviation"].get<double>() / sigma);
+    }
+    ++run;
+  }
+  EXPECT_LT(worst[1], 3.0);
+  EXPECT_LT(worst[1], worst[0]);
+}
+
+// Bad targets: one line naming the file (and line and column where a row is at fault), exit 1;
+// a bad loss option, exit 2.
+TEST(CliOptimizeTest, BadTargetsAreOneLineAndAnExitStatus) {
+  const std::string curves = Scratch() + "/good.csv";
+  ASSERT_EQ(RunCli("analyze " + testing::ExamplePath("paper_3link_rear.yaml") + " --quiet --out " +
+                       curves,
+                   Scratch())
+                .exit_code,
+            0);
+  const std::string good = testing::ReadFile(curves);
+  const std::string header = good.substr(0, good.find('\n'));
+  const std::string body = good.substr(good.find('\n') + 1);
+  const std::string second = body.substr(0, body.find('\n'));  // travel -80
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"no travel", testing::Replaced(good, "travel_mm,", "t,"), "no travel_mm column"},
+      {"no criterion", "travel_mm,toe_deg\n-80,1\n",
+       "no criterion column: expected one or more of"},
+      {"too few rows", header + "\n" + second + "\n", "1 rows where the travel grid of"},
+      {"wrong travel", testing::Replaced(good, "\n-79,", "\n-78.5,"),
+       ":3: travel_mm: -78.5 where the travel grid of paper-3link-rear"},
+      {"nan", testing::Replaced(good, "\n-79,", "\n-79,nan_marker"), ":3: toe_deg: 'nan_marker"},
+      {"nan value",
+       "travel_mm,dE_mm\n" +
+           [] {
+             std::string rows;
+             for (int t = -80; t <= 80; ++t)
+               rows += std::to_string(t) + (t == 5 ? ",nan\n" : ",0\n");
+             return rows;
+           }(),
+       ":87: dE_mm: nan is not a finite target"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = Scratch() + "/" + c.name + ".csv";
+    testing::WriteFile(path, c.text);
+    const auto r = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                              " --targets '" + path + "' --solver ceres",
+                          Scratch());
+    EXPECT_EQ(r.exit_code, 1) << c.name;
+    EXPECT_NE(r.stderr_text.find(c.message), std::string::npos) << c.name << ": " << r.stderr_text;
+    EXPECT_EQ(std::count(r.stderr_text.begin(), r.stderr_text.end(), '\n'), 1) << c.name;
+  }
+  // A steering criterion for a mechanism without a steering axis.
+  const std::string path = Scratch() + "/trailing_targets.csv";
+  {
+    std::string rows = "travel_mm,caster_deg\n";
+    for (int t = -80; t <= 80; ++t) rows += std::to_string(t) + ",1\n";
+    testing::WriteFile(path, rows);
+  }
+  const auto steering =
+      RunCli("optimize " + testing::ExamplePath("trailing_arm_rear.yaml") + " --targets " + path,
+             Scratch());
+  EXPECT_EQ(steering.exit_code, 1);
+  EXPECT_NE(steering.stderr_text.find("caster_deg: not a target for"), std::string::npos)
+      << steering.stderr_text;
+  for (const char* option : {"--loss tukey", "--loss-scale 0", "--loss-scale nan"}) {
+    const auto r = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                              " --targets " + curves + " " + option,
+                          Scratch());
+    EXPECT_EQ(r.exit_code, 2) << option << ": " << r.stderr_text;
+  }
 }
 
 }  // namespace
