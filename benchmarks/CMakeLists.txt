@@ -17,6 +17,11 @@ if(SUSPOPT_BUILD_BENCHMARKS)
   target_compile_definitions(synthesis_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(synthesis_benchmark)
 
+  add_executable(whole_mechanism_benchmark whole_mechanism_benchmark.cc)
+  target_link_libraries(whole_mechanism_benchmark PRIVATE suspopt_solvers benchmark::benchmark)
+  target_compile_definitions(whole_mechanism_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  suspopt_strict_warnings(whole_mechanism_benchmark)
+
   add_executable(mechanism_reader_benchmark mechanism_reader_benchmark.cc)
   target_link_libraries(mechanism_reader_benchmark PRIVATE suspopt_core benchmark::benchmark)
   target_compile_definitions(mechanism_reader_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -11,7 +11,10 @@ namespace suspopt {
 namespace {
 
 double Value(double x) { return x; }
-double Value(const Dual& x) { return x.a; }
+template <int N>
+double Value(const ceres::Jet<double, N>& x) {
+  return x.a;
+}
 
 Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().a, v.y().a, v.z().a}; }
 
@@ -68,7 +71,7 @@ Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd
 template <typename T>
 WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& joints,
                       const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
-                      const Vec3& top_mount_direction = Vec3::Zero()) {
+                      const Vec3Of<T>* top_mount = nullptr) {
   using std::atan2, std::sqrt;
   WheelState<T> w;
   const Vec3Of<T> axis = gd - gs;
@@ -97,11 +100,7 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   if (joints.found()) {
     w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
     if (joints.top_mount) {
-      if constexpr (std::is_same_v<T, Dual>) {
-        w.kingpin_upper = Seeded(*joints.top_mount, top_mount_direction);
-      } else {
-        w.kingpin_upper = *joints.top_mount;
-      }
+      w.kingpin_upper = top_mount != nullptr ? *top_mount : Vec3Of<T>(joints.top_mount->cast<T>());
     } else {
       w.kingpin_upper = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
     }
@@ -180,11 +179,9 @@ WheelState<double> StateAt(const Mechanism& mechanism, const SteeringBallJoints&
 }
 WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
                          const CarrierPose& pose, const CarrierPose& direction,
-                         const RotationRates& rates,
-                         const Vec3& top_mount_direction = Vec3::Zero()) {
-  WheelState<Dual> w =
-      StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g), Seeded(pose.gs, direction.gs),
-                    Seeded(pose.gd, direction.gd), top_mount_direction);
+                         const RotationRates& rates) {
+  WheelState<Dual> w = StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g),
+                                     Seeded(pose.gs, direction.gs), Seeded(pose.gd, direction.gd));
   w.omega = rates.Of(direction);
   return w;
 }
@@ -680,39 +677,25 @@ double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
   return channel.dual(context, StateAt(mechanism, joints, pose, direction), channel.argument).v(0);
 }
 
-Eigen::Matrix<double, Eigen::Dynamic, 9> PoseGradients(const Mechanism& mechanism,
-                                                       std::span<const Channel* const> channels,
-                                                       const CarrierPose& pose) {
-  for (const Channel* channel : channels) RequireDifferentiable(mechanism, *channel);
-  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
-  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
-  const RotationRates rates(pose);
-  Eigen::Matrix<double, Eigen::Dynamic, 9> gradient(static_cast<Eigen::Index>(channels.size()), 9);
-  for (int k = 0; k < 9; ++k) {
-    const Eigen::Matrix<double, 9, 1> unit = Eigen::Matrix<double, 9, 1>::Unit(k);
-    const CarrierPose direction{unit.segment<3>(0), unit.segment<3>(3), unit.segment<3>(6)};
-    const WheelState<Dual> state = StateAt(mechanism, joints, pose, direction, rates);
-    for (std::size_t c = 0; c < channels.size(); ++c) {
-      gradient(static_cast<Eigen::Index>(c), k) =
-          channels[c]->dual(context, state, channels[c]->argument).v(0);
-    }
-  }
-  return gradient;
-}
-
-Eigen::Matrix<double, Eigen::Dynamic, 3> TopMountGradients(const Mechanism& mechanism,
+Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mechanism,
                                                            std::span<const Channel* const> channels,
                                                            const CarrierPose& pose) {
   for (const Channel* channel : channels) RequireDifferentiable(mechanism, *channel);
   const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
-  Eigen::Matrix<double, Eigen::Dynamic, 3> gradient =
-      Eigen::Matrix<double, Eigen::Dynamic, 3>::Zero(static_cast<Eigen::Index>(channels.size()), 3);
-  if (!joints.top_mount) return gradient;
   const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
-  const RotationRates rates(pose);
-  const CarrierPose still{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-  for (int k = 0; k < 3; ++k) {
-    const WheelState<Dual> state = StateAt(mechanism, joints, pose, still, rates, Vec3::Unit(k));
+  Eigen::Matrix<double, Eigen::Dynamic, 12> gradient =
+      Eigen::Matrix<double, Eigen::Dynamic, 12>::Zero(static_cast<Eigen::Index>(channels.size()),
+                                                      12);
+  // One Dual pass per input: measured faster than one pass of a twelve-derivative Jet, whose
+  // vector arithmetic and copies outweigh the repeated values (atan2 included).
+  const Vec3 top = joints.top_mount ? *joints.top_mount : Vec3::Zero().eval();
+  const int inputs = joints.top_mount ? 12 : 9;
+  for (int k = 0; k < inputs; ++k) {
+    const Eigen::Matrix<double, 12, 1> unit = Eigen::Matrix<double, 12, 1>::Unit(k);
+    const Vec3Of<Dual> seeded_top = Seeded(top, unit.segment<3>(9));
+    const WheelState<Dual> state = StateOf<Dual>(
+        mechanism, joints, Seeded(pose.g, unit.segment<3>(0)), Seeded(pose.gs, unit.segment<3>(3)),
+        Seeded(pose.gd, unit.segment<3>(6)), joints.top_mount ? &seeded_top : nullptr);
     for (std::size_t c = 0; c < channels.size(); ++c) {
       gradient(static_cast<Eigen::Index>(c), k) =
           channels[c]->dual(context, state, channels[c]->argument).v(0);

@@ -145,21 +145,13 @@ std::string WhyNotApplicable(const Mechanism& mechanism, const Channel& channel)
 double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
                              const CarrierPose& pose, const CarrierPose& direction);
 
-// The gradients of `channels` with respect to the pose at `pose`: row c, column k the derivative of
-// channels[c] along pose coordinate k (X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd), exact: one
-// forward-mode state per coordinate, the design state and the carrier's rotation solve built once.
-// Throws as DirectionalDerivative does.
-Eigen::Matrix<double, Eigen::Dynamic, 9> PoseGradients(const Mechanism& mechanism,
-                                                       std::span<const Channel* const> channels,
-                                                       const CarrierPose& pose);
-
-// The gradients of `channels` with respect to a strut's top mount (a chassis joint, X Y Z) at
-// fixed `pose`: the steering axis runs through the mount, so the steering channels depend on it
-// directly as well as through the pose. Zero for the other channels and without a strut. Exact
-// (forward mode); throws as DirectionalDerivative does. Note that the design state, which the
-// from-design channels subtract, reads the mount too: the derivative at the design pose is that
-// dependence.
-Eigen::Matrix<double, Eigen::Dynamic, 3> TopMountGradients(const Mechanism& mechanism,
+// The gradients of value channels `channels` at `pose`: row c holds channels[c]'s derivatives with
+// respect to the pose (columns 0-8: X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd) and to a strut's
+// top mount (columns 9-11, X Y Z: the steering axis runs through it, so the steering channels
+// depend on it directly; zero without a strut). Exact: one forward-mode (Dual) pass per input.
+// Note that the design state, which the from-design channels subtract, reads the mount too: its
+// mount columns at the design pose are that dependence. Throws as DirectionalDerivative does.
+Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mechanism,
                                                            std::span<const Channel* const> channels,
                                                            const CarrierPose& pose);
 

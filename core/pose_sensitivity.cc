@@ -126,4 +126,22 @@ Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mech
                             3 * static_cast<Eigen::Index>(mechanism.chassis_joints().size()));
 }
 
+Eigen::MatrixXd PoseSensitivityProduct(
+    const Mechanism& mechanism, const CarrierPose& pose,
+    const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 9>>& gradients, double rack_mm) {
+  ConstraintResidual residual;
+  ConstraintJacobian jacobian;
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
+  const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
+  const Eigen::Index rows = gradients.rows();
+  Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> adjoint(kUnknowns, rows);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    UnknownVector g_x;
+    g_x << gradients.row(r).leftCols<kDriverColumn>().transpose(),
+        gradients.row(r).rightCols<kPoseCoordinates - kDriverColumn - 1>().transpose();
+    adjoint.col(r) = lu.transpose().solve(g_x);
+  }
+  return -adjoint.transpose() * ConstraintJointDerivatives(mechanism, pose, rack_mm);
+}
+
 }  // namespace suspopt

@@ -28,4 +28,15 @@ Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mech
                                                            const CarrierPose& pose,
                                                            double rack_mm = 0.0);
 
+// gradients · ∂pose/∂c for every chassis joint at once, for `gradients` with respect to the pose at
+// a solved `pose` (rows × 9, the columns of ChannelGradients' pose part): the adjoint form
+// −(F_xᵀ⁻¹ G_xᵀ)ᵀ ∂F/∂c, G_x the gradients' unknown columns (the driver's sensitivity is zero),
+// with one factorisation and `rows` transposed back-substitutions instead of 3 × joints. Equal
+// to gradients × PoseSensitivities to rounding. Returns rows × 3 joints (joint j's x y z at
+// 3 j .. 3 j + 2).
+Eigen::MatrixXd PoseSensitivityProduct(
+    const Mechanism& mechanism, const CarrierPose& pose,
+    const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 9>>& gradients,
+    double rack_mm = 0.0);
+
 }  // namespace suspopt

@@ -246,7 +246,7 @@ bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double
   }
   Eigen::Matrix<double, Eigen::Dynamic, 3> top_at_design;
   if (top_mount >= 0) {
-    top_at_design = TopMountGradients(m, channels, m.design_pose());
+    top_at_design = ChannelGradients(m, channels, m.design_pose()).rightCols<3>();
     for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
       const CriterionTarget& t = spec_.targets[c];
       if (!t.criterion.from_design || t.absolute) top_at_design.row(c).setZero();
@@ -254,10 +254,11 @@ bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double
   }
   for (std::size_t i = 0; i < n; ++i) {
     const CarrierPose& pose = sweep.poses[i];
-    const Eigen::Matrix<double, 9, Eigen::Dynamic> s = PoseSensitivities(m, pose);
-    Eigen::MatrixXd rows = PoseGradients(m, channels, pose) * s;  // targets × 3 joints
+    const Eigen::Matrix<double, Eigen::Dynamic, 12> gradients = ChannelGradients(m, channels, pose);
+    // targets × 3 joints: the criteria's pose gradients times the pose sensitivities.
+    Eigen::MatrixXd rows = PoseSensitivityProduct(m, pose, gradients.leftCols<9>());
     if (top_mount >= 0) {
-      rows.middleCols<3>(3 * top_mount) += TopMountGradients(m, channels, pose) - top_at_design;
+      rows.middleCols<3>(3 * top_mount) += gradients.rightCols<3>() - top_at_design;
     }
     for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
       const double scale = spec_.targets[c].weight / spec_.targets[c].criterion.tolerance *

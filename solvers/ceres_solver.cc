@@ -63,7 +63,8 @@ nlohmann::json CeresSolver::options() const {
           {"function_tolerance", options_.function_tolerance},
           {"gradient_tolerance", options_.gradient_tolerance},
           {"parameter_tolerance", options_.parameter_tolerance},
-          {"nonmonotonic_steps", options_.nonmonotonic_steps}};
+          {"nonmonotonic_steps", options_.nonmonotonic_steps},
+          {"projected_line_search", options_.projected_line_search}};
 }
 
 SolverSummary CeresSolver::Solve(const Problem& problem) const {
@@ -96,6 +97,7 @@ SolverSummary CeresSolver::Solve(const Problem& problem) const {
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
   options.use_nonmonotonic_steps = options_.nonmonotonic_steps;
+  if (!options_.projected_line_search) options.max_num_line_search_step_size_iterations = 0;
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(options, &ceres_problem, &ceres_summary);
 

@@ -69,6 +69,7 @@ std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
     options.gradient_tolerance = 1e-10;
     options.parameter_tolerance = 1e-10;
     options.nonmonotonic_steps = true;
+    options.projected_line_search = false;
     return std::make_unique<CeresSolver>(options);
   }
   if (name == "ipopt" || name == "ipopt-lbfgs") {

@@ -143,5 +143,33 @@ TEST(PoseSensitivityTest, IsZeroAtDesign) {
   }
 }
 
+// The adjoint product (transposed solves, one per gradient row) equals the forward one (gradients
+// × the sensitivities of every joint) at every tenth position of every example, for the criteria
+// every example has: 1e-12 relative to the largest entry.
+TEST(PoseSensitivityTest, AdjointProductEqualsGradientsTimesSensitivities) {
+  std::vector<const Channel*> channels;
+  for (const char* name : {"dE_mm", "dL_mm", "d_toe_deg", "d_camber_deg"}) {
+    channels.push_back(FindChannel(name));
+  }
+  for (const std::string& file : testing::ExampleFiles()) {
+    const Mechanism mechanism = testing::LoadExample(file);
+    SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
+    RunSweep(mechanism, {}, sweep);
+    ASSERT_TRUE(sweep.complete()) << file;
+    for (std::size_t i = 0; i < sweep.grid.size(); i += 10) {
+      const CarrierPose& pose = sweep.poses[i];
+      const Eigen::Matrix<double, Eigen::Dynamic, 9> gradients =
+          ChannelGradients(mechanism, channels, pose).leftCols<9>();
+      const Eigen::MatrixXd forward = gradients * PoseSensitivities(mechanism, pose);
+      const Eigen::MatrixXd adjoint = PoseSensitivityProduct(mechanism, pose, gradients);
+      ASSERT_EQ(adjoint.rows(), forward.rows());
+      ASSERT_EQ(adjoint.cols(), forward.cols());
+      EXPECT_LE((adjoint - forward).cwiseAbs().maxCoeff(),
+                1e-12 * std::max(1.0, forward.cwiseAbs().maxCoeff()))
+          << file << " at " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace suspopt

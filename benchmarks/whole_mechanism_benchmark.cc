@@ -1,0 +1,64 @@
+// Google Benchmark of the whole-mechanism problem (problems/whole_mechanism_problem.h) on the
+// paper's case with the paper's q: one evaluation of the residuals (a sweep and the criteria at
+// 161 positions), one with the exact Jacobian, and a whole Ceres solve from the design.
+//   build/benchmarks/whole_mechanism_benchmark
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+#include <string>
+
+#include "core/mechanism_file.h"
+#include "problems/whole_mechanism_problem.h"
+#include "solvers/solver_factory.h"
+
+namespace {
+
+struct PaperCase {
+  suspopt::Mechanism mechanism =
+      suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/paper_3link_rear.yaml");
+  suspopt::WholeMechanismSpec Spec() const {
+    suspopt::WholeMechanismSpec spec;
+    spec.targets = suspopt::TargetsFromSynthesis(mechanism, *mechanism.description().synthesis);
+    return spec;
+  }
+};
+
+void Evaluate(benchmark::State& state, bool with_jacobian) {
+  const PaperCase paper;
+  const suspopt::WholeMechanismProblem problem(paper.mechanism, paper.Spec());
+  const Eigen::VectorXd x = problem.start();
+  Eigen::VectorXd r(problem.residual_count());
+  Eigen::MatrixXd j(problem.residual_count(), problem.parameter_count());
+  for (auto _ : state) {
+    if (!problem.Residuals(x.data(), r.data(), with_jacobian ? j.data() : nullptr)) {
+      state.SkipWithError("the design is outside the domain");
+    }
+    benchmark::DoNotOptimize(r.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void CeresSolve(benchmark::State& state) {
+  const PaperCase paper;
+  const suspopt::WholeMechanismProblem problem(paper.mechanism, paper.Spec());
+  const auto solver = suspopt::MakeWholeMechanismSolver("ceres");
+  suspopt::SolverSummary summary;
+  for (auto _ : state) {
+    summary = solver->Solve(problem);
+    benchmark::DoNotOptimize(summary.final_cost);
+  }
+  if (!summary.converged()) state.SkipWithError(summary.BriefReport().c_str());
+  state.counters["iterations"] = summary.iterations;
+  state.counters["residual_evaluations"] = summary.residual_evaluations;
+  state.counters["jacobian_evaluations"] = summary.jacobian_evaluations;
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(Evaluate, residuals, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Evaluate, residuals_and_jacobian, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(CeresSolve)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
