@@ -1,6 +1,10 @@
 #include "apps/optimize_command.h"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -34,6 +38,8 @@ struct OptimizeOptions {
   std::string loss = "none";
   double loss_scale = 1.0;
   int max_iterations = 1000;
+  int starts = 0;  // random starts besides the design (and the per-joint result)
+  std::uint64_t seed = 1;
   bool quiet = false;
 };
 
@@ -56,8 +62,31 @@ std::string Row(const std::string& name, const std::string& unit, double initial
   return row + "\n";
 }
 
+// A transient line on stderr saying which solve runs, for runs past a second when stderr is a
+// terminal (never in a pipe or a log).
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled)
+      : enabled_(enabled && isatty(STDERR_FILENO) == 1),
+        started_(std::chrono::steady_clock::now()) {}
+  void Show(const std::string& text) {
+    if (!enabled_ || std::chrono::steady_clock::now() - started_ < std::chrono::seconds(1)) return;
+    std::cerr << "\r\033[K" << text << std::flush;
+    shown_ = true;
+  }
+  void Clear() {
+    if (shown_) std::cerr << "\r\033[K" << std::flush;
+    shown_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  std::chrono::steady_clock::time_point started_;
+};
+
 struct Candidate {
-  std::string start;  // "design" or "per-joint"
+  std::string start;  // "design", "per-joint" or "random-K"
   WholeMechanismSolve solve;
 };
 
@@ -121,17 +150,35 @@ int RunOptimize(const OptimizeOptions& options) {
     }
     starts.emplace_back("per-joint", fitted);
   }
+  {
+    const std::vector<std::vector<Vec3>> random =
+        RandomStarts(mechanism, options.starts, options.seed);
+    for (std::size_t k = 0; k < random.size(); ++k) {
+      starts.emplace_back("random-" + std::to_string(k + 1), random[k]);
+    }
+    if (random.size() < static_cast<std::size_t>(options.starts) && !options.quiet) {
+      std::cerr << "suspopt optimize: " << options.starts - static_cast<int>(random.size())
+                << " of " << options.starts
+                << " random starts found no design that assembles over the travel in 100 draws\n";
+    }
+  }
   const WeightedDeviation initial = WeightedRmsDeviation(mechanism, targets);
 
   std::optional<Candidate> best;
   std::vector<Candidate> runs;
+  ProgressLine progress(!options.quiet);
+  const std::size_t total = solvers.size() * starts.size();
   for (const auto& solver : solvers) {
     for (const auto& [start_name, start] : starts) {
+      progress.Show("suspopt optimize: solve " + std::to_string(runs.size() + 1) + " of " +
+                    std::to_string(total) + ": " + solver->name() + " from the " + start_name +
+                    " start");
       WholeMechanismSpec spec;
       spec.targets = targets;
       spec.start = start;
       spec.loss = loss;
       Candidate candidate{start_name, SolveWholeMechanism(mechanism, spec, *solver)};
+      progress.Clear();
       if (!options.quiet) {
         for (std::size_t k = 0; k < candidate.solve.stages.size(); ++k) {
           const bool staged = candidate.solve.stages.size() > 1;
@@ -297,6 +344,12 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--max-iterations", options->max_iterations, "Iteration limit per solve")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
+  cmd->add_option("--starts", options->starts,
+                  "Random starts inside the envelopes besides the design (each solver from each; "
+                  "the best result is kept)")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the random starts")->capture_default_str();
   cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");
   cmd->callback([options, run] { *run = [options] { return RunOptimize(*options); }; });
 }

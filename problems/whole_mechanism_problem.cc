@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -315,6 +316,39 @@ WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeM
     solve.joints = problem.Joints(solve.final().parameters.data());
   }
   return solve;
+}
+
+std::vector<std::vector<Vec3>> RandomStarts(const Mechanism& mechanism, int count,
+                                            std::uint64_t seed, const NewtonOptions& newton) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::vector<Vec3>> starts;
+  for (int k = 0; k < count; ++k) {
+    for (int draw = 0; draw < 100; ++draw) {
+      std::vector<Vec3> joints;
+      for (const ChassisJointInfo& j : mechanism.chassis_joints()) {
+        const bool bounded = j.envelope.IsBounded();
+        const Vec3 low = bounded ? j.envelope.min : Vec3(j.position.array() - 50.0);
+        const Vec3 high = bounded ? j.envelope.max : Vec3(j.position.array() + 50.0);
+        Vec3 p;
+        for (int axis = 0; axis < 3; ++axis) {
+          p(axis) = low(axis) + (high(axis) - low(axis)) * unit(rng);
+        }
+        joints.push_back(p);
+      }
+      try {
+        const Mechanism candidate(WithChassisJoints(mechanism, joints));
+        SweepData sweep(TravelGrid::FromRange(candidate.description().travel));
+        RunSweep(candidate, newton, sweep);
+        if (!sweep.complete()) continue;
+      } catch (const InputError&) {
+        continue;  // coincident joints, a zero-length link, ...
+      }
+      starts.push_back(std::move(joints));
+      break;
+    }
+  }
+  return starts;
 }
 
 WeightedDeviation WeightedRmsDeviation(const Mechanism& mechanism,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -115,6 +116,13 @@ struct WholeMechanismSolve {
 };
 WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeMechanismSpec& spec,
                                         const Solver& solver);
+
+// `count` random starts for the whole-mechanism problem: every chassis joint drawn uniformly in
+// its envelope (a box of ±50 mm around it where the envelope is unbounded), redrawn until the
+// design is a valid mechanism that assembles over its travel (at most 100 draws per start; a
+// start that found none is left out). The same seed gives the same starts.
+std::vector<std::vector<Vec3>> RandomStarts(const Mechanism& mechanism, int count,
+                                            std::uint64_t seed, const NewtonOptions& newton = {});
 
 // Per target: the RMS over the positions of (achieved − target)/tolerance, and the largest
 // |achieved − target| in the criterion's unit; the RMS over all targets.

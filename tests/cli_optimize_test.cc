@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
@@ -182,6 +184,48 @@ TEST(CliOptimizeTest, BadTargetsAreOneLineAndAnExitStatus) {
                           Scratch());
     EXPECT_EQ(r.exit_code, 2) << option << ": " << r.stderr_text;
   }
+}
+
+// --starts adds seeded random starts (each solver from each; the same seed, the same runs), and
+// the best of all runs is kept.
+TEST(CliOptimizeTest, RandomStartsAreSeededAndJoinTheRuns) {
+  const std::string base = "optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                           " --solver ceres --quiet --starts 3 --report ";
+  const std::string first = Scratch() + "/first.json", second = Scratch() + "/second.json";
+  ASSERT_EQ(RunCli(base + first + " --seed 11", Scratch()).exit_code, 0);
+  ASSERT_EQ(RunCli(base + second + " --seed 11", Scratch()).exit_code, 0);
+  const nlohmann::json a = nlohmann::json::parse(testing::ReadFile(first));
+  const nlohmann::json b = nlohmann::json::parse(testing::ReadFile(second));
+  ASSERT_EQ(a["runs"].size(), 5u);  // design, per-joint, three random
+  double best = INFINITY;
+  for (std::size_t k = 0; k < a["runs"].size(); ++k) {
+    EXPECT_EQ(a["runs"][k]["start"], b["runs"][k]["start"]);
+    EXPECT_EQ(a["runs"][k]["summary"]["final_cost"], b["runs"][k]["summary"]["final_cost"]);
+    best = std::min(best, a["runs"][k]["summary"]["final_cost"].get<double>());
+  }
+  EXPECT_EQ(a["runs"][4]["start"], "random-3");
+  EXPECT_EQ(a["solver_summary"]["final_cost"].get<double>(), best);
+}
+
+// The progress line: on a terminal (a pseudo-terminal from script(1)) a run past a second (42
+// Ceres solves: about 3 s) shows
+// "solve K of N" lines, each erased; in a pipe or file there is none.
+TEST(CliOptimizeTest, ProgressLineOnlyOnATerminal) {
+  const std::string command = std::string(SUSPOPT_CLI) + " optimize " +
+                              testing::ExamplePath("paper_3link_rear.yaml") +
+                              " --solver ceres --starts 40 --seed 2";
+  const std::string typescript = Scratch() + "/typescript";
+  ASSERT_EQ(std::system(("script -qec '" + command + " > /dev/null' '" + typescript + "'").c_str()),
+            0);
+  const std::string terminal = testing::ReadFile(typescript);
+  EXPECT_NE(terminal.find("\r\033[Ksuspopt optimize: solve "), std::string::npos) << terminal;
+  EXPECT_NE(terminal.find(" of 42: ceres from the random-"), std::string::npos) << terminal;
+  const auto piped = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                                " --solver ceres --starts 40 --seed 2",
+                            Scratch());
+  ASSERT_EQ(piped.exit_code, 0);
+  EXPECT_EQ(piped.stderr_text.find('\r'), std::string::npos);
+  EXPECT_EQ(piped.stderr_text.find("solve 1 of"), std::string::npos);
 }
 
 }  // namespace
