@@ -30,7 +30,7 @@ namespace {
 
 struct OptimizeOptions {
   std::string mechanism;
-  std::vector<std::string> solvers = {"ceres", "ipopt"};
+  std::vector<std::string> solvers = {"ceres", "ipopt", "nlopt-slsqp"};
   std::string out;
   std::string report;
   std::string targets;    // a CSV of curves; empty: the synthesis block's scaled targets
@@ -320,7 +320,9 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML) with a synthesis block")
       ->required();
   cmd->add_option("--solver", options->solvers,
-                  "Solvers, comma-separated: ceres, ipopt (Gauss-Newton Hessian), ipopt-lbfgs")
+                  "Solvers, comma-separated: ceres, ipopt (Gauss-Newton Hessian), ipopt-lbfgs, "
+                  "nlopt-slsqp, nlopt-bobyqa (derivative-free; --max-iterations counts its "
+                  "evaluations)")
       ->delimiter(',')
       ->check(CLI::IsMember(WholeMechanismSolverNames()))
       ->capture_default_str();

@@ -64,7 +64,7 @@ nlohmann::json CeresSolver::options() const {
           {"gradient_tolerance", options_.gradient_tolerance},
           {"parameter_tolerance", options_.parameter_tolerance},
           {"nonmonotonic_steps", options_.nonmonotonic_steps},
-          {"projected_line_search", options_.projected_line_search}};
+          {"cost_only_line_search", options_.cost_only_line_search}};
 }
 
 SolverSummary CeresSolver::Solve(const Problem& problem) const {
@@ -97,7 +97,7 @@ SolverSummary CeresSolver::Solve(const Problem& problem) const {
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
   options.use_nonmonotonic_steps = options_.nonmonotonic_steps;
-  if (!options_.projected_line_search) options.max_num_line_search_step_size_iterations = 0;
+  if (options_.cost_only_line_search) options.line_search_interpolation_type = ceres::QUADRATIC;
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(options, &ceres_problem, &ceres_summary);
 

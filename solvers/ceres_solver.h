@@ -17,11 +17,11 @@ struct CeresOptions {
   // identification fits of the whole-mechanism problems out of the narrow valleys along their
   // bounds, where monotonic LM crawls for hundreds of iterations.
   bool nonmonotonic_steps = false;
-  // With bounds, Ceres follows each step with a line search along its projection, evaluating the
-  // Jacobian at every trial point. False: the projected step alone (measured on the paper's
-  // whole-mechanism solve: the same 85 iterations and final cost with 84 Jacobian and 169
-  // residual evaluations instead of 249 and 334).
-  bool projected_line_search = true;
+  // With bounds, Ceres follows each step with a line search along its projection; its default
+  // cubic interpolation evaluates the Jacobian at every trial point. True: quadratic
+  // interpolation of the costs only (measured on the paper's whole-mechanism solve: the same 85
+  // iterations and final cost with 84 Jacobian evaluations instead of 249).
+  bool cost_only_line_search = false;
 };
 
 // Minimises ½‖r(x)‖² with Ceres' Levenberg–Marquardt (dense QR) using the problem's exact

@@ -57,7 +57,9 @@ std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings
   throw InputError("unknown solver '" + name + "' (expected one of: " + known + ")");
 }
 
-std::vector<std::string> WholeMechanismSolverNames() { return {"ceres", "ipopt", "ipopt-lbfgs"}; }
+std::vector<std::string> WholeMechanismSolverNames() {
+  return {"ceres", "ipopt", "ipopt-lbfgs", "nlopt-slsqp", "nlopt-bobyqa"};
+}
 
 std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
                                                  const SolverSettings& settings) {
@@ -69,7 +71,7 @@ std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
     options.gradient_tolerance = 1e-10;
     options.parameter_tolerance = 1e-10;
     options.nonmonotonic_steps = true;
-    options.projected_line_search = false;
+    options.cost_only_line_search = true;
     return std::make_unique<CeresSolver>(options);
   }
   if (name == "ipopt" || name == "ipopt-lbfgs") {
@@ -81,8 +83,17 @@ std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
     if (!settings.isolate_ipopt) return ipopt;
     return std::make_unique<IsolatedSolver>(std::move(ipopt));
   }
+  if (name == "nlopt-slsqp" || name == "nlopt-bobyqa") {
+    NloptOptions options;
+    options.algorithm = name.substr(6);
+    // NLopt counts evaluations: a BOBYQA run needs a few hundred per parameter.
+    options.max_evaluations = settings.max_iterations > 0 ? settings.max_iterations : 20000;
+    options.relative_x_tolerance = 1e-10;
+    options.relative_f_tolerance = 1e-12;
+    return std::make_unique<NloptSolver>(options);
+  }
   throw UsageError("optimize: unknown solver '" + name +
-                   "' (expected ceres, ipopt or ipopt-lbfgs)");
+                   "' (expected ceres, ipopt, ipopt-lbfgs, nlopt-slsqp or nlopt-bobyqa)");
 }
 
 }  // namespace suspopt

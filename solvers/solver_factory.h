@@ -26,8 +26,8 @@ std::vector<std::string> SolverNames();
 
 // The configurations of the whole-mechanism problems (suspopt optimize), for least squares whose
 // residuals are deviations in units of 1 mm / 0.1° (1e-10 relative is far below what changes a
-// design): "ceres" (LM with bounds, tolerances 1e-10, non-monotonic steps, projected steps
-// without Ceres' line search), "ipopt" (Gauss–Newton
+// design): "ceres" (LM with bounds, tolerances 1e-10, non-monotonic steps, a bound line search
+// on costs only), "ipopt" (Gauss–Newton
 // Hessian, tolerance 1e-8) and "ipopt-lbfgs" (the same with an L-BFGS Hessian); Ipopt isolated as
 // settings ask. max_iterations 0 means 1000. Throws UsageError for another name. (Measured on the
 // identification fits: Gauss–Newton converges where L-BFGS stops at the iteration limit; on the

@@ -37,7 +37,7 @@ TEST(CliOptimizeTest, PaperCaseBeatsThePerJointSynthesisInsideTheEnvelope) {
   for (const char* c : {"track", "wheelbase", "toe", "camber"}) {
     EXPECT_TRUE(json["criteria"].contains(c)) << c;
   }
-  EXPECT_EQ(json["runs"].size(), 4u);  // two solvers × two starts
+  EXPECT_EQ(json["runs"].size(), 6u);  // three solvers × two starts
   const auto again = RunCli("analyze " + out + " --quiet", Scratch());
   EXPECT_EQ(again.exit_code, 0) << again.stderr_text;
 }
@@ -80,7 +80,7 @@ TEST(CliOptimizeTest, IdentifiesTheShiftedPaperCaseFromItsCurves) {
   for (const auto& [name, criterion] : json["criteria"].items()) {
     EXPECT_LT(criterion["max_abs_deviation"].get<double>(), 1e-4) << name;
   }
-  EXPECT_EQ(json["runs"].size(), 2u);  // two solvers, the design start only
+  EXPECT_EQ(json["runs"].size(), 3u);  // three solvers, the design start only
 }
 
 // The committed noisy curves (scripts/noisy-curves: σ = 0.05 mm, 0.01°, 5 % outliers of 20-40 σ)

@@ -182,7 +182,7 @@ Mechanism Perturbed(const Mechanism& original, double distance, std::mt19937& rn
 
 // Identification: every example with every chassis joint moved 20 mm, fitted inside ±50 mm
 // envelopes around the moved joints to the original's `analyze --out` curves (every criterion
-// column it has): Ceres and Ipopt both recover curves equal to the original's to 1e-4 mm /
+// column it has): Ceres, Ipopt and SLSQP all recover curves equal to the original's to 1e-4 mm /
 // 1e-4° at all 161 positions (the joints need not be the original's: only the curves are
 // observable).
 TEST(WholeMechanismProblemTest, IdentifiesEveryExampleFromItsCurves) {
@@ -194,7 +194,7 @@ TEST(WholeMechanismProblemTest, IdentifiesEveryExampleFromItsCurves) {
     spec.targets = CurveTargetsOf(original, testing::Scratch() + "/" + file + ".csv");
     const WholeMechanismProblem problem(perturbed, spec);
     ASSERT_GT(MaxCurveDeviation(problem, problem.start()), 0.05) << file;
-    for (const std::string name : {"ceres", "ipopt"}) {
+    for (const std::string name : {"ceres", "ipopt", "nlopt-slsqp"}) {
       const SolverSummary summary =
           MakeWholeMechanismSolver(name, {0, /*isolate_ipopt=*/false})->Solve(problem);
       ASSERT_EQ(summary.parameters.size(), problem.parameter_count()) << file << " " << name;
