@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -39,6 +41,8 @@ struct OptimizeOptions {
   double loss_scale = 1.0;
   int max_iterations = 1000;
   int starts = 0;  // random starts besides the design (and the per-joint result)
+  double min_joint_distance = 50.0;
+  std::string link_length;  // MIN:MAX, empty: no limits
   std::uint64_t seed = 1;
   bool quiet = false;
 };
@@ -88,7 +92,11 @@ class ProgressLine {
 struct Candidate {
   std::string start;  // "design", "per-joint" or "random-K"
   WholeMechanismSolve solve;
+  double violation;  // of the joint-distance and link-length constraints, mm
 };
+
+// A constraint met to this (mm) is met: the solvers' own tolerances are 1e-8 relative.
+constexpr double kConstraintTolerance = 1e-6;
 
 int RunOptimize(const OptimizeOptions& options) {
   {
@@ -106,6 +114,24 @@ int RunOptimize(const OptimizeOptions& options) {
     solvers.push_back(MakeWholeMechanismSolver(name, {options.max_iterations, true}));
   }
   const RobustLoss loss{ParseRobustLossKind(options.loss), options.loss_scale};
+  std::pair<double, double> link_range{0.0, std::numeric_limits<double>::infinity()};
+  if (!options.link_length.empty()) {
+    const std::size_t colon = options.link_length.find(':');
+    char* end = nullptr;
+    const std::string low = options.link_length.substr(0, colon);
+    link_range.first = std::strtod(low.c_str(), &end);
+    bool ok = colon != std::string::npos && end == low.c_str() + low.size() && !low.empty();
+    const std::string high = ok ? options.link_length.substr(colon + 1) : std::string();
+    if (ok) {
+      link_range.second = std::strtod(high.c_str(), &end);
+      ok = !high.empty() && end == high.c_str() + high.size();
+    }
+    if (!ok || !std::isfinite(link_range.first) || !std::isfinite(link_range.second) ||
+        link_range.first < 0.0 || link_range.first >= link_range.second) {
+      throw UsageError("--link-length: expected MIN:MAX in mm with 0 <= MIN < MAX, got '" +
+                       options.link_length + "'");
+    }
+  }
   const Mechanism mechanism = LoadMechanism(options.mechanism);
   const auto& synthesis = mechanism.description().synthesis;
   if (!synthesis && options.targets.empty()) {
@@ -177,19 +203,39 @@ int RunOptimize(const OptimizeOptions& options) {
       spec.targets = targets;
       spec.start = start;
       spec.loss = loss;
-      Candidate candidate{start_name, SolveWholeMechanism(mechanism, spec, *solver)};
+      spec.min_joint_distance_mm = options.min_joint_distance;
+      spec.min_link_length_mm = link_range.first;
+      spec.max_link_length_mm = link_range.second;
+      spec.with_constraints = solver->handles_constraints();
+      Candidate candidate{start_name, SolveWholeMechanism(mechanism, spec, *solver), 0.0};
+      if (!candidate.solve.joints.empty()) {
+        // Every result against the constraints, also where the solver did not take them.
+        WholeMechanismSpec check = spec;
+        check.with_constraints = true;
+        check.bounded = false;
+        check.start = candidate.solve.joints;
+        const WholeMechanismProblem constrained(mechanism, check);
+        candidate.violation = ConstraintViolation(constrained, constrained.start());
+      }
       progress.Clear();
       if (!options.quiet) {
         for (std::size_t k = 0; k < candidate.solve.stages.size(); ++k) {
           const bool staged = candidate.solve.stages.size() > 1;
           std::cerr << "suspopt optimize: " << solver->name() << " from the " << start_name
-                    << " start" << (staged ? (k == 0 ? " (least squares)" : " (robust)") : "")
+                    << " start" << (staged ? " (" + candidate.solve.stage_names[k] + ")" : "")
                     << ": " << candidate.solve.stages[k].BriefReport() << "\n";
         }
       }
       const double cost = candidate.solve.final().final_cost;
       const bool usable = !candidate.solve.joints.empty() && std::isfinite(cost);
-      if (usable && (!best || cost < best->solve.final().final_cost)) best = candidate;
+      // A design within the constraints before any outside them; then the lower cost.
+      const auto better = [](const Candidate& a, const Candidate& b) {
+        const bool a_feasible = a.violation <= kConstraintTolerance;
+        const bool b_feasible = b.violation <= kConstraintTolerance;
+        if (a_feasible != b_feasible) return a_feasible;
+        return a.solve.final().final_cost < b.solve.final().final_cost;
+      };
+      if (usable && (!best || better(candidate, *best))) best = candidate;
       runs.push_back(std::move(candidate));
     }
   }
@@ -226,7 +272,16 @@ int RunOptimize(const OptimizeOptions& options) {
         << (options.targets.empty() ? "the synthesis block's scaled curves" : options.targets)
         << "; loss: " << ToString(loss.kind);
   if (loss.kind != RobustLoss::Kind::kNone) table << " (scale " << loss.scale << ")";
-  table << "\n";
+  table << "\n  constraints: R-pair joints at least " << options.min_joint_distance << " mm apart";
+  if (!options.link_length.empty()) {
+    table << ", link lengths in [" << link_range.first << ", " << link_range.second << "] mm";
+  }
+  if (best->violation <= kConstraintTolerance) {
+    table << ": met\n";
+  } else {
+    table << ": VIOLATED by " << best->violation << " mm (no solver found a design that meets "
+          << "them)\n";
+  }
   std::snprintf(line, sizeof line, "  %-12s %4s %11s %11s %11s %11s%s\n", "criterion", "unit",
                 "initial_dev", "per_joint", "result_dev", "result_max",
                 options.reference.empty() ? "" : "     ref_max");
@@ -277,9 +332,9 @@ int RunOptimize(const OptimizeOptions& options) {
   nlohmann::json run_records = nlohmann::json::array();
   for (const Candidate& c : runs) {
     for (std::size_t k = 0; k < c.solve.stages.size(); ++k) {
-      const bool staged = c.solve.stages.size() > 1;
       run_records.push_back({{"start", c.start},
-                             {"stage", staged && k == 1 ? "robust" : "least_squares"},
+                             {"stage", c.solve.stage_names[k]},
+                             {"constraint_violation_mm", c.violation},
                              {"summary", ToJson(c.solve.stages[k])}});
     }
   }
@@ -297,6 +352,13 @@ int RunOptimize(const OptimizeOptions& options) {
       {"per_joint_weighted_rms_deviation",
        per_joint_deviation ? nlohmann::json(per_joint_deviation->total) : nlohmann::json(nullptr)},
       {"joints", joints},
+      {"constraints",
+       {{"min_joint_distance_mm", options.min_joint_distance},
+        {"link_length_mm", options.link_length.empty()
+                               ? nlohmann::json(nullptr)
+                               : nlohmann::json({link_range.first, link_range.second})},
+        {"violation_mm", best->violation},
+        {"satisfied", best->violation <= kConstraintTolerance}}},
       {"solver_summary", ToJson(best_summary)},
       {"runs", run_records}};
   if (!options.report.empty()) WriteOutputFile(options.report, report.dump(1) + "\n");
@@ -306,7 +368,8 @@ int RunOptimize(const OptimizeOptions& options) {
     WriteOutputFile(options.out, file.str());
   }
   if (!options.quiet) std::cout << table.str();
-  return best_summary.converged() ? kSuccess : kSolverFailure;
+  return best_summary.converged() && best->violation <= kConstraintTolerance ? kSuccess
+                                                                             : kSolverFailure;
 }
 
 }  // namespace
@@ -346,6 +409,15 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--max-iterations", options->max_iterations, "Iteration limit per solve")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
+  cmd->add_option(
+         "--min-joint-distance", options->min_joint_distance,
+         "Least distance between the two chassis joints of an RS or RR link, mm (0: none); "
+         "a constraint for ipopt and nlopt-slsqp, checked for every result")
+      ->check(FiniteNumber(0.0, 1e5, /*min_inclusive=*/true))
+      ->capture_default_str();
+  cmd->add_option("--link-length", options->link_length,
+                  "MIN:MAX: every link length (a carrier point to its chassis joint at design), "
+                  "mm; a constraint as --min-joint-distance");
   cmd->add_option("--starts", options->starts,
                   "Random starts inside the envelopes besides the design (each solver from each; "
                   "the best result is kept)")

@@ -177,6 +177,67 @@ WholeMechanismProblem::WholeMechanismProblem(const Mechanism& mechanism, WholeMe
       if (axis != dropped) layout_.push_back({static_cast<int>(j), axis});
     }
   }
+  if (spec_.with_constraints) {
+    constexpr double kInfinity = std::numeric_limits<double>::infinity();
+    if (spec_.min_joint_distance_mm > 0.0) {
+      for (std::size_t j = 0; j + 1 < joints.size(); ++j) {
+        if (joints[j].link == joints[j + 1].link) {
+          rows_.push_back({static_cast<int>(j), static_cast<int>(j + 1), Vec3::Zero(),
+                           spec_.min_joint_distance_mm, kInfinity});
+        }
+      }
+    }
+    if (spec_.min_link_length_mm > 0.0 || std::isfinite(spec_.max_link_length_mm)) {
+      for (const PositionConstraint& c : mechanism.constraints()) {
+        if (c.kind != PositionConstraint::Kind::kDistance) continue;
+        rows_.push_back(
+            {c.chassis_joint, -1,
+             mechanism.carrier_points()[static_cast<std::size_t>(c.carrier_point)].position,
+             spec_.min_link_length_mm, spec_.max_link_length_mm});
+      }
+    }
+  }
+}
+
+Eigen::VectorXd WholeMechanismProblem::constraint_lower() const {
+  Eigen::VectorXd lower(constraint_count());
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    lower(static_cast<Eigen::Index>(r)) = rows_[r].lower;
+  return lower;
+}
+
+Eigen::VectorXd WholeMechanismProblem::constraint_upper() const {
+  Eigen::VectorXd upper(constraint_count());
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    upper(static_cast<Eigen::Index>(r)) = rows_[r].upper;
+  return upper;
+}
+
+bool WholeMechanismProblem::Constraints(const double* x, double* values, double* jacobian) const {
+  for (int k = 0; k < parameter_count(); ++k) {
+    if (!std::isfinite(x[k])) return false;
+  }
+  const std::vector<Vec3> joints = Joints(x);
+  const int n = parameter_count();
+  if (jacobian != nullptr)
+    std::fill(jacobian, jacobian + rows_.size() * static_cast<std::size_t>(n), 0.0);
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
+    const DistanceRow& row = rows_[r];
+    const Vec3 other = row.second >= 0 ? joints[static_cast<std::size_t>(row.second)] : row.point;
+    const Vec3 d = joints[static_cast<std::size_t>(row.first)] - other;
+    const double length = d.norm();
+    values[r] = length;
+    if (jacobian == nullptr || length == 0.0) continue;
+    const Vec3 unit = d / length;
+    for (int k = 0; k < n; ++k) {
+      const Coordinate& c = layout_[static_cast<std::size_t>(k)];
+      double derivative = 0.0;
+      if (c.joint == row.first) derivative += unit(c.axis);
+      if (c.joint == row.second) derivative -= unit(c.axis);
+      jacobian[r * static_cast<std::size_t>(n) + static_cast<std::size_t>(k)] = derivative;
+    }
+  }
+  return true;
 }
 
 Eigen::VectorXd WholeMechanismProblem::start() const {
@@ -300,21 +361,35 @@ WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeM
                                         const Solver& solver) {
   WholeMechanismSolve solve;
   WholeMechanismSpec stage = spec;
+  stage.with_constraints = false;
+  const auto run = [&](const WholeMechanismSpec& s, const char* name) {
+    const WholeMechanismProblem problem(mechanism, s);
+    solve.stages.push_back(solver.Solve(problem));
+    solve.stage_names.emplace_back(name);
+    const SolverSummary& last = solve.stages.back();
+    solve.joints.clear();
+    if (last.parameters.size() == problem.parameter_count() && std::isfinite(last.final_cost)) {
+      solve.joints = problem.Joints(last.parameters.data());
+    }
+  };
   if (spec.loss.kind != RobustLoss::Kind::kNone) {
     stage.loss = RobustLoss{};
-    const WholeMechanismProblem plain(mechanism, stage);
-    solve.stages.push_back(solver.Solve(plain));
-    const SolverSummary& first = solve.stages.back();
-    if (first.parameters.size() == plain.parameter_count() && std::isfinite(first.final_cost)) {
-      stage.start = plain.Joints(first.parameters.data());
-    }
+    run(stage, "least_squares");
+    if (!solve.joints.empty()) stage.start = solve.joints;
     stage.loss = spec.loss;
+    run(stage, "robust");
+  } else {
+    run(stage, "least_squares");
   }
-  const WholeMechanismProblem problem(mechanism, stage);
-  solve.stages.push_back(solver.Solve(problem));
-  if (solve.final().parameters.size() == problem.parameter_count()) {
-    solve.joints = problem.Joints(solve.final().parameters.data());
-  }
+  if (!spec.with_constraints || solve.joints.empty()) return solve;
+  // A result that meets the constraints is a local optimum of the constrained problem too;
+  // otherwise the constrained problem is solved from the spec's start.
+  WholeMechanismSpec check = spec;
+  check.bounded = false;
+  check.start = solve.joints;
+  const WholeMechanismProblem constrained(mechanism, check);
+  if (ConstraintViolation(constrained, constrained.start()) <= 1e-6) return solve;
+  run(spec, "constrained");
   return solve;
 }
 

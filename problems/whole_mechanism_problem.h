@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,14 @@ struct WholeMechanismSpec {
   bool bounded = true;  // the envelopes as parameter bounds
   // Applied to every weighted residual (in units of the criterion's tolerance); none by default.
   RobustLoss loss;
+  // Constraints, for the solvers that take them (with_constraints; Ipopt and SLSQP): the two
+  // chassis joints of an R pair (RS, RR) at least min_joint_distance_mm apart (0: none), and
+  // every link length — the design distance from a carrier point to its chassis joint — within
+  // [min_link_length_mm, max_link_length_mm].
+  bool with_constraints = false;
+  double min_joint_distance_mm = 50.0;
+  double min_link_length_mm = 0.0;
+  double max_link_length_mm = std::numeric_limits<double>::infinity();
   NewtonOptions newton;
 };
 
@@ -84,6 +93,12 @@ class WholeMechanismProblem final : public Problem {
   bool has_derivatives() const override { return true; }
   Eigen::VectorXd lower_bounds() const override;
   Eigen::VectorXd upper_bounds() const override;
+  // With spec.with_constraints: one row per R pair (the joints' distance, ≥ the minimum) and one
+  // per distance row of the mechanism (its link length, within the limits); exact gradients.
+  int constraint_count() const override { return static_cast<int>(rows_.size()); }
+  Eigen::VectorXd constraint_lower() const override;
+  Eigen::VectorXd constraint_upper() const override;
+  bool Constraints(const double* x, double* values, double* jacobian) const override;
 
   // The chassis joints at parameters x, and the description of the mechanism they make (the
   // envelopes as explicit boxes, WithChassisJoints).
@@ -100,6 +115,16 @@ class WholeMechanismProblem final : public Problem {
   const Mechanism& mechanism_;
   WholeMechanismSpec spec_;
   std::vector<Coordinate> layout_;
+  // A constraint row: the distance between two chassis joints, or between a chassis joint and a
+  // carrier point at design (second = -1, `point` the carrier point).
+  struct DistanceRow {
+    int first = 0;
+    int second = -1;
+    Vec3 point = Vec3::Zero();
+    double lower = 0.0;
+    double upper = 0.0;
+  };
+  std::vector<DistanceRow> rows_;
   std::size_t grid_size_ = 0;
   int residual_count_ = 0;
 };
@@ -108,10 +133,14 @@ class WholeMechanismProblem final : public Problem {
 // without it and then with it from the least-squares result (from far off a robust loss, which
 // grows only linearly, can settle in another basin: measured on the noisy identification fits,
 // where a direct Huber fit of the paper's case ended at 23 σ from the true curves and the staged
-// one at 0.7 σ). `joints` are the last stage's, when it returned parameters.
+// one at 0.7 σ). With spec.with_constraints, the stages run without the constraints, and only a
+// result that violates them is followed by a constrained solve from the spec's start (measured:
+// Ipopt with the inactive joint-distance rows took 1000 iterations where it needs 519 without).
+// `joints` are the last stage's, empty when it returned no usable parameters.
 struct WholeMechanismSolve {
-  std::vector<SolverSummary> stages;  // the least-squares stage first; the last one decides
-  std::vector<Vec3> joints;           // empty when the last stage returned no parameters
+  std::vector<SolverSummary> stages;
+  std::vector<std::string> stage_names;  // "least_squares", "robust", "constrained"
+  std::vector<Vec3> joints;
   const SolverSummary& final() const { return stages.back(); }
 };
 WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeMechanismSpec& spec,

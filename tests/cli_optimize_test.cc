@@ -186,6 +186,39 @@ TEST(CliOptimizeTest, BadTargetsAreOneLineAndAnExitStatus) {
   }
 }
 
+// Link-length limits the paper's optimum breaks (its lower arm's front joint ends 327 mm from the
+// ball joint): the solvers that take constraints meet them and one of theirs is the result;
+// limits no design can meet (every link is longer than 200 mm) are reported as violated, exit 4.
+TEST(CliOptimizeTest, LinkLengthLimitsAreMetOrReported) {
+  const std::string report = Scratch() + "/limited.json";
+  const auto met =
+      RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                 " --solver ceres,nlopt-slsqp --link-length 150:300 --report " + report,
+             Scratch());
+  ASSERT_EQ(met.exit_code, 0) << met.stderr_text;
+  EXPECT_NE(met.stdout_text.find("link lengths in [150, 300] mm: met"), std::string::npos)
+      << met.stdout_text;
+  const nlohmann::json json = nlohmann::json::parse(testing::ReadFile(report));
+  EXPECT_EQ(json["solver"], "nlopt-slsqp");
+  EXPECT_TRUE(json["constraints"]["satisfied"].get<bool>());
+  EXPECT_LE(json["constraints"]["violation_mm"].get<double>(), 1e-6);
+  bool constrained_stage = false;
+  for (const auto& run : json["runs"]) constrained_stage |= run["stage"] == "constrained";
+  EXPECT_TRUE(constrained_stage);
+
+  const auto violated = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                                   " --solver nlopt-slsqp --link-length 100:200",
+                               Scratch());
+  EXPECT_EQ(violated.exit_code, 4) << violated.stderr_text;
+  EXPECT_NE(violated.stdout_text.find(": VIOLATED by "), std::string::npos) << violated.stdout_text;
+  for (const char* bad : {"--link-length 5", "--link-length 300:100", "--link-length a:b",
+                          "--link-length 1:inf", "--min-joint-distance -1"}) {
+    const auto r =
+        RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") + " " + bad, Scratch());
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.stderr_text;
+  }
+}
+
 // --starts adds seeded random starts (each solver from each; the same seed, the same runs), and
 // the best of all runs is kept.
 TEST(CliOptimizeTest, RandomStartsAreSeededAndJoinTheRuns) {

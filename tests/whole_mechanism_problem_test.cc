@@ -121,6 +121,48 @@ TEST(WholeMechanismProblemTest, JacobianOfScaledSteeringTargetsMatchesCentralDif
   }
 }
 
+// The constraints: one row per R pair (the joints' distance) and one per distance row (the
+// link length at design), with exact gradients against central differences (h = 1e-3 mm: the
+// distances are smooth, truncation below 1e-9).
+TEST(WholeMechanismProblemTest, ConstraintsAndTheirGradients) {
+  const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
+  WholeMechanismSpec spec;
+  spec.targets = TargetsFromScale(mechanism, kPaperScale);
+  spec.with_constraints = true;
+  spec.min_link_length_mm = 100.0;
+  spec.max_link_length_mm = 400.0;
+  const WholeMechanismProblem problem(mechanism, spec);
+  ASSERT_EQ(problem.constraint_count(), 2 + 5);  // two RS arms; 2 + 1 + 2 distance rows
+  EXPECT_EQ(problem.constraint_lower()(0), 50.0);
+  EXPECT_EQ(problem.constraint_upper()(6), 400.0);
+  Eigen::VectorXd x = problem.start();
+  for (Eigen::Index k = 0; k < x.size(); ++k) x(k) += 5.0 * std::cos(2.0 + static_cast<double>(k));
+  const int m = problem.constraint_count(), n = problem.parameter_count();
+  Eigen::VectorXd c(m);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> j(m, n);
+  ASSERT_TRUE(problem.Constraints(x.data(), c.data(), j.data()));
+  // Row 0: the lower arm's joints; their distance at the start is the design's.
+  const auto& joints = mechanism.chassis_joints();
+  const std::vector<Vec3> moved = problem.Joints(x.data());
+  EXPECT_NEAR(c(0), (moved[0] - moved[1]).norm(), 1e-12);
+  constexpr double h = 1e-3;
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd plus = x, minus = x;
+    plus(k) += h;
+    minus(k) -= h;
+    Eigen::VectorXd cp(m), cm(m);
+    ASSERT_TRUE(problem.Constraints(plus.data(), cp.data(), nullptr));
+    ASSERT_TRUE(problem.Constraints(minus.data(), cm.data(), nullptr));
+    for (int i = 0; i < m; ++i) {
+      EXPECT_NEAR(j(i, k), (cp(i) - cm(i)) / (2 * h), 1e-8) << "row " << i << " parameter " << k;
+    }
+  }
+  EXPECT_EQ(joints[0].link, joints[1].link);
+  // Without with_constraints the problem has none (Ceres takes it).
+  spec.with_constraints = false;
+  EXPECT_EQ(WholeMechanismProblem(mechanism, spec).constraint_count(), 0);
+}
+
 // R-pair joints lose the coordinate along their revolute axis: the paper's case (2 RS + SS) has
 // 2 + 2 + 3 + 2 + 2 parameters.
 TEST(WholeMechanismProblemTest, RevoluteJointsDropTheirAxialCoordinate) {
