@@ -42,7 +42,8 @@ struct OptimizeOptions {
   int max_iterations = 1000;
   int starts = 0;  // random starts besides the design (and the per-joint result)
   double min_joint_distance = 50.0;
-  std::string link_length;  // MIN:MAX, empty: no limits
+  std::string link_length;                 // MIN:MAX, empty: no limits
+  std::vector<std::string> max_variation;  // CRITERION=EPSILON
   std::uint64_t seed = 1;
   bool quiet = false;
 };
@@ -92,10 +93,10 @@ class ProgressLine {
 struct Candidate {
   std::string start;  // "design", "per-joint" or "random-K"
   WholeMechanismSolve solve;
-  double violation;  // of the joint-distance and link-length constraints, mm
+  double violation;  // of the constraints: mm, or the criterion's unit for an ε-constraint
 };
 
-// A constraint met to this (mm) is met: the solvers' own tolerances are 1e-8 relative.
+// A constraint met to this (mm or deg) is met: the solvers' own tolerances are 1e-8 relative.
 constexpr double kConstraintTolerance = 1e-6;
 
 int RunOptimize(const OptimizeOptions& options) {
@@ -114,6 +115,24 @@ int RunOptimize(const OptimizeOptions& options) {
     solvers.push_back(MakeWholeMechanismSolver(name, {options.max_iterations, true}));
   }
   const RobustLoss loss{ParseRobustLossKind(options.loss), options.loss_scale};
+  std::vector<std::pair<Criterion, double>> max_variation;
+  for (const std::string& item : options.max_variation) {
+    const std::size_t equals = item.find('=');
+    const Criterion* criterion =
+        equals == std::string::npos ? nullptr : FindCriterion(item.substr(0, equals));
+    char* end = nullptr;
+    const std::string number = equals == std::string::npos ? "" : item.substr(equals + 1);
+    const double epsilon = std::strtod(number.c_str(), &end);
+    if (criterion == nullptr || number.empty() || end != number.c_str() + number.size() ||
+        !std::isfinite(epsilon) || epsilon < 0.0) {
+      throw UsageError(
+          "--max-variation: expected CRITERION=BOUND with a criterion of track, "
+          "wheelbase, toe, camber, caster, kpi, scrub_radius and a bound of 0 or "
+          "more (mm or deg), got '" +
+          item + "'");
+    }
+    max_variation.emplace_back(*criterion, epsilon);
+  }
   std::pair<double, double> link_range{0.0, std::numeric_limits<double>::infinity()};
   if (!options.link_length.empty()) {
     const std::size_t colon = options.link_length.find(':');
@@ -206,6 +225,7 @@ int RunOptimize(const OptimizeOptions& options) {
       spec.min_joint_distance_mm = options.min_joint_distance;
       spec.min_link_length_mm = link_range.first;
       spec.max_link_length_mm = link_range.second;
+      spec.max_variation = max_variation;
       spec.with_constraints = solver->handles_constraints();
       Candidate candidate{start_name, SolveWholeMechanism(mechanism, spec, *solver), 0.0};
       if (!candidate.solve.joints.empty()) {
@@ -276,11 +296,14 @@ int RunOptimize(const OptimizeOptions& options) {
   if (!options.link_length.empty()) {
     table << ", link lengths in [" << link_range.first << ", " << link_range.second << "] mm";
   }
+  for (const auto& [criterion, epsilon] : max_variation) {
+    table << ", |" << criterion.name << "| <= " << epsilon << " " << criterion.unit;
+  }
   if (best->violation <= kConstraintTolerance) {
     table << ": met\n";
   } else {
-    table << ": VIOLATED by " << best->violation << " mm (no solver found a design that meets "
-          << "them)\n";
+    table << ": VIOLATED by " << best->violation << " (mm or deg; no solver found a design that "
+          << "meets them)\n";
   }
   std::snprintf(line, sizeof line, "  %-12s %4s %11s %11s %11s %11s%s\n", "criterion", "unit",
                 "initial_dev", "per_joint", "result_dev", "result_max",
@@ -334,7 +357,7 @@ int RunOptimize(const OptimizeOptions& options) {
     for (std::size_t k = 0; k < c.solve.stages.size(); ++k) {
       run_records.push_back({{"start", c.start},
                              {"stage", c.solve.stage_names[k]},
-                             {"constraint_violation_mm", c.violation},
+                             {"constraint_violation", c.violation},
                              {"summary", ToJson(c.solve.stages[k])}});
     }
   }
@@ -357,7 +380,15 @@ int RunOptimize(const OptimizeOptions& options) {
         {"link_length_mm", options.link_length.empty()
                                ? nlohmann::json(nullptr)
                                : nlohmann::json({link_range.first, link_range.second})},
-        {"violation_mm", best->violation},
+        {"max_variation",
+         [&] {
+           nlohmann::json bounds = nlohmann::json::object();
+           for (const auto& [criterion, epsilon] : max_variation) {
+             bounds[std::string(criterion.name)] = epsilon;
+           }
+           return bounds;
+         }()},
+        {"violation", best->violation},
         {"satisfied", best->violation <= kConstraintTolerance}}},
       {"solver_summary", ToJson(best_summary)},
       {"runs", run_records}};
@@ -418,6 +449,10 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--link-length", options->link_length,
                   "MIN:MAX: every link length (a carrier point to its chassis joint at design), "
                   "mm; a constraint as --min-joint-distance");
+  cmd->add_option("--max-variation", options->max_variation,
+                  "CRITERION=BOUND,...: |variation from design| of the criterion at most BOUND "
+                  "(mm or deg) at every position (an epsilon-constraint, as --min-joint-distance)")
+      ->delimiter(',');
   cmd->add_option("--starts", options->starts,
                   "Random starts inside the envelopes besides the design (each solver from each; "
                   "the best result is kept)")

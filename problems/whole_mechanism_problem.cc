@@ -187,6 +187,18 @@ WholeMechanismProblem::WholeMechanismProblem(const Mechanism& mechanism, WholeMe
         }
       }
     }
+    for (const auto& [criterion, epsilon] : spec_.max_variation) {
+      if (FindChannel(criterion.channel) == nullptr || !(epsilon >= 0.0)) {
+        throw InputError("maximum variation of " + std::string(criterion.name) +
+                         ": needs a known criterion and a bound of 0 or more");
+      }
+      if (const std::string why = WhyNotApplicable(mechanism, *FindChannel(criterion.channel));
+          !why.empty()) {
+        throw InputError("maximum variation of " + std::string(criterion.name) + ": " + why);
+      }
+      // The variation from design, whatever the targets compare.
+      variation_targets_.push_back({criterion, {}, 1.0, false});
+    }
     if (spec_.min_link_length_mm > 0.0 || std::isfinite(spec_.max_link_length_mm)) {
       for (const PositionConstraint& c : mechanism.constraints()) {
         if (c.kind != PositionConstraint::Kind::kDistance) continue;
@@ -199,17 +211,35 @@ WholeMechanismProblem::WholeMechanismProblem(const Mechanism& mechanism, WholeMe
   }
 }
 
+int WholeMechanismProblem::constraint_count() const {
+  return static_cast<int>(rows_.size() + variation_targets_.size() * grid_size_);
+}
+
 Eigen::VectorXd WholeMechanismProblem::constraint_lower() const {
   Eigen::VectorXd lower(constraint_count());
-  for (std::size_t r = 0; r < rows_.size(); ++r)
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
     lower(static_cast<Eigen::Index>(r)) = rows_[r].lower;
+  }
+  for (std::size_t c = 0; c < variation_targets_.size(); ++c) {
+    lower
+        .segment(static_cast<Eigen::Index>(rows_.size() + c * grid_size_),
+                 static_cast<Eigen::Index>(grid_size_))
+        .setConstant(-spec_.max_variation[c].second);
+  }
   return lower;
 }
 
 Eigen::VectorXd WholeMechanismProblem::constraint_upper() const {
   Eigen::VectorXd upper(constraint_count());
-  for (std::size_t r = 0; r < rows_.size(); ++r)
+  for (std::size_t r = 0; r < rows_.size(); ++r) {
     upper(static_cast<Eigen::Index>(r)) = rows_[r].upper;
+  }
+  for (std::size_t c = 0; c < variation_targets_.size(); ++c) {
+    upper
+        .segment(static_cast<Eigen::Index>(rows_.size() + c * grid_size_),
+                 static_cast<Eigen::Index>(grid_size_))
+        .setConstant(spec_.max_variation[c].second);
+  }
   return upper;
 }
 
@@ -219,6 +249,21 @@ bool WholeMechanismProblem::Constraints(const double* x, double* values, double*
   }
   const std::vector<Vec3> joints = Joints(x);
   const int n = parameter_count();
+  if (!variation_targets_.empty()) {
+    // The bounded criteria's variations at every position, after the distance rows.
+    SweepData sweep(TravelGrid::FromRange(mechanism_.description().travel));
+    const std::optional<Mechanism> design = SolvedDesign(x, &sweep);
+    if (!design) return false;
+    const std::vector<std::vector<double>> curves = CurvesOf(*design, sweep, variation_targets_);
+    double* out = values + rows_.size();
+    for (const std::vector<double>& curve : curves)
+      out = std::copy(curve.begin(), curve.end(), out);
+    if (jacobian != nullptr) {
+      const auto rows = static_cast<Eigen::Index>(variation_targets_.size() * grid_size_);
+      Eigen::Map<RowMajorMatrix> j(jacobian + rows_.size() * static_cast<std::size_t>(n), rows, n);
+      CurveJacobian(*design, sweep, variation_targets_, j);
+    }
+  }
   if (jacobian != nullptr)
     std::fill(jacobian, jacobian + rows_.size() * static_cast<std::size_t>(n), 0.0);
   for (std::size_t r = 0; r < rows_.size(); ++r) {
@@ -261,21 +306,71 @@ MechanismDescription WholeMechanismProblem::DescriptionAt(const double* x) const
   return WithChassisJoints(mechanism_, Joints(x));
 }
 
-bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
+std::optional<Mechanism> WholeMechanismProblem::SolvedDesign(const double* x,
+                                                             SweepData* sweep) const {
   for (int k = 0; k < parameter_count(); ++k) {
-    if (!std::isfinite(x[k])) return false;
+    if (!std::isfinite(x[k])) return std::nullopt;
   }
   std::optional<Mechanism> design;
   try {
     design.emplace(DescriptionAt(x));
   } catch (const InputError&) {
-    return false;  // not a valid mechanism (coincident joints, zero-length links, ...)
+    return std::nullopt;  // not a valid mechanism (coincident joints, zero-length links, ...)
   }
-  const Mechanism& m = *design;
-  SweepData sweep(TravelGrid::FromRange(m.description().travel));
-  RunSweep(m, spec_.newton, sweep);
-  if (!sweep.complete()) return false;
-  const std::vector<std::vector<double>> curves = CurvesOf(m, sweep, spec_.targets);
+  RunSweep(*design, spec_.newton, *sweep);
+  if (!sweep->complete()) return std::nullopt;
+  return design;
+}
+
+void WholeMechanismProblem::CurveJacobian(const Mechanism& m, const SweepData& sweep,
+                                          const std::vector<CriterionTarget>& targets,
+                                          Eigen::Ref<RowMajorMatrix> jacobian) const {
+  // Row (c, i): ∂curve_c/∂pose · ∂pose/∂joints at position i, minus the design value's derivative
+  // for a from_design criterion (the design pose does not move: only a direct dependence on a
+  // joint, the strut's top mount below, remains).
+  const std::size_t n = grid_size_;
+  const int p = parameter_count();
+  jacobian.setZero();
+  std::vector<const Channel*> channels;
+  for (const CriterionTarget& t : targets) channels.push_back(FindChannel(t.criterion.channel));
+  // A strut's top mount is a point of the steering axis: the steering criteria depend on it
+  // directly too, at every position and (from_design criteria) at design.
+  int top_mount = -1;
+  for (std::size_t jt = 0; jt < m.chassis_joints().size(); ++jt) {
+    const Link& link = m.links()[static_cast<std::size_t>(m.chassis_joints()[jt].link)];
+    if (link.type == LinkType::kStrut) top_mount = static_cast<int>(jt);
+  }
+  Eigen::Matrix<double, Eigen::Dynamic, 3> top_at_design;
+  if (top_mount >= 0) {
+    top_at_design = ChannelGradients(m, channels, m.design_pose()).rightCols<3>();
+    for (std::size_t c = 0; c < targets.size(); ++c) {
+      const CriterionTarget& t = targets[c];
+      if (!t.criterion.from_design || t.absolute) top_at_design.row(c).setZero();
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const CarrierPose& pose = sweep.poses[i];
+    const Eigen::Matrix<double, Eigen::Dynamic, 12> gradients = ChannelGradients(m, channels, pose);
+    // targets × 3 joints: the criteria's pose gradients times the pose sensitivities.
+    Eigen::MatrixXd rows = PoseSensitivityProduct(m, pose, gradients.leftCols<9>());
+    if (top_mount >= 0) {
+      rows.middleCols<3>(3 * top_mount) += gradients.rightCols<3>() - top_at_design;
+    }
+    for (std::size_t c = 0; c < targets.size(); ++c) {
+      for (int k = 0; k < p; ++k) {
+        const Coordinate& coordinate = layout_[static_cast<std::size_t>(k)];
+        jacobian(static_cast<Eigen::Index>(c * n + i), k) =
+            rows(static_cast<Eigen::Index>(c), 3 * coordinate.joint + coordinate.axis);
+      }
+    }
+  }
+}
+
+bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
+  SweepData sweep(TravelGrid::FromRange(mechanism_.description().travel));
+  const std::optional<Mechanism> design = SolvedDesign(x, &sweep);
+  if (!design) return false;
+  const std::vector<std::vector<double>> curves = CurvesOf(*design, sweep, spec_.targets);
   const std::size_t n = grid_size_;
   // The loss's chain-rule factor of every residual, for the Jacobian rows.
   std::vector<double> loss_derivative(static_cast<std::size_t>(residual_count_), 1.0);
@@ -288,48 +383,12 @@ bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double
     }
   }
   if (jacobian == nullptr) return true;
-
-  // Row (c, i): scale_c ∂channel_c/∂pose · ∂pose/∂joints at position i, minus the design value's
-  // derivative for a from_design criterion (the design pose does not move: only a direct
-  // dependence on a joint, the strut's top mount below, remains).
-  const int p = parameter_count();
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> j(
-      jacobian, residual_count_, p);
-  j.setZero();
-  std::vector<const Channel*> channels;
-  for (const CriterionTarget& t : spec_.targets)
-    channels.push_back(FindChannel(t.criterion.channel));
-  // A strut's top mount is a point of the steering axis: the steering criteria depend on it
-  // directly too, at every position and (from_design criteria) at design.
-  int top_mount = -1;
-  for (std::size_t jt = 0; jt < m.chassis_joints().size(); ++jt) {
-    const Link& link = m.links()[static_cast<std::size_t>(m.chassis_joints()[jt].link)];
-    if (link.type == LinkType::kStrut) top_mount = static_cast<int>(jt);
-  }
-  Eigen::Matrix<double, Eigen::Dynamic, 3> top_at_design;
-  if (top_mount >= 0) {
-    top_at_design = ChannelGradients(m, channels, m.design_pose()).rightCols<3>();
-    for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
-      const CriterionTarget& t = spec_.targets[c];
-      if (!t.criterion.from_design || t.absolute) top_at_design.row(c).setZero();
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const CarrierPose& pose = sweep.poses[i];
-    const Eigen::Matrix<double, Eigen::Dynamic, 12> gradients = ChannelGradients(m, channels, pose);
-    // targets × 3 joints: the criteria's pose gradients times the pose sensitivities.
-    Eigen::MatrixXd rows = PoseSensitivityProduct(m, pose, gradients.leftCols<9>());
-    if (top_mount >= 0) {
-      rows.middleCols<3>(3 * top_mount) += gradients.rightCols<3>() - top_at_design;
-    }
-    for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
-      const double scale = spec_.targets[c].weight / spec_.targets[c].criterion.tolerance *
-                           loss_derivative[c * n + i];
-      for (int k = 0; k < p; ++k) {
-        const Coordinate& coordinate = layout_[static_cast<std::size_t>(k)];
-        j(static_cast<Eigen::Index>(c * n + i), k) =
-            scale * rows(static_cast<Eigen::Index>(c), 3 * coordinate.joint + coordinate.axis);
-      }
+  Eigen::Map<RowMajorMatrix> j(jacobian, residual_count_, parameter_count());
+  CurveJacobian(*design, sweep, spec_.targets, j);
+  for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
+    const double scale = spec_.targets[c].weight / spec_.targets[c].criterion.tolerance;
+    for (std::size_t i = 0; i < n; ++i) {
+      j.row(static_cast<Eigen::Index>(c * n + i)) *= scale * loss_derivative[c * n + i];
     }
   }
   return true;

@@ -6,7 +6,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/criterion.h"
@@ -66,6 +68,8 @@ struct WholeMechanismSpec {
   double min_joint_distance_mm = 50.0;
   double min_link_length_mm = 0.0;
   double max_link_length_mm = std::numeric_limits<double>::infinity();
+  // ε-constraints: |variation from design| ≤ ε at every position, for each criterion listed.
+  std::vector<std::pair<Criterion, double>> max_variation;
   NewtonOptions newton;
 };
 
@@ -93,9 +97,11 @@ class WholeMechanismProblem final : public Problem {
   bool has_derivatives() const override { return true; }
   Eigen::VectorXd lower_bounds() const override;
   Eigen::VectorXd upper_bounds() const override;
-  // With spec.with_constraints: one row per R pair (the joints' distance, ≥ the minimum) and one
-  // per distance row of the mechanism (its link length, within the limits); exact gradients.
-  int constraint_count() const override { return static_cast<int>(rows_.size()); }
+  // With spec.with_constraints: one row per R pair (the joints' distance, ≥ the minimum), one per
+  // distance row of the mechanism (its link length, within the limits), then one per position
+  // for each bounded criterion (its variation, within ±ε); exact gradients. Constraints returns
+  // false where Residuals does.
+  int constraint_count() const override;
   Eigen::VectorXd constraint_lower() const override;
   Eigen::VectorXd constraint_upper() const override;
   bool Constraints(const double* x, double* values, double* jacobian) const override;
@@ -112,6 +118,13 @@ class WholeMechanismProblem final : public Problem {
     int joint;
     int axis;  // 0, 1, 2
   };
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // The design at x, swept into *sweep; nullopt outside the domain.
+  std::optional<Mechanism> SolvedDesign(const double* x, SweepData* sweep) const;
+  // ∂curve/∂x of `targets`' curves (unscaled), rows c · positions + i.
+  void CurveJacobian(const Mechanism& m, const SweepData& sweep,
+                     const std::vector<CriterionTarget>& targets,
+                     Eigen::Ref<RowMajorMatrix> jacobian) const;
   const Mechanism& mechanism_;
   WholeMechanismSpec spec_;
   std::vector<Coordinate> layout_;
@@ -125,6 +138,7 @@ class WholeMechanismProblem final : public Problem {
     double upper = 0.0;
   };
   std::vector<DistanceRow> rows_;
+  std::vector<CriterionTarget> variation_targets_;  // the ε-constrained criteria
   std::size_t grid_size_ = 0;
   int residual_count_ = 0;
 };

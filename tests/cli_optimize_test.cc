@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
+#include "core/csv_table.h"
 #include "test_support.h"
 
 namespace suspopt {
@@ -201,7 +202,7 @@ TEST(CliOptimizeTest, LinkLengthLimitsAreMetOrReported) {
   const nlohmann::json json = nlohmann::json::parse(testing::ReadFile(report));
   EXPECT_EQ(json["solver"], "nlopt-slsqp");
   EXPECT_TRUE(json["constraints"]["satisfied"].get<bool>());
-  EXPECT_LE(json["constraints"]["violation_mm"].get<double>(), 1e-6);
+  EXPECT_LE(json["constraints"]["violation"].get<double>(), 1e-6);
   bool constrained_stage = false;
   for (const auto& run : json["runs"]) constrained_stage |= run["stage"] == "constrained";
   EXPECT_TRUE(constrained_stage);
@@ -216,6 +217,30 @@ TEST(CliOptimizeTest, LinkLengthLimitsAreMetOrReported) {
     const auto r =
         RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") + " " + bad, Scratch());
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.stderr_text;
+  }
+}
+
+// An ε-constraint the paper's optimum breaks (its camber varies by up to 1.3°): the result keeps
+// |camber variation| ≤ 1° at every position, read back from `analyze --out` of the written file.
+TEST(CliOptimizeTest, MaxVariationIsAnEpsilonConstraint) {
+  const std::string out = Scratch() + "/bounded.yaml";
+  const std::string curves = Scratch() + "/bounded.csv";
+  const auto r = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                            " --solver ceres,nlopt-slsqp --max-variation camber=1.0 --out " + out,
+                        Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_NE(r.stdout_text.find("|camber| <= 1 deg: met"), std::string::npos) << r.stdout_text;
+  ASSERT_EQ(RunCli("analyze " + out + " --quiet --out " + curves, Scratch()).exit_code, 0);
+  const std::vector<double>& camber = *ReadCsvTable(curves).Find("d_camber_deg");
+  double worst = 0.0;
+  for (const double v : camber) worst = std::max(worst, std::abs(v));
+  EXPECT_LE(worst, 1.0 + 1e-6);
+  EXPECT_GT(worst, 0.99);  // the bound is active
+  for (const char* bad : {"--max-variation foo=1", "--max-variation toe=-1", "--max-variation toe",
+                          "--max-variation toe=nan"}) {
+    const auto b =
+        RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") + " " + bad, Scratch());
+    EXPECT_EQ(b.exit_code, 2) << bad << ": " << b.stderr_text;
   }
 }
 

@@ -121,9 +121,9 @@ TEST(WholeMechanismProblemTest, JacobianOfScaledSteeringTargetsMatchesCentralDif
   }
 }
 
-// The constraints: one row per R pair (the joints' distance) and one per distance row (the
-// link length at design), with exact gradients against central differences (h = 1e-3 mm: the
-// distances are smooth, truncation below 1e-9).
+// The constraints: one row per R pair (the joints' distance), one per distance row (the link
+// length at design) and one per position of an ε-bounded criterion, with exact gradients against
+// central differences (h = 1e-3 mm).
 TEST(WholeMechanismProblemTest, ConstraintsAndTheirGradients) {
   const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
   WholeMechanismSpec spec;
@@ -158,6 +158,32 @@ TEST(WholeMechanismProblemTest, ConstraintsAndTheirGradients) {
     }
   }
   EXPECT_EQ(joints[0].link, joints[1].link);
+  // ε-constraints: the toe variation at every position within ±0.5°, after the distance rows;
+  // values the criterion's curve, gradients against central differences of re-solved sweeps.
+  spec.max_variation = {{*FindCriterion("toe"), 0.5}};
+  spec.newton = testing::TightNewtonOptions();
+  const WholeMechanismProblem bounded(mechanism, spec);
+  ASSERT_EQ(bounded.constraint_count(), 7 + 161);
+  EXPECT_EQ(bounded.constraint_lower()(7), -0.5);
+  EXPECT_EQ(bounded.constraint_upper()(7 + 160), 0.5);
+  const int mv = bounded.constraint_count();
+  Eigen::VectorXd cv(mv);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jv(mv, n);
+  ASSERT_TRUE(bounded.Constraints(x.data(), cv.data(), jv.data()));
+  EXPECT_NEAR(cv(7 + 80), 0.0, 1e-12);                 // the design position: no variation
+  EXPECT_GT(cv.tail(161).cwiseAbs().maxCoeff(), 0.5);  // this design breaks the bound
+  for (int k = 0; k < n; ++k) {
+    Eigen::VectorXd plus = x, minus = x;
+    plus(k) += h;
+    minus(k) -= h;
+    Eigen::VectorXd cp(mv), cm(mv);
+    ASSERT_TRUE(bounded.Constraints(plus.data(), cp.data(), nullptr));
+    ASSERT_TRUE(bounded.Constraints(minus.data(), cm.data(), nullptr));
+    for (int i = 7; i < mv; ++i) {
+      ASSERT_NEAR(jv(i, k), (cp(i) - cm(i)) / (2 * h), std::max(1e-6 * std::abs(jv(i, k)), 1e-8))
+          << "row " << i << " parameter " << k;
+    }
+  }
   // Without with_constraints the problem has none (Ceres takes it).
   spec.with_constraints = false;
   EXPECT_EQ(WholeMechanismProblem(mechanism, spec).constraint_count(), 0);
