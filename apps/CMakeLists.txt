@@ -2,6 +2,7 @@ add_executable(suspopt_cli
   analyze_command.cc
   bench_command.cc
   criteria_plot.cc
+  optimization_plot.cc
   optimize_command.cc
   option_checks.cc
   synthesize_command.cc

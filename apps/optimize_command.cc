@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "apps/exit_codes.h"
+#include "apps/optimization_plot.h"
 #include "apps/option_checks.h"
 #include "core/csv_table.h"
 #include "core/error.h"
@@ -37,6 +38,7 @@ struct OptimizeOptions {
   std::string report;
   std::string targets;    // a CSV of curves; empty: the synthesis block's scaled targets
   std::string reference;  // curves the result is also compared with (a study's true ones)
+  std::string plot;
   std::string loss = "none";
   double loss_scale = 1.0;
   int max_iterations = 1000;
@@ -105,6 +107,11 @@ int RunOptimize(const OptimizeOptions& options) {
     for (const std::string& path : {options.out, options.report}) {
       if (!path.empty()) outputs.push_back(path);
     }
+    if (!options.plot.empty()) {
+      for (const std::string& path : OptimizationPlotPaths(PlotStem(options.plot))) {
+        outputs.push_back(path);
+      }
+    }
     std::vector<std::string> inputs = {options.mechanism};
     if (!options.targets.empty()) inputs.push_back(options.targets);
     if (!options.reference.empty()) inputs.push_back(options.reference);
@@ -165,6 +172,7 @@ int RunOptimize(const OptimizeOptions& options) {
   // envelopes enforced) projected into the envelopes (it imposes scaled curves, not given ones).
   std::vector<std::pair<std::string, std::vector<Vec3>>> starts;
   std::optional<WeightedDeviation> per_joint_deviation;
+  std::optional<Mechanism> per_joint_mechanism;  // for the plot
   {
     std::vector<Vec3> design;
     for (const ChassisJointInfo& j : mechanism.chassis_joints()) design.push_back(j.position);
@@ -184,7 +192,8 @@ int RunOptimize(const OptimizeOptions& options) {
     const SynthesisResult per_joint =
         Synthesize(mechanism, *MakeSolver("ipopt"), per_joint_options);
     try {
-      per_joint_deviation = WeightedRmsDeviation(Mechanism(per_joint.synthesized), targets);
+      per_joint_mechanism.emplace(per_joint.synthesized);
+      per_joint_deviation = WeightedRmsDeviation(*per_joint_mechanism, targets);
     } catch (const InputError&) {
       // The per-joint result does not assemble over the travel: no deviation to compare with.
     }
@@ -393,6 +402,26 @@ int RunOptimize(const OptimizeOptions& options) {
       {"solver_summary", ToJson(best_summary)},
       {"runs", run_records}};
   if (!options.report.empty()) WriteOutputFile(options.report, report.dump(1) + "\n");
+  if (!options.plot.empty()) {
+    const std::vector<std::vector<double>> initial_curves = CriterionCurves(mechanism, targets);
+    const std::vector<std::vector<double>> result_curves = CriterionCurves(optimized, targets);
+    std::optional<std::vector<std::vector<double>>> per_joint_curves;
+    if (per_joint_deviation) per_joint_curves = CriterionCurves(*per_joint_mechanism, targets);
+    std::vector<CriterionPanel> panels;
+    for (std::size_t c = 0; c < targets.size(); ++c) {
+      CriterionPanel panel{std::string(targets[c].criterion.name),
+                           std::string(targets[c].criterion.unit),
+                           initial_curves[c],
+                           targets[c].target,
+                           result_curves[c],
+                           std::nullopt};
+      if (per_joint_curves) panel.per_joint = (*per_joint_curves)[c];
+      panels.push_back(std::move(panel));
+    }
+    PlotOptimization(mechanism.name(), best_summary.solver,
+                     TravelGrid::FromRange(mechanism.description().travel).travel, panels,
+                     PlotStem(options.plot));
+  }
   if (!options.out.empty()) {
     std::ostringstream file;
     WriteMechanismFile(result, file, "optimized by suspopt optimize with " + best_summary.solver);
@@ -436,6 +465,9 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
       ->check(FiniteNumber(0.0, 1e9))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Write the optimized mechanism file");
+  cmd->add_option("--plot", options->plot,
+                  "Draw every target criterion over the travel (initial, target, per-joint, "
+                  "result) to FILE.svg and FILE.png (gnuplot)");
   cmd->add_option("--report", options->report, "Write the JSON report");
   cmd->add_option("--max-iterations", options->max_iterations, "Iteration limit per solve")
       ->check(CLI::Range(1, 100000))

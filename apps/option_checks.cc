@@ -82,4 +82,13 @@ void CheckOutputPaths(const std::vector<std::string>& inputs,
   }
 }
 
+std::string PlotStem(const std::string& path) {
+  for (const std::string e : {".svg", ".png"}) {
+    if (path.size() > e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0) {
+      return path.substr(0, path.size() - e.size());
+    }
+  }
+  return path;
+}
+
 }  // namespace suspopt::cli

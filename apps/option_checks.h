@@ -20,4 +20,7 @@ CLI::Validator TravelValue();
 void CheckOutputPaths(const std::vector<std::string>& inputs,
                       const std::vector<std::string>& outputs);
 
+// The stem of a --plot path: FILE.svg and FILE.png give FILE, anything else is the stem itself.
+std::string PlotStem(const std::string& path);
+
 }  // namespace suspopt::cli

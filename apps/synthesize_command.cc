@@ -45,16 +45,6 @@ std::string PathFor(const std::string& path, const std::string& solver, bool sev
   return path.substr(0, dot) + "." + solver + path.substr(dot);
 }
 
-std::string StemOf(const std::string& path) {
-  for (const char* extension : {".svg", ".png"}) {
-    const std::string e = extension;
-    if (path.size() > e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0) {
-      return path.substr(0, path.size() - e.size());
-    }
-  }
-  return path;
-}
-
 int RunSynthesize(const SynthesizeOptions& options) {
   const bool several = options.solvers.size() > 1;
   {
@@ -65,7 +55,7 @@ int RunSynthesize(const SynthesizeOptions& options) {
       }
     }
     if (!options.plot.empty()) {
-      for (const std::string& path : CriteriaPlotPaths(StemOf(options.plot))) {
+      for (const std::string& path : CriteriaPlotPaths(PlotStem(options.plot))) {
         outputs.push_back(path);
       }
     }
@@ -121,7 +111,7 @@ int RunSynthesize(const SynthesizeOptions& options) {
     }
     results.push_back(std::move(result));
   }
-  if (!options.plot.empty()) PlotCriteria(results, StemOf(options.plot));
+  if (!options.plot.empty()) PlotCriteria(results, PlotStem(options.plot));
   return exit_code;
 }
 

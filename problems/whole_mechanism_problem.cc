@@ -485,15 +485,21 @@ std::vector<std::vector<Vec3>> RandomStarts(const Mechanism& mechanism, int coun
   return starts;
 }
 
-WeightedDeviation WeightedRmsDeviation(const Mechanism& mechanism,
-                                       const std::vector<CriterionTarget>& targets,
-                                       const NewtonOptions& newton) {
+std::vector<std::vector<double>> CriterionCurves(const Mechanism& mechanism,
+                                                 const std::vector<CriterionTarget>& targets,
+                                                 const NewtonOptions& newton) {
   SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
   RunSweep(mechanism, newton, sweep);
   if (!sweep.complete()) {
     throw InputError(mechanism.name() + ": cannot assemble over the travel: " + sweep.Describe());
   }
-  const std::vector<std::vector<double>> curves = CurvesOf(mechanism, sweep, targets);
+  return CurvesOf(mechanism, sweep, targets);
+}
+
+WeightedDeviation WeightedRmsDeviation(const Mechanism& mechanism,
+                                       const std::vector<CriterionTarget>& targets,
+                                       const NewtonOptions& newton) {
+  const std::vector<std::vector<double>> curves = CriterionCurves(mechanism, targets, newton);
   WeightedDeviation result;
   double total = 0.0;
   std::size_t count = 0;

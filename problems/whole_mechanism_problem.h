@@ -167,6 +167,13 @@ WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeM
 std::vector<std::vector<Vec3>> RandomStarts(const Mechanism& mechanism, int count,
                                             std::uint64_t seed, const NewtonOptions& newton = {});
 
+// The curves the targets compare, of `mechanism` over its travel grid (one per target, in order:
+// the criterion's variation from design, or its value for an absolute target). Throws InputError
+// when the mechanism cannot assemble over its travel.
+std::vector<std::vector<double>> CriterionCurves(const Mechanism& mechanism,
+                                                 const std::vector<CriterionTarget>& targets,
+                                                 const NewtonOptions& newton = {});
+
 // Per target: the RMS over the positions of (achieved − target)/tolerance, and the largest
 // |achieved − target| in the criterion's unit; the RMS over all targets.
 struct WeightedDeviation {

@@ -244,6 +244,27 @@ TEST(CliOptimizeTest, MaxVariationIsAnEpsilonConstraint) {
   }
 }
 
+// --plot draws every target criterion: STEM.svg, STEM.png and the script STEM.gp, each curve
+// named; a plot path that collides with another output is a usage error.
+TEST(CliOptimizeTest, PlotDrawsEveryCriterion) {
+  const std::string stem = Scratch() + "/whole";
+  const auto r = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                            " --solver nlopt-slsqp --quiet --plot " + stem + ".svg",
+                        Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const std::string svg = testing::ReadFile(stem + ".svg");
+  for (const char* text :
+       {"<svg", "track", "wheelbase", "toe", "camber", "per-joint synthesis", "target", "result"}) {
+    EXPECT_NE(svg.find(text), std::string::npos) << text;
+  }
+  EXPECT_EQ(testing::ReadFile(stem + ".png").substr(1, 3), "PNG");
+  EXPECT_NE(testing::ReadFile(stem + ".gp").find("$curves << EOD"), std::string::npos);
+  const auto clash = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                                " --plot " + stem + ".svg --report " + stem + ".svg",
+                            Scratch());
+  EXPECT_EQ(clash.exit_code, 2) << clash.stderr_text;
+}
+
 // --starts adds seeded random starts (each solver from each; the same seed, the same runs), and
 // the best of all runs is kept.
 TEST(CliOptimizeTest, RandomStartsAreSeededAndJoinTheRuns) {
