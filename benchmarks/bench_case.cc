@@ -1,5 +1,6 @@
 #include "benchmarks/bench_case.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "problems/hs_problems.h"
 #include "problems/mechanism_synthesis.h"
 #include "problems/nist_problem.h"
+#include "problems/whole_mechanism_problem.h"
 
 namespace suspopt::bench {
 namespace {
@@ -122,6 +124,86 @@ std::vector<BenchCase> SuspensionSuite(const SuiteData& data) {
   return cases;
 }
 
+// Per-joint synthesis against the whole-mechanism optimisation on every example with a synthesis
+// block, same envelopes, same targets (TargetsFromSynthesis): "MECH/per_joint" runs the paper's
+// synthesis with the solver (envelopes as its guard where the solver takes bounds), "MECH/whole"
+// the whole-mechanism problem from the design. Quality: the weighted RMS deviation from the
+// targets (WeightedRmsDeviation) and the largest envelope violation; solved when the solve
+// converged, the result assembles over the travel and every joint lies inside its envelope.
+std::vector<BenchCase> WholeSuite(const SuiteData& data) {
+  std::vector<BenchCase> cases;
+  for (const char* file : {"paper_3link_rear.yaml", "five_link_rear.yaml", "trailing_arm_rear.yaml",
+                           "sr_wishbone_front.yaml", "mcpherson_front.yaml"}) {
+    auto mechanism = std::make_shared<Mechanism>(LoadMechanism(data.examples_dir + "/" + file));
+    auto targets = std::make_shared<std::vector<CriterionTarget>>(
+        TargetsFromSynthesis(*mechanism, *mechanism->description().synthesis));
+    // Quality of a result: its deviation and envelope violation; false when it cannot assemble.
+    const auto judge = [mechanism, targets](const MechanismDescription& result, bool converged,
+                                            RunRecord& record) {
+      double violation = 0.0;
+      for (std::size_t j = 0; j < mechanism->chassis_joints().size(); ++j) {
+        violation = std::max(violation, mechanism->chassis_joints()[j].envelope.Violation(
+                                            Mechanism(result).chassis_joints()[j].position));
+      }
+      try {
+        const WeightedDeviation d = WeightedRmsDeviation(Mechanism(result), *targets);
+        record.quality = {{"weighted_rms_deviation", Number(d.total)},
+                          {"envelope_violation_mm", Number(violation)}};
+        record.solved = converged && violation <= Box::kTolerance;
+      } catch (const InputError& e) {
+        record.quality = {{"weighted_rms_deviation", nullptr},
+                          {"envelope_violation_mm", Number(violation)}};
+        record.solved = false;
+        record.message += std::string(record.message.empty() ? "" : "; ") + e.what();
+      }
+    };
+    BenchCase per_joint;
+    per_joint.suite = "whole";
+    per_joint.problem = mechanism->name() + "/per_joint";
+    per_joint.start = "initial";
+    per_joint.unsupported = [](const Solver&) { return std::string(); };
+    per_joint.run = [mechanism, judge](const Solver& solver, RunRecord& record) {
+      SynthesisOptions options;
+      const auto& synthesis = *mechanism->description().synthesis;
+      options.scale = ScaleCoefficients{
+          synthesis.q_track, synthesis.q_wheelbase, synthesis.q_camber, synthesis.q_toe, {}, 1.0};
+      const SynthesisResult r = Synthesize(*mechanism, solver, options);
+      record.status = r.status;
+      record.message = r.message;
+      record.cost = 0.0;
+      record.iterations = 0;
+      record.evaluations = 0;
+      for (const FitOutcome& f : r.fits) {
+        record.cost += std::isfinite(f.summary.final_cost) ? f.summary.final_cost : 0.0;
+        record.iterations += f.summary.iterations;
+        record.evaluations += f.summary.residual_evaluations;
+      }
+      judge(r.synthesized, r.ok(), record);
+    };
+    cases.push_back(std::move(per_joint));
+
+    BenchCase whole;
+    whole.suite = "whole";
+    whole.problem = mechanism->name() + "/whole";
+    whole.start = "initial";
+    auto spec = std::make_shared<WholeMechanismSpec>();
+    spec->targets = *targets;
+    auto problem = std::make_shared<WholeMechanismProblem>(*mechanism, *spec);
+    whole.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
+    whole.run = [problem, judge](const Solver& solver, RunRecord& record) {
+      const SolverSummary s = solver.Solve(*problem);
+      Fill(s, record);
+      if (s.parameters.size() != problem->parameter_count()) {
+        record.solved = false;
+        return;
+      }
+      judge(problem->DescriptionAt(s.parameters.data()), s.converged(), record);
+    };
+    cases.push_back(std::move(whole));
+  }
+  return cases;
+}
+
 }  // namespace
 
 nlohmann::json ToJson(const RunRecord& r) {
@@ -164,14 +246,15 @@ std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data
   if (suite == "nist") return NistSuite(data);
   if (suite == "hs") return HsSuite();
   if (suite == "suspension") return SuspensionSuite(data);
+  if (suite == "whole") return WholeSuite(data);
   if (suite == "all") {
     std::vector<BenchCase> all;
-    for (const char* name : {"nist", "hs", "suspension"}) {
+    for (const char* name : {"nist", "hs", "suspension", "whole"}) {
       for (BenchCase& c : MakeSuite(name, data)) all.push_back(std::move(c));
     }
     return all;
   }
-  throw InputError("unknown suite '" + suite + "' (expected nist, hs, suspension or all)");
+  throw InputError("unknown suite '" + suite + "' (expected nist, hs, suspension, whole or all)");
 }
 
 }  // namespace suspopt::bench

@@ -62,6 +62,9 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
     int runs = 0, solved = 0, unsupported = 0, failed = 0;
     double quality_sum = 0.0, worst_a = 0.0, worst_b = 0.0, time = 0.0;
     int quality_count = 0;
+    // whole: the weighted RMS deviations of the per-joint and the whole-mechanism results.
+    double per_joint_sum = 0.0, whole_sum = 0.0;
+    int per_joint_count = 0, whole_count = 0;
   };
   std::vector<std::pair<std::string, std::string>> order;
   std::map<std::pair<std::string, std::string>, Row> rows;
@@ -86,6 +89,13 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
       const double v = QualityNumber(r.quality, "constraint_violation");
       row.worst_a = std::isfinite(e) ? std::max(row.worst_a, e) : kInf;
       row.worst_b = std::isfinite(v) ? std::max(row.worst_b, v) : kInf;
+    } else if (r.suite == "whole") {
+      const double d = QualityNumber(r.quality, "weighted_rms_deviation");
+      if (!std::isfinite(d)) continue;
+      const bool whole =
+          r.problem.size() > 6 && r.problem.compare(r.problem.size() - 6, 6, "/whole") == 0;
+      (whole ? row.whole_sum : row.per_joint_sum) += d;
+      ++(whole ? row.whole_count : row.per_joint_count);
     } else {
       row.worst_a = std::max(row.worst_a, QualityNumber(r.quality, "max_deviation"));
     }
@@ -102,6 +112,13 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
       } else if (key.first == "hs") {
         quality = "max \\|f − f*\\| " + Fixed(row.worst_a, "%.1e") + ", max violation " +
                   Fixed(row.worst_b, "%.1e");
+      } else if (key.first == "whole") {
+        const auto mean = [](double sum, int count) {
+          return count > 0 ? Fixed(sum / count, "%.4f") : std::string("-");
+        };
+        quality = "mean weighted RMS deviation: per-joint " +
+                  mean(row.per_joint_sum, row.per_joint_count) + ", whole " +
+                  mean(row.whole_sum, row.whole_count);
       } else {
         quality = "max deviation " + Fixed(row.worst_a, "%.2e");
       }
@@ -128,7 +145,8 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
   {
     std::string csv =
         "suite,problem,start,solver,status,solved,cost,lre,f_error,constraint_violation,"
-        "max_deviation,iterations,evaluations,time_median_s,time_min_s,time_max_s,message\n";
+        "max_deviation,weighted_rms_deviation,iterations,evaluations,time_median_s,time_min_s,"
+        "time_max_s,message\n";
     for (const RunRecord& r : runs) {
       const auto q = [&](const char* key) {
         const double v = QualityNumber(r.quality, key);
@@ -138,9 +156,10 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
              CsvField(r.solver) + "," + CsvField(r.status) + "," + (r.solved ? "true" : "false") +
              "," + (std::isfinite(r.cost) ? Fixed(r.cost, "%.10g") : "") + "," + q("lre") + "," +
              q("f_error") + "," + q("constraint_violation") + "," + q("max_deviation") + "," +
-             std::to_string(r.iterations) + "," + std::to_string(r.evaluations) + "," +
-             Fixed(r.time_median_s, "%.6g") + "," + Fixed(r.time_min_s, "%.6g") + "," +
-             Fixed(r.time_max_s, "%.6g") + "," + CsvField(r.message) + "\n";
+             q("weighted_rms_deviation") + "," + std::to_string(r.iterations) + "," +
+             std::to_string(r.evaluations) + "," + Fixed(r.time_median_s, "%.6g") + "," +
+             Fixed(r.time_min_s, "%.6g") + "," + Fixed(r.time_max_s, "%.6g") + "," +
+             CsvField(r.message) + "\n";
     }
     WriteOutputFile(path("results.csv"), csv);
   }
@@ -203,7 +222,9 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
      << SummaryTable(runs) << "\n"
      << "Solved: NIST LRE ≥ 4; HS |f − f*| ≤ 1e-6 (relative, absolute where f* = 0) and constraint "
         "violation ≤ 1e-8; suspension: every fit converged, the result assembles over the travel "
-        "and (round trips) the achieved curves match the imposed ones within 1e-6 mm / 1e-6°. "
+        "and (round trips) the achieved curves match the imposed ones within 1e-6 mm / 1e-6°; "
+        "whole: the solve converged, the result assembles and every joint lies inside its "
+        "envelope (compare weighted_rms_deviation). "
         "Total time: the sum of the runs' median times.\n\n"
      << "![performance profile](profile.svg)\n";
   WriteOutputFile(path("summary.md"), md.str());

@@ -31,6 +31,31 @@ TEST(CliBenchTest, HsStudyWritesTheReports) {
   }
 }
 
+// The whole suite: per-joint synthesis and the whole-mechanism problem on the same targets and
+// envelopes. On the paper's case with SLSQP both are solved (inside the envelopes) and the whole
+// mechanism comes closer to the targets (1.48 per-joint; measured 1.006 whole).
+TEST(CliBenchTest, WholeSuiteComparesPerJointAndWholeMechanism) {
+  const std::string dir = Scratch();
+  const auto r = RunCli(
+      "bench --suite whole --solvers nlopt-slsqp --filter paper --quiet --out " + dir + "/whole",
+      dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const nlohmann::json results =
+      nlohmann::json::parse(testing::ReadFile(dir + "/whole/results.json"));
+  ASSERT_EQ(results["runs"].size(), 2u);
+  double per_joint = 0.0, whole = 0.0;
+  for (const auto& run : results["runs"]) {
+    EXPECT_TRUE(run["solved"].get<bool>()) << run["problem"];
+    EXPECT_LE(run["quality"]["envelope_violation_mm"].get<double>(), 1e-6) << run["problem"];
+    const double d = run["quality"]["weighted_rms_deviation"];
+    (run["problem"] == "paper-3link-rear/whole" ? whole : per_joint) = d;
+  }
+  EXPECT_NEAR(per_joint, 1.48, 0.01);
+  EXPECT_LT(whole, 0.75 * per_joint);
+  EXPECT_NE(r.stdout_text.find("| whole | nlopt-slsqp | 2 | 2 |"), std::string::npos)
+      << r.stdout_text;
+}
+
 // Every run past a tiny time limit is killed: the study finishes and its status says so.
 TEST(CliBenchTest, FailedRunsGiveAFailingStatus) {
   const std::string dir = Scratch();
