@@ -69,15 +69,25 @@ std::string Row(const std::string& name, const std::string& unit, double initial
   return row + "\n";
 }
 
-// A transient line on stderr saying which solve runs, for runs past a second when stderr is a
-// terminal (never in a pipe or a log).
+// A transient line on stderr saying which solve runs, for runs past a second (or
+// SUSPOPT_PROGRESS_DELAY_S seconds) when stderr is a terminal (never in a pipe or a log).
 class ProgressLine {
  public:
   explicit ProgressLine(bool enabled)
       : enabled_(enabled && isatty(STDERR_FILENO) == 1),
-        started_(std::chrono::steady_clock::now()) {}
+        started_(std::chrono::steady_clock::now()) {
+    if (const char* delay = std::getenv("SUSPOPT_PROGRESS_DELAY_S")) {
+      char* end = nullptr;
+      const double seconds = std::strtod(delay, &end);
+      if (end != delay && *end == '\0' && seconds >= 0.0 && seconds < 1e6) delay_s_ = seconds;
+    }
+  }
   void Show(const std::string& text) {
-    if (!enabled_ || std::chrono::steady_clock::now() - started_ < std::chrono::seconds(1)) return;
+    if (!enabled_ ||
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() <
+            delay_s_) {
+      return;
+    }
     std::cerr << "\r\033[K" << text << std::flush;
     shown_ = true;
   }
@@ -88,6 +98,7 @@ class ProgressLine {
 
  private:
   bool enabled_;
+  double delay_s_ = 1.0;
   bool shown_ = false;
   std::chrono::steady_clock::time_point started_;
 };

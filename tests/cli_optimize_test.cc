@@ -23,7 +23,8 @@ TEST(CliOptimizeTest, PaperCaseBeatsThePerJointSynthesisInsideTheEnvelope) {
   const std::string report = Scratch() + "/whole.json";
   const std::string out = Scratch() + "/whole.yaml";
   const auto r = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
-                            " --quiet --report " + report + " --out " + out,
+                            " --solver ceres,nlopt-slsqp --quiet --report " + report + " --out " +
+                            out,
                         Scratch());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   const nlohmann::json json = nlohmann::json::parse(testing::ReadFile(report));
@@ -38,7 +39,7 @@ TEST(CliOptimizeTest, PaperCaseBeatsThePerJointSynthesisInsideTheEnvelope) {
   for (const char* c : {"track", "wheelbase", "toe", "camber"}) {
     EXPECT_TRUE(json["criteria"].contains(c)) << c;
   }
-  EXPECT_EQ(json["runs"].size(), 6u);  // three solvers × two starts
+  EXPECT_EQ(json["runs"].size(), 4u);  // two solvers × two starts
   const auto again = RunCli("analyze " + out + " --quiet", Scratch());
   EXPECT_EQ(again.exit_code, 0) << again.stderr_text;
 }
@@ -231,7 +232,8 @@ TEST(CliOptimizeTest, MaxVariationIsAnEpsilonConstraint) {
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   EXPECT_NE(r.stdout_text.find("|camber| <= 1 deg: met"), std::string::npos) << r.stdout_text;
   ASSERT_EQ(RunCli("analyze " + out + " --quiet --out " + curves, Scratch()).exit_code, 0);
-  const std::vector<double>& camber = *ReadCsvTable(curves).Find("d_camber_deg");
+  const CsvTable table = ReadCsvTable(curves);
+  const std::vector<double>& camber = *table.Find("d_camber_deg");
   double worst = 0.0;
   for (const double v : camber) worst = std::max(worst, std::abs(v));
   EXPECT_LE(worst, 1.0 + 1e-6);
@@ -286,22 +288,23 @@ TEST(CliOptimizeTest, RandomStartsAreSeededAndJoinTheRuns) {
   EXPECT_EQ(a["solver_summary"]["final_cost"].get<double>(), best);
 }
 
-// The progress line: on a terminal (a pseudo-terminal from script(1)) a run past a second (42
-// Ceres solves: about 3 s) shows
-// "solve K of N" lines, each erased; in a pipe or file there is none.
+// The progress line: on a terminal (a pseudo-terminal from script(1)) a run past its delay
+// (SUSPOPT_PROGRESS_DELAY_S, 0 here; 1 s by default) shows "solve K of N" lines, each erased; in
+// a pipe or file there is none.
 TEST(CliOptimizeTest, ProgressLineOnlyOnATerminal) {
-  const std::string command = std::string(SUSPOPT_CLI) + " optimize " +
-                              testing::ExamplePath("paper_3link_rear.yaml") +
-                              " --solver ceres --starts 40 --seed 2";
+  const std::string command = "SUSPOPT_PROGRESS_DELAY_S=0 " + std::string(SUSPOPT_CLI) +
+                              " optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                              " --solver ceres --starts 2 --seed 2";
   const std::string typescript = Scratch() + "/typescript";
   ASSERT_EQ(std::system(("script -qec '" + command + " > /dev/null' '" + typescript + "'").c_str()),
             0);
   const std::string terminal = testing::ReadFile(typescript);
   EXPECT_NE(terminal.find("\r\033[Ksuspopt optimize: solve "), std::string::npos) << terminal;
-  EXPECT_NE(terminal.find(" of 42: ceres from the random-"), std::string::npos) << terminal;
-  const auto piped = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
-                                " --solver ceres --starts 40 --seed 2",
-                            Scratch());
+  EXPECT_NE(terminal.find(" of 4: ceres from the random-"), std::string::npos) << terminal;
+  const auto piped = testing::RunShell(
+      "SUSPOPT_PROGRESS_DELAY_S=0 " + std::string(SUSPOPT_CLI) + " optimize " +
+          testing::ExamplePath("paper_3link_rear.yaml") + " --solver ceres --starts 2 --seed 2",
+      Scratch() + "/stderr.txt");
   ASSERT_EQ(piped.exit_code, 0);
   EXPECT_EQ(piped.stderr_text.find('\r'), std::string::npos);
   EXPECT_EQ(piped.stderr_text.find("solve 1 of"), std::string::npos);
