@@ -89,7 +89,8 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
       "bench",
       "Solver comparison study: every problem of a suite with every solver, each run in a "
       "process of its own, with JSON/CSV/Markdown reports and a performance profile");
-  cmd->add_option("--suite", options->suite, "nist, hs, suspension, whole or all")
+  cmd->add_option("--suite", options->suite,
+                  "nist, hs, suspension, whole, or all (the first three)")
       ->check(CLI::IsMember({"nist", "hs", "suspension", "whole", "all"}))
       ->capture_default_str();
   cmd->add_option(

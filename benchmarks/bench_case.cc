@@ -249,7 +249,9 @@ std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data
   if (suite == "whole") return WholeSuite(data);
   if (suite == "all") {
     std::vector<BenchCase> all;
-    for (const char* name : {"nist", "hs", "suspension", "whole"}) {
+    // Not "whole": its global-method runs (ISRES, CRS2 on 160 000 evaluations of a sweep each)
+    // take minutes; it runs on its own.
+    for (const char* name : {"nist", "hs", "suspension"}) {
       for (BenchCase& c : MakeSuite(name, data)) all.push_back(std::move(c));
     }
     return all;

@@ -61,7 +61,7 @@ struct SuiteData {
 // The cases of a suite: "nist" (27 datasets × 2 starts), "hs" (12 problems), "suspension" (the
 // paper case with its q, and a round trip with q = 1 from starts 20 mm off for every example),
 // "whole" (per-joint synthesis and the whole-mechanism problem on every example with a synthesis
-// block, same envelopes and targets).
+// block, same envelopes and targets), "all" (nist, hs and suspension; not whole).
 // Throws InputError for an unknown suite or missing data.
 std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data);
 
