@@ -28,6 +28,20 @@ void Fill(const SolverSummary& s, RunRecord& record) {
   record.evaluations = s.residual_evaluations;
 }
 
+// A synthesis run's record: its status, and cost, iterations and evaluations summed over its fits.
+void FillFromSynthesis(const SynthesisResult& r, RunRecord& record) {
+  record.status = r.status;
+  record.message = r.message;
+  record.cost = 0.0;
+  record.iterations = 0;
+  record.evaluations = 0;
+  for (const FitOutcome& f : r.fits) {
+    record.cost += std::isfinite(f.summary.final_cost) ? f.summary.final_cost : 0.0;
+    record.iterations += f.summary.iterations;
+    record.evaluations += f.summary.residual_evaluations;
+  }
+}
+
 std::vector<BenchCase> NistSuite(const SuiteData& data) {
   std::vector<BenchCase> cases;
   for (const std::string& name : NistDatasetNames()) {
@@ -90,16 +104,7 @@ std::vector<BenchCase> SuspensionSuite(const SuiteData& data) {
     c.unsupported = [](const Solver&) { return std::string(); };
     c.run = [mechanism, options, tolerance](const Solver& solver, RunRecord& record) {
       const SynthesisResult r = Synthesize(*mechanism, solver, options);
-      record.status = r.status;
-      record.message = r.message;
-      record.cost = 0.0;
-      record.iterations = 0;
-      record.evaluations = 0;
-      for (const FitOutcome& f : r.fits) {
-        record.cost += std::isfinite(f.summary.final_cost) ? f.summary.final_cost : 0.0;
-        record.iterations += f.summary.iterations;
-        record.evaluations += f.summary.residual_evaluations;
-      }
+      FillFromSynthesis(r, record);
       nlohmann::json rms = nlohmann::json::object();
       double worst = 0.0;
       for (const CriterionOutcome& criterion : r.criteria) {
@@ -140,13 +145,14 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
     // Quality of a result: its deviation and envelope violation; false when it cannot assemble.
     const auto judge = [mechanism, targets](const MechanismDescription& result, bool converged,
                                             RunRecord& record) {
+      const Mechanism achieved(result);
       double violation = 0.0;
       for (std::size_t j = 0; j < mechanism->chassis_joints().size(); ++j) {
         violation = std::max(violation, mechanism->chassis_joints()[j].envelope.Violation(
-                                            Mechanism(result).chassis_joints()[j].position));
+                                            achieved.chassis_joints()[j].position));
       }
       try {
-        const WeightedDeviation d = WeightedRmsDeviation(Mechanism(result), *targets);
+        const WeightedDeviation d = WeightedRmsDeviation(achieved, *targets);
         record.quality = {{"weighted_rms_deviation", Number(d.total)},
                           {"envelope_violation_mm", Number(violation)}};
         record.solved = converged && violation <= Box::kTolerance;
@@ -163,21 +169,9 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
     per_joint.start = "initial";
     per_joint.unsupported = [](const Solver&) { return std::string(); };
     per_joint.run = [mechanism, judge](const Solver& solver, RunRecord& record) {
-      SynthesisOptions options;
-      const auto& synthesis = *mechanism->description().synthesis;
-      options.scale = ScaleCoefficients{
-          synthesis.q_track, synthesis.q_wheelbase, synthesis.q_camber, synthesis.q_toe, {}, 1.0};
-      const SynthesisResult r = Synthesize(*mechanism, solver, options);
-      record.status = r.status;
-      record.message = r.message;
-      record.cost = 0.0;
-      record.iterations = 0;
-      record.evaluations = 0;
-      for (const FitOutcome& f : r.fits) {
-        record.cost += std::isfinite(f.summary.final_cost) ? f.summary.final_cost : 0.0;
-        record.iterations += f.summary.iterations;
-        record.evaluations += f.summary.residual_evaluations;
-      }
+      // The synthesis block's own q (the targets' too).
+      const SynthesisResult r = Synthesize(*mechanism, solver, {});
+      FillFromSynthesis(r, record);
       judge(r.synthesized, r.ok(), record);
     };
     cases.push_back(std::move(per_joint));

@@ -215,32 +215,19 @@ int WholeMechanismProblem::constraint_count() const {
   return static_cast<int>(rows_.size() + variation_targets_.size() * grid_size_);
 }
 
-Eigen::VectorXd WholeMechanismProblem::constraint_lower() const {
-  Eigen::VectorXd lower(constraint_count());
+Eigen::VectorXd WholeMechanismProblem::ConstraintBounds(bool upper) const {
+  Eigen::VectorXd bounds(constraint_count());
   for (std::size_t r = 0; r < rows_.size(); ++r) {
-    lower(static_cast<Eigen::Index>(r)) = rows_[r].lower;
+    bounds(static_cast<Eigen::Index>(r)) = upper ? rows_[r].upper : rows_[r].lower;
   }
   for (std::size_t c = 0; c < variation_targets_.size(); ++c) {
-    lower
+    const double epsilon = spec_.max_variation[c].second;
+    bounds
         .segment(static_cast<Eigen::Index>(rows_.size() + c * grid_size_),
                  static_cast<Eigen::Index>(grid_size_))
-        .setConstant(-spec_.max_variation[c].second);
+        .setConstant(upper ? epsilon : -epsilon);
   }
-  return lower;
-}
-
-Eigen::VectorXd WholeMechanismProblem::constraint_upper() const {
-  Eigen::VectorXd upper(constraint_count());
-  for (std::size_t r = 0; r < rows_.size(); ++r) {
-    upper(static_cast<Eigen::Index>(r)) = rows_[r].upper;
-  }
-  for (std::size_t c = 0; c < variation_targets_.size(); ++c) {
-    upper
-        .segment(static_cast<Eigen::Index>(rows_.size() + c * grid_size_),
-                 static_cast<Eigen::Index>(grid_size_))
-        .setConstant(spec_.max_variation[c].second);
-  }
-  return upper;
+  return bounds;
 }
 
 bool WholeMechanismProblem::Constraints(const double* x, double* values, double* jacobian) const {

@@ -102,8 +102,8 @@ class WholeMechanismProblem final : public Problem {
   // for each bounded criterion (its variation, within ±ε); exact gradients. Constraints returns
   // false where Residuals does.
   int constraint_count() const override;
-  Eigen::VectorXd constraint_lower() const override;
-  Eigen::VectorXd constraint_upper() const override;
+  Eigen::VectorXd constraint_lower() const override { return ConstraintBounds(false); }
+  Eigen::VectorXd constraint_upper() const override { return ConstraintBounds(true); }
   bool Constraints(const double* x, double* values, double* jacobian) const override;
 
   // The chassis joints at parameters x, and the description of the mechanism they make (the
@@ -118,6 +118,7 @@ class WholeMechanismProblem final : public Problem {
     int joint;
     int axis;  // 0, 1, 2
   };
+  Eigen::VectorXd ConstraintBounds(bool upper) const;
   using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   // The design at x, swept into *sweep; nullopt outside the domain.
   std::optional<Mechanism> SolvedDesign(const double* x, SweepData* sweep) const;
