@@ -20,12 +20,18 @@ double NumberOr(const nlohmann::json& j, double fallback) {
   return j.is_number() ? j.get<double>() : fallback;
 }
 
-void Fill(const SolverSummary& s, RunRecord& record) {
+// A single solve's record; `cost_factor` converts the solver's cost into the record's units.
+void Fill(const SolverSummary& s, RunRecord& record, double cost_factor = 1.0) {
   record.status = ToString(s.status);
   record.message = s.message;
-  record.cost = s.final_cost;
+  record.cost = cost_factor * s.final_cost;
+  record.parameters = static_cast<int>(s.parameters.size());
+  record.initial_cost = cost_factor * s.initial_cost;
   record.iterations = s.iterations;
-  record.evaluations = s.residual_evaluations;
+  record.evaluations = s.evaluations.function_evaluations();
+  record.derivative_evaluations = s.evaluations.derivative_evaluations();
+  record.history = s.history;
+  for (HistoryPoint& p : record.history) p.best_cost *= cost_factor;
 }
 
 // A synthesis run's record: its status, and cost, iterations and evaluations summed over its fits.
@@ -35,10 +41,16 @@ void FillFromSynthesis(const SynthesisResult& r, RunRecord& record) {
   record.cost = 0.0;
   record.iterations = 0;
   record.evaluations = 0;
+  record.derivative_evaluations = 0;
   for (const FitOutcome& f : r.fits) {
     record.cost += std::isfinite(f.summary.final_cost) ? f.summary.final_cost : 0.0;
-    record.iterations += f.summary.iterations;
-    record.evaluations += f.summary.residual_evaluations;
+    if (f.summary.iterations < 0 || record.iterations < 0) {
+      record.iterations = -1;
+    } else {
+      record.iterations += f.summary.iterations;
+    }
+    record.evaluations += f.summary.evaluations.function_evaluations();
+    record.derivative_evaluations += f.summary.evaluations.derivative_evaluations();
   }
 }
 
@@ -54,14 +66,12 @@ std::vector<BenchCase> NistSuite(const SuiteData& data) {
       c.problem = name;
       c.start = std::to_string(start);
       c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
-      c.run = [problem](const Solver& solver, RunRecord& record) {
-        const SolverSummary s = solver.Solve(*problem);
-        Fill(s, record);
+      c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
+        const SolverSummary s = solver.Solve(*problem, limits);
+        Fill(s, record, 2.0);  // NIST's RSS is Σ r², the solvers' cost ½ Σ r²
         const double lre = LogRelativeError(s.parameters, problem->dataset().certified);
         record.quality = {{"lre", lre}};
         record.solved = lre >= 4.0;
-        // NIST's RSS is Σ r², Ceres' cost ½ Σ r².
-        record.cost = 2.0 * s.final_cost;
       };
       cases.push_back(std::move(c));
     }
@@ -78,8 +88,8 @@ std::vector<BenchCase> HsSuite() {
     c.problem = name;
     c.start = "x0";
     c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
-    c.run = [problem](const Solver& solver, RunRecord& record) {
-      const SolverSummary s = solver.Solve(*problem);
+    c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
+      const SolverSummary s = solver.Solve(*problem, limits);
       Fill(s, record);
       const double error = std::isfinite(s.final_cost) ? HsObjectiveError(*problem, s.final_cost)
                                                        : std::numeric_limits<double>::infinity();
@@ -102,8 +112,12 @@ std::vector<BenchCase> SuspensionSuite(const SuiteData& data) {
     c.problem = mechanism->name() + (options.scale ? "/roundtrip" : "/paper_q");
     c.start = start;
     c.unsupported = [](const Solver&) { return std::string(); };
-    c.run = [mechanism, options, tolerance](const Solver& solver, RunRecord& record) {
-      const SynthesisResult r = Synthesize(*mechanism, solver, options);
+    c.run = [mechanism, options, tolerance](const Solver& solver, const SolveLimits& limits,
+                                            RunRecord& record) {
+      SynthesisOptions limited = options;
+      limited.limits = limits;
+      limited.limits.record_history = false;
+      const SynthesisResult r = Synthesize(*mechanism, solver, limited);
       FillFromSynthesis(r, record);
       nlohmann::json rms = nlohmann::json::object();
       double worst = 0.0;
@@ -168,9 +182,13 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
     per_joint.problem = mechanism->name() + "/per_joint";
     per_joint.start = "initial";
     per_joint.unsupported = [](const Solver&) { return std::string(); };
-    per_joint.run = [mechanism, judge](const Solver& solver, RunRecord& record) {
+    per_joint.run = [mechanism, judge](const Solver& solver, const SolveLimits& limits,
+                                       RunRecord& record) {
       // The synthesis block's own q (the targets' too).
-      const SynthesisResult r = Synthesize(*mechanism, solver, {});
+      SynthesisOptions options;
+      options.limits = limits;
+      options.limits.record_history = false;
+      const SynthesisResult r = Synthesize(*mechanism, solver, options);
       FillFromSynthesis(r, record);
       judge(r.synthesized, r.ok(), record);
     };
@@ -184,8 +202,9 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
     spec->targets = *targets;
     auto problem = std::make_shared<WholeMechanismProblem>(*mechanism, *spec);
     whole.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
-    whole.run = [problem, judge](const Solver& solver, RunRecord& record) {
-      const SolverSummary s = solver.Solve(*problem);
+    whole.run = [problem, judge](const Solver& solver, const SolveLimits& limits,
+                                 RunRecord& record) {
+      const SolverSummary s = solver.Solve(*problem, limits);
       Fill(s, record);
       if (s.parameters.size() != problem->parameter_count()) {
         record.solved = false;
@@ -201,6 +220,8 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
 }  // namespace
 
 nlohmann::json ToJson(const RunRecord& r) {
+  nlohmann::json history = nlohmann::json::array();
+  for (const HistoryPoint& p : r.history) history.push_back({p.evaluation, Number(p.best_cost)});
   return {{"suite", r.suite},
           {"problem", r.problem},
           {"start", r.start},
@@ -211,8 +232,12 @@ nlohmann::json ToJson(const RunRecord& r) {
           {"solved", r.solved},
           {"cost", Number(r.cost)},
           {"quality", r.quality},
-          {"iterations", r.iterations},
+          {"parameters", r.parameters},
+          {"initial_cost", Number(r.initial_cost)},
+          {"iterations", r.iterations >= 0 ? nlohmann::json(r.iterations) : nlohmann::json()},
           {"evaluations", r.evaluations},
+          {"derivative_evaluations", r.derivative_evaluations},
+          {"history", history},
           {"time_s", {{"median", r.time_median_s}, {"min", r.time_min_s}, {"max", r.time_max_s}}}};
 }
 
@@ -228,8 +253,15 @@ RunRecord RunRecordFromJson(const nlohmann::json& j) {
   r.solved = j.at("solved");
   r.cost = NumberOr(j.at("cost"), std::numeric_limits<double>::quiet_NaN());
   r.quality = j.at("quality");
-  r.iterations = j.at("iterations");
+  r.parameters = j.at("parameters");
+  r.initial_cost = NumberOr(j.at("initial_cost"), std::numeric_limits<double>::quiet_NaN());
+  r.iterations = j.at("iterations").is_null() ? -1 : j.at("iterations").get<int>();
   r.evaluations = j.at("evaluations");
+  r.derivative_evaluations = j.at("derivative_evaluations");
+  for (const nlohmann::json& p : j.at("history")) {
+    r.history.push_back(
+        {p.at(0).get<int>(), NumberOr(p.at(1), std::numeric_limits<double>::quiet_NaN())});
+  }
   r.time_median_s = j.at("time_s").at("median");
   r.time_min_s = j.at("time_s").at("min");
   r.time_max_s = j.at("time_s").at("max");

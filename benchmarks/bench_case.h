@@ -26,8 +26,14 @@ struct RunRecord {
   bool solved = false;
   double cost = std::numeric_limits<double>::quiet_NaN();
   nlohmann::json quality = nlohmann::json::object();
-  int iterations = 0;
-  int evaluations = 0;
+  int parameters = 0;  // the problem's dimension n (data profiles count in units of n + 1)
+  double initial_cost = std::numeric_limits<double>::quiet_NaN();  // f(x₀) as the solver saw it
+  int iterations = -1;             // SolverSummary::iterations (summed over fits); -1: unknown
+  int evaluations = 0;             // function evaluations (EvaluationCounts)
+  int derivative_evaluations = 0;  // Jacobian and gradient evaluations
+  // With a recorded history (HarnessOptions::limits.record_history, single-solve cases): the
+  // best feasible cost after each improving function evaluation, in `cost`'s units.
+  std::vector<HistoryPoint> history;
   double time_median_s = 0.0;
   double time_min_s = 0.0;
   double time_max_s = 0.0;
@@ -47,9 +53,10 @@ struct BenchCase {
   std::string start;
   // Why `solver` does not apply to this case (empty when it does).
   std::function<std::string(const Solver&)> unsupported;
-  // Runs the case once: fills status, message, solved, cost, quality, iterations and evaluations.
-  // May throw; may crash (the harness isolates it).
-  std::function<void(const Solver&, RunRecord&)> run;
+  // Runs the case once within `limits` (for cases of several solves, per solve): fills status,
+  // message, solved, cost, quality, iterations and evaluations, and for single-solve cases
+  // parameters, initial_cost and history. May throw; may crash (the harness isolates it).
+  std::function<void(const Solver&, const SolveLimits&, RunRecord&)> run;
 };
 
 // Where the reference data and the example mechanisms are.

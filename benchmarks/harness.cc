@@ -14,12 +14,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Runs the case `repeat` times (in the child) and returns its record as JSON.
-std::string RunRepeats(const BenchCase& c, const Solver& solver, RunRecord record, int repeat) {
+std::string RunRepeats(const BenchCase& c, const Solver& solver, RunRecord record, int repeat,
+                       const SolveLimits& limits) {
   std::vector<double> times;
   try {
     for (int k = 0; k < repeat; ++k) {
       const auto started = Clock::now();
-      c.run(solver, record);
+      c.run(solver, limits, record);
       times.push_back(std::chrono::duration<double>(Clock::now() - started).count());
     }
     std::sort(times.begin(), times.end());
@@ -38,8 +39,9 @@ std::string RunRepeats(const BenchCase& c, const Solver& solver, RunRecord recor
 // The record of an isolated run, or what went wrong with it.
 RunRecord Isolated(const BenchCase& c, const Solver& solver, RunRecord record,
                    const HarnessOptions& options) {
-  const ChildOutcome child = RunInChild(
-      [&] { return RunRepeats(c, solver, record, options.repeat); }, options.time_limit_s);
+  const ChildOutcome child =
+      RunInChild([&] { return RunRepeats(c, solver, record, options.repeat, options.limits); },
+                 options.time_limit_s);
   using Kind = ChildOutcome::Kind;
   if (child.kind == Kind::kFinished) {
     try {

@@ -12,6 +12,7 @@ namespace suspopt::bench {
 struct HarnessOptions {
   int repeat = 1;              // runs per (case, solver); times are their median, min and max
   double time_limit_s = 30.0;  // per (case, solver), all repeats together
+  SolveLimits limits;          // every run's evaluation budget and history recording
 };
 
 // Runs every supported (case, solver) pair in a forked child process, so that a crash (a signal),

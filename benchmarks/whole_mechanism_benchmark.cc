@@ -51,8 +51,8 @@ void CeresSolve(benchmark::State& state) {
   }
   if (!summary.converged()) state.SkipWithError(summary.BriefReport().c_str());
   state.counters["iterations"] = summary.iterations;
-  state.counters["residual_evaluations"] = summary.residual_evaluations;
-  state.counters["jacobian_evaluations"] = summary.jacobian_evaluations;
+  state.counters["residual_evaluations"] = summary.evaluations.residuals;
+  state.counters["jacobian_evaluations"] = summary.evaluations.jacobians;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ suspopt_library(suspopt_core core
   channel.cc
   constraint_equations.cc
   criterion.cc
+  counting_problem.cc
   csv.cc
   csv_table.cc
   curves_output.cc

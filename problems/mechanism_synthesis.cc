@@ -148,7 +148,7 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
       }
       line_fit.emplace(std::move(spec));
       fit.singular_values = line_fit->singular_values();
-      fit.summary = solver.Solve(*line_fit);
+      fit.summary = solver.Solve(*line_fit, options.limits);
       if (fit.summary.parameters.size() == 3) {
         joint = line_fit->Joint(fit.summary.parameters.data());
         Eigen::VectorXd r(line_fit->residual_count());
@@ -183,7 +183,7 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
         fit.frozen.push_back(problem.frozen_basis().col(d));
       }
       fit.revolute_axis = problem.revolute_axis();
-      fit.summary = solver.Solve(problem);
+      fit.summary = solver.Solve(problem, options.limits);
       if (fit.summary.parameters.size() == problem.parameter_count()) {
         joint = problem.Joint(fit.summary.parameters.data());
         const Eigen::VectorXd u = fit.summary.parameters.head(problem.free_dimensions());

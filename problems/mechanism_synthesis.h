@@ -28,6 +28,8 @@ struct SynthesisOptions {
   // Start every fit this far from the initial joint, along (1, −1, 1)/√3 (recovery studies).
   double start_offset_mm = 0.0;
   NewtonOptions newton;
+  // Each fit's solve limits (an evaluation budget per fit).
+  SolveLimits limits;
 };
 
 // Per criterion, over the travel: max |·| of the initial, imposed and achieved variation and the

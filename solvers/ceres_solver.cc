@@ -2,13 +2,12 @@
 
 #include <ceres/ceres.h>
 
-#include <chrono>
 #include <nlohmann/json.hpp>
 
 namespace suspopt {
 namespace {
 
-// One residual block holding the whole problem; counts evaluations.
+// One residual block holding the whole problem.
 class ProblemCostFunction final : public ceres::CostFunction {
  public:
   explicit ProblemCostFunction(const Problem& problem) : problem_(problem) {
@@ -18,17 +17,25 @@ class ProblemCostFunction final : public ceres::CostFunction {
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    ++residual_evaluations;
-    double* jacobian = jacobians != nullptr ? jacobians[0] : nullptr;
-    if (jacobian != nullptr) ++jacobian_evaluations;
-    return problem_.Residuals(parameters[0], residuals, jacobian);
+    return problem_.Residuals(parameters[0], residuals,
+                              jacobians != nullptr ? jacobians[0] : nullptr);
   }
-
-  mutable int residual_evaluations = 0;
-  mutable int jacobian_evaluations = 0;
 
  private:
   const Problem& problem_;
+};
+
+// Ends the solve at the first iteration after the evaluation budget is spent.
+class BudgetCallback final : public ceres::IterationCallback {
+ public:
+  explicit BudgetCallback(const CountingProblem& problem) : problem_(problem) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return problem_.budget_exhausted() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
+                                       : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const CountingProblem& problem_;
 };
 
 SolverStatus StatusOf(ceres::TerminationType type) {
@@ -36,6 +43,8 @@ SolverStatus StatusOf(ceres::TerminationType type) {
     case ceres::CONVERGENCE:
       return SolverStatus::kConverged;
     case ceres::NO_CONVERGENCE:
+      return SolverStatus::kIterationLimit;
+    case ceres::USER_SUCCESS:  // only the budget callback stops a solve
       return SolverStatus::kIterationLimit;
     case ceres::FAILURE:
       return SolverStatus::kNumericalFailure;
@@ -67,14 +76,11 @@ nlohmann::json CeresSolver::options() const {
           {"cost_only_line_search", options_.cost_only_line_search}};
 }
 
-SolverSummary CeresSolver::Solve(const Problem& problem) const {
-  const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary = StartSummary(*this, problem);
-  if (summary.status == SolverStatus::kUnsupported) return summary;
+void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
+                           SolverSummary* summary) const {
   Eigen::VectorXd x = problem.start();
   const Eigen::VectorXd lower = problem.lower_bounds();
   const Eigen::VectorXd upper = problem.upper_bounds();
-  x = x.cwiseMax(lower).cwiseMin(upper);
 
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -98,21 +104,17 @@ SolverSummary CeresSolver::Solve(const Problem& problem) const {
   options.logging_type = ceres::SILENT;
   options.use_nonmonotonic_steps = options_.nonmonotonic_steps;
   if (options_.cost_only_line_search) options.line_search_interpolation_type = ceres::QUADRATIC;
+  BudgetCallback budget(problem);
+  if (problem.max_evaluations() > 0) {
+    options.callbacks.push_back(&budget);
+  }
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(options, &ceres_problem, &ceres_summary);
 
-  summary.status = StatusOf(ceres_summary.termination_type);
-  summary.message = ceres_summary.message;
-  summary.parameters = x;
-  summary.initial_cost = ceres_summary.initial_cost;
-  summary.final_cost = ceres_summary.final_cost;
-  summary.iterations = ceres_summary.num_successful_steps + ceres_summary.num_unsuccessful_steps;
-  summary.residual_evaluations = cost.residual_evaluations;
-  summary.jacobian_evaluations = cost.jacobian_evaluations;
-  summary.constraint_violation = ConstraintViolation(problem, x);
-  summary.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return summary;
+  summary->status = StatusOf(ceres_summary.termination_type);
+  summary->message = ceres_summary.message;
+  summary->parameters = x;
+  summary->iterations = ceres_summary.num_successful_steps + ceres_summary.num_unsuccessful_steps;
 }
 
 }  // namespace suspopt

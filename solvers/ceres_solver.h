@@ -33,10 +33,12 @@ class CeresSolver final : public Solver {
   std::string name() const override { return "ceres"; }
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override { return false; }
-  SolverSummary Solve(const Problem& problem) const override;
   nlohmann::json options() const override;
 
  private:
+  void Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                SolverSummary* summary) const override;
+
   CeresOptions options_;
 };
 

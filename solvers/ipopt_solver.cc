@@ -3,7 +3,6 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
-#include <chrono>
 #include <mutex>
 #include <nlohmann/json.hpp>
 
@@ -20,7 +19,7 @@ double ToIpopt(double bound) { return std::max(-kInfinity, std::min(kInfinity, b
 // The problem seen through Ipopt's TNLP interface; dense constraint Jacobian.
 class ProblemNlp final : public Ipopt::TNLP {
  public:
-  ProblemNlp(const Problem& problem, bool gauss_newton)
+  ProblemNlp(const CountingProblem& problem, bool gauss_newton)
       : problem_(problem),
         n_(problem.parameter_count()),
         m_(problem.constraint_count()),
@@ -78,7 +77,6 @@ class ProblemNlp final : public Ipopt::TNLP {
       value = 0.5 * residuals_.squaredNorm();
       return true;
     }
-    ++objective_evaluations;
     return problem_.Objective(x, &value, nullptr);
   }
 
@@ -88,7 +86,6 @@ class ProblemNlp final : public Ipopt::TNLP {
       Eigen::Map<Eigen::VectorXd>(gradient, n_) = jacobian_.transpose() * residuals_;
       return true;
     }
-    ++gradient_evaluations;
     double value;
     return problem_.Objective(x, &value, gradient);
   }
@@ -123,7 +120,6 @@ class ProblemNlp final : public Ipopt::TNLP {
       }
       return true;
     }
-    ++hessian_evaluations;
     if (gauss_newton_) {
       if (!Evaluate(x, true)) return false;
       const Eigen::MatrixXd h = objective_factor * (jacobian_.transpose() * jacobian_);
@@ -140,6 +136,13 @@ class ProblemNlp final : public Ipopt::TNLP {
     return true;
   }
 
+  // Ends the solve (User_Requested_Stop) once the evaluation budget is spent.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
+                             Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !problem_.budget_exhausted();
+  }
+
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number objective,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -148,16 +151,13 @@ class ProblemNlp final : public Ipopt::TNLP {
     final_objective = objective;
   }
 
-  int objective_evaluations = 0;
-  int gradient_evaluations = 0;
-  int hessian_evaluations = 0;
   Ipopt::SolverReturn final_status = Ipopt::INTERNAL_ERROR;
   std::vector<double> solution;
   double final_objective = 0.0;
 
  private:
   // The residuals (and with `with_jacobian` the Jacobian) at x, evaluated unless they are the
-  // last ones'; false outside the problem's domain. Counted as the problem's evaluations.
+  // last ones'; false outside the problem's domain.
   bool Evaluate(const Number* x, bool with_jacobian) {
     const Eigen::Map<const Eigen::VectorXd> point(x, n_);
     const bool same = valid_ && x_.size() == n_ && x_ == point;
@@ -165,14 +165,12 @@ class ProblemNlp final : public Ipopt::TNLP {
     x_ = point;
     residuals_.resize(problem_.residual_count());
     if (with_jacobian) jacobian_.resize(problem_.residual_count(), n_);
-    ++objective_evaluations;
-    if (with_jacobian) ++gradient_evaluations;
     valid_ = problem_.Residuals(x, residuals_.data(), with_jacobian ? jacobian_.data() : nullptr);
     has_jacobian_ = valid_ && with_jacobian;
     return valid_;
   }
 
-  const Problem& problem_;
+  const CountingProblem& problem_;
   const Index n_;
   const Index m_;
   const bool least_squares_;
@@ -191,6 +189,7 @@ SolverStatus StatusOf(Ipopt::ApplicationReturnStatus status) {
       return SolverStatus::kConverged;
     case Ipopt::Maximum_Iterations_Exceeded:
     case Ipopt::Maximum_CpuTime_Exceeded:
+    case Ipopt::User_Requested_Stop:  // only the budget callback stops a solve
       return SolverStatus::kIterationLimit;
     case Ipopt::Infeasible_Problem_Detected:
       return SolverStatus::kInfeasible;
@@ -302,52 +301,35 @@ nlohmann::json IpoptSolver::options() const {
           {"constr_viol_tol", options_.constraint_tolerance}};
 }
 
-SolverSummary IpoptSolver::Solve(const Problem& problem) const {
-  const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary = StartSummary(*this, problem);
-  if (summary.status == SolverStatus::kUnsupported) return summary;
-  const Eigen::VectorXd start = problem.start();
-  problem.Objective(start.data(), &summary.initial_cost, nullptr);
+void IpoptSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
+                           SolverSummary* summary) const {
   Ipopt::SmartPtr<ProblemNlp> nlp =
       new ProblemNlp(problem, options_.hessian == IpoptHessian::kGaussNewton);
   const bool exact = nlp->gives_hessian() && options_.hessian != IpoptHessian::kLimitedMemory;
-  try {
+  {
     const std::lock_guard<std::mutex> lock(IpoptMutex());
     const Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = application_->app;
     if (application_->initialized != Ipopt::Solve_Succeeded) {
-      summary.status = SolverStatus::kFailed;
-      summary.message = "Ipopt failed to initialise";
-      return summary;
+      summary->status = SolverStatus::kFailed;
+      summary->message = "Ipopt failed to initialise";
+      return;
     }
     app->Options()->SetStringValue("hessian_approximation", exact ? "exact" : "limited-memory");
     const Ipopt::ApplicationReturnStatus status =
         app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
-    summary.status = StatusOf(status);
-    summary.message = MessageOf(status);
+    summary->status = StatusOf(status);
+    summary->message = MessageOf(status);
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
-      summary.iterations = stats->IterationCount();
+      summary->iterations = stats->IterationCount();
     }
-  } catch (const std::exception& e) {
-    summary.status = SolverStatus::kFailed;
-    summary.message = std::string("exception inside Ipopt: ") + e.what();
-  } catch (...) {
-    summary.status = SolverStatus::kFailed;
-    summary.message = "unknown exception inside Ipopt";
   }
-  summary.residual_evaluations = nlp->objective_evaluations;
-  summary.jacobian_evaluations = nlp->gradient_evaluations;
   if (nlp->solution.size() == static_cast<std::size_t>(problem.parameter_count())) {
-    summary.parameters = Eigen::Map<const Eigen::VectorXd>(
+    summary->parameters = Eigen::Map<const Eigen::VectorXd>(
         nlp->solution.data(), static_cast<Eigen::Index>(nlp->solution.size()));
-    summary.final_cost = nlp->final_objective;
-    summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
-  } else {
-    summary.parameters = start;
-    if (summary.status == SolverStatus::kConverged) summary.status = SolverStatus::kFailed;
+  } else if (summary->status == SolverStatus::kConverged) {
+    summary->status = SolverStatus::kFailed;
+    summary->message += "; Ipopt returned no solution";
   }
-  summary.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return summary;
 }
 
 }  // namespace suspopt

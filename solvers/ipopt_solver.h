@@ -34,10 +34,12 @@ class IpoptSolver final : public Solver {
   std::string name() const override { return "ipopt"; }
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override { return true; }
-  SolverSummary Solve(const Problem& problem) const override;
   nlohmann::json options() const override;
 
  private:
+  void Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                SolverSummary* summary) const override;
+
   struct Application;  // the configured IpoptApplication, made once: creating one costs ~20 ms
   IpoptOptions options_;
   std::unique_ptr<Application> application_;

@@ -13,26 +13,32 @@ nlohmann::json IsolatedSolver::options() const {
   return options;
 }
 
-SolverSummary IsolatedSolver::Solve(const Problem& problem) const {
-  SolverSummary summary = StartSummary(*this, problem);
-  if (summary.status == SolverStatus::kUnsupported) return summary;
-  const ChildOutcome child = RunInChild([&] { return ToJson(inner_->Solve(problem)).dump(); });
-  summary.status = SolverStatus::kFailed;
+void IsolatedSolver::Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                              SolverSummary* summary) const {
+  const ChildOutcome child =
+      RunInChild([&] { return ToJson(inner_->Solve(problem.inner(), limits)).dump(); });
+  summary->status = SolverStatus::kFailed;
   switch (child.kind) {
     case ChildOutcome::Kind::kFinished:
       try {
-        return SolverSummaryFromJson(nlohmann::json::parse(child.output));
+        const SolverSummary inner = SolverSummaryFromJson(nlohmann::json::parse(child.output));
+        summary->status = inner.status;
+        summary->message = inner.message;
+        summary->parameters = inner.parameters;
+        summary->iterations = inner.iterations;
+        summary->evaluations += inner.evaluations;
+        summary->history = inner.history;
       } catch (const std::exception& e) {
-        summary.message = std::string("unreadable solver record: ") + e.what();
+        summary->message = std::string("unreadable solver record: ") + e.what();
       }
-      return summary;
+      return;
     case ChildOutcome::Kind::kSignaled:
-      summary.message = "the solver crashed: signal " + std::to_string(child.signal) + " (" +
-                        strsignal(child.signal) + ")";
-      return summary;
+      summary->message = "the solver crashed: signal " + std::to_string(child.signal) + " (" +
+                         strsignal(child.signal) + ")";
+      return;
     default:
-      summary.message = "the solver process " + child.Describe(0.0);
-      return summary;
+      summary->message = "the solver process " + child.Describe(0.0);
+      return;
   }
 }
 

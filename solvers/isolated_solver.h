@@ -7,11 +7,12 @@
 
 namespace suspopt {
 
-// Decorator: every Solve forks, runs the wrapped solver in the child and reads its record back
-// through a pipe. A child killed by a signal (MUMPS aborts inside Ipopt, a segmentation fault)
-// gives status kFailed with the signal in the message; the calling process survives. Name,
-// options and supported problems are the wrapped solver's. Costs one fork per solve (about a
-// millisecond); the wrapped solver's state made before the fork (Ipopt's application) is reused.
+// Decorator: every Solve forks, runs the wrapped solver's Solve in the child and reads its record
+// back through a pipe (evaluations, iterations and history are the child's). A child killed by a
+// signal (MUMPS aborts inside Ipopt, a segmentation fault) gives status kFailed with the signal in
+// the message; the calling process survives. Name, options and supported problems are the wrapped
+// solver's. Costs one fork per solve (about a millisecond); the wrapped solver's state made before
+// the fork (Ipopt's application) is reused.
 class IsolatedSolver final : public Solver {
  public:
   explicit IsolatedSolver(std::unique_ptr<Solver> inner) : inner_(std::move(inner)) {}
@@ -20,10 +21,12 @@ class IsolatedSolver final : public Solver {
     return inner_->Unsupported(problem);
   }
   bool handles_constraints() const override { return inner_->handles_constraints(); }
-  SolverSummary Solve(const Problem& problem) const override;
   nlohmann::json options() const override;
 
  private:
+  void Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                SolverSummary* summary) const override;
+
   std::unique_ptr<Solver> inner_;
 };
 

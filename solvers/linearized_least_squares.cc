@@ -1,7 +1,6 @@
 #include "solvers/linearized_least_squares.h"
 
 #include <Eigen/SVD>
-#include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -82,31 +81,21 @@ LinearSolution SolveSphereFit(const JointFitProblem& fit) {
 
 }  // namespace
 
-SolverSummary LinearizedLeastSquares::Solve(const Problem& problem) const {
-  const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary = StartSummary(*this, problem);
-  if (summary.status == SolverStatus::kUnsupported) return summary;
-  const Eigen::VectorXd start = problem.start();
-  problem.Objective(start.data(), &summary.initial_cost, nullptr);
-  const auto* line = dynamic_cast<const LineFitProblem*>(&problem);
-  LinearSolution solution = line != nullptr
-                                ? SolveLineFit(*line)
-                                : SolveSphereFit(dynamic_cast<const JointFitProblem&>(problem));
-  summary.parameters = std::move(solution.parameters);
-  summary.residual_evaluations = 2;
-  summary.iterations = 1;
-  if (!problem.Objective(summary.parameters.data(), &summary.final_cost, nullptr) ||
-      !summary.parameters.allFinite()) {
-    summary.status = SolverStatus::kNumericalFailure;
-    summary.message = "the linear system gave a non-finite joint";
+void LinearizedLeastSquares::Minimize(const CountingProblem& problem, const SolveLimits&,
+                                      SolverSummary* summary) const {
+  const auto* line = dynamic_cast<const LineFitProblem*>(&problem.inner());
+  LinearSolution solution =
+      line != nullptr ? SolveLineFit(*line)
+                      : SolveSphereFit(dynamic_cast<const JointFitProblem&>(problem.inner()));
+  summary->parameters = std::move(solution.parameters);
+  summary->iterations = 1;
+  if (!summary->parameters.allFinite()) {
+    summary->status = SolverStatus::kNumericalFailure;
+    summary->message = "the linear system gave a non-finite joint";
   } else {
-    summary.status = SolverStatus::kConverged;
-    summary.message = std::move(solution.message);
+    summary->status = SolverStatus::kConverged;
+    summary->message = std::move(solution.message);
   }
-  summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
-  summary.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return summary;
 }
 
 }  // namespace suspopt

@@ -17,8 +17,12 @@ class LinearizedLeastSquares final : public Solver {
   std::string name() const override { return "lls"; }
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override { return false; }
-  SolverSummary Solve(const Problem& problem) const override;
   nlohmann::json options() const override;
+
+ private:
+  // Evaluates nothing: the linear system comes from the fit's trajectories.
+  void Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                SolverSummary* summary) const override;
 };
 
 }  // namespace suspopt

@@ -1,7 +1,6 @@
 #include "solvers/nlopt_solver.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
@@ -43,23 +42,18 @@ struct Row {
 };
 
 struct Context {
-  const Problem* problem;
+  const CountingProblem* problem;
   std::vector<Row> inequality;
   std::vector<Row> equality;
-  int objective_evaluations = 0;
-  int gradient_evaluations = 0;
-  bool evaluation_failed = false;
 };
 
+// NLopt's methods cannot reject a point: a failed evaluation stops the solve (kNumericalFailure),
+// and so does a spent budget (kIterationLimit, from the protocol).
 double ObjectiveCallback(unsigned n, const double* x, double* gradient, void* data) {
   auto* context = static_cast<Context*>(data);
-  ++context->objective_evaluations;
-  if (gradient != nullptr) ++context->gradient_evaluations;
+  if (context->problem->budget_exhausted()) throw nlopt::forced_stop();
   double value = 0.0;
-  if (!context->problem->Objective(x, &value, gradient) || !std::isfinite(value)) {
-    context->evaluation_failed = true;
-    throw nlopt::forced_stop();
-  }
+  if (!context->problem->Objective(x, &value, gradient)) throw nlopt::forced_stop();
   (void)n;
   return value;
 }
@@ -143,15 +137,12 @@ nlohmann::json NloptSolver::options() const {
           {"iterations_are_evaluations", true}};
 }
 
-SolverSummary NloptSolver::Solve(const Problem& problem) const {
-  const auto started = std::chrono::steady_clock::now();
-  SolverSummary summary = StartSummary(*this, problem);
-  if (summary.status == SolverStatus::kUnsupported) return summary;
+void NloptSolver::Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                           SolverSummary* summary) const {
   const Algorithm& a = Find(options_.algorithm);
   const auto n = static_cast<unsigned>(problem.parameter_count());
   const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
-  Eigen::VectorXd start = problem.start().cwiseMax(lower).cwiseMin(upper);
-  problem.Objective(start.data(), &summary.initial_cost, nullptr);
+  const Eigen::VectorXd start = problem.start();
 
   Context context{&problem, {}, {}};
   if (problem.has_constraints()) {
@@ -185,49 +176,50 @@ SolverSummary NloptSolver::Solve(const Problem& problem) const {
     }
     opt.set_xtol_rel(options_.relative_x_tolerance);
     opt.set_ftol_rel(options_.relative_f_tolerance);
-    opt.set_maxeval(options_.max_evaluations > 0 ? options_.max_evaluations
-                                                 : (a.global ? 200000 : 20000));
+    int max_evaluations =
+        options_.max_evaluations > 0 ? options_.max_evaluations : (a.global ? 200000 : 20000);
+    if (limits.max_evaluations > 0) {
+      max_evaluations = std::min(max_evaluations, limits.max_evaluations);
+    }
+    opt.set_maxeval(max_evaluations);
     const nlopt::result result = opt.optimize(x, value);
     switch (result) {
       case nlopt::MAXEVAL_REACHED:
       case nlopt::MAXTIME_REACHED:
-        summary.status = SolverStatus::kIterationLimit;
-        summary.message = "evaluation limit reached";
+        summary->status = SolverStatus::kIterationLimit;
+        summary->message = "evaluation limit reached";
         break;
       case nlopt::FTOL_REACHED:
-        summary.status = SolverStatus::kConverged;
-        summary.message = "relative f tolerance reached";
+        summary->status = SolverStatus::kConverged;
+        summary->message = "relative f tolerance reached";
         break;
       case nlopt::XTOL_REACHED:
-        summary.status = SolverStatus::kConverged;
-        summary.message = "relative x tolerance reached";
+        summary->status = SolverStatus::kConverged;
+        summary->message = "relative x tolerance reached";
         break;
       default:
-        summary.status = SolverStatus::kConverged;
-        summary.message = "success";
+        summary->status = SolverStatus::kConverged;
+        summary->message = "success";
     }
   } catch (const nlopt::roundoff_limited&) {
-    summary.status = SolverStatus::kConverged;
-    summary.message = "roundoff-limited: no further progress possible in floating point";
+    summary->status = SolverStatus::kConverged;
+    summary->message = "roundoff-limited: no further progress possible in floating point";
   } catch (const nlopt::forced_stop&) {
-    summary.status = SolverStatus::kNumericalFailure;
-    summary.message = "the problem could not be evaluated (NaN or domain error)";
+    if (problem.budget_exhausted()) {
+      summary->status = SolverStatus::kIterationLimit;
+      summary->message = "the evaluation budget is spent";
+      summary->parameters =
+          Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+      return;
+    }
+    summary->status = SolverStatus::kNumericalFailure;
+    summary->message = "the problem could not be evaluated (NaN or domain error)";
   } catch (const std::exception& e) {
-    summary.status = SolverStatus::kFailed;
-    summary.message = std::string("NLopt failed: ") + e.what();
+    summary->status = SolverStatus::kFailed;
+    summary->message = std::string("NLopt failed: ") + e.what();
   }
-  summary.parameters =
+  summary->parameters =
       Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
-  if (!problem.Objective(summary.parameters.data(), &summary.final_cost, nullptr)) {
-    summary.final_cost = std::numeric_limits<double>::quiet_NaN();
-  }
-  summary.residual_evaluations = context.objective_evaluations;
-  summary.jacobian_evaluations = context.gradient_evaluations;
-  summary.iterations = context.objective_evaluations;
-  summary.constraint_violation = ConstraintViolation(problem, summary.parameters);
-  summary.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return summary;
 }
 
 }  // namespace suspopt

@@ -19,23 +19,25 @@ struct NloptOptions {
 
 // Minimises the problem's objective (½‖r‖² for least squares) with NLopt. Constraints
 // lower ≤ c(x) ≤ upper become NLopt equality (lower = upper) and inequality (c − upper ≤ 0,
-// lower − c ≤ 0) constraints; the start is clipped into the bounds. Declines what an algorithm
-// cannot do: constraints for BOBYQA and CRS2, unbounded variables for ISRES and CRS2, a problem
-// without exact derivatives for SLSQP. NLopt counts evaluations, not iterations: `iterations`
-// reports objective evaluations.
+// lower − c ≤ 0) constraints. Declines what an algorithm cannot do: constraints for BOBYQA and
+// CRS2, unbounded variables for ISRES and CRS2, a problem without exact derivatives for SLSQP.
+// NLopt's methods cannot reject a point, so a failed evaluation ends the solve with
+// kNumericalFailure at the last point NLopt returns. NLopt reports no iterations (-1).
 class NloptSolver final : public Solver {
  public:
   explicit NloptSolver(NloptOptions options = {});
   std::string name() const override { return "nlopt-" + options_.algorithm; }
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override;
-  SolverSummary Solve(const Problem& problem) const override;
   nlohmann::json options() const override;
 
   // The algorithm names this adapter offers.
   static const std::vector<std::string>& Algorithms();
 
  private:
+  void Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                SolverSummary* summary) const override;
+
   NloptOptions options_;
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 namespace suspopt {
 
@@ -42,44 +43,55 @@ nlohmann::json PortfolioSolver::options() const {
   return {{"portfolio", list}, {"choice", "lowest final cost among converged members"}};
 }
 
-SolverSummary PortfolioSolver::Solve(const Problem& problem) const {
-  SolverSummary best = StartSummary(*this, problem);
-  if (best.status == SolverStatus::kUnsupported) return best;
+void PortfolioSolver::Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                               SolverSummary* summary) const {
   const auto better = [](const SolverSummary& a, const SolverSummary& b) {
     if (a.converged() != b.converged()) return a.converged();
     const double ca = std::isfinite(a.final_cost) ? a.final_cost : INFINITY;
     const double cb = std::isfinite(b.final_cost) ? b.final_cost : INFINITY;
     return ca < cb;
   };
-  bool have = false;
-  int iterations = 0, residuals = 0, jacobians = 0;
-  double time = 0.0;
-  std::string story;
-  std::string chosen;
+  std::optional<SolverSummary> best;
+  int iterations = 0;
+  bool iterations_known = true;
+  std::string story, chosen;
+  std::vector<HistoryPoint> history;
+  int spent = 0;  // function evaluations of the members so far
   for (const auto& m : members_) {
-    if (!m->Unsupported(problem).empty()) continue;
-    SolverSummary s = m->Solve(problem);
-    iterations += s.iterations;
-    residuals += s.residual_evaluations;
-    jacobians += s.jacobian_evaluations;
-    time += s.wall_time_s;
+    if (!m->Unsupported(problem.inner()).empty()) continue;
+    SolveLimits member_limits = limits;
+    if (limits.max_evaluations > 0) {
+      if (spent >= limits.max_evaluations) break;
+      member_limits.max_evaluations = limits.max_evaluations - spent;
+    }
+    SolverSummary s = m->Solve(problem.inner(), member_limits);
+    for (const HistoryPoint& p : s.history) {
+      if (history.empty() || p.best_cost < history.back().best_cost)
+        history.push_back({spent + p.evaluation, p.best_cost});
+    }
+    spent += s.evaluations.function_evaluations();
+    summary->evaluations += s.evaluations;
+    if (s.iterations < 0) iterations_known = false;
+    iterations += std::max(s.iterations, 0);
     char line[160];
     std::snprintf(line, sizeof line, "%s%s: %s, cost %.10g", story.empty() ? "" : "; ",
                   m->name().c_str(), ToString(s.status).c_str(), s.final_cost);
     story += line;
-    if (!have || better(s, best)) {
+    if (!best || better(s, *best)) {
       best = std::move(s);
       chosen = m->name();
-      have = true;
     }
   }
-  best.solver = name();
-  best.iterations = iterations;
-  best.residual_evaluations = residuals;
-  best.jacobian_evaluations = jacobians;
-  best.wall_time_s = time;
-  best.message = "chose " + chosen + " (" + story + ")";
-  return best;
+  if (!best) {
+    summary->status = SolverStatus::kIterationLimit;
+    summary->message = "the evaluation budget was spent before any member ran";
+    return;
+  }
+  summary->status = best->status;
+  summary->parameters = best->parameters;
+  summary->iterations = iterations_known ? iterations : -1;
+  summary->history = std::move(history);
+  summary->message = "chose " + chosen + " (" + story + ")";
 }
 
 }  // namespace suspopt

@@ -10,18 +10,21 @@ namespace suspopt {
 
 // Runs every member that supports the problem, in order, and returns the converged result with
 // the lowest final cost (when none converged, the lowest cost of all). Costs are comparable since
-// every member minimises the same objective. The record sums the members' iterations, evaluations
-// and time, and its message says what each member reached. Its name is the members' joined by '+'.
+// every member minimises the same objective. The record sums the members' iterations and
+// evaluations (a budget is shared: each member gets what the ones before it left), and its message
+// says what each member reached. Its name is the members' joined by '+'.
 class PortfolioSolver final : public Solver {
  public:
   explicit PortfolioSolver(std::vector<std::unique_ptr<Solver>> members);
   std::string name() const override;
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override;
-  SolverSummary Solve(const Problem& problem) const override;
   nlohmann::json options() const override;
 
  private:
+  void Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                SolverSummary* summary) const override;
+
   std::vector<std::unique_ptr<Solver>> members_;
 };
 

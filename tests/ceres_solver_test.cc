@@ -15,8 +15,8 @@ TEST(CeresSolverTest, SolvesRosenbrock) {
   EXPECT_LT(s.final_cost, 1e-20);
   EXPECT_NEAR(s.initial_cost, 0.5 * (4.4 * 4.4 + 2.2 * 2.2) * 1.0, 1e-9);  // r = (−4.4, 2.2)
   EXPECT_GT(s.iterations, 1);
-  EXPECT_GE(s.residual_evaluations, s.iterations);
-  EXPECT_GT(s.jacobian_evaluations, 0);
+  EXPECT_GE(s.evaluations.function_evaluations(), s.iterations);
+  EXPECT_GT(s.evaluations.derivative_evaluations(), 0);
   EXPECT_GT(s.wall_time_s, 0.0);
 }
 
@@ -53,7 +53,7 @@ TEST(CeresSolverTest, DeclinesConstrainedAndScalarProblems) {
   const SolverSummary s = CeresSolver().Solve(hs071);
   EXPECT_EQ(s.status, SolverStatus::kUnsupported);
   EXPECT_NE(s.message.find("least-squares"), std::string::npos) << s.message;
-  EXPECT_EQ(s.residual_evaluations, 0);
+  EXPECT_EQ(s.evaluations.function_evaluations(), 0);
 }
 
 }  // namespace

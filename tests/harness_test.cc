@@ -11,7 +11,8 @@
 namespace suspopt::bench {
 namespace {
 
-// A solver whose solve crashes, hangs or throws, to show that the harness survives each.
+// A solver whose solve crashes, hangs or throws, to show that the harness survives each (an
+// exception the protocol already turns into a failed solve).
 class MisbehavingSolver final : public Solver {
  public:
   enum class Mode { kCrash, kHang, kThrow };
@@ -21,7 +22,10 @@ class MisbehavingSolver final : public Solver {
   }
   std::string Unsupported(const Problem&) const override { return {}; }
   bool handles_constraints() const override { return true; }
-  SolverSummary Solve(const Problem&) const override {
+  nlohmann::json options() const override { return nlohmann::json::object(); }
+
+ private:
+  void Minimize(const CountingProblem&, const SolveLimits&, SolverSummary*) const override {
     switch (mode_) {
       case Mode::kCrash:
         std::abort();  // as MUMPS does when two Ipopt solves run at once
@@ -30,11 +34,8 @@ class MisbehavingSolver final : public Solver {
       case Mode::kThrow:
         throw std::runtime_error("solver exploded");
     }
-    return {};
   }
-  nlohmann::json options() const override { return nlohmann::json::object(); }
 
- private:
   Mode mode_;
 };
 
@@ -45,9 +46,10 @@ BenchCase RosenbrockCase() {
   c.problem = "rosenbrock";
   c.start = "standard";
   c.unsupported = [problem](const Solver& s) { return s.Unsupported(*problem); };
-  c.run = [problem](const Solver& solver, RunRecord& record) {
-    const SolverSummary s = solver.Solve(*problem);
+  c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
+    const SolverSummary s = solver.Solve(*problem, limits);
     record.status = ToString(s.status);
+    record.message = s.message;
     record.cost = s.final_cost;
     record.iterations = s.iterations;
     record.solved = s.converged() && s.final_cost < 1e-12;
@@ -72,9 +74,12 @@ TEST(HarnessTest, CrashesHangsAndExceptionsAreFailedRunsAndTheGridGoesOn) {
   EXPECT_EQ(runs[0].status, "crashed");
   EXPECT_NE(runs[0].message.find("signal 6"), std::string::npos) << runs[0].message;
   EXPECT_EQ(runs[1].status, "timeout");
-  EXPECT_EQ(runs[2].status, "error");
-  EXPECT_NE(runs[2].message.find("solver exploded"), std::string::npos);
-  for (int i = 0; i < 3; ++i) EXPECT_TRUE(runs[static_cast<std::size_t>(i)].run_failed());
+  // The solve protocol turns the exception into a failed solve; the run itself did not fail.
+  EXPECT_EQ(runs[2].status, "failed");
+  EXPECT_NE(runs[2].message.find("exception inside thrower: solver exploded"), std::string::npos)
+      << runs[2].message;
+  EXPECT_FALSE(runs[2].run_failed());
+  for (int i = 0; i < 2; ++i) EXPECT_TRUE(runs[static_cast<std::size_t>(i)].run_failed());
   EXPECT_EQ(runs[3].status, "converged");
   EXPECT_TRUE(runs[3].solved);
   EXPECT_FALSE(runs[3].run_failed());

@@ -19,8 +19,8 @@ TEST(IpoptSolverTest, SolvesHs071) {
   EXPECT_NEAR(s.parameters(3), 1.3794082, 1e-6);
   EXPECT_LE(s.constraint_violation, 1e-8);
   EXPECT_GT(s.iterations, 0);
-  EXPECT_GT(s.residual_evaluations, 0);
-  EXPECT_GT(s.jacobian_evaluations, 0);
+  EXPECT_GT(s.evaluations.function_evaluations(), 0);
+  EXPECT_GT(s.evaluations.derivative_evaluations(), 0);
 }
 
 TEST(IpoptSolverTest, SolvesLeastSquaresWithBounds) {

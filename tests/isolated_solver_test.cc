@@ -17,7 +17,11 @@ class AbortingSolver final : public Solver {
   std::string name() const override { return "aborter"; }
   std::string Unsupported(const Problem&) const override { return {}; }
   bool handles_constraints() const override { return false; }
-  SolverSummary Solve(const Problem&) const override { std::abort(); }
+
+ private:
+  void Minimize(const CountingProblem&, const SolveLimits&, SolverSummary*) const override {
+    std::abort();
+  }
   nlohmann::json options() const override { return nlohmann::json::object(); }
 };
 
@@ -35,7 +39,7 @@ TEST(IsolatedSolverTest, GivesTheSameRecordAsTheSolverItself) {
   const SolverSummary s = isolated.Solve(testing::Hs071Problem());
   EXPECT_EQ(s.status, direct.status);
   EXPECT_EQ(s.iterations, direct.iterations);
-  EXPECT_EQ(s.residual_evaluations, direct.residual_evaluations);
+  EXPECT_EQ(s.evaluations.function_evaluations(), direct.evaluations.function_evaluations());
   EXPECT_EQ(s.final_cost, direct.final_cost);  // bit for bit: the JSON keeps 17 digits
   EXPECT_EQ(s.parameters, direct.parameters);
   EXPECT_TRUE(isolated.options()["isolated_process"].get<bool>());

@@ -20,14 +20,14 @@ TEST(NloptSolverTest, SlsqpSolvesHs071) {
   ASSERT_TRUE(s.converged()) << s.BriefReport();
   EXPECT_NEAR(s.final_cost, 17.0140173, 1e-6);
   EXPECT_LE(s.constraint_violation, 1e-8);
-  EXPECT_GT(s.jacobian_evaluations, 0);
+  EXPECT_GT(s.evaluations.derivative_evaluations(), 0);
 }
 
 TEST(NloptSolverTest, CobylaSolvesHs071WithoutDerivatives) {
   const SolverSummary s = Nlopt("cobyla").Solve(testing::Hs071Problem());
   EXPECT_NEAR(s.final_cost, 17.0140173, 1e-4) << s.BriefReport();
   EXPECT_LE(s.constraint_violation, 1e-8);
-  EXPECT_EQ(s.jacobian_evaluations, 0);
+  EXPECT_EQ(s.evaluations.derivative_evaluations(), 0);
 }
 
 TEST(NloptSolverTest, BobyqaSolvesBoundedLeastSquares) {

@@ -17,7 +17,8 @@ TEST(PortfolioSolverTest, KeepsTheLowestConvergedCost) {
   EXPECT_NE(s.message.find("chose "), std::string::npos);
   EXPECT_NE(s.message.find("nlopt-bobyqa: "), std::string::npos) << s.message;
   const SolverSummary alone = MakeSolver("ceres")->Solve(testing::RosenbrockProblem());
-  EXPECT_GT(s.residual_evaluations, alone.residual_evaluations);  // both ran
+  EXPECT_GT(s.evaluations.function_evaluations(),
+            alone.evaluations.function_evaluations());  // both ran
 }
 
 TEST(PortfolioSolverTest, SkipsUnsupportedMembersAndDeclinesWhenAllDo) {

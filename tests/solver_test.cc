@@ -1,0 +1,279 @@
+// The solve protocol (Solver::Solve), checked the same way on every adapter the factory makes.
+#include "core/solver.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "solvers/solver_factory.h"
+#include "test_problems.h"
+
+namespace suspopt {
+namespace {
+
+// Counts every call made to the problem it wraps, independently of CountingProblem, and records
+// the points at which the objective was evaluated.
+class TallyProblem final : public Problem {
+ public:
+  explicit TallyProblem(const Problem& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  int parameter_count() const override { return inner_.parameter_count(); }
+  Eigen::VectorXd start() const override { return inner_.start(); }
+  int residual_count() const override { return inner_.residual_count(); }
+  bool Residuals(const double* x, double* r, double* j) const override {
+    ++residuals;
+    if (j != nullptr) ++jacobians;
+    Remember(x);
+    return inner_.Residuals(x, r, j);
+  }
+  bool Objective(const double* x, double* f, double* g) const override {
+    ++objectives;
+    if (g != nullptr) ++gradients;
+    Remember(x);
+    return inner_.Objective(x, f, g);
+  }
+  bool has_derivatives() const override { return inner_.has_derivatives(); }
+  Eigen::VectorXd lower_bounds() const override { return inner_.lower_bounds(); }
+  Eigen::VectorXd upper_bounds() const override { return inner_.upper_bounds(); }
+  int constraint_count() const override { return inner_.constraint_count(); }
+  Eigen::VectorXd constraint_lower() const override { return inner_.constraint_lower(); }
+  Eigen::VectorXd constraint_upper() const override { return inner_.constraint_upper(); }
+  bool Constraints(const double* x, double* c, double* j) const override {
+    ++constraints;
+    if (j != nullptr) ++constraint_jacobians;
+    return inner_.Constraints(x, c, j);
+  }
+  bool has_hessian() const override { return inner_.has_hessian(); }
+  bool LagrangianHessian(const double* x, double sigma, const double* lambda,
+                         double* h) const override {
+    ++hessians;
+    return inner_.LagrangianHessian(x, sigma, lambda, h);
+  }
+
+  std::vector<Eigen::VectorXd> points() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return points_;
+  }
+
+  mutable std::atomic<int> residuals{0}, jacobians{0}, objectives{0}, gradients{0}, constraints{0},
+      constraint_jacobians{0}, hessians{0};
+
+ private:
+  void Remember(const double* x) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    points_.emplace_back(Eigen::Map<const Eigen::VectorXd>(x, parameter_count()));
+  }
+  const Problem& inner_;
+  mutable std::mutex mutex_;
+  mutable std::vector<Eigen::VectorXd> points_;
+};
+
+// Rosenbrock whose start lies outside its bounds [-1, 2] × [-1, 2]: every solver must start from
+// the projection (-1, 2) and never evaluate outside the box.
+class OutsideStartRosenbrock final : public Problem {
+ public:
+  std::string name() const override { return "rosenbrock_outside_start"; }
+  int parameter_count() const override { return 2; }
+  Eigen::VectorXd start() const override { return Eigen::Vector2d(-3.0, 5.0); }
+  int residual_count() const override { return 2; }
+  bool has_derivatives() const override { return true; }
+  bool Residuals(const double* x, double* r, double* j) const override {
+    return inner_.Residuals(x, r, j);
+  }
+  Eigen::VectorXd lower_bounds() const override { return Eigen::Vector2d(-1.0, -1.0); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::Vector2d(2.0, 2.0); }
+
+ private:
+  testing::RosenbrockProblem inner_;
+};
+
+// Rosenbrock defined only inside the disk |x| < 2 (NaN residuals outside, returned as success):
+// the Gauss–Newton step from the standard start lands at (1, -3.84), outside.
+class DiskRosenbrock final : public Problem {
+ public:
+  std::string name() const override { return "rosenbrock_disk"; }
+  int parameter_count() const override { return 2; }
+  Eigen::VectorXd start() const override { return Eigen::Vector2d(-1.2, 1.0); }
+  int residual_count() const override { return 2; }
+  bool has_derivatives() const override { return true; }
+  bool Residuals(const double* x, double* r, double* j) const override {
+    inner_.Residuals(x, r, j);
+    if (x[0] * x[0] + x[1] * x[1] >= 4.0) r[0] = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+
+ private:
+  testing::RosenbrockProblem inner_;
+};
+
+std::vector<std::unique_ptr<Solver>> EveryAdapter() {
+  std::vector<std::unique_ptr<Solver>> solvers;
+  SolverSettings settings;
+  settings.isolate_ipopt = false;  // the tally must see the calls: same process
+  for (const std::string& name : SolverNames()) solvers.push_back(MakeSolver(name, settings));
+  return solvers;
+}
+
+// The protocol's own evaluations on a problem: the start's and the result's cost (Objective) and
+// the result's constraint violation (Constraints), per Solve; a portfolio's members each add
+// theirs.
+struct ProtocolCalls {
+  int objectives;
+  int constraints;
+};
+
+ProtocolCalls ProtocolCallsOf(const Solver& solver, const Problem& problem) {
+  int solves = 1;
+  if (solver.name().find('+') != std::string::npos) {
+    // Members that support the problem each run a full protocol.
+    for (const std::string& member : {std::string("ceres"), std::string("nlopt-bobyqa")}) {
+      if (MakeSolver(member)->Unsupported(problem).empty()) ++solves;
+    }
+  }
+  return {2 * solves, problem.has_constraints() ? solves : 0};
+}
+
+TEST(SolveProtocolTest, EveryAdapterReportsExactlyTheCallsItMade) {
+  const testing::RosenbrockProblem rosenbrock;
+  const testing::BoundedRosenbrockProblem bounded;
+  const testing::Hs071Problem hs071;
+  const std::vector<const Problem*> problems = {&rosenbrock, &bounded, &hs071};
+  int checked = 0;
+  for (const auto& solver : EveryAdapter()) {
+    for (const Problem* problem : problems) {
+      if (!solver->Unsupported(*problem).empty()) continue;
+      const TallyProblem tally(*problem);
+      const SolverSummary s = solver->Solve(tally);
+      SCOPED_TRACE(s.BriefReport());
+      EXPECT_NE(s.status, SolverStatus::kUnsupported);
+      const ProtocolCalls own = ProtocolCallsOf(*solver, *problem);
+      EXPECT_EQ(s.evaluations.residuals, tally.residuals);
+      EXPECT_EQ(s.evaluations.jacobians, tally.jacobians);
+      EXPECT_EQ(s.evaluations.objectives, tally.objectives - own.objectives);
+      EXPECT_EQ(s.evaluations.gradients, tally.gradients);
+      EXPECT_EQ(s.evaluations.constraints, tally.constraints - own.constraints);
+      EXPECT_EQ(s.evaluations.constraint_jacobians, tally.constraint_jacobians);
+      EXPECT_EQ(s.evaluations.hessians, tally.hessians);
+      EXPECT_EQ(s.evaluations.failed, 0);
+      if (solver->name() != "lls") {
+        EXPECT_GT(s.evaluations.function_evaluations(), 0);
+      }
+      // The record round-trips through JSON (the isolated solver and the harness rely on it).
+      const SolverSummary back = SolverSummaryFromJson(ToJson(s));
+      EXPECT_EQ(back.evaluations, s.evaluations);
+      EXPECT_EQ(back.iterations, s.iterations);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 16);  // 10 adapters (lls declines all three), 16 supported pairs
+}
+
+TEST(SolveProtocolTest, EverySolverStartsFromTheProjectedStartAndStaysInTheBounds) {
+  const OutsideStartRosenbrock problem;
+  for (const auto& solver : EveryAdapter()) {
+    if (!solver->Unsupported(problem).empty()) continue;
+    const TallyProblem tally(problem);
+    const SolverSummary s = solver->Solve(tally);
+    SCOPED_TRACE(s.BriefReport());
+    // The protocol's first evaluation is the projected start.
+    const std::vector<Eigen::VectorXd> points = tally.points();
+    ASSERT_FALSE(points.empty());
+    EXPECT_EQ(points.front(), Eigen::Vector2d(-1.0, 2.0));
+    EXPECT_NEAR(s.initial_cost, 0.5 * (100.0 * 1.0 + 4.0), 1e-12);  // r = (10, 2)
+    for (const Eigen::VectorXd& x : points) {
+      EXPECT_TRUE((x.array() >= -1.0).all() && (x.array() <= 2.0).all()) << x.transpose();
+    }
+    EXPECT_EQ(s.constraint_violation, 0.0);
+  }
+}
+
+// NaN from a problem is a failed evaluation for every solver: those that can reject a step (Ceres'
+// trust region, Ipopt's line search) do and converge; the others stop with kNumericalFailure at
+// a finite point. None converges to NaN, none throws.
+TEST(SolveProtocolTest, AFailedEvaluationMeansTheSameForEverySolver) {
+  const DiskRosenbrock disk;
+  const testing::FailingProblem failing;
+  for (const auto& solver : EveryAdapter()) {
+    for (const Problem* problem :
+         {static_cast<const Problem*>(&disk), static_cast<const Problem*>(&failing)}) {
+      if (!solver->Unsupported(*problem).empty()) continue;
+      const SolverSummary s = solver->Solve(*problem);
+      SCOPED_TRACE(s.BriefReport());
+      EXPECT_GT(s.evaluations.failed, 0);
+      if (s.converged()) {
+        EXPECT_TRUE(std::isfinite(s.final_cost));
+        EXPECT_LT(s.parameters.squaredNorm(), 4.0);
+      } else {
+        EXPECT_TRUE(s.status == SolverStatus::kNumericalFailure ||
+                    s.status == SolverStatus::kIterationLimit);
+        EXPECT_FALSE(s.message.empty());
+      }
+      EXPECT_TRUE(s.parameters.allFinite());
+      if (problem == &disk && (s.solver == "ceres" || s.solver.rfind("ipopt", 0) == 0)) {
+        EXPECT_TRUE(s.converged());
+        EXPECT_NEAR(s.parameters(0), 1.0, 1e-6);
+      }
+      if (problem == &failing) {
+        EXPECT_FALSE(s.converged());
+      }
+    }
+  }
+}
+
+// A budget of 12 function evaluations: every iterative solver stops with kIterationLimit within
+// one iteration of it (Ceres' and Ipopt's checks come after an iteration, whose line search may
+// evaluate a few more points), and the history is the best cost after each improving evaluation.
+TEST(SolveProtocolTest, AnEvaluationBudgetStopsEverySolverAndTheHistoryRecordsProgress) {
+  const testing::RosenbrockProblem rosenbrock;
+  SolveLimits limits;
+  limits.max_evaluations = 12;
+  limits.record_history = true;
+  for (const auto& solver : EveryAdapter()) {
+    if (!solver->Unsupported(rosenbrock).empty()) continue;
+    const SolverSummary s = solver->Solve(rosenbrock, limits);
+    SCOPED_TRACE(s.BriefReport());
+    EXPECT_EQ(s.status, SolverStatus::kIterationLimit);
+    EXPECT_GE(s.evaluations.function_evaluations(), 12);
+    EXPECT_LE(s.evaluations.function_evaluations(), 12 + 8);
+    ASSERT_FALSE(s.history.empty());
+    for (std::size_t k = 1; k < s.history.size(); ++k) {
+      EXPECT_GT(s.history[k].evaluation, s.history[k - 1].evaluation);
+      EXPECT_LT(s.history[k].best_cost, s.history[k - 1].best_cost);
+    }
+    EXPECT_LE(s.history.back().evaluation, s.evaluations.function_evaluations());
+    EXPECT_LE(s.history.front().best_cost, s.initial_cost);
+  }
+}
+
+// An exception thrown by the problem inside any solver becomes a failed record, not a crash.
+TEST(SolveProtocolTest, AnExceptionInsideASolveIsAFailedRecord) {
+  class Throwing final : public Problem {
+   public:
+    std::string name() const override { return "throwing"; }
+    int parameter_count() const override { return 2; }
+    Eigen::VectorXd start() const override { return Eigen::Vector2d(-1.2, 1.0); }
+    int residual_count() const override { return 2; }
+    bool has_derivatives() const override { return true; }
+    bool Residuals(const double* x, double* r, double* j) const override {
+      if (++calls_ > 3) throw std::runtime_error("model exploded");
+      return inner_.Residuals(x, r, j);
+    }
+
+   private:
+    testing::RosenbrockProblem inner_;
+    mutable std::atomic<int> calls_{0};
+  };
+  for (const char* name : {"ceres", "nlopt-slsqp", "nlopt-bobyqa"}) {
+    const Throwing problem;
+    const SolverSummary s = MakeSolver(name)->Solve(problem);
+    SCOPED_TRACE(s.BriefReport());
+    EXPECT_FALSE(s.converged());
+  }
+}
+
+}  // namespace
+}  // namespace suspopt
