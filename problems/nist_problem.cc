@@ -54,7 +54,7 @@ constexpr ModelInfo kModels[] = {
 // The certified models of the StRD pages, templated for automatic differentiation.
 template <typename T>
 T Evaluate(Model model, const T* b, const double* xs) {
-  using std::atan2, std::cos, std::exp, std::log, std::pow, std::sin;
+  using std::atan2, std::cos, std::exp, std::log, std::sin, std::sqrt;
   const double x = xs[0];
   const double pi = std::numbers::pi;
   switch (model) {
@@ -90,12 +90,14 @@ T Evaluate(Model model, const T* b, const double* xs) {
       return b[0] + b[1] * exp(-x * b[3]) + b[2] * exp(-x * b[4]);
     case kMisra1a:
       return b[0] * (1.0 - exp(-b[1] * x));
-    case kMisra1b:
-      return b[0] * (1.0 - pow(1.0 + b[1] * x / 2.0, -2.0));
+    case kMisra1b: {  // b1 (1 − (1 + b2 x / 2)^−2), without pow (which nested AutoDiff lacks)
+      const T u = 1.0 + b[1] * x / 2.0;
+      return b[0] * (1.0 - 1.0 / (u * u));
+    }
     case kMisra1c:
-      return b[0] * (1.0 - pow(1.0 + 2.0 * b[1] * x, -0.5));
+      return b[0] * (1.0 - 1.0 / sqrt(1.0 + 2.0 * b[1] * x));  // b1 (1 − (1 + 2 b2 x)^−1/2)
     case kMisra1d:
-      return b[0] * b[1] * x * pow(1.0 + b[1] * x, -1.0);
+      return b[0] * b[1] * x / (1.0 + b[1] * x);  // b1 b2 x (1 + b2 x)^−1
     case kNelson:
       return b[0] - b[1] * x * exp(-b[2] * xs[1]);
     case kRat42:
@@ -163,6 +165,47 @@ bool NistProblem::Residuals(const double* b, double* residuals, double* jacobian
     if (!std::isfinite(residuals[i])) return false;
   }
   return true;
+}
+
+bool NistProblem::LagrangianHessian(const double* b, double objective_factor,
+                                    const double* /*multipliers*/, double* hessian) const {
+  const auto model = static_cast<Model>(model_);
+  const int p = parameter_count();
+  using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 9, 1>>;
+  using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, Eigen::Dynamic, 1, 0, 9, 1>>;
+  std::array<Outer, 9> duals;
+  for (int k = 0; k < p; ++k) {
+    Outer& d = duals[static_cast<std::size_t>(k)];
+    d.value() = Inner(b[k], p, k);
+    d.derivatives().resize(p);
+    for (int l = 0; l < p; ++l) {
+      d.derivatives()(l) = Inner(l == k ? 1.0 : 0.0, Eigen::VectorXd::Zero(p));
+    }
+  }
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> h(hessian, p,
+                                                                                       p);
+  h.setZero();
+  const bool log_y = model == kNelson;
+  for (int i = 0; i < residual_count(); ++i) {
+    const double xs[2] = {dataset_.x(i, 0), model == kNelson ? dataset_.x(i, 1) : 0.0};
+    const double y = log_y ? std::log(dataset_.y(i)) : dataset_.y(i);
+    const Outer f = Evaluate<Outer>(model, duals.data(), xs);
+    const double r = y - f.value().value();
+    // r = y − f: ∇r = −∇f, ∇²r = −∇²f; ∇²(½ r²) = ∇r ∇rᵀ + r ∇²r.
+    for (int k = 0; k < p; ++k) {
+      const Inner& df_k = f.derivatives()(k);
+      for (int l = 0; l <= k; ++l) {
+        const double second = df_k.derivatives().size() ? df_k.derivatives()(l) : 0.0;
+        h(k, l) += f.value().derivatives()(k) * f.value().derivatives()(l) - r * second;
+      }
+    }
+    if (!std::isfinite(r)) return false;
+  }
+  for (int k = 0; k < p; ++k) {
+    for (int l = 0; l < k; ++l) h(l, k) = h(k, l);
+  }
+  h *= objective_factor;
+  return h.allFinite();
 }
 
 }  // namespace suspopt

@@ -25,6 +25,11 @@ class NistProblem final : public Problem {
   int residual_count() const override { return dataset_.observation_count(); }
   bool Residuals(const double* b, double* residuals, double* jacobian) const override;
   bool has_derivatives() const override { return true; }
+  // The exact Hessian of ½‖r‖², JᵀJ + Σ_i r_i ∇²r_i, by second-order automatic differentiation
+  // (no constraints: `multipliers` is unused).
+  bool has_hessian() const override { return true; }
+  bool LagrangianHessian(const double* b, double objective_factor, const double* multipliers,
+                         double* hessian) const override;
 
   const NistDataset& dataset() const { return dataset_; }
   int start_index() const { return start_; }

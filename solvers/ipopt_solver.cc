@@ -19,15 +19,15 @@ double ToIpopt(double bound) { return std::max(-kInfinity, std::min(kInfinity, b
 // The problem seen through Ipopt's TNLP interface; dense constraint Jacobian.
 class ProblemNlp final : public Ipopt::TNLP {
  public:
-  ProblemNlp(const CountingProblem& problem, bool gauss_newton)
+  ProblemNlp(const CountingProblem& problem, HessianSource hessian)
       : problem_(problem),
         n_(problem.parameter_count()),
         m_(problem.constraint_count()),
         least_squares_(problem.residual_count() > 0 && problem.has_derivatives()),
-        gauss_newton_(gauss_newton && least_squares_) {}
+        gauss_newton_(hessian == HessianSource::kGaussNewton),
+        gives_hessian_(hessian != HessianSource::kLimitedMemory) {}
 
-  // Whether Ipopt gets a Hessian from eval_h (else it approximates one by L-BFGS).
-  bool gives_hessian() const { return gauss_newton_ || problem_.has_hessian(); }
+  bool gives_hessian() const { return gives_hessian_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -175,6 +175,7 @@ class ProblemNlp final : public Ipopt::TNLP {
   const Index m_;
   const bool least_squares_;
   const bool gauss_newton_;
+  const bool gives_hessian_;
   Eigen::VectorXd x_;
   Eigen::VectorXd residuals_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian_;
@@ -260,8 +261,20 @@ struct IpoptSolver::Application {
   Ipopt::ApplicationReturnStatus initialized = Ipopt::Internal_Error;
 };
 
-IpoptSolver::IpoptSolver(IpoptOptions options)
-    : options_(options), application_(std::make_unique<Application>()) {
+std::string ToString(IpoptHessian hessian) {
+  switch (hessian) {
+    case IpoptHessian::kBest:
+      return "exact where the problem gives one, else Gauss-Newton for least squares, else L-BFGS";
+    case IpoptHessian::kGaussNewton:
+      return "Gauss-Newton for least squares, else exact where given, else L-BFGS";
+    case IpoptHessian::kLimitedMemory:
+      return "limited-memory (L-BFGS)";
+  }
+  return "unknown";
+}
+
+IpoptSolver::IpoptSolver(IpoptOptions options, std::string name)
+    : options_(options), name_(std::move(name)), application_(std::make_unique<Application>()) {
   const std::lock_guard<std::mutex> lock(IpoptMutex());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
@@ -287,14 +300,36 @@ std::string IpoptSolver::Unsupported(const Problem& problem) const {
   return {};
 }
 
-nlohmann::json IpoptSolver::options() const {
-  const char* hessian = "exact where the problem gives one, else limited-memory (L-BFGS)";
-  if (options_.hessian == IpoptHessian::kGaussNewton) {
-    hessian = "Gauss-Newton for least squares, else exact where given, else L-BFGS";
-  } else if (options_.hessian == IpoptHessian::kLimitedMemory) {
-    hessian = "limited-memory (L-BFGS)";
+std::string ToString(HessianSource source) {
+  switch (source) {
+    case HessianSource::kExact:
+      return "exact";
+    case HessianSource::kGaussNewton:
+      return "gauss-newton";
+    case HessianSource::kLimitedMemory:
+      return "limited-memory";
   }
-  return {{"hessian", hessian},
+  return "unknown";
+}
+
+HessianSource IpoptSolver::HessianFor(const Problem& problem) const {
+  const bool gauss_newton_possible = problem.is_least_squares() && problem.has_derivatives();
+  const HessianSource otherwise =
+      problem.has_hessian() ? HessianSource::kExact : HessianSource::kLimitedMemory;
+  switch (options_.hessian) {
+    case IpoptHessian::kBest:
+      if (problem.has_hessian()) return HessianSource::kExact;
+      return gauss_newton_possible ? HessianSource::kGaussNewton : HessianSource::kLimitedMemory;
+    case IpoptHessian::kGaussNewton:
+      return gauss_newton_possible ? HessianSource::kGaussNewton : otherwise;
+    case IpoptHessian::kLimitedMemory:
+      return HessianSource::kLimitedMemory;
+  }
+  return HessianSource::kLimitedMemory;
+}
+
+nlohmann::json IpoptSolver::options() const {
+  return {{"hessian", ToString(options_.hessian)},
           {"linear_solver", "mumps"},
           {"max_iter", options_.max_iterations},
           {"tol", options_.tolerance},
@@ -303,9 +338,9 @@ nlohmann::json IpoptSolver::options() const {
 
 void IpoptSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
                            SolverSummary* summary) const {
-  Ipopt::SmartPtr<ProblemNlp> nlp =
-      new ProblemNlp(problem, options_.hessian == IpoptHessian::kGaussNewton);
-  const bool exact = nlp->gives_hessian() && options_.hessian != IpoptHessian::kLimitedMemory;
+  const HessianSource hessian = HessianFor(problem);
+  Ipopt::SmartPtr<ProblemNlp> nlp = new ProblemNlp(problem, hessian);
+  const bool exact = hessian != HessianSource::kLimitedMemory;
   {
     const std::lock_guard<std::mutex> lock(IpoptMutex());
     const Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = application_->app;
@@ -318,7 +353,7 @@ void IpoptSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
     const Ipopt::ApplicationReturnStatus status =
         app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(nlp));
     summary->status = StatusOf(status);
-    summary->message = MessageOf(status);
+    summary->message = MessageOf(status) + " (" + ToString(hessian) + " Hessian)";
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics(); Ipopt::IsValid(stats)) {
       summary->iterations = stats->IterationCount();
     }

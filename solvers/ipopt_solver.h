@@ -9,16 +9,26 @@ namespace suspopt {
 
 // What Ipopt uses for the Hessian of the Lagrangian.
 enum class IpoptHessian {
-  kExactOrLimitedMemory,  // the problem's exact Hessian where it gives one, else L-BFGS
-  kGaussNewton,  // for least squares: JᵀJ of ½‖r‖² (constraint curvature left out), else as above
+  // The problem's exact Hessian where it gives one, else Gauss–Newton for least squares with exact
+  // Jacobians, else L-BFGS.
+  kBest,
+  // Gauss–Newton for least squares with exact Jacobians (JᵀJ of ½‖r‖², constraint curvature left
+  // out), else the problem's exact Hessian where it gives one, else L-BFGS.
+  kGaussNewton,
   kLimitedMemory,  // L-BFGS always
 };
+
+// Where one solve's Hessian comes from, as IpoptHessian resolves for a problem.
+enum class HessianSource { kExact, kGaussNewton, kLimitedMemory };
+
+std::string ToString(IpoptHessian hessian);
+std::string ToString(HessianSource source);  // "exact", "gauss-newton", "limited-memory"
 
 struct IpoptOptions {
   int max_iterations = 500;
   double tolerance = 1e-10;
   double constraint_tolerance = 1e-9;
-  IpoptHessian hessian = IpoptHessian::kExactOrLimitedMemory;
+  IpoptHessian hessian = IpoptHessian::kBest;
 };
 
 // Solves with Ipopt 3.11 + MUMPS, exact first derivatives, and the Hessian options.hessian says.
@@ -29,9 +39,12 @@ struct IpoptOptions {
 // problems without exact derivatives.
 class IpoptSolver final : public Solver {
  public:
-  explicit IpoptSolver(IpoptOptions options = {});
+  // `name` names the configuration in records ("ipopt", "ipopt-gn", ...).
+  explicit IpoptSolver(IpoptOptions options = {}, std::string name = "ipopt");
   ~IpoptSolver() override;
-  std::string name() const override { return "ipopt"; }
+  std::string name() const override { return name_; }
+  // Where the Hessian of a solve of `problem` comes from.
+  HessianSource HessianFor(const Problem& problem) const;
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override { return true; }
   nlohmann::json options() const override;
@@ -42,6 +55,7 @@ class IpoptSolver final : public Solver {
 
   struct Application;  // the configured IpoptApplication, made once: creating one costs ~20 ms
   IpoptOptions options_;
+  std::string name_;
   std::unique_ptr<Application> application_;
 };
 

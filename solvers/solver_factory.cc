@@ -11,7 +11,7 @@
 namespace suspopt {
 
 std::vector<std::string> SolverNames() {
-  std::vector<std::string> names = {"lls", "ceres", "ipopt"};
+  std::vector<std::string> names = {"lls", "ceres", "ipopt", "ipopt-gn", "ipopt-lbfgs"};
   for (const std::string& algorithm : NloptSolver::Algorithms())
     names.push_back("nlopt-" + algorithm);
   names.push_back("ceres+nlopt-bobyqa");  // the NIST portfolio; any A+B of these works
@@ -35,10 +35,13 @@ std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings
     if (settings.max_iterations > 0) options.max_iterations = settings.max_iterations;
     return std::make_unique<CeresSolver>(options);
   }
-  if (name == "ipopt") {
+  if (name == "ipopt" || name == "ipopt-gn" || name == "ipopt-lbfgs") {
     IpoptOptions options;
     if (settings.max_iterations > 0) options.max_iterations = settings.max_iterations;
-    auto ipopt = std::make_unique<IpoptSolver>(options);
+    options.hessian = name == "ipopt"      ? IpoptHessian::kBest
+                      : name == "ipopt-gn" ? IpoptHessian::kGaussNewton
+                                           : IpoptHessian::kLimitedMemory;
+    auto ipopt = std::make_unique<IpoptSolver>(options, name);
     if (!settings.isolate_ipopt) return ipopt;
     // MUMPS can abort the process: each Ipopt solve runs in a child of its own.
     return std::make_unique<IsolatedSolver>(std::move(ipopt));
@@ -79,7 +82,7 @@ std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
     options.max_iterations = max_iterations;
     options.tolerance = 1e-8;
     options.hessian = name == "ipopt" ? IpoptHessian::kGaussNewton : IpoptHessian::kLimitedMemory;
-    auto ipopt = std::make_unique<IpoptSolver>(options);
+    auto ipopt = std::make_unique<IpoptSolver>(options, name);
     if (!settings.isolate_ipopt) return ipopt;
     return std::make_unique<IsolatedSolver>(std::move(ipopt));
   }

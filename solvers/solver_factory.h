@@ -17,8 +17,11 @@ struct SolverSettings {
   bool isolate_ipopt = true;
 };
 
-// "lls", "ceres", "ipopt" or "nlopt-ALGORITHM" (slsqp, cobyla, bobyqa, isres, crs2); throws
-// InputError naming the known solvers otherwise. For NLopt max_iterations limits evaluations.
+// "lls", "ceres", an Ipopt configuration or "nlopt-ALGORITHM" (slsqp, cobyla, bobyqa, isres,
+// crs2); throws InputError naming the known solvers otherwise. The Ipopt configurations differ in
+// their Hessian (IpoptHessian): "ipopt" the problem's exact one where it gives one, else
+// Gauss–Newton for least squares, else L-BFGS; "ipopt-gn" Gauss–Newton for least squares;
+// "ipopt-lbfgs" L-BFGS always. For NLopt max_iterations limits evaluations.
 // "A+B+..." makes a PortfolioSolver of those solvers. "ipopt" comes wrapped in an IsolatedSolver,
 // so that an abort inside MUMPS is a failed solve rather than a dead process.
 std::unique_ptr<Solver> MakeSolver(const std::string& name, const SolverSettings& settings = {});

@@ -46,6 +46,33 @@ TEST_P(NistProblemTest, JacobianMatchesCentralDifferences) {
   }
 }
 
+// The exact Hessian of ½‖r‖² against central differences of its exact gradient Jᵀr, at both
+// starts: columns agree to 1e-6 relative to the column's size (the step's truncation error is
+// O(h²) relative, far below that; the difference quotient's rounding ~1e-16/h ≈ 1e-9 relative).
+TEST_P(NistProblemTest, HessianMatchesCentralDifferencesOfTheGradient) {
+  for (int start : {1, 2}) {
+    const NistProblem problem(ReadNistDataset(DataPath(GetParam())), start);
+    const int n = problem.parameter_count();
+    const Eigen::VectorXd b = problem.start();
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> h(n, n);
+    ASSERT_TRUE(problem.LagrangianHessian(b.data(), 1.0, nullptr, h.data()));
+    EXPECT_LT((h - h.transpose()).norm(), 1e-12 * h.norm());
+    Eigen::VectorXd gp(n), gm(n);
+    double f;
+    for (int k = 0; k < n; ++k) {
+      const double step = b(k) != 0.0 ? 1e-6 * std::abs(b(k)) : 1e-8;
+      Eigen::VectorXd bp = b, bm = b;
+      bp(k) += step;
+      bm(k) -= step;
+      ASSERT_TRUE(problem.Objective(bp.data(), &f, gp.data()));
+      ASSERT_TRUE(problem.Objective(bm.data(), &f, gm.data()));
+      const Eigen::VectorXd numeric = (gp - gm) / (2.0 * step);
+      EXPECT_LT((numeric - h.col(k)).norm(), 1e-6 * std::max(1.0, h.col(k).norm()))
+          << GetParam() << " start " << start << " parameter " << k;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(All, NistProblemTest, ::testing::ValuesIn(NistDatasetNames()));
 
 TEST(NistDatasetTest, ReadsTheHeader) {

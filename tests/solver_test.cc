@@ -169,7 +169,7 @@ TEST(SolveProtocolTest, EveryAdapterReportsExactlyTheCallsItMade) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 16);  // 10 adapters (lls declines all three), 16 supported pairs
+  EXPECT_EQ(checked, 22);  // 12 adapters (lls declines all three), 22 supported pairs
 }
 
 TEST(SolveProtocolTest, EverySolverStartsFromTheProjectedStartAndStaysInTheBounds) {
