@@ -2,6 +2,7 @@ add_executable(suspopt_cli
   analyze_command.cc
   bench_command.cc
   criteria_plot.cc
+  installed_data.cc
   optimization_plot.cc
   optimize_command.cc
   option_checks.cc
@@ -13,5 +14,5 @@ target_link_libraries(suspopt_cli PRIVATE suspopt_bench CLI11::CLI11 nlohmann_js
 suspopt_strict_warnings(suspopt_cli)
 install(TARGETS suspopt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(suspopt_cli PRIVATE
-  SUSPOPT_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/problems/data"
-  SUSPOPT_DEFAULT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  SUSPOPT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/problems/data"
+  SUSPOPT_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -1,9 +1,24 @@
 # The benchmark harness library (suites, isolated runs, reports) used by `suspopt bench`.
 suspopt_library(suspopt_bench bench
   bench_case.cc
+  bench_compare.cc
   bench_report.cc
-  harness.cc)
+  data_profile.cc
+  harness.cc
+  provenance.cc)
 target_link_libraries(suspopt_bench PUBLIC suspopt_solvers)
+# The commit the library was built from, refreshed at every build (provenance of a study).
+set(SUSPOPT_STAMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(suspopt_build_stamp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${SUSPOPT_STAMP_DIR}/suspopt_build_stamp.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteBuildStamp.cmake
+  BYPRODUCTS ${SUSPOPT_STAMP_DIR}/suspopt_build_stamp.h
+  COMMENT "Recording the git commit")
+add_dependencies(suspopt_bench suspopt_build_stamp)
+target_include_directories(suspopt_bench PRIVATE ${SUSPOPT_STAMP_DIR})
+target_compile_definitions(suspopt_bench PRIVATE SUSPOPT_VERSION="${PROJECT_VERSION}"
+                           SUSPOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 if(SUSPOPT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -16,6 +16,12 @@ namespace {
 
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+std::string Fixed(double v, const char* format) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
 double NumberOr(const nlohmann::json& j, double fallback) {
   return j.is_number() ? j.get<double>() : fallback;
 }
@@ -65,6 +71,9 @@ std::vector<BenchCase> NistSuite(const SuiteData& data) {
       c.suite = "nist";
       c.problem = name;
       c.start = std::to_string(start);
+      DescribeProblem(*problem, c);
+      c.optimum = "certified RSS " + Fixed(dataset->certified_rss, "%.10g");
+      c.source = "NIST StRD nonlinear regression, certified values";
       c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
       c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
         const SolverSummary s = solver.Solve(*problem, limits);
@@ -87,6 +96,9 @@ std::vector<BenchCase> HsSuite() {
     c.suite = "hs";
     c.problem = name;
     c.start = "x0";
+    DescribeProblem(*problem, c);
+    c.optimum = "f* = " + Fixed(problem->f_star(), "%.10g");
+    c.source = "Hock & Schittkowski (1981), problem " + name.substr(2);
     c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
     c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
       const SolverSummary s = solver.Solve(*problem, limits);
@@ -111,6 +123,9 @@ std::vector<BenchCase> SuspensionSuite(const SuiteData& data) {
     c.suite = "suspension";
     c.problem = mechanism->name() + (options.scale ? "/roundtrip" : "/paper_q");
     c.start = start;
+    c.variables = 3 * static_cast<int>(mechanism->chassis_joints().size());
+    c.source = "examples/" + file + ": per-joint synthesis (a solve per chassis joint)";
+    c.optimum = options.scale ? "imposed curves met exactly" : "-";
     c.unsupported = [](const Solver&) { return std::string(); };
     c.run = [mechanism, options, tolerance](const Solver& solver, const SolveLimits& limits,
                                             RunRecord& record) {
@@ -181,6 +196,9 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
     per_joint.suite = "whole";
     per_joint.problem = mechanism->name() + "/per_joint";
     per_joint.start = "initial";
+    per_joint.variables = 3 * static_cast<int>(mechanism->chassis_joints().size());
+    per_joint.bounds = "box";
+    per_joint.source = std::string("examples/") + file + ": per-joint synthesis in the envelopes";
     per_joint.unsupported = [](const Solver&) { return std::string(); };
     per_joint.run = [mechanism, judge](const Solver& solver, const SolveLimits& limits,
                                        RunRecord& record) {
@@ -201,6 +219,8 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
     auto spec = std::make_shared<WholeMechanismSpec>();
     spec->targets = *targets;
     auto problem = std::make_shared<WholeMechanismProblem>(*mechanism, *spec);
+    DescribeProblem(*problem, whole);
+    whole.source = std::string("examples/") + file + ": all chassis joints at once";
     whole.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
     whole.run = [problem, judge](const Solver& solver, const SolveLimits& limits,
                                  RunRecord& record) {
@@ -266,6 +286,25 @@ RunRecord RunRecordFromJson(const nlohmann::json& j) {
   r.time_min_s = j.at("time_s").at("min");
   r.time_max_s = j.at("time_s").at("max");
   return r;
+}
+
+const std::vector<std::string>& SuiteNames() {
+  static const std::vector<std::string> names = {"nist", "hs", "suspension", "whole", "all"};
+  return names;
+}
+
+void DescribeProblem(const Problem& problem, BenchCase& c) {
+  c.variables = problem.parameter_count();
+  c.residuals = problem.residual_count();
+  c.constraints = problem.constraint_count();
+  const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
+  const bool any_lower = lower.array().isFinite().any(), any_upper = upper.array().isFinite().any();
+  const bool all_box = lower.array().isFinite().all() && upper.array().isFinite().all();
+  c.bounds = all_box                  ? "box"
+             : any_lower && any_upper ? "mixed"
+             : any_lower              ? "lower"
+             : any_upper              ? "upper"
+                                      : "none";
 }
 
 std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data) {

@@ -51,6 +51,14 @@ struct BenchCase {
   std::string suite;
   std::string problem;
   std::string start;
+  // What `bench --list` shows: dimensions, bound types ("none", "box", "lower", "upper",
+  // "mixed"), the known optimum (text, "-" where none is known) and where the problem comes from.
+  int variables = 0;
+  int residuals = 0;  // 0 for a scalar objective
+  int constraints = 0;
+  std::string bounds = "none";
+  std::string optimum = "-";
+  std::string source;
   // Why `solver` does not apply to this case (empty when it does).
   std::function<std::string(const Solver&)> unsupported;
   // Runs the case once within `limits` (for cases of several solves, per solve): fills status,
@@ -71,5 +79,11 @@ struct SuiteData {
 // block, same envelopes and targets), "all" (nist, hs and suspension; not whole).
 // Throws InputError for an unknown suite or missing data.
 std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data);
+
+// The suite names MakeSuite knows, "all" last.
+const std::vector<std::string>& SuiteNames();
+
+// Sets c's variables, residuals, constraints and bounds from `problem`.
+void DescribeProblem(const Problem& problem, BenchCase& c);
 
 }  // namespace suspopt::bench

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "benchmarks/data_profile.h"
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/gnuplot.h"
@@ -31,12 +32,76 @@ double QualityNumber(const nlohmann::json& q, const char* key) {
   return q.contains(key) && q[key].is_number() ? q[key].get<double>() : std::nan("");
 }
 
+// One solver's profile: the sorted per-case values (infinity: never solved).
+struct StepCurve {
+  std::string solver;
+  std::vector<double> values;
+};
+
+// Draws profiles as steps, one panel per (title, curves), into DIR/STEM.svg and .png, with
+// their data in DIR/STEM.csv (panel, solver, x, fraction) and the script in DIR/STEM.gp.
+void WriteProfileFigure(const std::string& dir, const std::string& stem, const std::string& title,
+                        const std::string& xlabel, const std::string& xname, bool log_x,
+                        const std::vector<std::pair<std::string, std::vector<StepCurve>>>& panels) {
+  double max_x = log_x ? 2.0 : 1.0;
+  for (const auto& [panel, curves] : panels) {
+    for (const StepCurve& c : curves) {
+      for (double v : c.values) {
+        if (std::isfinite(v)) max_x = std::max(max_x, v);
+      }
+    }
+  }
+  const double right = log_x ? 2.0 * max_x : 1.05 * max_x;
+  std::string csv = "panel,solver," + xname + ",fraction\n";
+  std::ostringstream plot;
+  plot << "set multiplot layout 1," << panels.size() << " title " << GnuplotLabel(title) << "\n"
+       << "set xlabel " << GnuplotLabel(xlabel) << "\nset ylabel 'fraction of cases'\n"
+       << "set yrange [0:1.05]\nset grid\nset key bottom right box\n"
+       << (log_x ? "set logscale x 2\nset xrange [1:" : "set xrange [0:") << right << "]\n";
+  int block = 0;
+  std::string data;
+  for (const auto& [panel, curves] : panels) {
+    plot << "set title " << GnuplotLabel(panel) << "\nplot ";
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      const StepCurve& c = curves[i];
+      const double n = static_cast<double>(c.values.size());
+      data += "# " + OneLine(panel) + " " + OneLine(c.solver) + "\n" +
+              Fixed(log_x ? 1.0 : 0.0, "%g") + " 0\n";
+      double solved = 0.0;
+      for (std::size_t k = 0; k < c.values.size() && std::isfinite(c.values[k]); ++k) {
+        const double fraction = static_cast<double>(k + 1) / n;
+        data += Fixed(c.values[k], "%.10g") + " " + Fixed(fraction, "%.10g") + "\n";
+        csv += CsvField(panel) + "," + CsvField(c.solver) + "," + Fixed(c.values[k], "%.10g") +
+               "," + Fixed(fraction, "%.10g") + "\n";
+        solved = k + 1;
+      }
+      data += Fixed(right, "%.10g") + " " + Fixed(n > 0 ? solved / n : 0.0, "%.10g") + "\n\n\n";
+      plot << (i ? ", " : "") << "$profile index " << block++ << " using 1:2 with steps lw 2 title "
+           << GnuplotLabel(c.solver);
+    }
+    plot << "\n";
+  }
+  plot << "unset multiplot\n";
+  const std::string script = "$profile << EOD\n" + data + "EOD\n" + plot.str();
+  const int width = 500 + 450 * static_cast<int>(panels.size());
+  const std::string svg_script = "set terminal svg size " + std::to_string(width) +
+                                 ",600 dynamic enhanced font 'sans,11'\n" + script;
+  WriteOutputFile(dir + "/" + stem + ".csv", csv);
+  WriteOutputFile(dir + "/" + stem + ".gp",
+                  "# Redraw: gnuplot " + stem + ".gp > " + stem + ".svg\n" + svg_script);
+  WriteOutputFile(dir + "/" + stem + ".svg", RenderGnuplot(svg_script));
+  WriteOutputFile(dir + "/" + stem + ".png",
+                  RenderGnuplot("set terminal pngcairo size " + std::to_string(width) +
+                                ",600 enhanced font 'sans,10'\n" + script));
+}
+
 }  // namespace
 
 std::vector<ProfileCurve> PerformanceProfile(const std::vector<RunRecord>& runs) {
   std::vector<std::string> solvers;
   std::map<std::string, std::map<std::string, double>> times;  // case → solver → time
   for (const RunRecord& r : runs) {
+    if (r.status == "unsupported") continue;
     if (std::find(solvers.begin(), solvers.end(), r.solver) == solvers.end())
       solvers.push_back(r.solver);
     times[r.suite + "/" + r.problem + "/" + r.start][r.solver] =
@@ -130,22 +195,25 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
   return out.str();
 }
 
-void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const std::string& dir) {
+void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
+                  const nlohmann::json& provenance, const std::string& dir) {
   CheckWritableDirectory(dir);
   const auto path = [&](const char* name) { return dir + "/" + name; };
   {
     nlohmann::json list = nlohmann::json::array();
     for (const RunRecord& r : runs) list.push_back(ToJson(r));
     // Messages come from solvers and the system: replace what is not UTF-8 instead of failing.
-    WriteOutputFile(path("results.json"),
-                    nlohmann::json{{"runs", list}, {"wall_time_s", wall_time_s}}.dump(
-                        1, ' ', false, nlohmann::json::error_handler_t::replace) +
-                        "\n");
+    WriteOutputFile(
+        path("results.json"),
+        nlohmann::json{{"provenance", provenance}, {"runs", list}, {"wall_time_s", wall_time_s}}
+                .dump(1, ' ', false, nlohmann::json::error_handler_t::replace) +
+            "\n");
   }
   {
     std::string csv =
         "suite,problem,start,solver,status,solved,cost,lre,f_error,constraint_violation,"
-        "max_deviation,weighted_rms_deviation,iterations,evaluations,time_median_s,time_min_s,"
+        "max_deviation,weighted_rms_deviation,iterations,evaluations,derivative_evaluations,"
+        "time_median_s,time_min_s,"
         "time_max_s,message\n";
     for (const RunRecord& r : runs) {
       const auto q = [&](const char* key) {
@@ -156,58 +224,51 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
              CsvField(r.solver) + "," + CsvField(r.status) + "," + (r.solved ? "true" : "false") +
              "," + (std::isfinite(r.cost) ? Fixed(r.cost, "%.10g") : "") + "," + q("lre") + "," +
              q("f_error") + "," + q("constraint_violation") + "," + q("max_deviation") + "," +
-             q("weighted_rms_deviation") + "," + std::to_string(r.iterations) + "," +
-             std::to_string(r.evaluations) + "," + Fixed(r.time_median_s, "%.6g") + "," +
-             Fixed(r.time_min_s, "%.6g") + "," + Fixed(r.time_max_s, "%.6g") + "," +
-             CsvField(r.message) + "\n";
+             q("weighted_rms_deviation") + "," +
+             (r.iterations >= 0 ? std::to_string(r.iterations) : std::string()) + "," +
+             std::to_string(r.evaluations) + "," + std::to_string(r.derivative_evaluations) + "," +
+             Fixed(r.time_median_s, "%.6g") + "," + Fixed(r.time_min_s, "%.6g") + "," +
+             Fixed(r.time_max_s, "%.6g") + "," + CsvField(r.message) + "\n";
     }
     WriteOutputFile(path("results.csv"), csv);
   }
-  const std::vector<ProfileCurve> curves = PerformanceProfile(runs);
-  double max_ratio = 2.0;
-  for (const ProfileCurve& c : curves) {
-    for (double r : c.ratios) {
-      if (std::isfinite(r)) max_ratio = std::max(max_ratio, r);
+  std::vector<std::string> suites;
+  for (const RunRecord& r : runs) {
+    if (std::find(suites.begin(), suites.end(), r.suite) == suites.end()) suites.push_back(r.suite);
+  }
+  std::string figures;
+  for (const std::string& suite : suites) {
+    std::vector<RunRecord> of_suite;
+    std::copy_if(runs.begin(), runs.end(), std::back_inserter(of_suite),
+                 [&](const RunRecord& r) { return r.suite == suite; });
+    const std::vector<ProfileCurve> curves = PerformanceProfile(of_suite);
+    if (!curves.empty()) {
+      std::vector<StepCurve> steps;
+      for (const ProfileCurve& c : curves) steps.push_back({c.solver, c.ratios});
+      WriteProfileFigure(dir, "profile-" + suite,
+                         "Performance profile of time, " + suite +
+                             " (Dolan-Moré): fraction of cases solved within a factor of the "
+                             "fastest",
+                         "factor {/Symbol t} of the best time (log scale)", "ratio", true,
+                         {{"", steps}});
+      figures += "![performance profile, " + suite + "](profile-" + suite + ".svg)\n";
+    }
+    const std::vector<DataProfileCurve> data = DataProfiles(of_suite);
+    if (!data.empty()) {
+      std::vector<std::pair<std::string, std::vector<StepCurve>>> panels;
+      for (const DataProfileCurve& c : data) {
+        const std::string title = "tau = " + Fixed(c.tau, "%.0e");
+        if (panels.empty() || panels.back().first != title) panels.push_back({title, {}});
+        panels.back().second.push_back({c.solver, c.simplex_gradients});
+      }
+      WriteProfileFigure(dir, "data-profile-" + suite,
+                         "Data profiles, " + suite +
+                             " (Moré-Wild): fraction of cases solved within {/Symbol k}(n+1) "
+                             "function evaluations",
+                         "{/Symbol k}: function evaluations / (n + 1)", "kappa", false, panels);
+      figures += "![data profiles, " + suite + "](data-profile-" + suite + ".svg)\n";
     }
   }
-  // One block per solver (gnuplot's "index"): the profile's steps, ratio and fraction solved.
-  std::string data;
-  for (const ProfileCurve& c : curves) {
-    data += "# " + OneLine(c.solver) + "\n1 0\n";
-    const double n = static_cast<double>(c.ratios.size());
-    for (std::size_t i = 0; i < c.ratios.size() && std::isfinite(c.ratios[i]); ++i) {
-      data +=
-          Fixed(c.ratios[i], "%.10g") + " " + Fixed(static_cast<double>(i + 1) / n, "%.10g") + "\n";
-    }
-    double solved = 0.0;
-    for (double r : c.ratios) solved += std::isfinite(r);
-    data +=
-        Fixed(2.0 * max_ratio, "%.10g") + " " + Fixed(n > 0 ? solved / n : 0.0, "%.10g") + "\n\n\n";
-  }
-  WriteOutputFile(path("profile.dat"), data);
-  std::ostringstream plot;
-  plot << "$profile << EOD\n"
-       << data << "EOD\n"
-       << "set title 'Performance profile of time (Dolan-Moré): fraction of cases solved "
-          "within a factor {/Symbol t} of the fastest solver'\n"
-       << "set xlabel 'factor {/Symbol t} of the best time (log scale)'\n"
-       << "set ylabel 'fraction of cases solved'\nset logscale x 2\nset yrange [0:1.05]\n"
-       << "set xrange [1:" << 2.0 * max_ratio << "]\nset grid\nset key bottom right box\n"
-       << "plot ";
-  for (std::size_t i = 0; i < curves.size(); ++i) {
-    plot << (i ? ", " : "") << "$profile index " << i << " using 1:2 with steps lw 2 title "
-         << GnuplotLabel(curves[i].solver);
-  }
-  plot << "\n";
-  const std::string svg_script =
-      "set terminal svg size 900,600 dynamic enhanced font 'sans,11'\n" + plot.str();
-  const std::string svg = RenderGnuplot(svg_script);
-  const std::string png =
-      RenderGnuplot("set terminal pngcairo size 900,600 enhanced font 'sans,10'\n" + plot.str());
-  WriteOutputFile(path("profile.gp"),
-                  "# Redraw the profile: gnuplot profile.gp > profile.svg\n" + svg_script);
-  WriteOutputFile(path("profile.svg"), svg);
-  WriteOutputFile(path("profile.png"), png);
   int failed = 0, solved = 0, supported = 0;
   for (const RunRecord& r : runs) {
     failed += r.run_failed();
@@ -226,7 +287,10 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s, const 
         "whole: the solve converged, the result assembles and every joint lies inside its "
         "envelope (compare weighted_rms_deviation). "
         "Total time: the sum of the runs' median times.\n\n"
-     << "![performance profile](profile.svg)\n";
+     << "Performance profiles (time; a case counts for the solvers that ran on its suite, "
+        "unsolved as infinitely slow) and data profiles (function evaluations until f(x0) - f >= "
+        "(1 - tau)(f(x0) - f_L), f_L the best any solver reached; each with its data as CSV):\n\n"
+     << figures;
   WriteOutputFile(path("summary.md"), md.str());
 }
 

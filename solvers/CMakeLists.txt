@@ -7,6 +7,7 @@ suspopt_library(suspopt_solvers solvers
   child_process.cc
   ipopt_solver.cc
   isolated_solver.cc
+  library_versions.cc
   linearized_least_squares.cc
   nlopt_solver.cc
   portfolio_solver.cc

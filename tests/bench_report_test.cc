@@ -35,19 +35,30 @@ TEST(BenchReportTest, PerformanceProfileRatios) {
   EXPECT_TRUE(std::isinf(curves[1].ratios[1]));
 }
 
+// A solver that does not apply to a suite is left out of its profile instead of failing it.
+TEST(BenchReportTest, ASolverOnlyCountsOnTheSuitesItAppliesTo) {
+  RunRecord unsupported = MakeRun("p1", "c", false, 0.0);
+  unsupported.status = "unsupported";
+  const std::vector<RunRecord> runs = {MakeRun("p1", "a", true, 1.0), unsupported};
+  const std::vector<ProfileCurve> curves = PerformanceProfile(runs);
+  ASSERT_EQ(curves.size(), 1u);
+  EXPECT_EQ(curves[0].solver, "a");
+}
+
 TEST(BenchReportTest, WritesAllReports) {
   const std::string dir = ::testing::TempDir() + "/suspopt_bench_report";
   std::filesystem::remove_all(dir);
   const std::vector<RunRecord> runs = {MakeRun("p1", "a", true, 1.0),
                                        MakeRun("p1", "b", false, 2.0)};
-  WriteReports(runs, 3.0, dir);
-  for (const char* file :
-       {"results.json", "results.csv", "summary.md", "profile.svg", "profile.png"}) {
+  WriteReports(runs, 3.0, {{"date", "2026-12-15T00:00:00Z"}}, dir);
+  for (const char* file : {"results.json", "results.csv", "summary.md", "profile-hs.svg",
+                           "profile-hs.png", "profile-hs.csv"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
   }
   std::ifstream json_file(dir + "/results.json");
   const nlohmann::json results = nlohmann::json::parse(json_file);
   ASSERT_EQ(results["runs"].size(), 2u);
+  EXPECT_EQ(results["provenance"]["date"], "2026-12-15T00:00:00Z");
   const auto& first = results["runs"][0];
   for (const char* key : {"suite", "problem", "start", "solver", "options", "status", "solved",
                           "cost", "quality", "iterations", "evaluations", "time_s"}) {

@@ -26,9 +26,69 @@ TEST(CliBenchTest, HsStudyWritesTheReports) {
   const nlohmann::json results =
       nlohmann::json::parse(testing::ReadFile(dir + "/study/results.json"));
   EXPECT_EQ(results["runs"].size(), 36u);
-  for (const char* file : {"results.csv", "summary.md", "profile.svg", "profile.png"}) {
+  for (const char* file :
+       {"results.csv", "summary.md", "profile-hs.svg", "profile-hs.png", "profile-hs.csv",
+        "data-profile-hs.svg", "data-profile-hs.png", "data-profile-hs.csv"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/study/" + file)) << file;
   }
+  // Provenance: enough to reproduce the study or compare it later.
+  const nlohmann::json& p = results["provenance"];
+  EXPECT_EQ(p["suspopt"]["version"], "0.1.0");
+  EXPECT_FALSE(p["suspopt"]["commit"].get<std::string>().empty());
+  for (const char* library : {"ceres", "ipopt", "nlopt", "eigen"}) {
+    EXPECT_TRUE(p["libraries"][library].is_string()) << library;
+  }
+  EXPECT_EQ(p["libraries"]["ipopt"], "3.11.9");
+  EXPECT_GE(p["machine"]["cores"].get<int>(), 1);
+  EXPECT_EQ(p["date"].get<std::string>().size(), 20u);  // 2026-12-15T07:00:00Z
+  EXPECT_EQ(p["command_line"][1], "bench");
+  EXPECT_EQ(p["solvers"]["ipopt"]["hessian"].get<std::string>().substr(0, 5), "exact");
+  // Every run carries its counts and, with a history, what the data profiles need.
+  for (const auto& run : results["runs"]) {
+    if (run["status"] == "unsupported") continue;
+    EXPECT_GT(run["evaluations"].get<int>(), 0) << run["problem"] << " " << run["solver"];
+    EXPECT_GT(run["parameters"].get<int>(), 0);
+    EXPECT_TRUE(run["initial_cost"].is_number());
+  }
+  const std::string data_profile = testing::ReadFile(dir + "/study/data-profile-hs.csv");
+  EXPECT_EQ(data_profile.rfind("panel,solver,kappa,fraction\n", 0), 0u) << data_profile;
+  EXPECT_NE(data_profile.find("\ntau = 1e-05,ipopt,"), std::string::npos) << data_profile;
+}
+
+// bench --list: every case with its metadata, nothing run.
+TEST(CliBenchTest, ListShowsTheCasesAndTheirMetadata) {
+  const std::string dir = Scratch();
+  const auto r = RunCli("bench --list --suite hs,nist", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_NE(r.stdout_text.find("| hs | HS71 | x0 | 4 | 0 | 2 | box | f* = 17.0140173 | Hock "
+                               "& Schittkowski (1981), problem 71 |"),
+            std::string::npos)
+      << r.stdout_text;
+  EXPECT_NE(r.stdout_text.find("| nist | Misra1a | 1 | 2 | 14 | 0 | none | certified RSS "),
+            std::string::npos)
+      << r.stdout_text;
+  EXPECT_NE(r.stdout_text.find("66 cases"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bench-results"));
+}
+
+// Two runs of the same study compare equal in quality; with an iteration limit of 2 the study
+// loses solved problems and compare says which, with exit status 6.
+TEST(CliBenchTest, CompareReportsNoChangeBetweenEqualStudiesAndTheLossesOfAWorseOne) {
+  const std::string dir = Scratch();
+  const std::string study = "bench --suite hs --solvers ipopt,nlopt-slsqp --quiet --out " + dir;
+  ASSERT_EQ(RunCli(study + "/a", dir).exit_code, 0);
+  ASSERT_EQ(RunCli(study + "/b", dir).exit_code, 0);
+  ASSERT_EQ(RunCli(study + "/limited --max-iterations 2", dir).exit_code, 0);
+  const auto same = RunCli("bench compare " + dir + "/a " + dir + "/b --quality-only", dir);
+  EXPECT_EQ(same.exit_code, 0) << same.stdout_text << same.stderr_text;
+  EXPECT_NE(same.stdout_text.find("24 runs compared, 0 changes, 0 losses"), std::string::npos)
+      << same.stdout_text;
+  const auto worse = RunCli("bench compare " + dir + "/a " + dir + "/limited", dir);
+  EXPECT_EQ(worse.exit_code, 6) << worse.stdout_text << worse.stderr_text;
+  EXPECT_NE(worse.stdout_text.find("lost: hs/HS71/x0 ipopt: converged -> iteration_limit"),
+            std::string::npos)
+      << worse.stdout_text;
+  EXPECT_NE(worse.stderr_text.find("loss(es) of solved problems or of quality"), std::string::npos);
 }
 
 // The whole suite: per-joint synthesis and the whole-mechanism problem on the same targets and
@@ -77,6 +137,46 @@ TEST(CliBenchTest, BadOptions) {
   const auto data = RunCli("bench --data /nonexistent --quiet --out " + dir, dir);
   EXPECT_EQ(data.exit_code, 1);
   EXPECT_NE(data.stderr_text.find("no NIST data"), std::string::npos);
+}
+
+// Bad input to a study or a comparison: one clear line, exit 2.
+TEST(CliBenchTest, BadStudyInputIsOneLineAndExitTwo) {
+  const std::string dir = Scratch();
+  ASSERT_EQ(RunCli("bench --suite hs --solvers ipopt --quiet --out " + dir + "/hs", dir).exit_code,
+            0);
+  ASSERT_EQ(
+      RunCli("bench --suite hs,nist --filter HS71 --solvers ipopt --quiet --out " + dir + "/mixed",
+             dir)
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      RunCli("bench --suite nist --filter Misra1a --solvers ceres --quiet --out " + dir + "/nist",
+             dir)
+          .exit_code,
+      0);
+  std::filesystem::create_directories(dir + "/empty");
+  std::filesystem::create_directories(dir + "/notastudy");
+  testing::WriteFile(dir + "/notastudy/results.json", "{\"rows\": []}");
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"bench --suite hs --solvers ipopt-newton --out " + dir + "/x",
+            "unknown solver 'ipopt-newton'"},
+           {"bench --suite hs --max-evaluations 0 --out " + dir + "/x", "--max-evaluations"},
+           {"bench compare " + dir + "/empty " + dir + "/hs",
+            dir + "/empty is not a benchmark study: it has no results.json"},
+           {"bench compare " + dir + "/hs " + dir + "/notastudy",
+            "is not a benchmark study's results: no \"runs\" list"},
+           {"bench compare " + dir + "/hs " + dir + "/nist",
+            "the studies cover different suites: hs in " + dir + "/hs, nist in " + dir + "/nist"},
+       }) {
+    const auto r = RunCli(c.args, dir);
+    EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.stderr_text;
+    EXPECT_NE(r.stderr_text.find(c.message), std::string::npos) << c.args << "\n" << r.stderr_text;
+    EXPECT_EQ(std::count(r.stderr_text.begin(), r.stderr_text.end(), '\n'), 1) << c.args << "\n"
+                                                                               << r.stderr_text;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,186 @@
+#include "benchmarks/bench_compare.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace suspopt::bench {
+namespace {
+
+std::string Id(const RunRecord& r) {
+  return r.suite + "/" + r.problem + "/" + r.start + " " + r.solver;
+}
+
+double Quality(const RunRecord& r, const char* key) {
+  return r.quality.contains(key) && r.quality[key].is_number() ? r.quality[key].get<double>()
+                                                               : std::nan("");
+}
+
+std::string Number(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.4g", v);
+  return text;
+}
+
+std::string SuiteList(const std::set<std::string>& suites) {
+  std::string list;
+  for (const std::string& s : suites) list += (list.empty() ? "" : ",") + s;
+  return list;
+}
+
+// Quality of one run compared: kWorseQuality, kBetterQuality or nothing (-1).
+int CompareQuality(const RunRecord& a, const RunRecord& b, std::string* detail) {
+  const auto grew = [&](const char* key, double factor, double floor) {
+    const double x = Quality(a, key), y = Quality(b, key);
+    if (std::isnan(x) && std::isnan(y)) return 0;
+    *detail = std::string(key) + " " + Number(x) + " -> " + Number(y);
+    if (std::isnan(y) || (std::isinf(y) && !std::isinf(x))) return 1;
+    if (std::isnan(x) || (std::isinf(x) && !std::isinf(y))) return -1;
+    if (y > std::max(factor * x, floor) && y - x > floor) return 1;
+    if (x > std::max(factor * y, floor) && x - y > floor) return -1;
+    return 0;
+  };
+  int verdict = 0;
+  if (a.suite == "nist") {
+    const double x = Quality(a, "lre"), y = Quality(b, "lre");
+    *detail = "lre " + Number(x) + " -> " + Number(y);
+    if (y < x - 0.5) verdict = 1;
+    if (y > x + 0.5) verdict = -1;
+  } else if (a.suite == "hs" || a.suite == "mgh") {
+    std::string f_detail, v_detail;
+    const int f = grew("f_error", 10.0, 1e-9);
+    f_detail = *detail;
+    const int v = grew("constraint_violation", 10.0, 1e-9);
+    v_detail = *detail;
+    verdict = (f > 0 || v > 0) ? 1 : ((f < 0 || v < 0) ? -1 : 0);
+    *detail = (f != 0 || v == 0) ? f_detail : v_detail;
+  } else if (a.suite == "whole") {
+    verdict = grew("weighted_rms_deviation", 1.001, 1e-9);
+  } else {
+    verdict = grew("max_deviation", 1.001, 1e-9);
+  }
+  return verdict;
+}
+
+}  // namespace
+
+std::string ToString(ChangeKind kind) {
+  switch (kind) {
+    case ChangeKind::kLostSolved:
+      return "lost";
+    case ChangeKind::kWorseQuality:
+      return "worse";
+    case ChangeKind::kMissing:
+      return "missing";
+    case ChangeKind::kGainedSolved:
+      return "gained";
+    case ChangeKind::kBetterQuality:
+      return "better";
+    case ChangeKind::kAdded:
+      return "added";
+    case ChangeKind::kSlower:
+      return "slower";
+    case ChangeKind::kFaster:
+      return "faster";
+  }
+  return "unknown";
+}
+
+bool IsLoss(ChangeKind kind) {
+  return kind == ChangeKind::kLostSolved || kind == ChangeKind::kWorseQuality ||
+         kind == ChangeKind::kMissing;
+}
+
+Study ReadStudy(const std::string& dir) {
+  const std::string path = dir + "/results.json";
+  if (!std::filesystem::is_regular_file(path)) {
+    throw UsageError(dir + " is not a benchmark study: it has no results.json");
+  }
+  Study study;
+  study.dir = dir;
+  try {
+    std::ifstream in(path);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (!j.is_object() || !j.contains("runs") || !j.at("runs").is_array()) {
+      throw UsageError(path + " is not a benchmark study's results: no \"runs\" list");
+    }
+    if (j.contains("provenance")) study.provenance = j.at("provenance");
+    for (const nlohmann::json& run : j.at("runs")) study.runs.push_back(RunRecordFromJson(run));
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(path + " is not a benchmark study's results: " + e.what());
+  }
+  return study;
+}
+
+Comparison CompareStudies(const Study& before, const Study& after, double time_ratio,
+                          double time_floor_s) {
+  std::set<std::string> suites_before, suites_after;
+  for (const RunRecord& r : before.runs) suites_before.insert(r.suite);
+  for (const RunRecord& r : after.runs) suites_after.insert(r.suite);
+  if (suites_before != suites_after) {
+    throw UsageError("the studies cover different suites: " + SuiteList(suites_before) + " in " +
+                     before.dir + ", " + SuiteList(suites_after) + " in " + after.dir);
+  }
+  std::map<std::string, const RunRecord*> old_runs;
+  for (const RunRecord& r : before.runs) old_runs[Id(r)] = &r;
+  Comparison comparison;
+  std::set<std::string> seen;
+  const auto add = [&](const std::string& id, ChangeKind kind, std::string detail) {
+    comparison.changes.push_back({id, kind, std::move(detail)});
+    comparison.losses += IsLoss(kind);
+  };
+  for (const RunRecord& b : after.runs) {
+    const std::string id = Id(b);
+    seen.insert(id);
+    const auto it = old_runs.find(id);
+    if (it == old_runs.end()) {
+      add(id, ChangeKind::kAdded, b.status + (b.solved ? ", solved" : ""));
+      continue;
+    }
+    const RunRecord& a = *it->second;
+    ++comparison.compared;
+    if (a.solved && !b.solved) {
+      add(id, ChangeKind::kLostSolved, a.status + " -> " + b.status + ": " + b.message);
+    } else if (!a.solved && b.solved) {
+      add(id, ChangeKind::kGainedSolved, a.status + " -> " + b.status);
+    }
+    if (a.status == "unsupported" || b.status == "unsupported") continue;
+    std::string detail;
+    const int quality = CompareQuality(a, b, &detail);
+    if (quality > 0) add(id, ChangeKind::kWorseQuality, detail);
+    if (quality < 0) add(id, ChangeKind::kBetterQuality, detail);
+    if (a.time_median_s > time_floor_s && b.time_median_s > time_floor_s) {
+      const double ratio = b.time_median_s / a.time_median_s;
+      const std::string text = "median time " + Number(a.time_median_s) + " s -> " +
+                               Number(b.time_median_s) + " s (x" + Number(ratio) + ")";
+      if (ratio > time_ratio) add(id, ChangeKind::kSlower, text);
+      if (ratio < 1.0 / time_ratio) add(id, ChangeKind::kFaster, text);
+    }
+  }
+  for (const RunRecord& a : before.runs) {
+    if (!seen.count(Id(a))) add(Id(a), ChangeKind::kMissing, "not in " + after.dir);
+  }
+  return comparison;
+}
+
+std::string ComparisonReport(const Comparison& comparison, bool with_times) {
+  std::ostringstream out;
+  int shown = 0;
+  for (const Change& c : comparison.changes) {
+    if (!with_times && (c.kind == ChangeKind::kSlower || c.kind == ChangeKind::kFaster)) continue;
+    out << ToString(c.kind) << ": " << c.id << ": " << c.detail << "\n";
+    ++shown;
+  }
+  out << comparison.compared << " runs compared, " << shown << " changes, " << comparison.losses
+      << (comparison.losses == 1 ? " loss" : " losses")
+      << (comparison.losses == 0 ? ": no loss of solved problems or of quality\n" : "\n");
+  return out.str();
+}
+
+}  // namespace suspopt::bench
