@@ -278,7 +278,8 @@ RunRecord RunRecordFromJson(const nlohmann::json& j) {
   r.iterations = j.at("iterations").is_null() ? -1 : j.at("iterations").get<int>();
   r.evaluations = j.at("evaluations");
   r.derivative_evaluations = j.at("derivative_evaluations");
-  for (const nlohmann::json& p : j.at("history")) {
+  // Optional: a baseline kept in the repository leaves the histories out.
+  for (const nlohmann::json& p : j.value("history", nlohmann::json::array())) {
     r.history.push_back(
         {p.at(0).get<int>(), NumberOr(p.at(1), std::numeric_limits<double>::quiet_NaN())});
   }

@@ -144,7 +144,15 @@ void CountingProblem::Record(const double* x, double cost) const {
   const Eigen::VectorXd point = Eigen::Map<const Eigen::VectorXd>(x, parameter_count());
   if (ConstraintViolation(inner_, point) > kFeasibilityTolerance) return;
   const std::lock_guard<std::mutex> lock(history_mutex_);
-  if (history_.empty() || cost < history_.back().best_cost) history_.push_back({evaluation, cost});
+  if (!history_.empty() && cost >= history_.back().best_cost) return;
+  // Thinned: a point within kHistoryResolution of the one before the last replaces the last, so
+  // the history stays O(log evaluations) long and any test is passed at most 5 % later than it was.
+  const std::size_t size = history_.size();
+  if (size >= 2 && evaluation <= (1.0 + kHistoryResolution) * history_[size - 2].evaluation) {
+    history_.back() = {evaluation, cost};
+  } else {
+    history_.push_back({evaluation, cost});
+  }
 }
 
 }  // namespace suspopt

@@ -47,8 +47,9 @@ struct SolveLimits {
   // of one iteration may pass it), and the record says kIterationLimit.
   int max_evaluations = 0;
   // Record the best feasible objective value after each function evaluation that improved it
-  // (for data profiles). Costs one constraint evaluation per function evaluation on constrained
-  // problems.
+  // (for data profiles), thinned to evaluation counts 5 % apart (exact below 20 evaluations): the
+  // first evaluation at which a cost was reached is then known to 5 %. Costs one constraint
+  // evaluation per improving function evaluation on constrained problems.
   bool record_history = false;
 };
 
@@ -68,6 +69,7 @@ struct HistoryPoint {
 class CountingProblem final : public Problem {
  public:
   static constexpr double kFeasibilityTolerance = 1e-6;
+  static constexpr double kHistoryResolution = 0.05;
 
   CountingProblem(const Problem& inner, Eigen::VectorXd start, const SolveLimits& limits);
 

@@ -70,3 +70,13 @@ suspopt_add_test(solver_test suspopt_solvers)
 suspopt_add_test(counting_problem_test suspopt_core)
 suspopt_add_test(data_profile_test suspopt_bench)
 suspopt_add_test(bench_compare_test suspopt_bench)
+# Quality against the committed baseline study (Release only: the sanitizers change nothing a
+# quality comparison would see, and would quadruple the study's time).
+if(NOT SUSPOPT_SANITIZE)
+  add_test(NAME bench_baseline_nist_hs
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:suspopt_cli>
+                   -DBASELINE=${PROJECT_SOURCE_DIR}/benchmarks/baseline/nist-hs
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bench_baseline_study
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_baseline.cmake)
+  set_tests_properties(bench_baseline_nist_hs PROPERTIES TIMEOUT 600)
+endif()
