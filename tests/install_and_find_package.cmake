@@ -29,3 +29,22 @@ if(rc OR NOT out MATCHES "paper-3link-rear: 161 positions")
   message(FATAL_ERROR "the consumer failed (${rc}):\n${out}\n${err}")
 endif()
 message(STATUS "${out}")
+
+# The installed command finds its reference data in the prefix, not in the source tree: the
+# prefix is moved elsewhere first (so no path recorded at build time can point at it), and the
+# study runs from a scratch directory.
+file(RENAME ${WORK}/prefix ${WORK}/moved-prefix)
+file(MAKE_DIRECTORY ${WORK}/elsewhere)
+execute_process(COMMAND ${WORK}/moved-prefix/bin/suspopt bench --suite hs --solvers nlopt-slsqp
+                        --quiet --out study
+                WORKING_DIRECTORY ${WORK}/elsewhere
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "\\| hs \\| nlopt-slsqp \\| 12 \\| 12 \\|")
+  message(FATAL_ERROR "the installed bench failed (${rc}):\n${out}\n${err}")
+endif()
+file(READ ${WORK}/elsewhere/study/results.json results)
+string(JSON data_dir GET "${results}" provenance data_dir)
+if(NOT data_dir STREQUAL "${WORK}/moved-prefix/share/suspopt/data")
+  message(FATAL_ERROR "the installed bench read its data from ${data_dir}")
+endif()
+message(STATUS "installed bench: 12 of 12 HS problems solved with data from ${data_dir}")
