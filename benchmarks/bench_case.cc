@@ -8,6 +8,7 @@
 #include "core/mechanism_file.h"
 #include "problems/hs_problems.h"
 #include "problems/mechanism_synthesis.h"
+#include "problems/mgh_problems.h"
 #include "problems/nist_problem.h"
 #include "problems/whole_mechanism_problem.h"
 
@@ -110,6 +111,38 @@ std::vector<BenchCase> HsSuite() {
       record.solved = error <= 1e-6 && s.constraint_violation <= 1e-8;
     };
     cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+// The Moré–Garbow–Hillstrom functions from x₀, 10 x₀ and 100 x₀ (x₀ alone where it is 0).
+// Solved when Σ r² is within 1e-4 f* + 1e-10 of the paper's minimum f* (given to six digits).
+std::vector<BenchCase> MghSuite() {
+  std::vector<BenchCase> cases;
+  for (const std::string& name : MghProblemNames()) {
+    for (double scale : {1.0, 10.0, 100.0}) {
+      std::shared_ptr<MghProblem> problem = MakeMghProblem(name, scale);
+      if (scale != 1.0 && problem->start().isZero()) continue;
+      BenchCase c;
+      c.suite = "mgh";
+      c.problem = name;
+      c.start = scale == 1.0 ? "x0" : (scale == 10.0 ? "10x0" : "100x0");
+      DescribeProblem(*problem, c);
+      c.optimum = "f* = " + Fixed(problem->f_star(), "%.6g") + " (sum of squares)";
+      c.source = "More, Garbow & Hillstrom (1981), problem " + std::to_string(problem->number());
+      c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
+      c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
+        const SolverSummary s = solver.Solve(*problem, limits);
+        Fill(s, record, 2.0);  // the paper's f is Σ r², the solvers' cost ½ Σ r²
+        const double f = 2.0 * s.final_cost;
+        const double error = std::isfinite(f) ? MghObjectiveError(*problem, f)
+                                              : std::numeric_limits<double>::infinity();
+        record.quality = {{"f_error", Number(error)}};
+        record.solved =
+            std::isfinite(f) && std::abs(f - problem->f_star()) <= 1e-4 * problem->f_star() + 1e-10;
+      };
+      cases.push_back(std::move(c));
+    }
   }
   return cases;
 }
@@ -290,7 +323,7 @@ RunRecord RunRecordFromJson(const nlohmann::json& j) {
 }
 
 const std::vector<std::string>& SuiteNames() {
-  static const std::vector<std::string> names = {"nist", "hs", "suspension", "whole", "all"};
+  static const std::vector<std::string> names = {"nist", "hs", "mgh", "suspension", "whole", "all"};
   return names;
 }
 
@@ -311,18 +344,20 @@ void DescribeProblem(const Problem& problem, BenchCase& c) {
 std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data) {
   if (suite == "nist") return NistSuite(data);
   if (suite == "hs") return HsSuite();
+  if (suite == "mgh") return MghSuite();
   if (suite == "suspension") return SuspensionSuite(data);
   if (suite == "whole") return WholeSuite(data);
   if (suite == "all") {
     std::vector<BenchCase> all;
     // Not "whole": its global-method runs (ISRES, CRS2 on 160 000 evaluations of a sweep each)
     // take minutes; it runs on its own.
-    for (const char* name : {"nist", "hs", "suspension"}) {
+    for (const char* name : {"nist", "hs", "mgh", "suspension"}) {
       for (BenchCase& c : MakeSuite(name, data)) all.push_back(std::move(c));
     }
     return all;
   }
-  throw InputError("unknown suite '" + suite + "' (expected nist, hs, suspension, whole or all)");
+  throw InputError("unknown suite '" + suite +
+                   "' (expected nist, hs, mgh, suspension, whole or all)");
 }
 
 }  // namespace suspopt::bench

@@ -5,6 +5,7 @@ suspopt_library(suspopt_problems problems
   robust_loss.cc
   whole_mechanism_problem.cc
   mechanism_synthesis.cc
+  mgh_problems.cc
   nist_dataset.cc
   nist_problem.cc)
 target_link_libraries(suspopt_problems PUBLIC suspopt_core)

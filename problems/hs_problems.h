@@ -1,4 +1,6 @@
-// Twelve Hock–Schittkowski test problems with known optima (problems/data/hs/HS_TABLE.md).
+// 42 Hock–Schittkowski test problems with known optima (W. Hock and K. Schittkowski, "Test
+// examples for nonlinear programming codes", 1981; the first twelve also in
+// problems/data/hs/HS_TABLE.md).
 #pragma once
 
 #include <memory>
@@ -18,7 +20,7 @@ class HsProblem : public Problem {
   bool has_derivatives() const override { return true; }
 };
 
-// "HS6", "HS14", "HS21", "HS24", "HS28", "HS35", "HS38", "HS43", "HS48", "HS51", "HS71", "HS76".
+// "HS1" ... "HS76" in numerical order.
 const std::vector<std::string>& HsProblemNames();
 // Throws InputError for an unknown name.
 std::unique_ptr<HsProblem> MakeHsProblem(const std::string& name);

@@ -19,13 +19,13 @@ TEST(CliBenchTest, HsStudyWritesTheReports) {
                  "/study",
              dir);
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  EXPECT_NE(r.stdout_text.find("| hs | ipopt | 12 | 12 | 0 | 0 |"), std::string::npos)
+  EXPECT_NE(r.stdout_text.find("| hs | ipopt | 42 | 42 | 0 | 0 |"), std::string::npos)
       << r.stdout_text;
-  EXPECT_NE(r.stdout_text.find("| hs | nlopt-bobyqa | 1 |"), std::string::npos) << r.stdout_text;
-  EXPECT_NE(r.stderr_text.find("[36/36]"), std::string::npos) << r.stderr_text;  // progress
+  EXPECT_NE(r.stdout_text.find("| hs | nlopt-bobyqa | 6 |"), std::string::npos) << r.stdout_text;
+  EXPECT_NE(r.stderr_text.find("[126/126]"), std::string::npos) << r.stderr_text;  // progress
   const nlohmann::json results =
       nlohmann::json::parse(testing::ReadFile(dir + "/study/results.json"));
-  EXPECT_EQ(results["runs"].size(), 36u);
+  EXPECT_EQ(results["runs"].size(), 126u);
   for (const char* file :
        {"results.csv", "summary.md", "profile-hs.svg", "profile-hs.png", "profile-hs.csv",
         "data-profile-hs.svg", "data-profile-hs.png", "data-profile-hs.csv"}) {
@@ -67,7 +67,7 @@ TEST(CliBenchTest, ListShowsTheCasesAndTheirMetadata) {
   EXPECT_NE(r.stdout_text.find("| nist | Misra1a | 1 | 2 | 14 | 0 | none | certified RSS "),
             std::string::npos)
       << r.stdout_text;
-  EXPECT_NE(r.stdout_text.find("66 cases"), std::string::npos);
+  EXPECT_NE(r.stdout_text.find("96 cases"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir + "/bench-results"));
 }
 
@@ -81,7 +81,7 @@ TEST(CliBenchTest, CompareReportsNoChangeBetweenEqualStudiesAndTheLossesOfAWorse
   ASSERT_EQ(RunCli(study + "/limited --max-iterations 2", dir).exit_code, 0);
   const auto same = RunCli("bench compare " + dir + "/a " + dir + "/b --quality-only", dir);
   EXPECT_EQ(same.exit_code, 0) << same.stdout_text << same.stderr_text;
-  EXPECT_NE(same.stdout_text.find("24 runs compared, 0 changes, 0 losses"), std::string::npos)
+  EXPECT_NE(same.stdout_text.find("84 runs compared, 0 changes, 0 losses"), std::string::npos)
       << same.stdout_text;
   const auto worse = RunCli("bench compare " + dir + "/a " + dir + "/limited", dir);
   EXPECT_EQ(worse.exit_code, 6) << worse.stdout_text << worse.stderr_text;
@@ -123,7 +123,7 @@ TEST(CliBenchTest, FailedRunsGiveAFailingStatus) {
       "bench --suite hs --solvers ipopt --time-limit 0.000001 --quiet --out " + dir + "/study",
       dir);
   EXPECT_EQ(r.exit_code, 5);
-  EXPECT_NE(r.stderr_text.find("12 run(s) failed"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("42 run(s) failed"), std::string::npos) << r.stderr_text;
   const std::string csv = testing::ReadFile(dir + "/study/results.csv");
   EXPECT_NE(csv.find(",timeout,"), std::string::npos);
 }

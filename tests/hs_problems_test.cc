@@ -47,14 +47,26 @@ TEST_P(HsProblemsTest, DerivativesMatchCentralDifferences) {
   }
 }
 
-// The bar: Ipopt and NLopt SLSQP reach f* within 1e-6 (relative, absolute where f* = 0)
-// with constraint violation ≤ 1e-8 on all twelve.
+// Ipopt reaches f* within 1e-6 (relative, absolute where f* = 0) with constraint violation ≤ 1e-8
+// on all 42, and NLopt SLSQP on all but four. Where SLSQP stops instead (measured, NLopt 2.7.1):
+// HS2 at the other local minimum on the bound x2 = 1.5 (f = 4.941), HS16 at a local minimum
+// (f = 23.14), HS13 short of the degenerate optimum (f = 1.00067: the constraint
+// qualification fails there) and HS8 "converged" with violation 0.31 (a constant objective).
 TEST_P(HsProblemsTest, IpoptAndSlsqpReachTheOptimum) {
   const auto problem = MakeHsProblem(GetParam());
   const IpoptSolver ipopt;
   const NloptSolver slsqp;
-  for (const Solver* solver :
-       {static_cast<const Solver*>(&ipopt), static_cast<const Solver*>(&slsqp)}) {
+  const bool slsqp_stops_short =
+      GetParam() == "HS2" || GetParam() == "HS8" || GetParam() == "HS13" || GetParam() == "HS16";
+  if (slsqp_stops_short) {
+    const SolverSummary s = slsqp.Solve(*problem);
+    EXPECT_TRUE(HsObjectiveError(*problem, s.final_cost) > 1e-4 || s.constraint_violation > 0.1)
+        << "SLSQP now solves " << GetParam() << ": update the comment and the list. "
+        << s.BriefReport();
+  }
+  for (const Solver* solver : {static_cast<const Solver*>(&ipopt),
+                               static_cast<const Solver*>(slsqp_stops_short ? nullptr : &slsqp)}) {
+    if (solver == nullptr) continue;
     const SolverSummary s = solver->Solve(*problem);
     EXPECT_TRUE(s.converged()) << s.BriefReport();
     EXPECT_LE(HsObjectiveError(*problem, s.final_cost), 1e-6) << s.BriefReport();

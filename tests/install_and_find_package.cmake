@@ -39,7 +39,7 @@ execute_process(COMMAND ${WORK}/moved-prefix/bin/suspopt bench --suite hs --solv
                         --quiet --out study
                 WORKING_DIRECTORY ${WORK}/elsewhere
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc OR NOT out MATCHES "\\| hs \\| nlopt-slsqp \\| 12 \\| 12 \\|")
+if(rc OR NOT out MATCHES "\\| hs \\| nlopt-slsqp \\| 42 \\| 38 \\|")
   message(FATAL_ERROR "the installed bench failed (${rc}):\n${out}\n${err}")
 endif()
 file(READ ${WORK}/elsewhere/study/results.json results)
@@ -47,4 +47,4 @@ string(JSON data_dir GET "${results}" provenance data_dir)
 if(NOT data_dir STREQUAL "${WORK}/moved-prefix/share/suspopt/data")
   message(FATAL_ERROR "the installed bench read its data from ${data_dir}")
 endif()
-message(STATUS "installed bench: 12 of 12 HS problems solved with data from ${data_dir}")
+message(STATUS "installed bench: 38 of 42 HS problems solved with data from ${data_dir}")
