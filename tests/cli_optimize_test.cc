@@ -22,10 +22,10 @@ using testing::Scratch;
 TEST(CliOptimizeTest, PaperCaseBeatsThePerJointSynthesisInsideTheEnvelope) {
   const std::string report = Scratch() + "/whole.json";
   const std::string out = Scratch() + "/whole.yaml";
-  const auto r = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
-                            " --solver ceres,nlopt-slsqp --quiet --report " + report + " --out " +
-                            out,
-                        Scratch());
+  const auto r =
+      RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                 " --solver ceres,nlopt-slsqp --quiet --report " + report + " --out " + out,
+             Scratch());
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   const nlohmann::json json = nlohmann::json::parse(testing::ReadFile(report));
   const double per_joint = json["per_joint_weighted_rms_deviation"];

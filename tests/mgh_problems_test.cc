@@ -1,0 +1,103 @@
+#include "problems/mgh_problems.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "solvers/solver_factory.h"
+
+namespace suspopt {
+namespace {
+
+class MghProblemsTest : public ::testing::TestWithParam<std::string> {};
+
+// The exact Jacobian against central differences at x0 and 10 x0, every function: to 1e-6
+// relative plus the difference quotient's rounding, ~ε‖r‖/h (Brown's residuals are 1e6 there,
+// Chebyquad's 1e11 at 10 x0).
+TEST_P(MghProblemsTest, JacobianMatchesCentralDifferences) {
+  for (double scale : {1.0, 10.0}) {
+    const auto problem = MakeMghProblem(GetParam(), scale);
+    const int n = problem->parameter_count(), m = problem->residual_count();
+    const Eigen::VectorXd x = problem->start();
+    Eigen::VectorXd r(m), plus(m), minus(m);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> j(m, n);
+    if (!problem->Residuals(x.data(), r.data(), j.data())) continue;  // overflow at 10 x0
+    for (int k = 0; k < n; ++k) {
+      const double h = 1e-6 * std::max(1.0, std::abs(x(k)));
+      Eigen::VectorXd xp = x, xm = x;
+      xp(k) += h;
+      xm(k) -= h;
+      ASSERT_TRUE(problem->Residuals(xp.data(), plus.data(), nullptr));
+      ASSERT_TRUE(problem->Residuals(xm.data(), minus.data(), nullptr));
+      const Eigen::VectorXd numeric = (plus - minus) / (2.0 * h);
+      const double rounding = 10.0 * std::numeric_limits<double>::epsilon() * r.norm() / h;
+      EXPECT_LT((numeric - j.col(k)).norm(), 1e-6 * std::max(1.0, j.col(k).norm()) + rounding)
+          << problem->name() << " parameter " << k;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, MghProblemsTest, ::testing::ValuesIn(MghProblemNames()));
+
+// Σ r² at minimizers the paper states in closed form: its f*.
+TEST(MghProblemsTest, KnownMinimizersGiveTheKnownMinimum) {
+  struct Known {
+    std::string name;
+    std::vector<double> x;
+  };
+  for (const Known& k : std::vector<Known>{
+           {"rosenbrock", {1, 1}},
+           {"freudenstein_roth", {5, 4}},
+           {"brown_badly_scaled", {1e6, 2e-6}},
+           {"beale", {3, 0.5}},
+           {"helical_valley", {1, 0, 0}},
+           {"gulf_research", {50, 25, 1.5}},
+           {"box_3d", {1, 10, 1}},
+           {"powell_singular", {0, 0, 0, 0}},
+           {"wood", {1, 1, 1, 1}},
+           {"biggs_exp6", {1, 10, 1, 5, 4, 3}},
+           {"extended_rosenbrock", std::vector<double>(10, 1.0)},
+           {"variably_dimensioned", std::vector<double>(10, 1.0)},
+           {"linear_full_rank", std::vector<double>(10, -1.0)},
+       }) {
+    const auto problem = MakeMghProblem(k.name);
+    Eigen::VectorXd r(problem->residual_count());
+    ASSERT_TRUE(problem->Residuals(k.x.data(), r.data(), nullptr)) << k.name;
+    EXPECT_NEAR(r.squaredNorm(), problem->f_star(), 1e-12 * std::max(1.0, problem->f_star()))
+        << k.name;
+  }
+}
+
+// From the standard start every function's known minimum is reached by one of Ceres, Ipopt,
+// SLSQP or BOBYQA (which also checks the data typed from the paper), except Freudenstein–Roth:
+// there all four stop at the local minimum 48.9842 the paper gives.
+TEST(MghProblemsTest, EveryMinimumIsReachedFromTheStandardStart) {
+  SolverSettings settings;
+  settings.isolate_ipopt = false;
+  std::vector<std::unique_ptr<Solver>> solvers;
+  for (const char* name : {"ceres", "ipopt", "nlopt-slsqp", "nlopt-bobyqa"}) {
+    solvers.push_back(MakeSolver(name, settings));
+  }
+  for (const std::string& name : MghProblemNames()) {
+    const auto problem = MakeMghProblem(name);
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& solver : solvers) {
+      const SolverSummary s = solver->Solve(*problem);
+      if (std::isfinite(s.final_cost)) best = std::min(best, 2.0 * s.final_cost);
+    }
+    const double target = name == "freudenstein_roth" ? 48.9842 : problem->f_star();
+    EXPECT_LE(std::abs(best - target), 1e-4 * target + 1e-10) << name << ": best " << best;
+  }
+}
+
+TEST(MghProblemsTest, BadNamesAndScalesAreErrors) {
+  EXPECT_THROW(MakeMghProblem("rosenbruck"), InputError);
+  EXPECT_THROW(MakeMghProblem("rosenbrock", 2.0), InputError);
+  EXPECT_EQ(MghProblemNames().size(), 35u);
+  EXPECT_EQ(MakeMghProblem("watson", 10.0)->name(), "mgh:watson@10x0");
+}
+
+}  // namespace
+}  // namespace suspopt
