@@ -3,6 +3,7 @@ add_executable(suspopt_cli
   bench_command.cc
   criteria_plot.cc
   installed_data.cc
+  mpi_job.cc
   optimization_plot.cc
   optimize_command.cc
   option_checks.cc
@@ -16,3 +17,13 @@ install(TARGETS suspopt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(suspopt_cli PRIVATE
   SUSPOPT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/problems/data"
   SUSPOPT_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# A study over the processes of an MPI job (mpirun -np N suspopt bench ...). Not in the sanitizer
+# and fuzz trees: Open MPI's own allocations at exit would read as leaks there.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND AND NOT SUSPOPT_SANITIZE AND NOT SUSPOPT_FUZZ)
+  target_link_libraries(suspopt_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(suspopt_cli PRIVATE SUSPOPT_WITH_MPI)
+  set(SUSPOPT_WITH_MPI ON PARENT_SCOPE)
+  set(SUSPOPT_MPIEXEC "${MPIEXEC_EXECUTABLE}" PARENT_SCOPE)
+endif()

@@ -12,6 +12,7 @@
 
 #include "apps/exit_codes.h"
 #include "apps/installed_data.h"
+#include "apps/mpi_job.h"
 #include "apps/option_checks.h"
 #include "benchmarks/bench_compare.h"
 #include "benchmarks/bench_report.h"
@@ -78,8 +79,12 @@ int ListCases(const BenchOptions& options) {
   return kSuccess;
 }
 
+// Runs the study; under mpirun the (problem, solver) pairs are spread over the ranks and rank 0
+// gathers the records and writes the reports. Every rank returns rank 0's status.
 int RunBench(const BenchOptions& options) {
   if (options.list) return ListCases(options);
+  const MpiJob mpi;
+  const bool root = mpi.rank() == 0;
   CheckOutputPaths({options.data, options.examples}, {options.out});
   std::vector<std::unique_ptr<Solver>> owned;
   std::vector<const Solver*> solvers;
@@ -94,7 +99,7 @@ int RunBench(const BenchOptions& options) {
     solvers.push_back(owned.back().get());
   }
   // Before the runs, not after them: a study must not end in an unwritable directory.
-  CheckWritableDirectory(options.out);
+  if (root) CheckWritableDirectory(options.out);
   const auto started = std::chrono::steady_clock::now();
   const std::vector<bench::BenchCase> cases = Cases(options);
   bench::HarnessOptions harness;
@@ -102,26 +107,47 @@ int RunBench(const BenchOptions& options) {
   harness.time_limit_s = options.time_limit_s;
   harness.limits.max_evaluations = options.max_evaluations;
   harness.limits.record_history = true;
-  const nlohmann::json provenance =
-      bench::Provenance(solvers, bench::ProcessCommandLine(), options.data);
-  const std::vector<bench::RunRecord> runs = bench::RunGrid(
-      cases, solvers, harness, options.quiet ? nullptr : &std::cerr, isatty(STDERR_FILENO) != 0);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  bench::WriteReports(runs, wall, provenance, options.out);
-  int failed = 0;
-  for (const bench::RunRecord& r : runs) failed += r.run_failed();
-  std::cout << bench::SummaryTable(runs) << "\n"
-            << runs.size() << " (case, solver) pairs in " << wall << " s; reports in "
-            << options.out
-            << "/ (results.json, results.csv, summary.md, profile-SUITE.svg, "
-               "data-profile-SUITE.svg)\n";
-  if (failed > 0) {
-    std::cerr << "suspopt bench: " << failed << " run(s) failed (crash, time-out or error); see "
-              << options.out << "/results.csv\n";
-    return kRunFailed;
+  harness.shard = mpi.rank();
+  harness.shards = mpi.ranks();
+  nlohmann::json provenance = bench::Provenance(solvers, bench::ProcessCommandLine(), options.data);
+  const std::vector<bench::RunRecord> mine =
+      bench::RunGrid(cases, solvers, harness, options.quiet || !root ? nullptr : &std::cerr,
+                     isatty(STDERR_FILENO) != 0);
+  nlohmann::json shard = {{"host", provenance["machine"]["host"]},
+                          {"runs", nlohmann::json::array()}};
+  for (const bench::RunRecord& r : mine) shard["runs"].push_back(bench::ToJson(r));
+  const std::vector<std::string> gathered = mpi.GatherOnRoot(shard.dump());
+  int status = kSuccess;
+  if (root) {
+    std::vector<std::vector<bench::RunRecord>> shards;
+    nlohmann::json hosts = nlohmann::json::array();
+    for (const std::string& text : gathered) {
+      const nlohmann::json j = nlohmann::json::parse(text);
+      hosts.push_back(j["host"]);
+      shards.emplace_back();
+      for (const nlohmann::json& run : j["runs"])
+        shards.back().push_back(bench::RunRecordFromJson(run));
+    }
+    const std::vector<bench::RunRecord> runs = bench::MergeShards(shards);
+    provenance["processes"] = {{"count", mpi.ranks()}, {"hosts", hosts}};
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    bench::WriteReports(runs, wall, provenance, options.out);
+    int failed = 0;
+    for (const bench::RunRecord& r : runs) failed += r.run_failed();
+    std::cout << bench::SummaryTable(runs) << "\n"
+              << runs.size() << " (case, solver) pairs in " << wall << " s"
+              << (mpi.ranks() > 1 ? " on " + std::to_string(mpi.ranks()) + " processes" : "")
+              << "; reports in " << options.out
+              << "/ (results.json, results.csv, summary.md, profile-SUITE.svg, "
+                 "data-profile-SUITE.svg)\n";
+    if (failed > 0) {
+      std::cerr << "suspopt bench: " << failed << " run(s) failed (crash, time-out or error); see "
+                << options.out << "/results.csv\n";
+      status = kRunFailed;
+    }
   }
-  return kSuccess;
+  return mpi.BroadcastFromRoot(status);
 }
 
 int RunCompare(const CompareOptions& options) {

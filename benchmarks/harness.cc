@@ -69,10 +69,14 @@ std::vector<RunRecord> RunGrid(const std::vector<BenchCase>& cases,
                                const HarnessOptions& options, std::ostream* progress,
                                bool progress_is_terminal) {
   std::vector<RunRecord> records;
-  const std::size_t total = cases.size() * solvers.size();
-  std::size_t failed = 0;
+  const std::size_t shards = static_cast<std::size_t>(std::max(1, options.shards));
+  const std::size_t shard = static_cast<std::size_t>(std::max(0, options.shard));
+  const std::size_t pairs = cases.size() * solvers.size();
+  const std::size_t total = pairs / shards + (shard < pairs % shards ? 1 : 0);
+  std::size_t failed = 0, index = 0;
   for (const BenchCase& c : cases) {
     for (const Solver* solver : solvers) {
+      if (index++ % shards != shard) continue;
       RunRecord record;
       record.suite = c.suite;
       record.problem = c.problem;
@@ -101,6 +105,17 @@ std::vector<RunRecord> RunGrid(const std::vector<BenchCase>& cases,
   }
   if (progress != nullptr && progress_is_terminal) *progress << "\n";
   return records;
+}
+
+std::vector<RunRecord> MergeShards(const std::vector<std::vector<RunRecord>>& shards) {
+  std::vector<RunRecord> merged;
+  std::size_t total = 0;
+  for (const auto& s : shards) total += s.size();
+  for (std::size_t k = 0; k < total; ++k) {
+    const auto& from = shards[k % shards.size()];
+    if (k / shards.size() < from.size()) merged.push_back(from[k / shards.size()]);
+  }
+  return merged;
 }
 
 }  // namespace suspopt::bench
