@@ -149,7 +149,11 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
     if (r.suite == "nist") {
       row.quality_sum += QualityNumber(r.quality, "lre");
       ++row.quality_count;
-    } else if (r.suite == "hs" || r.suite == "mgh") {
+    } else if (r.suite == "mgh") {
+      // The worst over the runs that ended at a finite cost (the others are unsolved anyway).
+      const double e = QualityNumber(r.quality, "f_error");
+      if (std::isfinite(e)) row.worst_a = std::max(row.worst_a, e);
+    } else if (r.suite == "hs") {
       const double e = QualityNumber(r.quality, "f_error");
       const double v = QualityNumber(r.quality, "constraint_violation");
       row.worst_a = std::isfinite(e) ? std::max(row.worst_a, e) : kInf;
@@ -178,7 +182,7 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
         quality = "max \\|f − f*\\| " + Fixed(row.worst_a, "%.1e") + ", max violation " +
                   Fixed(row.worst_b, "%.1e");
       } else if (key.first == "mgh") {
-        quality = "max \\|f − f*\\| / max(1, f*) " + Fixed(row.worst_a, "%.1e");
+        quality = "max finite \\|f − f*\\| / max(1, f*) " + Fixed(row.worst_a, "%.1e");
       } else if (key.first == "whole") {
         const auto mean = [](double sum, int count) {
           return count > 0 ? Fixed(sum / count, "%.4f") : std::string("-");

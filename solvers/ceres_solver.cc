@@ -1,7 +1,9 @@
 #include "solvers/ceres_solver.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 namespace suspopt {
@@ -37,6 +39,16 @@ class BudgetCallback final : public ceres::IterationCallback {
  private:
   const CountingProblem& problem_;
 };
+
+// Ceres logs some terminations through glog (to stderr, whatever Solver::Options::logging_type
+// says); the record's message already carries them, so glog keeps to fatal errors.
+void QuietenGlog() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (!google::IsGoogleLoggingInitialized()) google::InitGoogleLogging("suspopt");
+    FLAGS_minloglevel = google::GLOG_FATAL;
+  });
+}
 
 SolverStatus StatusOf(ceres::TerminationType type) {
   switch (type) {
@@ -78,6 +90,7 @@ nlohmann::json CeresSolver::options() const {
 
 void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
                            SolverSummary* summary) const {
+  QuietenGlog();
   Eigen::VectorXd x = problem.start();
   const Eigen::VectorXd lower = problem.lower_bounds();
   const Eigen::VectorXd upper = problem.upper_bounds();
