@@ -43,21 +43,24 @@ struct StepCurve {
 void WriteProfileFigure(const std::string& dir, const std::string& stem, const std::string& title,
                         const std::string& xlabel, const std::string& xname, bool log_x,
                         const std::vector<std::pair<std::string, std::vector<StepCurve>>>& panels) {
-  double max_x = log_x ? 2.0 : 1.0;
+  double max_x = 2.0, min_x = 1.0;
   for (const auto& [panel, curves] : panels) {
     for (const StepCurve& c : curves) {
       for (double v : c.values) {
-        if (std::isfinite(v)) max_x = std::max(max_x, v);
+        if (!std::isfinite(v)) continue;
+        max_x = std::max(max_x, v);
+        if (v > 0.0) min_x = std::min(min_x, v);
       }
     }
   }
+  const double left = log_x ? min_x / 1.5 : 0.0;
   const double right = log_x ? 2.0 * max_x : 1.05 * max_x;
   std::string csv = "panel,solver," + xname + ",fraction\n";
   std::ostringstream plot;
   plot << "set multiplot layout 1," << panels.size() << " title " << GnuplotLabel(title) << "\n"
        << "set xlabel " << GnuplotLabel(xlabel) << "\nset ylabel 'fraction of cases'\n"
        << "set yrange [0:1.05]\nset grid\nset key bottom right box\n"
-       << (log_x ? "set logscale x 2\nset xrange [1:" : "set xrange [0:") << right << "]\n";
+       << (log_x ? "set logscale x 2\n" : "") << "set xrange [" << left << ":" << right << "]\n";
   int block = 0;
   std::string data;
   for (const auto& [panel, curves] : panels) {
@@ -65,8 +68,8 @@ void WriteProfileFigure(const std::string& dir, const std::string& stem, const s
     for (std::size_t i = 0; i < curves.size(); ++i) {
       const StepCurve& c = curves[i];
       const double n = static_cast<double>(c.values.size());
-      data += "# " + OneLine(panel) + " " + OneLine(c.solver) + "\n" +
-              Fixed(log_x ? 1.0 : 0.0, "%g") + " 0\n";
+      data +=
+          "# " + OneLine(panel) + " " + OneLine(c.solver) + "\n" + Fixed(left, "%.10g") + " 0\n";
       double solved = 0.0;
       for (std::size_t k = 0; k < c.values.size() && std::isfinite(c.values[k]); ++k) {
         const double fraction = static_cast<double>(k + 1) / n;
@@ -255,8 +258,7 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
                          "Performance profile of time, " + suite +
                              " (Dolan-Moré): fraction of cases solved within a factor of the "
                              "fastest",
-                         "factor {/Symbol t} of the best time (log scale)", "ratio", true,
-                         {{"", steps}});
+                         "factor of the best time (log scale)", "ratio", true, {{"", steps}});
       figures += "![performance profile, " + suite + "](profile-" + suite + ".svg)\n";
     }
     const std::vector<DataProfileCurve> data = DataProfiles(of_suite);
@@ -269,9 +271,10 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
       }
       WriteProfileFigure(dir, "data-profile-" + suite,
                          "Data profiles, " + suite +
-                             " (Moré-Wild): fraction of cases solved within {/Symbol k}(n+1) "
+                             " (Moré-Wild): fraction of cases solved within kappa (n + 1) "
                              "function evaluations",
-                         "{/Symbol k}: function evaluations / (n + 1)", "kappa", false, panels);
+                         "kappa: function evaluations / (n + 1) (log scale)", "kappa", true,
+                         panels);
       figures += "![data profiles, " + suite + "](data-profile-" + suite + ".svg)\n";
     }
   }
