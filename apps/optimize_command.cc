@@ -46,6 +46,7 @@ struct OptimizeOptions {
   double min_joint_distance = 50.0;
   std::string link_length;                 // MIN:MAX, empty: no limits
   std::vector<std::string> max_variation;  // CRITERION=EPSILON
+  std::vector<std::string> gradients;      // CRITERION=RATE (per mm of travel)
   std::uint64_t seed = 1;
   bool quiet = false;
 };
@@ -151,6 +152,26 @@ int RunOptimize(const OptimizeOptions& options) {
     }
     max_variation.emplace_back(*criterion, epsilon);
   }
+  std::vector<std::pair<Criterion, double>> gradients;
+  for (const std::string& item : options.gradients) {
+    const std::size_t equals = item.find('=');
+    const Criterion* criterion =
+        equals == std::string::npos ? nullptr : FindCriterion(item.substr(0, equals));
+    char* end = nullptr;
+    const std::string number = equals == std::string::npos ? "" : item.substr(equals + 1);
+    const double rate = std::strtod(number.c_str(), &end);
+    if (criterion == nullptr || number.empty() || end != number.c_str() + number.size() ||
+        !std::isfinite(rate) || std::abs(rate) > 1e3) {
+      throw UsageError(
+          "--gradient: expected CRITERION=RATE with a criterion of track, wheelbase, toe, "
+          "camber, caster, kpi, scrub_radius and a finite rate per mm of travel (|rate| <= "
+          "1000), got '" +
+          item + "'");
+    }
+    gradients.emplace_back(*criterion, rate);
+  }
+  nlohmann::json gradient_json = nlohmann::json::object();
+  for (const auto& [criterion, rate] : gradients) gradient_json[std::string(criterion.name)] = rate;
   std::pair<double, double> link_range{0.0, std::numeric_limits<double>::infinity()};
   if (!options.link_length.empty()) {
     const std::size_t colon = options.link_length.find(':');
@@ -171,13 +192,20 @@ int RunOptimize(const OptimizeOptions& options) {
   }
   const Mechanism mechanism = LoadMechanism(options.mechanism);
   const auto& synthesis = mechanism.description().synthesis;
-  if (!synthesis && options.targets.empty()) {
+  if (!synthesis && options.targets.empty() && gradients.empty()) {
     throw InputError(options.mechanism +
-                     ": no synthesis block: the scale coefficients (or --targets) are needed");
+                     ": no synthesis block: the scale coefficients (or --targets or --gradient) "
+                     "are needed");
+  }
+  // Curves or the synthesis block's scaled curves, with the gradient targets replacing theirs.
+  std::vector<CriterionTarget> base;
+  if (!options.targets.empty()) {
+    base = TargetsFromCurves(mechanism, ReadCsvTable(options.targets));
+  } else if (synthesis) {
+    base = TargetsFromSynthesis(mechanism, *synthesis);
   }
   const std::vector<CriterionTarget> targets =
-      options.targets.empty() ? TargetsFromSynthesis(mechanism, *synthesis)
-                              : TargetsFromCurves(mechanism, ReadCsvTable(options.targets));
+      ReplaceTargets(std::move(base), TargetsFromGradients(mechanism, gradients));
 
   // Starts: the design, and for the synthesis block's targets the per-joint synthesis (Ipopt,
   // envelopes enforced) projected into the envelopes (it imposes scaled curves, not given ones).
@@ -189,7 +217,7 @@ int RunOptimize(const OptimizeOptions& options) {
     for (const ChassisJointInfo& j : mechanism.chassis_joints()) design.push_back(j.position);
     starts.emplace_back("design", design);
   }
-  if (options.targets.empty()) {
+  if (options.targets.empty() && synthesis) {
     // The per-joint start imposes what it can: the paper's four and caster.
     SynthesisOptions per_joint_options;
     per_joint_options.scale = ScaleCoefficients{
@@ -308,8 +336,18 @@ int RunOptimize(const OptimizeOptions& options) {
   std::ostringstream table;
   table << mechanism.name() << " optimized with " << best_summary.solver << " (from the "
         << best->start << " start): " << ToString(best_summary.status) << "\n";
+  std::string gradient_text;
+  for (const auto& [criterion, rate] : gradients) {
+    char item[96];
+    std::snprintf(item, sizeof item, "%s%s %g %s/mm", gradient_text.empty() ? "" : ", ",
+                  std::string(criterion.name).c_str(), rate, std::string(criterion.unit).c_str());
+    gradient_text += item;
+  }
   table << "  targets: "
-        << (options.targets.empty() ? "the synthesis block's scaled curves" : options.targets)
+        << (!options.targets.empty() ? options.targets
+            : synthesis              ? std::string("the synthesis block's scaled curves")
+                                     : std::string("gradients only"))
+        << (gradient_text.empty() ? "" : "; gradients: " + gradient_text)
         << "; loss: " << ToString(loss.kind);
   if (loss.kind != RobustLoss::Kind::kNone) table << " (scale " << loss.scale << ")";
   table << "\n  constraints: R-pair joints at least " << options.min_joint_distance << " mm apart";
@@ -386,8 +424,10 @@ int RunOptimize(const OptimizeOptions& options) {
       {"solver", best_summary.solver},
       {"start", best->start},
       {"status", ToString(best_summary.status)},
-      {"targets", options.targets.empty() ? nlohmann::json("synthesis.scale")
-                                          : nlohmann::json(options.targets)},
+      {"targets", !options.targets.empty() ? nlohmann::json(options.targets)
+                  : synthesis              ? nlohmann::json("synthesis.scale")
+                                           : nlohmann::json("gradients")},
+      {"gradients", gradient_json},
       {"loss", {{"kind", std::string(ToString(loss.kind))}, {"scale", loss.scale}}},
       {"criteria", criteria},
       {"weighted_rms_deviation", achieved.total},
@@ -495,6 +535,11 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--max-variation", options->max_variation,
                   "CRITERION=BOUND,...: |variation from design| of the criterion at most BOUND "
                   "(mm or deg) at every position (an epsilon-constraint, as --min-joint-distance)")
+      ->delimiter(',');
+  cmd->add_option("--gradient", options->gradients,
+                  "CRITERION=RATE,...: target a constant rate of change over the travel, the "
+                  "variation RATE x travel (e.g. camber=-0.02 for a camber gain of -0.02 deg/mm, "
+                  "toe=0 for no bump steer); replaces that criterion's other target")
       ->delimiter(',');
   cmd->add_option("--starts", options->starts,
                   "Random starts inside the envelopes besides the design (each solver from each; "

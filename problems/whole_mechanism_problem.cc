@@ -85,6 +85,38 @@ std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
   return ScaledTargets(mechanism, scales, newton);
 }
 
+std::vector<CriterionTarget> TargetsFromGradients(
+    const Mechanism& mechanism, const std::vector<std::pair<Criterion, double>>& rates) {
+  const TravelGrid grid = TravelGrid::FromRange(mechanism.description().travel);
+  std::vector<CriterionTarget> targets;
+  for (const auto& [criterion, rate] : rates) {
+    const Channel* channel = FindChannel(criterion.channel);
+    if (const std::string why = WhyNotApplicable(mechanism, *channel); !why.empty()) {
+      throw InputError(mechanism.name() + ": gradient target for " + std::string(criterion.name) +
+                       ": " + why);
+    }
+    CriterionTarget target{criterion, {}, 1.0};
+    for (const double s : grid.travel) target.target.push_back(rate * s);
+    targets.push_back(std::move(target));
+  }
+  return targets;
+}
+
+std::vector<CriterionTarget> ReplaceTargets(std::vector<CriterionTarget> targets,
+                                            const std::vector<CriterionTarget>& replacements) {
+  for (const CriterionTarget& r : replacements) {
+    const auto same = std::find_if(targets.begin(), targets.end(), [&](const CriterionTarget& t) {
+      return t.criterion.name == r.criterion.name;
+    });
+    if (same == targets.end()) {
+      targets.push_back(r);
+    } else {
+      *same = r;
+    }
+  }
+  return targets;
+}
+
 std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const CsvTable& curves) {
   const std::string& file = curves.path;
   const std::vector<double>* travel = curves.Find("travel_mm");

@@ -53,6 +53,18 @@ std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
 // mechanism has no channel for.
 std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const CsvTable& curves);
 
+// Targets from gradients: for each (criterion, rate), the variation rate × s at every travel s of
+// the grid (s = 0 at design), i.e. a constant rate of change over the travel: camber gain
+// {camber, −0.02} in deg per mm, bump steer {toe, 0}. Throws InputError when the mechanism has no
+// channel for a criterion.
+std::vector<CriterionTarget> TargetsFromGradients(
+    const Mechanism& mechanism, const std::vector<std::pair<Criterion, double>>& rates);
+
+// `targets` with each criterion of `replacements` replaced by its target there (or added when
+// `targets` has none).
+std::vector<CriterionTarget> ReplaceTargets(std::vector<CriterionTarget> targets,
+                                            const std::vector<CriterionTarget>& replacements);
+
 struct WholeMechanismSpec {
   std::vector<CriterionTarget> targets;
   // Where every chassis joint starts (one per Mechanism::chassis_joints()); empty: the design's.

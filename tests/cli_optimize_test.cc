@@ -180,12 +180,35 @@ TEST(CliOptimizeTest, BadTargetsAreOneLineAndAnExitStatus) {
   EXPECT_EQ(steering.exit_code, 1);
   EXPECT_NE(steering.stderr_text.find("caster_deg: not a target for"), std::string::npos)
       << steering.stderr_text;
-  for (const char* option : {"--loss tukey", "--loss-scale 0", "--loss-scale nan"}) {
+  for (const char* option :
+       {"--loss tukey", "--loss-scale 0", "--loss-scale nan", "--gradient toe",
+        "--gradient bogus=1", "--gradient camber=nan", "--gradient camber=1e9"}) {
     const auto r = RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
                               " --targets " + curves + " " + option,
                           Scratch());
     EXPECT_EQ(r.exit_code, 2) << option << ": " << r.stderr_text;
   }
+}
+
+// Gradient targets: no bump steer (toe = 0 per mm) and a camber gain of -0.01 deg/mm, on the
+// paper's case inside its envelopes. Measured with SLSQP: the toe variation falls from 16.3 to
+// 0.0044 (weighted RMS deviation, 0.1° units) with at most 0.00078° left; the camber deviation
+// from 30.3 to 2.10.
+TEST(CliOptimizeTest, GradientTargetsRemoveBumpSteerAndSetTheCamberGain) {
+  const std::string report = Scratch() + "/gradient.json";
+  const auto r =
+      RunCli("optimize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                 " --gradient toe=0,camber=-0.01 --solver nlopt-slsqp --quiet --report " + report,
+             Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const nlohmann::json j = nlohmann::json::parse(testing::ReadFile(report));
+  EXPECT_EQ(j["gradients"]["toe"], 0.0);
+  EXPECT_EQ(j["gradients"]["camber"], -0.01);
+  EXPECT_GT(j["criteria"]["toe"]["initial_weighted_rms_deviation"].get<double>(), 10.0);
+  EXPECT_LT(j["criteria"]["toe"]["max_abs_deviation"].get<double>(), 0.01);
+  EXPECT_LT(j["criteria"]["camber"]["weighted_rms_deviation"].get<double>(),
+            0.1 * j["criteria"]["camber"]["initial_weighted_rms_deviation"].get<double>());
+  for (const auto& joint : j["joints"]) EXPECT_TRUE(joint["inside_envelope"].get<bool>());
 }
 
 // Link-length limits the paper's optimum breaks (its lower arm's front joint ends 327 mm from the

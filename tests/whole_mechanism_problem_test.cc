@@ -343,5 +343,27 @@ TEST(WholeMechanismProblemTest, HuberLossRecoversCurvesFromNoisyTargetsWithOutli
   EXPECT_GE(plain_failures, 2);
 }
 
+// Gradient targets are rate × travel over the grid, replace a criterion's other target and name
+// a criterion the mechanism has a channel for.
+TEST(WholeMechanismProblemTest, GradientTargetsAreRateTimesTravel) {
+  const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
+  const std::vector<CriterionTarget> gradients =
+      TargetsFromGradients(mechanism, {{*FindCriterion("camber"), -0.02}});
+  ASSERT_EQ(gradients.size(), 1u);
+  const TravelGrid grid = TravelGrid::FromRange(mechanism.description().travel);
+  ASSERT_EQ(gradients[0].target.size(), grid.size());
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    EXPECT_DOUBLE_EQ(gradients[0].target[k], -0.02 * grid.travel[k]);
+  }
+  EXPECT_FALSE(gradients[0].absolute);
+  const std::vector<CriterionTarget> merged = ReplaceTargets(
+      TargetsFromSynthesis(mechanism, *mechanism.description().synthesis), gradients);
+  ASSERT_EQ(merged.size(), 4u);
+  EXPECT_EQ(merged[3].criterion.name, "camber");
+  EXPECT_DOUBLE_EQ(merged[3].target.front(), -0.02 * grid.travel.front());
+  const Mechanism trailing = testing::LoadExample("trailing_arm_rear.yaml");
+  EXPECT_THROW(TargetsFromGradients(trailing, {{*FindCriterion("caster"), 0.0}}), InputError);
+}
+
 }  // namespace
 }  // namespace suspopt
