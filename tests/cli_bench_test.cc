@@ -14,18 +14,19 @@ using testing::Scratch;
 
 TEST(CliBenchTest, HsStudyWritesTheReports) {
   const std::string dir = Scratch();
-  const auto r =
-      RunCli("bench --suite hs --solvers ipopt,nlopt-slsqp,nlopt-bobyqa --repeat 2 --out " + dir +
-                 "/study",
-             dir);
+  const auto r = RunCli(
+      "bench --suite hs --filter HS1 --solvers ipopt,nlopt-slsqp,nlopt-bobyqa --repeat 2 "
+      "--out " +
+          dir + "/study",
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  EXPECT_NE(r.stdout_text.find("| hs | ipopt | 42 | 42 | 0 | 0 |"), std::string::npos)
+  EXPECT_NE(r.stdout_text.find("| hs | ipopt | 9 | 9 | 0 | 0 |"), std::string::npos)
       << r.stdout_text;
-  EXPECT_NE(r.stdout_text.find("| hs | nlopt-bobyqa | 6 |"), std::string::npos) << r.stdout_text;
-  EXPECT_NE(r.stderr_text.find("[126/126]"), std::string::npos) << r.stderr_text;  // progress
+  EXPECT_NE(r.stdout_text.find("| hs | nlopt-bobyqa | 1 |"), std::string::npos) << r.stdout_text;
+  EXPECT_NE(r.stderr_text.find("[27/27]"), std::string::npos) << r.stderr_text;  // progress
   const nlohmann::json results =
       nlohmann::json::parse(testing::ReadFile(dir + "/study/results.json"));
-  EXPECT_EQ(results["runs"].size(), 126u);
+  EXPECT_EQ(results["runs"].size(), 27u);  // HS1, HS10-16, HS18 × 3
   for (const char* file :
        {"results.csv", "summary.md", "profile-hs.svg", "profile-hs.png", "profile-hs.csv",
         "data-profile-hs.svg", "data-profile-hs.png", "data-profile-hs.csv"}) {
@@ -75,13 +76,15 @@ TEST(CliBenchTest, ListShowsTheCasesAndTheirMetadata) {
 // loses solved problems and compare says which, with exit status 6.
 TEST(CliBenchTest, CompareReportsNoChangeBetweenEqualStudiesAndTheLossesOfAWorseOne) {
   const std::string dir = Scratch();
-  const std::string study = "bench --suite hs --solvers ipopt,nlopt-slsqp --quiet --out " + dir;
+  // HS7, HS71 and HS76: enough for a loss, light enough for the sanitizer tree.
+  const std::string study =
+      "bench --suite hs --filter HS7 --solvers ipopt,nlopt-slsqp --quiet --out " + dir;
   ASSERT_EQ(RunCli(study + "/a", dir).exit_code, 0);
   ASSERT_EQ(RunCli(study + "/b", dir).exit_code, 0);
   ASSERT_EQ(RunCli(study + "/limited --max-iterations 2", dir).exit_code, 0);
   const auto same = RunCli("bench compare " + dir + "/a " + dir + "/b --quality-only", dir);
   EXPECT_EQ(same.exit_code, 0) << same.stdout_text << same.stderr_text;
-  EXPECT_NE(same.stdout_text.find("84 runs compared, 0 changes, 0 losses"), std::string::npos)
+  EXPECT_NE(same.stdout_text.find("6 runs compared, 0 changes, 0 losses"), std::string::npos)
       << same.stdout_text;
   const auto worse = RunCli("bench compare " + dir + "/a " + dir + "/limited", dir);
   EXPECT_EQ(worse.exit_code, 6) << worse.stdout_text << worse.stderr_text;
@@ -142,8 +145,10 @@ TEST(CliBenchTest, BadOptions) {
 // Bad input to a study or a comparison: one clear line, exit 2.
 TEST(CliBenchTest, BadStudyInputIsOneLineAndExitTwo) {
   const std::string dir = Scratch();
-  ASSERT_EQ(RunCli("bench --suite hs --solvers ipopt --quiet --out " + dir + "/hs", dir).exit_code,
-            0);
+  ASSERT_EQ(
+      RunCli("bench --suite hs --filter HS7 --solvers ipopt --quiet --out " + dir + "/hs", dir)
+          .exit_code,
+      0);
   ASSERT_EQ(
       RunCli("bench --suite hs,nist --filter HS71 --solvers ipopt --quiet --out " + dir + "/mixed",
              dir)

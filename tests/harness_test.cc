@@ -125,25 +125,5 @@ TEST(HarnessTest, NistSuiteWithCeresAndThePortfolio) {
   EXPECT_EQ(solved_portfolio, 54);
 }
 
-// Ipopt solves all 42 HS problems; SLSQP all but HS2, HS8, HS13 and HS16 (hs_problems_test says
-// where it stops on those).
-TEST(HarnessTest, HsSuiteWithIpoptAndSlsqp) {
-  const std::vector<BenchCase> cases = MakeSuite("hs", {});
-  ASSERT_EQ(cases.size(), 42u);
-  const auto ipopt = MakeSolver("ipopt");
-  const auto slsqp = MakeSolver("nlopt-slsqp");
-  std::vector<std::string> unsolved;
-  for (const RunRecord& r : RunGrid(cases, {ipopt.get(), slsqp.get()}, {}, nullptr)) {
-    if (!r.solved) {
-      unsolved.push_back(r.solver + ":" + r.problem);
-      continue;
-    }
-    EXPECT_LE(r.quality["f_error"].get<double>(), 1e-6);
-    EXPECT_LE(r.quality["constraint_violation"].get<double>(), 1e-8);
-  }
-  EXPECT_EQ(unsolved, (std::vector<std::string>{"nlopt-slsqp:HS2", "nlopt-slsqp:HS8",
-                                                "nlopt-slsqp:HS13", "nlopt-slsqp:HS16"}));
-}
-
 }  // namespace
 }  // namespace suspopt::bench
