@@ -133,6 +133,7 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
     // whole: the weighted RMS deviations of the per-joint and the whole-mechanism results.
     double per_joint_sum = 0.0, whole_sum = 0.0;
     int per_joint_count = 0, whole_count = 0;
+    std::vector<double> errors;  // mgh: every run's relative error (infinity where none)
   };
   std::vector<std::pair<std::string, std::string>> order;
   std::map<std::pair<std::string, std::string>, Row> rows;
@@ -153,9 +154,9 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
       row.quality_sum += QualityNumber(r.quality, "lre");
       ++row.quality_count;
     } else if (r.suite == "mgh") {
-      // The worst over the runs that ended at a finite cost (the others are unsolved anyway).
+      // The median: the worst is a diverged run's, which says nothing about the solver.
       const double e = QualityNumber(r.quality, "f_error");
-      if (std::isfinite(e)) row.worst_a = std::max(row.worst_a, e);
+      row.errors.push_back(std::isfinite(e) ? e : kInf);
     } else if (r.suite == "hs") {
       const double e = QualityNumber(r.quality, "f_error");
       const double v = QualityNumber(r.quality, "constraint_violation");
@@ -185,7 +186,10 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
         quality = "max \\|f − f*\\| " + Fixed(row.worst_a, "%.1e") + ", max violation " +
                   Fixed(row.worst_b, "%.1e");
       } else if (key.first == "mgh") {
-        quality = "max finite \\|f − f*\\| / max(1, f*) " + Fixed(row.worst_a, "%.1e");
+        std::vector<double> errors = row.errors;
+        std::sort(errors.begin(), errors.end());
+        const double median = errors.empty() ? std::nan("") : errors[errors.size() / 2];
+        quality = "median \\|f − f*\\| / max(1, f*) " + Fixed(median, "%.1e");
       } else if (key.first == "whole") {
         const auto mean = [](double sum, int count) {
           return count > 0 ? Fixed(sum / count, "%.4f") : std::string("-");
