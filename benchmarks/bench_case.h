@@ -73,10 +73,11 @@ struct SuiteData {
   std::string examples_dir;  // examples
 };
 
-// The cases of a suite: "nist" (27 datasets × 2 starts), "hs" (12 problems), "suspension" (the
-// paper case with its q, and a round trip with q = 1 from starts 20 mm off for every example),
-// "whole" (per-joint synthesis and the whole-mechanism problem on every example with a synthesis
-// block, same envelopes and targets), "all" (nist, hs and suspension; not whole).
+// The cases of a suite: "nist" (27 datasets × 2 starts), "hs" (42 problems), "mgh" (the 35
+// Moré–Garbow–Hillstrom functions from x₀, 10 x₀ and 100 x₀; 103 cases), "suspension" (the paper
+// case with its q, and a round trip with q = 1 from starts 20 mm off for every example), "whole"
+// (per-joint synthesis and the whole-mechanism problem on every example with a synthesis block,
+// same envelopes and targets), "all" (nist, hs, mgh and suspension; not whole).
 // Throws InputError for an unknown suite or missing data.
 std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data);
 
