@@ -51,6 +51,21 @@ struct OptimizeOptions {
   bool quiet = false;
 };
 
+// "CRITERION=NUMBER" with a known criterion and a finite number; nothing otherwise.
+std::optional<std::pair<Criterion, double>> ParseCriterionValue(const std::string& item) {
+  const std::size_t equals = item.find('=');
+  if (equals == std::string::npos) return std::nullopt;
+  const Criterion* criterion = FindCriterion(item.substr(0, equals));
+  const std::string number = item.substr(equals + 1);
+  char* end = nullptr;
+  const double value = std::strtod(number.c_str(), &end);
+  if (criterion == nullptr || number.empty() || end != number.c_str() + number.size() ||
+      !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return std::make_pair(*criterion, value);
+}
+
 // One row of the deviation table; "-" where there is no per-joint result, nothing where a column
 // does not apply (the total's largest deviation; the reference's, without one).
 std::string Row(const std::string& name, const std::string& unit, double initial,
@@ -136,39 +151,27 @@ int RunOptimize(const OptimizeOptions& options) {
   const RobustLoss loss{ParseRobustLossKind(options.loss), options.loss_scale};
   std::vector<std::pair<Criterion, double>> max_variation;
   for (const std::string& item : options.max_variation) {
-    const std::size_t equals = item.find('=');
-    const Criterion* criterion =
-        equals == std::string::npos ? nullptr : FindCriterion(item.substr(0, equals));
-    char* end = nullptr;
-    const std::string number = equals == std::string::npos ? "" : item.substr(equals + 1);
-    const double epsilon = std::strtod(number.c_str(), &end);
-    if (criterion == nullptr || number.empty() || end != number.c_str() + number.size() ||
-        !std::isfinite(epsilon) || epsilon < 0.0) {
+    const std::optional<std::pair<Criterion, double>> bound = ParseCriterionValue(item);
+    if (!bound || bound->second < 0.0) {
       throw UsageError(
           "--max-variation: expected CRITERION=BOUND with a criterion of track, "
           "wheelbase, toe, camber, caster, kpi, scrub_radius and a bound of 0 or "
           "more (mm or deg), got '" +
           item + "'");
     }
-    max_variation.emplace_back(*criterion, epsilon);
+    max_variation.push_back(*bound);
   }
   std::vector<std::pair<Criterion, double>> gradients;
   for (const std::string& item : options.gradients) {
-    const std::size_t equals = item.find('=');
-    const Criterion* criterion =
-        equals == std::string::npos ? nullptr : FindCriterion(item.substr(0, equals));
-    char* end = nullptr;
-    const std::string number = equals == std::string::npos ? "" : item.substr(equals + 1);
-    const double rate = std::strtod(number.c_str(), &end);
-    if (criterion == nullptr || number.empty() || end != number.c_str() + number.size() ||
-        !std::isfinite(rate) || std::abs(rate) > 1e3) {
+    const std::optional<std::pair<Criterion, double>> rate = ParseCriterionValue(item);
+    if (!rate || std::abs(rate->second) > 1e3) {
       throw UsageError(
           "--gradient: expected CRITERION=RATE with a criterion of track, wheelbase, toe, "
           "camber, caster, kpi, scrub_radius and a finite rate per mm of travel (|rate| <= "
           "1000), got '" +
           item + "'");
     }
-    gradients.emplace_back(*criterion, rate);
+    gradients.push_back(*rate);
   }
   nlohmann::json gradient_json = nlohmann::json::object();
   for (const auto& [criterion, rate] : gradients) gradient_json[std::string(criterion.name)] = rate;
