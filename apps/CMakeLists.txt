@@ -2,12 +2,15 @@ add_executable(suspopt_cli
   analyze_command.cc
   bench_command.cc
   criteria_plot.cc
+  front_plot.cc
   installed_data.cc
   mpi_job.cc
   optimization_plot.cc
   optimize_command.cc
   option_checks.cc
+  pareto_command.cc
   synthesize_command.cc
+  target_options.cc
   travel_option.cc
   main.cc)
 set_target_properties(suspopt_cli PROPERTIES OUTPUT_NAME suspopt)

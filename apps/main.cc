@@ -14,6 +14,7 @@
 #include "apps/bench_command.h"
 #include "apps/exit_codes.h"
 #include "apps/optimize_command.h"
+#include "apps/pareto_command.h"
 #include "apps/synthesize_command.h"
 #include "core/error.h"
 #include "core/names.h"
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
   suspopt::cli::AddAnalyzeCommand(app, &run);
   suspopt::cli::AddSynthesizeCommand(app, &run);
   suspopt::cli::AddOptimizeCommand(app, &run);
+  suspopt::cli::AddParetoCommand(app, &run);
   suspopt::cli::AddBenchCommand(app, &run);
   try {
     app.parse(argc, argv);

@@ -20,6 +20,7 @@
 #include "apps/exit_codes.h"
 #include "apps/optimization_plot.h"
 #include "apps/option_checks.h"
+#include "apps/target_options.h"
 #include "core/csv_table.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
@@ -50,21 +51,6 @@ struct OptimizeOptions {
   std::uint64_t seed = 1;
   bool quiet = false;
 };
-
-// "CRITERION=NUMBER" with a known criterion and a finite number; nothing otherwise.
-std::optional<std::pair<Criterion, double>> ParseCriterionValue(const std::string& item) {
-  const std::size_t equals = item.find('=');
-  if (equals == std::string::npos) return std::nullopt;
-  const Criterion* criterion = FindCriterion(item.substr(0, equals));
-  const std::string number = item.substr(equals + 1);
-  char* end = nullptr;
-  const double value = std::strtod(number.c_str(), &end);
-  if (criterion == nullptr || number.empty() || end != number.c_str() + number.size() ||
-      !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return std::make_pair(*criterion, value);
-}
 
 // One row of the deviation table; "-" where there is no per-joint result, nothing where a column
 // does not apply (the total's largest deviation; the reference's, without one).
@@ -161,18 +147,7 @@ int RunOptimize(const OptimizeOptions& options) {
     }
     max_variation.push_back(*bound);
   }
-  std::vector<std::pair<Criterion, double>> gradients;
-  for (const std::string& item : options.gradients) {
-    const std::optional<std::pair<Criterion, double>> rate = ParseCriterionValue(item);
-    if (!rate || std::abs(rate->second) > 1e3) {
-      throw UsageError(
-          "--gradient: expected CRITERION=RATE with a criterion of track, wheelbase, toe, "
-          "camber, caster, kpi, scrub_radius and a finite rate per mm of travel (|rate| <= "
-          "1000), got '" +
-          item + "'");
-    }
-    gradients.push_back(*rate);
-  }
+  const std::vector<std::pair<Criterion, double>> gradients = ParseGradients(options.gradients);
   nlohmann::json gradient_json = nlohmann::json::object();
   for (const auto& [criterion, rate] : gradients) gradient_json[std::string(criterion.name)] = rate;
   std::pair<double, double> link_range{0.0, std::numeric_limits<double>::infinity()};
@@ -195,20 +170,8 @@ int RunOptimize(const OptimizeOptions& options) {
   }
   const Mechanism mechanism = LoadMechanism(options.mechanism);
   const auto& synthesis = mechanism.description().synthesis;
-  if (!synthesis && options.targets.empty() && gradients.empty()) {
-    throw InputError(options.mechanism +
-                     ": no synthesis block: the scale coefficients (or --targets or --gradient) "
-                     "are needed");
-  }
-  // Curves or the synthesis block's scaled curves, with the gradient targets replacing theirs.
-  std::vector<CriterionTarget> base;
-  if (!options.targets.empty()) {
-    base = TargetsFromCurves(mechanism, ReadCsvTable(options.targets));
-  } else if (synthesis) {
-    base = TargetsFromSynthesis(mechanism, *synthesis);
-  }
   const std::vector<CriterionTarget> targets =
-      ReplaceTargets(std::move(base), TargetsFromGradients(mechanism, gradients));
+      RunTargets(mechanism, options.targets, gradients, options.mechanism);
 
   // Starts: the design, and for the synthesis block's targets the per-joint synthesis (Ipopt,
   // envelopes enforced) projected into the envelopes (it imposes scaled curves, not given ones).

@@ -2,6 +2,7 @@ suspopt_library(suspopt_problems problems
   hs_problems.cc
   joint_fit_problem.cc
   line_fit_problem.cc
+  design_objectives.cc
   robust_loss.cc
   whole_mechanism_problem.cc
   mechanism_synthesis.cc

@@ -1,5 +1,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(pagmo REQUIRED)
 find_package(NLopt CONFIG REQUIRED HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx)
 
 suspopt_library(suspopt_solvers solvers
@@ -10,6 +11,7 @@ suspopt_library(suspopt_solvers solvers
   library_versions.cc
   linearized_least_squares.cc
   nlopt_solver.cc
+  pareto_search.cc
   portfolio_solver.cc
   solver_factory.cc)
-target_link_libraries(suspopt_solvers PUBLIC suspopt_problems PRIVATE Ceres::ceres PkgConfig::IPOPT NLopt::nlopt_cxx)
+target_link_libraries(suspopt_solvers PUBLIC suspopt_problems PRIVATE Ceres::ceres PkgConfig::IPOPT NLopt::nlopt_cxx Pagmo::pagmo)

@@ -1,0 +1,80 @@
+#include "apps/front_plot.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/gnuplot.h"
+#include "core/names.h"
+#include "core/output_file.h"
+
+namespace suspopt::cli {
+namespace {
+
+std::string Datablock(const std::string& name, const std::vector<std::vector<double>>& points) {
+  std::string data = "$" + name + " << EOD\n";
+  char field[32];
+  for (const std::vector<double>& p : points) {
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      std::snprintf(field, sizeof field, "%s%.10g", k == 0 ? "" : " ", p[k]);
+      data += field;
+    }
+    data += "\n";
+  }
+  return data + "EOD\n";
+}
+
+}  // namespace
+
+std::vector<std::string> FrontPlotPaths(const std::string& path_stem) {
+  return {path_stem + ".svg", path_stem + ".png", path_stem + ".gp"};
+}
+
+void PlotFront(const std::string& title, const std::vector<std::string>& names,
+               const std::vector<std::vector<double>>& front,
+               const std::optional<std::vector<double>>& initial, const std::string& path_stem) {
+  const std::size_t m = names.size();
+  if (m < 2 || front.empty()) return;
+  std::ostringstream s;
+  s << Datablock("front", front);
+  if (initial) s << Datablock("initial", {*initial});
+  s << "set multiplot layout " << m << "," << m << " title " << GnuplotLabel(title)
+    << "\nset grid\nunset key\nset tics font ',8'\n";
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j < m; ++j) {
+      if (i == j) {
+        // The diagonal names the row's and the column's objective.
+        s << "unset xlabel\nunset ylabel\nset border 0\nunset tics\nunset grid\n"
+          << "set label 1 " << GnuplotLabel(names[i])
+          << " at graph 0.5, graph 0.5 center font ',12'\n"
+          << "plot [0:1][0:1] NaN notitle\nunset label 1\nset border\nset tics\nset grid\n";
+        continue;
+      }
+      s << "set xlabel " << GnuplotLabel(names[j]) << " font ',8'\nset ylabel "
+        << GnuplotLabel(names[i]) << " font ',8'\nplot $front using " << j + 1 << ":" << i + 1
+        << " with points pt 7 ps 0.5 lc rgb '#1f77b4'";
+      if (initial) {
+        s << ", $initial using " << j + 1 << ":" << i + 1
+          << " with points pt 2 ps 1.5 lw 2 lc rgb 'black'";
+      }
+      s << "\n";
+    }
+  }
+  s << "unset multiplot\n";
+  const std::string body = s.str();
+  const double size = 300.0 * static_cast<double>(m);
+  char svg_terminal[96], png_terminal[96];
+  std::snprintf(svg_terminal, sizeof svg_terminal,
+                "set terminal svg size %.0f,%.0f dynamic enhanced font 'sans,10'\n", size, size);
+  std::snprintf(png_terminal, sizeof png_terminal,
+                "set terminal pngcairo size %.0f,%.0f enhanced font 'sans,9'\n", size, size);
+  const std::string svg_script = svg_terminal + body;
+  const std::string svg = RenderGnuplot(svg_script);
+  const std::string png = RenderGnuplot(png_terminal + body);
+  const std::vector<std::string> paths = FrontPlotPaths(path_stem);
+  WriteOutputFile(paths[0], svg);
+  WriteOutputFile(paths[1], png);
+  WriteOutputFile(paths[2], "# " + OneLine(title) + ". Redraw: gnuplot " + OneLine(paths[2]) +
+                                " > " + OneLine(paths[0]) + "\n" + svg_script);
+}
+
+}  // namespace suspopt::cli

@@ -1,0 +1,22 @@
+// A Pareto front drawn as a scatter matrix: every pair of objectives in its own panel (objective
+// j across, objective i up), the front's designs as points and the initial design as a cross.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace suspopt::cli {
+
+// The files PlotFront writes for `path_stem`: STEM.svg, STEM.png and STEM.gp.
+std::vector<std::string> FrontPlotPaths(const std::string& path_stem);
+
+// Draws `front` (one vector of names.size() objectives per design) with gnuplot into STEM.svg,
+// STEM.png and STEM.gp (the script with its data inline). `initial` is drawn where given. Names
+// reach the script only as gnuplot string literals. Throws InputError when gnuplot is missing or
+// fails, OutputError when a file cannot be written.
+void PlotFront(const std::string& title, const std::vector<std::string>& names,
+               const std::vector<std::vector<double>>& front,
+               const std::optional<std::vector<double>>& initial, const std::string& path_stem);
+
+}  // namespace suspopt::cli

@@ -1,0 +1,31 @@
+// The target options shared by `optimize` and `pareto`: curves from a file, the synthesis block's
+// scaled curves, and gradients, turned into the whole-mechanism problem's targets.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/criterion.h"
+#include "core/mechanism.h"
+#include "problems/whole_mechanism_problem.h"
+
+namespace suspopt::cli {
+
+// "CRITERION=NUMBER" with a known criterion and a finite number; nothing otherwise.
+std::optional<std::pair<Criterion, double>> ParseCriterionValue(const std::string& item);
+
+// --gradient items (CRITERION=RATE, |RATE| ≤ 1000 per mm of travel). Throws UsageError naming
+// the first bad item.
+std::vector<std::pair<Criterion, double>> ParseGradients(const std::vector<std::string>& items);
+
+// The targets of a run: the curves of `curves_csv` (when given) or else the synthesis block's
+// scaled curves, with each gradient target replacing its criterion's. Throws InputError when
+// there is nothing to target (no file, no synthesis block and no gradient) and where
+// TargetsFromCurves / TargetsFromSynthesis / TargetsFromGradients do.
+std::vector<CriterionTarget> RunTargets(const Mechanism& mechanism, const std::string& curves_csv,
+                                        const std::vector<std::pair<Criterion, double>>& gradients,
+                                        const std::string& mechanism_path);
+
+}  // namespace suspopt::cli

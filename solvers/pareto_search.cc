@@ -1,0 +1,322 @@
+#include "solvers/pareto_search.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/bfe.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <pagmo/threading.hpp>
+#include <pagmo/types.hpp>
+#include <pagmo/utils/hypervolume.hpp>
+#include <thread>
+
+#include "core/error.h"
+
+namespace suspopt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// body(i) for i in [0, count) on up to `threads` threads, each taking the next index; the first
+// exception any call throws is rethrown here once all have stopped.
+void ParallelFor(std::size_t count, int threads, const std::function<void(std::size_t)>& body) {
+  const std::size_t workers = std::min(static_cast<std::size_t>(std::max(threads, 1)), count);
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < count; ++i) body(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&] {
+    for (std::size_t i = next++; i < count; i = next++) {
+      try {
+        body(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+// The objectives as a pagmo user-defined problem. DesignObjectives::Evaluate touches no shared
+// state, hence thread_safety::constant.
+struct ObjectivesUdp {
+  const DesignObjectives* objectives = nullptr;
+
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+    pagmo::vector_double f(static_cast<std::size_t>(objectives->objective_count()));
+    objectives->Evaluate(x.data(), f.data());
+    return f;
+  }
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+    const Eigen::VectorXd& lower = objectives->lower_bounds();
+    const Eigen::VectorXd& upper = objectives->upper_bounds();
+    return {pagmo::vector_double(lower.data(), lower.data() + lower.size()),
+            pagmo::vector_double(upper.data(), upper.data() + upper.size())};
+  }
+  pagmo::vector_double::size_type get_nobj() const {
+    return static_cast<pagmo::vector_double::size_type>(objectives->objective_count());
+  }
+  pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
+  std::string get_name() const { return "suspopt whole-mechanism objectives"; }
+};
+
+struct EvaluationStats {
+  std::atomic<long long> unassembled{0};
+  std::atomic<long long> nanoseconds{0};
+};
+
+// A pagmo user-defined batch evaluator: the batch split over `threads` std::threads (pagmo's own
+// thread_bfe uses TBB's pool, whose size this process would have to set globally).
+struct ParallelEvaluator {
+  int threads = 1;
+  std::shared_ptr<EvaluationStats> stats;
+
+  pagmo::vector_double operator()(const pagmo::problem& problem,
+                                  const pagmo::vector_double& batch) const {
+    const ObjectivesUdp* udp = problem.extract<ObjectivesUdp>();
+    if (udp == nullptr) throw std::logic_error("ParallelEvaluator: not a suspopt problem");
+    const std::size_t nx = problem.get_nx();
+    const std::size_t nf = problem.get_nf();
+    const std::size_t count = batch.size() / nx;
+    pagmo::vector_double fitness(count * nf);
+    const Clock::time_point start = Clock::now();
+    std::atomic<long long> unassembled{0};
+    ParallelFor(count, threads, [&](std::size_t i) {
+      if (!udp->objectives->Evaluate(batch.data() + i * nx, fitness.data() + i * nf)) {
+        ++unassembled;
+      }
+    });
+    stats->unassembled += unassembled.load();
+    stats->nanoseconds +=
+        std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count();
+    return fitness;
+  }
+  std::string get_name() const { return "suspopt parallel evaluator"; }
+};
+
+bool Assembles(const std::vector<double>& objectives) {
+  return !objectives.empty() && objectives[0] < kUnassembledObjective;
+}
+
+// A gradient-based solve towards `targets` (their weights set) from parameters x0; the design it
+// reached as a candidate, or nothing when it returned no joints or they do not assemble.
+struct PolishTask {
+  Eigen::VectorXd start;
+  std::vector<CriterionTarget> targets;
+  DesignOrigin origin;
+};
+
+}  // namespace
+
+std::string_view ToString(DesignOrigin origin) {
+  switch (origin) {
+    case DesignOrigin::kInitial:
+      return "initial";
+    case DesignOrigin::kEvolved:
+      return "evolved";
+    case DesignOrigin::kPolished:
+      return "polished";
+    case DesignOrigin::kAnchor:
+      return "anchor";
+  }
+  return "evolved";
+}
+
+bool Dominates(const std::vector<double>& a, const std::vector<double>& b) {
+  bool better = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k] > b[k]) return false;
+    if (a[k] < b[k]) better = true;
+  }
+  return better;
+}
+
+std::vector<std::size_t> NonDominated(const std::vector<std::vector<double>>& points) {
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    bool dominated = false;
+    for (std::size_t j = 0; j < points.size() && !dominated; ++j) {
+      dominated = j != i && Dominates(points[j], points[i]);
+    }
+    if (!dominated) kept.push_back(i);
+  }
+  return kept;
+}
+
+double Hypervolume(const std::vector<std::vector<double>>& points,
+                   const std::vector<double>& reference, int* counted) {
+  std::vector<pagmo::vector_double> inside;
+  for (const std::vector<double>& p : points) {
+    bool below = p.size() == reference.size();
+    for (std::size_t k = 0; below && k < p.size(); ++k) below = p[k] < reference[k];
+    if (below) inside.push_back(p);
+  }
+  if (counted != nullptr) *counted = static_cast<int>(inside.size());
+  if (inside.empty()) return 0.0;
+  return pagmo::hypervolume(inside, true).compute(reference);
+}
+
+ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOptions& options) {
+  if (options.population < 8 || options.population % 4 != 0 || options.population > 100000) {
+    throw InputError("NSGA-II population: a multiple of 4 from 8 to 100000, got " +
+                     std::to_string(options.population));
+  }
+  if (options.generations < 0 || options.generations > 1000000) {
+    throw InputError("NSGA-II generations: 0 to 1000000, got " +
+                     std::to_string(options.generations));
+  }
+  if (options.threads < 1 || options.threads > 1024) {
+    throw InputError("threads: 1 to 1024, got " + std::to_string(options.threads));
+  }
+  const std::size_t m = static_cast<std::size_t>(objectives.objective_count());
+  const std::size_t nx = static_cast<std::size_t>(objectives.parameter_count());
+  const auto evaluate = [&](const Eigen::VectorXd& x) {
+    std::vector<double> f(m);
+    objectives.Evaluate(x.data(), f.data());
+    return f;
+  };
+  ParetoResult result;
+  const Eigen::VectorXd design = objectives.start();
+  result.initial_objectives = evaluate(design);
+
+  std::vector<ParetoDesign> candidates;
+  if (Assembles(result.initial_objectives)) {
+    candidates.push_back({design, result.initial_objectives, DesignOrigin::kInitial});
+  }
+
+  // NSGA-II, one generation per call so that progress can be reported; the algorithm's random
+  // stream continues from call to call, so the run is the same as one call of G generations.
+  const Clock::time_point evolution_start = Clock::now();
+  const auto stats = std::make_shared<EvaluationStats>();
+  std::vector<ParetoDesign> evolved;
+  if (nx > 0) {
+    pagmo::problem problem{ObjectivesUdp{&objectives}};
+    const pagmo::bfe evaluator{ParallelEvaluator{options.threads, stats}};
+    pagmo::population population(problem, evaluator,
+                                 static_cast<pagmo::population::size_type>(options.population),
+                                 static_cast<unsigned>(options.seed));
+    // The design as given is one of the first generation (when it assembles).
+    if (Assembles(result.initial_objectives)) {
+      population.set_xf(0, pagmo::vector_double(design.data(), design.data() + design.size()),
+                        result.initial_objectives);
+    }
+    pagmo::nsga2 algorithm(1, 0.95, 10.0, 1.0 / static_cast<double>(nx), 50.0,
+                           static_cast<unsigned>(options.seed));
+    algorithm.set_bfe(evaluator);
+    for (int g = 0; g < options.generations; ++g) {
+      population = algorithm.evolve(population);
+      if (options.progress) options.progress(g + 1, options.generations);
+    }
+    result.evaluations = static_cast<long long>(population.get_problem().get_fevals());
+    for (std::size_t i = 0; i < population.size(); ++i) {
+      const pagmo::vector_double& f = population.get_f()[i];
+      if (!Assembles(f)) continue;
+      const pagmo::vector_double& x = population.get_x()[i];
+      evolved.push_back({Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(nx)),
+                         f, DesignOrigin::kEvolved});
+    }
+  }
+  result.evolution_seconds = SecondsSince(evolution_start);
+  result.evaluation_seconds = 1e-9 * static_cast<double>(stats->nanoseconds.load());
+  result.unassembled_evaluations = stats->unassembled.load();
+
+  // The polish: every design of the evolved front towards a weighted sum that weighs each
+  // criterion by the inverse of its deviation there (so that the solve improves the criteria in
+  // proportion rather than sliding along the front), and each criterion alone from the design
+  // and from the evolved design best in it (the anchors, the front's ends).
+  std::vector<std::vector<double>> evolved_objectives;
+  for (const ParetoDesign& d : evolved) evolved_objectives.push_back(d.objectives);
+  const std::vector<std::size_t> evolved_front = NonDominated(evolved_objectives);
+  if (options.polisher != nullptr) {
+    std::vector<PolishTask> tasks;
+    const std::vector<CriterionTarget>& targets = objectives.targets();
+    for (std::size_t i : evolved_front) {
+      PolishTask task{evolved[i].parameters, targets, DesignOrigin::kPolished};
+      for (std::size_t c = 0; c < m; ++c) {
+        const double deviation = objectives.measure() == DeviationMeasure::kRms
+                                     ? evolved[i].objectives[c]
+                                     : evolved[i].objectives[c] / targets[c].criterion.tolerance;
+        task.targets[c].weight = 1.0 / std::max(deviation, 1e-3);
+      }
+      tasks.push_back(std::move(task));
+    }
+    for (std::size_t c = 0; c < m; ++c) {
+      tasks.push_back({design, {targets[c]}, DesignOrigin::kAnchor});
+      if (!evolved.empty()) {
+        const auto best = std::min_element(evolved.begin(), evolved.end(),
+                                           [c](const ParetoDesign& a, const ParetoDesign& b) {
+                                             return a.objectives[c] < b.objectives[c];
+                                           });
+        tasks.push_back({best->parameters, {targets[c]}, DesignOrigin::kAnchor});
+      }
+    }
+    std::vector<std::optional<ParetoDesign>> polished(tasks.size());
+    std::vector<long long> calls(tasks.size(), 0);
+    const Clock::time_point polish_start = Clock::now();
+    ParallelFor(tasks.size(), options.threads, [&](std::size_t k) {
+      WholeMechanismSpec spec = objectives.spec();
+      spec.targets = tasks[k].targets;
+      spec.start = objectives.Joints(tasks[k].start.data());
+      const WholeMechanismSolve solve =
+          SolveWholeMechanism(objectives.mechanism(), spec, *options.polisher);
+      for (const SolverSummary& s : solve.stages) {
+        calls[k] += s.evaluations.residuals + s.evaluations.jacobians;
+      }
+      if (solve.joints.empty()) return;
+      const Eigen::VectorXd x = objectives.Parameters(solve.joints);
+      std::vector<double> f = evaluate(x);
+      if (Assembles(f)) polished[k] = ParetoDesign{x, std::move(f), tasks[k].origin};
+    });
+    result.polish_seconds = SecondsSince(polish_start);
+    result.polish_solves = static_cast<int>(tasks.size());
+    result.polish_evaluations = std::accumulate(calls.begin(), calls.end(), 0LL);
+    for (std::optional<ParetoDesign>& d : polished) {
+      if (d) candidates.push_back(std::move(*d));
+    }
+  }
+  for (std::size_t i : evolved_front) candidates.push_back(evolved[i]);
+
+  // The non-dominated designs of all candidates, one of each objective vector.
+  std::vector<std::vector<double>> points;
+  for (const ParetoDesign& d : candidates) points.push_back(d.objectives);
+  for (std::size_t i : NonDominated(points)) result.front.push_back(candidates[i]);
+  std::stable_sort(
+      result.front.begin(), result.front.end(),
+      [](const ParetoDesign& a, const ParetoDesign& b) { return a.objectives < b.objectives; });
+  const auto same = [](const ParetoDesign& a, const ParetoDesign& b) {
+    for (std::size_t k = 0; k < a.objectives.size(); ++k) {
+      const double scale = std::max({std::abs(a.objectives[k]), std::abs(b.objectives[k]), 1e-300});
+      if (std::abs(a.objectives[k] - b.objectives[k]) > 1e-12 * scale) return false;
+    }
+    return true;
+  };
+  result.front.erase(std::unique(result.front.begin(), result.front.end(), same),
+                     result.front.end());
+  for (const ParetoDesign& d : result.front) {
+    if (d.origin == DesignOrigin::kPolished || d.origin == DesignOrigin::kAnchor) {
+      ++result.front_from_polish;
+    }
+  }
+  return result;
+}
+
+}  // namespace suspopt

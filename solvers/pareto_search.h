@@ -1,0 +1,78 @@
+// A Pareto front of the whole mechanism: NSGA-II (pagmo) over the chassis joints inside their
+// envelopes, with the objectives of DesignObjectives evaluated in parallel batches, then every
+// front design polished by a gradient-based weighted-sum solve, the single-criterion optima
+// added as anchors, and the non-dominated designs of all of them kept.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/solver.h"
+#include "problems/design_objectives.h"
+
+namespace suspopt {
+
+struct ParetoOptions {
+  int population = 64;  // NSGA-II needs a multiple of 4, at least 8
+  int generations = 100;
+  std::uint64_t seed = 1;
+  int threads = 1;  // for the batch evaluations and the polish
+  // Solver of the polish and the anchors (immutable, safe to run on several threads: Ceres or
+  // NLopt); nullptr: no polish and no anchors, the NSGA-II front alone.
+  const Solver* polisher = nullptr;
+  // Called after every generation with (generation, generations); may be empty.
+  std::function<void(int, int)> progress;
+};
+
+// Where a design of the front comes from.
+enum class DesignOrigin {
+  kInitial,   // the mechanism as given
+  kEvolved,   // NSGA-II's last population
+  kPolished,  // a weighted-sum solve from an evolved design
+  kAnchor,    // a single-criterion solve (from the design and from the best evolved design)
+};
+std::string_view ToString(DesignOrigin origin);  // "initial", "evolved", "polished", "anchor"
+
+struct ParetoDesign {
+  Eigen::VectorXd parameters;
+  std::vector<double> objectives;
+  DesignOrigin origin = DesignOrigin::kEvolved;
+};
+
+struct ParetoResult {
+  // The non-dominated designs that assemble, without duplicates (objectives equal to 1e-12
+  // relative), sorted by their first objective.
+  std::vector<ParetoDesign> front;
+  std::vector<double> initial_objectives;  // kUnassembledObjective where the design fails
+  // NSGA-II's batch evaluations (pagmo's count) and the wall time they took.
+  long long evaluations = 0;
+  long long unassembled_evaluations = 0;
+  double evaluation_seconds = 0.0;
+  double evolution_seconds = 0.0;  // the whole NSGA-II run, evaluations included
+  // The polish and anchor solves: how many, the problem calls they made, their wall time.
+  int polish_solves = 0;
+  long long polish_evaluations = 0;
+  double polish_seconds = 0.0;
+  int front_from_polish = 0;  // front designs that are polished or anchors
+};
+
+// Throws InputError for options out of range (population not a multiple of 4 or below 8,
+// generations < 0, threads < 1) and where pagmo refuses the problem.
+ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOptions& options);
+
+// a dominates b: no objective worse, one better.
+bool Dominates(const std::vector<double>& a, const std::vector<double>& b);
+
+// The indices of the points no other point dominates, in their order.
+std::vector<std::size_t> NonDominated(const std::vector<std::vector<double>>& points);
+
+// The hypervolume (pagmo's) the points dominate up to `reference`, counting only the points
+// below the reference in every objective; 0 when none is. `counted` (optional) receives how many.
+double Hypervolume(const std::vector<std::vector<double>>& points,
+                   const std::vector<double>& reference, int* counted = nullptr);
+
+}  // namespace suspopt
