@@ -42,7 +42,7 @@ struct ParetoCommandOptions {
   std::uint64_t seed = 1;
   int threads = 0;  // 0: the machine's cores
   std::string polish = "ceres";
-  int polish_iterations = 100;
+  int polish_iterations = 200;
   std::vector<double> reference;  // the hypervolume's reference point; empty: the initial design's
   std::vector<int> exports;       // designs (front.csv's `design`) to write as mechanism files
   bool quiet = false;
@@ -92,9 +92,13 @@ int RunPareto(const ParetoCommandOptions& options) {
   const int threads = options.threads > 0
                           ? options.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  std::unique_ptr<Solver> polisher;
+  // The polish's solver, and SLSQP for the anchors' ε-constraint steps (both in this process:
+  // they run on several threads).
+  std::unique_ptr<Solver> polisher, constrained_polisher;
   if (options.polish != "none") {
     polisher = MakeWholeMechanismSolver(options.polish, {options.polish_iterations, false});
+    constrained_polisher =
+        MakeWholeMechanismSolver("nlopt-slsqp", {options.polish_iterations, false});
   }
 
   const Mechanism mechanism = LoadMechanism(options.mechanism);
@@ -137,6 +141,7 @@ int RunPareto(const ParetoCommandOptions& options) {
   search.seed = options.seed;
   search.threads = threads;
   search.polisher = polisher.get();
+  search.constrained_polisher = constrained_polisher.get();
   const bool progress = !options.quiet && isatty(STDERR_FILENO) == 1;
   if (progress) {
     search.progress = [](int generation, int generations) {
@@ -340,8 +345,9 @@ void AddParetoCommand(CLI::App& app, std::function<int()>* run) {
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
   cmd->add_option("--polish", options->polish,
-                  "Solver of the polish and the single-criterion anchors: ceres, nlopt-slsqp, or "
-                  "none (the NSGA-II front alone)")
+                  "Solver of the polish and the single-criterion anchors (which nlopt-slsqp "
+                  "follows with an epsilon-constraint solve for the other criteria): ceres, "
+                  "nlopt-slsqp, or none (the NSGA-II front alone)")
       ->check(CLI::IsMember({"ceres", "nlopt-slsqp", "none"}))
       ->capture_default_str();
   cmd->add_option("--polish-iterations", options->polish_iterations,

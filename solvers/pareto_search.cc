@@ -4,10 +4,13 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
@@ -18,6 +21,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "problems/rms_bounded_problem.h"
 
 namespace suspopt {
 namespace {
@@ -117,12 +121,13 @@ bool Assembles(const std::vector<double>& objectives) {
   return !objectives.empty() && objectives[0] < kUnassembledObjective;
 }
 
-// A gradient-based solve towards `targets` (their weights set) from parameters x0; the design it
-// reached as a candidate, or nothing when it returned no joints or they do not assemble.
+// A polish solve: from `start`, towards the weighted sum of every target (each weighed by the
+// inverse of its deviation at the start); or an anchor: first towards target `single` alone, then
+// the others with that one's RMS deviation bounded (an ε-constraint, RmsBoundedProblem) from
+// where it ended.
 struct PolishTask {
   Eigen::VectorXd start;
-  std::vector<CriterionTarget> targets;
-  DesignOrigin origin;
+  int single = -1;
 };
 
 }  // namespace
@@ -241,56 +246,118 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
 
   // The polish: every design of the evolved front towards a weighted sum that weighs each
   // criterion by the inverse of its deviation there (so that the solve improves the criteria in
-  // proportion rather than sliding along the front), and each criterion alone from the design
-  // and from the evolved design best in it (the anchors, the front's ends).
+  // proportion rather than sliding along the front), and the anchors (PolishTask) from the
+  // design and from the evolved design best in each criterion: the front's ends.
   std::vector<std::vector<double>> evolved_objectives;
   for (const ParetoDesign& d : evolved) evolved_objectives.push_back(d.objectives);
   const std::vector<std::size_t> evolved_front = NonDominated(evolved_objectives);
   if (options.polisher != nullptr) {
-    std::vector<PolishTask> tasks;
     const std::vector<CriterionTarget>& targets = objectives.targets();
-    for (std::size_t i : evolved_front) {
-      PolishTask task{evolved[i].parameters, targets, DesignOrigin::kPolished};
-      for (std::size_t c = 0; c < m; ++c) {
-        const double deviation = objectives.measure() == DeviationMeasure::kRms
-                                     ? evolved[i].objectives[c]
-                                     : evolved[i].objectives[c] / targets[c].criterion.tolerance;
-        task.targets[c].weight = 1.0 / std::max(deviation, 1e-3);
-      }
-      tasks.push_back(std::move(task));
-    }
+    std::vector<PolishTask> tasks;
+    for (std::size_t i : evolved_front) tasks.push_back({evolved[i].parameters, -1});
     for (std::size_t c = 0; c < m; ++c) {
-      tasks.push_back({design, {targets[c]}, DesignOrigin::kAnchor});
+      tasks.push_back({design, static_cast<int>(c)});
       if (!evolved.empty()) {
         const auto best = std::min_element(evolved.begin(), evolved.end(),
                                            [c](const ParetoDesign& a, const ParetoDesign& b) {
                                              return a.objectives[c] < b.objectives[c];
                                            });
-        tasks.push_back({best->parameters, {targets[c]}, DesignOrigin::kAnchor});
+        tasks.push_back({best->parameters, static_cast<int>(c)});
       }
     }
-    std::vector<std::optional<ParetoDesign>> polished(tasks.size());
+    // Up to two designs per task: the anchor's single-criterion optimum, and the weighted sum's.
+    std::vector<std::vector<ParetoDesign>> polished(tasks.size());
     std::vector<long long> calls(tasks.size(), 0);
+    std::vector<int> solves(tasks.size(), 0);
     const Clock::time_point polish_start = Clock::now();
     ParallelFor(tasks.size(), options.threads, [&](std::size_t k) {
-      WholeMechanismSpec spec = objectives.spec();
-      spec.targets = tasks[k].targets;
-      spec.start = objectives.Joints(tasks[k].start.data());
-      const WholeMechanismSolve solve =
-          SolveWholeMechanism(objectives.mechanism(), spec, *options.polisher);
-      for (const SolverSummary& s : solve.stages) {
-        calls[k] += s.evaluations.residuals + s.evaluations.jacobians;
+      // The design a solve towards `goal` from x0 reaches, when it returns one that assembles.
+      const auto solve_from = [&](const Eigen::VectorXd& x0, std::vector<CriterionTarget> goal,
+                                  const Solver& solver) -> std::optional<ParetoDesign> {
+        WholeMechanismSpec spec = objectives.spec();
+        spec.targets = std::move(goal);
+        spec.start = objectives.Joints(x0.data());
+        const WholeMechanismSolve solve = SolveWholeMechanism(objectives.mechanism(), spec, solver);
+        ++solves[k];
+        for (const SolverSummary& s : solve.stages) {
+          calls[k] += s.evaluations.residuals + s.evaluations.jacobians;
+        }
+        if (solve.joints.empty()) return std::nullopt;
+        const Eigen::VectorXd x = objectives.Parameters(solve.joints);
+        std::vector<double> f = evaluate(x);
+        if (!Assembles(f)) return std::nullopt;
+        return ParetoDesign{x, std::move(f), DesignOrigin::kPolished};
+      };
+      // Each criterion weighed by the inverse of its deviation in f (down to 1e-3 of a
+      // tolerance).
+      const auto weighted = [&](const std::vector<double>& f) {
+        std::vector<CriterionTarget> goal = targets;
+        for (std::size_t c = 0; c < m; ++c) {
+          const double deviation = objectives.measure() == DeviationMeasure::kRms
+                                       ? f[c]
+                                       : f[c] / targets[c].criterion.tolerance;
+          goal[c].weight = 1.0 / std::max(deviation, 1e-3);
+        }
+        return goal;
+      };
+      Eigen::VectorXd start = tasks[k].start;
+      std::vector<double> start_objectives = evaluate(start);
+      if (tasks[k].single >= 0) {
+        // The single-criterion optimum by each polisher (they stop at different points of a
+        // criterion's often degenerate optimum: measured, Ceres left 0.013 of a tolerance of
+        // toe where SLSQP reached 1e-6); the better one goes on to the ε-constraint step.
+        const std::size_t c = static_cast<std::size_t>(tasks[k].single);
+        std::optional<ParetoDesign> best;
+        for (const Solver* solver : {options.polisher, options.constrained_polisher}) {
+          if (solver == nullptr) continue;
+          std::optional<ParetoDesign> anchor = solve_from(start, {targets[c]}, *solver);
+          if (!anchor) continue;
+          anchor->origin = DesignOrigin::kAnchor;
+          if (!best || anchor->objectives[c] < best->objectives[c]) best = anchor;
+          polished[k].push_back(std::move(*anchor));
+        }
+        if (!best) return;
+        start = best->parameters;
+        start_objectives = best->objectives;
       }
-      if (solve.joints.empty()) return;
-      const Eigen::VectorXd x = objectives.Parameters(solve.joints);
+      if (!Assembles(start_objectives)) return;
+      if (tasks[k].single < 0 || options.constrained_polisher == nullptr) {
+        std::optional<ParetoDesign> refined =
+            solve_from(start, weighted(start_objectives), *options.polisher);
+        if (refined) polished[k].push_back(std::move(*refined));
+        return;
+      }
+      // From an anchor: the other criteria (weighed as in the polish) with the anchor's own RMS
+      // deviation held within anchor_slack of where the single-criterion solve left it.
+      const std::size_t c = static_cast<std::size_t>(tasks[k].single);
+      WholeMechanismSpec others = objectives.spec();
+      others.start = objectives.Joints(start.data());
+      others.targets = weighted(start_objectives);
+      others.targets.erase(others.targets.begin() + static_cast<std::ptrdiff_t>(c));
+      WholeMechanismSpec own = others;
+      own.targets = {targets[c]};
+      const WholeMechanismProblem objective(objectives.mechanism(), others);
+      const WholeMechanismProblem bounded(objectives.mechanism(), own);
+      Eigen::VectorXd at_anchor = objective.start();
+      double mean_square = 0.0;
+      const RmsBoundedProblem probe(objective, bounded, 0.0);
+      if (!probe.Constraints(at_anchor.data(), &mean_square, nullptr)) return;
+      const RmsBoundedProblem problem(objective, bounded,
+                                      std::sqrt(mean_square) + options.anchor_slack);
+      const SolverSummary summary = options.constrained_polisher->Solve(problem);
+      ++solves[k];
+      calls[k] += summary.evaluations.residuals + summary.evaluations.jacobians +
+                  summary.evaluations.constraints + summary.evaluations.constraint_jacobians;
+      if (summary.parameters.size() != at_anchor.size() || !summary.parameters.allFinite()) return;
+      const Eigen::VectorXd x = objectives.Parameters(objective.Joints(summary.parameters.data()));
       std::vector<double> f = evaluate(x);
-      if (Assembles(f)) polished[k] = ParetoDesign{x, std::move(f), tasks[k].origin};
+      if (Assembles(f)) polished[k].push_back({x, std::move(f), DesignOrigin::kAnchor});
     });
     result.polish_seconds = SecondsSince(polish_start);
-    result.polish_solves = static_cast<int>(tasks.size());
+    result.polish_solves = std::accumulate(solves.begin(), solves.end(), 0);
     result.polish_evaluations = std::accumulate(calls.begin(), calls.end(), 0LL);
-    for (std::optional<ParetoDesign>& d : polished) {
-      if (d) candidates.push_back(std::move(*d));
+    for (std::vector<ParetoDesign>& designs : polished) {
+      for (ParetoDesign& d : designs) candidates.push_back(std::move(d));
     }
   }
   for (std::size_t i : evolved_front) candidates.push_back(evolved[i]);

@@ -1,7 +1,8 @@
 // A Pareto front of the whole mechanism: NSGA-II (pagmo) over the chassis joints inside their
 // envelopes, with the objectives of DesignObjectives evaluated in parallel batches, then every
 // front design polished by a gradient-based weighted-sum solve, the single-criterion optima
-// added as anchors, and the non-dominated designs of all of them kept.
+// added as anchors (each followed by an ε-constraint solve for the other criteria), and the
+// non-dominated designs of all of them kept.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,6 +25,12 @@ struct ParetoOptions {
   // Solver of the polish and the anchors (immutable, safe to run on several threads: Ceres or
   // NLopt); nullptr: no polish and no anchors, the NSGA-II front alone.
   const Solver* polisher = nullptr;
+  // Solver of the anchors' ε-constraint step (it must take constraints and be as safe on threads:
+  // NLopt SLSQP); nullptr: a weighted-sum polish instead.
+  const Solver* constrained_polisher = nullptr;
+  // How much of its single-criterion optimum an anchor may give up for the other criteria (RMS, in
+  // tolerances).
+  double anchor_slack = 0.005;
   // Called after every generation with (generation, generations); may be empty.
   std::function<void(int, int)> progress;
 };

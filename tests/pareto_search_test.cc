@@ -1,0 +1,171 @@
+#include "solvers/pareto_search.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "solvers/solver_factory.h"
+#include "test_support.h"
+
+namespace suspopt {
+namespace {
+
+TEST(ParetoSearchTest, DominanceAndTheNonDominatedPoints) {
+  struct Case {
+    std::vector<double> a, b;
+    bool a_dominates_b;
+  };
+  const std::vector<Case> cases = {
+      {{1, 1}, {2, 2}, true},        {{1, 2}, {2, 2}, true},  {{2, 2}, {2, 2}, false},
+      {{1, 3}, {2, 2}, false},       {{3, 3}, {2, 2}, false}, {{0, 0, 1}, {0, 0, 2}, true},
+      {{0, 1, 0}, {1, 0, 0}, false},
+  };
+  for (const Case& c : cases) EXPECT_EQ(Dominates(c.a, c.b), c.a_dominates_b);
+  const std::vector<std::vector<double>> points = {{1, 3}, {2, 2}, {2, 3}, {3, 1}, {4, 4}, {2, 2}};
+  // (2, 3) and (4, 4) are dominated; the two equal (2, 2) do not dominate each other.
+  EXPECT_EQ(NonDominated(points), (std::vector<std::size_t>{0, 1, 3, 5}));
+}
+
+// The staircase of (1, 3), (2, 2), (3, 1) under (4, 4) covers 3 + 2 + 1 = 6; a point outside
+// the reference box does not count.
+TEST(ParetoSearchTest, HypervolumeOfAStaircase) {
+  int counted = 0;
+  EXPECT_NEAR(Hypervolume({{1, 3}, {2, 2}, {3, 1}, {5, 0}}, {4, 4}, &counted), 6.0, 1e-12);
+  EXPECT_EQ(counted, 3);
+  EXPECT_NEAR(Hypervolume({{0, 0, 0}}, {1, 2, 3}), 6.0, 1e-12);
+  EXPECT_EQ(Hypervolume({{5, 5}}, {4, 4}, &counted), 0.0);
+  EXPECT_EQ(counted, 0);
+}
+
+struct PaperCase {
+  Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
+  std::vector<CriterionTarget> targets =
+      TargetsFromSynthesis(mechanism, *mechanism.description().synthesis);
+};
+
+TEST(ParetoSearchTest, BadOptionsAreInputErrors) {
+  const PaperCase paper;
+  WholeMechanismSpec spec;
+  spec.targets = paper.targets;
+  const DesignObjectives objectives(paper.mechanism, spec, DeviationMeasure::kRms);
+  for (const auto& [population, generations, threads] :
+       std::vector<std::tuple<int, int, int>>{{10, 1, 1}, {4, 1, 1}, {16, -1, 1}, {16, 1, 0}}) {
+    ParetoOptions options;
+    options.population = population;
+    options.generations = generations;
+    options.threads = threads;
+    EXPECT_THROW(ParetoSearch(objectives, options), InputError)
+        << population << " " << generations << " " << threads;
+  }
+}
+
+// The same seed gives the same front, on one thread and on two (the batch evaluations and the
+// polish write their results by index); another seed gives another.
+TEST(ParetoSearchTest, AFixedSeedGivesTheSameFrontOnAnyNumberOfThreads) {
+  const PaperCase paper;
+  WholeMechanismSpec spec;
+  spec.targets = paper.targets;
+  const DesignObjectives objectives(paper.mechanism, spec, DeviationMeasure::kRms);
+  const std::unique_ptr<Solver> ceres = MakeWholeMechanismSolver("ceres", {20, false});
+  const auto run = [&](std::uint64_t seed, int threads) {
+    ParetoOptions options;
+    options.population = 16;
+    options.generations = 5;
+    options.seed = seed;
+    options.threads = threads;
+    options.polisher = ceres.get();
+    return ParetoSearch(objectives, options);
+  };
+  const ParetoResult one = run(7, 1);
+  const ParetoResult two = run(7, 2);
+  const ParetoResult other = run(8, 2);
+  ASSERT_FALSE(one.front.empty());
+  EXPECT_EQ(one.evaluations, 16 + 5 * 16);
+  ASSERT_EQ(one.front.size(), two.front.size());
+  for (std::size_t d = 0; d < one.front.size(); ++d) {
+    EXPECT_EQ(one.front[d].objectives, two.front[d].objectives) << d;
+    EXPECT_EQ(one.front[d].parameters, two.front[d].parameters) << d;
+  }
+  bool differs = one.front.size() != other.front.size();
+  for (std::size_t d = 0; !differs && d < one.front.size(); ++d) {
+    differs = one.front[d].objectives != other.front[d].objectives;
+  }
+  EXPECT_TRUE(differs);
+}
+
+// On the paper's case: no design of the front dominates another, every one assembles and lies
+// inside the envelopes, and for each single-criterion optimum that a gradient solver finds from
+// the design (Ceres, Ipopt, SLSQP):
+// - the front reaches its criterion: a design at most 0.01 of a tolerance (0.01 mm, 0.001 deg
+//   RMS) or 1 % worse in it;
+// - a design of the front dominates it or is within tolerance of it: no objective worse by more
+//   than 0.05 of a tolerance (0.05 mm, 0.005 deg RMS; half the measurement noise of the
+//   identification study, 0.05 mm and 0.01 deg) or 1 %. Most single-criterion optima are
+//   degenerate (toe or camber 1e-7 with the other criteria anywhere), so a finite front can hold
+//   them only this closely: measured over seeds 1 to 6, the worst excess over the optimum (plus
+//   1 %) was 0.037 of a tolerance of toe: Ipopt's camber optimum at (2.72, 0.93, 1.23, 4e-7)
+//   against the front's (2.35, 0.005, 1.28, 0.005).
+TEST(ParetoSearchTest, FrontHoldsTheSingleCriterionOptimaOfTheGradientSolvers) {
+  const PaperCase paper;
+  WholeMechanismSpec spec;
+  spec.targets = paper.targets;
+  const DesignObjectives objectives(paper.mechanism, spec, DeviationMeasure::kRms);
+  const std::unique_ptr<Solver> ceres = MakeWholeMechanismSolver("ceres", {1000, false});
+  const std::unique_ptr<Solver> slsqp = MakeWholeMechanismSolver("nlopt-slsqp", {200, false});
+  ParetoOptions options;
+  options.constrained_polisher = slsqp.get();
+  options.population = 32;
+  options.generations = 20;
+  options.threads = 2;
+  options.polisher = ceres.get();
+  const ParetoResult result = ParetoSearch(objectives, options);
+  ASSERT_GE(result.front.size(), 4u);
+  std::vector<std::vector<double>> points;
+  for (const ParetoDesign& d : result.front) points.push_back(d.objectives);
+  EXPECT_EQ(NonDominated(points).size(), points.size());
+  for (const ParetoDesign& d : result.front) {
+    for (double f : d.objectives) EXPECT_LT(f, kUnassembledObjective);
+    const std::vector<Vec3> joints = objectives.Joints(d.parameters.data());
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      EXPECT_LE(paper.mechanism.chassis_joints()[j].envelope.Violation(joints[j]), 1e-6);
+    }
+  }
+  for (const char* name : {"ceres", "ipopt", "nlopt-slsqp"}) {
+    const std::unique_ptr<Solver> solver = MakeWholeMechanismSolver(name, {1000, true});
+    for (std::size_t c = 0; c < paper.targets.size(); ++c) {
+      SCOPED_TRACE(std::string(name) + " on " + std::string(paper.targets[c].criterion.name));
+      WholeMechanismSpec single = spec;
+      single.targets = {paper.targets[c]};
+      const WholeMechanismSolve solve = SolveWholeMechanism(paper.mechanism, single, *solver);
+      ASSERT_FALSE(solve.joints.empty());
+      std::vector<double> optimum(paper.targets.size());
+      ASSERT_TRUE(objectives.Evaluate(objectives.Parameters(solve.joints).data(), optimum.data()));
+      double best_in_criterion = INFINITY;
+      for (const std::vector<double>& p : points) {
+        best_in_criterion = std::min(best_in_criterion, p[c]);
+      }
+      EXPECT_LE(best_in_criterion, optimum[c] + 0.01 + 0.01 * optimum[c]);
+      // The front's closest design: the least, over the designs, of the largest excess of an
+      // objective over the optimum's.
+      double least_excess = INFINITY;
+      std::vector<double> closest;
+      for (const std::vector<double>& p : points) {
+        double excess = -INFINITY;
+        for (std::size_t k = 0; k < p.size(); ++k) {
+          excess = std::max(excess, p[k] - optimum[k] - 0.01 * optimum[k]);
+        }
+        if (excess < least_excess) {
+          least_excess = excess;
+          closest = p;
+        }
+      }
+      EXPECT_LE(least_excess, 0.05) << "optimum " << ::testing::PrintToString(optimum)
+                                    << ", closest design " << ::testing::PrintToString(closest);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace suspopt
