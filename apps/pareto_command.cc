@@ -179,9 +179,10 @@ int RunPareto(const ParetoCommandOptions& options) {
   int counted = 0;
   const double hypervolume = Hypervolume(points, reference, &counted);
 
-  // front.csv: design, origin, the objectives, then every chassis joint's coordinates.
+  // front.csv, numbers only: design, the objectives, then every chassis joint's coordinates
+  // (pareto.json says where each design comes from).
   std::ostringstream csv;
-  csv << "design,origin";
+  csv << "design";
   for (const std::string& n : names) csv << "," << n;
   for (const ChassisJointInfo& j : mechanism.chassis_joints()) {
     for (const char* axis : {"x", "y", "z"}) csv << "," << j.id << "_" << axis << "_mm";
@@ -190,7 +191,7 @@ int RunPareto(const ParetoCommandOptions& options) {
   nlohmann::json front_json = nlohmann::json::array();
   for (std::size_t d = 0; d < result.front.size(); ++d) {
     const ParetoDesign& design = result.front[d];
-    csv << d << "," << ToString(design.origin);
+    csv << d;
     nlohmann::json row = {{"design", d}, {"origin", std::string(ToString(design.origin))}};
     for (std::size_t k = 0; k < names.size(); ++k) {
       csv << "," << Number(design.objectives[k]);
