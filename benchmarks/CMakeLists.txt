@@ -37,6 +37,11 @@ if(SUSPOPT_BUILD_BENCHMARKS)
   target_compile_definitions(whole_mechanism_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(whole_mechanism_benchmark)
 
+  add_executable(pareto_benchmark pareto_benchmark.cc)
+  target_link_libraries(pareto_benchmark PRIVATE suspopt_solvers benchmark::benchmark)
+  target_compile_definitions(pareto_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  suspopt_strict_warnings(pareto_benchmark)
+
   add_executable(mechanism_reader_benchmark mechanism_reader_benchmark.cc)
   target_link_libraries(mechanism_reader_benchmark PRIVATE suspopt_core benchmark::benchmark)
   target_compile_definitions(mechanism_reader_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -103,13 +103,9 @@ struct ParallelEvaluator {
     const std::size_t count = batch.size() / nx;
     pagmo::vector_double fitness(count * nf);
     const Clock::time_point start = Clock::now();
-    std::atomic<long long> unassembled{0};
-    ParallelFor(count, threads, [&](std::size_t i) {
-      if (!udp->objectives->Evaluate(batch.data() + i * nx, fitness.data() + i * nf)) {
-        ++unassembled;
-      }
-    });
-    stats->unassembled += unassembled.load();
+    const long long unassembled =
+        EvaluateDesigns(*udp->objectives, batch.data(), count, fitness.data(), threads);
+    stats->unassembled += unassembled;
     stats->nanoseconds +=
         std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count();
     return fitness;
@@ -144,6 +140,17 @@ std::string_view ToString(DesignOrigin origin) {
       return "anchor";
   }
   return "evolved";
+}
+
+long long EvaluateDesigns(const DesignObjectives& objectives, const double* designs,
+                          std::size_t count, double* values, int threads) {
+  const std::size_t nx = static_cast<std::size_t>(objectives.parameter_count());
+  const std::size_t nf = static_cast<std::size_t>(objectives.objective_count());
+  std::atomic<long long> unassembled{0};
+  ParallelFor(count, threads, [&](std::size_t i) {
+    if (!objectives.Evaluate(designs + i * nx, values + i * nf)) ++unassembled;
+  });
+  return unassembled.load();
 }
 
 bool Dominates(const std::vector<double>& a, const std::vector<double>& b) {

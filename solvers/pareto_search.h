@@ -71,6 +71,12 @@ struct ParetoResult {
 // generations < 0, threads < 1) and where pagmo refuses the problem.
 ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOptions& options);
 
+// The objectives of `count` designs (`designs`: count × parameter_count values, design after
+// design) into `objectives` (count × objective_count), on up to `threads` threads; returns how
+// many designs did not assemble. The batch evaluation of the search, exposed for its benchmark.
+long long EvaluateDesigns(const DesignObjectives& objectives, const double* designs,
+                          std::size_t count, double* values, int threads);
+
 // a dominates b: no objective worse, one better.
 bool Dominates(const std::vector<double>& a, const std::vector<double>& b);
 
