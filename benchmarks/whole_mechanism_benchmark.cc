@@ -1,6 +1,7 @@
 // Google Benchmark of the whole-mechanism problem (problems/whole_mechanism_problem.h) on the
 // paper's case with the paper's q: one evaluation of the residuals (a sweep and the criteria at
-// 161 positions), one with the exact Jacobian, and a whole Ceres solve from the design.
+// 161 positions), the residuals followed by the exact Jacobian at the same design, and a whole
+// Ceres solve from the design.
 //   build/benchmarks/whole_mechanism_benchmark
 #include <benchmark/benchmark.h>
 
@@ -23,16 +24,24 @@ struct PaperCase {
   }
 };
 
+// Alternating between two designs 1 mm apart, so that no evaluation meets the design it needs
+// already solved in the problem's per-thread cache. `with_jacobian`: each design's residuals and
+// then its Jacobian, the two evaluations of an accepted Levenberg-Marquardt step (the Jacobian
+// reuses the residuals' sweep).
 void Evaluate(benchmark::State& state, bool with_jacobian) {
   const PaperCase paper;
   const suspopt::WholeMechanismProblem problem(paper.mechanism, paper.Spec());
-  const Eigen::VectorXd x = problem.start();
+  const Eigen::VectorXd x0 = problem.start();
+  const Eigen::VectorXd x1 = x0 + Eigen::VectorXd::Constant(x0.size(), 1.0);
   Eigen::VectorXd r(problem.residual_count());
   Eigen::MatrixXd j(problem.residual_count(), problem.parameter_count());
+  bool odd = false;
   for (auto _ : state) {
-    if (!problem.Residuals(x.data(), r.data(), with_jacobian ? j.data() : nullptr)) {
-      state.SkipWithError("the design is outside the domain");
-    }
+    const Eigen::VectorXd& x = odd ? x1 : x0;
+    odd = !odd;
+    bool ok = problem.Residuals(x.data(), r.data(), nullptr);
+    if (with_jacobian) ok = ok && problem.Residuals(x.data(), r.data(), j.data());
+    if (!ok) state.SkipWithError("the design is outside the domain");
     benchmark::DoNotOptimize(r.data());
     benchmark::ClobberMemory();
   }
@@ -58,7 +67,7 @@ void CeresSolve(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK_CAPTURE(Evaluate, residuals, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(Evaluate, residuals_and_jacobian, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Evaluate, residuals_then_jacobian, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK(CeresSolve)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

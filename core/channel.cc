@@ -680,8 +680,16 @@ double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
 Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mechanism,
                                                            std::span<const Channel* const> channels,
                                                            const CarrierPose& pose) {
-  for (const Channel* channel : channels) RequireDifferentiable(mechanism, *channel);
-  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
+  bool steering = false;
+  for (const Channel* channel : channels) {
+    RequireDifferentiable(mechanism, *channel);
+    steering = steering || (channel->needs & Channel::kSteeringAxis) != 0;
+  }
+  // Without a steering channel nothing reads the steering axis (nor the top mount, whose columns
+  // stay zero): the state skips it, and the passes for the mount (measured on the paper's
+  // whole-mechanism Jacobian: 3 % of its time in the axis).
+  const SteeringBallJoints joints =
+      steering ? FindSteeringBallJoints(mechanism) : SteeringBallJoints{};
   const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
   Eigen::Matrix<double, Eigen::Dynamic, 12> gradient =
       Eigen::Matrix<double, Eigen::Dynamic, 12>::Zero(static_cast<Eigen::Index>(channels.size()),

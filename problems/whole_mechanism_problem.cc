@@ -1,6 +1,7 @@
 #include "problems/whole_mechanism_problem.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -13,6 +14,21 @@
 
 namespace suspopt {
 namespace {
+
+std::atomic<std::uint64_t> next_problem_id{1};
+
+// The last design this thread solved in WholeMechanismProblem::Residuals, for the Jacobian that
+// Ceres asks for at a point it has just evaluated (an accepted step): measured on the paper's
+// case, 84 of its 85 Jacobians, each of which would repeat the design's sweep and curves. Per
+// thread, so that evaluations on several threads share nothing.
+struct SolvedEvaluation {
+  std::uint64_t problem = 0;  // the problem's id; 0: nothing held
+  std::vector<double> x;
+  std::optional<Mechanism> design;
+  std::optional<SweepData> sweep;
+  std::vector<std::vector<double>> curves;
+};
+thread_local SolvedEvaluation last_evaluation;
 
 // The criteria's curves over the solved part of `sweep` (all of it when complete).
 std::vector<std::vector<double>> CurvesOf(const Mechanism& mechanism, const SweepData& sweep,
@@ -175,7 +191,7 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
 }
 
 WholeMechanismProblem::WholeMechanismProblem(const Mechanism& mechanism, WholeMechanismSpec spec)
-    : mechanism_(mechanism), spec_(std::move(spec)) {
+    : mechanism_(mechanism), spec_(std::move(spec)), id_(next_problem_id++) {
   grid_size_ = TravelGrid::FromRange(mechanism.description().travel).size();
   for (const CriterionTarget& t : spec_.targets) {
     if (t.target.size() != grid_size_) {
@@ -386,10 +402,26 @@ void WholeMechanismProblem::CurveJacobian(const Mechanism& m, const SweepData& s
 }
 
 bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
-  SweepData sweep(TravelGrid::FromRange(mechanism_.description().travel));
-  const std::optional<Mechanism> design = SolvedDesign(x, &sweep);
-  if (!design) return false;
-  const std::vector<std::vector<double>> curves = CurvesOf(*design, sweep, spec_.targets);
+  SolvedEvaluation& last = last_evaluation;
+  const std::size_t p = static_cast<std::size_t>(parameter_count());
+  const bool held = jacobian != nullptr && last.problem == id_ && last.x.size() == p &&
+                    std::equal(x, x + p, last.x.begin());
+  if (!held) {
+    last.problem = 0;
+    SweepData sweep(TravelGrid::FromRange(mechanism_.description().travel));
+    std::optional<Mechanism> design = SolvedDesign(x, &sweep);
+    if (!design) return false;
+    last.curves = CurvesOf(*design, sweep, spec_.targets);
+    last.design.reset();
+    last.design.emplace(std::move(*design));
+    last.sweep.reset();
+    last.sweep.emplace(std::move(sweep));
+    last.x.assign(x, x + p);
+    last.problem = id_;
+  }
+  const Mechanism& design = *last.design;
+  const SweepData& sweep = *last.sweep;
+  const std::vector<std::vector<double>>& curves = last.curves;
   const std::size_t n = grid_size_;
   // The loss's chain-rule factor of every residual, for the Jacobian rows.
   std::vector<double> loss_derivative(static_cast<std::size_t>(residual_count_), 1.0);
@@ -403,7 +435,7 @@ bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double
   }
   if (jacobian == nullptr) return true;
   Eigen::Map<RowMajorMatrix> j(jacobian, residual_count_, parameter_count());
-  CurveJacobian(*design, sweep, spec_.targets, j);
+  CurveJacobian(design, sweep, spec_.targets, j);
   for (std::size_t c = 0; c < spec_.targets.size(); ++c) {
     const double scale = spec_.targets[c].weight / spec_.targets[c].criterion.tolerance;
     for (std::size_t i = 0; i < n; ++i) {

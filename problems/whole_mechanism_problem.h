@@ -154,6 +154,9 @@ class WholeMechanismProblem final : public Problem {
   std::vector<CriterionTarget> variation_targets_;  // the ε-constrained criteria
   std::size_t grid_size_ = 0;
   int residual_count_ = 0;
+  // Tells this problem's evaluations apart in the per-thread cache of the last solved design
+  // (Residuals); a copy, being the same problem, shares it.
+  std::uint64_t id_ = 0;
 };
 
 // A solve of the whole-mechanism problem by one solver, in stages: with a robust loss, first

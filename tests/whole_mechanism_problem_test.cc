@@ -205,6 +205,55 @@ TEST(WholeMechanismProblemTest, RevoluteJointsDropTheirAxialCoordinate) {
 }
 
 // Outside the domain (a design that cannot assemble, a non-finite parameter) Residuals is false.
+// The Jacobian reuses the design its thread solved last only when it is this problem's and this
+// design's: after another problem's residuals at the same design, or this problem's at another,
+// residuals and Jacobian are those of a fresh evaluation, bit for bit.
+TEST(WholeMechanismProblemTest, JacobianReusesOnlyItsOwnSolvedDesign) {
+  const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
+  WholeMechanismSpec scaled;
+  scaled.targets = TargetsFromScale(mechanism, kPaperScale);
+  WholeMechanismSpec gradients;
+  gradients.targets = TargetsFromGradients(mechanism, {{PaperCriteria()[2], 0.0}});
+  const WholeMechanismProblem a(mechanism, scaled);
+  const WholeMechanismProblem b(mechanism, gradients);
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const auto fresh = [](const WholeMechanismProblem& p, const Eigen::VectorXd& x) {
+    // A residual evaluation elsewhere first, so that nothing of x is held.
+    const Eigen::VectorXd elsewhere = x + Eigen::VectorXd::Constant(x.size(), 2.0);
+    Eigen::VectorXd r(p.residual_count());
+    EXPECT_TRUE(p.Residuals(elsewhere.data(), r.data(), nullptr));
+    Matrix j(p.residual_count(), p.parameter_count());
+    EXPECT_TRUE(p.Residuals(x.data(), r.data(), j.data()));
+    return std::make_pair(r, j);
+  };
+  const Eigen::VectorXd x = a.start() + Eigen::VectorXd::Constant(a.parameter_count(), 1.5);
+  const auto [ra, ja] = fresh(a, x);
+  const auto [rb, jb] = fresh(b, x);
+  EXPECT_GT((ja.topRows(b.residual_count()) - jb).norm(), 1e-3);  // the problems differ
+  Eigen::VectorXd r(a.residual_count());
+  Matrix j(a.residual_count(), a.parameter_count());
+  // a's residuals at x, then b's Jacobian at x: b's own.
+  ASSERT_TRUE(a.Residuals(x.data(), r.data(), nullptr));
+  Eigen::VectorXd r_b(b.residual_count());
+  Matrix j_b(b.residual_count(), b.parameter_count());
+  ASSERT_TRUE(b.Residuals(x.data(), r_b.data(), j_b.data()));
+  EXPECT_EQ(r_b, rb);
+  EXPECT_EQ(j_b, jb);
+  // a's residuals at x, then a's Jacobian at x: the held design, the same numbers.
+  ASSERT_TRUE(a.Residuals(x.data(), r.data(), nullptr));
+  ASSERT_TRUE(a.Residuals(x.data(), r.data(), j.data()));
+  EXPECT_EQ(r, ra);
+  EXPECT_EQ(j, ja);
+  // a's residuals at x, then its Jacobian 1e-9 mm away: a new sweep there.
+  Eigen::VectorXd near = x;
+  near(0) += 1e-9;
+  ASSERT_TRUE(a.Residuals(x.data(), r.data(), nullptr));
+  ASSERT_TRUE(a.Residuals(near.data(), r.data(), j.data()));
+  const auto [r_near, j_near] = fresh(a, near);
+  EXPECT_EQ(r, r_near);
+  EXPECT_EQ(j, j_near);
+}
+
 TEST(WholeMechanismProblemTest, DesignsThatCannotAssembleAreOutsideTheDomain) {
   const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
   WholeMechanismSpec spec;
