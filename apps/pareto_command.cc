@@ -240,8 +240,8 @@ int RunPareto(const ParetoCommandOptions& options) {
         << " s on " << threads << " thread" << (threads == 1 ? "" : "s") << " (" << Short(rate)
         << " per second), " << result.unassembled_evaluations << " did not assemble\n";
   if (polisher) {
-    table << "  polish: " << result.polish_solves << " solves, " << result.polish_evaluations
-          << " evaluations in " << Short(result.polish_seconds) << " s\n";
+    table << "  polish: " << result.polish_solves << " solves, " << result.polish_calls
+          << " problem calls in " << Short(result.polish_seconds) << " s\n";
   }
   table << "  hypervolume: " << Short(hypervolume) << " against (";
   for (std::size_t k = 0; k < reference.size(); ++k)
@@ -291,7 +291,7 @@ int RunPareto(const ParetoCommandOptions& options) {
                                  {"evolution_seconds", result.evolution_seconds},
                                  {"polish_record",
                                   {{"solves", result.polish_solves},
-                                   {"evaluations", result.polish_evaluations},
+                                   {"problem_calls", result.polish_calls},
                                    {"seconds", result.polish_seconds},
                                    {"front_designs", result.front_from_polish}}},
                                  {"best", best},

@@ -113,6 +113,13 @@ struct ParallelEvaluator {
   std::string get_name() const { return "suspopt parallel evaluator"; }
 };
 
+// Every call a solve made to its problem (each Ceres Jacobian, each NLopt objective with its
+// gradient, each constraint evaluation counts as one).
+long long ProblemCalls(const EvaluationCounts& e) {
+  return e.residuals + e.jacobians + e.objectives + e.gradients + e.constraints +
+         e.constraint_jacobians;
+}
+
 bool Assembles(const std::vector<double>& objectives) {
   return !objectives.empty() && objectives[0] < kUnassembledObjective;
 }
@@ -121,7 +128,10 @@ bool Assembles(const std::vector<double>& objectives) {
 // inverse of its deviation at the start); or an anchor: first towards target `single` alone, then
 // the others with that one's RMS deviation bounded (an ε-constraint, RmsBoundedProblem) from
 // where it ended.
+// kEqualWeights: the `optimize` objective instead (every criterion weighed alike), the front's
+// balanced compromise.
 struct PolishTask {
+  static constexpr int kEqualWeights = -2;
   Eigen::VectorXd start;
   int single = -1;
 };
@@ -253,8 +263,10 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
 
   // The polish: every design of the evolved front towards a weighted sum that weighs each
   // criterion by the inverse of its deviation there (so that the solve improves the criteria in
-  // proportion rather than sliding along the front), and the anchors (PolishTask) from the
-  // design and from the evolved design best in each criterion: the front's ends.
+  // proportion rather than sliding along the front); the equally weighted sum from the design and
+  // from the evolved design with the least sum of squares (the compromise `optimize` finds); and
+  // the anchors (PolishTask) from the design and from the evolved design best in each criterion:
+  // the front's ends.
   std::vector<std::vector<double>> evolved_objectives;
   for (const ParetoDesign& d : evolved) evolved_objectives.push_back(d.objectives);
   const std::vector<std::size_t> evolved_front = NonDominated(evolved_objectives);
@@ -262,6 +274,20 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
     const std::vector<CriterionTarget>& targets = objectives.targets();
     std::vector<PolishTask> tasks;
     for (std::size_t i : evolved_front) tasks.push_back({evolved[i].parameters, -1});
+    tasks.push_back({design, PolishTask::kEqualWeights});
+    if (!evolved.empty()) {
+      const auto total = [](const ParetoDesign& d) {
+        double sum = 0.0;
+        for (double f : d.objectives) sum += f * f;
+        return sum;
+      };
+      tasks.push_back({std::min_element(evolved.begin(), evolved.end(),
+                                        [&](const ParetoDesign& a, const ParetoDesign& b) {
+                                          return total(a) < total(b);
+                                        })
+                           ->parameters,
+                       PolishTask::kEqualWeights});
+    }
     for (std::size_t c = 0; c < m; ++c) {
       tasks.push_back({design, static_cast<int>(c)});
       if (!evolved.empty()) {
@@ -287,7 +313,7 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
         const WholeMechanismSolve solve = SolveWholeMechanism(objectives.mechanism(), spec, solver);
         ++solves[k];
         for (const SolverSummary& s : solve.stages) {
-          calls[k] += s.evaluations.residuals + s.evaluations.jacobians;
+          calls[k] += ProblemCalls(s.evaluations);
         }
         if (solve.joints.empty()) return std::nullopt;
         const Eigen::VectorXd x = objectives.Parameters(solve.joints);
@@ -328,6 +354,16 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
         start_objectives = best->objectives;
       }
       if (!Assembles(start_objectives)) return;
+      if (tasks[k].single == PolishTask::kEqualWeights) {
+        // By each polisher, as the anchors (measured on the paper's case from the design: Ceres
+        // stops at cost 358.4, SLSQP at 326.1).
+        for (const Solver* solver : {options.polisher, options.constrained_polisher}) {
+          if (solver == nullptr) continue;
+          std::optional<ParetoDesign> balanced = solve_from(start, targets, *solver);
+          if (balanced) polished[k].push_back(std::move(*balanced));
+        }
+        return;
+      }
       if (tasks[k].single < 0 || options.constrained_polisher == nullptr) {
         std::optional<ParetoDesign> refined =
             solve_from(start, weighted(start_objectives), *options.polisher);
@@ -353,8 +389,7 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
                                       std::sqrt(mean_square) + options.anchor_slack);
       const SolverSummary summary = options.constrained_polisher->Solve(problem);
       ++solves[k];
-      calls[k] += summary.evaluations.residuals + summary.evaluations.jacobians +
-                  summary.evaluations.constraints + summary.evaluations.constraint_jacobians;
+      calls[k] += ProblemCalls(summary.evaluations);
       if (summary.parameters.size() != at_anchor.size() || !summary.parameters.allFinite()) return;
       const Eigen::VectorXd x = objectives.Parameters(objective.Joints(summary.parameters.data()));
       std::vector<double> f = evaluate(x);
@@ -362,7 +397,7 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
     });
     result.polish_seconds = SecondsSince(polish_start);
     result.polish_solves = std::accumulate(solves.begin(), solves.end(), 0);
-    result.polish_evaluations = std::accumulate(calls.begin(), calls.end(), 0LL);
+    result.polish_calls = std::accumulate(calls.begin(), calls.end(), 0LL);
     for (std::vector<ParetoDesign>& designs : polished) {
       for (ParetoDesign& d : designs) candidates.push_back(std::move(d));
     }

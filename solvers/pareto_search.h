@@ -60,9 +60,10 @@ struct ParetoResult {
   long long unassembled_evaluations = 0;
   double evaluation_seconds = 0.0;
   double evolution_seconds = 0.0;  // the whole NSGA-II run, evaluations included
-  // The polish and anchor solves: how many, the problem calls they made, their wall time.
+  // The polish and anchor solves: how many, the calls they made to their problems (residuals,
+  // Jacobians, objectives, gradients, constraints: one each), their wall time.
   int polish_solves = 0;
-  long long polish_evaluations = 0;
+  long long polish_calls = 0;
   double polish_seconds = 0.0;
   int front_from_polish = 0;  // front designs that are polished or anchors
 };
