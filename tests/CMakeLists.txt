@@ -8,12 +8,19 @@ target_compile_definitions(suspopt_test_support INTERFACE
   SUSPOPT_CLI="$<TARGET_FILE:suspopt_cli>")
 target_include_directories(suspopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# One executable per unit under test: tests/<unit>_test.cc.
+# One executable per unit under test: tests/<unit>_test.cc, linked with the libraries listed;
+# FILTER: a --gtest_filter for the tests to register (all by default).
 function(suspopt_add_test name)
+  cmake_parse_arguments(ARG "" "FILTER" "" ${ARGN})
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE ${ARGN} suspopt_test_support GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} suspopt_test_support
+                        GTest::gtest_main)
   suspopt_strict_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  if(NOT ARG_FILTER)
+    set(ARG_FILTER "*")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_FILTER}"
+                       PROPERTIES TIMEOUT 300)
 endfunction()
 
 suspopt_add_test(carrier_frame_test suspopt_core)
@@ -68,7 +75,14 @@ suspopt_add_test(criterion_test suspopt_core)
 suspopt_add_test(whole_mechanism_problem_test suspopt_problems suspopt_solvers)
 suspopt_add_test(design_objectives_test suspopt_problems)
 suspopt_add_test(rms_bounded_problem_test suspopt_problems)
-suspopt_add_test(pareto_search_test suspopt_solvers)
+# The front's quality against the gradient solvers' single-criterion optima (Release only, as the
+# baseline comparison below: what it checks is numerical, which the sanitizers do not change, and
+# it takes 8 s in Release and 220 s under ASan; the other tests run the same code).
+if(SUSPOPT_SANITIZE)
+  suspopt_add_test(pareto_search_test suspopt_solvers FILTER "-*FrontHoldsTheSingleCriterionOptima*")
+else()
+  suspopt_add_test(pareto_search_test suspopt_solvers)
+endif()
 suspopt_add_test(robust_loss_test suspopt_problems)
 suspopt_add_test(csv_table_test suspopt_core)
 suspopt_add_test(solver_test suspopt_solvers)

@@ -18,7 +18,8 @@ namespace {
 using testing::RunCli;
 using testing::Scratch;
 
-const char* const kQuick = " --population 16 --generations 4 --seed 3 --polish-iterations 50";
+// Small runs: the sanitizer tree runs them too.
+const char* const kQuick = " --population 8 --generations 2 --seed 3 --polish-iterations 20";
 
 // The paper's case: front.csv has a row per design of pareto.json's front, the objectives and
 // every joint; no row dominates another; the hypervolume is positive and below the reference
@@ -63,7 +64,7 @@ TEST(CliParetoTest, WritesTheFrontItsHypervolumeAndAnExportedDesign) {
   EXPECT_GT(hypervolume, 0.0);
   EXPECT_LT(hypervolume, box);
   EXPECT_EQ(json["hypervolume"]["reference_kind"], "initial design");
-  EXPECT_EQ(json["evaluations"]["count"], 16 + 4 * 16);
+  EXPECT_EQ(json["evaluations"]["count"], 8 + 2 * 8);
   // The targets are the original's scaled curves (the exported file's own synthesis block would
   // scale its own).
   const Mechanism original = testing::LoadExample("paper_3link_rear.yaml");

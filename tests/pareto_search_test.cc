@@ -68,29 +68,33 @@ TEST(ParetoSearchTest, AFixedSeedGivesTheSameFrontOnAnyNumberOfThreads) {
   WholeMechanismSpec spec;
   spec.targets = paper.targets;
   const DesignObjectives objectives(paper.mechanism, spec, DeviationMeasure::kRms);
-  const std::unique_ptr<Solver> ceres = MakeWholeMechanismSolver("ceres", {20, false});
-  const auto run = [&](std::uint64_t seed, int threads) {
+  const std::unique_ptr<Solver> ceres = MakeWholeMechanismSolver("ceres", {10, false});
+  const auto run = [&](std::uint64_t seed, int threads, bool polish) {
     ParetoOptions options;
-    options.population = 16;
-    options.generations = 5;
+    options.population = 8;
+    options.generations = 3;
     options.seed = seed;
     options.threads = threads;
-    options.polisher = ceres.get();
+    options.polisher = polish ? ceres.get() : nullptr;
     return ParetoSearch(objectives, options);
   };
-  const ParetoResult one = run(7, 1);
-  const ParetoResult two = run(7, 2);
-  const ParetoResult other = run(8, 2);
+  const ParetoResult one = run(7, 1, true);
+  const ParetoResult two = run(7, 2, true);
+  const ParetoResult other = run(8, 2, false);
   ASSERT_FALSE(one.front.empty());
-  EXPECT_EQ(one.evaluations, 16 + 5 * 16);
+  EXPECT_GT(one.front_from_polish, 0);
+  EXPECT_EQ(one.evaluations, 8 + 3 * 8);
   ASSERT_EQ(one.front.size(), two.front.size());
   for (std::size_t d = 0; d < one.front.size(); ++d) {
     EXPECT_EQ(one.front[d].objectives, two.front[d].objectives) << d;
     EXPECT_EQ(one.front[d].parameters, two.front[d].parameters) << d;
   }
-  bool differs = one.front.size() != other.front.size();
-  for (std::size_t d = 0; !differs && d < one.front.size(); ++d) {
-    differs = one.front[d].objectives != other.front[d].objectives;
+  // Another seed evolves other designs (compared without the polish, which can end in the same
+  // optima from different starts).
+  const ParetoResult same_seed = run(7, 2, false);
+  bool differs = same_seed.front.size() != other.front.size();
+  for (std::size_t d = 0; !differs && d < same_seed.front.size(); ++d) {
+    differs = same_seed.front[d].objectives != other.front[d].objectives;
   }
   EXPECT_TRUE(differs);
 }
