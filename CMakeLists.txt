@@ -26,9 +26,12 @@ find_package(Ceres 2.0 REQUIRED)
 find_path(SUSPOPT_CSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(SUSPOPT_CSV_LIBRARY csv REQUIRED)
 
+# The sanitizer and fuzz trees keep line tables only (-g1 after the configuration's -g): the
+# reports' stack traces still name file and line, and the build takes about a quarter less
+# (measured on hs_problems.cc under ASan: 119 s instead of 161 s).
 if(SUSPOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -37,7 +40,7 @@ if(SUSPOPT_FUZZ)
     message(FATAL_ERROR "SUSPOPT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+                      -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -9,7 +9,6 @@
 #include <exception>
 #include <memory>
 #include <mutex>
-#include <numeric>
 #include <optional>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/bfe.hpp>
@@ -124,17 +123,190 @@ bool Assembles(const std::vector<double>& objectives) {
   return !objectives.empty() && objectives[0] < kUnassembledObjective;
 }
 
-// A polish solve: from `start`, towards the weighted sum of every target (each weighed by the
-// inverse of its deviation at the start); or an anchor: first towards target `single` alone, then
-// the others with that one's RMS deviation bounded (an ε-constraint, RmsBoundedProblem) from
-// where it ended.
-// kEqualWeights: the `optimize` objective instead (every criterion weighed alike), the front's
-// balanced compromise.
+std::vector<double> ObjectivesAt(const DesignObjectives& objectives, const Eigen::VectorXd& x) {
+  std::vector<double> f(static_cast<std::size_t>(objectives.objective_count()));
+  objectives.Evaluate(x.data(), f.data());
+  return f;
+}
+
+// One polish task, from `start`:
+// - kWeighted: towards the weighted sum of every target, each weighed by the inverse of its
+//   deviation at the start (so that the solve improves the criteria in proportion rather than
+//   sliding along the front);
+// - kEqualWeights: towards `optimize`'s objective (every criterion weighed alike), the front's
+//   balanced compromise, by each polisher;
+// - an anchor (single = a target's index): that target alone by each polisher, then, from the
+//   better result, the others with its RMS deviation bounded (an ε-constraint,
+//   RmsBoundedProblem).
 struct PolishTask {
+  static constexpr int kWeighted = -1;
   static constexpr int kEqualWeights = -2;
   Eigen::VectorXd start;
-  int single = -1;
+  int single = kWeighted;
 };
+
+// What one task found, with the solves it ran and the calls they made to their problems.
+struct PolishOutcome {
+  std::vector<ParetoDesign> designs;
+  int solves = 0;
+  long long calls = 0;
+};
+
+// Runs polish tasks; const and sharing nothing between calls, so tasks run on several threads.
+class Polish {
+ public:
+  Polish(const DesignObjectives& objectives, const ParetoOptions& options)
+      : objectives_(objectives), options_(options) {}
+
+  PolishOutcome Run(const PolishTask& task) const {
+    PolishOutcome outcome;
+    if (task.single == PolishTask::kEqualWeights) {
+      // By each polisher (measured on the paper's case from the design: Ceres stops at cost
+      // 358.4, SLSQP at 326.1).
+      for (const Solver* solver : Polishers()) {
+        if (auto d = SolveFrom(task.start, objectives_.targets(), *solver, &outcome)) {
+          outcome.designs.push_back(std::move(*d));
+        }
+      }
+      return outcome;
+    }
+    Eigen::VectorXd start = task.start;
+    std::vector<double> start_objectives = ObjectivesAt(objectives_, start);
+    if (task.single >= 0) {
+      // The single-criterion optimum by each polisher (they stop at different points of a
+      // criterion's often degenerate optimum: measured, Ceres left 0.013 of a tolerance of toe
+      // where SLSQP reached 1e-6); the better one goes on to the ε-constraint step.
+      const std::size_t c = static_cast<std::size_t>(task.single);
+      std::optional<ParetoDesign> best;
+      for (const Solver* solver : Polishers()) {
+        std::optional<ParetoDesign> anchor =
+            SolveFrom(start, {objectives_.targets()[c]}, *solver, &outcome);
+        if (!anchor) continue;
+        anchor->origin = DesignOrigin::kAnchor;
+        if (!best || anchor->objectives[c] < best->objectives[c]) best = anchor;
+        outcome.designs.push_back(std::move(*anchor));
+      }
+      if (!best) return outcome;
+      start = best->parameters;
+      start_objectives = best->objectives;
+    }
+    if (!Assembles(start_objectives)) return outcome;
+    if (task.single >= 0 && options_.constrained_polisher != nullptr) {
+      EpsilonConstraint(static_cast<std::size_t>(task.single), start, start_objectives, &outcome);
+    } else if (auto d =
+                   SolveFrom(start, Weighted(start_objectives), *options_.polisher, &outcome)) {
+      outcome.designs.push_back(std::move(*d));
+    }
+    return outcome;
+  }
+
+ private:
+  std::vector<const Solver*> Polishers() const {
+    std::vector<const Solver*> solvers = {options_.polisher};
+    if (options_.constrained_polisher != nullptr) solvers.push_back(options_.constrained_polisher);
+    return solvers;
+  }
+
+  // Every target, weighed by the inverse of its deviation in f (down to 1e-3 of a tolerance).
+  std::vector<CriterionTarget> Weighted(const std::vector<double>& f) const {
+    std::vector<CriterionTarget> goal = objectives_.targets();
+    for (std::size_t c = 0; c < goal.size(); ++c) {
+      const double deviation = objectives_.measure() == DeviationMeasure::kRms
+                                   ? f[c]
+                                   : f[c] / goal[c].criterion.tolerance;
+      goal[c].weight = 1.0 / std::max(deviation, 1e-3);
+    }
+    return goal;
+  }
+
+  void Count(const SolverSummary& summary, PolishOutcome* outcome) const {
+    ++outcome->solves;
+    outcome->calls += ProblemCalls(summary.evaluations);
+  }
+
+  // The design a solve towards `goal` from x0 reaches, when it returns one that assembles.
+  std::optional<ParetoDesign> SolveFrom(const Eigen::VectorXd& x0,
+                                        std::vector<CriterionTarget> goal, const Solver& solver,
+                                        PolishOutcome* outcome) const {
+    WholeMechanismSpec spec = objectives_.spec();
+    spec.targets = std::move(goal);
+    spec.start = objectives_.Joints(x0.data());
+    const WholeMechanismSolve solve = SolveWholeMechanism(objectives_.mechanism(), spec, solver);
+    for (const SolverSummary& s : solve.stages) Count(s, outcome);
+    if (solve.joints.empty()) return std::nullopt;
+    const Eigen::VectorXd x = objectives_.Parameters(solve.joints);
+    std::vector<double> f = ObjectivesAt(objectives_, x);
+    if (!Assembles(f)) return std::nullopt;
+    return ParetoDesign{x, std::move(f), DesignOrigin::kPolished};
+  }
+
+  // From an anchor at `start` (objectives f): the other criteria, weighed as in the polish, with
+  // target c's RMS deviation held within anchor_slack of its value there.
+  void EpsilonConstraint(std::size_t c, const Eigen::VectorXd& start, const std::vector<double>& f,
+                         PolishOutcome* outcome) const {
+    WholeMechanismSpec others = objectives_.spec();
+    others.start = objectives_.Joints(start.data());
+    others.targets = Weighted(f);
+    others.targets.erase(others.targets.begin() + static_cast<std::ptrdiff_t>(c));
+    WholeMechanismSpec own = others;
+    own.targets = {objectives_.targets()[c]};
+    const WholeMechanismProblem objective(objectives_.mechanism(), others);
+    const WholeMechanismProblem bounded(objectives_.mechanism(), own);
+    const Eigen::VectorXd at_anchor = objective.start();
+    double mean_square = 0.0;
+    if (!RmsBoundedProblem(objective, bounded, 0.0)
+             .Constraints(at_anchor.data(), &mean_square, nullptr)) {
+      return;
+    }
+    const RmsBoundedProblem problem(objective, bounded,
+                                    std::sqrt(mean_square) + options_.anchor_slack);
+    const SolverSummary summary = options_.constrained_polisher->Solve(problem);
+    Count(summary, outcome);
+    if (summary.parameters.size() != at_anchor.size() || !summary.parameters.allFinite()) return;
+    const Eigen::VectorXd x = objectives_.Parameters(objective.Joints(summary.parameters.data()));
+    std::vector<double> objectives = ObjectivesAt(objectives_, x);
+    if (Assembles(objectives)) {
+      outcome->designs.push_back({x, std::move(objectives), DesignOrigin::kAnchor});
+    }
+  }
+
+  const DesignObjectives& objectives_;
+  const ParetoOptions& options_;
+};
+
+// The polish tasks: every design of the evolved front (weighted); the compromise from the design
+// and from the evolved design with the least sum of squares; for each criterion, an anchor from
+// the design and from the evolved design best in it (the front's ends).
+std::vector<PolishTask> PolishTasks(const Eigen::VectorXd& design,
+                                    const std::vector<ParetoDesign>& evolved,
+                                    const std::vector<std::size_t>& evolved_front,
+                                    std::size_t objective_count) {
+  std::vector<PolishTask> tasks;
+  for (std::size_t i : evolved_front) tasks.push_back({evolved[i].parameters});
+  const auto best_by = [&](const auto& key) {
+    return std::min_element(
+               evolved.begin(), evolved.end(),
+               [&](const ParetoDesign& a, const ParetoDesign& b) { return key(a) < key(b); })
+        ->parameters;
+  };
+  tasks.push_back({design, PolishTask::kEqualWeights});
+  if (!evolved.empty()) {
+    tasks.push_back({best_by([](const ParetoDesign& d) {
+                       double sum = 0.0;
+                       for (double f : d.objectives) sum += f * f;
+                       return sum;
+                     }),
+                     PolishTask::kEqualWeights});
+  }
+  for (std::size_t c = 0; c < objective_count; ++c) {
+    tasks.push_back({design, static_cast<int>(c)});
+    if (!evolved.empty()) {
+      tasks.push_back(
+          {best_by([c](const ParetoDesign& d) { return d.objectives[c]; }), static_cast<int>(c)});
+    }
+  }
+  return tasks;
+}
 
 }  // namespace
 
@@ -211,14 +383,9 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
   }
   const std::size_t m = static_cast<std::size_t>(objectives.objective_count());
   const std::size_t nx = static_cast<std::size_t>(objectives.parameter_count());
-  const auto evaluate = [&](const Eigen::VectorXd& x) {
-    std::vector<double> f(m);
-    objectives.Evaluate(x.data(), f.data());
-    return f;
-  };
   ParetoResult result;
   const Eigen::VectorXd design = objectives.start();
-  result.initial_objectives = evaluate(design);
+  result.initial_objectives = ObjectivesAt(objectives, design);
 
   std::vector<ParetoDesign> candidates;
   if (Assembles(result.initial_objectives)) {
@@ -261,145 +428,22 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
   result.evaluation_seconds = 1e-9 * static_cast<double>(stats->nanoseconds.load());
   result.unassembled_evaluations = stats->unassembled.load();
 
-  // The polish: every design of the evolved front towards a weighted sum that weighs each
-  // criterion by the inverse of its deviation there (so that the solve improves the criteria in
-  // proportion rather than sliding along the front); the equally weighted sum from the design and
-  // from the evolved design with the least sum of squares (the compromise `optimize` finds); and
-  // the anchors (PolishTask) from the design and from the evolved design best in each criterion:
-  // the front's ends.
+  // The polish (PolishTasks), on every thread; each task's designs join the candidates.
   std::vector<std::vector<double>> evolved_objectives;
   for (const ParetoDesign& d : evolved) evolved_objectives.push_back(d.objectives);
   const std::vector<std::size_t> evolved_front = NonDominated(evolved_objectives);
   if (options.polisher != nullptr) {
-    const std::vector<CriterionTarget>& targets = objectives.targets();
-    std::vector<PolishTask> tasks;
-    for (std::size_t i : evolved_front) tasks.push_back({evolved[i].parameters, -1});
-    tasks.push_back({design, PolishTask::kEqualWeights});
-    if (!evolved.empty()) {
-      const auto total = [](const ParetoDesign& d) {
-        double sum = 0.0;
-        for (double f : d.objectives) sum += f * f;
-        return sum;
-      };
-      tasks.push_back({std::min_element(evolved.begin(), evolved.end(),
-                                        [&](const ParetoDesign& a, const ParetoDesign& b) {
-                                          return total(a) < total(b);
-                                        })
-                           ->parameters,
-                       PolishTask::kEqualWeights});
-    }
-    for (std::size_t c = 0; c < m; ++c) {
-      tasks.push_back({design, static_cast<int>(c)});
-      if (!evolved.empty()) {
-        const auto best = std::min_element(evolved.begin(), evolved.end(),
-                                           [c](const ParetoDesign& a, const ParetoDesign& b) {
-                                             return a.objectives[c] < b.objectives[c];
-                                           });
-        tasks.push_back({best->parameters, static_cast<int>(c)});
-      }
-    }
-    // Up to two designs per task: the anchor's single-criterion optimum, and the weighted sum's.
-    std::vector<std::vector<ParetoDesign>> polished(tasks.size());
-    std::vector<long long> calls(tasks.size(), 0);
-    std::vector<int> solves(tasks.size(), 0);
+    const std::vector<PolishTask> tasks = PolishTasks(design, evolved, evolved_front, m);
+    const Polish polish(objectives, options);
+    std::vector<PolishOutcome> outcomes(tasks.size());
     const Clock::time_point polish_start = Clock::now();
-    ParallelFor(tasks.size(), options.threads, [&](std::size_t k) {
-      // The design a solve towards `goal` from x0 reaches, when it returns one that assembles.
-      const auto solve_from = [&](const Eigen::VectorXd& x0, std::vector<CriterionTarget> goal,
-                                  const Solver& solver) -> std::optional<ParetoDesign> {
-        WholeMechanismSpec spec = objectives.spec();
-        spec.targets = std::move(goal);
-        spec.start = objectives.Joints(x0.data());
-        const WholeMechanismSolve solve = SolveWholeMechanism(objectives.mechanism(), spec, solver);
-        ++solves[k];
-        for (const SolverSummary& s : solve.stages) {
-          calls[k] += ProblemCalls(s.evaluations);
-        }
-        if (solve.joints.empty()) return std::nullopt;
-        const Eigen::VectorXd x = objectives.Parameters(solve.joints);
-        std::vector<double> f = evaluate(x);
-        if (!Assembles(f)) return std::nullopt;
-        return ParetoDesign{x, std::move(f), DesignOrigin::kPolished};
-      };
-      // Each criterion weighed by the inverse of its deviation in f (down to 1e-3 of a
-      // tolerance).
-      const auto weighted = [&](const std::vector<double>& f) {
-        std::vector<CriterionTarget> goal = targets;
-        for (std::size_t c = 0; c < m; ++c) {
-          const double deviation = objectives.measure() == DeviationMeasure::kRms
-                                       ? f[c]
-                                       : f[c] / targets[c].criterion.tolerance;
-          goal[c].weight = 1.0 / std::max(deviation, 1e-3);
-        }
-        return goal;
-      };
-      Eigen::VectorXd start = tasks[k].start;
-      std::vector<double> start_objectives = evaluate(start);
-      if (tasks[k].single >= 0) {
-        // The single-criterion optimum by each polisher (they stop at different points of a
-        // criterion's often degenerate optimum: measured, Ceres left 0.013 of a tolerance of
-        // toe where SLSQP reached 1e-6); the better one goes on to the ε-constraint step.
-        const std::size_t c = static_cast<std::size_t>(tasks[k].single);
-        std::optional<ParetoDesign> best;
-        for (const Solver* solver : {options.polisher, options.constrained_polisher}) {
-          if (solver == nullptr) continue;
-          std::optional<ParetoDesign> anchor = solve_from(start, {targets[c]}, *solver);
-          if (!anchor) continue;
-          anchor->origin = DesignOrigin::kAnchor;
-          if (!best || anchor->objectives[c] < best->objectives[c]) best = anchor;
-          polished[k].push_back(std::move(*anchor));
-        }
-        if (!best) return;
-        start = best->parameters;
-        start_objectives = best->objectives;
-      }
-      if (!Assembles(start_objectives)) return;
-      if (tasks[k].single == PolishTask::kEqualWeights) {
-        // By each polisher, as the anchors (measured on the paper's case from the design: Ceres
-        // stops at cost 358.4, SLSQP at 326.1).
-        for (const Solver* solver : {options.polisher, options.constrained_polisher}) {
-          if (solver == nullptr) continue;
-          std::optional<ParetoDesign> balanced = solve_from(start, targets, *solver);
-          if (balanced) polished[k].push_back(std::move(*balanced));
-        }
-        return;
-      }
-      if (tasks[k].single < 0 || options.constrained_polisher == nullptr) {
-        std::optional<ParetoDesign> refined =
-            solve_from(start, weighted(start_objectives), *options.polisher);
-        if (refined) polished[k].push_back(std::move(*refined));
-        return;
-      }
-      // From an anchor: the other criteria (weighed as in the polish) with the anchor's own RMS
-      // deviation held within anchor_slack of where the single-criterion solve left it.
-      const std::size_t c = static_cast<std::size_t>(tasks[k].single);
-      WholeMechanismSpec others = objectives.spec();
-      others.start = objectives.Joints(start.data());
-      others.targets = weighted(start_objectives);
-      others.targets.erase(others.targets.begin() + static_cast<std::ptrdiff_t>(c));
-      WholeMechanismSpec own = others;
-      own.targets = {targets[c]};
-      const WholeMechanismProblem objective(objectives.mechanism(), others);
-      const WholeMechanismProblem bounded(objectives.mechanism(), own);
-      Eigen::VectorXd at_anchor = objective.start();
-      double mean_square = 0.0;
-      const RmsBoundedProblem probe(objective, bounded, 0.0);
-      if (!probe.Constraints(at_anchor.data(), &mean_square, nullptr)) return;
-      const RmsBoundedProblem problem(objective, bounded,
-                                      std::sqrt(mean_square) + options.anchor_slack);
-      const SolverSummary summary = options.constrained_polisher->Solve(problem);
-      ++solves[k];
-      calls[k] += ProblemCalls(summary.evaluations);
-      if (summary.parameters.size() != at_anchor.size() || !summary.parameters.allFinite()) return;
-      const Eigen::VectorXd x = objectives.Parameters(objective.Joints(summary.parameters.data()));
-      std::vector<double> f = evaluate(x);
-      if (Assembles(f)) polished[k].push_back({x, std::move(f), DesignOrigin::kAnchor});
-    });
+    ParallelFor(tasks.size(), options.threads,
+                [&](std::size_t k) { outcomes[k] = polish.Run(tasks[k]); });
     result.polish_seconds = SecondsSince(polish_start);
-    result.polish_solves = std::accumulate(solves.begin(), solves.end(), 0);
-    result.polish_calls = std::accumulate(calls.begin(), calls.end(), 0LL);
-    for (std::vector<ParetoDesign>& designs : polished) {
-      for (ParetoDesign& d : designs) candidates.push_back(std::move(d));
+    for (PolishOutcome& outcome : outcomes) {
+      result.polish_solves += outcome.solves;
+      result.polish_calls += outcome.calls;
+      for (ParetoDesign& d : outcome.designs) candidates.push_back(std::move(d));
     }
   }
   for (std::size_t i : evolved_front) candidates.push_back(evolved[i]);
