@@ -9,6 +9,7 @@ add_executable(suspopt_cli
   optimize_command.cc
   option_checks.cc
   pareto_command.cc
+  plot_files.cc
   synthesize_command.cc
   target_options.cc
   travel_option.cc

@@ -4,9 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "apps/plot_files.h"
 #include "core/gnuplot.h"
-#include "core/names.h"
-#include "core/output_file.h"
 
 namespace suspopt::cli {
 namespace {
@@ -87,22 +86,11 @@ constexpr const char* kPngTerminal = "pngcairo size 1200,900 enhanced font 'sans
 
 }  // namespace
 
-std::vector<std::string> CriteriaPlotPaths(const std::string& path_stem) {
-  return {path_stem + ".svg", path_stem + ".png", path_stem + ".gp"};
-}
-
 void PlotCriteria(const std::vector<SynthesisResult>& results, const std::string& path_stem) {
   if (results.empty()) return;
   const std::string body = Datablock(results) + PlotCommands(results);
-  const std::string svg_script = std::string("set terminal ") + kSvgTerminal + "\n" + body;
-  const std::string svg = RenderGnuplot(svg_script);
-  const std::string png = RenderGnuplot(std::string("set terminal ") + kPngTerminal + "\n" + body);
-  const std::vector<std::string> paths = CriteriaPlotPaths(path_stem);
-  WriteOutputFile(paths[0], svg);
-  WriteOutputFile(paths[1], png);
-  WriteOutputFile(paths[2], "# " + OneLine(results.front().mechanism) +
-                                ": the criteria over the travel. Redraw: gnuplot " +
-                                OneLine(paths[2]) + " > " + OneLine(paths[0]) + "\n" + svg_script);
+  WritePlotFiles(results.front().mechanism + ": the criteria over the travel", kSvgTerminal,
+                 kPngTerminal, body, path_stem);
 }
 
 }  // namespace suspopt::cli

@@ -8,9 +8,6 @@
 
 namespace suspopt::cli {
 
-// The files PlotCriteria writes for `path_stem`: STEM.svg, STEM.png and STEM.gp.
-std::vector<std::string> CriteriaPlotPaths(const std::string& path_stem);
-
 // Draws track, wheelbase, toe and camber variation against travel for one or more synthesis
 // results of the same mechanism (one achieved curve per solver) with gnuplot, writing
 // `path_stem`.svg and `path_stem`.png, and `path_stem`.gp: the script with its data inline, which

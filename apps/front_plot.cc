@@ -3,9 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "apps/plot_files.h"
 #include "core/gnuplot.h"
-#include "core/names.h"
-#include "core/output_file.h"
 
 namespace suspopt::cli {
 namespace {
@@ -24,10 +23,6 @@ std::string Datablock(const std::string& name, const std::vector<std::vector<dou
 }
 
 }  // namespace
-
-std::vector<std::string> FrontPlotPaths(const std::string& path_stem) {
-  return {path_stem + ".svg", path_stem + ".png", path_stem + ".gp"};
-}
 
 void PlotFront(const std::string& title, const std::vector<std::string>& names,
                const std::vector<std::vector<double>>& front,
@@ -64,17 +59,10 @@ void PlotFront(const std::string& title, const std::vector<std::string>& names,
   const double size = 300.0 * static_cast<double>(m);
   char svg_terminal[96], png_terminal[96];
   std::snprintf(svg_terminal, sizeof svg_terminal,
-                "set terminal svg size %.0f,%.0f dynamic enhanced font 'sans,10'\n", size, size);
-  std::snprintf(png_terminal, sizeof png_terminal,
-                "set terminal pngcairo size %.0f,%.0f enhanced font 'sans,9'\n", size, size);
-  const std::string svg_script = svg_terminal + body;
-  const std::string svg = RenderGnuplot(svg_script);
-  const std::string png = RenderGnuplot(png_terminal + body);
-  const std::vector<std::string> paths = FrontPlotPaths(path_stem);
-  WriteOutputFile(paths[0], svg);
-  WriteOutputFile(paths[1], png);
-  WriteOutputFile(paths[2], "# " + OneLine(title) + ". Redraw: gnuplot " + OneLine(paths[2]) +
-                                " > " + OneLine(paths[0]) + "\n" + svg_script);
+                "svg size %.0f,%.0f dynamic enhanced font 'sans,10'", size, size);
+  std::snprintf(png_terminal, sizeof png_terminal, "pngcairo size %.0f,%.0f enhanced font 'sans,9'",
+                size, size);
+  WritePlotFiles(title, svg_terminal, png_terminal, s.str(), path_stem);
 }
 
 }  // namespace suspopt::cli

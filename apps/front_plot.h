@@ -8,11 +8,8 @@
 
 namespace suspopt::cli {
 
-// The files PlotFront writes for `path_stem`: STEM.svg, STEM.png and STEM.gp.
-std::vector<std::string> FrontPlotPaths(const std::string& path_stem);
-
-// Draws `front` (one vector of names.size() objectives per design) with gnuplot into STEM.svg,
-// STEM.png and STEM.gp (the script with its data inline). `initial` is drawn where given. Names
+// Draws `front` (one vector of names.size() objectives per design) with gnuplot into the files
+// of PlotPaths(path_stem) (apps/plot_files.h). `initial` is drawn where given. Names
 // reach the script only as gnuplot string literals. Throws InputError when gnuplot is missing or
 // fails, OutputError when a file cannot be written.
 void PlotFront(const std::string& title, const std::vector<std::string>& names,

@@ -3,9 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "apps/plot_files.h"
 #include "core/gnuplot.h"
-#include "core/names.h"
-#include "core/output_file.h"
 
 namespace suspopt::cli {
 namespace {
@@ -63,10 +62,6 @@ std::string PlotCommands(const std::string& mechanism, const std::string& solver
 
 }  // namespace
 
-std::vector<std::string> OptimizationPlotPaths(const std::string& path_stem) {
-  return {path_stem + ".svg", path_stem + ".png", path_stem + ".gp"};
-}
-
 void PlotOptimization(const std::string& mechanism, const std::string& solver,
                       const std::vector<double>& travel, const std::vector<CriterionPanel>& panels,
                       const std::string& path_stem) {
@@ -75,18 +70,11 @@ void PlotOptimization(const std::string& mechanism, const std::string& solver,
   const double height = 300.0 * static_cast<double>((panels.size() + 1) / 2);
   char svg_terminal[96], png_terminal[96];
   std::snprintf(svg_terminal, sizeof svg_terminal,
-                "set terminal svg size 1200,%.0f dynamic enhanced font 'sans,11'\n", height);
+                "svg size 1200,%.0f dynamic enhanced font 'sans,11'", height);
   std::snprintf(png_terminal, sizeof png_terminal,
-                "set terminal pngcairo size 1200,%.0f enhanced font 'sans,10'\n", height);
-  const std::string svg_script = svg_terminal + body;
-  const std::string svg = RenderGnuplot(svg_script);
-  const std::string png = RenderGnuplot(png_terminal + body);
-  const std::vector<std::string> paths = OptimizationPlotPaths(path_stem);
-  WriteOutputFile(paths[0], svg);
-  WriteOutputFile(paths[1], png);
-  WriteOutputFile(paths[2], "# " + OneLine(mechanism) +
-                                ": whole-mechanism optimisation. Redraw: gnuplot " +
-                                OneLine(paths[2]) + " > " + OneLine(paths[0]) + "\n" + svg_script);
+                "pngcairo size 1200,%.0f enhanced font 'sans,10'", height);
+  WritePlotFiles(mechanism + ": whole-mechanism optimisation", svg_terminal, png_terminal, body,
+                 path_stem);
 }
 
 }  // namespace suspopt::cli

@@ -15,9 +15,6 @@ struct CriterionPanel {
   std::optional<std::vector<double>> per_joint;
 };
 
-// The files PlotOptimization writes for `path_stem`: STEM.svg, STEM.png and STEM.gp.
-std::vector<std::string> OptimizationPlotPaths(const std::string& path_stem);
-
 // One panel per criterion against `travel` (two columns of panels), with gnuplot: STEM.svg,
 // STEM.png and STEM.gp (the script with its data inline, which draws the SVG again). Names reach
 // the script only as gnuplot string literals. Throws InputError when gnuplot is missing or

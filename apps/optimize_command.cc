@@ -20,6 +20,7 @@
 #include "apps/exit_codes.h"
 #include "apps/optimization_plot.h"
 #include "apps/option_checks.h"
+#include "apps/plot_files.h"
 #include "apps/target_options.h"
 #include "core/csv_table.h"
 #include "core/error.h"
@@ -121,7 +122,7 @@ int RunOptimize(const OptimizeOptions& options) {
       if (!path.empty()) outputs.push_back(path);
     }
     if (!options.plot.empty()) {
-      for (const std::string& path : OptimizationPlotPaths(PlotStem(options.plot))) {
+      for (const std::string& path : PlotPaths(PlotStem(options.plot))) {
         outputs.push_back(path);
       }
     }
@@ -466,10 +467,7 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
       ->delimiter(',')
       ->check(CLI::IsMember(WholeMechanismSolverNames()))
       ->capture_default_str();
-  cmd->add_option("--targets", options->targets,
-                  "Fit these curves (CSV with the columns of analyze --out: travel_mm and any of "
-                  "dE_mm, dL_mm, d_toe_deg, d_camber_deg, caster_deg, kpi_deg, scrub_radius_mm) "
-                  "instead of the synthesis block's scaled ones");
+  AddTargetOptions(cmd, &options->targets, &options->gradients);
   cmd->add_option("--reference", options->reference,
                   "Also report the result's largest deviation from these curves (same format as "
                   "--targets; e.g. the noise-free curves of an identification study)");
@@ -501,11 +499,6 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--max-variation", options->max_variation,
                   "CRITERION=BOUND,...: |variation from design| of the criterion at most BOUND "
                   "(mm or deg) at every position (an epsilon-constraint, as --min-joint-distance)")
-      ->delimiter(',');
-  cmd->add_option("--gradient", options->gradients,
-                  "CRITERION=RATE,...: target a constant rate of change over the travel, the "
-                  "variation RATE x travel (e.g. camber=-0.02 for a camber gain of -0.02 deg/mm, "
-                  "toe=0 for no bump steer); replaces that criterion's other target")
       ->delimiter(',');
   cmd->add_option("--starts", options->starts,
                   "Random starts inside the envelopes besides the design (each solver from each; "

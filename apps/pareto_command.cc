@@ -18,6 +18,7 @@
 #include "apps/exit_codes.h"
 #include "apps/front_plot.h"
 #include "apps/option_checks.h"
+#include "apps/plot_files.h"
 #include "apps/target_options.h"
 #include "core/csv.h"
 #include "core/error.h"
@@ -66,7 +67,7 @@ int RunPareto(const ParetoCommandOptions& options) {
   const std::string plot_stem = options.out + "/front";
   {
     std::vector<std::string> outputs = {csv_path, json_path};
-    for (const std::string& p : FrontPlotPaths(plot_stem)) outputs.push_back(p);
+    for (const std::string& p : PlotPaths(plot_stem)) outputs.push_back(p);
     for (int k : options.exports)
       outputs.push_back(options.out + "/design_" + std::to_string(k) + ".yaml");
     std::vector<std::string> inputs = {options.mechanism};
@@ -325,13 +326,7 @@ void AddParetoCommand(CLI::App& app, std::function<int()>* run) {
                   "in tolerances: 1 mm, 0.1 deg) or max (largest |deviation|, mm or deg)")
       ->check(CLI::IsMember({"rms", "max"}))
       ->capture_default_str();
-  cmd->add_option("--targets", options->targets,
-                  "Target these curves (CSV with the columns of analyze --out) instead of the "
-                  "synthesis block's scaled ones");
-  cmd->add_option("--gradient", options->gradients,
-                  "CRITERION=RATE,...: target the variation RATE x travel for the criterion "
-                  "(e.g. toe=0: no bump steer)")
-      ->delimiter(',');
+  AddTargetOptions(cmd, &options->targets, &options->gradients);
   cmd->add_option("--population", options->population, "NSGA-II population, a multiple of 4 from 8")
       ->check(CLI::Range(8, 100000))
       ->capture_default_str();

@@ -10,6 +10,7 @@
 #include "apps/criteria_plot.h"
 #include "apps/exit_codes.h"
 #include "apps/option_checks.h"
+#include "apps/plot_files.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
 #include "core/names.h"
@@ -55,7 +56,7 @@ int RunSynthesize(const SynthesizeOptions& options) {
       }
     }
     if (!options.plot.empty()) {
-      for (const std::string& path : CriteriaPlotPaths(PlotStem(options.plot))) {
+      for (const std::string& path : PlotPaths(PlotStem(options.plot))) {
         outputs.push_back(path);
       }
     }

@@ -8,6 +8,18 @@
 
 namespace suspopt::cli {
 
+void AddTargetOptions(CLI::App* cmd, std::string* curves_csv, std::vector<std::string>* gradients) {
+  cmd->add_option("--targets", *curves_csv,
+                  "Fit these curves (CSV with the columns of analyze --out: travel_mm and any of "
+                  "dE_mm, dL_mm, d_toe_deg, d_camber_deg, caster_deg, kpi_deg, scrub_radius_mm) "
+                  "instead of the synthesis block's scaled ones");
+  cmd->add_option("--gradient", *gradients,
+                  "CRITERION=RATE,...: target a constant rate of change over the travel, the "
+                  "variation RATE x travel (e.g. camber=-0.02 for a camber gain of -0.02 deg/mm, "
+                  "toe=0 for no bump steer); replaces that criterion's other target")
+      ->delimiter(',');
+}
+
 std::optional<std::pair<Criterion, double>> ParseCriterionValue(const std::string& item) {
   const std::size_t equals = item.find('=');
   if (equals == std::string::npos) return std::nullopt;

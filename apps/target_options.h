@@ -2,6 +2,7 @@
 // scaled curves, and gradients, turned into the whole-mechanism problem's targets.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,6 +13,10 @@
 #include "problems/whole_mechanism_problem.h"
 
 namespace suspopt::cli {
+
+// Adds --targets (a CSV of curves, into *curves_csv) and --gradient (CRITERION=RATE items, into
+// *gradients) to `cmd`.
+void AddTargetOptions(CLI::App* cmd, std::string* curves_csv, std::vector<std::string>* gradients);
 
 // "CRITERION=NUMBER" with a known criterion and a finite number; nothing otherwise.
 std::optional<std::pair<Criterion, double>> ParseCriterionValue(const std::string& item);

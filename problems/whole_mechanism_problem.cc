@@ -412,9 +412,7 @@ bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double
     std::optional<Mechanism> design = SolvedDesign(x, &sweep);
     if (!design) return false;
     last.curves = CurvesOf(*design, sweep, spec_.targets);
-    last.design.reset();
     last.design.emplace(std::move(*design));
-    last.sweep.reset();
     last.sweep.emplace(std::move(sweep));
     last.x.assign(x, x + p);
     last.problem = id_;

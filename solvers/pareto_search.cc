@@ -17,6 +17,7 @@
 #include <pagmo/threading.hpp>
 #include <pagmo/types.hpp>
 #include <pagmo/utils/hypervolume.hpp>
+#include <pagmo/utils/multi_objective.hpp>
 #include <thread>
 
 #include "core/error.h"
@@ -112,11 +113,10 @@ struct ParallelEvaluator {
   std::string get_name() const { return "suspopt parallel evaluator"; }
 };
 
-// Every call a solve made to its problem (each Ceres Jacobian, each NLopt objective with its
-// gradient, each constraint evaluation counts as one).
+// Every call a solve made to its problem, once whatever derivatives it also asked for (the
+// counts of Jacobians, gradients and constraint Jacobians are among these).
 long long ProblemCalls(const EvaluationCounts& e) {
-  return e.residuals + e.jacobians + e.objectives + e.gradients + e.constraints +
-         e.constraint_jacobians;
+  return e.residuals + e.objectives + e.constraints;
 }
 
 bool Assembles(const std::vector<double>& objectives) {
@@ -336,24 +336,19 @@ long long EvaluateDesigns(const DesignObjectives& objectives, const double* desi
 }
 
 bool Dominates(const std::vector<double>& a, const std::vector<double>& b) {
-  bool better = false;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (a[k] > b[k]) return false;
-    if (a[k] < b[k]) better = true;
-  }
-  return better;
+  return pagmo::pareto_dominance(a, b);
 }
 
 std::vector<std::size_t> NonDominated(const std::vector<std::vector<double>>& points) {
-  std::vector<std::size_t> kept;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    bool dominated = false;
-    for (std::size_t j = 0; j < points.size() && !dominated; ++j) {
-      dominated = j != i && Dominates(points[j], points[i]);
-    }
-    if (!dominated) kept.push_back(i);
+  // pagmo's sorting needs two points; its first front lists the indices in ascending order.
+  if (points.size() < 2) {
+    std::vector<std::size_t> all(points.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    return all;
   }
-  return kept;
+  const std::vector<pagmo::pop_size_t> first =
+      std::get<0>(pagmo::fast_non_dominated_sorting(points)).front();
+  return std::vector<std::size_t>(first.begin(), first.end());
 }
 
 double Hypervolume(const std::vector<std::vector<double>>& points,

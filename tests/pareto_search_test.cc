@@ -39,17 +39,22 @@ TEST(ParetoSearchTest, HypervolumeOfAStaircase) {
   EXPECT_EQ(counted, 0);
 }
 
+// The paper's case with its scaled targets, and their RMS objectives.
 struct PaperCase {
   Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
   std::vector<CriterionTarget> targets =
       TargetsFromSynthesis(mechanism, *mechanism.description().synthesis);
+  WholeMechanismSpec spec = [this] {
+    WholeMechanismSpec s;
+    s.targets = targets;
+    return s;
+  }();
+  DesignObjectives objectives{mechanism, spec, DeviationMeasure::kRms};
 };
 
 TEST(ParetoSearchTest, BadOptionsAreInputErrors) {
   const PaperCase paper;
-  WholeMechanismSpec spec;
-  spec.targets = paper.targets;
-  const DesignObjectives objectives(paper.mechanism, spec, DeviationMeasure::kRms);
+  const DesignObjectives& objectives = paper.objectives;
   for (const auto& [population, generations, threads] :
        std::vector<std::tuple<int, int, int>>{{10, 1, 1}, {4, 1, 1}, {16, -1, 1}, {16, 1, 0}}) {
     ParetoOptions options;
@@ -65,9 +70,7 @@ TEST(ParetoSearchTest, BadOptionsAreInputErrors) {
 // polish write their results by index); another seed gives another.
 TEST(ParetoSearchTest, AFixedSeedGivesTheSameFrontOnAnyNumberOfThreads) {
   const PaperCase paper;
-  WholeMechanismSpec spec;
-  spec.targets = paper.targets;
-  const DesignObjectives objectives(paper.mechanism, spec, DeviationMeasure::kRms);
+  const DesignObjectives& objectives = paper.objectives;
   const std::unique_ptr<Solver> ceres = MakeWholeMechanismSolver("ceres", {10, false});
   const auto run = [&](std::uint64_t seed, int threads, bool polish) {
     ParetoOptions options;
@@ -113,9 +116,8 @@ TEST(ParetoSearchTest, AFixedSeedGivesTheSameFrontOnAnyNumberOfThreads) {
 //   against the front's (2.35, 0.005, 1.28, 0.005).
 TEST(ParetoSearchTest, FrontHoldsTheSingleCriterionOptimaOfTheGradientSolvers) {
   const PaperCase paper;
-  WholeMechanismSpec spec;
-  spec.targets = paper.targets;
-  const DesignObjectives objectives(paper.mechanism, spec, DeviationMeasure::kRms);
+  const WholeMechanismSpec& spec = paper.spec;
+  const DesignObjectives& objectives = paper.objectives;
   const std::unique_ptr<Solver> ceres = MakeWholeMechanismSolver("ceres", {1000, false});
   const std::unique_ptr<Solver> slsqp = MakeWholeMechanismSolver("nlopt-slsqp", {200, false});
   ParetoOptions options;
