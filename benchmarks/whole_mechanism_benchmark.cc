@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 
 #include "core/mechanism_file.h"
 #include "problems/whole_mechanism_problem.h"
@@ -56,12 +57,14 @@ void CeresSolve(benchmark::State& state) {
   suspopt::SolverSummary summary;
   for (auto _ : state) {
     summary = solver->Solve(problem);
-    benchmark::DoNotOptimize(summary.final_cost);
+    // By const reference: GCC's "+r" constraint of the mutable overload can clobber a double.
+    benchmark::DoNotOptimize(std::as_const(summary.final_cost));
   }
   if (!summary.converged()) state.SkipWithError(summary.BriefReport().c_str());
   state.counters["iterations"] = summary.iterations;
   state.counters["residual_evaluations"] = summary.evaluations.residuals;
   state.counters["jacobian_evaluations"] = summary.evaluations.jacobians;
+  state.counters["final_cost"] = summary.final_cost;
 }
 
 }  // namespace

@@ -3,28 +3,83 @@
 #include <ceres/ceres.h>
 #include <glog/logging.h>
 
+#include <algorithm>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 namespace suspopt {
 namespace {
 
-// One residual block holding the whole problem.
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// One residual block holding the whole problem, with the parameters not in `free` held at their
+// values in `x`: Ceres sees the free ones only.
 class ProblemCostFunction final : public ceres::CostFunction {
  public:
-  explicit ProblemCostFunction(const Problem& problem) : problem_(problem) {
+  ProblemCostFunction(const Problem& problem, const Eigen::VectorXd& x, std::vector<int> free)
+      : problem_(problem),
+        free_(std::move(free)),
+        x_(x),
+        full_jacobian_(free_.size() == static_cast<size_t>(x.size()) ? 0 : problem.residual_count(),
+                       x.size()) {
     set_num_residuals(problem.residual_count());
-    mutable_parameter_block_sizes()->push_back(problem.parameter_count());
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(free_.size()));
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    return problem_.Residuals(parameters[0], residuals,
-                              jacobians != nullptr ? jacobians[0] : nullptr);
+    double* jacobian = jacobians != nullptr ? jacobians[0] : nullptr;
+    if (full_jacobian_.size() == 0) return problem_.Residuals(parameters[0], residuals, jacobian);
+    const auto free_count = static_cast<Eigen::Index>(free_.size());
+    x_(free_) = Eigen::Map<const Eigen::VectorXd>(parameters[0], free_count);
+    if (jacobian == nullptr) return problem_.Residuals(x_.data(), residuals, nullptr);
+    if (!problem_.Residuals(x_.data(), residuals, full_jacobian_.data())) return false;
+    Eigen::Map<RowMajorMatrix>(jacobian, full_jacobian_.rows(), free_count) =
+        full_jacobian_(Eigen::all, free_);
+    return true;
   }
 
  private:
   const Problem& problem_;
+  const std::vector<int> free_;
+  // Scratch: Ceres evaluates from one thread here (Solver::Options::num_threads = 1).
+  mutable Eigen::VectorXd x_;
+  mutable RowMajorMatrix full_jacobian_;
+};
+
+// Ends a round once the same free parameters have sat on their bounds for `steps` successful
+// steps in a row. Reads the iterate, so Solver::Options::update_state_every_iteration must be set.
+class ActiveBoundsWatch final : public ceres::IterationCallback {
+ public:
+  ActiveBoundsWatch(const Eigen::VectorXd& x, const Eigen::VectorXd& lower,
+                    const Eigen::VectorXd& upper, int steps)
+      : x_(x), lower_(lower), upper_(upper), steps_(steps) {}
+
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& iteration) override {
+    if (!iteration.step_is_successful) return ceres::SOLVER_CONTINUE;
+    std::vector<int> active;
+    for (Eigen::Index i = 0; i < x_.size(); ++i)
+      if (x_[i] <= lower_[i] || x_[i] >= upper_[i]) active.push_back(static_cast<int>(i));
+    same_steps_ = !active.empty() && active == active_ ? same_steps_ + 1 : 0;
+    active_ = std::move(active);
+    stalled_ = !active_.empty() && same_steps_ + 1 >= steps_;
+    return stalled_ ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+
+  bool stalled() const { return stalled_; }
+  // Indices into the round's free parameters.
+  const std::vector<int>& active() const { return active_; }
+
+ private:
+  const Eigen::VectorXd& x_;
+  const Eigen::VectorXd& lower_;
+  const Eigen::VectorXd& upper_;
+  const int steps_;
+  std::vector<int> active_;
+  int same_steps_ = 0;
+  bool stalled_ = false;
 };
 
 // Ends the solve at the first iteration after the evaluation budget is spent.
@@ -56,7 +111,7 @@ SolverStatus StatusOf(ceres::TerminationType type) {
       return SolverStatus::kConverged;
     case ceres::NO_CONVERGENCE:
       return SolverStatus::kIterationLimit;
-    case ceres::USER_SUCCESS:  // only the budget callback stops a solve
+    case ceres::USER_SUCCESS:  // the budget, or a round's watch at the iteration limit
       return SolverStatus::kIterationLimit;
     case ceres::FAILURE:
       return SolverStatus::kNumericalFailure;
@@ -85,49 +140,145 @@ nlohmann::json CeresSolver::options() const {
           {"gradient_tolerance", options_.gradient_tolerance},
           {"parameter_tolerance", options_.parameter_tolerance},
           {"nonmonotonic_steps", options_.nonmonotonic_steps},
-          {"cost_only_line_search", options_.cost_only_line_search}};
+          {"cost_only_line_search", options_.cost_only_line_search},
+          {"hold_active_bounds", options_.hold_active_bounds}};
 }
 
-void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
-                           SolverSummary* summary) const {
-  QuietenGlog();
-  Eigen::VectorXd x = problem.start();
-  const Eigen::VectorXd lower = problem.lower_bounds();
-  const Eigen::VectorXd upper = problem.upper_bounds();
+namespace {
+
+struct RoundResult {
+  ceres::TerminationType termination = ceres::FAILURE;
+  std::string message;
+  int iterations = 0;
+  double final_radius = 0.0;
+  bool stalled = false;
+  std::vector<int> newly_active;  // indices into the whole parameter vector
+};
+
+// One Ceres solve for the parameters not held, from and into `x`.
+RoundResult SolveRound(const CountingProblem& problem, const CeresOptions& settings,
+                       const std::vector<bool>& held, int max_iterations, double radius,
+                       bool watch_bounds, Eigen::VectorXd* x) {
+  std::vector<int> free;
+  for (Eigen::Index i = 0; i < x->size(); ++i)
+    if (!held[i]) free.push_back(static_cast<int>(i));
+  RoundResult result;
+  if (free.empty()) {
+    result.termination = ceres::CONVERGENCE;
+    result.message = "every parameter is held on a bound";
+    return result;
+  }
+  const Eigen::VectorXd lower = problem.lower_bounds()(free);
+  const Eigen::VectorXd upper = problem.upper_bounds()(free);
+  Eigen::VectorXd y = (*x)(free);
 
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem ceres_problem(problem_options);
-  ProblemCostFunction cost(problem);
-  ceres_problem.AddResidualBlock(&cost, nullptr, x.data());
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
+  ProblemCostFunction cost(problem, *x, free);
+  ceres_problem.AddResidualBlock(&cost, nullptr, y.data());
+  for (Eigen::Index i = 0; i < y.size(); ++i) {
     const int index = static_cast<int>(i);
-    if (std::isfinite(lower[i])) ceres_problem.SetParameterLowerBound(x.data(), index, lower[i]);
-    if (std::isfinite(upper[i])) ceres_problem.SetParameterUpperBound(x.data(), index, upper[i]);
+    if (std::isfinite(lower[i])) ceres_problem.SetParameterLowerBound(y.data(), index, lower[i]);
+    if (std::isfinite(upper[i])) ceres_problem.SetParameterUpperBound(y.data(), index, upper[i]);
   }
   ceres::Solver::Options options;
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = options_.max_iterations;
-  options.function_tolerance = options_.function_tolerance;
-  options.gradient_tolerance = options_.gradient_tolerance;
-  options.parameter_tolerance = options_.parameter_tolerance;
+  options.max_num_iterations = max_iterations;
+  options.function_tolerance = settings.function_tolerance;
+  options.gradient_tolerance = settings.gradient_tolerance;
+  options.parameter_tolerance = settings.parameter_tolerance;
   options.num_threads = 1;
   options.logging_type = ceres::SILENT;
-  options.use_nonmonotonic_steps = options_.nonmonotonic_steps;
-  if (options_.cost_only_line_search) options.line_search_interpolation_type = ceres::QUADRATIC;
+  options.use_nonmonotonic_steps = settings.nonmonotonic_steps;
+  if (radius > 0.0) options.initial_trust_region_radius = radius;
+  if (settings.cost_only_line_search) options.line_search_interpolation_type = ceres::QUADRATIC;
   BudgetCallback budget(problem);
-  if (problem.max_evaluations() > 0) {
-    options.callbacks.push_back(&budget);
+  if (problem.max_evaluations() > 0) options.callbacks.push_back(&budget);
+  ActiveBoundsWatch watch(y, lower, upper, CeresSolver::kStallSteps);
+  if (watch_bounds) {
+    options.callbacks.push_back(&watch);
+    options.update_state_every_iteration = true;
   }
-  ceres::Solver::Summary ceres_summary;
-  ceres::Solve(options, &ceres_problem, &ceres_summary);
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &ceres_problem, &summary);
 
-  summary->status = StatusOf(ceres_summary.termination_type);
-  summary->message = ceres_summary.message;
+  (*x)(free) = y;
+  result.termination = summary.termination_type;
+  result.message = summary.message;
+  result.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  if (!summary.iterations.empty())
+    result.final_radius = summary.iterations.back().trust_region_radius;
+  result.stalled = watch.stalled() && !problem.budget_exhausted();
+  if (result.stalled)
+    for (int k : watch.active()) result.newly_active.push_back(free[k]);
+  return result;
+}
+
+// The held parameters whose gradient points into the box, where releasing them lowers the cost.
+// Gradients below `tolerance` are taken as zero. Empty when the Jacobian cannot be evaluated.
+std::vector<int> HeldToRelease(const CountingProblem& problem, const Eigen::VectorXd& x,
+                               const std::vector<bool>& held, double tolerance) {
+  Eigen::VectorXd r(problem.residual_count());
+  RowMajorMatrix jacobian(problem.residual_count(), problem.parameter_count());
+  if (!problem.Residuals(x.data(), r.data(), jacobian.data())) return {};
+  const Eigen::VectorXd gradient = jacobian.transpose() * r;
+  const Eigen::VectorXd lower = problem.lower_bounds();
+  std::vector<int> release;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (!held[i]) continue;
+    const double inward = x[i] <= lower[i] ? -gradient[i] : gradient[i];
+    if (inward > tolerance) release.push_back(static_cast<int>(i));
+  }
+  return release;
+}
+
+}  // namespace
+
+void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
+                           SolverSummary* summary) const {
+  QuietenGlog();
+  Eigen::VectorXd x = problem.start();
+  std::vector<bool> held(x.size(), false);
+  int iterations = 0;
+  int rounds = 0;
+  double radius = 0.0;
+  RoundResult round;
+  while (true) {
+    const bool watch = options_.hold_active_bounds && rounds < kMaxRounds;
+    if (!watch) std::fill(held.begin(), held.end(), false);
+    round = SolveRound(problem, options_, held, std::max(0, options_.max_iterations - iterations),
+                       radius, watch, &x);
+    ++rounds;
+    iterations += round.iterations;
+    if (iterations >= options_.max_iterations || !watch) break;
+    if (round.stalled) {
+      for (int i : round.newly_active) held[i] = true;
+      radius = round.final_radius;
+      continue;
+    }
+    if (round.termination != ceres::CONVERGENCE ||
+        std::find(held.begin(), held.end(), true) == held.end())
+      break;
+    // The gradient test that Ceres applies to its free parameters, applied to the held ones.
+    const std::vector<int> release =
+        HeldToRelease(problem, x, held, std::max(options_.gradient_tolerance, 1e-8));
+    if (release.empty() || problem.budget_exhausted()) break;
+    for (int i : release) held[i] = false;
+    radius = round.final_radius;
+  }
+  summary->status = StatusOf(round.termination);
+  summary->message = round.message;
+  if (rounds > 1) {
+    const auto count = std::count(held.begin(), held.end(), true);
+    summary->message +=
+        " (round " + std::to_string(rounds) + ", " + std::to_string(count) +
+        (count == 1 ? " parameter held on its bound)" : " parameters held on their bounds)");
+  }
   summary->parameters = x;
-  summary->iterations = ceres_summary.num_successful_steps + ceres_summary.num_unsuccessful_steps;
+  summary->iterations = iterations;
 }
 
 }  // namespace suspopt

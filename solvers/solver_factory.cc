@@ -73,7 +73,6 @@ std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
     options.function_tolerance = 1e-10;
     options.gradient_tolerance = 1e-10;
     options.parameter_tolerance = 1e-10;
-    options.nonmonotonic_steps = true;
     options.cost_only_line_search = true;
     return std::make_unique<CeresSolver>(options);
   }

@@ -343,9 +343,10 @@ std::vector<double> DeviationsInNoiseLevels(const WholeMechanismProblem& clean,
 // Measured curves: the original's with Gaussian noise (σ = 0.05 mm, 0.01°) and 5 % gross outliers
 // (a value off by 20 σ to 40 σ, either sign). From 20 mm off, Ceres with the Huber loss (scale
 // 0.2 residual units: 4 σ of a length, 2 σ of an angle; staged after a least-squares fit)
-// recovers every criterion's curve to within 3 σ at every position, on every example, and never
-// worse than the plain loss; the plain loss does not on at least two examples (measured: three of
-// seven past 3 σ, up to 14 σ).
+// recovers every criterion's curve to within 3 σ at every position, on every example (measured:
+// 0.29 σ to 1.08 σ), at most half as far off as the plain loss (measured: 2.5 to 8.8 times
+// closer); the plain loss ends past 3 σ on at least one example (measured: the SR wishbone, 4.34 σ;
+// the others 0.89 σ to 2.76 σ).
 TEST(WholeMechanismProblemTest, HuberLossRecoversCurvesFromNoisyTargetsWithOutliers) {
   std::mt19937 rng(515);
   std::normal_distribution<double> gauss;
@@ -385,11 +386,47 @@ TEST(WholeMechanismProblemTest, HuberLossRecoversCurvesFromNoisyTargetsWithOutli
       } else {
         EXPECT_EQ(solve.stages.size(), 2u);
         EXPECT_LT(max, 3.0) << file << ": " << solve.final().BriefReport();
-        EXPECT_LE(max, plain_worst) << file;
+        EXPECT_LE(max, 0.5 * plain_worst) << file;
       }
     }
   }
-  EXPECT_GE(plain_failures, 2);
+  EXPECT_GE(plain_failures, 1);
+}
+
+// The paper's design problem has its optimum on the ±50 mm envelope. Ceres ends there at a
+// Karush–Kuhn–Tucker point: every gradient component of a free joint coordinate is zero, and every
+// one of a coordinate on its bound points out of the box, to 1e-7 of the start's largest gradient
+// component (3357; measured at the result: at most 3.7e-5, five coordinates on their bounds). The
+// cost is SLSQP's (measured: equal to ten digits, 326.0680997). Plain Ceres crawled along the
+// bounds for 85 steps to a cost of 358.42, ending with a projected gradient of 6.75.
+TEST(WholeMechanismProblemTest, CeresEndsAtAKktPointOnTheEnvelope) {
+  const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
+  WholeMechanismSpec spec;
+  spec.targets = TargetsFromSynthesis(mechanism, *mechanism.description().synthesis);
+  const WholeMechanismProblem problem(mechanism, spec);
+  const SolverSummary s = MakeWholeMechanismSolver("ceres")->Solve(problem);
+  ASSERT_TRUE(s.converged()) << s.BriefReport();
+  const Eigen::Index n = problem.parameter_count();
+  Eigen::VectorXd g0(n), g(n);
+  double f = 0.0;
+  ASSERT_TRUE(problem.Objective(problem.start().data(), &f, g0.data()));
+  ASSERT_TRUE(problem.Objective(s.parameters.data(), &f, g.data()));
+  const double tolerance = 1e-7 * g0.lpNorm<Eigen::Infinity>();
+  const Eigen::VectorXd lower = problem.lower_bounds();
+  const Eigen::VectorXd upper = problem.upper_bounds();
+  int on_bounds = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double off = std::abs(g[i]);
+    if (s.parameters[i] <= lower[i]) off = std::max(0.0, -g[i]);
+    if (s.parameters[i] >= upper[i]) off = std::max(0.0, g[i]);
+    on_bounds += s.parameters[i] <= lower[i] || s.parameters[i] >= upper[i];
+    EXPECT_LE(off, tolerance) << "parameter " << i << ": gradient " << g[i];
+  }
+  EXPECT_GE(on_bounds, 1);
+  EXPECT_LE(s.iterations, 30) << s.BriefReport();
+  const SolverSummary slsqp = MakeWholeMechanismSolver("nlopt-slsqp")->Solve(problem);
+  ASSERT_TRUE(slsqp.converged()) << slsqp.BriefReport();
+  EXPECT_NEAR(s.final_cost, slsqp.final_cost, 1e-8 * slsqp.final_cost);
 }
 
 // Gradient targets are rate × travel over the grid, replace a criterion's other target and name
