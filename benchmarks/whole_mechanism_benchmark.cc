@@ -1,7 +1,7 @@
 // Google Benchmark of the whole-mechanism problem (problems/whole_mechanism_problem.h) on the
 // paper's case with the paper's q: one evaluation of the residuals (a sweep and the criteria at
 // 161 positions), the residuals followed by the exact Jacobian at the same design, and a whole
-// Ceres solve from the design.
+// Ceres solve from the design, with the active bounds held and, for comparison, without.
 //   build/benchmarks/whole_mechanism_benchmark
 #include <benchmark/benchmark.h>
 
@@ -11,6 +11,7 @@
 
 #include "core/mechanism_file.h"
 #include "problems/whole_mechanism_problem.h"
+#include "solvers/ceres_solver.h"
 #include "solvers/solver_factory.h"
 
 namespace {
@@ -50,13 +51,16 @@ void Evaluate(benchmark::State& state, bool with_jacobian) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void CeresSolve(benchmark::State& state) {
+// `hold_active_bounds` false: Ceres' own projection of the steps on the bounds, for comparison.
+void CeresSolve(benchmark::State& state, bool hold_active_bounds) {
   const PaperCase paper;
   const suspopt::WholeMechanismProblem problem(paper.mechanism, paper.Spec());
-  const auto solver = suspopt::MakeWholeMechanismSolver("ceres");
+  suspopt::CeresOptions options = suspopt::WholeMechanismCeresOptions();
+  options.hold_active_bounds = hold_active_bounds;
+  const suspopt::CeresSolver solver(options);
   suspopt::SolverSummary summary;
   for (auto _ : state) {
-    summary = solver->Solve(problem);
+    summary = solver.Solve(problem);
     // By const reference: GCC's "+r" constraint of the mutable overload can clobber a double.
     benchmark::DoNotOptimize(std::as_const(summary.final_cost));
   }
@@ -71,6 +75,7 @@ void CeresSolve(benchmark::State& state) {
 
 BENCHMARK_CAPTURE(Evaluate, residuals, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(Evaluate, residuals_then_jacobian, true)->Unit(benchmark::kMicrosecond);
-BENCHMARK(CeresSolve)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(CeresSolve, held_bounds, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(CeresSolve, plain_bounds, false)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

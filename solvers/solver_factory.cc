@@ -64,18 +64,20 @@ std::vector<std::string> WholeMechanismSolverNames() {
   return {"ceres", "ipopt", "ipopt-lbfgs", "nlopt-slsqp", "nlopt-bobyqa"};
 }
 
+CeresOptions WholeMechanismCeresOptions(const SolverSettings& settings) {
+  CeresOptions options;
+  options.max_iterations = settings.max_iterations > 0 ? settings.max_iterations : 1000;
+  options.function_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-10;
+  options.cost_only_line_search = true;
+  return options;
+}
+
 std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
                                                  const SolverSettings& settings) {
   const int max_iterations = settings.max_iterations > 0 ? settings.max_iterations : 1000;
-  if (name == "ceres") {
-    CeresOptions options;
-    options.max_iterations = max_iterations;
-    options.function_tolerance = 1e-10;
-    options.gradient_tolerance = 1e-10;
-    options.parameter_tolerance = 1e-10;
-    options.cost_only_line_search = true;
-    return std::make_unique<CeresSolver>(options);
-  }
+  if (name == "ceres") return std::make_unique<CeresSolver>(WholeMechanismCeresOptions(settings));
   if (name == "ipopt" || name == "ipopt-lbfgs") {
     IpoptOptions options;
     options.max_iterations = max_iterations;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/solver.h"
+#include "solvers/ceres_solver.h"
 
 namespace suspopt {
 
@@ -29,14 +30,17 @@ std::vector<std::string> SolverNames();
 
 // The configurations of the whole-mechanism problems (suspopt optimize), for least squares whose
 // residuals are deviations in units of 1 mm / 0.1° (1e-10 relative is far below what changes a
-// design): "ceres" (LM with bounds, tolerances 1e-10, non-monotonic steps, a bound line search
-// on costs only), "ipopt" (Gauss–Newton
-// Hessian, tolerance 1e-8) and "ipopt-lbfgs" (the same with an L-BFGS Hessian); Ipopt isolated as
-// settings ask. max_iterations 0 means 1000. Throws UsageError for another name. (Measured on the
-// identification fits: Gauss–Newton converges where L-BFGS stops at the iteration limit; on the
-// paper's design case, whose residuals stay large, L-BFGS takes fewer iterations.)
+// design): "ceres" (WholeMechanismCeresOptions), "ipopt" (Gauss–Newton Hessian, tolerance 1e-8)
+// and "ipopt-lbfgs" (the same with an L-BFGS Hessian), Ipopt isolated as settings ask;
+// "nlopt-slsqp" and "nlopt-bobyqa". max_iterations 0 means 1000 (NLopt: 20000 evaluations).
+// Throws UsageError for another name. (Measured on the identification fits: Gauss–Newton
+// converges where L-BFGS stops at the iteration limit; on the paper's design case, whose
+// residuals stay large, L-BFGS takes fewer iterations.)
 std::unique_ptr<Solver> MakeWholeMechanismSolver(const std::string& name,
                                                  const SolverSettings& settings = {});
+// Levenberg–Marquardt with bounds, tolerances 1e-10, the bounds' line search on costs only and
+// the active bounds held (CeresOptions).
+CeresOptions WholeMechanismCeresOptions(const SolverSettings& settings = {});
 std::vector<std::string> WholeMechanismSolverNames();
 
 }  // namespace suspopt
