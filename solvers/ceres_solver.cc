@@ -226,9 +226,10 @@ std::vector<int> HeldToRelease(const CountingProblem& problem, const Eigen::Vect
   if (!problem.Residuals(x.data(), r.data(), jacobian.data())) return {};
   const Eigen::VectorXd gradient = jacobian.transpose() * r;
   const Eigen::VectorXd lower = problem.lower_bounds();
+  const Eigen::VectorXd upper = problem.upper_bounds();
   std::vector<int> release;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
-    if (!held[i]) continue;
+    if (!held[i] || lower[i] >= upper[i]) continue;  // a parameter its bounds fix stays held
     const double inward = x[i] <= lower[i] ? -gradient[i] : gradient[i];
     if (inward > tolerance) release.push_back(static_cast<int>(i));
   }
@@ -241,14 +242,19 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
                            SolverSummary* summary) const {
   QuietenGlog();
   Eigen::VectorXd x = problem.start();
-  std::vector<bool> held(x.size(), false);
+  // Ceres refuses a parameter whose bounds are equal ("infeasible bound"): it is held throughout.
+  const Eigen::VectorXd lower = problem.lower_bounds();
+  const Eigen::VectorXd upper = problem.upper_bounds();
+  std::vector<bool> fixed(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) fixed[i] = lower[i] >= upper[i];
+  std::vector<bool> held = fixed;
   int iterations = 0;
   int rounds = 0;
   double radius = 0.0;
   RoundResult round;
   while (true) {
     const bool watch = options_.hold_active_bounds && rounds < kMaxRounds;
-    if (!watch) std::fill(held.begin(), held.end(), false);
+    if (!watch) held = fixed;
     round = SolveRound(problem, options_, held, std::max(0, options_.max_iterations - iterations),
                        radius, watch, &x);
     ++rounds;
@@ -259,9 +265,7 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
       radius = round.final_radius;
       continue;
     }
-    if (round.termination != ceres::CONVERGENCE ||
-        std::find(held.begin(), held.end(), true) == held.end())
-      break;
+    if (round.termination != ceres::CONVERGENCE || held == fixed) break;
     // The gradient test that Ceres applies to its free parameters, applied to the held ones.
     const std::vector<int> release =
         HeldToRelease(problem, x, held, std::max(options_.gradient_tolerance, 1e-8));
@@ -272,7 +276,8 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
   summary->status = StatusOf(round.termination);
   summary->message = round.message;
   if (rounds > 1) {
-    const auto count = std::count(held.begin(), held.end(), true);
+    const auto count =
+        std::count(held.begin(), held.end(), true) - std::count(fixed.begin(), fixed.end(), true);
     summary->message +=
         " (round " + std::to_string(rounds) + ", " + std::to_string(count) +
         (count == 1 ? " parameter held on its bound)" : " parameters held on their bounds)");
