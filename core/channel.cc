@@ -68,18 +68,33 @@ Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd
   return gs + e1 * T(triad.x()) + e2 * T(triad.y()) + e1.cross(e2) * T(triad.z());
 }
 
+// atan2(y, x); with `value` (the angle itself, known), a Dual's derivative alone, which needs no
+// transcendental: the Dual passes of a gradient share their values (measured on the paper's
+// whole-mechanism Jacobian: atan2 took 17 % of its time).
+template <typename T>
+T Atan2(const T& y, const T& x, const double* value) {
+  using std::atan2;
+  if constexpr (std::is_same_v<T, Dual>) {
+    if (value != nullptr) return Dual(*value, (x.a * y.v - y.a * x.v) / (x.a * x.a + y.a * y.a));
+  }
+  return atan2(y, x);
+}
+
+// The wheel's state at the carrier points. `at`: the same state's values, known (the Dual passes
+// of a gradient), which spares recomputing its angles.
 template <typename T>
 WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& joints,
                       const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
-                      const Vec3Of<T>* top_mount = nullptr) {
-  using std::atan2, std::sqrt;
+                      const Vec3Of<T>* top_mount = nullptr,
+                      const WheelState<double>* at = nullptr) {
+  using std::sqrt;
   WheelState<T> w;
   const Vec3Of<T> axis = gd - gs;
   // atan(x/y) as atan2(s·x, s·y) with s the sign of y: the same angle, and Eigen's AutoDiff has
   // atan2 but no atan.
   const double s = Value(axis.y()) < 0.0 ? -1.0 : 1.0;
-  w.delta = atan2(T(s * axis.x()), T(s * axis.y()));
-  w.gamma = atan2(T(s * axis.z()), T(s * axis.y()));
+  w.delta = Atan2(T(s * axis.x()), T(s * axis.y()), at != nullptr ? &at->delta : nullptr);
+  w.gamma = Atan2(T(s * axis.z()), T(s * axis.y()), at != nullptr ? &at->gamma : nullptr);
   w.center = gs;
   const T length = sqrt(T(axis.squaredNorm()));
   const Vec3Of<T> a = axis * T(-mechanism.axis_orientation()) / length;  // unit, outboard
@@ -90,8 +105,8 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
   w.contact = gs - down_in_plane * T(T(mechanism.wheel_radius()) / down_norm);
   const Vec3Of<T> o = mechanism.outboard().cast<T>();
   const Vec3Of<T> f = mechanism.frame().Forward().cast<T>();
-  w.camber = atan2(T(-a.dot(up)), T(a.dot(o)));
-  w.toe_in = atan2(T(a.dot(f)), T(a.dot(o)));
+  w.camber = Atan2(T(-a.dot(up)), T(a.dot(o)), at != nullptr ? &at->camber : nullptr);
+  w.toe_in = Atan2(T(a.dot(f)), T(a.dot(o)), at != nullptr ? &at->toe_in : nullptr);
   w.lateral_contact = w.contact.dot(o);
   w.g = g;
   w.gd = gd;
@@ -698,12 +713,13 @@ Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mech
   // vector arithmetic and copies outweigh the repeated values (atan2 included).
   const Vec3 top = joints.top_mount ? *joints.top_mount : Vec3::Zero().eval();
   const int inputs = joints.top_mount ? 12 : 9;
+  const WheelState<double> at = StateOf<double>(mechanism, joints, pose.g, pose.gs, pose.gd);
   for (int k = 0; k < inputs; ++k) {
     const Eigen::Matrix<double, 12, 1> unit = Eigen::Matrix<double, 12, 1>::Unit(k);
     const Vec3Of<Dual> seeded_top = Seeded(top, unit.segment<3>(9));
     const WheelState<Dual> state = StateOf<Dual>(
         mechanism, joints, Seeded(pose.g, unit.segment<3>(0)), Seeded(pose.gs, unit.segment<3>(3)),
-        Seeded(pose.gd, unit.segment<3>(6)), joints.top_mount ? &seeded_top : nullptr);
+        Seeded(pose.gd, unit.segment<3>(6)), joints.top_mount ? &seeded_top : nullptr, &at);
     for (std::size_t c = 0; c < channels.size(); ++c) {
       gradient(static_cast<Eigen::Index>(c), k) =
           channels[c]->dual(context, state, channels[c]->argument).v(0);
