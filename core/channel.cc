@@ -710,10 +710,11 @@ Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mech
       Eigen::Matrix<double, Eigen::Dynamic, 12>::Zero(static_cast<Eigen::Index>(channels.size()),
                                                       12);
   // One Dual pass per input: measured faster than one pass of a twelve-derivative Jet, whose
-  // vector arithmetic and copies outweigh the repeated values (atan2 included).
+  // vector arithmetic and copies outweighed the repeated values (atan2 included, which the
+  // passes now share: `at`).
   const Vec3 top = joints.top_mount ? *joints.top_mount : Vec3::Zero().eval();
   const int inputs = joints.top_mount ? 12 : 9;
-  const WheelState<double> at = StateOf<double>(mechanism, joints, pose.g, pose.gs, pose.gd);
+  const WheelState<double> at = StateAt(mechanism, joints, pose);
   for (int k = 0; k < inputs; ++k) {
     const Eigen::Matrix<double, 12, 1> unit = Eigen::Matrix<double, 12, 1>::Unit(k);
     const Vec3Of<Dual> seeded_top = Seeded(top, unit.segment<3>(9));

@@ -155,8 +155,10 @@ struct RoundResult {
   std::vector<int> newly_active;  // indices into the whole parameter vector
 };
 
-// One Ceres solve for the parameters not held, from and into `x`.
+// One Ceres solve for the parameters not held, from and into `x`; `all_lower` and `all_upper`
+// are the problem's bounds.
 RoundResult SolveRound(const CountingProblem& problem, const CeresOptions& settings,
+                       const Eigen::VectorXd& all_lower, const Eigen::VectorXd& all_upper,
                        const std::vector<bool>& held, int max_iterations, double radius,
                        bool watch_bounds, Eigen::VectorXd* x) {
   std::vector<int> free;
@@ -168,8 +170,8 @@ RoundResult SolveRound(const CountingProblem& problem, const CeresOptions& setti
     result.message = "every parameter is held on a bound";
     return result;
   }
-  const Eigen::VectorXd lower = problem.lower_bounds()(free);
-  const Eigen::VectorXd upper = problem.upper_bounds()(free);
+  const Eigen::VectorXd lower = all_lower(free);
+  const Eigen::VectorXd upper = all_upper(free);
   Eigen::VectorXd y = (*x)(free);
 
   ceres::Problem::Options problem_options;
@@ -219,14 +221,13 @@ RoundResult SolveRound(const CountingProblem& problem, const CeresOptions& setti
 
 // The held parameters whose gradient points into the box, where releasing them lowers the cost.
 // Gradients below `tolerance` are taken as zero. Empty when the Jacobian cannot be evaluated.
-std::vector<int> HeldToRelease(const CountingProblem& problem, const Eigen::VectorXd& x,
+std::vector<int> HeldToRelease(const CountingProblem& problem, const Eigen::VectorXd& lower,
+                               const Eigen::VectorXd& upper, const Eigen::VectorXd& x,
                                const std::vector<bool>& held, double tolerance) {
   Eigen::VectorXd r(problem.residual_count());
   RowMajorMatrix jacobian(problem.residual_count(), problem.parameter_count());
   if (!problem.Residuals(x.data(), r.data(), jacobian.data())) return {};
   const Eigen::VectorXd gradient = jacobian.transpose() * r;
-  const Eigen::VectorXd lower = problem.lower_bounds();
-  const Eigen::VectorXd upper = problem.upper_bounds();
   std::vector<int> release;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     if (!held[i] || lower[i] >= upper[i]) continue;  // a parameter its bounds fix stays held
@@ -255,8 +256,8 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
   while (true) {
     const bool watch = options_.hold_active_bounds && rounds < kMaxRounds;
     if (!watch) held = fixed;
-    round = SolveRound(problem, options_, held, std::max(0, options_.max_iterations - iterations),
-                       radius, watch, &x);
+    round = SolveRound(problem, options_, lower, upper, held,
+                       std::max(0, options_.max_iterations - iterations), radius, watch, &x);
     ++rounds;
     iterations += round.iterations;
     if (iterations >= options_.max_iterations || !watch) break;
@@ -268,7 +269,7 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
     if (round.termination != ceres::CONVERGENCE || held == fixed) break;
     // The gradient test that Ceres applies to its free parameters, applied to the held ones.
     const std::vector<int> release =
-        HeldToRelease(problem, x, held, std::max(options_.gradient_tolerance, 1e-8));
+        HeldToRelease(problem, lower, upper, x, held, std::max(options_.gradient_tolerance, 1e-8));
     if (release.empty() || problem.budget_exhausted()) break;
     for (int i : release) held[i] = false;
     radius = round.final_radius;

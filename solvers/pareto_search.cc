@@ -161,8 +161,9 @@ class Polish {
   PolishOutcome Run(const PolishTask& task) const {
     PolishOutcome outcome;
     if (task.single == PolishTask::kEqualWeights) {
-      // By each polisher (measured on the paper's case from the design: Ceres stops at cost
-      // 358.4, SLSQP at 326.1).
+      // By each polisher: from other starts they can end in other local optima (on the paper's
+      // case from the design both reach cost 326.068; before Ceres held its active bounds it
+      // stopped at 358.4).
       for (const Solver* solver : Polishers()) {
         if (auto d = SolveFrom(task.start, objectives_.targets(), *solver, &outcome)) {
           outcome.designs.push_back(std::move(*d));
@@ -174,8 +175,9 @@ class Polish {
     std::vector<double> start_objectives = ObjectivesAt(objectives_, start);
     if (task.single >= 0) {
       // The single-criterion optimum by each polisher (they stop at different points of a
-      // criterion's often degenerate optimum: measured, Ceres left 0.013 of a tolerance of toe
-      // where SLSQP reached 1e-6); the better one goes on to the ε-constraint step.
+      // criterion's often degenerate optimum: measured before Ceres held its active bounds, Ceres
+      // left 0.013 of a tolerance of toe where SLSQP reached 1e-6); the better one goes on to the
+      // ε-constraint step.
       const std::size_t c = static_cast<std::size_t>(task.single);
       std::optional<ParetoDesign> best;
       for (const Solver* solver : Polishers()) {

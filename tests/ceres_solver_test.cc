@@ -87,30 +87,15 @@ TEST(CeresSolverTest, ReleasesABoundTheOptimumLeaves) {
       << s.message;
 }
 
-// x0 fixed by equal bounds at 0.5, which Ceres itself refuses ("infeasible bound"): the adapter
-// holds it throughout, with or without held active bounds, and solves x1 to x0² = 0.25.
-class RosenbrockWithAFixedParameter final : public Problem {
- public:
-  std::string name() const override { return "rosenbrock_fixed_x0"; }
-  int parameter_count() const override { return 2; }
-  Eigen::VectorXd start() const override { return Eigen::Vector2d(0.5, 1.0); }
-  int residual_count() const override { return 2; }
-  bool has_derivatives() const override { return true; }
-  bool Residuals(const double* x, double* r, double* j) const override {
-    return inner_.Residuals(x, r, j);
-  }
-  Eigen::VectorXd lower_bounds() const override { return Eigen::Vector2d(0.5, -10.0); }
-  Eigen::VectorXd upper_bounds() const override { return Eigen::Vector2d(0.5, 10.0); }
-
- private:
-  testing::RosenbrockProblem inner_;
-};
-
+// Rosenbrock with x0 fixed by equal bounds at 0.5, which Ceres itself refuses ("infeasible
+// bound"): the adapter holds it throughout, with or without held active bounds, and solves x1 to
+// x0² = 0.25.
 TEST(CeresSolverTest, KeepsAParameterItsBoundsFix) {
   for (const bool hold : {true, false}) {
     CeresOptions options;
     options.hold_active_bounds = hold;
-    const SolverSummary s = CeresSolver(options).Solve(RosenbrockWithAFixedParameter());
+    const SolverSummary s = CeresSolver(options).Solve(
+        testing::BoundedRosenbrockProblem(Eigen::Vector2d(0.5, -10.0), Eigen::Vector2d(0.5, 10.0)));
     ASSERT_EQ(s.status, SolverStatus::kConverged) << s.BriefReport();
     EXPECT_EQ(s.parameters(0), 0.5);
     EXPECT_NEAR(s.parameters(1), 0.25, 1e-10);

@@ -29,9 +29,13 @@ class RosenbrockProblem final : public Problem {
   }
 };
 
-// Rosenbrock with the bound x1 ≤ 0.5: the minimum moves to (0.5, 0.25), cost ½·0.25.
+// Rosenbrock with the bound x1 ≤ 0.5 (by default; or the bounds given): the minimum moves to
+// (0.5, 0.25), cost ½·0.25.
 class BoundedRosenbrockProblem final : public Problem {
  public:
+  BoundedRosenbrockProblem() = default;
+  BoundedRosenbrockProblem(const Eigen::Vector2d& lower, const Eigen::Vector2d& upper)
+      : lower_(lower), upper_(upper) {}
   std::string name() const override { return "rosenbrock_bounded"; }
   int parameter_count() const override { return 2; }
   Eigen::VectorXd start() const override { return Eigen::Vector2d(-1.2, 1.0); }
@@ -40,12 +44,13 @@ class BoundedRosenbrockProblem final : public Problem {
   bool Residuals(const double* x, double* r, double* j) const override {
     return inner_.Residuals(x, r, j);
   }
-  Eigen::VectorXd upper_bounds() const override {
-    return Eigen::Vector2d(0.5, std::numeric_limits<double>::infinity());
-  }
+  Eigen::VectorXd lower_bounds() const override { return lower_; }
+  Eigen::VectorXd upper_bounds() const override { return upper_; }
 
  private:
   RosenbrockProblem inner_;
+  Eigen::Vector2d lower_ = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
+  Eigen::Vector2d upper_ = Eigen::Vector2d(0.5, std::numeric_limits<double>::infinity());
 };
 
 // Hock–Schittkowski 71: min x1 x4 (x1 + x2 + x3) + x3, x1 x2 x3 x4 ≥ 25,
