@@ -2,11 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +22,7 @@
 #include "benchmarks/harness.h"
 #include "benchmarks/provenance.h"
 #include "core/error.h"
+#include "core/names.h"
 #include "core/output_file.h"
 #include "solvers/solver_factory.h"
 
@@ -79,29 +83,182 @@ int ListCases(const BenchOptions& options) {
   return kSuccess;
 }
 
-// Runs the study; under mpirun the (problem, solver) pairs are spread over the ranks and rank 0
-// gathers the records and writes the reports. Every rank returns rank 0's status.
-int RunBench(const BenchOptions& options) {
-  if (options.list) return ListCases(options);
-  const MpiJob mpi;
-  const bool root = mpi.rank() == 0;
-  CheckOutputPaths({options.data, options.examples}, {options.out});
+// What a rank has set up for its share of the study.
+struct StudySetup {
   std::vector<std::unique_ptr<Solver>> owned;
   std::vector<const Solver*> solvers;
+  std::vector<bench::BenchCase> cases;
+};
+
+StudySetup Prepare(const BenchOptions& options, bool root) {
+  if (options.suites.size() > 1 &&
+      std::find(options.suites.begin(), options.suites.end(), "all") != options.suites.end()) {
+    throw UsageError("--suite: 'all' already holds nist, hs, mgh and suspension: give it alone");
+  }
+  CheckOutputPaths({options.data, options.examples}, {options.out});
+  StudySetup setup;
   SolverSettings settings;
   settings.max_iterations = options.max_iterations;
   for (const std::string& name : options.solvers) {
     try {
-      owned.push_back(MakeSolver(name, settings));
+      setup.owned.push_back(MakeSolver(name, settings));
     } catch (const InputError& e) {
       throw UsageError(std::string("--solvers: ") + e.what());
     }
-    solvers.push_back(owned.back().get());
+    setup.solvers.push_back(setup.owned.back().get());
   }
   // Before the runs, not after them: a study must not end in an unwritable directory.
   if (root) CheckWritableDirectory(options.out);
+  setup.cases = Cases(options);
+  return setup;
+}
+
+// What every rank of a job must agree on: the options that shape the runs and the cases they
+// make here (the data directories may differ between hosts, their cases may not).
+nlohmann::json StudyDigest(const BenchOptions& options, const StudySetup& setup) {
+  nlohmann::json solvers = nlohmann::json::array();
+  for (const Solver* s : setup.solvers) solvers.push_back({{s->name(), s->options()}});
+  nlohmann::json cases = nlohmann::json::array();
+  for (const bench::BenchCase& c : setup.cases)
+    cases.push_back(c.suite + "/" + c.problem + "/" + c.start);
+  return {{"suites", options.suites},
+          {"solvers", solvers},
+          {"repeat", options.repeat},
+          {"time_limit_s", options.time_limit_s},
+          {"max_evaluations", options.max_evaluations},
+          {"max_iterations", options.max_iterations},
+          {"filter", options.filter},
+          {"cases", cases}};
+}
+
+// The first difference between two ranks' digests, for people.
+std::string DigestDifference(const nlohmann::json& mine, const nlohmann::json& root) {
+  for (const auto& [key, value] : root.items()) {
+    if (mine.contains(key) && mine.at(key) == value) continue;
+    if (key == "cases") {
+      return "its cases differ from rank 0's (" +
+             std::to_string(mine.value(key, nlohmann::json::array()).size()) + " cases against " +
+             std::to_string(value.size()) + ")";
+    }
+    return "its " + key + " is " + Printable(mine.value(key, nlohmann::json()).dump(), 100) +
+           ", rank 0's " + Printable(value.dump(), 100);
+  }
+  return "its options differ from rank 0's";
+}
+
+// Rank 0's part: the records of every rank's `gathered` shard, the reports and the summary.
+// Returns kRunFailed when a run failed; throws when a shard is a failure or unreadable, or a
+// report cannot be written.
+int ReportStudy(const BenchOptions& options, const std::vector<std::string>& gathered,
+                nlohmann::json provenance, int ranks,
+                std::chrono::steady_clock::time_point started) {
+  std::vector<std::vector<bench::RunRecord>> shards;
+  nlohmann::json hosts = nlohmann::json::array();
+  for (std::size_t rank = 0; rank < gathered.size(); ++rank) {
+    const nlohmann::json j = nlohmann::json::parse(gathered[rank]);
+    const std::string where = "rank " + std::to_string(rank);
+    if (j.contains("code")) throw InputError(where + ": " + j.at("message").get<std::string>());
+    hosts.push_back(j.at("host"));
+    shards.emplace_back();
+    for (std::size_t k = 0; k < j.at("runs").size(); ++k) {
+      shards.back().push_back(
+          bench::RunRecordFromJson(j.at("runs")[k], where + ": runs[" + std::to_string(k) + "]"));
+    }
+  }
+  const std::vector<bench::RunRecord> runs = bench::MergeShards(shards);
+  provenance["processes"] = {{"count", ranks}, {"hosts", hosts}};
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  bench::WriteReports(runs, wall, provenance, options.out);
+  int failed = 0;
+  for (const bench::RunRecord& r : runs) failed += r.run_failed();
+  std::cout << bench::SummaryTable(runs) << "\n"
+            << runs.size() << " (case, solver) pairs in " << wall << " s"
+            << (ranks > 1 ? " on " + std::to_string(ranks) + " processes" : "") << "; reports in "
+            << options.out
+            << "/ (results.json, results.csv, summary.md, profile-SUITE.svg, "
+               "data-profile-SUITE.svg)\n";
+  if (failed == 0) return kSuccess;
+  std::cerr << "suspopt bench: " << failed << " run(s) failed (crash, time-out or error); see "
+            << options.out << "/results.csv\n";
+  return kRunFailed;
+}
+
+// The exit status and the one line of `failure`, as main reports them.
+int ExitCodeOf(const std::exception_ptr& failure) {
+  try {
+    std::rethrow_exception(failure);
+  } catch (const UsageError&) {
+    return kUsageError;
+  } catch (...) {
+    return kInputError;
+  }
+}
+nlohmann::json FailureReport(const std::exception_ptr& failure) {
+  std::string message = "unknown error";
+  try {
+    std::rethrow_exception(failure);
+  } catch (const std::exception& e) {
+    message = e.what();
+  } catch (...) {
+  }
+  return {{"code", ExitCodeOf(failure)}, {"message", message}};
+}
+
+// Every rank's set-up `report` ({"code", "message"} after a failure, else {"study": digest}) on
+// rank 0, which picks the first failure, or else the first rank whose study is not its own; every
+// rank returns the job's status. Rank 0 throws the failure (its own, or another rank's line
+// prefixed with that rank) for main to print, so that a job prints one line; the other ranks
+// return the status silently. Collective.
+int AgreeOnStudy(const MpiJob& mpi, const nlohmann::json& report,
+                 const std::exception_ptr& own_failure) {
+  int status = kSuccess;
+  std::string message;
+  const std::vector<std::string> reports = mpi.GatherOnRoot(report.dump());
+  std::optional<nlohmann::json> root_study;
+  for (std::size_t r = 0; r < reports.size() && status == kSuccess; ++r) {
+    const nlohmann::json j = nlohmann::json::parse(reports[r]);
+    const std::string rank = "rank " + std::to_string(r) + " of " + std::to_string(reports.size());
+    if (j.contains("code")) {
+      status = j.at("code").get<int>();
+      message = rank + ": " + j.at("message").get<std::string>();
+    } else if (!root_study) {
+      root_study = j.at("study");
+    } else if (j.at("study") != *root_study) {
+      status = kUsageError;
+      message =
+          rank + " runs another study than rank 0: " + DigestDifference(j.at("study"), *root_study);
+    }
+  }
+  status = mpi.BroadcastFromRoot(status);
+  if (status == kSuccess || mpi.rank() != 0) return status;
+  if (own_failure) std::rethrow_exception(own_failure);
+  if (status == kUsageError) throw UsageError(message);
+  throw InputError(message);
+}
+
+// Runs the study; under mpirun the (problem, solver) pairs are spread over the ranks and rank 0
+// gathers the records and writes the reports. A rank that fails, or whose options or cases are
+// not rank 0's, stops the whole job before its runs with one line from rank 0; a failure while
+// reporting ends every rank too (no rank waits for one that has given up). Every rank returns the
+// job's status.
+int RunBench(const BenchOptions& options) {
+  if (options.list) return ListCases(options);
+  const MpiJob mpi;
+  const bool root = mpi.rank() == 0;
   const auto started = std::chrono::steady_clock::now();
-  const std::vector<bench::BenchCase> cases = Cases(options);
+  StudySetup setup;
+  nlohmann::json report;
+  std::exception_ptr failure;
+  try {
+    setup = Prepare(options, root);
+    report = {{"study", StudyDigest(options, setup)}};
+  } catch (...) {
+    failure = std::current_exception();
+    report = FailureReport(failure);
+  }
+  if (const int status = AgreeOnStudy(mpi, report, failure); status != kSuccess) return status;
+
   bench::HarnessOptions harness;
   harness.repeat = options.repeat;
   harness.time_limit_s = options.time_limit_s;
@@ -109,45 +266,32 @@ int RunBench(const BenchOptions& options) {
   harness.limits.record_history = true;
   harness.shard = mpi.rank();
   harness.shards = mpi.ranks();
-  nlohmann::json provenance = bench::Provenance(solvers, bench::ProcessCommandLine(), options.data);
-  const std::vector<bench::RunRecord> mine =
-      bench::RunGrid(cases, solvers, harness, options.quiet || !root ? nullptr : &std::cerr,
-                     isatty(STDERR_FILENO) != 0);
+  nlohmann::json provenance =
+      bench::Provenance(setup.solvers, bench::ProcessCommandLine(), options.data);
   nlohmann::json shard = {{"host", provenance["machine"]["host"]},
                           {"runs", nlohmann::json::array()}};
-  for (const bench::RunRecord& r : mine) shard["runs"].push_back(bench::ToJson(r));
+  try {
+    const std::vector<bench::RunRecord> mine =
+        bench::RunGrid(setup.cases, setup.solvers, harness,
+                       options.quiet || !root ? nullptr : &std::cerr, isatty(STDERR_FILENO) != 0);
+    for (const bench::RunRecord& r : mine) shard["runs"].push_back(bench::ToJson(r));
+  } catch (...) {
+    shard = FailureReport(std::current_exception());
+  }
   const std::vector<std::string> gathered = mpi.GatherOnRoot(shard.dump());
   int status = kSuccess;
+  failure = nullptr;
   if (root) {
-    std::vector<std::vector<bench::RunRecord>> shards;
-    nlohmann::json hosts = nlohmann::json::array();
-    for (const std::string& text : gathered) {
-      const nlohmann::json j = nlohmann::json::parse(text);
-      hosts.push_back(j["host"]);
-      shards.emplace_back();
-      for (const nlohmann::json& run : j["runs"])
-        shards.back().push_back(bench::RunRecordFromJson(run));
-    }
-    const std::vector<bench::RunRecord> runs = bench::MergeShards(shards);
-    provenance["processes"] = {{"count", mpi.ranks()}, {"hosts", hosts}};
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    bench::WriteReports(runs, wall, provenance, options.out);
-    int failed = 0;
-    for (const bench::RunRecord& r : runs) failed += r.run_failed();
-    std::cout << bench::SummaryTable(runs) << "\n"
-              << runs.size() << " (case, solver) pairs in " << wall << " s"
-              << (mpi.ranks() > 1 ? " on " + std::to_string(mpi.ranks()) + " processes" : "")
-              << "; reports in " << options.out
-              << "/ (results.json, results.csv, summary.md, profile-SUITE.svg, "
-                 "data-profile-SUITE.svg)\n";
-    if (failed > 0) {
-      std::cerr << "suspopt bench: " << failed << " run(s) failed (crash, time-out or error); see "
-                << options.out << "/results.csv\n";
-      status = kRunFailed;
+    try {
+      status = ReportStudy(options, gathered, provenance, mpi.ranks(), started);
+    } catch (...) {
+      failure = std::current_exception();
+      status = ExitCodeOf(failure);
     }
   }
-  return mpi.BroadcastFromRoot(status);
+  status = mpi.BroadcastFromRoot(status);
+  if (failure) std::rethrow_exception(failure);
+  return status;
 }
 
 int RunCompare(const CompareOptions& options) {
@@ -157,7 +301,8 @@ int RunCompare(const CompareOptions& options) {
   std::cout << bench::ComparisonReport(comparison, !options.quality_only);
   if (comparison.losses > 0) {
     std::cerr << "suspopt bench compare: " << comparison.losses
-              << " loss(es) of solved problems or of quality in " << options.after << "\n";
+              << " loss(es) of solved problems or of quality in " << Printable(options.after, 200)
+              << "\n";
     return kStudyRegressed;
   }
   return kSuccess;
@@ -174,16 +319,11 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
   std::string suites =
       "nist, hs, suspension, whole, or all (nist, hs and suspension); several "
       "separated by commas";
-  cmd->add_option("--suite", options->suites, suites)
-      ->delimiter(',')
-      ->check(CLI::IsMember(bench::SuiteNames()))
-      ->capture_default_str();
+  AddListOption(cmd, "--suite", &options->suites, suites, bench::SuiteNames());
   std::string known;
   for (const std::string& n : SolverNames()) known += (known.empty() ? "" : ", ") + n;
-  cmd->add_option("--solvers", options->solvers,
-                  "Comma-separated solvers (" + known + "), or a portfolio A+B (the best of both)")
-      ->delimiter(',')
-      ->capture_default_str();
+  AddListOption(cmd, "--solvers", &options->solvers,
+                "Comma-separated solvers (" + known + "), or a portfolio A+B (the best of both)");
   cmd->add_option("--repeat", options->repeat, "Runs per (problem, solver) for the timing")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();

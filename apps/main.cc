@@ -82,6 +82,10 @@ int CheckStandardOutput(StandardOutputBuffer& buffer, int code) {
   return code == suspopt::cli::kSuccess ? suspopt::cli::kInputError : code;
 }
 
+// An error's message as one line on the terminal: the parts that come from input are quoted where
+// they are made (core/names.h); this is the last defence for any that is not.
+std::string Shown(const char* message) { return suspopt::Printable(message, 2000); }
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,23 +107,23 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return CheckStandardOutput(standard_output, app.exit(e));
   } catch (const CLI::ParseError& e) {
-    std::cerr << "suspopt: " << suspopt::OneLine(e.what()) << " (see suspopt --help)\n";
+    std::cerr << "suspopt: " << Shown(e.what()) << " (see suspopt --help)\n";
     return CheckStandardOutput(standard_output, suspopt::cli::kUsageError);
   }
   int code = suspopt::cli::kSuccess;
   try {
     code = run();
   } catch (const suspopt::UsageError& e) {
-    std::cerr << "suspopt: " << e.what() << " (see suspopt --help)\n";
+    std::cerr << "suspopt: " << Shown(e.what()) << " (see suspopt --help)\n";
     return CheckStandardOutput(standard_output, suspopt::cli::kUsageError);
   } catch (const suspopt::InputError& e) {
-    std::cerr << "suspopt: " << e.what() << "\n";
+    std::cerr << "suspopt: " << Shown(e.what()) << "\n";
     code = suspopt::cli::kInputError;
   } catch (const suspopt::OutputError& e) {
-    std::cerr << "suspopt: " << e.what() << "\n";
+    std::cerr << "suspopt: " << Shown(e.what()) << "\n";
     code = suspopt::cli::kInputError;
   } catch (const std::exception& e) {
-    std::cerr << "suspopt: internal error: " << suspopt::OneLine(e.what()) << "\n";
+    std::cerr << "suspopt: internal error: " << Shown(e.what()) << "\n";
     code = suspopt::cli::kInputError;
   }
   return CheckStandardOutput(standard_output, code);

@@ -25,6 +25,7 @@
 #include "core/csv_table.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
+#include "core/names.h"
 #include "core/output_file.h"
 #include "problems/mechanism_synthesis.h"
 #include "problems/whole_mechanism_problem.h"
@@ -136,18 +137,11 @@ int RunOptimize(const OptimizeOptions& options) {
     solvers.push_back(MakeWholeMechanismSolver(name, {options.max_iterations, true}));
   }
   const RobustLoss loss{ParseRobustLossKind(options.loss), options.loss_scale};
-  std::vector<std::pair<Criterion, double>> max_variation;
-  for (const std::string& item : options.max_variation) {
-    const std::optional<std::pair<Criterion, double>> bound = ParseCriterionValue(item);
-    if (!bound || bound->second < 0.0) {
-      throw UsageError(
-          "--max-variation: expected CRITERION=BOUND with a criterion of track, "
-          "wheelbase, toe, camber, caster, kpi, scrub_radius and a bound of 0 or "
-          "more (mm or deg), got '" +
-          item + "'");
-    }
-    max_variation.push_back(*bound);
-  }
+  const std::vector<std::pair<Criterion, double>> max_variation =
+      ParseCriterionValues("--max-variation", options.max_variation,
+                           "CRITERION=BOUND with a criterion of " + CriterionNameList() +
+                               " and a decimal bound of 0 or more (mm or deg)",
+                           [](double bound) { return bound >= 0.0; });
   const std::vector<std::pair<Criterion, double>> gradients = ParseGradients(options.gradients);
   nlohmann::json gradient_json = nlohmann::json::object();
   for (const auto& [criterion, rate] : gradients) gradient_json[std::string(criterion.name)] = rate;
@@ -446,8 +440,20 @@ int RunOptimize(const OptimizeOptions& options) {
     WriteOutputFile(options.out, file.str());
   }
   if (!options.quiet) std::cout << table.str();
-  return best_summary.converged() && best->violation <= kConstraintTolerance ? kSuccess
-                                                                             : kSolverFailure;
+  if (best->violation > kConstraintTolerance) {
+    std::cerr << "suspopt optimize: " << options.mechanism << ": the best design ("
+              << best_summary.solver << " from the " << best->start
+              << " start) breaks the constraints by " << best->violation << " (mm or deg)\n";
+    return kSolverFailure;
+  }
+  if (!best_summary.converged()) {
+    std::cerr << "suspopt optimize: " << options.mechanism << ": the best design ("
+              << best_summary.solver << " from the " << best->start
+              << " start) did not converge: " << ToString(best_summary.status) << ": "
+              << Printable(best_summary.message, 200) << "\n";
+    return kSolverFailure;
+  }
+  return kSuccess;
 }
 
 }  // namespace
@@ -460,13 +466,11 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
       "the scaled targets of the synthesis block or given curves (weighted by 1 mm and 0.1 deg)");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML) with a synthesis block")
       ->required();
-  cmd->add_option("--solver", options->solvers,
-                  "Solvers, comma-separated: ceres, ipopt (Gauss-Newton Hessian), ipopt-lbfgs, "
-                  "nlopt-slsqp, nlopt-bobyqa (derivative-free; --max-iterations counts its "
-                  "evaluations)")
-      ->delimiter(',')
-      ->check(CLI::IsMember(WholeMechanismSolverNames()))
-      ->capture_default_str();
+  AddListOption(cmd, "--solver", &options->solvers,
+                "Solvers, comma-separated: ceres, ipopt (Gauss-Newton Hessian), ipopt-lbfgs, "
+                "nlopt-slsqp, nlopt-bobyqa (derivative-free; --max-iterations counts its "
+                "evaluations)",
+                WholeMechanismSolverNames());
   AddTargetOptions(cmd, &options->targets, &options->gradients);
   cmd->add_option("--reference", options->reference,
                   "Also report the result's largest deviation from these curves (same format as "
@@ -477,7 +481,7 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--loss-scale", options->loss_scale,
                   "Where the loss starts to cut, in residual units (1 = one tolerance: 1 mm, "
                   "0.1 deg)")
-      ->check(FiniteNumber(0.0, 1e9))
+      ->check(FiniteNumber(1e-3, 1e3, /*min_inclusive=*/true))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Write the optimized mechanism file");
   cmd->add_option("--plot", options->plot,
@@ -496,16 +500,17 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--link-length", options->link_length,
                   "MIN:MAX: every link length (a carrier point to its chassis joint at design), "
                   "mm; a constraint as --min-joint-distance");
-  cmd->add_option("--max-variation", options->max_variation,
-                  "CRITERION=BOUND,...: |variation from design| of the criterion at most BOUND "
-                  "(mm or deg) at every position (an epsilon-constraint, as --min-joint-distance)")
-      ->delimiter(',');
+  AddListOption(cmd, "--max-variation", &options->max_variation,
+                "CRITERION=BOUND,...: |variation from design| of the criterion at most BOUND "
+                "(mm or deg) at every position (an epsilon-constraint, as --min-joint-distance)");
   cmd->add_option("--starts", options->starts,
                   "Random starts inside the envelopes besides the design (each solver from each; "
                   "the best result is kept)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Seed of the random starts")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the random starts")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{4294967295u}))
+      ->capture_default_str();
   cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");
   cmd->callback([options, run] { *run = [options] { return RunOptimize(*options); }; });
 }

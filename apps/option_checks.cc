@@ -1,5 +1,6 @@
 #include "apps/option_checks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -80,6 +81,40 @@ void CheckOutputPaths(const std::vector<std::string>& inputs,
       }
     }
   }
+}
+
+CLI::Option* AddListOption(CLI::App* cmd, const std::string& name, std::vector<std::string>* items,
+                           const std::string& help, std::vector<std::string> known) {
+  std::string defaults;
+  for (const std::string& item : *items) defaults += (defaults.empty() ? "" : ",") + item;
+  const auto parse = [items, name, known](const std::vector<std::string>& given) {
+    items->clear();
+    for (const std::string& list : given) {
+      for (std::size_t begin = 0;;) {
+        const std::size_t comma = list.find(',', begin);
+        const std::string item = list.substr(begin, comma - begin);
+        if (item.empty()) {
+          throw CLI::ValidationError(name, "an empty item in " + Quoted(list) +
+                                               " (two commas in a row, or one at an end)");
+        }
+        if (!known.empty() && std::find(known.begin(), known.end(), item) == known.end()) {
+          std::string list_of_known;
+          for (const std::string& k : known)
+            list_of_known += (list_of_known.empty() ? "" : ", ") + k;
+          throw CLI::ValidationError(name, Quoted(item) + " is not one of " + list_of_known);
+        }
+        if (std::find(items->begin(), items->end(), item) != items->end()) {
+          throw CLI::ValidationError(name, Quoted(item) + " given twice");
+        }
+        items->push_back(item);
+        if (comma == std::string::npos) break;
+        begin = comma + 1;
+      }
+    }
+  };
+  CLI::Option* option = cmd->add_option_function<std::vector<std::string>>(name, parse, help);
+  if (!defaults.empty()) option->default_str(defaults);
+  return option;
 }
 
 std::string PlotStem(const std::string& path) {

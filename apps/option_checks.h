@@ -20,6 +20,13 @@ CLI::Validator TravelValue();
 void CheckOutputPaths(const std::vector<std::string>& inputs,
                       const std::vector<std::string>& outputs);
 
+// Adds `name` to `cmd`: a comma-separated list into *items (given several times, the lists add
+// up). Unlike CLI11's delimiter, which drops empty items, it refuses an empty item (two commas in
+// a row, a comma at an end), an item given twice, and, when `known` is not empty, an item not in
+// it; each is a usage error (exit 2) naming the option. The help shows *items as the default.
+CLI::Option* AddListOption(CLI::App* cmd, const std::string& name, std::vector<std::string>* items,
+                           const std::string& help, std::vector<std::string> known = {});
+
 // The stem of a --plot path: FILE.svg and FILE.png give FILE, anything else is the stem itself.
 std::string PlotStem(const std::string& path);
 

@@ -3,15 +3,18 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -23,6 +26,7 @@
 #include "core/csv.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
+#include "core/names.h"
 #include "core/output_file.h"
 #include "problems/design_objectives.h"
 #include "solvers/pareto_search.h"
@@ -61,6 +65,29 @@ std::string Short(double v) {
   return buffer;
 }
 
+// The design_K.yaml files an earlier run left in `dir` that this run did not export: their K
+// would name other designs of this run's front.
+void RemoveStaleDesigns(const std::string& dir, const std::vector<int>& exports) {
+  constexpr std::string_view kPrefix = "design_", kSuffix = ".yaml";
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= kPrefix.size() + kSuffix.size() || !name.starts_with(kPrefix) ||
+        !name.ends_with(kSuffix)) {
+      continue;
+    }
+    const std::string_view digits = std::string_view(name).substr(
+        kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+    int k = -1;
+    const auto [end, status] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
+    if (status != std::errc() || end != digits.data() + digits.size() ||
+        std::find(exports.begin(), exports.end(), k) != exports.end()) {
+      continue;
+    }
+    std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 int RunPareto(const ParetoCommandOptions& options) {
   const std::string csv_path = options.out + "/front.csv";
   const std::string json_path = options.out + "/pareto.json";
@@ -82,11 +109,8 @@ int RunPareto(const ParetoCommandOptions& options) {
   for (const std::string& name : options.objectives) {
     const Criterion* criterion = FindCriterion(name);
     if (criterion == nullptr) {
-      throw UsageError("--objectives: unknown criterion '" + name +
-                       "' (known: track, wheelbase, toe, camber, caster, kpi, scrub_radius)");
-    }
-    if (std::find(chosen.begin(), chosen.end(), criterion) != chosen.end()) {
-      throw UsageError("--objectives: '" + name + "' given twice");
+      throw UsageError("--objectives: unknown criterion " + Quoted(name) +
+                       " (known: " + CriterionNameList() + ")");
     }
     chosen.push_back(criterion);
   }
@@ -134,7 +158,6 @@ int RunPareto(const ParetoCommandOptions& options) {
   }
   const DesignObjectives objectives(mechanism, spec, measure);
   const std::vector<std::string> names = objectives.names();
-  CheckWritableDirectory(options.out);
 
   ParetoOptions search;
   search.population = options.population;
@@ -143,6 +166,10 @@ int RunPareto(const ParetoCommandOptions& options) {
   search.threads = threads;
   search.polisher = polisher.get();
   search.constrained_polisher = constrained_polisher.get();
+  if (const std::string problem = ParetoOptionsProblem(objectives, search); !problem.empty()) {
+    throw UsageError("--population: " + problem);
+  }
+  CheckWritableDirectory(options.out);
   const bool progress = !options.quiet && isatty(STDERR_FILENO) == 1;
   if (progress) {
     search.progress = [](int generation, int generations) {
@@ -158,6 +185,14 @@ int RunPareto(const ParetoCommandOptions& options) {
     return kSolverFailure;
   }
 
+  // Everything is checked before the first file is written: the directory keeps the earlier
+  // run's files whole when this one fails.
+  for (int k : options.exports) {
+    if (k < 0 || static_cast<std::size_t>(k) >= result.front.size()) {
+      throw UsageError("--export " + std::to_string(k) + ": the front has designs 0 to " +
+                       std::to_string(result.front.size() - 1) + "; nothing written");
+    }
+  }
   const bool initial_assembles = result.initial_objectives[0] < kUnassembledObjective;
   std::vector<double> reference = options.reference;
   std::string reference_kind = "given";
@@ -203,13 +238,6 @@ int RunPareto(const ParetoCommandOptions& options) {
     }
     csv << "\n";
     front_json.push_back(row);
-  }
-  for (int k : options.exports) {
-    if (k < 0 || static_cast<std::size_t>(k) >= result.front.size()) {
-      WriteOutputFile(csv_path, csv.str());
-      throw UsageError("--export " + std::to_string(k) + ": the front has designs 0 to " +
-                       std::to_string(result.front.size() - 1) + " (front.csv written)");
-    }
   }
   WriteOutputFile(csv_path, csv.str());
   std::vector<std::string> written = {csv_path};
@@ -299,6 +327,7 @@ int RunPareto(const ParetoCommandOptions& options) {
                                  {"front", front_json}};
   WriteOutputFile(json_path, report.dump(1) + "\n");
   written.push_back(json_path);
+  RemoveStaleDesigns(options.out, options.exports);
   table << "  wrote";
   for (const std::string& p : written) table << " " << p;
   table << "\n";
@@ -317,10 +346,9 @@ void AddParetoCommand(CLI::App& app, std::function<int()>* run) {
       "a scatter matrix (front.svg, front.png)");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML)")->required();
   cmd->add_option("--out", options->out, "Output directory (created when missing)")->required();
-  cmd->add_option("--objectives", options->objectives,
-                  "Criteria, comma-separated, each an objective (default: every target's): "
-                  "track, wheelbase, toe, camber, caster, kpi, scrub_radius")
-      ->delimiter(',');
+  AddListOption(cmd, "--objectives", &options->objectives,
+                "Criteria, comma-separated, each an objective (default: every target's): " +
+                    CriterionNameList());
   cmd->add_option("--measure", options->measure,
                   "Objective per criterion: rms (RMS deviation from the target over the travel, "
                   "in tolerances: 1 mm, 0.1 deg) or max (largest |deviation|, mm or deg)")

@@ -107,7 +107,7 @@ int RunSynthesize(const SynthesizeOptions& options) {
     }
     if (!result.ok()) {
       std::cerr << "suspopt synthesize: " << options.mechanism << ": " << name << ": "
-                << result.status << ": " << result.message << "\n";
+                << result.status << ": " << Printable(result.message, 300) << "\n";
       exit_code = kSolverFailure;
     }
     results.push_back(std::move(result));
@@ -126,12 +126,10 @@ void AddSynthesizeCommand(CLI::App& app, std::function<int()>* run) {
       "toe and camber and fit every chassis joint");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file with a synthesis block (YAML)")
       ->required();
-  cmd->add_option("--solver", options->solvers,
-                  "lls (the paper's linearized least squares), ceres (Levenberg-Marquardt) or "
-                  "ipopt (with chassis envelopes); a comma-separated list runs each")
-      ->delimiter(',')
-      ->check(CLI::IsMember(SolverNames()))
-      ->capture_default_str();
+  AddListOption(cmd, "--solver", &options->solvers,
+                "lls (the paper's linearized least squares), ceres (Levenberg-Marquardt) or "
+                "ipopt (with chassis envelopes); a comma-separated list runs each",
+                SolverNames());
   cmd->add_option("--out", options->out,
                   "Write the synthesized mechanism file (RESULT.SOLVER.yaml for several solvers)");
   cmd->add_option("--report", options->report,

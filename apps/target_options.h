@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -18,11 +19,16 @@ namespace suspopt::cli {
 // *gradients) to `cmd`.
 void AddTargetOptions(CLI::App* cmd, std::string* curves_csv, std::vector<std::string>* gradients);
 
-// "CRITERION=NUMBER" with a known criterion and a finite number; nothing otherwise.
+// "CRITERION=NUMBER" with a known criterion and a finite decimal number; nothing otherwise.
 std::optional<std::pair<Criterion, double>> ParseCriterionValue(const std::string& item);
 
-// --gradient items (CRITERION=RATE, |RATE| ≤ 1000 per mm of travel). Throws UsageError naming
-// the first bad item.
+// CRITERION=NUMBER items of `option`, each criterion at most once and each number `plausible`.
+// Throws UsageError naming `option`, what is `expected` and the first bad item.
+std::vector<std::pair<Criterion, double>> ParseCriterionValues(
+    const std::string& option, const std::vector<std::string>& items, const std::string& expected,
+    const std::function<bool(double)>& plausible);
+
+// --gradient items (CRITERION=RATE, |RATE| ≤ 1000 per mm of travel).
 std::vector<std::pair<Criterion, double>> ParseGradients(const std::vector<std::string>& items);
 
 // The targets of a run: the curves of `curves_csv` (when given) or else the synthesis block's

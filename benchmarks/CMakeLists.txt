@@ -5,7 +5,9 @@ suspopt_library(suspopt_bench bench
   bench_report.cc
   data_profile.cc
   harness.cc
-  provenance.cc)
+  provenance.cc
+  run_record.cc
+  study.cc)
 target_link_libraries(suspopt_bench PUBLIC suspopt_solvers)
 # The commit the library was built from, refreshed at every build (provenance of a study).
 set(SUSPOPT_STAMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -23,10 +23,6 @@ std::string Fixed(double v, const char* format) {
   return text;
 }
 
-double NumberOr(const nlohmann::json& j, double fallback) {
-  return j.is_number() ? j.get<double>() : fallback;
-}
-
 // A single solve's record; `cost_factor` converts the solver's cost into the record's units.
 void Fill(const SolverSummary& s, RunRecord& record, double cost_factor = 1.0) {
   record.status = ToString(s.status);
@@ -271,56 +267,6 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
 }
 
 }  // namespace
-
-nlohmann::json ToJson(const RunRecord& r) {
-  nlohmann::json history = nlohmann::json::array();
-  for (const HistoryPoint& p : r.history) history.push_back({p.evaluation, Number(p.best_cost)});
-  return {{"suite", r.suite},
-          {"problem", r.problem},
-          {"start", r.start},
-          {"solver", r.solver},
-          {"options", r.options},
-          {"status", r.status},
-          {"message", r.message},
-          {"solved", r.solved},
-          {"cost", Number(r.cost)},
-          {"quality", r.quality},
-          {"parameters", r.parameters},
-          {"initial_cost", Number(r.initial_cost)},
-          {"iterations", r.iterations >= 0 ? nlohmann::json(r.iterations) : nlohmann::json()},
-          {"evaluations", r.evaluations},
-          {"derivative_evaluations", r.derivative_evaluations},
-          {"history", history},
-          {"time_s", {{"median", r.time_median_s}, {"min", r.time_min_s}, {"max", r.time_max_s}}}};
-}
-
-RunRecord RunRecordFromJson(const nlohmann::json& j) {
-  RunRecord r;
-  r.suite = j.at("suite");
-  r.problem = j.at("problem");
-  r.start = j.at("start");
-  r.solver = j.at("solver");
-  r.options = j.at("options");
-  r.status = j.at("status");
-  r.message = j.at("message");
-  r.solved = j.at("solved");
-  r.cost = NumberOr(j.at("cost"), std::numeric_limits<double>::quiet_NaN());
-  r.quality = j.at("quality");
-  r.parameters = j.at("parameters");
-  r.initial_cost = NumberOr(j.at("initial_cost"), std::numeric_limits<double>::quiet_NaN());
-  r.iterations = j.at("iterations").is_null() ? -1 : j.at("iterations").get<int>();
-  r.evaluations = j.at("evaluations");
-  r.derivative_evaluations = j.at("derivative_evaluations");
-  // Optional: a baseline kept in the repository leaves the histories out.
-  for (const nlohmann::json& p : j.value("history", nlohmann::json::array())) {
-    r.history.push_back(
-        {p.at(0).get<int>(), NumberOr(p.at(1), std::numeric_limits<double>::quiet_NaN())});
-  }
-  r.time_median_s = j.at("time_s").at("median");
-  r.time_min_s = j.at("time_s").at("min");
-  r.time_max_s = j.at("time_s").at("max");
-  return r;
-}
 
 const std::vector<std::string>& SuiteNames() {
   static const std::vector<std::string> names = {"nist", "hs", "mgh", "suspension", "whole", "all"};

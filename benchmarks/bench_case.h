@@ -1,51 +1,14 @@
-// One benchmark case (a problem of a suite, from one start) and the record of one run of it.
+// One benchmark case (a problem of a suite, from one start) and the suites that make them.
 #pragma once
 
 #include <functional>
-#include <limits>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "benchmarks/run_record.h"
 #include "core/solver.h"
 
 namespace suspopt::bench {
-
-// The record of one (case, solver) run: DESIGN.md "Machine-readable outputs", results.json.
-struct RunRecord {
-  std::string suite;
-  std::string problem;
-  std::string start;
-  std::string solver;
-  nlohmann::json options = nlohmann::json::object();
-  // The solver's status (converged, iteration_limit, ...), "unsupported", or a failure of the run
-  // itself: "crashed" (killed by a signal), "timeout" (past the time limit), "error" (an
-  // exception).
-  std::string status = "error";
-  std::string message;
-  bool solved = false;
-  double cost = std::numeric_limits<double>::quiet_NaN();
-  nlohmann::json quality = nlohmann::json::object();
-  int parameters = 0;  // the problem's dimension n (data profiles count in units of n + 1)
-  double initial_cost = std::numeric_limits<double>::quiet_NaN();  // f(x₀) as the solver saw it
-  int iterations = -1;             // SolverSummary::iterations (summed over fits); -1: unknown
-  int evaluations = 0;             // function evaluations (EvaluationCounts)
-  int derivative_evaluations = 0;  // Jacobian and gradient evaluations
-  // With a recorded history (HarnessOptions::limits.record_history, single-solve cases): the
-  // best feasible cost after each improving function evaluation, in `cost`'s units.
-  std::vector<HistoryPoint> history;
-  double time_median_s = 0.0;
-  double time_min_s = 0.0;
-  double time_max_s = 0.0;
-
-  // The run failed as a run (not as a solve): the harness caught a crash, hang or exception.
-  bool run_failed() const {
-    return status == "crashed" || status == "timeout" || status == "error";
-  }
-};
-
-nlohmann::json ToJson(const RunRecord& record);
-RunRecord RunRecordFromJson(const nlohmann::json& json);
 
 struct BenchCase {
   std::string suite;

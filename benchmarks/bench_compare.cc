@@ -2,20 +2,15 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/names.h"
 
 namespace suspopt::bench {
 namespace {
-
-std::string Id(const RunRecord& r) {
-  return r.suite + "/" + r.problem + "/" + r.start + " " + r.solver;
-}
 
 double Quality(const RunRecord& r, const char* key) {
   return r.quality.contains(key) && r.quality[key].is_number() ? r.quality[key].get<double>()
@@ -97,27 +92,6 @@ bool IsLoss(ChangeKind kind) {
          kind == ChangeKind::kMissing;
 }
 
-Study ReadStudy(const std::string& dir) {
-  const std::string path = dir + "/results.json";
-  if (!std::filesystem::is_regular_file(path)) {
-    throw UsageError(dir + " is not a benchmark study: it has no results.json");
-  }
-  Study study;
-  study.dir = dir;
-  try {
-    std::ifstream in(path);
-    const nlohmann::json j = nlohmann::json::parse(in);
-    if (!j.is_object() || !j.contains("runs") || !j.at("runs").is_array()) {
-      throw UsageError(path + " is not a benchmark study's results: no \"runs\" list");
-    }
-    if (j.contains("provenance")) study.provenance = j.at("provenance");
-    for (const nlohmann::json& run : j.at("runs")) study.runs.push_back(RunRecordFromJson(run));
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(path + " is not a benchmark study's results: " + e.what());
-  }
-  return study;
-}
-
 Comparison CompareStudies(const Study& before, const Study& after, double time_ratio,
                           double time_floor_s) {
   std::set<std::string> suites_before, suites_after;
@@ -128,7 +102,7 @@ Comparison CompareStudies(const Study& before, const Study& after, double time_r
                      before.dir + ", " + SuiteList(suites_after) + " in " + after.dir);
   }
   std::map<std::string, const RunRecord*> old_runs;
-  for (const RunRecord& r : before.runs) old_runs[Id(r)] = &r;
+  for (const RunRecord& r : before.runs) old_runs[r.id()] = &r;
   Comparison comparison;
   std::set<std::string> seen;
   const auto add = [&](const std::string& id, ChangeKind kind, std::string detail) {
@@ -136,7 +110,7 @@ Comparison CompareStudies(const Study& before, const Study& after, double time_r
     comparison.losses += IsLoss(kind);
   };
   for (const RunRecord& b : after.runs) {
-    const std::string id = Id(b);
+    const std::string id = b.id();
     seen.insert(id);
     const auto it = old_runs.find(id);
     if (it == old_runs.end()) {
@@ -146,7 +120,8 @@ Comparison CompareStudies(const Study& before, const Study& after, double time_r
     const RunRecord& a = *it->second;
     ++comparison.compared;
     if (a.solved && !b.solved) {
-      add(id, ChangeKind::kLostSolved, a.status + " -> " + b.status + ": " + b.message);
+      add(id, ChangeKind::kLostSolved,
+          a.status + " -> " + b.status + ": " + Printable(b.message, 200));
     } else if (!a.solved && b.solved) {
       add(id, ChangeKind::kGainedSolved, a.status + " -> " + b.status);
     }
@@ -164,7 +139,8 @@ Comparison CompareStudies(const Study& before, const Study& after, double time_r
     }
   }
   for (const RunRecord& a : before.runs) {
-    if (!seen.count(Id(a))) add(Id(a), ChangeKind::kMissing, "not in " + after.dir);
+    if (!seen.count(a.id()))
+      add(a.id(), ChangeKind::kMissing, "not in " + Printable(after.dir, 200));
   }
   return comparison;
 }

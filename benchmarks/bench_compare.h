@@ -1,24 +1,12 @@
 // Comparison of two benchmark studies: what changed per (problem, start, solver).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "benchmarks/bench_case.h"
+#include "benchmarks/study.h"
 
 namespace suspopt::bench {
-
-// A study as `suspopt bench` wrote it.
-struct Study {
-  std::string dir;
-  nlohmann::json provenance;
-  std::vector<RunRecord> runs;
-};
-
-// Reads DIR/results.json. Throws UsageError (exit 2: the argument is wrong) when DIR has no
-// results.json or it is not a study's (no "runs" list of run records).
-Study ReadStudy(const std::string& dir);
 
 enum class ChangeKind {
   kLostSolved,    // solved before, not now: a loss

@@ -45,7 +45,7 @@ RunRecord Isolated(const BenchCase& c, const Solver& solver, RunRecord record,
   using Kind = ChildOutcome::Kind;
   if (child.kind == Kind::kFinished) {
     try {
-      return RunRecordFromJson(nlohmann::json::parse(child.output));
+      return RunRecordFromJson(nlohmann::json::parse(child.output), "the run's record");
     } catch (const std::exception& e) {
       record.status = "error";
       record.message = std::string("unreadable result: ") + e.what();

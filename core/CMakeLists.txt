@@ -17,6 +17,7 @@ suspopt_library(suspopt_core core
   link.cc
   mechanism.cc
   mechanism_file.cc
+  memory_limit.cc
   names.cc
   newton_sweep.cc
   output_file.cc

@@ -40,4 +40,12 @@ const Criterion* FindCriterion(std::string_view name) {
   return nullptr;
 }
 
+std::string CriterionNameList() {
+  std::string names;
+  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
+    for (const Criterion& c : list) names += (names.empty() ? "" : ", ") + std::string(c.name);
+  }
+  return names;
+}
+
 }  // namespace suspopt

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -43,5 +44,8 @@ std::vector<double> CriterionCurve(const Criterion& criterion, const ChannelTabl
 
 // The criterion named `name` among both lists, or nullptr.
 const Criterion* FindCriterion(std::string_view name);
+
+// The names of both lists, for messages and help: "track, wheelbase, ..., scrub_radius".
+std::string CriterionNameList();
 
 }  // namespace suspopt

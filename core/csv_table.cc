@@ -3,11 +3,13 @@
 #include <csv.h>
 
 #include <charconv>
-#include <fstream>
 #include <memory>
+#include <new>
 #include <set>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/names.h"
 
 namespace suspopt {
 namespace {
@@ -17,14 +19,24 @@ struct Reader {
   CsvTable* table = nullptr;
   int line = 0;  // the physical line being fed
   std::vector<std::string> fields;
-  std::string error;  // the first error; the parse continues to the end but keeps nothing
+  std::string error;  // the first error: nothing after it is kept, and the parse stops
 
   std::string Where(int field) const {
     std::string where = table->path + ":" + std::to_string(line) + ": ";
     if (field >= 0 && static_cast<std::size_t>(field) < table->names.size()) {
-      where += table->names[static_cast<std::size_t>(field)] + ": ";
+      where += Printable(table->names[static_cast<std::size_t>(field)], 60) + ": ";
     }
     return where;
+  }
+
+  void AddField(std::string_view text) {
+    if (!error.empty()) return;
+    if (fields.size() == kMaxCsvColumns) {
+      error = Where(-1) + "more than " + std::to_string(kMaxCsvColumns) +
+              " fields in a record, the limit of a table";
+      return;
+    }
+    fields.emplace_back(text);
   }
 
   void EndRecord() {
@@ -37,7 +49,7 @@ struct Reader {
           return;
         }
         if (!seen.insert(fields[f]).second) {
-          error = Where(-1) + "column '" + fields[f] + "' appears twice in the header";
+          error = Where(-1) + "column " + Quoted(fields[f]) + " appears twice in the header";
           return;
         }
       }
@@ -53,7 +65,7 @@ struct Reader {
         double value = 0.0;
         const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
         if (text.empty() || status != std::errc() || end != text.data() + text.size()) {
-          error = Where(static_cast<int>(f)) + "'" + text + "' is not a number";
+          error = Where(static_cast<int>(f)) + Quoted(text) + " is not a number";
           return;
         }
         table->columns[f].push_back(value);
@@ -65,7 +77,7 @@ struct Reader {
 };
 
 void OnField(void* text, std::size_t size, void* data) {
-  static_cast<Reader*>(data)->fields.emplace_back(static_cast<const char*>(text), size);
+  static_cast<Reader*>(data)->AddField({static_cast<const char*>(text), size});
 }
 void OnRecord(int, void* data) { static_cast<Reader*>(data)->EndRecord(); }
 
@@ -78,27 +90,28 @@ const std::vector<double>* CsvTable::Find(std::string_view name) const {
   return nullptr;
 }
 
-CsvTable ReadCsvTable(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the file");
+CsvTable ParseCsvTable(std::string_view text, const std::string& path) {
   CsvTable table;
   table.path = path;
   Reader reader;
   reader.table = &table;
   csv_parser parser;
-  if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) {
-    throw std::bad_alloc();
-  }
+  if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) throw std::bad_alloc();
   const std::unique_ptr<csv_parser, void (*)(csv_parser*)> owner(&parser, csv_free);
+  constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+  if (text.substr(0, kByteOrderMark.size()) == kByteOrderMark) text.remove_prefix(3);
   // Fed one physical line at a time, so that a record ends on the line being fed.
-  std::string line;
-  while (std::getline(in, line)) {
+  while (!text.empty() && reader.error.empty()) {
     ++reader.line;
+    const std::size_t end = text.find('\n');
+    std::string line(text.substr(0, end));
+    text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
     line += '\n';
     if (csv_parse(&parser, line.data(), line.size(), OnField, OnRecord, &reader) != line.size()) {
       throw InputError(reader.Where(-1) + "malformed CSV: " + csv_strerror(csv_error(&parser)));
     }
   }
+  if (!reader.error.empty()) throw InputError(reader.error);
   if (csv_fini(&parser, OnField, OnRecord, &reader) != 0) {
     throw InputError(reader.Where(-1) + "malformed CSV: " + csv_strerror(csv_error(&parser)));
   }
@@ -106,6 +119,10 @@ CsvTable ReadCsvTable(const std::string& path) {
   if (table.names.empty()) throw InputError(path + ": empty file: no header row");
   if (table.rows() == 0) throw InputError(path + ": no data rows after the header");
   return table;
+}
+
+CsvTable ReadCsvTable(const std::string& path) {
+  return ParseCsvTable(ReadInputFile(path, "CSV file"), path);
 }
 
 }  // namespace suspopt

@@ -18,6 +18,11 @@ inline constexpr double kMaxCoordinateMm = 1e5;
 inline constexpr double kMaxWheelRadiusMm = 1e4;
 // |travel from|, |travel to|, mm.
 inline constexpr double kMaxTravelMm = 1e4;
+// |angle| of a target curve (toe, camber, caster, ...), deg.
+inline constexpr double kMaxAngleDeg = 360.0;
+// Vehicle dimensions (wheelbase, centre-of-gravity height, track): this ≤ value ≤
+// kMaxCoordinateMm, mm.
+inline constexpr double kMinVehicleDimensionMm = 50.0;
 // Envelope half widths: 0 ≤ h ≤ this, mm.
 inline constexpr double kMaxHalfWidthMm = 1e5;
 

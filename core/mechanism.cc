@@ -516,9 +516,11 @@ void Mechanism::ValidateVehicle() const {
   if (!description_.vehicle) return;
   const VehicleDescription& v = *description_.vehicle;
   const auto positive = [](double value, const char* key, const char* what) {
-    if (!std::isfinite(value) || value <= 0.0 || value > limits::kMaxCoordinateMm) {
+    if (!std::isfinite(value) || value < limits::kMinVehicleDimensionMm ||
+        value > limits::kMaxCoordinateMm) {
       std::ostringstream text;
-      text << what << " " << value << " mm must be positive (and at most 1e5 mm)";
+      text << what << " " << value << " mm is outside the plausible range ["
+           << limits::kMinVehicleDimensionMm << ", " << limits::kMaxCoordinateMm << "] mm";
       throw InputError(text.str(), key);
     }
   };

@@ -35,16 +35,22 @@ std::string PartNameProblem(std::string_view name) {
 }
 
 std::string MechanismNameProblem(std::string_view name) {
-  if (name.empty()) return "the mechanism name is empty";
-  if (name.size() > limits::kMaxMechanismNameBytes) {
-    return "the mechanism name is " + std::to_string(name.size()) +
-           " bytes long, more than the limit of " + std::to_string(limits::kMaxMechanismNameBytes);
+  return TextProblem(name, "mechanism name", limits::kMaxMechanismNameBytes);
+}
+
+std::string TextProblem(std::string_view text, std::string_view what, std::size_t max_bytes) {
+  std::string the = "the ";
+  the.append(what);
+  if (text.empty()) return the + " is empty";
+  if (text.size() > max_bytes) {
+    return the + " is " + std::to_string(text.size()) + " bytes long, more than the limit of " +
+           std::to_string(max_bytes);
   }
-  for (std::size_t i = 0; i < name.size();) {
-    const auto c = DecodeUtf8(name, &i);
-    if (!c) return "the mechanism name " + Quoted(name) + " is not valid UTF-8";
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = DecodeUtf8(text, &i);
+    if (!c) return the + " " + Quoted(text) + " is not valid UTF-8";
     if (IsControl(*c)) {
-      return "the mechanism name " + Quoted(name) +
+      return the + " " + Quoted(text) +
              " contains a control character (line breaks, tabs, escapes and direction overrides "
              "are not allowed)";
     }
@@ -52,12 +58,11 @@ std::string MechanismNameProblem(std::string_view name) {
   return {};
 }
 
-std::string Quoted(std::string_view text) {
-  constexpr std::size_t kShown = 60;
-  std::string out = "'";
+std::string Printable(std::string_view text, std::size_t max_bytes) {
+  std::string out;
   char escape[8];
   for (std::size_t i = 0; i < text.size();) {
-    if (i >= kShown) {
+    if (i >= max_bytes) {
       out += "...";
       break;
     }
@@ -82,7 +87,14 @@ std::string Quoted(std::string_view text) {
       out.append(text.substr(start, i - start));
     }
   }
-  return out + "'";
+  return out;
+}
+
+std::string Quoted(std::string_view text) {
+  std::string out = "'";
+  out += Printable(text, 60);
+  out += '\'';
+  return out;
 }
 
 std::string OneLine(std::string_view text) {

@@ -20,8 +20,17 @@ std::string PartNameProblem(std::string_view name);
 // Empty when `name` is a valid mechanism name, else why not.
 std::string MechanismNameProblem(std::string_view name);
 
-// `text` between single quotes for an error message: control characters and bytes that are not
-// UTF-8 as \n, \t, \xHH; cut after 60 bytes with "...". Never lets text end a message's line.
+// Empty when `text` is 1 to `max_bytes` bytes of valid UTF-8 without control characters (the
+// mechanism name's rule, for other free text such as a study's problem names); else why not,
+// naming it `what` ("the problem name is empty").
+std::string TextProblem(std::string_view text, std::string_view what, std::size_t max_bytes);
+
+// `text` for a terminal or a one-line report: control characters and bytes that are not UTF-8 as
+// \n, \t, \xHH; cut after `max_bytes` bytes of `text` with "...". Never lets text end a line,
+// move the cursor or reorder what follows.
+std::string Printable(std::string_view text, std::size_t max_bytes);
+
+// Printable(text, 60) between single quotes: untrusted text inside an error message.
 std::string Quoted(std::string_view text);
 
 // `text` with every control character replaced by '?': for text that must stay on one line of a

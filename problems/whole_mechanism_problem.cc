@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -10,6 +11,8 @@
 
 #include "core/channel.h"
 #include "core/error.h"
+#include "core/input_limits.h"
+#include "core/names.h"
 #include "core/pose_sensitivity.h"
 
 namespace suspopt {
@@ -135,6 +138,29 @@ std::vector<CriterionTarget> ReplaceTargets(std::vector<CriterionTarget> targets
 
 std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const CsvTable& curves) {
   const std::string& file = curves.path;
+  // A column that is a target's but for case or spacing would be ignored without a word.
+  const auto folded = [](std::string_view name) {
+    std::string out;
+    for (const char c : name) {
+      if (c != ' ' && c != '_' && c != '-')
+        out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    return out;
+  };
+  std::vector<std::string> known = {"travel_mm"};
+  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
+    for (const Criterion& criterion : list) known.emplace_back(criterion.channel);
+  }
+  for (const std::string& name : curves.names) {
+    if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+    for (const std::string& k : known) {
+      if (folded(name) == folded(k)) {
+        throw InputError(file + ":1: " + Quoted(name) +
+                         " is not a column suspopt reads; did you mean " + k +
+                         "? (names are case-sensitive)");
+      }
+    }
+  }
   const std::vector<double>* travel = curves.Find("travel_mm");
   if (travel == nullptr) {
     throw InputError(file + ": no travel_mm column (the targets are curves with the columns of " +
@@ -176,11 +202,18 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
           !why.empty()) {
         throw InputError(file + ": " + where + "not a target for " + mechanism.name() + ": " + why);
       }
+      const bool angle = criterion.unit == std::string_view("deg");
+      const double limit = angle ? limits::kMaxAngleDeg : limits::kMaxCoordinateMm;
       for (std::size_t i = 0; i < column->size(); ++i) {
-        if (!std::isfinite((*column)[i])) {
+        const double value = (*column)[i];
+        if (!std::isfinite(value) || std::abs(value) > limit) {
           std::ostringstream message;
-          message << file << ":" << curves.lines[i] << ": " << where << (*column)[i]
-                  << " is not a finite target";
+          message << file << ":" << curves.lines[i] << ": " << where << value;
+          if (!std::isfinite(value)) {
+            message << " is not a finite target";
+          } else {
+            message << " is beyond the plausible limit of ±" << limit << " " << criterion.unit;
+          }
           throw InputError(message.str());
         }
       }

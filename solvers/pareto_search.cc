@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/memory_limit.h"
 #include "problems/rms_bounded_problem.h"
 
 namespace suspopt {
@@ -342,15 +343,33 @@ bool Dominates(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 std::vector<std::size_t> NonDominated(const std::vector<std::vector<double>>& points) {
-  // pagmo's sorting needs two points; its first front lists the indices in ascending order.
-  if (points.size() < 2) {
-    std::vector<std::size_t> all(points.size());
-    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-    return all;
+  // One pass against the front found so far: memory in the number of points, not its square
+  // (pagmo's fast_non_dominated_sorting keeps every dominance pair).
+  std::vector<std::size_t> front;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    bool dominated = false;
+    for (const std::size_t f : front) {
+      if (pagmo::pareto_dominance(points[f], points[i])) {
+        dominated = true;
+        break;
+      }
+    }
+    if (dominated) continue;
+    std::erase_if(front,
+                  [&](std::size_t f) { return pagmo::pareto_dominance(points[i], points[f]); });
+    front.push_back(i);
   }
-  const std::vector<pagmo::pop_size_t> first =
-      std::get<0>(pagmo::fast_non_dominated_sorting(points)).front();
-  return std::vector<std::size_t>(first.begin(), first.end());
+  std::sort(front.begin(), front.end());
+  return front;
+}
+
+std::size_t ParetoMemoryEstimate(int population, int parameters, int objectives) {
+  const std::size_t p = static_cast<std::size_t>(std::max(population, 0));
+  const std::size_t per_design =
+      sizeof(double) * static_cast<std::size_t>(std::max(parameters, 0) + std::max(objectives, 0));
+  // pagmo's NSGA-II sorts parents and offspring together (2P designs) in every generation: each
+  // of their (2P)²/2 pairs may be a dominance, an 8-byte index; the designs live a few times over.
+  return 16 * p * p + 8 * p * per_design;
 }
 
 double Hypervolume(const std::vector<std::vector<double>>& points,
@@ -366,17 +385,37 @@ double Hypervolume(const std::vector<std::vector<double>>& points,
   return pagmo::hypervolume(inside, true).compute(reference);
 }
 
-ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOptions& options) {
+std::string ParetoOptionsProblem(const DesignObjectives& objectives, const ParetoOptions& options) {
   if (options.population < 8 || options.population % 4 != 0 || options.population > 100000) {
-    throw InputError("NSGA-II population: a multiple of 4 from 8 to 100000, got " +
-                     std::to_string(options.population));
+    return "NSGA-II population: a multiple of 4 from 8 to 100000, got " +
+           std::to_string(options.population);
   }
   if (options.generations < 0 || options.generations > 1000000) {
-    throw InputError("NSGA-II generations: 0 to 1000000, got " +
-                     std::to_string(options.generations));
+    return "NSGA-II generations: 0 to 1000000, got " + std::to_string(options.generations);
   }
   if (options.threads < 1 || options.threads > 1024) {
-    throw InputError("threads: 1 to 1024, got " + std::to_string(options.threads));
+    return "threads: 1 to 1024, got " + std::to_string(options.threads);
+  }
+  const std::size_t need = ParetoMemoryEstimate(options.population, objectives.parameter_count(),
+                                                objectives.objective_count());
+  if (const std::size_t limit = MemoryLimitBytes(); need > limit) {
+    std::size_t fits = 8;
+    while (ParetoMemoryEstimate(static_cast<int>(fits + 4), objectives.parameter_count(),
+                                objectives.objective_count()) <= limit) {
+      fits += 4;
+    }
+    return "NSGA-II population " + std::to_string(options.population) + " may need " +
+           FormatBytes(need) +
+           " (pagmo's non-dominated sorting keeps up to 16 P^2 bytes), more "
+           "than the " +
+           FormatBytes(limit) + " this process may use; at most " + std::to_string(fits) + " fit";
+  }
+  return {};
+}
+
+ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOptions& options) {
+  if (const std::string problem = ParetoOptionsProblem(objectives, options); !problem.empty()) {
+    throw InputError(problem);
   }
   const std::size_t m = static_cast<std::size_t>(objectives.objective_count());
   const std::size_t nx = static_cast<std::size_t>(objectives.parameter_count());

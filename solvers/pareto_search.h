@@ -68,8 +68,13 @@ struct ParetoResult {
   int front_from_polish = 0;  // front designs that are polished or anchors
 };
 
-// Throws InputError for options out of range (population not a multiple of 4 or below 8,
-// generations < 0, threads < 1) and where pagmo refuses the problem.
+// Empty when `options` are usable for `objectives`; else why not: options out of range
+// (population not a multiple of 4, below 8 or above 100000, generations < 0, threads < 1) or a
+// population whose ParetoMemoryEstimate exceeds MemoryLimitBytes() (with the largest that fits).
+std::string ParetoOptionsProblem(const DesignObjectives& objectives, const ParetoOptions& options);
+
+// Throws InputError where ParetoOptionsProblem gives a reason (before anything runs), and where
+// pagmo refuses the problem.
 ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOptions& options);
 
 // The objectives of `count` designs (`designs`: count × parameter_count values, design after
@@ -78,10 +83,16 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
 long long EvaluateDesigns(const DesignObjectives& objectives, const double* designs,
                           std::size_t count, double* values, int threads);
 
+// An upper bound on the bytes a search of `population` designs needs: pagmo's NSGA-II keeps
+// every dominance pair of each generation's 2 × population designs (up to 16 P² bytes), which
+// dominates for populations of more than a few hundred.
+std::size_t ParetoMemoryEstimate(int population, int parameters, int objectives);
+
 // a dominates b: no objective worse, one better.
 bool Dominates(const std::vector<double>& a, const std::vector<double>& b);
 
-// The indices of the points no other point dominates, in their order.
+// The indices of the points no other point dominates, in their order (memory linear in the
+// number of points).
 std::vector<std::size_t> NonDominated(const std::vector<std::vector<double>>& points);
 
 // The hypervolume (pagmo's) the points dominate up to `reference`, counting only the points

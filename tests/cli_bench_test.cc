@@ -172,7 +172,7 @@ TEST(CliBenchTest, BadStudyInputIsOneLineAndExitTwo) {
            {"bench compare " + dir + "/empty " + dir + "/hs",
             dir + "/empty is not a benchmark study: it has no results.json"},
            {"bench compare " + dir + "/hs " + dir + "/notastudy",
-            "is not a benchmark study's results: no \"runs\" list"},
+            "notastudy/results.json: not a benchmark study's results: no \"runs\" list"},
            {"bench compare " + dir + "/hs " + dir + "/nist",
             "the studies cover different suites: hs in " + dir + "/hs, nist in " + dir + "/nist"},
        }) {

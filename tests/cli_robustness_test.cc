@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_case_table.h"
 #include "cli_test_support.h"
 #include "test_support.h"
 
@@ -23,75 +24,17 @@ namespace suspopt {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::Case;
+using testing::Check;
+using testing::Listing;
+using testing::Marker;
 using testing::ReadFile;
 using testing::Scratch;
+using testing::Shell;
 using testing::WriteFile;
+using testing::YamlQuoted;
 
 const std::string kPaper = ReadFile(testing::ExamplePath("paper_3link_rear.yaml"));
-
-// Where the payloads try to create files: outside every test's directory.
-std::string Marker() { return "/tmp/suspopt_pwned_" + std::to_string(getpid()); }
-
-// A YAML double-quoted scalar: the payloads travel through the file exactly.
-std::string YamlQuoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') {
-      out += "\\n";
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
-
-// Runs `command` (a shell command line that uses $S for the suspopt executable) in `dir`.
-testing::CommandResult Shell(const std::string& command, const std::string& dir) {
-  const std::string err = dir + "/.stderr";
-  testing::CommandResult result = testing::RunShell(
-      "cd '" + dir + "' && export S='" + SUSPOPT_CLI + "' && { " + command + " ; }", err);
-  fs::remove(err);
-  return result;
-}
-
-std::set<std::string> Listing(const std::string& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    names.insert(entry.path().filename().string());
-  }
-  return names;
-}
-
-struct Case {
-  const char* label;
-  std::string input;    // written to mech.yaml in the test directory (when not empty)
-  std::string command;  // run in the test directory; $S is suspopt
-  int exit_code;
-  std::string message;          // expected in stderr (one line); empty: stderr is empty
-  std::set<std::string> files;  // what the test directory holds afterwards, besides mech.yaml
-};
-
-void PrintTo(const Case& c, std::ostream* os) { *os << c.label; }
-
-void Check(const Case& c) {
-  const std::string dir = Scratch();
-  for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
-  fs::remove(Marker());
-  if (!c.input.empty()) WriteFile(dir + "/mech.yaml", c.input);
-  const auto r = Shell(c.command, dir);
-  EXPECT_EQ(r.exit_code, c.exit_code) << r.stderr_text;
-  if (c.message.empty()) {
-    EXPECT_EQ(r.stderr_text, "");
-  } else {
-    EXPECT_NE(r.stderr_text.find(c.message), std::string::npos) << r.stderr_text;
-    EXPECT_EQ(std::count(r.stderr_text.begin(), r.stderr_text.end(), '\n'), 1) << r.stderr_text;
-  }
-  EXPECT_FALSE(fs::exists(Marker())) << "a payload ran: " << c.label;
-  std::set<std::string> expected = c.files;
-  if (!c.input.empty()) expected.insert("mech.yaml");
-  EXPECT_EQ(Listing(dir), expected);
-}
 
 // --- 1. Names: validated on input, quoted on output -------------------------------------------
 

@@ -271,7 +271,15 @@ INSTANTIATE_TEST_SUITE_P(
                          "travel: {from: -80.0, to: 80.0, step: 1.0}\nvehicle: {axle: front, "
                          "wheelbase: -2600, cg_height: 500, "
                          "brake_front_fraction: 0.6, drive_front_fraction: 0}\n"),
-                 "wheelbase -2600 mm must be positive", 26},
+                 "wheelbase -2600 mm is outside the plausible range [50, 100000] mm", 26},
+        BadInput{"vehicle with a vanishing centre of gravity",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\nvehicle: {axle: front, "
+                         "wheelbase: 2600, cg_height: 1e-300, "
+                         "brake_front_fraction: 0.6, drive_front_fraction: 0}\n"),
+                 "vehicle.cg_height: centre-of-gravity height 1e-300 mm is outside the plausible "
+                 "range [50, 100000] mm",
+                 26},
         BadInput{"vehicle with an unknown axle",
                  Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
                          "travel: {from: -80.0, to: 80.0, step: 1.0}\nvehicle: {axle: middle, "
