@@ -115,33 +115,39 @@ StudySetup Prepare(const BenchOptions& options, bool root) {
 
 // What every rank of a job must agree on: the options that shape the runs and the cases they
 // make here (the data directories may differ between hosts, their cases may not).
+// What every rank of a job must agree on: the options that shape the runs, by their names on
+// the command line (an ordered list, compared in this order), then the cases they make here (the
+// data directories may differ between hosts, their cases may not).
 nlohmann::json StudyDigest(const BenchOptions& options, const StudySetup& setup) {
-  nlohmann::json solvers = nlohmann::json::array();
-  for (const Solver* s : setup.solvers) solvers.push_back({{s->name(), s->options()}});
+  nlohmann::json solver_options = nlohmann::json::array();
+  for (const Solver* s : setup.solvers) solver_options.push_back({{s->name(), s->options()}});
   nlohmann::json cases = nlohmann::json::array();
-  for (const bench::BenchCase& c : setup.cases)
+  for (const bench::BenchCase& c : setup.cases) {
     cases.push_back(c.suite + "/" + c.problem + "/" + c.start);
-  return {{"suites", options.suites},
-          {"solvers", solvers},
-          {"repeat", options.repeat},
-          {"time_limit_s", options.time_limit_s},
-          {"max_evaluations", options.max_evaluations},
-          {"max_iterations", options.max_iterations},
-          {"filter", options.filter},
-          {"cases", cases}};
+  }
+  return nlohmann::json::array({{"--suite", options.suites},
+                                {"--filter", options.filter},
+                                {"--solvers", options.solvers},
+                                {"--repeat", options.repeat},
+                                {"--time-limit", options.time_limit_s},
+                                {"--max-evaluations", options.max_evaluations},
+                                {"--max-iterations", options.max_iterations},
+                                {"solver options", solver_options},
+                                {"cases", cases}});
 }
 
-// The first difference between two ranks' digests, for people.
+// The first difference between a rank's digest and rank 0's, for people.
 std::string DigestDifference(const nlohmann::json& mine, const nlohmann::json& root) {
-  for (const auto& [key, value] : root.items()) {
-    if (mine.contains(key) && mine.at(key) == value) continue;
+  for (std::size_t k = 0; k < root.size() && k < mine.size(); ++k) {
+    const nlohmann::json &a = mine[k][1], &b = root[k][1];
+    if (a == b) continue;
+    const std::string key = root[k][0];
     if (key == "cases") {
-      return "its cases differ from rank 0's (" +
-             std::to_string(mine.value(key, nlohmann::json::array()).size()) + " cases against " +
-             std::to_string(value.size()) + ")";
+      return "its " + std::to_string(a.size()) + " cases are not rank 0's " +
+             std::to_string(b.size());
     }
-    return "its " + key + " is " + Printable(mine.value(key, nlohmann::json()).dump(), 100) +
-           ", rank 0's " + Printable(value.dump(), 100);
+    return "its " + key + " is " + Printable(a.dump(), 100) + ", rank 0's " +
+           Printable(b.dump(), 100);
   }
   return "its options differ from rank 0's";
 }

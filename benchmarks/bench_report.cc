@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "benchmarks/data_profile.h"
 #include "core/csv.h"
@@ -19,6 +20,17 @@
 
 namespace suspopt::bench {
 namespace {
+
+// Text in a Markdown table cell: on one line (core/names.h Printable), with the characters that
+// would end the cell or escape its end escaped.
+std::string MarkdownCell(std::string_view text) {
+  std::string out;
+  for (const char c : Printable(text, 200)) {
+    if (c == '|' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out;
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -201,9 +213,9 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
         quality = "max deviation " + Fixed(row.worst_a, "%.2e");
       }
     }
-    out << "| " << key.first << " | " << key.second << " | " << row.runs << " | " << row.solved
-        << " | " << row.unsupported << " | " << row.failed << " | " << quality << " | "
-        << Fixed(row.time, "%.3f") << " s |\n";
+    out << "| " << MarkdownCell(key.first) << " | " << MarkdownCell(key.second) << " | " << row.runs
+        << " | " << row.solved << " | " << row.unsupported << " | " << row.failed << " | "
+        << quality << " | " << Fixed(row.time, "%.3f") << " s |\n";
   }
   return out.str();
 }

@@ -1,6 +1,8 @@
 #include "benchmarks/run_record.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <limits>
 
@@ -16,6 +18,24 @@ constexpr std::size_t kMaxMessageBytes = 65536;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+// Empty when `text` is 1 to 64 letters, digits, '_' and '-' (a suite's or a status's name); else
+// why not.
+std::string IdentifierProblem(const std::string& text, const char* what) {
+  const std::string the = std::string("the ") + what;
+  if (text.empty()) return the + " is empty";
+  if (text.size() > kMaxIdentifierBytes) {
+    return the + " is " + std::to_string(text.size()) + " bytes long, more than the limit of " +
+           std::to_string(kMaxIdentifierBytes);
+  }
+  for (const char c : text) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') {
+      return the + " " + Quoted(text) + " contains " + Quoted(std::string_view(&c, 1)) +
+             ": expected letters, digits, '_' and '-'";
+    }
+  }
+  return {};
+}
 
 const char* TypeName(const nlohmann::json& j) {
   switch (j.type()) {
@@ -60,12 +80,13 @@ class Fields {
     return it == object_->end() ? nullptr : &*it;
   }
 
-  std::string Text(const char* key, std::size_t max_bytes, bool identifier) const {
+  // A suite's or status's name (IdentifierProblem), or where `label` free text (TextProblem).
+  std::string Text(const char* key, bool label) const {
     const nlohmann::json& j = At(key);
     if (!j.is_string()) Fail(key, std::string("expected a string, got ") + TypeName(j));
     const std::string& text = j.get_ref<const std::string&>();
     const std::string problem =
-        identifier ? PartNameProblem(text) : TextProblem(text, key, max_bytes);
+        label ? TextProblem(text, key, kMaxLabelBytes) : IdentifierProblem(text, key);
     if (!problem.empty()) Fail(key, problem);
     return text;
   }
@@ -99,8 +120,11 @@ class Fields {
     const nlohmann::json& j = At(key);
     if (!j.is_number()) Fail(key, std::string("expected a number of seconds, got ") + TypeName(j));
     const double v = j.get<double>();
-    if (!(v >= 0.0 && v <= 1e9))
-      Fail(key, "a time of " + std::to_string(v) + " s, outside [0, 1e9]");
+    if (!(v >= 0.0 && v <= 1e9)) {
+      char text[64];
+      std::snprintf(text, sizeof text, "a time of %g s, outside [0, 1e9]", v);
+      Fail(key, text);
+    }
     return v;
   }
 
@@ -182,12 +206,12 @@ nlohmann::json ToJson(const RunRecord& r) {
 RunRecord RunRecordFromJson(const nlohmann::json& j, const std::string& where) {
   const Fields f(j, where);
   RunRecord r;
-  r.suite = f.Text("suite", kMaxIdentifierBytes, true);
-  r.problem = f.Text("problem", kMaxLabelBytes, false);
-  r.start = f.Text("start", kMaxLabelBytes, false);
-  r.solver = f.Text("solver", kMaxLabelBytes, false);
+  r.suite = f.Text("suite", false);
+  r.problem = f.Text("problem", true);
+  r.start = f.Text("start", true);
+  r.solver = f.Text("solver", true);
   r.options = f.Table("options");
-  r.status = f.Text("status", kMaxIdentifierBytes, true);
+  r.status = f.Text("status", false);
   r.message = f.Message("message");
   r.solved = f.Boolean("solved");
   r.cost = f.NumberOrNull("cost");

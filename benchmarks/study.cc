@@ -66,9 +66,10 @@ Study ParseStudy(std::string_view text, const std::string& path) {
     top = nlohmann::json::parse(text, [&](int depth, Event event, nlohmann::json& parsed) {
       return builder(depth, event, parsed);
     });
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     // e.what() is "[json.exception.parse_error.N] parse error at line L, column C: ...", with
-    // the bytes last read, which may be anything.
+    // the bytes last read, which may be anything (or out_of_range.406 for a number too large
+    // for a double).
     std::string what = e.what();
     if (const std::size_t at = what.find("] "); at != std::string::npos) what.erase(0, at + 2);
     throw InputError(path + ": not JSON: " + Printable(what, 160));

@@ -1,8 +1,13 @@
 // `mpirun -np 2 suspopt bench`: the pairs spread over two processes give the records of the
-// single-process study, apart from times and host names.
+// single-process study, apart from times and host names; a rank that fails, or runs another study,
+// ends the job with one line in bounded time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "cli_test_support.h"
 
@@ -46,6 +51,62 @@ TEST(CliBenchMpiTest, TwoProcessesGiveTheSingleProcessResults) {
   EXPECT_NE(compare.stdout_text.find("24 runs compared, 0 changes, 0 losses"), std::string::npos)
       << compare.stdout_text;
 }
+
+// Rank 0 runs a study of Misra1a by ceres and nlopt-slsqp, rank 1 its `rank1` options (MPMD: one
+// command line per rank); -q keeps mpirun's own banners about the non-zero exit off stderr. At
+// most 30 s, then killed.
+struct Divided {
+  const char* label;
+  std::string rank1;
+  int exit_code;
+  std::string message;
+};
+
+void PrintTo(const Divided& d, std::ostream* os) { *os << d.label; }
+
+class DividedJobTest : public ::testing::TestWithParam<Divided> {};
+
+TEST_P(DividedJobTest, EndsWithOneLineInBoundedTime) {
+  const Divided& d = GetParam();
+  const std::string dir = Scratch();
+  const std::string bench =
+      std::string(SUSPOPT_CLI) + " bench --suite nist --quiet --out " + dir + "/study ";
+  const std::string mpirun = std::string(SUSPOPT_MPIEXEC) +
+                             " -q --allow-run-as-root --oversubscribe --mca btl self,vader ";
+  const auto started = std::chrono::steady_clock::now();
+  const auto r = testing::RunShell("timeout -s KILL 30 " + mpirun + "-np 1 " + bench +
+                                       "--filter Misra1a --solvers ceres,nlopt-slsqp : -np 1 " +
+                                       bench + d.rank1,
+                                   dir + "/stderr.txt");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_LT(seconds, 30.0);
+  EXPECT_EQ(r.exit_code, d.exit_code) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find(d.message), std::string::npos) << r.stderr_text;
+  EXPECT_EQ(std::count(r.stderr_text.begin(), r.stderr_text.end(), '\n'), 1) << r.stderr_text;
+  EXPECT_EQ(r.stdout_text, "");
+  EXPECT_FALSE(std::filesystem::exists(dir + "/study/results.json"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, DividedJobTest,
+    ::testing::Values(
+        Divided{"rank 1 names an unknown solver", "--filter Misra1a --solvers foo", 2,
+                "suspopt: rank 1 of 2: --solvers: unknown solver 'foo'"},
+        Divided{"rank 1 has no data",
+                "--filter Misra1a --solvers ceres,nlopt-slsqp --data missing_dir", 1,
+                "suspopt: rank 1 of 2: no NIST data in missing_dir"},
+        Divided{"rank 1 has another iteration limit",
+                "--filter Misra1a --solvers ceres,nlopt-slsqp --max-iterations 1", 2,
+                "suspopt: rank 1 of 2 runs another study than rank 0: its --max-iterations is 1, "
+                "rank 0's 0"},
+        Divided{
+            "rank 1 has other solvers", "--filter Misra1a --solvers ceres", 2,
+            "suspopt: rank 1 of 2 runs another study than rank 0: its --solvers is [\"ceres\"], "
+            "rank 0's [\"ceres\",\"nlopt-slsqp\"]"},
+        Divided{"rank 1 has other cases", "--filter Misra --solvers ceres,nlopt-slsqp", 2,
+                "suspopt: rank 1 of 2 runs another study than rank 0: its --filter is \"Misra\", "
+                "rank 0's \"Misra1a\""}));
 
 }  // namespace
 }  // namespace suspopt

@@ -90,7 +90,10 @@ inline void Check(const Case& c) {
   }
   std::filesystem::remove(Marker());
   if (!c.input.empty()) WriteFile(dir + "/mech.yaml", c.input);
-  for (const auto& [name, text] : c.other_inputs) WriteFile(dir + "/" + name, text);
+  for (const auto& [name, text] : c.other_inputs) {
+    std::filesystem::create_directories(std::filesystem::path(dir + "/" + name).parent_path());
+    WriteFile(dir + "/" + name, text);
+  }
   const auto r = Shell(c.command, dir);
   EXPECT_EQ(r.exit_code, c.exit_code) << r.stderr_text;
   if (c.message.empty()) {
@@ -104,7 +107,9 @@ inline void Check(const Case& c) {
   EXPECT_FALSE(std::filesystem::exists(Marker())) << "a payload ran: " << c.label;
   std::set<std::string> expected = c.files;
   if (!c.input.empty()) expected.insert("mech.yaml");
-  for (const auto& [name, text] : c.other_inputs) expected.insert(name);
+  for (const auto& [name, text] : c.other_inputs) {
+    expected.insert(std::filesystem::path(name).begin()->string());
+  }
   EXPECT_EQ(Listing(dir), expected);
 }
 

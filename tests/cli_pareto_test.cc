@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -118,6 +119,34 @@ TEST(CliParetoTest, ChosenObjectivesAndTheMaxMeasure) {
   EXPECT_LT(initial_camber, 5.0);
 }
 
+// A directory holds one run's files: a run that fails on --export leaves the earlier run's whole
+// (no file replaced), and a later run removes the designs it did not export (their numbers would
+// name other designs of its front).
+TEST(CliParetoTest, ADirectoryHoldsOneRunsFiles) {
+  const std::string out = Scratch() + "/front";
+  const std::string run =
+      "pareto " + testing::ExamplePath("paper_3link_rear.yaml") + kQuick + " --polish none --quiet";
+  ASSERT_EQ(RunCli(run + " --export 0,1 --out " + out, Scratch()).exit_code, 0);
+  const std::vector<std::string> files = {"front.csv", "pareto.json",   "front.svg",    "front.png",
+                                          "front.gp",  "design_0.yaml", "design_1.yaml"};
+  std::vector<std::string> before;
+  for (const std::string& f : files) before.push_back(testing::ReadFile(out + "/" + f));
+  const auto failed =
+      RunCli(run + " --objectives toe,camber --export 0,99 --out " + out, Scratch());
+  EXPECT_EQ(failed.exit_code, 2);
+  EXPECT_NE(failed.stderr_text.find("--export 99: the front has designs 0 to"), std::string::npos)
+      << failed.stderr_text;
+  EXPECT_NE(failed.stderr_text.find("nothing written"), std::string::npos) << failed.stderr_text;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    EXPECT_EQ(testing::ReadFile(out + "/" + files[k]), before[k]) << files[k];
+  }
+  testing::WriteFile(out + "/design_notes.yaml", "kept: true\n");
+  ASSERT_EQ(RunCli(run + " --export 0 --out " + out, Scratch()).exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(out + "/design_0.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/design_1.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/design_notes.yaml"));  // not a design of ours
+}
+
 TEST(CliParetoTest, BadInputIsOneLineAndAnExitStatus) {
   const std::string paper = testing::ExamplePath("paper_3link_rear.yaml");
   const std::string text = testing::ReadFile(paper);
@@ -149,6 +178,7 @@ TEST(CliParetoTest, BadInputIsOneLineAndAnExitStatus) {
       {paper + " --polish ipopt" + out, 2, "--polish"},
       {paper + " --gradient toe=nan" + out, 2, "--gradient"},
       {paper + " --generations 0 --polish none --export 999" + out, 2, "--export 999"},
+      {paper + " --objectives toe,,camber" + out, 2, "--objectives: an empty item"},
       {paper, 2, "--out"},
       {Scratch() + "/missing.yaml" + out, 1, "missing.yaml"},
       {no_synthesis + out, 1, "no synthesis block"},

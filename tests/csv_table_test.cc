@@ -63,8 +63,8 @@ TEST(CsvTableTest, QuotedFieldsAndMissingFinalNewline) {
 TEST(CsvTableTest, BadInputIsOneClearError) {
   struct Case {
     const char* name;
-    const char* text;
-    const char* message;
+    std::string text;
+    std::string message;
   };
   const Case cases[] = {
       {"empty", "", "empty.csv: empty file: no header row"},
@@ -84,6 +84,19 @@ TEST(CsvTableTest, BadInputIsOneClearError) {
        "empty name.csv:1: column 2 of the header has no name"},
       {"bad quote", "travel_mm,dE_mm\n0,\"1\"x\n", "bad quote.csv:2: malformed CSV"},
       {"unterminated quote", "travel_mm,dE_mm\n0,\"1\n", "unterminated quote.csv:2: malformed CSV"},
+      {"control characters in a field", "travel_mm,dE_mm\n0,\x1b[2J\n",
+       "control characters in a field.csv:2: dE_mm: '\\x1B[2J' is not a number"},
+      {"control characters in a name", "travel_mm,\"d\x1b[2J\",\"d\x1b[2J\"\n0,1,2\n",
+       "column 'd\\x1B[2J' appears twice in the header"},
+      {"1001 columns",
+       "travel_mm" +
+           [] {
+             std::string more;
+             for (int c = 0; c < 1000; ++c) more += ",c" + std::to_string(c);
+             return more;
+           }() +
+           "\n",
+       "1001 columns.csv:1: more than 1000 fields in a record, the limit of a table"},
   };
   for (const Case& c : cases) {
     const std::string path = testing::Scratch() + "/" + c.name + ".csv";
@@ -98,6 +111,24 @@ TEST(CsvTableTest, BadInputIsOneClearError) {
     }
   }
   EXPECT_THROW(ReadCsvTable(testing::Scratch() + "/missing.csv"), InputError);
+}
+
+// A byte-order mark (spreadsheets' "CSV UTF-8") is not part of the first column's name; the
+// reader's own limits hold for a directory and a device.
+TEST(CsvTableTest, AByteOrderMarkIsSkippedAndLimitsHold) {
+  const CsvTable table = ParseCsvTable("\xEF\xBB\xBFtravel_mm,dE_mm\r\n0,1\r\n", "bom.csv");
+  EXPECT_EQ(table.names, (std::vector<std::string>{"travel_mm", "dE_mm"}));
+  EXPECT_EQ(table.columns[1], std::vector<double>{1.0});
+  const auto message = [](const std::string& path) {
+    try {
+      ReadCsvTable(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(testing::Scratch()), testing::Scratch() + ": is a directory, not a CSV file");
+  EXPECT_EQ(message("/dev/zero"), "/dev/zero: larger than 16 MiB, the limit for a CSV file");
 }
 
 }  // namespace

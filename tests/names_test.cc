@@ -66,6 +66,25 @@ INSTANTIATE_TEST_SUITE_P(
                       NameCase{"bidi override", "a\xE2\x80\xAE", "control character"},
                       NameCase{"invalid UTF-8", "a\xFF", "not valid UTF-8"}));
 
+// Printable keeps text on its line and cuts it; a cut never splits a UTF-8 sequence.
+TEST(QuotedTest, PrintableEscapesAndCuts) {
+  EXPECT_EQ(Printable("a\x1b[2Jb\r\n", 100), "a\\x1B[2Jb\\r\\n");
+  EXPECT_EQ(Printable("x\xE2\x80\xAEy", 100), "x\\xE2\\x80\\xAEy");  // right-to-left override
+  EXPECT_EQ(Printable(std::string(500, 'x'), 10), std::string(10, 'x') + "...");
+  EXPECT_EQ(Printable("\xC3\xA4\xC3\xA4\xC3\xA4", 3), "\xC3\xA4\xC3\xA4...");
+  EXPECT_EQ(Printable("", 10), "");
+}
+
+TEST(TextProblemTest, NamesWhatItChecks) {
+  EXPECT_EQ(TextProblem("HS71", "problem", 256), "");
+  EXPECT_EQ(TextProblem("", "problem", 256), "the problem is empty");
+  EXPECT_EQ(TextProblem(std::string(300, 'p'), "problem", 256),
+            "the problem is 300 bytes long, more than the limit of 256");
+  EXPECT_NE(TextProblem("a\nb", "start", 256).find("the start 'a\\nb' contains a control"),
+            std::string::npos);
+  EXPECT_NE(TextProblem("a\xFF", "solver", 256).find("is not valid UTF-8"), std::string::npos);
+}
+
 TEST(QuotedTest, KeepsAMessageOnOneLine) {
   EXPECT_EQ(Quoted("plain"), "'plain'");
   EXPECT_EQ(Quoted("a\nb\tc\x1b"), "'a\\nb\\tc\\x1B'");

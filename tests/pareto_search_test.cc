@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <pagmo/utils/multi_objective.hpp>
+#include <random>
 
 #include "core/error.h"
+#include "core/memory_limit.h"
 #include "solvers/solver_factory.h"
 #include "test_support.h"
 
@@ -26,6 +29,51 @@ TEST(ParetoSearchTest, DominanceAndTheNonDominatedPoints) {
   const std::vector<std::vector<double>> points = {{1, 3}, {2, 2}, {2, 3}, {3, 1}, {4, 4}, {2, 2}};
   // (2, 3) and (4, 4) are dominated; the two equal (2, 2) do not dominate each other.
   EXPECT_EQ(NonDominated(points), (std::vector<std::size_t>{0, 1, 3, 5}));
+}
+
+// Against an independent reference, pagmo's fast non-dominated sorting (whose first front is the
+// same set, found with memory quadratic in the points): random clouds in 2 to 5 objectives, with
+// duplicated points and points on a common front.
+TEST(ParetoSearchTest, NonDominatedIsPagmosFirstFront) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int objectives = 2; objectives <= 5; ++objectives) {
+    for (const int count : {2, 50, 800}) {
+      std::vector<std::vector<double>> points(static_cast<std::size_t>(count));
+      for (std::vector<double>& p : points) {
+        for (int k = 0; k < objectives; ++k) p.push_back(std::round(8.0 * uniform(random)) / 8.0);
+      }
+      points.push_back(points.front());
+      const auto reference = std::get<0>(pagmo::fast_non_dominated_sorting(points)).front();
+      EXPECT_EQ(NonDominated(points), std::vector<std::size_t>(reference.begin(), reference.end()))
+          << objectives << " objectives, " << count << " points";
+    }
+  }
+  EXPECT_EQ(NonDominated({}), std::vector<std::size_t>{});
+  EXPECT_EQ(NonDominated({{1.0}}), std::vector<std::size_t>{0});
+}
+
+// The estimate grows with the square of the population, and a population past the memory this
+// process may use is refused before anything runs, naming the largest that fits.
+TEST(ParetoSearchTest, APopulationThatCannotFitIsRefusedUpFront) {
+  EXPECT_EQ(ParetoMemoryEstimate(1000, 15, 4), 16'000'000u + 8'000u * 19u * 8u);
+  EXPECT_GT(ParetoMemoryEstimate(100000, 15, 4), std::size_t{160'000'000'000});
+  const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
+  WholeMechanismSpec spec;
+  spec.targets = TargetsFromSynthesis(mechanism, *mechanism.description().synthesis);
+  const DesignObjectives objectives(mechanism, spec, DeviationMeasure::kRms);
+  ParetoOptions options;
+  EXPECT_EQ(ParetoOptionsProblem(objectives, options), "");
+  options.population = 100000;
+  const std::string problem = ParetoOptionsProblem(objectives, options);
+  EXPECT_NE(problem.find("NSGA-II population 100000 may need 160 GB"), std::string::npos)
+      << problem;
+  const std::size_t at = problem.find("at most ");
+  ASSERT_NE(at, std::string::npos) << problem;
+  const int fits = std::stoi(problem.substr(at + 8));
+  EXPECT_LE(ParetoMemoryEstimate(fits, objectives.parameter_count(), 4), MemoryLimitBytes());
+  EXPECT_GT(ParetoMemoryEstimate(fits + 4, objectives.parameter_count(), 4), MemoryLimitBytes());
+  EXPECT_THROW(ParetoSearch(objectives, options), InputError);
 }
 
 // The staircase of (1, 3), (2, 2), (3, 1) under (4, 4) covers 3 + 2 + 1 = 6; a point outside

@@ -1,14 +1,20 @@
 # libFuzzer targets (clang only): scripts/setup --fuzz builds them, scripts/test --fuzz SECONDS
-# runs each, seeded from the examples and the NIST data. Each links only what it reads with: the
-# mechanism reader is in suspopt_core; the NIST reader's two files are compiled in (the rest of
-# suspopt_problems, the test problems' automatic differentiation above all, would take minutes
-# to build with the fuzzer's instrumentation and is never reached).
+# runs each, seeded from the examples, the NIST data, the identification curves and
+# tests/fuzz/seeds. Each links only what it reads with: the mechanism and CSV readers are in
+# suspopt_core; the NIST reader's two files and the study reader's two are compiled in (the rest
+# of suspopt_problems and suspopt_bench, the test problems' automatic differentiation above all,
+# would take minutes to build with the fuzzer's instrumentation and is never reached).
 add_executable(mechanism_reader_fuzz mechanism_reader_fuzz.cc)
 target_link_libraries(mechanism_reader_fuzz PRIVATE suspopt_core)
 add_executable(nist_reader_fuzz nist_reader_fuzz.cc ${PROJECT_SOURCE_DIR}/problems/nist_dataset.cc
                                 ${PROJECT_SOURCE_DIR}/problems/nist_problem.cc)
 target_link_libraries(nist_reader_fuzz PRIVATE suspopt_core)
-foreach(name mechanism_reader_fuzz nist_reader_fuzz)
+add_executable(targets_csv_fuzz targets_csv_fuzz.cc)
+target_link_libraries(targets_csv_fuzz PRIVATE suspopt_core)
+add_executable(study_reader_fuzz study_reader_fuzz.cc ${PROJECT_SOURCE_DIR}/benchmarks/study.cc
+                                 ${PROJECT_SOURCE_DIR}/benchmarks/run_record.cc)
+target_link_libraries(study_reader_fuzz PRIVATE suspopt_core)
+foreach(name mechanism_reader_fuzz nist_reader_fuzz targets_csv_fuzz study_reader_fuzz)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   suspopt_strict_warnings(${name})
 endforeach()

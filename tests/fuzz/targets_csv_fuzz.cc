@@ -1,0 +1,25 @@
+// libFuzzer target: the CSV table reader (targets and reference curves). Any input gives a table
+// or an InputError; every other exception, a crash, a hang or a leak is a bug. A table read has
+// a name per column and a value per row and column.
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "core/csv_table.h"
+#include "core/error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  try {
+    const suspopt::CsvTable table = suspopt::ParseCsvTable(text, "fuzz.csv");
+    if (table.names.size() != table.columns.size() ||
+        table.names.size() > suspopt::kMaxCsvColumns) {
+      __builtin_trap();
+    }
+    for (const auto& column : table.columns) {
+      if (column.size() != table.rows()) __builtin_trap();
+    }
+  } catch (const suspopt::InputError&) {
+  }
+  return 0;
+}
