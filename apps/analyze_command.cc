@@ -67,7 +67,7 @@ void WriteRackTable(const Mechanism& mechanism, const ChannelTable& table, doubl
   char line[256];
   out << mechanism.name() << ": steering over the rack travel\n";
   std::snprintf(line, sizeof line, "%9s %9s %10s %10s %10s %10s\n", "travel", "rack", "steer",
-                "toe_in", "camber", "ackermann");
+                "toe", "camber", "ackermann");
   out << line;
   std::snprintf(line, sizeof line, "%9s %9s %10s %10s %10s %10s\n", "mm", "mm", "deg", "deg", "deg",
                 "%");
@@ -79,8 +79,8 @@ void WriteRackTable(const Mechanism& mechanism, const ChannelTable& table, doubl
                      table.travel[i] != table.travel[i + 1];
     if (!end && std::abs(phase) > 1e-9) continue;
     std::snprintf(line, sizeof line, "%9.2f %9.2f %10.4f %10.4f %10.4f %10.2f\n", table.travel[i],
-                  table.rack[i], table.column("steer_deg")[i], table.column("toe_in_deg")[i],
-                  table.column("camber_conv_deg")[i],
+                  table.rack[i], table.column("steer_deg")[i], table.column("toe_deg")[i],
+                  table.column("camber_deg")[i],
                   ackermann ? table.columns.back()[i] : std::numeric_limits<double>::quiet_NaN());
     out << line;
   }

@@ -72,13 +72,14 @@ std::vector<bench::BenchCase> Cases(const BenchOptions& options) {
 
 int ListCases(const BenchOptions& options) {
   const std::vector<bench::BenchCase> cases = Cases(options);
-  std::cout << "| suite | problem | start | variables | residuals | constraints | bounds | known "
-               "optimum | source |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  TextTable table({"suite", "problem", "start", "variables", "residuals", "constraints", "bounds",
+                   "known optimum", "source"});
   for (const bench::BenchCase& c : cases) {
-    std::cout << "| " << c.suite << " | " << c.problem << " | " << c.start << " | " << c.variables
-              << " | " << c.residuals << " | " << c.constraints << " | " << c.bounds << " | "
-              << c.optimum << " | " << c.source << " |\n";
+    table.AddRow({c.suite, c.problem, c.start, std::to_string(c.variables),
+                  std::to_string(c.residuals), std::to_string(c.constraints), c.bounds, c.optimum,
+                  c.source});
   }
+  std::cout << table.Aligned();
   std::cout << cases.size() << " cases\n";
   return kSuccess;
 }
@@ -178,7 +179,7 @@ int ReportStudy(const BenchOptions& options, const std::vector<std::string>& gat
   bench::WriteReports(runs, wall, provenance, options.out);
   int failed = 0;
   for (const bench::RunRecord& r : runs) failed += r.run_failed();
-  std::cout << bench::SummaryTable(runs) << "\n"
+  std::cout << bench::SummaryTable(runs).Aligned() << "\n"
             << runs.size() << " (case, solver) pairs in " << wall << " s"
             << (ranks > 1 ? " on " + std::to_string(ranks) + " processes" : "") << "; reports in "
             << options.out

@@ -55,10 +55,12 @@ std::string PlotCommands(const std::vector<SynthesisResult>& results) {
   q << ": initial, imposed and achieved variations (q_E " << first.scale.track << ", q_L "
     << first.scale.wheelbase << ", q_{/Symbol g} " << first.scale.camber << ", q_{/Symbol d} "
     << first.scale.toe << ")";
-  const char* panels[4][2] = {{"track variation dE", "dE [mm]"},
-                              {"wheelbase variation dL", "dL [mm]"},
-                              {"toe variation d{/Symbol d}", "d{/Symbol d} [deg]"},
-                              {"camber variation d{/Symbol g}", "d{/Symbol g} [deg]"}};
+  // The paper's figure 5: its own quantities, in its signs (docs/conventions.md "The paper's
+  // quantities"), labelled as the paper's.
+  const char* panels[4][2] = {{"the paper's track variation dE", "dE [mm]"},
+                              {"the paper's wheelbase variation dL", "dL [mm]"},
+                              {"the paper's toe variation d{/Symbol d}", "d{/Symbol d} [deg]"},
+                              {"the paper's camber variation d{/Symbol g}", "d{/Symbol g} [deg]"}};
   const char* colors[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e"};
   std::ostringstream s;
   // The mechanism's name is data: a literal with enhanced-text characters escaped.

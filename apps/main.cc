@@ -16,6 +16,7 @@
 #include "apps/optimize_command.h"
 #include "apps/pareto_command.h"
 #include "apps/synthesize_command.h"
+#include "benchmarks/provenance.h"
 #include "core/error.h"
 #include "core/names.h"
 
@@ -94,6 +95,8 @@ int main(int argc, char** argv) {
   std::cout.rdbuf(&standard_output);
   CLI::App app{"suspopt: kinematic analysis and multi-criteria synthesis of wheel suspensions"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", suspopt::bench::VersionLine(),
+                       "Print the version and the commit it was built from");
   std::function<int()> run;
   suspopt::cli::AddAnalyzeCommand(app, &run);
   suspopt::cli::AddSynthesizeCommand(app, &run);
@@ -105,6 +108,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return CheckStandardOutput(standard_output, app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
+    return CheckStandardOutput(standard_output, app.exit(e));
+  } catch (const CLI::CallForVersion& e) {
     return CheckStandardOutput(standard_output, app.exit(e));
   } catch (const CLI::ParseError& e) {
     std::cerr << "suspopt: " << Shown(e.what()) << " (see suspopt --help)\n";

@@ -24,6 +24,7 @@
 #include "apps/target_options.h"
 #include "core/csv_table.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/mechanism_file.h"
 #include "core/names.h"
 #include "core/output_file.h"
@@ -39,7 +40,7 @@ struct OptimizeOptions {
   std::vector<std::string> solvers = {"ceres", "ipopt", "nlopt-slsqp"};
   std::string out;
   std::string report;
-  std::string targets;    // a CSV of curves; empty: the synthesis block's scaled targets
+  TargetOptions targets;
   std::string reference;  // curves the result is also compared with (a study's true ones)
   std::string plot;
   std::string loss = "none";
@@ -49,28 +50,42 @@ struct OptimizeOptions {
   double min_joint_distance = 50.0;
   std::string link_length;                 // MIN:MAX, empty: no limits
   std::vector<std::string> max_variation;  // CRITERION=EPSILON
-  std::vector<std::string> gradients;      // CRITERION=RATE (per mm of travel)
   std::uint64_t seed = 1;
   bool quiet = false;
 };
 
-// One row of the deviation table; "-" where there is no per-joint result, nothing where a column
-// does not apply (the total's largest deviation; the reference's, without one).
-std::string Row(const std::string& name, const std::string& unit, double initial,
-                std::optional<double> per_joint, double result, std::optional<double> max_abs,
-                std::optional<double> reference_max) {
-  const auto text = [](std::optional<double> v, const char* format) {
-    char buffer[32] = "";
-    if (v) std::snprintf(buffer, sizeof buffer, format, *v);
-    return std::string(buffer);
-  };
-  char line[200];
-  std::snprintf(line, sizeof line, "  %-12s %4s %11.4f %11s %11.4f %11s %11s", name.c_str(),
-                unit.c_str(), initial, per_joint ? text(per_joint, "%.4f").c_str() : "-", result,
-                text(max_abs, "%.3g").c_str(), text(reference_max, "%.3g").c_str());
+// One row of the deviation table: the RMS deviations in tolerances, "-" where there is no
+// per-joint result; the largest deviations with their unit, nothing where a column does not apply
+// (the total's; the reference's, without one).
+std::string Row(const std::string& name, const std::string& tolerance, double initial,
+                std::optional<double> per_joint, double result, const std::string& max_abs,
+                const std::string& reference_max) {
+  char per_joint_text[32] = "-";
+  if (per_joint) std::snprintf(per_joint_text, sizeof per_joint_text, "%.4f", *per_joint);
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-19s %9s %11.4f %11s %11.4f %13s %13s", name.c_str(),
+                tolerance.c_str(), initial, per_joint_text, result, max_abs.c_str(),
+                reference_max.c_str());
   std::string row = line;
   row.erase(row.find_last_not_of(' ') + 1);
   return row + "\n";
+}
+
+// A target is met when its largest deviation is a thousandth of its tolerance (1 µm, 1e-4 deg):
+// a solve that stopped at its iteration limit there has done what was asked.
+bool TargetsMet(const WeightedDeviation& achieved, const std::vector<CriterionTarget>& targets) {
+  for (std::size_t c = 0; c < targets.size(); ++c) {
+    if (!(achieved.max_abs[c] <= 1e-3 * targets[c].criterion.tolerance)) return false;
+  }
+  return true;
+}
+
+// `value` with the criterion's unit: "5.33e-11 mm".
+std::string WithUnit(std::optional<double> value, const Criterion& criterion) {
+  if (!value) return "";
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3g %s", *value, std::string(criterion.unit).c_str());
+  return text;
 }
 
 // A transient line on stderr saying which solve runs, for runs past a second (or
@@ -128,7 +143,7 @@ int RunOptimize(const OptimizeOptions& options) {
       }
     }
     std::vector<std::string> inputs = {options.mechanism};
-    if (!options.targets.empty()) inputs.push_back(options.targets);
+    if (!options.targets.curves_csv.empty()) inputs.push_back(options.targets.curves_csv);
     if (!options.reference.empty()) inputs.push_back(options.reference);
     CheckOutputPaths(inputs, outputs);
   }
@@ -142,31 +157,30 @@ int RunOptimize(const OptimizeOptions& options) {
                            "CRITERION=BOUND with a criterion of " + CriterionNameList() +
                                " and a decimal bound of 0 or more (mm or deg)",
                            [](double bound) { return bound >= 0.0; });
-  const std::vector<std::pair<Criterion, double>> gradients = ParseGradients(options.gradients);
+  const TargetRequest request = ParseTargetOptions(options.targets);
+  const auto& gradients = request.gradients;
   nlohmann::json gradient_json = nlohmann::json::object();
   for (const auto& [criterion, rate] : gradients) gradient_json[std::string(criterion.name)] = rate;
   std::pair<double, double> link_range{0.0, std::numeric_limits<double>::infinity()};
   if (!options.link_length.empty()) {
-    const std::size_t colon = options.link_length.find(':');
-    char* end = nullptr;
-    const std::string low = options.link_length.substr(0, colon);
-    link_range.first = std::strtod(low.c_str(), &end);
-    bool ok = colon != std::string::npos && end == low.c_str() + low.size() && !low.empty();
-    const std::string high = ok ? options.link_length.substr(colon + 1) : std::string();
-    if (ok) {
-      link_range.second = std::strtod(high.c_str(), &end);
-      ok = !high.empty() && end == high.c_str() + high.size();
-    }
-    if (!ok || !std::isfinite(link_range.first) || !std::isfinite(link_range.second) ||
-        link_range.first < 0.0 || link_range.first >= link_range.second) {
-      throw UsageError("--link-length: expected MIN:MAX in mm with 0 <= MIN < MAX, got '" +
-                       options.link_length + "'");
+    const std::string_view text = options.link_length;
+    const std::size_t colon = text.find(':');
+    const bool ok = colon != std::string_view::npos &&
+                    ParseDecimal(text.substr(0, colon), &link_range.first) &&
+                    ParseDecimal(text.substr(colon + 1), &link_range.second);
+    if (!ok || link_range.first < 0.0 || link_range.first >= link_range.second) {
+      throw UsageError("--link-length: expected MIN:MAX in mm with 0 <= MIN < MAX, got " +
+                       Quoted(options.link_length));
     }
   }
-  const Mechanism mechanism = LoadMechanism(options.mechanism);
+  // Every joint inside an envelope: the file's, else the default box (docs/optimisation.md).
+  std::vector<std::string> defaulted;
+  const Mechanism mechanism =
+      LoadMechanism(options.mechanism)
+          .WithDefaultEnvelopes(limits::kDefaultEnvelopeHalfWidthMm, &defaulted);
   const auto& synthesis = mechanism.description().synthesis;
-  const std::vector<CriterionTarget> targets =
-      RunTargets(mechanism, options.targets, gradients, options.mechanism);
+  const DesignTargets design_targets = MakeDesignTargets(mechanism, request, options.mechanism);
+  const std::vector<CriterionTarget>& targets = design_targets.targets;
 
   // Starts: the design, and for the synthesis block's targets the per-joint synthesis (Ipopt,
   // envelopes enforced) projected into the envelopes (it imposes scaled curves, not given ones).
@@ -178,7 +192,7 @@ int RunOptimize(const OptimizeOptions& options) {
     for (const ChassisJointInfo& j : mechanism.chassis_joints()) design.push_back(j.position);
     starts.emplace_back("design", design);
   }
-  if (options.targets.empty() && synthesis) {
+  if (request.curves_csv.empty() && synthesis) {
     // The per-joint start imposes what it can: the paper's four and caster.
     SynthesisOptions per_joint_options;
     per_joint_options.scale = ScaleCoefficients{
@@ -304,13 +318,16 @@ int RunOptimize(const OptimizeOptions& options) {
                   std::string(criterion.name).c_str(), rate, std::string(criterion.unit).c_str());
     gradient_text += item;
   }
-  table << "  targets: "
-        << (!options.targets.empty() ? options.targets
-            : synthesis              ? std::string("the synthesis block's scaled curves")
-                                     : std::string("gradients only"))
-        << (gradient_text.empty() ? "" : "; gradients: " + gradient_text)
-        << "; loss: " << ToString(loss.kind);
+  table << "  targets: " << design_targets.source
+        << (gradient_text.empty() ? "" : "; gradients: " + gradient_text);
+  if (!design_targets.held.empty()) {
+    std::string held;
+    for (const std::string& name : design_targets.held) held += (held.empty() ? "" : ", ") + name;
+    table << "; held at their initial curves: " << held << " (--free releases them)";
+  }
+  table << "; loss: " << ToString(loss.kind);
   if (loss.kind != RobustLoss::Kind::kNone) table << " (scale " << loss.scale << ")";
+  table << "\n  envelopes: " << EnvelopeSource(mechanism, defaulted);
   table << "\n  constraints: R-pair joints at least " << options.min_joint_distance << " mm apart";
   if (!options.link_length.empty()) {
     table << ", link lengths in [" << link_range.first << ", " << link_range.second << "] mm";
@@ -324,15 +341,21 @@ int RunOptimize(const OptimizeOptions& options) {
     table << ": VIOLATED by " << best->violation << " (mm or deg; no solver found a design that "
           << "meets them)\n";
   }
-  std::snprintf(line, sizeof line, "  %-12s %4s %11s %11s %11s %11s%s\n", "criterion", "unit",
-                "initial_dev", "per_joint", "result_dev", "result_max",
-                options.reference.empty() ? "" : "     ref_max");
+  std::snprintf(line, sizeof line, "  %-19s %9s %11s %11s %11s %13s%s\n", "criterion", "tolerance",
+                "initial_rms", "per_joint", "result_rms", "result_max",
+                options.reference.empty() ? "" : "       ref_max");
+  table << line;
+  std::snprintf(line, sizeof line, "  %-19s %9s %11s %11s %11s %13s%s\n", "", "", "[tolerance]",
+                "[tolerance]", "[tolerance]", "", "");
   table << line;
   for (std::size_t c = 0; c < targets.size(); ++c) {
-    const std::string name(targets[c].criterion.name);
+    const Criterion& criterion = targets[c].criterion;
+    const std::string name(criterion.name);
+    const bool held = design_targets.IsHeld(name);
     criteria[name] = {
-        {"unit", std::string(targets[c].criterion.unit)},
-        {"tolerance", targets[c].criterion.tolerance},
+        {"unit", std::string(criterion.unit)},
+        {"tolerance", criterion.tolerance},
+        {"held", held},
         {"initial_weighted_rms_deviation", initial.per_criterion[c]},
         {"per_joint_weighted_rms_deviation",
          per_joint_deviation ? nlohmann::json(per_joint_deviation->per_criterion[c])
@@ -341,17 +364,21 @@ int RunOptimize(const OptimizeOptions& options) {
         {"max_abs_deviation", achieved.max_abs[c]},
         {"reference_max_abs_deviation",
          reference_of(name) ? nlohmann::json(*reference_of(name)) : nlohmann::json(nullptr)}};
+    char tolerance[32];
+    std::snprintf(tolerance, sizeof tolerance, "%g %s", criterion.tolerance,
+                  std::string(criterion.unit).c_str());
     table << Row(
-        name, std::string(targets[c].criterion.unit), initial.per_criterion[c],
+        held ? name + " (held)" : name, tolerance, initial.per_criterion[c],
         per_joint_deviation ? std::optional(per_joint_deviation->per_criterion[c]) : std::nullopt,
-        achieved.per_criterion[c], achieved.max_abs[c], reference_of(name));
+        achieved.per_criterion[c], WithUnit(achieved.max_abs[c], criterion),
+        WithUnit(reference_of(name), criterion));
   }
   table << Row("total", "", initial.total,
                per_joint_deviation ? std::optional(per_joint_deviation->total) : std::nullopt,
-               achieved.total, std::nullopt, std::nullopt);
+               achieved.total, "", "");
   nlohmann::json joints = nlohmann::json::array();
-  std::snprintf(line, sizeof line, "  %-20s %28s %28s %8s %7s\n", "joint", "initial", "result",
-                "moved", "inside");
+  std::snprintf(line, sizeof line, "  %-20s %28s %28s %10s %7s\n", "joint", "initial [mm]",
+                "result [mm]", "moved [mm]", "inside");
   table << line;
   for (std::size_t j = 0; j < mechanism.chassis_joints().size(); ++j) {
     const ChassisJointInfo& info = mechanism.chassis_joints()[j];
@@ -367,7 +394,7 @@ int RunOptimize(const OptimizeOptions& options) {
     char from[64], to[64];
     std::snprintf(from, sizeof from, "(%.2f, %.2f, %.2f)", a.x(), a.y(), a.z());
     std::snprintf(to, sizeof to, "(%.2f, %.2f, %.2f)", b.x(), b.y(), b.z());
-    std::snprintf(line, sizeof line, "  %-20s %28s %28s %8.2f %7s\n", info.id.c_str(), from, to,
+    std::snprintf(line, sizeof line, "  %-20s %28s %28s %10.2f %7s\n", info.id.c_str(), from, to,
                   (b - a).norm(), violation <= Box::kTolerance ? "yes" : "NO");
     table << line;
   }
@@ -385,9 +412,14 @@ int RunOptimize(const OptimizeOptions& options) {
       {"solver", best_summary.solver},
       {"start", best->start},
       {"status", ToString(best_summary.status)},
-      {"targets", !options.targets.empty() ? nlohmann::json(options.targets)
-                  : synthesis              ? nlohmann::json("synthesis.scale")
-                                           : nlohmann::json("gradients")},
+      {"targets", !request.curves_csv.empty() ? nlohmann::json(request.curves_csv)
+                  : synthesis                 ? nlohmann::json("synthesis.scale")
+                                              : nlohmann::json("gradients")},
+      {"held", design_targets.held},
+      {"envelopes",
+       {{"source", EnvelopeSource(mechanism, defaulted)},
+        {"default_half_width_mm", limits::kDefaultEnvelopeHalfWidthMm},
+        {"defaulted", defaulted}}},
       {"gradients", gradient_json},
       {"loss", {{"kind", std::string(ToString(loss.kind))}, {"scale", loss.scale}}},
       {"criteria", criteria},
@@ -446,7 +478,7 @@ int RunOptimize(const OptimizeOptions& options) {
               << " start) breaks the constraints by " << best->violation << " (mm or deg)\n";
     return kSolverFailure;
   }
-  if (!best_summary.converged()) {
+  if (!best_summary.converged() && !TargetsMet(achieved, targets)) {
     std::cerr << "suspopt optimize: " << options.mechanism << ": the best design ("
               << best_summary.solver << " from the " << best->start
               << " start) did not converge: " << ToString(best_summary.status) << ": "
@@ -471,7 +503,7 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
                 "nlopt-slsqp, nlopt-bobyqa (derivative-free; --max-iterations counts its "
                 "evaluations)",
                 WholeMechanismSolverNames());
-  AddTargetOptions(cmd, &options->targets, &options->gradients);
+  AddTargetOptions(cmd, &options->targets);
   cmd->add_option("--reference", options->reference,
                   "Also report the result's largest deviation from these curves (same format as "
                   "--targets; e.g. the noise-free curves of an identification study)");

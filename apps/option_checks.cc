@@ -1,6 +1,7 @@
 #include "apps/option_checks.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -26,6 +27,12 @@ bool SameFile(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+bool ParseDecimal(std::string_view text, double* value) {
+  const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), *value);
+  return !text.empty() && status == std::errc() && end == text.data() + text.size() &&
+         std::isfinite(*value);
+}
 
 CLI::Validator FiniteNumber(double min, double max, bool min_inclusive) {
   std::ostringstream description;

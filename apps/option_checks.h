@@ -3,9 +3,14 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace suspopt::cli {
+
+// Reads all of `text` as a finite decimal number (std::from_chars: no hexadecimal, no locale, no
+// leading '+' or spaces); false otherwise.
+bool ParseDecimal(std::string_view text, double* value);
 
 // A CLI11 validator: the value reads as a finite number with `min` < value ≤ `max` (or `min` ≤
 // value when `min_inclusive`). CLI11's own PositiveNumber and Range let NaN through.

@@ -25,6 +25,7 @@
 #include "apps/target_options.h"
 #include "core/csv.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/mechanism_file.h"
 #include "core/names.h"
 #include "core/output_file.h"
@@ -40,8 +41,7 @@ struct ParetoCommandOptions {
   std::string out;
   std::vector<std::string> objectives;  // criterion names; empty: every target's
   std::string measure = "rms";
-  std::string targets;
-  std::vector<std::string> gradients;
+  TargetOptions targets;
   int population = 64;
   int generations = 100;
   std::uint64_t seed = 1;
@@ -98,12 +98,12 @@ int RunPareto(const ParetoCommandOptions& options) {
     for (int k : options.exports)
       outputs.push_back(options.out + "/design_" + std::to_string(k) + ".yaml");
     std::vector<std::string> inputs = {options.mechanism};
-    if (!options.targets.empty()) inputs.push_back(options.targets);
+    if (!options.targets.curves_csv.empty()) inputs.push_back(options.targets.curves_csv);
     CheckOutputPaths(inputs, outputs);
   }
   const DeviationMeasure measure =
       options.measure == "max" ? DeviationMeasure::kMax : DeviationMeasure::kRms;
-  const std::vector<std::pair<Criterion, double>> gradients = ParseGradients(options.gradients);
+  const TargetRequest request = ParseTargetOptions(options.targets);
   // Objective names first: a misspelt one is a usage error before any file is read.
   std::vector<const Criterion*> chosen;
   for (const std::string& name : options.objectives) {
@@ -126,9 +126,12 @@ int RunPareto(const ParetoCommandOptions& options) {
         MakeWholeMechanismSolver("nlopt-slsqp", {options.polish_iterations, false});
   }
 
-  const Mechanism mechanism = LoadMechanism(options.mechanism);
-  const std::vector<CriterionTarget> all_targets =
-      RunTargets(mechanism, options.targets, gradients, options.mechanism);
+  std::vector<std::string> defaulted;
+  const Mechanism mechanism =
+      LoadMechanism(options.mechanism)
+          .WithDefaultEnvelopes(limits::kDefaultEnvelopeHalfWidthMm, &defaulted);
+  const DesignTargets design_targets = MakeDesignTargets(mechanism, request, options.mechanism);
+  const std::vector<CriterionTarget>& all_targets = design_targets.targets;
   WholeMechanismSpec spec;
   if (chosen.empty()) {
     spec.targets = all_targets;
@@ -263,6 +266,13 @@ int RunPareto(const ParetoCommandOptions& options) {
   table << mechanism.name() << ": Pareto front of " << names.size() << " objectives (NSGA-II, "
         << "population " << options.population << ", " << options.generations
         << " generations, seed " << options.seed << "; polish: " << options.polish << ")\n";
+  table << "  targets: " << design_targets.source;
+  if (!design_targets.held.empty()) {
+    std::string held;
+    for (const std::string& name : design_targets.held) held += (held.empty() ? "" : ", ") + name;
+    table << "; held at their initial curves: " << held;
+  }
+  table << "\n  envelopes: " << EnvelopeSource(mechanism, defaulted) << "\n";
   table << "  designs on the front: " << result.front.size() << " (" << result.front_from_polish
         << " from the polish)\n";
   table << "  evaluations: " << result.evaluations << " in " << Short(result.evaluation_seconds)
@@ -296,35 +306,39 @@ int RunPareto(const ParetoCommandOptions& options) {
     initial_json[names[k]] =
         initial_assembles ? nlohmann::json(result.initial_objectives[k]) : nlohmann::json(nullptr);
   }
-  const nlohmann::json report = {{"mechanism", mechanism.name()},
-                                 {"objectives", names},
-                                 {"measure", std::string(ToString(measure))},
-                                 {"algorithm",
-                                  {{"name", "nsga2"},
-                                   {"population", options.population},
-                                   {"generations", options.generations},
-                                   {"seed", options.seed},
-                                   {"threads", threads}}},
-                                 {"polish", options.polish},
-                                 {"initial", initial_json},
-                                 {"hypervolume",
-                                  {{"value", hypervolume},
-                                   {"reference", reference},
-                                   {"reference_kind", reference_kind},
-                                   {"designs_counted", counted}}},
-                                 {"evaluations",
-                                  {{"count", result.evaluations},
-                                   {"unassembled", result.unassembled_evaluations},
-                                   {"seconds", result.evaluation_seconds},
-                                   {"per_second", rate}}},
-                                 {"evolution_seconds", result.evolution_seconds},
-                                 {"polish_record",
-                                  {{"solves", result.polish_solves},
-                                   {"problem_calls", result.polish_calls},
-                                   {"seconds", result.polish_seconds},
-                                   {"front_designs", result.front_from_polish}}},
-                                 {"best", best},
-                                 {"front", front_json}};
+  const nlohmann::json report = {
+      {"mechanism", mechanism.name()},
+      {"objectives", names},
+      {"measure", std::string(ToString(measure))},
+      {"algorithm",
+       {{"name", "nsga2"},
+        {"population", options.population},
+        {"generations", options.generations},
+        {"seed", options.seed},
+        {"threads", threads}}},
+      {"polish", options.polish},
+      {"targets", design_targets.source},
+      {"held", design_targets.held},
+      {"envelopes", {{"source", EnvelopeSource(mechanism, defaulted)}, {"defaulted", defaulted}}},
+      {"initial", initial_json},
+      {"hypervolume",
+       {{"value", hypervolume},
+        {"reference", reference},
+        {"reference_kind", reference_kind},
+        {"designs_counted", counted}}},
+      {"evaluations",
+       {{"count", result.evaluations},
+        {"unassembled", result.unassembled_evaluations},
+        {"seconds", result.evaluation_seconds},
+        {"per_second", rate}}},
+      {"evolution_seconds", result.evolution_seconds},
+      {"polish_record",
+       {{"solves", result.polish_solves},
+        {"problem_calls", result.polish_calls},
+        {"seconds", result.polish_seconds},
+        {"front_designs", result.front_from_polish}}},
+      {"best", best},
+      {"front", front_json}};
   WriteOutputFile(json_path, report.dump(1) + "\n");
   written.push_back(json_path);
   RemoveStaleDesigns(options.out, options.exports);
@@ -354,7 +368,7 @@ void AddParetoCommand(CLI::App& app, std::function<int()>* run) {
                   "in tolerances: 1 mm, 0.1 deg) or max (largest |deviation|, mm or deg)")
       ->check(CLI::IsMember({"rms", "max"}))
       ->capture_default_str();
-  AddTargetOptions(cmd, &options->targets, &options->gradients);
+  AddTargetOptions(cmd, &options->targets);
   cmd->add_option("--population", options->population, "NSGA-II population, a multiple of 4 from 8")
       ->check(CLI::Range(8, 100000))
       ->capture_default_str();

@@ -1,38 +1,39 @@
 #include "apps/target_options.h"
 
-#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string_view>
 
 #include "apps/option_checks.h"
 #include "core/csv_table.h"
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/names.h"
 
 namespace suspopt::cli {
 
-void AddTargetOptions(CLI::App* cmd, std::string* curves_csv, std::vector<std::string>* gradients) {
-  cmd->add_option("--targets", *curves_csv,
+void AddTargetOptions(CLI::App* cmd, TargetOptions* options) {
+  cmd->add_option("--targets", options->curves_csv,
                   "Fit these curves (CSV with the columns of analyze --out: travel_mm and any of "
-                  "dE_mm, dL_mm, d_toe_deg, d_camber_deg, caster_deg, kpi_deg, scrub_radius_mm) "
-                  "instead of the synthesis block's scaled ones");
-  AddListOption(cmd, "--gradient", gradients,
+                  "d_track_mm, d_wheelbase_mm, d_toe_deg, d_camber_deg, caster_deg, kpi_deg, "
+                  "scrub_radius_mm) instead of the synthesis block's scaled ones");
+  AddListOption(cmd, "--gradient", &options->gradients,
                 "CRITERION=RATE,...: target a constant rate of change over the travel, the "
                 "variation RATE x travel (e.g. camber=-0.02 for a camber gain of -0.02 deg/mm, "
                 "toe=0 for no bump steer); replaces that criterion's other target");
+  AddListOption(cmd, "--free", &options->free,
+                "CRITERION,...: do not hold these at their initial curves (by default every "
+                "criterion of the paper's four and of the synthesis block that nothing targets "
+                "is held there)");
 }
 
 std::optional<std::pair<Criterion, double>> ParseCriterionValue(const std::string& item) {
   const std::size_t equals = item.find('=');
   if (equals == std::string::npos) return std::nullopt;
   const Criterion* criterion = FindCriterion(item.substr(0, equals));
-  const std::string_view number = std::string_view(item).substr(equals + 1);
-  // from_chars: decimal only (strtod would take hexadecimal and the locale's separators).
   double value = 0.0;
-  const auto [end, status] = std::from_chars(number.data(), number.data() + number.size(), value);
-  if (criterion == nullptr || number.empty() || status != std::errc() ||
-      end != number.data() + number.size() || !std::isfinite(value)) {
+  if (criterion == nullptr || !ParseDecimal(std::string_view(item).substr(equals + 1), &value)) {
     return std::nullopt;
   }
   return std::make_pair(*criterion, value);
@@ -64,22 +65,23 @@ std::vector<std::pair<Criterion, double>> ParseGradients(const std::vector<std::
                               [](double rate) { return std::abs(rate) <= 1e3; });
 }
 
-std::vector<CriterionTarget> RunTargets(const Mechanism& mechanism, const std::string& curves_csv,
-                                        const std::vector<std::pair<Criterion, double>>& gradients,
-                                        const std::string& mechanism_path) {
-  const auto& synthesis = mechanism.description().synthesis;
-  if (!synthesis && curves_csv.empty() && gradients.empty()) {
-    throw InputError(mechanism_path +
-                     ": no synthesis block: the scale coefficients (or --targets or --gradient) "
-                     "are needed");
+// Where the envelopes in force come from, for the table and the report.
+std::string EnvelopeSource(const Mechanism& mechanism, const std::vector<std::string>& defaulted) {
+  char box[64];
+  std::snprintf(box, sizeof box, "a box of ±%g mm around", limits::kDefaultEnvelopeHalfWidthMm);
+  if (defaulted.empty()) return "the file's";
+  if (defaulted.size() == mechanism.chassis_joints().size()) {
+    return std::string(box) + " every joint (the default: the file gives none)";
   }
-  std::vector<CriterionTarget> base;
-  if (!curves_csv.empty()) {
-    base = TargetsFromCurves(mechanism, ReadCsvTable(curves_csv));
-  } else if (synthesis) {
-    base = TargetsFromSynthesis(mechanism, *synthesis);
-  }
-  return ReplaceTargets(std::move(base), TargetsFromGradients(mechanism, gradients));
+  std::string ids;
+  for (const std::string& id : defaulted) ids += (ids.empty() ? "" : ", ") + id;
+  return "the file's; " + std::string(box) + " " + ids + " (the default: the file gives none)";
+}
+
+TargetRequest ParseTargetOptions(const TargetOptions& options) {
+  return {.curves_csv = options.curves_csv,
+          .gradients = ParseGradients(options.gradients),
+          .free = options.free};
 }
 
 }  // namespace suspopt::cli

@@ -11,13 +11,20 @@
 
 #include "core/criterion.h"
 #include "core/mechanism.h"
+#include "problems/design_targets.h"
 #include "problems/whole_mechanism_problem.h"
 
 namespace suspopt::cli {
 
-// Adds --targets (a CSV of curves, into *curves_csv) and --gradient (CRITERION=RATE items, into
-// *gradients) to `cmd`.
-void AddTargetOptions(CLI::App* cmd, std::string* curves_csv, std::vector<std::string>* gradients);
+// The target options as typed.
+struct TargetOptions {
+  std::string curves_csv;              // --targets
+  std::vector<std::string> gradients;  // --gradient CRITERION=RATE items
+  std::vector<std::string> free;       // --free CRITERION names
+};
+
+// Adds --targets, --gradient and --free to `cmd`, into *options.
+void AddTargetOptions(CLI::App* cmd, TargetOptions* options);
 
 // "CRITERION=NUMBER" with a known criterion and a finite decimal number; nothing otherwise.
 std::optional<std::pair<Criterion, double>> ParseCriterionValue(const std::string& item);
@@ -31,12 +38,11 @@ std::vector<std::pair<Criterion, double>> ParseCriterionValues(
 // --gradient items (CRITERION=RATE, |RATE| ≤ 1000 per mm of travel).
 std::vector<std::pair<Criterion, double>> ParseGradients(const std::vector<std::string>& items);
 
-// The targets of a run: the curves of `curves_csv` (when given) or else the synthesis block's
-// scaled curves, with each gradient target replacing its criterion's. Throws InputError when
-// there is nothing to target (no file, no synthesis block and no gradient) and where
-// TargetsFromCurves / TargetsFromSynthesis / TargetsFromGradients do.
-std::vector<CriterionTarget> RunTargets(const Mechanism& mechanism, const std::string& curves_csv,
-                                        const std::vector<std::pair<Criterion, double>>& gradients,
-                                        const std::string& mechanism_path);
+// Where the envelopes in force come from (Mechanism::WithDefaultEnvelopes's `defaulted`), for
+// tables and reports: "the file's", or which joints took the default box.
+std::string EnvelopeSource(const Mechanism& mechanism, const std::vector<std::string>& defaulted);
+
+// The request of `options` (the gradients parsed: ParseGradients).
+TargetRequest ParseTargetOptions(const TargetOptions& options);
 
 }  // namespace suspopt::cli

@@ -9,7 +9,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <string_view>
 
 #include "benchmarks/data_profile.h"
 #include "core/csv.h"
@@ -20,17 +19,6 @@
 
 namespace suspopt::bench {
 namespace {
-
-// Text in a Markdown table cell: on one line (core/names.h Printable), with the characters that
-// would end the cell or escape its end escaped.
-std::string MarkdownCell(std::string_view text) {
-  std::string out;
-  for (const char c : Printable(text, 200)) {
-    if (c == '|' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out;
-}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -137,7 +125,7 @@ std::vector<ProfileCurve> PerformanceProfile(const std::vector<RunRecord>& runs)
   return curves;
 }
 
-std::string SummaryTable(const std::vector<RunRecord>& runs) {
+TextTable SummaryTable(const std::vector<RunRecord>& runs) {
   struct Row {
     int runs = 0, solved = 0, unsupported = 0, failed = 0;
     double quality_sum = 0.0, worst_a = 0.0, worst_b = 0.0, time = 0.0;
@@ -185,9 +173,8 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
       row.worst_a = std::max(row.worst_a, QualityNumber(r.quality, "max_deviation"));
     }
   }
-  std::ostringstream out;
-  out << "| suite | solver | runs | solved | unsupported | failed runs | quality | total time |\n"
-      << "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  TextTable table(
+      {"suite", "solver", "runs", "solved", "unsupported", "failed runs", "quality", "total time"});
   for (const auto& key : order) {
     const Row& row = rows[key];
     std::string quality = "-";
@@ -195,13 +182,13 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
       if (key.first == "nist") {
         quality = "mean LRE " + Fixed(row.quality_sum / std::max(1, row.quality_count), "%.2f");
       } else if (key.first == "hs") {
-        quality = "max \\|f − f*\\| " + Fixed(row.worst_a, "%.1e") + ", max violation " +
+        quality = "max |f − f*| " + Fixed(row.worst_a, "%.1e") + ", max violation " +
                   Fixed(row.worst_b, "%.1e");
       } else if (key.first == "mgh") {
         std::vector<double> errors = row.errors;
         std::sort(errors.begin(), errors.end());
         const double median = errors.empty() ? std::nan("") : errors[errors.size() / 2];
-        quality = "median \\|f − f*\\| / max(1, f*) " + Fixed(median, "%.1e");
+        quality = "median |f − f*| / max(1, f*) " + Fixed(median, "%.1e");
       } else if (key.first == "whole") {
         const auto mean = [](double sum, int count) {
           return count > 0 ? Fixed(sum / count, "%.4f") : std::string("-");
@@ -213,11 +200,11 @@ std::string SummaryTable(const std::vector<RunRecord>& runs) {
         quality = "max deviation " + Fixed(row.worst_a, "%.2e");
       }
     }
-    out << "| " << MarkdownCell(key.first) << " | " << MarkdownCell(key.second) << " | " << row.runs
-        << " | " << row.solved << " | " << row.unsupported << " | " << row.failed << " | "
-        << quality << " | " << Fixed(row.time, "%.3f") << " s |\n";
+    table.AddRow({key.first, key.second, std::to_string(row.runs), std::to_string(row.solved),
+                  std::to_string(row.unsupported), std::to_string(row.failed), quality,
+                  Fixed(row.time, "%.3f") + " s"});
   }
-  return out.str();
+  return table;
 }
 
 void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
@@ -305,7 +292,7 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
      << runs.size() << " (case, solver) pairs, " << supported << " run, " << solved << " solved, "
      << failed << " failed runs (crash, time-out or error); "
      << "wall time " << Fixed(wall_time_s, "%.1f") << " s.\n\n"
-     << SummaryTable(runs) << "\n"
+     << SummaryTable(runs).Markdown() << "\n"
      << "Solved: NIST LRE ≥ 4; HS |f − f*| ≤ 1e-6 (relative, absolute where f* = 0) and constraint "
         "violation ≤ 1e-8; suspension: every fit converged, the result assembles over the travel "
         "and (round trips) the achieved curves match the imposed ones within 1e-6 mm / 1e-6°; "

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "benchmarks/bench_case.h"
+#include "core/text_table.h"
 
 namespace suspopt::bench {
 
@@ -16,9 +17,9 @@ namespace suspopt::bench {
 void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
                   const nlohmann::json& provenance, const std::string& dir);
 
-// The summary table (Markdown) alone: per suite and solver the runs, solved, unsupported and
-// failed counts, the mean quality and the total time.
-std::string SummaryTable(const std::vector<RunRecord>& runs);
+// The summary table alone: per suite and solver the runs, solved, unsupported and failed counts,
+// the mean quality and the total time (Aligned() for a terminal, Markdown() for summary.md).
+TextTable SummaryTable(const std::vector<RunRecord>& runs);
 
 // Dolan–Moré profile of `runs` (one suite): for each solver that ran at least one case, the sorted
 // ratios t_ps / min_s t_ps over the cases that some solver solved (a run that did not solve, or

@@ -40,6 +40,11 @@ std::string UtcNow() {
 
 }  // namespace
 
+std::string VersionLine() {
+  return std::string("suspopt ") + SUSPOPT_VERSION + " (commit " + SUSPOPT_GIT_COMMIT + ", " +
+         SUSPOPT_BUILD_TYPE + " build)";
+}
+
 std::vector<std::string> ProcessCommandLine() {
   std::ifstream in("/proc/self/cmdline", std::ios::binary);
   std::vector<std::string> args;

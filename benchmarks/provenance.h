@@ -17,6 +17,9 @@ nlohmann::json Provenance(const std::vector<const Solver*>& solvers,
                           const std::vector<std::string>& command_line,
                           const std::string& data_dir);
 
+// "suspopt VERSION (commit COMMIT, BUILD_TYPE build)": what `suspopt --version` prints.
+std::string VersionLine();
+
 // This process's arguments, from /proc/self/cmdline (empty where there is none).
 std::vector<std::string> ProcessCommandLine();
 

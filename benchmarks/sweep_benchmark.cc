@@ -47,16 +47,16 @@ void SweepAndCurves(benchmark::State& state, const std::string& file) {
   }
 }
 
-// The paper's columns of `analyze --out` alone (DESIGN.md's: travel, the paper's and the
-// conventional angles, track, wheelbase, wheel centre and contact point), through the same
-// channel table: the baseline of the extended report's cost.
+// The first columns of `analyze --out` alone (the conventional angles, track and wheelbase, the
+// wheel centre and contact point, and the paper's own functions), through the same channel
+// table: the baseline of the extended report's cost.
 void SweepAndPaperColumns(benchmark::State& state, const std::string& file) {
   const suspopt::Mechanism mechanism =
       suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file);
   std::vector<suspopt::Channel> paper;
   for (const suspopt::Channel& c : suspopt::KinematicChannels()) {
     paper.push_back(c);
-    if (c.name == "camber_conv_deg") break;
+    if (c.name == "paper_dL_mm") break;
   }
   suspopt::SweepData sweep(suspopt::TravelGrid::FromRange(mechanism.description().travel));
   for (auto _ : state) {

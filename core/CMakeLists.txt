@@ -24,6 +24,7 @@ suspopt_library(suspopt_core core
   pose_sensitivity.cc
   problem.cc
   solver.cc
+  text_table.cc
   travel_grid.cc
   utf8.cc)
 target_include_directories(suspopt_core PUBLIC

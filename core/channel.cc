@@ -126,28 +126,56 @@ WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& join
 }
 
 // Each channel is one template, instantiated for double (its value) and Dual (its rate).
+// The conventional quantities (docs/conventions.md), the same for a left and a right wheel and
+// in either frame: toe (+ = toe-in), camber (+ = top of the wheel outboard), and the contact
+// point's motion outboard and forward.
 template <typename T>
 T ToeDeg(const ChannelContext&, const WheelState<T>& w, int) {
-  return w.delta * kDegPerRad;
+  return w.toe_in * kDegPerRad;
 }
 template <typename T>
 T CamberDeg(const ChannelContext&, const WheelState<T>& w, int) {
-  return w.gamma * kDegPerRad;
+  return w.camber * kDegPerRad;
 }
 template <typename T>
 T DToeDeg(const ChannelContext& c, const WheelState<T>& w, int) {
-  return (w.delta - c.design.delta) * kDegPerRad;
+  return (w.toe_in - c.design.toe_in) * kDegPerRad;
 }
 template <typename T>
 T DCamberDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  return (w.camber - c.design.camber) * kDegPerRad;
+}
+template <typename T>
+T DTrackMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  return w.lateral_contact - c.design.lateral_contact;
+}
+template <typename T>
+T DWheelbaseMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  return (w.contact - c.design.contact.cast<T>()).dot(c.mechanism.frame().Forward().cast<T>());
+}
+// The paper's own (eq. 1-3), in the file's frame: their signs depend on the frame and the side.
+template <typename T>
+T PaperDeltaDeg(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.delta * kDegPerRad;
+}
+template <typename T>
+T PaperGammaDeg(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.gamma * kDegPerRad;
+}
+template <typename T>
+T PaperDDeltaDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  return (w.delta - c.design.delta) * kDegPerRad;
+}
+template <typename T>
+T PaperDGammaDeg(const ChannelContext& c, const WheelState<T>& w, int) {
   return (w.gamma - c.design.gamma) * kDegPerRad;
 }
 template <typename T>
-T TrackMm(const ChannelContext& c, const WheelState<T>& w, int) {
+T PaperDEMm(const ChannelContext& c, const WheelState<T>& w, int) {
   return w.contact.y() - c.design.contact.y();
 }
 template <typename T>
-T WheelbaseMm(const ChannelContext& c, const WheelState<T>& w, int) {
+T PaperDLMm(const ChannelContext& c, const WheelState<T>& w, int) {
   return w.contact.x() - c.design.contact.x();
 }
 template <typename T>
@@ -173,14 +201,6 @@ T ContactYMm(const ChannelContext&, const WheelState<T>& w, int) {
 template <typename T>
 T ContactZMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.contact.z();
-}
-template <typename T>
-T ToeInDeg(const ChannelContext&, const WheelState<T>& w, int) {
-  return w.toe_in * kDegPerRad;
-}
-template <typename T>
-T CamberConvDeg(const ChannelContext&, const WheelState<T>& w, int) {
-  return w.camber * kDegPerRad;
 }
 template <typename T>
 T LateralContactMm(const ChannelContext&, const WheelState<T>& w, int) {
@@ -281,6 +301,15 @@ template <typename T>
 T MechanicalTrailMm(const ChannelContext& c, const WheelState<T>& w, int) {
   const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
   return T((p - w.contact).dot(Heading(c, w)));
+}
+// In the chassis' side view (its forward and up axes) the steering axis s meets the ground at P;
+// the contact point's perpendicular distance from that line is the caster offset times cos(caster).
+template <typename T>
+T NormalTrailMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  using std::sqrt;
+  const Vec3Of<T>& s = w.kingpin_direction;
+  const T forward = s.dot(c.mechanism.frame().Forward().cast<T>());
+  return CasterOffsetMm(c, w, -1) * s.z() / sqrt(T(forward * forward + s.z() * s.z()));
 }
 template <typename T>
 T KingpinOffsetWcMm(const ChannelContext& c, const WheelState<T>& w, int) {
@@ -413,39 +442,50 @@ T DamperLengthMm(const ChannelContext& c, const WheelState<T>& w, int damper) {
 
 const Channel kChannels[] = {
     Channel{"toe_deg", "deg",
-            "the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), in the file's frame",
+            "toe atan2(a·f, a·o) in top view, a the spin axis, o outboard, f forward; + = toe-in",
             Channel::Kind::kValue, &ToeDeg<double>, &ToeDeg<Dual>},
     Channel{"camber_deg", "deg",
-            "the paper's camber γ = atan((Z_Gd − Z_Gs)/(Y_Gd − Y_Gs)), in the file's frame",
+            "camber atan2(−a·u, a·o) in front view, u up; + = top of the wheel leans outboard "
+            "(negative camber: top inboard)",
             Channel::Kind::kValue, &CamberDeg<double>, &CamberDeg<Dual>},
-    Channel{"d_toe_deg", "deg", "δ − δ at design (the paper's criterion)", Channel::Kind::kValue,
+    Channel{"d_toe_deg", "deg", "toe − toe at design; + = more toe-in", Channel::Kind::kValue,
             &DToeDeg<double>, &DToeDeg<Dual>},
-    Channel{"d_camber_deg", "deg", "γ − γ at design (the paper's criterion)", Channel::Kind::kValue,
-            &DCamberDeg<double>, &DCamberDeg<Dual>},
-    Channel{"dE_mm", "mm", "track variation Y_K − Y_K at design, K the contact point (the paper's)",
-            Channel::Kind::kValue, &TrackMm<double>, &TrackMm<Dual>},
-    Channel{"dL_mm", "mm", "wheelbase variation X_K − X_K at design (the paper's)",
-            Channel::Kind::kValue, &WheelbaseMm<double>, &WheelbaseMm<Dual>},
-    Channel{"wheel_center_x_mm", "mm", "X of the wheel centre G_s", Channel::Kind::kValue,
-            &CenterXMm<double>, &CenterXMm<Dual>},
-    Channel{"wheel_center_y_mm", "mm", "Y of the wheel centre G_s", Channel::Kind::kValue,
-            &CenterYMm<double>, &CenterYMm<Dual>},
+    Channel{"d_camber_deg", "deg",
+            "camber − camber at design; + = the top of the wheel leans further outboard",
+            Channel::Kind::kValue, &DCamberDeg<double>, &DCamberDeg<Dual>},
+    Channel{"d_track_mm", "mm",
+            "(K − K at design)·o, K the contact point; + = outboard (the half track grows)",
+            Channel::Kind::kValue, &DTrackMm<double>, &DTrackMm<Dual>},
+    Channel{"d_wheelbase_mm", "mm", "(K − K at design)·f; + = the contact point moves forward",
+            Channel::Kind::kValue, &DWheelbaseMm<double>, &DWheelbaseMm<Dual>},
+    Channel{"wheel_center_x_mm", "mm", "X of the wheel centre G_s in the file's frame",
+            Channel::Kind::kValue, &CenterXMm<double>, &CenterXMm<Dual>},
+    Channel{"wheel_center_y_mm", "mm", "Y of the wheel centre G_s in the file's frame",
+            Channel::Kind::kValue, &CenterYMm<double>, &CenterYMm<Dual>},
     Channel{"wheel_center_z_mm", "mm", "Z of the wheel centre G_s", Channel::Kind::kValue,
             &CenterZMm<double>, &CenterZMm<Dual>},
-    Channel{"contact_x_mm", "mm", "X of K, the lowest point of the wheel circle",
+    Channel{"contact_x_mm", "mm",
+            "X of K, the lowest point of the wheel circle, in the file's frame",
             Channel::Kind::kValue, &ContactXMm<double>, &ContactXMm<Dual>},
-    Channel{"contact_y_mm", "mm", "Y of the contact point K", Channel::Kind::kValue,
-            &ContactYMm<double>, &ContactYMm<Dual>},
+    Channel{"contact_y_mm", "mm", "Y of the contact point K in the file's frame",
+            Channel::Kind::kValue, &ContactYMm<double>, &ContactYMm<Dual>},
     Channel{"contact_z_mm", "mm", "Z of the contact point K", Channel::Kind::kValue,
             &ContactZMm<double>, &ContactZMm<Dual>},
-    Channel{"toe_in_deg", "deg",
-            "toe atan2(a·f, a·o) in top view, a the spin axis, o outboard, f forward; "
-            "+ = toe-in",
-            Channel::Kind::kValue, &ToeInDeg<double>, &ToeInDeg<Dual>},
-    Channel{"camber_conv_deg", "deg",
-            "camber atan2(−a·u, a·o) in front view, u up; + = top of the wheel leans "
-            "outboard",
-            Channel::Kind::kValue, &CamberConvDeg<double>, &CamberConvDeg<Dual>},
+    Channel{"paper_delta_deg", "deg",
+            "the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), in the file's frame (its sign "
+            "depends on the frame and the side)",
+            Channel::Kind::kValue, &PaperDeltaDeg<double>, &PaperDeltaDeg<Dual>},
+    Channel{"paper_gamma_deg", "deg",
+            "the paper's camber γ = atan((Z_Gd − Z_Gs)/(Y_Gd − Y_Gs)), in the file's frame",
+            Channel::Kind::kValue, &PaperGammaDeg<double>, &PaperGammaDeg<Dual>},
+    Channel{"paper_d_delta_deg", "deg", "δ − δ at design (the paper's toe criterion)",
+            Channel::Kind::kValue, &PaperDDeltaDeg<double>, &PaperDDeltaDeg<Dual>},
+    Channel{"paper_d_gamma_deg", "deg", "γ − γ at design (the paper's camber criterion)",
+            Channel::Kind::kValue, &PaperDGammaDeg<double>, &PaperDGammaDeg<Dual>},
+    Channel{"paper_dE_mm", "mm", "the paper's track variation Y_K − Y_K at design",
+            Channel::Kind::kValue, &PaperDEMm<double>, &PaperDEMm<Dual>},
+    Channel{"paper_dL_mm", "mm", "the paper's wheelbase variation X_K − X_K at design",
+            Channel::Kind::kValue, &PaperDLMm<double>, &PaperDLMm<Dual>},
     Channel{"caster_deg", "deg",
             "caster: the steering axis s (through the outer ball joints, upward) in side view, "
             "atan2(−s·f, s·u); + = top of the axis leans rearward",
@@ -472,6 +512,12 @@ const Channel kChannels[] = {
             "(P − K)·h, h the wheel's forward heading (horizontal, in the wheel plane); + = P "
             "ahead of K along the wheel",
             Channel::Kind::kValue, &MechanicalTrailMm<double>, &MechanicalTrailMm<Dual>,
+            Channel::kSteeringAxis},
+    Channel{"normal_trail_mm", "mm",
+            "the contact point's perpendicular distance from the steering axis in side view (the "
+            "chassis' forward-up plane), caster_offset_mm · cos(caster); + = the axis meets the "
+            "ground ahead of K (Lotus's 'mechanical trail')",
+            Channel::Kind::kValue, &NormalTrailMm<double>, &NormalTrailMm<Dual>,
             Channel::kSteeringAxis},
     Channel{"hub_trail_mm", "mm",
             "(Q − G_s)·f, the steering axis ahead of the wheel centre at its height; + = ahead",
@@ -513,11 +559,11 @@ const Channel kChannels[] = {
             "braking (from the contact point's, 1 − brake_front_fraction); + = resists lift",
             Channel::Kind::kFirstOrder, nullptr, &AntiLift, Channel::kVehicle},
     Channel{"camber_gain_deg_per_mm", "deg/mm",
-            "d camber_conv_deg / d travel; + = camber grows (top leans out more) in bump",
-            Channel::Kind::kRate, &CamberConvDeg<double>, &CamberConvDeg<Dual>},
+            "d camber_deg / d travel; + = camber grows (top leans out more) in bump",
+            Channel::Kind::kRate, &CamberDeg<double>, &CamberDeg<Dual>},
     Channel{"bump_steer_deg_per_mm", "deg/mm",
-            "d toe_in_deg / d travel; + = the wheel toes in as it rises", Channel::Kind::kRate,
-            &ToeInDeg<double>, &ToeInDeg<Dual>},
+            "d toe_deg / d travel; + = the wheel toes in as it rises", Channel::Kind::kRate,
+            &ToeDeg<double>, &ToeDeg<Dual>},
     Channel{"track_rate_mm_per_mm", "mm/mm",
             "d (K·o) / d travel, the contact point's outboard motion per mm of bump; + = "
             "outboard",

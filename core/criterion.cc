@@ -4,8 +4,8 @@ namespace suspopt {
 namespace {
 
 constexpr Criterion kPaperCriteria[] = {
-    {"track", "dE_mm", "mm", 1.0},
-    {"wheelbase", "dL_mm", "mm", 1.0},
+    {"track", "d_track_mm", "mm", 1.0},
+    {"wheelbase", "d_wheelbase_mm", "mm", 1.0},
     {"toe", "d_toe_deg", "deg", 0.1},
     {"camber", "d_camber_deg", "deg", 0.1},
 };

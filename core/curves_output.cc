@@ -20,8 +20,9 @@ struct Column {
   int table_index;
 };
 
-// DESIGN.md's columns first (travel, the paper's and the conventional functions, the solver's
-// two), then the rest of the table's channels in registry order: values, then rates.
+// The first columns (docs/cli.md "analyze --out"): travel, the conventional functions, the wheel
+// centre and contact point, the solver's two; then the rest of the table's channels in registry
+// order: values (the paper's own first), first-order, then rates.
 std::vector<Column> ColumnsOf(const ChannelTable& table) {
   std::vector<Column> columns = {{"travel_mm", nullptr, -1}};
   if (!table.rack.empty()) columns.push_back({"rack_mm", nullptr, -1});
@@ -34,7 +35,7 @@ std::vector<Column> ColumnsOf(const ChannelTable& table) {
       if (channel.kind != kind) continue;
       (solver_columns ? extended : columns)
           .push_back({channel.name, &channel, static_cast<int>(c)});
-      if (channel.name == "camber_conv_deg") {
+      if (channel.name == "contact_z_mm") {
         columns.push_back({"max_residual_mm", nullptr, -1});
         columns.push_back({"iterations", nullptr, -1});
         solver_columns = true;
@@ -125,29 +126,30 @@ void WriteCurvesTable(const Mechanism& mechanism, const KinematicCurves& curves,
                       std::ostream& out) {
   char line[256];
   out << mechanism.name() << ": kinematic functions over the wheel travel\n";
-  std::snprintf(line, sizeof line, "%9s %10s %10s %9s %9s %10s %10s %11s %9s\n", "travel", "d_toe",
-                "d_camber", "dE", "dL", "toe_in", "camber", "max_resid", "newton");
+  std::snprintf(line, sizeof line, "%9s %10s %10s %10s %10s %9s %11s %11s %9s\n", "travel", "toe",
+                "camber", "d_toe", "d_camber", "d_track", "d_wheelbase", "max_resid", "newton");
   out << line;
-  std::snprintf(line, sizeof line, "%9s %10s %10s %9s %9s %10s %10s %11s %9s\n", "mm", "deg", "deg",
-                "mm", "mm", "deg", "deg", "mm", "iter");
+  std::snprintf(line, sizeof line, "%9s %10s %10s %10s %10s %9s %11s %11s %9s\n", "mm", "deg",
+                "deg", "deg", "deg", "mm", "mm", "mm", "iter");
   out << line;
   for (std::size_t i = 0; i < curves.size(); ++i) {
     const double t = curves.travel[i];
     const double phase = std::remainder(t, every_mm);
     if (i != 0 && i + 1 != curves.size() && std::abs(phase) > 1e-9) continue;
     const WheelKinematics& w = curves.wheel[i];
-    std::snprintf(
-        line, sizeof line, "%9.2f %10.4f %10.4f %9.3f %9.3f %10.4f %10.4f %11.2e %9d\n", t,
-        Printable(curves.d_delta[i] * kDegPerRad, 4), Printable(curves.d_gamma[i] * kDegPerRad, 4),
-        Printable(curves.dE[i], 3), Printable(curves.dL[i], 3), Printable(w.toe_in * kDegPerRad, 4),
-        Printable(w.camber * kDegPerRad, 4), curves.max_residual_mm[i], curves.iterations[i]);
+    std::snprintf(line, sizeof line, "%9.2f %10.4f %10.4f %10.4f %10.4f %9.3f %11.3f %11.2e %9d\n",
+                  t, Printable(w.toe_in * kDegPerRad, 4), Printable(w.camber * kDegPerRad, 4),
+                  Printable(curves.d_toe[i] * kDegPerRad, 4),
+                  Printable(curves.d_camber[i] * kDegPerRad, 4), Printable(curves.d_track[i], 3),
+                  Printable(curves.d_wheelbase[i], 3), curves.max_residual_mm[i],
+                  curves.iterations[i]);
     out << line;
   }
   std::snprintf(
       line, sizeof line,
       "max |variation|: toe %.4f deg, camber %.4f deg, track %.3f mm, wheelbase %.3f mm\n",
-      MaxAbsVariation(curves.d_delta) * kDegPerRad, MaxAbsVariation(curves.d_gamma) * kDegPerRad,
-      MaxAbsVariation(curves.dE), MaxAbsVariation(curves.dL));
+      MaxAbsVariation(curves.d_toe) * kDegPerRad, MaxAbsVariation(curves.d_camber) * kDegPerRad,
+      MaxAbsVariation(curves.d_track), MaxAbsVariation(curves.d_wheelbase));
   out << line;
 }
 

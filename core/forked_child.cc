@@ -1,5 +1,6 @@
 #include "core/forked_child.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -9,8 +10,24 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <iostream>
 
 namespace suspopt {
+
+void FlushStandardStreams() {
+  std::cout.flush();
+  std::cerr.flush();
+  std::clog.flush();
+  std::fflush(nullptr);
+}
+
+void SilenceStandardStreams() {
+  const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null < 0) _exit(5);
+  if (dup2(null, STDOUT_FILENO) < 0 || dup2(null, STDERR_FILENO) < 0) _exit(5);
+  close(null);
+}
 
 void DieWithParent(pid_t parent, int exit_code) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);

@@ -9,6 +9,15 @@
 
 namespace suspopt {
 
+// In the parent, right before fork(): writes out what the C and C++ standard streams hold, so that
+// a child (which inherits their buffers) can never write the parent's output a second time.
+void FlushStandardStreams();
+
+// In a child that only computes, right after fork(): standard output and error go to /dev/null,
+// so that nothing it or a library in it prints (Ipopt's banner, a solver's messages) reaches the
+// parent's streams; its result travels through its pipe. Async-signal-safe.
+void SilenceStandardStreams();
+
 // In the child, right after fork(): the child gets SIGKILL when the forking thread of `parent`
 // ends, even by kill -9 (PR_SET_PDEATHSIG); if `parent` is already gone, it _exits with
 // `exit_code`. Async-signal-safe.

@@ -89,6 +89,7 @@ std::string RenderGnuplot(std::string_view script, double time_limit_s) {
   int out[2];
   if (pipe2(out, O_CLOEXEC) != 0) throw InputError(SystemError("cannot run gnuplot: pipe"));
   const pid_t parent = getpid();
+  FlushStandardStreams();
   const pid_t child = fork();
   if (child < 0) {
     close(out[0]);

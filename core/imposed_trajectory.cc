@@ -110,6 +110,19 @@ ImposedTrajectory ImposeTrajectory(const Mechanism& mechanism, const SweepData& 
     pose.g = pose.gs + turn * (before.g - before.gs);
   }
   if (!q.steering.empty()) ImposeSteeringCriterion(mechanism, initial, q, imposed);
+  // The paper's four as the criteria's channels read them (docs/conventions.md: the same curves
+  // up to a sign fixed by the frame and the side), from the imposed poses themselves.
+  const ChannelContext context{mechanism, ComputeWheelState(mechanism, design)};
+  for (const Criterion& criterion : PaperCriteria()) {
+    const Channel& channel = *FindChannel(criterion.channel);
+    std::vector<double> target;
+    target.reserve(n);
+    for (const CarrierPose& pose : imposed.poses) {
+      target.push_back(
+          channel.value(context, ComputeWheelState(mechanism, pose), channel.argument));
+    }
+    imposed.criterion_targets.emplace_back(criterion.name, std::move(target));
+  }
   return imposed;
 }
 
@@ -123,14 +136,9 @@ double ScaleCoefficients::Of(std::string_view criterion) const {
 }
 
 std::vector<double> ImposedTrajectory::Target(std::string_view criterion) const {
-  const auto in_degrees = [](std::vector<double> radians) {
-    for (double& v : radians) v *= kDegPerRad;
-    return radians;
-  };
-  if (criterion == "track") return dE;
-  if (criterion == "wheelbase") return dL;
-  if (criterion == "toe") return in_degrees(d_delta);
-  if (criterion == "camber") return in_degrees(d_gamma);
+  for (const auto& [name, curve] : criterion_targets) {
+    if (name == criterion) return curve;
+  }
   if (!steering_criterion.empty() && criterion == steering_criterion) return steering;
   throw std::out_of_range("the paper's trajectory imposes no criterion '" + std::string(criterion) +
                           "'");

@@ -1,9 +1,10 @@
-// The imposed trajectory of the wheel carrier (paper, eq. 7; DESIGN.md "Synthesis", step 3–4).
+// The imposed trajectory of the wheel carrier (paper, eq. 7; docs/synthesis.md, steps 3–4).
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/carrier_pose.h"
@@ -41,10 +42,13 @@ struct ImposedTrajectory {
   // The steering criterion's target variation from design (its channel's unit), when one is given.
   std::vector<double> steering;
   std::string steering_criterion;  // its name, empty when none
+  // The paper's four criteria's target curves as their channels read them (core/criterion.h: the
+  // conventional toe, camber, track and wheelbase), evaluated on `poses`.
+  std::vector<std::pair<std::string_view, std::vector<double>>> criterion_targets;
 
   std::size_t size() const { return travel.size(); }
-  // The target curve of the paper criterion `criterion` in its channel's unit (mm or degrees);
-  // throws std::out_of_range for any other name.
+  // The target curve of criterion `criterion` (a paper criterion, or the steering one) in its
+  // channel's unit and sign (mm or degrees); throws std::out_of_range for any other name.
   std::vector<double> Target(std::string_view criterion) const;
 };
 

@@ -26,6 +26,10 @@ inline constexpr double kMinVehicleDimensionMm = 50.0;
 // Envelope half widths: 0 ≤ h ≤ this, mm.
 inline constexpr double kMaxHalfWidthMm = 1e5;
 
+// The envelope the optimisation commands give a chassis joint that the file gives none: a box of
+// ± this around its design position, mm (docs/optimisation.md "Envelopes").
+inline constexpr double kDefaultEnvelopeHalfWidthMm = 50.0;
+
 // Names of links, chassis joints, carrier points, dampers: 1 to this many bytes.
 inline constexpr std::size_t kMaxNameBytes = 64;
 // The mechanism's own name: 1 to this many bytes of printable UTF-8.

@@ -36,6 +36,10 @@ KinematicCurves ComputeKinematicCurves(const Mechanism& mechanism, const SweepDa
     curves.d_gamma.push_back(k.gamma - design.gamma);
     curves.dE.push_back(k.contact.y() - design.contact.y());
     curves.dL.push_back(k.contact.x() - design.contact.x());
+    curves.d_toe.push_back(k.toe_in - design.toe_in);
+    curves.d_camber.push_back(k.camber - design.camber);
+    curves.d_track.push_back((k.contact - design.contact).dot(mechanism.outboard()));
+    curves.d_wheelbase.push_back((k.contact - design.contact).dot(mechanism.frame().Forward()));
     curves.max_residual_mm.push_back(sweep.max_residual_mm[i]);
     curves.iterations.push_back(sweep.iterations[i]);
   }

@@ -32,8 +32,12 @@ struct WheelKinematics {
 WheelKinematics ComputeWheelKinematics(const Mechanism& mechanism, const CarrierPose& pose);
 
 // Kinematic functions over the solved part of a sweep, one entry per solved position, ascending in
-// travel. Variations are relative to the design position (eq. 2–3): d_delta = δ − δ⁰,
-// d_gamma = γ − γ⁰, dE = Y_K − Y_K⁰ (track), dL = X_K − X_K⁰ (wheelbase).
+// travel, as variations from the design position: the paper's (eq. 2–3, which its method imposes;
+// their signs depend on the file's frame and the wheel's side), d_delta = δ − δ⁰,
+// d_gamma = γ − γ⁰, dE = Y_K − Y_K⁰ (track), dL = X_K − X_K⁰ (wheelbase); and the conventional
+// ones of docs/conventions.md, the same on either side: d_toe (+ = more toe-in), d_camber (+ = top
+// further outboard), radians; d_track = (K − K⁰)·o (+ = outboard), d_wheelbase = (K − K⁰)·f (+ =
+// forward), mm.
 struct KinematicCurves {
   std::vector<double> travel;
   std::vector<WheelKinematics> wheel;
@@ -41,6 +45,10 @@ struct KinematicCurves {
   std::vector<double> d_gamma;
   std::vector<double> dE;
   std::vector<double> dL;
+  std::vector<double> d_toe;
+  std::vector<double> d_camber;
+  std::vector<double> d_track;
+  std::vector<double> d_wheelbase;
   std::vector<double> max_residual_mm;
   std::vector<int> iterations;
 

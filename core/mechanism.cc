@@ -382,6 +382,23 @@ void Mechanism::ResolveEnvelopes() {
   }
 }
 
+Mechanism Mechanism::WithDefaultEnvelopes(double half_width,
+                                          std::vector<std::string>* defaulted) const {
+  Mechanism copy = *this;
+  for (ChassisJointInfo& joint : copy.chassis_joints_) {
+    if (joint.envelope.IsBounded()) continue;
+    // An axis the file bounds keeps its bounds; the others get the default.
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(joint.envelope.min(k)))
+        joint.envelope.min(k) = joint.position(k) - half_width;
+      if (!std::isfinite(joint.envelope.max(k)))
+        joint.envelope.max(k) = joint.position(k) + half_width;
+    }
+    if (defaulted != nullptr) defaulted->push_back(joint.id);
+  }
+  return copy;
+}
+
 MechanismDescription WithChassisJoints(const Mechanism& mechanism,
                                        const std::vector<Vec3>& joints) {
   MechanismDescription d = mechanism.description();

@@ -61,7 +61,7 @@ struct ChassisJointInfo {
   int link = 0;
   int joint = 0;  // index within the link
   Vec3 position = Vec3::Zero();
-  Box envelope;  // unbounded unless the synthesis block gives one
+  Box envelope;  // unbounded unless the synthesis block gives one (or WithDefaultEnvelopes)
 };
 
 class Mechanism {
@@ -104,6 +104,13 @@ class Mechanism {
   const std::optional<SteeringRack>& steering() const { return steering_; }
   const std::vector<DamperInfo>& dampers() const { return dampers_; }
   const std::optional<VehicleDescription>& vehicle() const { return description_.vehicle; }
+
+  // This mechanism with every chassis joint whose envelope is unbounded (the file gives none)
+  // inside a box of ±`half_width` mm around its design position: the envelope in force for the
+  // optimisation commands (docs/optimisation.md "Envelopes"). `defaulted`, when not null, gets
+  // the ids of the joints that took the default.
+  Mechanism WithDefaultEnvelopes(double half_width,
+                                 std::vector<std::string>* defaulted = nullptr) const;
 
   // Index of a carrier point or chassis joint ("link.joint") by name; -1 when absent.
   int FindCarrierPoint(std::string_view name) const;

@@ -23,6 +23,64 @@ namespace {
 
 // Walks a YAML tree, remembering the line of every key it visits so that errors found later (by
 // the Mechanism's validation) can be placed in the file.
+// An example of what `key` holds, for a message about a value of the wrong shape: what to write
+// (docs/mechanism-file.md has every key), one line.
+std::string ShapeExample(const std::string& key) {
+  static const std::pair<const char*, const char*> kExamples[] = {
+      {"frame", "frame: {x: forward, y: left}"},
+      {"wheel", "wheel: {center: [0, 750, 0], static: {camber: -1.0, toe: 0.1}, radius: 300}"},
+      {"wheel.static", "static: {camber: -1.0, toe: 0.1}"},
+      {"carrier", "carrier: {lower_ball_joint: [5, 705, -135], tie_rod_outer: [-140, 690, -45]}"},
+      {"links",
+       "links: [{name: lower_arm, type: RS, chassis: {front: [160, 360, -115], rear: [-220, 370, "
+       "-100]}, carrier: [lower_ball_joint]}, ...] (a list, one entry per link)"},
+      {"travel", "travel: {from: -80, to: 80, step: 1}"},
+      {"steering",
+       "steering: {joint: tie_rod.inner, direction: [0, 1, 0], travel: {from: -40, to: 40, step: "
+       "1}}"},
+      {"dampers",
+       "dampers: [{name: coilover, chassis: [-20, 520, 420], on: lower_arm, point: [-20, 600, "
+       "-95]}] (a list)"},
+      {"vehicle",
+       "vehicle: {axle: front, wheelbase: 2650, cg_height: 540, brake_front_fraction: 0.68, "
+       "drive_front_fraction: 1.0}"},
+      {"synthesis",
+       "synthesis: {scale: {track: 0.5, wheelbase: 0.5, camber: 0.5, toe: 0.2}, envelope: "
+       "{default: {half_width: [40, 40, 40]}}}"},
+      {"synthesis.scale", "scale: {track: 0.5, wheelbase: 0.5, camber: 0.5, toe: 0.2}"},
+      {"synthesis.envelope",
+       "envelope: {default: {half_width: [40, 40, 40]}, lower_arm.front: {min: [100, 300, -150], "
+       "max: [200, 400, -80]}}"},
+  };
+  for (const auto& [name, example] : kExamples) {
+    if (key == name) return example;
+  }
+  const auto ends = [&](std::string_view suffix) { return key.ends_with(suffix); };
+  if (key.starts_with("links") && ends(".chassis")) {
+    return "chassis: {front: [160, 360, -115], rear: [-220, 370, -100]} (a joint name and its "
+           "point per chassis joint)";
+  }
+  if (key.starts_with("links") && ends(".carrier")) {
+    return "carrier: [lower_ball_joint] (a list of carrier point names)";
+  }
+  if (ends(".half_width")) return "half_width: [40, 40, 40] (mm along x, y and z)";
+  if (key.starts_with("synthesis.envelope.")) {
+    return "{half_width: [40, 40, 40]} or {min: [100, 300, -150], max: [200, 400, -80]}";
+  }
+  if (key.starts_with("links[") ||
+      (key.starts_with("links.") && key.find('.', 6) == std::string::npos)) {
+    return "{name: lower_arm, type: RS, chassis: {front: [160, 360, -115], rear: [-220, 370, "
+           "-100]}, carrier: [lower_ball_joint]}";
+  }
+  return {};
+}
+
+// `what` was expected at `key`, with an example where there is one.
+std::string Expected(const std::string& key, const std::string& what) {
+  const std::string example = ShapeExample(key);
+  return "expected " + what + (example.empty() ? "" : ", e.g. " + example);
+}
+
 class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}
@@ -71,7 +129,7 @@ class Reader {
                                                           const std::string& key,
                                                           const std::vector<std::string>& allowed,
                                                           Keys keys = Keys::kWords) {
-    if (!node.IsMap()) Fail(node, key, "expected a mapping (key: value pairs)");
+    if (!node.IsMap()) Fail(node, key, Expected(key, "a mapping (key: value pairs)"));
     std::vector<std::pair<std::string, YAML::Node>> entries;
     std::unordered_set<std::string> seen;
     for (const auto& entry : node) {
@@ -150,7 +208,7 @@ class Reader {
 
   Vec3 Point(const YAML::Node& node, const std::string& key) const {
     if (!node.IsSequence() || node.size() != 3) {
-      Fail(node, key, "expected a point [x, y, z] of three numbers in mm");
+      Fail(node, key, Expected(key, "a point [x, y, z] of three numbers in mm"));
     }
     const double limit = limits::kMaxCoordinateMm;
     return {Bounded(node[0], key, limit, "coordinate"), Bounded(node[1], key, limit, "coordinate"),
@@ -293,7 +351,7 @@ Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
   }
   const YAML::Node carrier = r.Require(node, entries, key, "carrier");
   if (!carrier.IsSequence())
-    r.Fail(carrier, key + ".carrier", "expected a list of carrier point names");
+    r.Fail(carrier, key + ".carrier", Expected(key + ".carrier", "a list of carrier point names"));
   r.Record(key + ".carrier", carrier);
   for (const auto& point : carrier) link.carrier.push_back(r.Name(point, key + ".carrier"));
   return link;
@@ -311,7 +369,8 @@ EnvelopeDescription ParseEnvelope(Reader& r, const YAML::Node& node, const std::
     r.Fail(node, key, "an explicit box needs both min and max");
   if (min) envelope.box = Box{r.Point(*min, key + ".min"), r.Point(*max, key + ".max")};
   if (envelope.half_width.has_value() == envelope.box.has_value()) {
-    r.Fail(node, key, "expected either {half_width: [x, y, z]} or {min: [..], max: [..]}");
+    r.Fail(node, key,
+           Expected(key, "either {half_width: [x, y, z]} or {min: [x, y, z], max: [x, y, z]}"));
   }
   return envelope;
 }
@@ -339,7 +398,7 @@ SteeringDescription ParseSteering(Reader& r, const YAML::Node& node) {
 }
 
 std::vector<DamperDescription> ParseDampers(Reader& r, const YAML::Node& node) {
-  if (!node.IsSequence()) r.Fail(node, "dampers", "expected a list of dampers");
+  if (!node.IsSequence()) r.Fail(node, "dampers", Expected("dampers", "a list of dampers"));
   std::vector<DamperDescription> dampers;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
@@ -410,6 +469,11 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
     for (const auto& [id, value] :
          r.Entries(*envelope, "synthesis.envelope", {}, Reader::Keys::kAny)) {
       const std::string key = "synthesis.envelope." + id;
+      if (id == "half_width" || id == "min" || id == "max") {
+        r.Fail(value, "synthesis.envelope",
+               "the envelope holds one box per joint id, or a default for every joint: " +
+                   Expected("synthesis.envelope", "joint ids or default"));
+      }
       if (id == "default") {
         const auto d = r.Entries(value, key, {"half_width"});
         synthesis.default_half_width =
@@ -475,7 +539,9 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
   }
 
   const YAML::Node links = r.Require(root, entries, "", "links");
-  if (!links.IsSequence() || links.size() == 0) r.Fail(links, "links", "expected a list of links");
+  if (!links.IsSequence() || links.size() == 0) {
+    r.Fail(links, "links", Expected("links", "a list of links"));
+  }
   for (std::size_t i = 0; i < links.size(); ++i) d.links.push_back(ParseLink(r, links[i], i));
 
   d.travel = ParseRange(r, r.Require(root, entries, "", "travel"), "travel");

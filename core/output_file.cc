@@ -66,6 +66,11 @@ void WriteOutputFile(const std::string& path, std::string_view content) {
     if (ec) Fail(path, ec.value());
   }
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  // A missing directory is made, as a study's or a front's is (mkdir -p).
+  if (!exists && !fs::is_directory(dir, ec)) {
+    fs::create_directories(dir, ec);
+    if (ec) Fail(path, ec.value());
+  }
   std::string hidden = ".";
   hidden.append(target.filename().string()).append(".XXXXXX");
   std::string temporary = (dir / hidden).string();

@@ -14,8 +14,10 @@
 
 namespace suspopt {
 
-// Throws OutputError "PATH: cannot write: <system error>" when any step fails (a missing or
-// read-only directory, a full disk, ...); the temporary file is then removed.
+// Creates the directory of `path` (and its parents) when it is missing, as every command's
+// directory outputs do. Throws OutputError "PATH: cannot write: <system error>" when any step
+// fails (a directory that cannot be made, a read-only one, a full disk, ...); the temporary file
+// is then removed.
 void WriteOutputFile(const std::string& path, std::string_view content);
 
 // Creates `dir` (and its parents) when missing and checks that a file can be created in it, so

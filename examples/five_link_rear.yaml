@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/mechanism.schema.json
 # Five-link rear suspension (5 x SS), left rear corner, ISO frame. Illustrative hardpoints of a
 # generic multi-link layout (not a published design): two lower links, two upper links, a toe link.
 name: five-link-rear

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/mechanism.schema.json
 # McPherson strut front corner (left front wheel, ISO frame): a strut whose top mount stays on an
 # axis fixed in the carrier, one RS lower arm and a tie rod to the steering rack. The hardpoints are
 # ours: a compact front-wheel-drive car of typical proportions, not a published design.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/mechanism.schema.json
 # Planar parallelogram double wishbone: equal, parallel arms in the YZ plane and a toe link parallel
 # to them. The carrier translates on a circle of radius 400 mm without rotating, so camber and toe
 # are constant and the wheel centre follows y = 350 + sqrt(400² − dz²), dL = 0: an exact test case.

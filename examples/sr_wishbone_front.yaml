@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/mechanism.schema.json
 # Double wishbone with an SR lower link, left front corner, ISO frame. Illustrative hardpoints.
 # The lower link has one ball joint on the chassis and a revolute axis on the carrier side
 # (two carrier points); the upper A-arm is RS and the toe link SS.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/mechanism.schema.json
 # Trailing arm with a toe link (RR + SS), left rear corner, ISO frame. Illustrative hardpoints.
 # The arm pivots on the chassis about the axis front-inner/front-outer (R on the chassis side) and
 # carries the wheel carrier on a near-vertical axis through two carrier points (R on the carrier

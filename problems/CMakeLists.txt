@@ -3,6 +3,7 @@ suspopt_library(suspopt_problems problems
   joint_fit_problem.cc
   line_fit_problem.cc
   design_objectives.cc
+  design_targets.cc
   rms_bounded_problem.cc
   robust_loss.cc
   whole_mechanism_problem.cc

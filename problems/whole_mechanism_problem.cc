@@ -90,6 +90,14 @@ std::vector<CriterionTarget> TargetsFromScale(const Mechanism& mechanism,
   return ScaledTargets(mechanism, scales, newton);
 }
 
+std::vector<CriterionTarget> HeldTargets(const Mechanism& mechanism,
+                                         const std::vector<Criterion>& criteria,
+                                         const NewtonOptions& newton) {
+  std::vector<std::pair<Criterion, double>> scales;
+  for (const Criterion& c : criteria) scales.emplace_back(c, 1.0);
+  return ScaledTargets(mechanism, scales, newton);
+}
+
 std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
                                                   const SynthesisDescription& synthesis,
                                                   const NewtonOptions& newton) {

@@ -1,4 +1,4 @@
-// The whole mechanism as one least-squares problem (DESIGN.md "Whole-mechanism optimisation"):
+// The whole mechanism as one least-squares problem (docs/optimisation.md):
 // every chassis joint at once, residuals the weighted deviations of the criteria from their
 // targets at every position, exact derivatives through the pose sensitivities.
 #pragma once
@@ -37,6 +37,11 @@ struct CriterionTarget {
 std::vector<CriterionTarget> TargetsFromScale(const Mechanism& mechanism,
                                               const ScaleCoefficients& q,
                                               const NewtonOptions& newton = {});
+
+// Targets that hold each of `criteria` at its initial curve (q = 1).
+std::vector<CriterionTarget> HeldTargets(const Mechanism& mechanism,
+                                         const std::vector<Criterion>& criteria,
+                                         const NewtonOptions& newton = {});
 
 // Targets from a synthesis block: the paper's four and every steering criterion it scales
 // (caster, kpi, scrub_radius; they need a steering axis, else InputError).

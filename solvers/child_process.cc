@@ -73,6 +73,7 @@ ChildOutcome RunInChild(const std::function<std::string()>& work, double time_li
     return outcome;
   }
   const pid_t parent = getpid();
+  FlushStandardStreams();
   const pid_t child = fork();
   if (child < 0) {
     close(fds[0]);
@@ -83,6 +84,7 @@ ChildOutcome RunInChild(const std::function<std::string()>& work, double time_li
   if (child == 0) {
     close(fds[0]);
     BindToParent(parent, time_limit_s);
+    SilenceStandardStreams();
     ChildMain(work, fds[1]);
   }
   close(fds[1]);

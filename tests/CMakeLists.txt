@@ -40,6 +40,12 @@ add_test(NAME install_and_find_package
                  ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)
 
+# Tests written in Python run with Debian's python3 (its python3-jsonschema and python3-yaml, which
+# scripts/setup installs), not whichever python3 comes first on the PATH.
+find_program(SUSPOPT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME mechanism_schema
+         COMMAND ${SUSPOPT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/mechanism_schema_test.py)
+
 suspopt_add_test(imposed_trajectory_test suspopt_core)
 suspopt_add_test(joint_fit_problem_test suspopt_problems)
 suspopt_add_test(linearized_least_squares_test suspopt_solvers)
@@ -66,6 +72,8 @@ suspopt_add_test(cli_robustness_test suspopt_core)
 add_dependencies(cli_robustness_test suspopt_cli)
 suspopt_add_test(cli_study_robustness_test suspopt_core)
 add_dependencies(cli_study_robustness_test suspopt_cli)
+suspopt_add_test(cli_sign_convention_test suspopt_core)
+add_dependencies(cli_sign_convention_test suspopt_cli)
 suspopt_add_test(names_test suspopt_core)
 suspopt_add_test(output_file_test suspopt_core)
 suspopt_add_test(gnuplot_test suspopt_core)

@@ -134,8 +134,9 @@ TEST(AckermannTest, ScrewAxisIsTheBallJointAxisWhenTheKingpinTurnsInPlace) {
   ASSERT_EQ(a.size(), b.size());
   const std::size_t design = 10;
   ASSERT_EQ(b.travel[design], 0.0);
-  for (const char* name : {"caster_deg", "kpi_deg", "caster_offset_mm", "scrub_radius_mm",
-                           "kingpin_offset_wc_mm", "mechanical_trail_mm", "hub_trail_mm"}) {
+  for (const char* name :
+       {"caster_deg", "kpi_deg", "caster_offset_mm", "scrub_radius_mm", "kingpin_offset_wc_mm",
+        "mechanical_trail_mm", "normal_trail_mm", "hub_trail_mm"}) {
     EXPECT_NEAR(a.column(name)[design], b.column(name)[design], 1e-9) << name;
   }
   // By hand: scrub radius and kingpin offset 60 mm (760 − 700), no caster offset.

@@ -44,12 +44,18 @@ TEST(ChannelTest, ValuesAreTheKinematicFunctions) {
     ASSERT_EQ(table.size(), curves.size()) << file;
     for (std::size_t i = 0; i < curves.size(); ++i) {
       const WheelKinematics& w = curves.wheel[i];
-      EXPECT_NEAR(table.column("dE_mm")[i], curves.dE[i], 1e-9) << file;
-      EXPECT_NEAR(table.column("dL_mm")[i], curves.dL[i], 1e-9) << file;
-      EXPECT_NEAR(table.column("d_toe_deg")[i], curves.d_delta[i] * kDegPerRad, 1e-11) << file;
-      EXPECT_NEAR(table.column("d_camber_deg")[i], curves.d_gamma[i] * kDegPerRad, 1e-11) << file;
-      EXPECT_NEAR(table.column("toe_in_deg")[i], w.toe_in * kDegPerRad, 1e-11) << file;
-      EXPECT_NEAR(table.column("camber_conv_deg")[i], w.camber * kDegPerRad, 1e-11) << file;
+      EXPECT_NEAR(table.column("paper_dE_mm")[i], curves.dE[i], 1e-9) << file;
+      EXPECT_NEAR(table.column("paper_dL_mm")[i], curves.dL[i], 1e-9) << file;
+      EXPECT_NEAR(table.column("paper_d_delta_deg")[i], curves.d_delta[i] * kDegPerRad, 1e-11)
+          << file;
+      EXPECT_NEAR(table.column("paper_d_gamma_deg")[i], curves.d_gamma[i] * kDegPerRad, 1e-11)
+          << file;
+      EXPECT_NEAR(table.column("toe_deg")[i], w.toe_in * kDegPerRad, 1e-11) << file;
+      EXPECT_NEAR(table.column("camber_deg")[i], w.camber * kDegPerRad, 1e-11) << file;
+      EXPECT_NEAR(table.column("d_toe_deg")[i], curves.d_toe[i] * kDegPerRad, 1e-11) << file;
+      EXPECT_NEAR(table.column("d_camber_deg")[i], curves.d_camber[i] * kDegPerRad, 1e-11) << file;
+      EXPECT_NEAR(table.column("d_track_mm")[i], curves.d_track[i], 1e-9) << file;
+      EXPECT_NEAR(table.column("d_wheelbase_mm")[i], curves.d_wheelbase[i], 1e-9) << file;
       EXPECT_NEAR(table.column("contact_z_mm")[i], w.contact.z(), 1e-9) << file;
     }
   }
@@ -210,6 +216,8 @@ TEST(ChannelTest, SteeringAxisInClosedForm) {
   EXPECT_NEAR(table.column("kpi_deg")[design], angle, 1e-9);
   EXPECT_NEAR(table.column("caster_offset_mm")[design], 20.0, 1e-9);
   EXPECT_NEAR(table.column("mechanical_trail_mm")[design], 20.0, 1e-9);  // the wheel points ahead
+  // 20 mm of caster offset at a caster of atan(0.1): 20 cos(atan 0.1) from the axis.
+  EXPECT_NEAR(table.column("normal_trail_mm")[design], 20.0 / std::sqrt(1.01), 1e-9);
   EXPECT_NEAR(table.column("scrub_radius_mm")[design], 30.0, 1e-9);
   EXPECT_NEAR(table.column("kingpin_offset_wc_mm")[design], 60.0, 1e-9);
   EXPECT_NEAR(table.column("hub_trail_mm")[design], -10.0, 1e-9);
@@ -246,9 +254,8 @@ TEST(ChannelTest, PhysicalChannelsOfEveryExampleAreFrameIndependent) {
     int compared = 0;
     for (const Channel& c : ApplicableChannels(a)) {
       const std::string& n = c.name;
-      const bool frame_bound = n == "toe_deg" || n == "camber_deg" || n == "d_camber_deg" ||
-                               n.find("_x_mm") != std::string::npos ||
-                               n.find("_y_mm") != std::string::npos || n == "dE_mm" || n == "dL_mm";
+      const bool frame_bound = n.starts_with("paper_") || n.find("_x_mm") != std::string::npos ||
+                               n.find("_y_mm") != std::string::npos;
       if (frame_bound) continue;
       for (std::size_t i = 0; i < ta.size(); ++i) {
         const double x = ta.column(n)[i], y = tb.column(n)[i];
@@ -288,8 +295,9 @@ TEST(ChannelTest, SteeringChannelsAreFrameIndependent) {
   ASSERT_EQ(ta.size(), tb.size());
   for (const char* name :
        {"caster_deg", "kpi_deg", "caster_offset_mm", "scrub_radius_mm", "kingpin_offset_wc_mm",
-        "mechanical_trail_mm", "hub_trail_mm", "camber_conv_deg", "toe_in_deg",
-        "camber_gain_deg_per_mm", "bump_steer_deg_per_mm", "track_rate_mm_per_mm"}) {
+        "mechanical_trail_mm", "normal_trail_mm", "hub_trail_mm", "camber_deg", "toe_deg",
+        "d_camber_deg", "d_toe_deg", "d_track_mm", "d_wheelbase_mm", "camber_gain_deg_per_mm",
+        "bump_steer_deg_per_mm", "track_rate_mm_per_mm"}) {
     for (std::size_t i = 0; i < ta.size(); ++i) {
       EXPECT_NEAR(ta.column(name)[i], tb.column(name)[i], 1e-9) << name << " at " << ta.travel[i];
     }

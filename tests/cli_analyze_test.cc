@@ -25,10 +25,12 @@ TEST(CliAnalyzeTest, PaperCaseWritesTheTableAndTheCsv) {
   EXPECT_NE(r.stdout_text.find("max |variation|"), std::string::npos);
   const std::string text = testing::ReadFile(csv);
   EXPECT_EQ(text.substr(0, text.find('\n')),
-            "travel_mm,toe_deg,camber_deg,d_toe_deg,d_camber_deg,dE_mm,dL_mm,wheel_center_x_mm,"
-            "wheel_center_y_mm,wheel_center_z_mm,contact_x_mm,contact_y_mm,contact_z_mm,toe_in_deg,"
-            "camber_conv_deg,max_residual_mm,iterations,caster_deg,kpi_deg,caster_offset_mm,"
-            "scrub_radius_mm,kingpin_offset_wc_mm,mechanical_trail_mm,hub_trail_mm,"
+            "travel_mm,toe_deg,camber_deg,d_toe_deg,d_camber_deg,d_track_mm,d_wheelbase_mm,"
+            "wheel_center_x_mm,wheel_center_y_mm,wheel_center_z_mm,contact_x_mm,contact_y_mm,"
+            "contact_z_mm,max_residual_mm,iterations,paper_delta_deg,paper_gamma_deg,"
+            "paper_d_delta_deg,paper_d_gamma_deg,paper_dE_mm,paper_dL_mm,caster_deg,kpi_deg,"
+            "caster_offset_mm,scrub_radius_mm,kingpin_offset_wc_mm,mechanical_trail_mm,"
+            "normal_trail_mm,hub_trail_mm,"
             "roll_centre_height_mm,fvic_y_mm,fvic_z_mm,svic_x_mm,svic_z_mm,rc_migration_mm_per_mm,"
             "camber_gain_deg_per_mm,bump_steer_deg_per_mm,track_rate_mm_per_mm");
   EXPECT_EQ(CountLines(text), 162u);  // header + 161 positions
@@ -92,9 +94,9 @@ TEST(CliAnalyzeTest, JsonHasTheSameColumns) {
   EXPECT_EQ(j["mechanism"], "paper-3link-rear");
   EXPECT_EQ(j["positions"], 9);
   EXPECT_TRUE(j["complete"].get<bool>());
-  ASSERT_EQ(j["columns"]["dE_mm"].size(), 9u);
+  ASSERT_EQ(j["columns"]["d_track_mm"].size(), 9u);
   EXPECT_EQ(j["columns"]["travel_mm"][0], -20.0);
-  EXPECT_EQ(j["columns"]["dE_mm"][4], 0.0);  // the design position
+  EXPECT_EQ(j["columns"]["d_track_mm"][4], 0.0);  // the design position
 }
 
 TEST(CliAnalyzeTest, HelpListsTheOptions) {

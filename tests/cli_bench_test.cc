@@ -20,9 +20,12 @@ TEST(CliBenchTest, HsStudyWritesTheReports) {
           dir + "/study",
       dir);
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  EXPECT_NE(r.stdout_text.find("| hs | ipopt | 9 | 9 | 0 | 0 |"), std::string::npos)
-      << r.stdout_text;
-  EXPECT_NE(r.stdout_text.find("| hs | nlopt-bobyqa | 1 |"), std::string::npos) << r.stdout_text;
+  EXPECT_TRUE(testing::HasRow(r.stdout_text, {"hs", "ipopt", "9", "9", "0", "0"})) << r.stdout_text;
+  EXPECT_TRUE(testing::HasRow(r.stdout_text, {"hs", "nlopt-bobyqa", "1"})) << r.stdout_text;
+  // A terminal gets no Markdown escapes; summary.md gets a Markdown table.
+  EXPECT_EQ(r.stdout_text.find("\\|"), std::string::npos) << r.stdout_text;
+  EXPECT_NE(testing::ReadFile(dir + "/study/summary.md").find("| hs | ipopt | 9 | 9 | 0 | 0 |"),
+            std::string::npos);
   EXPECT_NE(r.stderr_text.find("[27/27]"), std::string::npos) << r.stderr_text;  // progress
   const nlohmann::json results =
       nlohmann::json::parse(testing::ReadFile(dir + "/study/results.json"));
@@ -61,12 +64,11 @@ TEST(CliBenchTest, ListShowsTheCasesAndTheirMetadata) {
   const std::string dir = Scratch();
   const auto r = RunCli("bench --list --suite hs,nist", dir);
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  EXPECT_NE(r.stdout_text.find("| hs | HS71 | x0 | 4 | 0 | 2 | box | f* = 17.0140173 | Hock "
-                               "& Schittkowski (1981), problem 71 |"),
-            std::string::npos)
+  EXPECT_TRUE(
+      testing::HasRow(r.stdout_text, {"hs", "HS71", "x0", "4", "0", "2", "box", "f* = 17.0140173",
+                                      "Hock & Schittkowski (1981), problem 71"}))
       << r.stdout_text;
-  EXPECT_NE(r.stdout_text.find("| nist | Misra1a | 1 | 2 | 14 | 0 | none | certified RSS "),
-            std::string::npos)
+  EXPECT_TRUE(testing::HasRow(r.stdout_text, {"nist", "Misra1a", "1", "2", "14", "0", "none"}))
       << r.stdout_text;
   EXPECT_NE(r.stdout_text.find("96 cases"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(dir + "/bench-results"));
@@ -115,8 +117,7 @@ TEST(CliBenchTest, WholeSuiteComparesPerJointAndWholeMechanism) {
   }
   EXPECT_NEAR(per_joint, 1.48, 0.01);
   EXPECT_LT(whole, 0.75 * per_joint);
-  EXPECT_NE(r.stdout_text.find("| whole | nlopt-slsqp | 2 | 2 |"), std::string::npos)
-      << r.stdout_text;
+  EXPECT_TRUE(testing::HasRow(r.stdout_text, {"whole", "nlopt-slsqp", "2", "2"})) << r.stdout_text;
 }
 
 // Every run past a tiny time limit is killed: the study finishes and its status says so.

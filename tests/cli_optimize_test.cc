@@ -148,14 +148,14 @@ TEST(CliOptimizeTest, BadTargetsAreOneLineAndAnExitStatus) {
        ":3: travel_mm: -78.5 where the travel grid of paper-3link-rear"},
       {"nan", testing::Replaced(good, "\n-79,", "\n-79,nan_marker"), ":3: toe_deg: 'nan_marker"},
       {"nan value",
-       "travel_mm,dE_mm\n" +
+       "travel_mm,d_track_mm\n" +
            [] {
              std::string rows;
              for (int t = -80; t <= 80; ++t)
                rows += std::to_string(t) + (t == 5 ? ",nan\n" : ",0\n");
              return rows;
            }(),
-       ":87: dE_mm: nan is not a finite target"},
+       ":87: d_track_mm: nan is not a finite target"},
   };
   for (const Case& c : cases) {
     const std::string path = Scratch() + "/" + c.name + ".csv";

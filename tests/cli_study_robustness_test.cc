@@ -296,14 +296,16 @@ Case WithTargets(const char* label, const std::string& csv, const std::string& o
 INSTANTIATE_TEST_SUITE_P(
     Targets, ImplausibleInputTest,
     ::testing::Values(
-        WithTargets("a target of 1e308", TargetsCsv("travel_mm,dE_mm", "1e308"), "--targets t.csv",
-                    1, "t.csv:2: dE_mm: 1e+308 is beyond the plausible limit of ±100000 mm"),
+        WithTargets("a target of 1e308", TargetsCsv("travel_mm,d_track_mm", "1e308"),
+                    "--targets t.csv", 1,
+                    "t.csv:2: d_track_mm: 1e+308 is beyond the plausible limit of ±100000 mm"),
         WithTargets("a toe target of 1000 deg", TargetsCsv("travel_mm,d_toe_deg", "1000"),
                     "--targets t.csv", 1,
                     "t.csv:2: d_toe_deg: 1000 is beyond the plausible limit of ±360 deg"),
-        WithTargets("a header in the wrong case", TargetsCsv("travel_mm,DE_MM", "0"),
-                    "--targets t.csv", 1,
-                    "t.csv:1: 'DE_MM' is not a column suspopt reads; did you mean dE_mm?"),
+        WithTargets(
+            "a header in the wrong case", TargetsCsv("travel_mm,D_Track_MM", "0"),
+            "--targets t.csv", 1,
+            "t.csv:1: 'D_Track_MM' is not a column suspopt reads; did you mean d_track_mm?"),
         WithTargets("a header with a space", TargetsCsv("travel_mm,d toe deg", "0"),
                     "--targets t.csv", 1, "did you mean d_toe_deg?"),
         WithTargets("a reference with a near-miss header", TargetsCsv("travel_mm,Travel_MM", "0"),

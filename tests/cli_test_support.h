@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace suspopt::testing {
 
@@ -71,6 +73,24 @@ inline std::string Replaced(std::string text, const std::string& from, const std
   const std::size_t at = text.find(from);
   if (at == std::string::npos) throw std::logic_error("test edit not found: " + from);
   return text.replace(at, from.size(), to);
+}
+
+// Whether `text` (an aligned table, core/text_table.h) has a line whose columns, two or more spaces
+// apart, begin with `cells`.
+inline bool HasRow(const std::string& text, const std::vector<std::string>& cells) {
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> columns;
+    for (std::size_t begin = line.find_first_not_of(' '); begin != std::string::npos;) {
+      std::size_t end = line.find("  ", begin);
+      columns.push_back(line.substr(begin, end == std::string::npos ? end : end - begin));
+      begin = end == std::string::npos ? end : line.find_first_not_of(' ', end);
+    }
+    if (columns.size() >= cells.size() && std::equal(cells.begin(), cells.end(), columns.begin())) {
+      return true;
+    }
+  }
+  return false;
 }
 
 // True when process `pid` no longer runs: gone, or a zombie waiting for its reaper.

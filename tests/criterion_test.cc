@@ -35,8 +35,8 @@ TEST(CriterionTest, ScaleCoefficientsAndTargetsByName) {
   EXPECT_EQ(q.Of("toe"), 0.1);
   EXPECT_THROW(q.Of("caster"), std::out_of_range);
   ImposedTrajectory imposed;
-  imposed.d_delta = {0.01};
-  EXPECT_NEAR(imposed.Target("toe")[0], 0.01 * kDegPerRad, 1e-15);
+  imposed.criterion_targets = {{"toe", {0.5}}};
+  EXPECT_EQ(imposed.Target("toe"), std::vector<double>{0.5});
   EXPECT_THROW(imposed.Target("caster"), std::out_of_range);
 }
 

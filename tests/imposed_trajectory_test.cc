@@ -58,6 +58,21 @@ TEST_P(ImposedTrajectoryTest, PosesRealiseTheScaledTargets) {
     EXPECT_NEAR(d.gd_gs, rigid.gd_gs, 1e-9);
   }
   EXPECT_NEAR(imposed.dE.front(), q.track * a.curves.dE.front(), 1e-15);
+  // The criteria's targets, in the conventional signs their channels read: q × the initial
+  // conventional variation (docs/conventions.md), whatever the paper's sign is here.
+  const std::pair<const char*, const std::vector<double>*> conventional[] = {
+      {"track", &a.curves.d_track},
+      {"wheelbase", &a.curves.d_wheelbase},
+      {"toe", &a.curves.d_toe},
+      {"camber", &a.curves.d_camber}};
+  for (const auto& [name, initial] : conventional) {
+    const std::vector<double> target = imposed.Target(name);
+    const double unit = std::string_view(FindCriterion(name)->unit) == "deg" ? kDegPerRad : 1.0;
+    ASSERT_EQ(target.size(), initial->size()) << name;
+    for (std::size_t i = 0; i < target.size(); ++i) {
+      EXPECT_NEAR(target[i], q.Of(name) * (*initial)[i] * unit, 1e-9) << name << " " << i;
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ImposedTrajectoryTest,

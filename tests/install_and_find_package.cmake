@@ -30,6 +30,41 @@ if(rc OR NOT out MATCHES "paper-3link-rear: 161 positions")
 endif()
 message(STATUS "${out}")
 
+# A consumer that prints, then solves with the default Ipopt (each fit in a forked child), through
+# a pipe: every line once (the library flushes before it forks; its children print nothing).
+execute_process(COMMAND ${WORK}/consumer/synthesis_summary
+                        ${WORK}/prefix/share/suspopt/examples/paper_3link_rear.yaml
+                COMMAND cat
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX MATCHALL "synthesis with ipopt" headers "${out}")
+string(REGEX MATCHALL "printed with printf" printed "${out}")
+list(LENGTH headers header_count)
+list(LENGTH printed printf_count)
+if(rc OR NOT header_count EQUAL 1 OR NOT printf_count EQUAL 1 OR NOT out MATCHES "converged")
+  message(FATAL_ERROR "the piped consumer printed its lines ${header_count} and ${printf_count} "
+                      "times (${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "piped consumer: each line once")
+
+# The installed tree: the command, every example (curves, the consumer, the study baseline), the
+# reference data and the documentation.
+foreach(path bin/suspopt share/suspopt/examples/paper_3link_rear.yaml
+             share/suspopt/examples/identification/double_wishbone_front_noisy.csv
+             share/suspopt/examples/consumer/CMakeLists.txt
+             share/suspopt/examples/optimize/mcpherson_steering_targets.yaml
+             share/suspopt/data/nist/Misra1a.dat share/suspopt/baseline/nist-hs/results.json
+             share/suspopt/docs/mechanism-file.md share/suspopt/docs/mechanism.schema.json)
+  if(NOT EXISTS ${WORK}/prefix/${path})
+    message(FATAL_ERROR "the install lacks ${path}")
+  endif()
+endforeach()
+execute_process(COMMAND ${WORK}/prefix/bin/suspopt --version
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "^suspopt [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit [0-9a-f]+")
+  message(FATAL_ERROR "suspopt --version printed (${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "${out}")
+
 # The installed command finds its reference data in the prefix, not in the source tree: the
 # prefix is moved elsewhere first (so no path recorded at build time can point at it), and the
 # study runs from a scratch directory.
@@ -39,7 +74,7 @@ execute_process(COMMAND ${WORK}/moved-prefix/bin/suspopt bench --suite hs --solv
                         --quiet --out study
                 WORKING_DIRECTORY ${WORK}/elsewhere
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc OR NOT out MATCHES "\\| hs \\| nlopt-slsqp \\| 42 \\| 38 \\|")
+if(rc OR NOT out MATCHES "hs +nlopt-slsqp +42 +38 ")
   message(FATAL_ERROR "the installed bench failed (${rc}):\n${out}\n${err}")
 endif()
 file(READ ${WORK}/elsewhere/study/results.json results)

@@ -70,10 +70,17 @@ TEST_P(OutputFileErrorTest, ThrowsWithThePathAndTheSystemError) {
 INSTANTIATE_TEST_SUITE_P(
     Table, OutputFileErrorTest,
     ::testing::Values(FailingWrite{"full device", "/dev/full", "No space left on device"},
-                      FailingWrite{"missing directory", "/nonexistent/dir/out.txt",
-                                   "No such file or directory"},
+                      FailingWrite{"a directory that cannot be made",
+                                   "/proc/suspopt-none/dir/out.txt", "No such file or directory"},
                       FailingWrite{"a directory", "/tmp", "Is a directory"},
                       FailingWrite{"below a file", "/etc/hostname/out.txt", "Not a directory"}));
+
+TEST(OutputFileTest, MakesAMissingDirectory) {
+  const std::string path = Scratch() + "/new/deeper/out.txt";
+  fs::remove_all(Scratch() + "/new");
+  WriteOutputFile(path, "content");
+  EXPECT_EQ(testing::ReadFile(path), "content");
+}
 
 TEST(OutputFileTest, WritesInPlaceWhatIsNotARegularFile) {
   EXPECT_NO_THROW(WriteOutputFile("/dev/null", "discarded"));

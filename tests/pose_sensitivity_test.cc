@@ -148,7 +148,8 @@ TEST(PoseSensitivityTest, IsZeroAtDesign) {
 // every example has: 1e-12 relative to the largest entry.
 TEST(PoseSensitivityTest, AdjointProductEqualsGradientsTimesSensitivities) {
   std::vector<const Channel*> channels;
-  for (const char* name : {"dE_mm", "dL_mm", "d_toe_deg", "d_camber_deg"}) {
+  for (const char* name : {"d_track_mm", "d_wheelbase_mm", "d_toe_deg", "d_camber_deg",
+                           "paper_dE_mm", "paper_d_gamma_deg"}) {
     channels.push_back(FindChannel(name));
   }
   for (const std::string& file : testing::ExampleFiles()) {

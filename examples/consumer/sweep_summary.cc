@@ -27,8 +27,9 @@ int main(int argc, char** argv) {
       for (double x : v) m = std::max(m, std::abs(x));
       return m;
     };
-    std::cout << mechanism.name() << ": " << curves.size() << " positions, max |dE| "
-              << max_abs(curves.dE) << " mm, max |dL| " << max_abs(curves.dL) << " mm\n";
+    std::cout << mechanism.name() << ": " << curves.size() << " positions, max |d_track| "
+              << max_abs(curves.d_track) << " mm, max |d_wheelbase| " << max_abs(curves.d_wheelbase)
+              << " mm\n";
     return 0;
   } catch (const suspopt::InputError& e) {
     std::cerr << e.what() << "\n";

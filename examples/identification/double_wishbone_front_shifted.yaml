@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/mechanism.schema.json
 # Identification example: the double wishbone front corner (../double_wishbone_front.yaml) with
 # every chassis joint moved 20 mm (each in its own direction, (±13.33, ±6.67, ±13.33) mm in some
 # order): hardpoints known only to within 20 mm. Fit them to the original's curves, here with

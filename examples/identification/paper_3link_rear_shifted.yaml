@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/mechanism.schema.json
 # Identification example: the paper's case (../paper_3link_rear.yaml) with every chassis joint
 # moved 20 mm (each in its own direction, (±13.33, ±6.67, ±13.33) mm in some order): a design
 # known only to within 20 mm per joint. Fit it to the original's curves:

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/mechanism.schema.json
 # The McPherson front corner (../mcpherson_front.yaml) with caster and kingpin inclination among
 # the targets: q = 0.5 on both, on top of the file's four. `synthesize` refuses kpi (the per-joint
 # fits cannot impose it); the whole-mechanism optimisation takes it:
