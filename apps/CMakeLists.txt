@@ -5,7 +5,7 @@ add_executable(suspopt_cli
   front_plot.cc
   installed_data.cc
   mpi_job.cc
-  optimization_plot.cc
+  curve_plot.cc
   optimize_command.cc
   option_checks.cc
   pareto_command.cc

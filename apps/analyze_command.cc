@@ -10,10 +10,13 @@
 #include <sstream>
 #include <string>
 
+#include "apps/curve_plot.h"
 #include "apps/exit_codes.h"
 #include "apps/option_checks.h"
+#include "apps/plot_files.h"
 #include "apps/travel_option.h"
 #include "core/ackermann.h"
+#include "core/criterion.h"
 #include "core/curves_output.h"
 #include "core/error.h"
 #include "core/mechanism_file.h"
@@ -30,6 +33,7 @@ struct AnalyzeOptions {
   std::string rack;
   bool rack_given = false;
   std::string out;
+  std::string plot;
   double every_mm = 10.0;
   std::string predictor = "cubic";
   double tolerance_mm = 1e-10;
@@ -164,8 +168,38 @@ int RunRackAnalysis(const AnalyzeOptions& options, const Mechanism& mechanism,
   return kSuccess;
 }
 
+// The paper's four criteria over the travel, conventional signs (docs/conventions.md).
+void PlotAnalysis(const Mechanism& mechanism, const SweepData& sweep, const std::string& stem) {
+  std::vector<Channel> channels;
+  for (const Criterion& criterion : PaperCriteria()) {
+    channels.push_back(*FindChannel(criterion.channel));
+  }
+  const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
+  std::vector<CurvePanel> panels;
+  for (const Criterion& criterion : PaperCriteria()) {
+    panels.push_back(
+        {.title = std::string(criterion.name) + " variation (" + std::string(criterion.sign) + ")",
+         .unit = std::string(criterion.unit),
+         .series = {{.label = std::string(criterion.channel),
+                     .values = table.column(criterion.channel),
+                     .style = "lw 2 lc rgb 'black'"}}});
+  }
+  PlotCurvePanels(mechanism.name() + ": kinematic functions over the wheel travel", table.travel,
+                  panels, stem);
+}
+
 int RunAnalyze(const AnalyzeOptions& options) {
-  if (!options.out.empty()) CheckOutputPaths({options.mechanism}, {options.out});
+  {
+    std::vector<std::string> outputs;
+    if (!options.out.empty()) outputs.push_back(options.out);
+    if (!options.plot.empty()) {
+      for (const std::string& path : PlotPaths(PlotStem(options.plot))) outputs.push_back(path);
+    }
+    CheckOutputPaths({options.mechanism}, outputs);
+  }
+  if (options.rack_given && !options.plot.empty()) {
+    throw UsageError("--plot draws the travel sweep; it does not combine with --rack");
+  }
   const Mechanism mechanism = [&] {
     if (!options.travel_given) return LoadMechanism(options.mechanism);
     MechanismDescription description = LoadMechanism(options.mechanism).description();
@@ -193,6 +227,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
     const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
     WriteTable(options.out, mechanism, &sweep, table);
   }
+  if (!options.plot.empty()) PlotAnalysis(mechanism, sweep, PlotStem(options.plot));
   if (!options.quiet) WriteCurvesTable(mechanism, curves, options.every_mm, std::cout);
   if (!sweep.complete()) {
     std::cerr << "suspopt analyze: " << options.mechanism << ": " << sweep.Describe() << "\n";
@@ -208,11 +243,12 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
   CLI::App* cmd = app.add_subcommand(
       "analyze",
       "Kinematic analysis: sweep the wheel travel with the paper's Newton method and report toe, "
-      "camber, track (dE) and wheelbase (dL) variations");
+      "camber, track and wheelbase variations (signs: docs/conventions.md) and, with --out, "
+      "every channel");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML)")->required();
   CLI::Option* travel =
       cmd->add_option("--travel", options->travel,
-                      "Override the travel as FROM:TO:STEP in mm (write --travel=-80:80:1)")
+                      "Override the travel as FROM:TO:STEP in mm, e.g. --travel -80:80:1")
           ->check(TravelValue());
   CLI::Option* rack =
       cmd->add_option("--rack", options->rack,
@@ -221,6 +257,9 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
           ->expected(0, 1);
   cmd->add_option("--out", options->out,
                   "Write the curves to FILE.csv, or FILE.json (by extension)");
+  cmd->add_option("--plot", options->plot,
+                  "Draw the track, wheelbase, toe and camber variations over the travel to "
+                  "FILE.svg and FILE.png (gnuplot)");
   cmd->add_option("--every", options->every_mm, "Table row spacing on stdout, mm")
       ->check(FiniteNumber(0.0, 1e4))
       ->capture_default_str();

@@ -34,24 +34,33 @@ void PlotFront(const std::string& title, const std::vector<std::string>& names,
   if (initial) s << Datablock("initial", {*initial});
   s << "set multiplot layout " << m << "," << m << " title " << GnuplotLabel(title)
     << "\nset grid\nunset key\nset tics font ',8'\n";
+  bool legend = false;  // in the first panel off the diagonal
   for (std::size_t i = 0; i < m; ++i) {
     for (std::size_t j = 0; j < m; ++j) {
       if (i == j) {
         // The diagonal names the row's and the column's objective.
         s << "unset xlabel\nunset ylabel\nset border 0\nunset tics\nunset grid\n"
           << "set label 1 " << GnuplotLabel(names[i])
-          << " at graph 0.5, graph 0.5 center font ',12'\n"
+          << " at graph 0.5, graph 0.5 center font ',11'\n"
           << "plot [0:1][0:1] NaN notitle\nunset label 1\nset border\nset tics\nset grid\n";
         continue;
       }
+      if (!legend) s << "set key top right box opaque font ',8'\n";
+      // Each design carries its number in front.csv (the datablock's row, $0).
       s << "set xlabel " << GnuplotLabel(names[j]) << " font ',8'\nset ylabel "
         << GnuplotLabel(names[i]) << " font ',8'\nplot $front using " << j + 1 << ":" << i + 1
-        << " with points pt 7 ps 0.5 lc rgb '#1f77b4'";
+        << " with points pt 7 ps 0.5 lc rgb '#1f77b4' title 'front design (front.csv number)', "
+        << "$front using " << j + 1 << ":" << i + 1
+        << ":(sprintf('%d', $0)) with labels offset 0.7,0.5 font ',7' tc rgb '#1f77b4' notitle";
       if (initial) {
         s << ", $initial using " << j + 1 << ":" << i + 1
-          << " with points pt 2 ps 1.5 lw 2 lc rgb 'black'";
+          << " with points pt 2 ps 1.5 lw 2 lc rgb 'black' title 'initial design'";
       }
       s << "\n";
+      if (!legend) {
+        s << "unset key\n";
+        legend = true;
+      }
     }
   }
   s << "unset multiplot\n";

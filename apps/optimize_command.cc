@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/curve_plot.h"
 #include "apps/exit_codes.h"
-#include "apps/optimization_plot.h"
 #include "apps/option_checks.h"
 #include "apps/plot_files.h"
 #include "apps/target_options.h"
@@ -451,20 +451,25 @@ int RunOptimize(const OptimizeOptions& options) {
     const std::vector<std::vector<double>> result_curves = CriterionCurves(optimized, targets);
     std::optional<std::vector<std::vector<double>>> per_joint_curves;
     if (per_joint_deviation) per_joint_curves = CriterionCurves(*per_joint_mechanism, targets);
-    std::vector<CriterionPanel> panels;
+    std::vector<CurvePanel> panels;
     for (std::size_t c = 0; c < targets.size(); ++c) {
-      CriterionPanel panel{std::string(targets[c].criterion.name),
-                           std::string(targets[c].criterion.unit),
-                           initial_curves[c],
-                           targets[c].target,
-                           result_curves[c],
-                           std::nullopt};
-      if (per_joint_curves) panel.per_joint = (*per_joint_curves)[c];
+      const Criterion& criterion = targets[c].criterion;
+      CurvePanel panel{
+          .title = std::string(criterion.name) + " variation (" + std::string(criterion.sign) + ")",
+          .unit = std::string(criterion.unit),
+          .series = {{"initial", initial_curves[c], "lw 2 lc rgb 'black'"},
+                     {"target", targets[c].target, "lw 2 dt 2 lc rgb '#777777'"}}};
+      if (per_joint_curves) {
+        panel.series.push_back(
+            {"per-joint synthesis", (*per_joint_curves)[c], "lw 1.5 lc rgb '#1f77b4'"});
+      }
+      panel.series.push_back({"result", result_curves[c], "lw 2 lc rgb '#d62728'"});
       panels.push_back(std::move(panel));
     }
-    PlotOptimization(mechanism.name(), best_summary.solver,
-                     TravelGrid::FromRange(mechanism.description().travel).travel, panels,
-                     PlotStem(options.plot));
+    PlotCurvePanels(
+        mechanism.name() + ": whole-mechanism optimisation (" + best_summary.solver + ")",
+        TravelGrid::FromRange(mechanism.description().travel).travel, panels,
+        PlotStem(options.plot));
   }
   if (!options.out.empty()) {
     std::ostringstream file;

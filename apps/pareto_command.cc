@@ -254,7 +254,19 @@ int RunPareto(const ParetoCommandOptions& options) {
     WriteOutputFile(path, file.str());
     written.push_back(path);
   }
-  PlotFront(mechanism.name() + ": Pareto front", names, points,
+  std::vector<std::string> axes;  // the objectives with their units
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const Criterion& criterion = spec.targets[k].criterion;
+    char unit[64];
+    if (measure == DeviationMeasure::kRms) {
+      std::snprintf(unit, sizeof unit, " [tolerances of %g %s]", criterion.tolerance,
+                    std::string(criterion.unit).c_str());
+    } else {
+      std::snprintf(unit, sizeof unit, " [%s]", std::string(criterion.unit).c_str());
+    }
+    axes.push_back(names[k] + unit);
+  }
+  PlotFront(mechanism.name() + ": Pareto front", axes, points,
             initial_assembles ? std::optional(result.initial_objectives) : std::nullopt, plot_stem);
   written.push_back(plot_stem + ".svg");
 

@@ -17,11 +17,13 @@ struct Criterion {
   std::string_view name;     // the report's key and the scale coefficient's: "track"
   std::string_view channel;  // the channel it reads, a variation from design: "dE_mm"
   std::string_view unit;     // the channel's unit: "mm" or "deg"
-  // A deviation of this size is one unit of residual in the whole-mechanism problems (DESIGN.md:
-  // 1 mm for track and wheelbase, 0.1° for toe and camber).
+  // A deviation of this size is one unit of residual in the whole-mechanism problems
+  // (docs/optimisation.md "Targets": 1 mm for track and wheelbase, 0.1° for toe and camber).
   double tolerance = 1.0;
   // The channel is an absolute value (caster_deg): the criterion is its variation from design.
   bool from_design = false;
+  // What a positive variation means (docs/conventions.md), for plots and help.
+  std::string_view sign;
 };
 
 // The paper's four criteria, in report order: track (dE_mm), wheelbase (dL_mm), toe (d_toe_deg)

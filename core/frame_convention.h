@@ -1,4 +1,4 @@
-// Which way the mechanism file's +X and +Y point (DESIGN.md "Frames and conventions").
+// Which way the mechanism file's +X and +Y point (docs/conventions.md "Frames and units").
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// The mechanism file (YAML; DESIGN.md "Mechanism file").
+// The mechanism file (YAML; docs/mechanism-file.md).
 #pragma once
 
 #include <iosfwd>

@@ -1,5 +1,5 @@
 // Pose sensitivities: how a solved pose moves when a chassis joint moves (the whole-mechanism
-// optimisation's derivatives, DESIGN.md "Whole-mechanism optimisation").
+// optimisation's derivatives, docs/optimisation.md "Derivatives").
 #pragma once
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 // The objectives of a multi-objective study of the whole mechanism: one number per target
-// criterion saying how far a design's curve lies from its target, for a Pareto front (DESIGN.md
-// "Whole-mechanism optimisation": each criterion's RMS deviation is an objective).
+// criterion saying how far a design's curve lies from its target, for a Pareto front (docs/optimisation.md
+// "Pareto fronts": each criterion's RMS deviation is an objective).
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 // The fit of one chassis joint to the imposed trajectories of the carrier points it guides
-// (paper, eq. 8–22; DESIGN.md "Synthesis", step 5).
+// (paper, eq. 8–22; docs/synthesis.md, step 5).
 #pragma once
 
 #include <Eigen/Core>

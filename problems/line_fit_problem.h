@@ -1,4 +1,4 @@
-// The fit of a strut's top mount to the imposed motion of its axis (DESIGN.md "Synthesis", step 5,
+// The fit of a strut's top mount to the imposed motion of its axis (docs/synthesis.md, step 5,
 // for type: strut): the chassis point closest, in least squares, to the carrier-fixed axis lines
 // of all imposed poses. A linear problem.
 #pragma once

@@ -329,8 +329,9 @@ void WriteSynthesisTable(const SynthesisResult& r, std::ostream& out) {
                   reduction, c.rms_deviation, c.max_deviation);
     out << line;
   }
-  std::snprintf(line, sizeof line, "  %-18s %28s %28s %8s %7s %9s %7s %6s\n", "joint", "initial",
-                "result", "moved", "inside", "sv_ratio", "frozen", "limit");
+  std::snprintf(line, sizeof line, "  %-18s %28s %28s %10s %7s %9s %7s %6s\n", "joint",
+                "initial [mm]", "result [mm]", "moved [mm]", "inside", "sv_ratio", "frozen",
+                "limit");
   out << line;
   for (std::size_t j = 0; j < r.joints.size(); ++j) {
     const JointOutcome& o = r.joints[j];
@@ -340,7 +341,7 @@ void WriteSynthesisTable(const SynthesisResult& r, std::ostream& out) {
                   o.initial.z());
     std::snprintf(result, sizeof result, "(%.2f, %.2f, %.2f)", o.result.x(), o.result.y(),
                   o.result.z());
-    std::snprintf(line, sizeof line, "  %-18s %28s %28s %8.2f %7s %9.2e %7d %6s\n", o.id.c_str(),
+    std::snprintf(line, sizeof line, "  %-18s %28s %28s %10.2f %7s %9.2e %7d %6s\n", o.id.c_str(),
                   initial, result, o.moved_mm, o.inside_envelope ? "yes" : "NO",
                   f.singular_values(0) > 0.0 ? f.singular_values(2) / f.singular_values(0) : 0.0,
                   f.frozen_directions, f.at_move_limit ? "yes" : "no");

@@ -1,4 +1,4 @@
-// The paper's multi-criteria synthesis of a whole mechanism (DESIGN.md "Synthesis", steps 1–6).
+// The paper's multi-criteria synthesis of a whole mechanism (docs/synthesis.md, steps 1–6).
 #pragma once
 
 #include <array>
@@ -96,7 +96,7 @@ struct SynthesisResult {
 SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
                            const SynthesisOptions& options);
 
-// The report of DESIGN.md "Machine-readable outputs".
+// The report of `synthesize --report` (docs/cli.md "synthesize").
 nlohmann::json ToJson(const SynthesisResult& result);
 
 // A readable summary: criteria table, joints table, fit conditioning.

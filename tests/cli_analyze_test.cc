@@ -99,6 +99,28 @@ TEST(CliAnalyzeTest, JsonHasTheSameColumns) {
   EXPECT_EQ(j["columns"]["d_track_mm"][4], 0.0);  // the design position
 }
 
+// --plot draws the four criteria over the travel, in the conventional signs, titled with what a
+// positive value means.
+TEST(CliAnalyzeTest, PlotDrawsTheFourCriteria) {
+  const std::string stem = Scratch() + "/curves";
+  const auto r = RunCli("analyze " + testing::ExamplePath("double_wishbone_front.yaml") +
+                            " --quiet --plot " + stem + ".svg",
+                        Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const std::string script = testing::ReadFile(stem + ".gp");
+  for (const char* text : {"track variation (+ = the contact point moves outboard)",
+                           "camber variation (+ = the top of the wheel leans further outboard)",
+                           "wheel travel dz [mm] (+ = bump)", "[deg]"}) {
+    EXPECT_NE(script.find(text), std::string::npos) << text;
+  }
+  EXPECT_NE(testing::ReadFile(stem + ".svg").find("<svg"), std::string::npos);
+  EXPECT_FALSE(testing::ReadFile(stem + ".png").empty());
+  const auto rack = RunCli("analyze " + testing::ExamplePath("double_wishbone_front.yaml") +
+                               " --rack --plot " + stem + ".svg",
+                           Scratch());
+  EXPECT_EQ(rack.exit_code, 2);
+}
+
 TEST(CliAnalyzeTest, HelpListsTheOptions) {
   const auto r = RunCli("analyze --help", Scratch());
   EXPECT_EQ(r.exit_code, 0);

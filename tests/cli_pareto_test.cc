@@ -82,6 +82,13 @@ TEST(CliParetoTest, WritesTheFrontItsHypervolumeAndAnExportedDesign) {
   for (const char* file : {"/front.svg", "/front.png", "/front.gp"}) {
     EXPECT_FALSE(testing::ReadFile(out + file).empty()) << file;
   }
+  // The scatter matrix: axes with their units, numbered designs, a legend.
+  const std::string script = testing::ReadFile(out + "/front.gp");
+  for (const char* text :
+       {"rms\\_track [tolerances of 1 mm]", "rms\\_camber [tolerances of 0.1 deg]", "with labels",
+        "front design (front.csv number)", "initial design"}) {
+    EXPECT_NE(script.find(text), std::string::npos) << text;
+  }
 }
 
 // One thread or two, the same seed writes the same front.csv byte for byte (gradient targets: no

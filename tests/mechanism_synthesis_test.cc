@@ -131,8 +131,9 @@ TEST_P(PaperCaseTest, ImprovesEveryCriterion) {
 
 INSTANTIATE_TEST_SUITE_P(Solvers, PaperCaseTest, ::testing::Values("lls", "ceres", "ipopt"));
 
-// DESIGN.md: the toe-link fit is badly conditioned (σ3/σ1 ~ 1e-5) and the RS fits rank-deficient
-// along the revolute axis; unguarded, the linearized least squares puts a joint metres away.
+// docs/synthesis.md "Conditioning": the toe-link fit is badly conditioned (σ3/σ1 ~ 1e-5) and the RS
+// fits rank-deficient along the revolute axis; unguarded, the linearized least squares puts a joint
+// metres away.
 TEST(MechanismSynthesisTest, ConditioningIsReportedAndGuarded) {
   const Mechanism mechanism = testing::LoadExample("paper_3link_rear.yaml");
   const auto lls = MakeSolver("lls");

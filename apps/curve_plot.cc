@@ -1,0 +1,65 @@
+#include "apps/curve_plot.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "apps/plot_files.h"
+#include "core/gnuplot.h"
+
+namespace suspopt::cli {
+namespace {
+
+// $curves: travel, then every panel's series in order.
+std::string Datablock(const std::vector<double>& travel, const std::vector<CurvePanel>& panels) {
+  std::string data = "$curves << EOD\n";
+  char field[32];
+  for (std::size_t i = 0; i < travel.size(); ++i) {
+    std::snprintf(field, sizeof field, "%.10g", travel[i]);
+    data += field;
+    for (const CurvePanel& p : panels) {
+      for (const CurveSeries& series : p.series) {
+        std::snprintf(field, sizeof field, " %.10g", series.values.at(i));
+        data += field;
+      }
+    }
+    data += "\n";
+  }
+  return data + "EOD\n";
+}
+
+std::string PlotCommands(const std::string& title, const std::vector<CurvePanel>& panels) {
+  std::ostringstream s;
+  const std::size_t rows = (panels.size() + 1) / 2;
+  s << "set multiplot layout " << rows << ",2 title " << GnuplotLabel(title)
+    << "\nset grid\nset key top left box opaque\n";
+  int column = 2;
+  for (const CurvePanel& panel : panels) {
+    s << "set title " << GnuplotLabel(panel.title)
+      << "\nset xlabel 'wheel travel dz [mm] (+ = bump)'\nset ylabel "
+      << GnuplotLabel("[" + panel.unit + "]") << "\nplot ";
+    for (std::size_t k = 0; k < panel.series.size(); ++k) {
+      s << (k ? ", " : "") << "$curves using 1:" << column++ << " with lines "
+        << panel.series[k].style << " title " << GnuplotLabel(panel.series[k].label);
+    }
+    s << "\n";
+  }
+  s << "unset multiplot\n";
+  return s.str();
+}
+
+}  // namespace
+
+void PlotCurvePanels(const std::string& title, const std::vector<double>& travel,
+                     const std::vector<CurvePanel>& panels, const std::string& path_stem) {
+  if (panels.empty()) return;
+  const std::string body = Datablock(travel, panels) + PlotCommands(title, panels);
+  const double height = 300.0 * static_cast<double>((panels.size() + 1) / 2);
+  char svg_terminal[96], png_terminal[96];
+  std::snprintf(svg_terminal, sizeof svg_terminal,
+                "svg size 1200,%.0f dynamic enhanced font 'sans,11'", height);
+  std::snprintf(png_terminal, sizeof png_terminal,
+                "pngcairo size 1200,%.0f enhanced font 'sans,10'", height);
+  WritePlotFiles(title, svg_terminal, png_terminal, body, path_stem);
+}
+
+}  // namespace suspopt::cli
