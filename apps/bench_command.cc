@@ -323,9 +323,11 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
       "bench",
       "Solver comparison study: every problem of a suite with every solver, each run in a "
       "process of its own, with JSON/CSV/Markdown reports, performance and data profiles");
-  std::string suites =
-      "nist, hs, suspension, whole, or all (nist, hs and suspension); several "
-      "separated by commas";
+  std::string suites;
+  for (const std::string& n : bench::SuiteNames()) suites += (suites.empty() ? "" : ", ") + n;
+  suites +=
+      " (all: nist, hs, mgh and suspension; whole runs on its own); several separated by "
+      "commas";
   AddListOption(cmd, "--suite", &options->suites, suites, bench::SuiteNames());
   std::string known;
   for (const std::string& n : SolverNames()) known += (known.empty() ? "" : ", ") + n;

@@ -345,8 +345,8 @@ int RunOptimize(const OptimizeOptions& options) {
                 "initial_rms", "per_joint", "result_rms", "result_max",
                 options.reference.empty() ? "" : "       ref_max");
   table << line;
-  std::snprintf(line, sizeof line, "  %-19s %9s %11s %11s %11s %13s%s\n", "", "", "[tolerance]",
-                "[tolerance]", "[tolerance]", "", "");
+  std::snprintf(line, sizeof line, "  %-19s %9s %11s %11s %11s\n", "", "", "[tolerance]",
+                "[tolerance]", "[tolerance]");
   table << line;
   for (std::size_t c = 0; c < targets.size(); ++c) {
     const Criterion& criterion = targets[c].criterion;

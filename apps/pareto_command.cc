@@ -254,17 +254,19 @@ int RunPareto(const ParetoCommandOptions& options) {
     WriteOutputFile(path, file.str());
     written.push_back(path);
   }
-  std::vector<std::string> axes;  // the objectives with their units
+  // Each objective's unit, and the plot's axes: the objectives with their units.
+  std::vector<std::string> units, axes;
   for (std::size_t k = 0; k < names.size(); ++k) {
     const Criterion& criterion = spec.targets[k].criterion;
     char unit[64];
     if (measure == DeviationMeasure::kRms) {
-      std::snprintf(unit, sizeof unit, " [tolerances of %g %s]", criterion.tolerance,
+      std::snprintf(unit, sizeof unit, "tolerances of %g %s", criterion.tolerance,
                     std::string(criterion.unit).c_str());
     } else {
-      std::snprintf(unit, sizeof unit, " [%s]", std::string(criterion.unit).c_str());
+      std::snprintf(unit, sizeof unit, "%s", std::string(criterion.unit).c_str());
     }
-    axes.push_back(names[k] + unit);
+    units.push_back(unit);
+    axes.push_back(names[k] + " [" + unit + "]");
   }
   PlotFront(mechanism.name() + ": Pareto front", axes, points,
             initial_assembles ? std::optional(result.initial_objectives) : std::nullopt, plot_stem);
@@ -300,7 +302,7 @@ int RunPareto(const ParetoCommandOptions& options) {
   table << ") (" << reference_kind << "), " << counted << " of " << result.front.size()
         << " designs inside it\n";
   table << "  "
-        << "objective" << std::string(20 - 9, ' ') << "   initial      best  design\n";
+        << "objective" << std::string(20 - 9, ' ') << "   initial      best  design  unit\n";
   for (std::size_t k = 0; k < names.size(); ++k) {
     std::size_t arg = 0;
     for (std::size_t d = 1; d < result.front.size(); ++d) {
@@ -308,9 +310,9 @@ int RunPareto(const ParetoCommandOptions& options) {
     }
     best[names[k]] = {{"value", result.front[arg].objectives[k]}, {"design", arg}};
     char line[160];
-    std::snprintf(line, sizeof line, "  %-20s %9s %9s %7zu\n", names[k].c_str(),
+    std::snprintf(line, sizeof line, "  %-20s %9s %9s %7zu  %s\n", names[k].c_str(),
                   initial_assembles ? Short(result.initial_objectives[k]).c_str() : "-",
-                  Short(result.front[arg].objectives[k]).c_str(), arg);
+                  Short(result.front[arg].objectives[k]).c_str(), arg, units[k].c_str());
     table << line;
   }
   nlohmann::json initial_json = nlohmann::json::object();

@@ -126,9 +126,12 @@ void AddSynthesizeCommand(CLI::App& app, std::function<int()>* run) {
       "toe and camber and fit every chassis joint");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file with a synthesis block (YAML)")
       ->required();
+  std::string known;
+  for (const std::string& n : SolverNames()) known += (known.empty() ? "" : ", ") + n;
   AddListOption(cmd, "--solver", &options->solvers,
-                "lls (the paper's linearized least squares), ceres (Levenberg-Marquardt) or "
-                "ipopt (with chassis envelopes); a comma-separated list runs each",
+                "Solvers, comma-separated, each run in turn: lls (the paper's linearized least "
+                "squares), ceres (Levenberg-Marquardt), ipopt (inside the envelopes), or any of " +
+                    known,
                 SolverNames());
   cmd->add_option("--out", options->out,
                   "Write the synthesized mechanism file (RESULT.SOLVER.yaml for several solvers)");

@@ -45,6 +45,15 @@ set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)
 find_program(SUSPOPT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME mechanism_schema
          COMMAND ${SUSPOPT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/mechanism_schema_test.py)
+# Every command README.md and docs/ show, with its output where they show it. Release only: it
+# checks the documents, not the code (which the sanitizer tree checks otherwise), and runs the
+# commands at their real size.
+if(NOT SUSPOPT_SANITIZE)
+  add_test(NAME docs_commands
+           COMMAND ${SUSPOPT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/docs_commands_test.py)
+  set_tests_properties(docs_commands PROPERTIES ENVIRONMENT "SUSPOPT_BUILD_DIR=${PROJECT_BINARY_DIR}"
+                       TIMEOUT 1200)
+endif()
 
 suspopt_add_test(imposed_trajectory_test suspopt_core)
 suspopt_add_test(joint_fit_problem_test suspopt_problems)

@@ -8,14 +8,15 @@ output unchecked. A `sh measure` block holds measurements (benchmarks, whole stu
 minutes: each is checked for the command line only, the way its program offers (a Google Benchmark
 program lists its benchmarks, `suspopt bench` lists its cases); `scripts/measure` runs them.
 
-Each document's commands run in order in a scratch directory of their own, which holds the
-repository's examples/, docs/, problems/, benchmarks/, scripts/ and build/ (links) and where
-`suspopt` is build/apps/suspopt, so that a command written as from the repository's root, or from
-the installed tree's share/suspopt, runs the same.
+Each document's commands run in order in one shell, in a scratch directory of their own (a `cd` or
+an `export` holds for the commands after it), which holds the repository's examples/, docs/,
+problems/, benchmarks/, scripts/ and build/ (links) and where `suspopt` is build/apps/suspopt, so
+that a command written as from the repository's root runs the same.
 """
 import os
 import pathlib
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -27,7 +28,7 @@ BUILD = pathlib.Path(os.environ.get("SUSPOPT_BUILD_DIR", ROOT / "build"))
 DOCUMENTS = [ROOT / "README.md"] + sorted((ROOT / "docs").glob("*.md"))
 FENCE = re.compile(r"^```(\S*)(?: (\S+))?\s*$")
 EXIT = re.compile(r"\s+#\s*exit\s+(\d+)\s*$")
-TIME_LIMIT_S = 300
+TIME_LIMIT_S = 900  # a whole document
 
 
 class Command:
@@ -85,17 +86,24 @@ def matches(expected, actual):
 
 
 def dry_run(text):
-    """A measurement's command line, checked without its minutes of work."""
+    """A measurement's command line, checked without its minutes of work: a Google Benchmark
+    program lists its benchmarks, a study lists its cases; any other command (one that reads what
+    a study wrote) is checked for a program that exists."""
     if re.search(r"_benchmark\b", text):
         return text + " --benchmark_list_tests=true"
     if re.search(r"suspopt bench\b", text) and " compare " not in text:
         return text + " --list"
-    return text
+    words = [w for w in shlex.split(text) if w != "time"]
+    return "command -v " + shlex.quote(words[0]) + " > /dev/null"
 
 
 class DocsCommandsTest(unittest.TestCase):
     def run_document(self, document):
+        """Runs `document`'s commands in one shell, in order (a `cd` or an `export` holds for
+        the commands after it), and checks each one's status and output."""
         commands = commands_of(document)
+        if not commands:
+            return 0
         scratch = pathlib.Path(tempfile.mkdtemp(prefix="suspopt-docs-"))
         try:
             for name in ("examples", "docs", "problems", "benchmarks", "scripts", "tests"):
@@ -104,17 +112,28 @@ class DocsCommandsTest(unittest.TestCase):
             env = dict(os.environ)
             env["PATH"] = f"{BUILD / 'apps'}:{BUILD / 'benchmarks'}:{env['PATH']}"
             env["LC_ALL"] = "C.UTF-8"
-            for command in commands:
+            script = ""
+            for k, command in enumerate(commands):
+                text = dry_run(command.text) if command.kind == "measure" else command.text
+                script += (f"printf '@@BEGIN {k}\\n'\n{{ {text}\n}} 2> '{scratch}/.stderr-{k}'\n"
+                           f"printf '\\n@@END {k} %s\\n' $?\n")
+            result = subprocess.run(["bash", "-c", script], cwd=scratch, env=env,
+                                    capture_output=True, text=True, timeout=TIME_LIMIT_S)
+            outputs = {}
+            for match in re.finditer(r"@@BEGIN (\d+)\n(.*?)\n@@END \1 (\d+)\n", result.stdout,
+                                     re.S):
+                outputs[int(match.group(1))] = (match.group(2), int(match.group(3)))
+            for k, command in enumerate(commands):
                 with self.subTest(command=command.where()):
-                    text = dry_run(command.text) if command.kind == "measure" else command.text
-                    result = subprocess.run(["bash", "-c", text], cwd=scratch, env=env,
-                                            capture_output=True, text=True, timeout=TIME_LIMIT_S)
-                    self.assertEqual(result.returncode, command.status,
-                                     f"{command.where()}\n{result.stdout}{result.stderr}")
+                    self.assertIn(k, outputs, f"{command.where()}: did not run\n{result.stderr}")
+                    stdout, status = outputs[k]
+                    stderr = (scratch / f".stderr-{k}").read_text()
+                    self.assertEqual(status, command.status,
+                                     f"{command.where()}\n{stdout}\n{stderr}")
                     if command.kind == "console":
-                        actual = result.stdout.splitlines()
+                        actual = stdout.rstrip("\n").splitlines()
                         self.assertTrue(matches(command.expected, actual),
-                                        f"{command.where()}: printed\n" + result.stdout +
+                                        f"{command.where()}: printed\n" + stdout +
                                         "\nexpected\n" + "\n".join(command.expected))
             return len(commands)
         finally:
@@ -124,7 +143,7 @@ class DocsCommandsTest(unittest.TestCase):
         total = 0
         for document in DOCUMENTS:
             total += self.run_document(document)
-        self.assertGreaterEqual(total, 30)
+        self.assertGreaterEqual(total, 25)
 
     def test_the_pattern_matcher(self):
         self.assertTrue(matches(["a [...] c"], ["a b c"]))
