@@ -1,4 +1,6 @@
-add_executable(suspopt_cli
+# The commands as a library (apps/cli.h), so that tests run them in process; the executable is
+# main.cc alone.
+add_library(suspopt_cli_lib STATIC
   analyze_command.cc
   bench_command.cc
   criteria_plot.cc
@@ -13,12 +15,15 @@ add_executable(suspopt_cli
   synthesize_command.cc
   target_options.cc
   travel_option.cc
-  main.cc)
+  cli.cc)
+target_link_libraries(suspopt_cli_lib PUBLIC suspopt_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
+suspopt_strict_warnings(suspopt_cli_lib)
+add_executable(suspopt_cli main.cc)
 set_target_properties(suspopt_cli PROPERTIES OUTPUT_NAME suspopt)
-target_link_libraries(suspopt_cli PRIVATE suspopt_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(suspopt_cli PRIVATE suspopt_cli_lib)
 suspopt_strict_warnings(suspopt_cli)
 install(TARGETS suspopt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-target_compile_definitions(suspopt_cli PRIVATE
+target_compile_definitions(suspopt_cli_lib PRIVATE
   SUSPOPT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/problems/data"
   SUSPOPT_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
@@ -26,8 +31,8 @@ target_compile_definitions(suspopt_cli PRIVATE
 # and fuzz trees: Open MPI's own allocations at exit would read as leaks there.
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND AND NOT SUSPOPT_SANITIZE AND NOT SUSPOPT_FUZZ)
-  target_link_libraries(suspopt_cli PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(suspopt_cli PRIVATE SUSPOPT_WITH_MPI)
+  target_link_libraries(suspopt_cli_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(suspopt_cli_lib PRIVATE SUSPOPT_WITH_MPI)
   set(SUSPOPT_WITH_MPI ON PARENT_SCOPE)
   set(SUSPOPT_MPIEXEC "${MPIEXEC_EXECUTABLE}" PARENT_SCOPE)
 endif()

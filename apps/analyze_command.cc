@@ -15,13 +15,13 @@
 #include "apps/option_checks.h"
 #include "apps/plot_files.h"
 #include "apps/travel_option.h"
-#include "core/ackermann.h"
-#include "core/criterion.h"
-#include "core/curves_output.h"
-#include "core/error.h"
-#include "core/mechanism_file.h"
-#include "core/newton_sweep.h"
-#include "core/output_file.h"
+#include "core/common/error.h"
+#include "core/io/curves_output.h"
+#include "core/io/mechanism_file.h"
+#include "core/io/output_file.h"
+#include "core/kinematics/ackermann.h"
+#include "core/kinematics/criterion.h"
+#include "core/kinematics/newton_sweep.h"
 
 namespace suspopt::cli {
 namespace {

@@ -21,10 +21,10 @@
 #include "benchmarks/bench_report.h"
 #include "benchmarks/harness.h"
 #include "benchmarks/provenance.h"
-#include "core/error.h"
-#include "core/names.h"
-#include "core/output_file.h"
-#include "solvers/solver_factory.h"
+#include "core/common/error.h"
+#include "core/common/names.h"
+#include "core/io/output_file.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt::cli {
 namespace {
@@ -329,8 +329,7 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
       " (all: nist, hs, mgh and suspension; whole runs on its own); several separated by "
       "commas";
   AddListOption(cmd, "--suite", &options->suites, suites, bench::SuiteNames());
-  std::string known;
-  for (const std::string& n : SolverNames()) known += (known.empty() ? "" : ", ") + n;
+  const std::string known = SolverRegistry::Global().NameList(SolverUse::kGeneral);
   AddListOption(cmd, "--solvers", &options->solvers,
                 "Comma-separated solvers (" + known + "), or a portfolio A+B (the best of both)");
   cmd->add_option("--repeat", options->repeat, "Runs per (problem, solver) for the timing")

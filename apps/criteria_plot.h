@@ -13,7 +13,7 @@ namespace suspopt::cli {
 // `path_stem`.svg and `path_stem`.png, and `path_stem`.gp: the script with its data inline, which
 // draws the SVG again (`gnuplot STEM.gp > STEM.svg`). Names reach the script only as gnuplot
 // string literals. Throws InputError when gnuplot is missing or fails, OutputError when a file
-// cannot be written; each file is written atomically (core/output_file.h).
+// cannot be written; each file is written atomically (core/io/output_file.h).
 void PlotCriteria(const std::vector<SynthesisResult>& results, const std::string& path_stem);
 
 }  // namespace suspopt::cli

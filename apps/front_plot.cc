@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "apps/plot_files.h"
-#include "core/gnuplot.h"
+#include "core/io/gnuplot.h"
 
 namespace suspopt::cli {
 namespace {

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 #ifdef SUSPOPT_WITH_MPI
 // Every call goes to MPI's profiling names (PMPI_*): the sequential MUMPS under Ipopt exports

@@ -22,15 +22,15 @@
 #include "apps/option_checks.h"
 #include "apps/plot_files.h"
 #include "apps/target_options.h"
-#include "core/csv_table.h"
-#include "core/error.h"
-#include "core/input_limits.h"
-#include "core/mechanism_file.h"
-#include "core/names.h"
-#include "core/output_file.h"
+#include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/names.h"
+#include "core/io/csv_table.h"
+#include "core/io/mechanism_file.h"
+#include "core/io/output_file.h"
 #include "problems/mechanism_synthesis.h"
 #include "problems/whole_mechanism_problem.h"
-#include "solvers/solver_factory.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt::cli {
 namespace {
@@ -195,14 +195,8 @@ int RunOptimize(const OptimizeOptions& options) {
   if (request.curves_csv.empty() && synthesis) {
     // The per-joint start imposes what it can: the paper's four and caster.
     SynthesisOptions per_joint_options;
-    per_joint_options.scale = ScaleCoefficients{
-        synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber, synthesis->q_toe, {}, 1.0};
-    for (const auto& [name, value] : synthesis->steering_scales) {
-      if (name == "caster") {
-        per_joint_options.scale->steering = name;
-        per_joint_options.scale->q_steering = value;
-      }
-    }
+    per_joint_options.scale =
+        ScaleCoefficientsOf(*synthesis, mechanism.name(), /*refuse_others=*/false);
     const SynthesisResult per_joint =
         Synthesize(mechanism, *MakeSolver("ipopt"), per_joint_options);
     try {
@@ -504,9 +498,9 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("mechanism", options->mechanism, "Mechanism file (YAML) with a synthesis block")
       ->required();
   AddListOption(cmd, "--solver", &options->solvers,
-                "Solvers, comma-separated: ceres, ipopt (Gauss-Newton Hessian), ipopt-lbfgs, "
-                "nlopt-slsqp, nlopt-bobyqa (derivative-free; --max-iterations counts its "
-                "evaluations)",
+                "Solvers, comma-separated, each from every start (the best result is kept): " +
+                    SolverRegistry::Global().NameList(SolverUse::kWholeMechanism) +
+                    " (NLopt's --max-iterations counts evaluations)",
                 WholeMechanismSolverNames());
   AddTargetOptions(cmd, &options->targets);
   cmd->add_option("--reference", options->reference,

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "apps/travel_option.h"
-#include "core/error.h"
-#include "core/names.h"
+#include "core/common/error.h"
+#include "core/common/names.h"
 
 namespace suspopt::cli {
 namespace {

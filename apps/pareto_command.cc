@@ -23,15 +23,15 @@
 #include "apps/option_checks.h"
 #include "apps/plot_files.h"
 #include "apps/target_options.h"
-#include "core/csv.h"
-#include "core/error.h"
-#include "core/input_limits.h"
-#include "core/mechanism_file.h"
-#include "core/names.h"
-#include "core/output_file.h"
+#include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/names.h"
+#include "core/io/csv.h"
+#include "core/io/mechanism_file.h"
+#include "core/io/output_file.h"
 #include "problems/design_objectives.h"
 #include "solvers/pareto_search.h"
-#include "solvers/solver_factory.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt::cli {
 namespace {

@@ -1,8 +1,8 @@
 #include "apps/plot_files.h"
 
-#include "core/gnuplot.h"
-#include "core/names.h"
-#include "core/output_file.h"
+#include "core/common/names.h"
+#include "core/io/gnuplot.h"
+#include "core/io/output_file.h"
 
 namespace suspopt::cli {
 

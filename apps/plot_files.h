@@ -15,7 +15,7 @@ std::vector<std::string> PlotPaths(const std::string& path_stem);
 // SVG_TERMINAL` and after `set terminal PNG_TERMINAL`, and writes STEM.svg, STEM.png and STEM.gp:
 // the SVG's script after the comment line "# WHAT. Redraw: gnuplot STEM.gp > STEM.svg". Throws
 // InputError when gnuplot is missing or fails, OutputError when a file cannot be written (each
-// is written atomically, core/output_file.h).
+// is written atomically, core/io/output_file.h).
 void WritePlotFiles(std::string_view what, std::string_view svg_terminal,
                     std::string_view png_terminal, const std::string& body,
                     const std::string& path_stem);

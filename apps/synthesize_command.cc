@@ -11,12 +11,12 @@
 #include "apps/exit_codes.h"
 #include "apps/option_checks.h"
 #include "apps/plot_files.h"
-#include "core/error.h"
-#include "core/mechanism_file.h"
-#include "core/names.h"
-#include "core/output_file.h"
+#include "core/common/error.h"
+#include "core/common/names.h"
+#include "core/io/mechanism_file.h"
+#include "core/io/output_file.h"
 #include "problems/mechanism_synthesis.h"
-#include "solvers/solver_factory.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt::cli {
 namespace {
@@ -74,12 +74,10 @@ int RunSynthesize(const SynthesizeOptions& options) {
     synthesis.scale = ScaleCoefficients{
         options.scale[0], options.scale[1], options.scale[2], options.scale[3], {}, 1.0};
     if (const auto& file = mechanism.description().synthesis) {
-      for (const auto& [name, q] : file->steering_scales) {
-        if (name == "caster") {
-          synthesis.scale->steering = name;
-          synthesis.scale->q_steering = q;
-        }
-      }
+      const ScaleCoefficients from_file =
+          ScaleCoefficientsOf(*file, mechanism.name(), /*refuse_others=*/false);
+      synthesis.scale->steering = from_file.steering;
+      synthesis.scale->q_steering = from_file.q_steering;
     }
   }
   std::vector<SynthesisResult> results;
@@ -126,8 +124,7 @@ void AddSynthesizeCommand(CLI::App& app, std::function<int()>* run) {
       "toe and camber and fit every chassis joint");
   cmd->add_option("mechanism", options->mechanism, "Mechanism file with a synthesis block (YAML)")
       ->required();
-  std::string known;
-  for (const std::string& n : SolverNames()) known += (known.empty() ? "" : ", ") + n;
+  const std::string known = SolverRegistry::Global().NameList(SolverUse::kGeneral);
   AddListOption(cmd, "--solver", &options->solvers,
                 "Solvers, comma-separated, each run in turn: lls (the paper's linearized least "
                 "squares), ceres (Levenberg-Marquardt), ipopt (inside the envelopes), or any of " +

@@ -6,10 +6,10 @@
 #include <string_view>
 
 #include "apps/option_checks.h"
-#include "core/csv_table.h"
-#include "core/error.h"
-#include "core/input_limits.h"
-#include "core/names.h"
+#include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/names.h"
+#include "core/io/csv_table.h"
 
 namespace suspopt::cli {
 
@@ -21,7 +21,8 @@ void AddTargetOptions(CLI::App* cmd, TargetOptions* options) {
   AddListOption(cmd, "--gradient", &options->gradients,
                 "CRITERION=RATE,...: target a constant rate of change over the travel, the "
                 "variation RATE x travel (e.g. camber=-0.02 for a camber gain of -0.02 deg/mm, "
-                "toe=0 for no bump steer); replaces that criterion's other target");
+                "toe=0 for no bump steer); replaces that criterion's other target. Criteria: " +
+                    CriterionNameList());
   AddListOption(cmd, "--free", &options->free,
                 "CRITERION,...: do not hold these at their initial curves (by default every "
                 "criterion of the paper's four and of the synthesis block that nothing targets "

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/criterion.h"
-#include "core/mechanism.h"
+#include "core/kinematics/criterion.h"
+#include "core/kinematics/mechanism.h"
 #include "problems/design_targets.h"
 #include "problems/whole_mechanism_problem.h"
 

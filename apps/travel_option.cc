@@ -3,9 +3,9 @@
 #include <charconv>
 #include <cmath>
 
-#include "core/error.h"
-#include "core/names.h"
-#include "core/travel_grid.h"
+#include "core/common/error.h"
+#include "core/common/names.h"
+#include "core/kinematics/travel_grid.h"
 
 namespace suspopt::cli {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/mechanism_description.h"
+#include "core/kinematics/mechanism_description.h"
 
 namespace suspopt::cli {
 

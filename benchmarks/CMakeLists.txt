@@ -8,7 +8,7 @@ suspopt_library(suspopt_bench bench
   provenance.cc
   run_record.cc
   study.cc)
-target_link_libraries(suspopt_bench PUBLIC suspopt_solvers)
+target_link_libraries(suspopt_bench PUBLIC suspopt_solvers suspopt_testsets)
 # The commit the library was built from, refreshed at every build (provenance of a study).
 set(SUSPOPT_STAMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_target(suspopt_build_stamp

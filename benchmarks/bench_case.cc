@@ -4,12 +4,12 @@
 #include <cmath>
 #include <memory>
 
-#include "core/error.h"
-#include "core/mechanism_file.h"
-#include "problems/hs_problems.h"
+#include "core/common/error.h"
+#include "core/io/mechanism_file.h"
 #include "problems/mechanism_synthesis.h"
-#include "problems/mgh_problems.h"
-#include "problems/nist_problem.h"
+#include "problems/testsets/hs_problems.h"
+#include "problems/testsets/mgh_problems.h"
+#include "problems/testsets/nist_problem.h"
 #include "problems/whole_mechanism_problem.h"
 
 namespace suspopt::bench {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "benchmarks/run_record.h"
-#include "core/solver.h"
+#include "core/opt/solver.h"
 
 namespace suspopt::bench {
 

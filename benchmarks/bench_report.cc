@@ -11,11 +11,11 @@
 #include <sstream>
 
 #include "benchmarks/data_profile.h"
-#include "core/csv.h"
-#include "core/error.h"
-#include "core/gnuplot.h"
-#include "core/names.h"
-#include "core/output_file.h"
+#include "core/common/error.h"
+#include "core/common/names.h"
+#include "core/io/csv.h"
+#include "core/io/gnuplot.h"
+#include "core/io/output_file.h"
 
 namespace suspopt::bench {
 namespace {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "benchmarks/bench_case.h"
-#include "core/text_table.h"
+#include "core/io/text_table.h"
 
 namespace suspopt::bench {
 

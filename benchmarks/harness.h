@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "benchmarks/bench_case.h"
-#include "core/solver.h"
+#include "core/opt/solver.h"
 
 namespace suspopt::bench {
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/mechanism_file.h"
+#include "core/io/mechanism_file.h"
 
 namespace {
 

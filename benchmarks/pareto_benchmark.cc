@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/mechanism_file.h"
+#include "core/io/mechanism_file.h"
 #include "problems/design_objectives.h"
 #include "solvers/pareto_search.h"
 

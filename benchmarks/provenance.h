@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/solver.h"
+#include "core/opt/solver.h"
 
 namespace suspopt::bench {
 

@@ -6,8 +6,8 @@
 #include <initializer_list>
 #include <limits>
 
-#include "core/error.h"
-#include "core/names.h"
+#include "core/common/error.h"
+#include "core/common/names.h"
 
 namespace suspopt::bench {
 namespace {

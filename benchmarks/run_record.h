@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/counting_problem.h"
+#include "core/opt/counting_problem.h"
 
 namespace suspopt::bench {
 

@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <map>
 
-#include "core/error.h"
-#include "core/input_file.h"
-#include "core/names.h"
+#include "core/common/error.h"
+#include "core/common/names.h"
+#include "core/io/input_file.h"
 
 namespace suspopt::bench {
 namespace {

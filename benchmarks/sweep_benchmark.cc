@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "core/channel.h"
-#include "core/kinematic_functions.h"
-#include "core/mechanism_file.h"
-#include "core/newton_sweep.h"
+#include "core/io/mechanism_file.h"
+#include "core/kinematics/channel.h"
+#include "core/kinematics/kinematic_functions.h"
+#include "core/kinematics/newton_sweep.h"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "core/mechanism_file.h"
+#include "core/io/mechanism_file.h"
 #include "problems/mechanism_synthesis.h"
-#include "solvers/solver_factory.h"
+#include "solvers/solver_registry.h"
 
 namespace {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <utility>
 
-#include "core/mechanism_file.h"
+#include "core/io/mechanism_file.h"
 #include "problems/whole_mechanism_problem.h"
 #include "solvers/ceres_solver.h"
-#include "solvers/solver_factory.h"
+#include "solvers/solver_registry.h"
 
 namespace {
 

@@ -4,13 +4,14 @@ function(suspopt_strict_warnings target)
 endfunction()
 
 # A static library of the project, suspopt::<export_name>, built from the current folder's sources
-# with strict warnings; its headers install to include/suspopt/<folder>.
+# with strict warnings; its headers install to include/suspopt/<folder>, the folder's path in the
+# source tree (core/kinematics, solvers, ...).
 function(suspopt_library target export_name)
   add_library(${target} STATIC ${ARGN})
   add_library(suspopt::${export_name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON)
   suspopt_strict_warnings(${target})
-  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspopt/${folder}
           FILES_MATCHING PATTERN "*.h" PATTERN "data" EXCLUDE)
 endfunction()

@@ -1,35 +1,14 @@
-suspopt_library(suspopt_core core
-  ackermann.cc
-  carrier_frame.cc
-  channel.cc
-  constraint_equations.cc
-  criterion.cc
-  counting_problem.cc
-  csv.cc
-  csv_table.cc
-  curves_output.cc
-  forked_child.cc
-  frame_convention.cc
-  gnuplot.cc
-  imposed_trajectory.cc
-  input_file.cc
-  kinematic_functions.cc
-  link.cc
-  mechanism.cc
-  mechanism_file.cc
-  memory_limit.cc
-  names.cc
-  newton_sweep.cc
-  output_file.cc
-  pose_sensitivity.cc
-  problem.cc
-  solver.cc
-  text_table.cc
-  travel_grid.cc
-  utf8.cc)
-target_include_directories(suspopt_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/suspopt>)
-target_link_libraries(suspopt_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                   PRIVATE yaml-cpp ${SUSPOPT_CSV_LIBRARY})
-target_include_directories(suspopt_core PRIVATE ${SUSPOPT_CSV_INCLUDE_DIR})
+# The core in four layers: common (errors, names, limits), opt (the problem and solver protocol),
+# kinematics (the model, the sweep, the channels; no file formats) and io (files, CSV, YAML, plots,
+# child processes). opt and kinematics know nothing of each other; io builds on kinematics.
+add_subdirectory(common)
+add_subdirectory(opt)
+add_subdirectory(kinematics)
+add_subdirectory(io)
+
+# All four, for programs that use the whole core.
+add_library(suspopt_core INTERFACE)
+add_library(suspopt::core ALIAS suspopt_core)
+set_target_properties(suspopt_core PROPERTIES EXPORT_NAME core)
+target_link_libraries(suspopt_core INTERFACE suspopt_common suspopt_opt suspopt_kinematics
+                                             suspopt_io)

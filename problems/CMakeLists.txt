@@ -1,5 +1,4 @@
 suspopt_library(suspopt_problems problems
-  hs_problems.cc
   joint_fit_problem.cc
   line_fit_problem.cc
   design_objectives.cc
@@ -7,8 +6,9 @@ suspopt_library(suspopt_problems problems
   rms_bounded_problem.cc
   robust_loss.cc
   whole_mechanism_problem.cc
-  mechanism_synthesis.cc
-  mgh_problems.cc
-  nist_dataset.cc
-  nist_problem.cc)
+  mechanism_synthesis.cc)
 target_link_libraries(suspopt_problems PUBLIC suspopt_core)
+
+# The reference problem collections of the benchmark suites (NIST StRD, Hock-Schittkowski,
+# More-Garbow-Hillstrom): test problems, not suspension design.
+add_subdirectory(testsets)

@@ -1,6 +1,6 @@
 // The objectives of a multi-objective study of the whole mechanism: one number per target
-// criterion saying how far a design's curve lies from its target, for a Pareto front (docs/optimisation.md
-// "Pareto fronts": each criterion's RMS deviation is an objective).
+// criterion saying how far a design's curve lies from its target, for a Pareto front
+// (docs/optimisation.md "Pareto fronts": each criterion's RMS deviation is an objective).
 #pragma once
 
 #include <Eigen/Core>
@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/mechanism.h"
+#include "core/kinematics/mechanism.h"
 #include "problems/whole_mechanism_problem.h"
 
 namespace suspopt {

@@ -2,22 +2,18 @@
 
 #include <algorithm>
 
-#include "core/csv_table.h"
-#include "core/error.h"
-#include "core/names.h"
+#include "core/common/error.h"
+#include "core/common/names.h"
+#include "core/io/csv_table.h"
 
 namespace suspopt {
 namespace {
 
-// The position of `criterion` in the report order: the paper's four, then the steering ones.
+// The position of `criterion` in the report order: the registry's.
 std::size_t OrderOf(std::string_view criterion) {
+  const std::vector<Criterion> all = CriterionRegistry::Global().All();
   std::size_t k = 0;
-  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
-    for (const Criterion& c : list) {
-      if (c.name == criterion) return k;
-      ++k;
-    }
-  }
+  while (k < all.size() && all[k].name != criterion) ++k;
   return k;
 }
 
@@ -53,9 +49,12 @@ DesignTargets MakeDesignTargets(const Mechanism& mechanism, const TargetRequest&
                        [&](const CriterionTarget& t) { return t.criterion.name == name; });
   };
   // The criteria a design is judged by: the paper's four and the block's steering ones.
-  std::vector<Criterion> judged(PaperCriteria().begin(), PaperCriteria().end());
+  std::vector<Criterion> judged = PaperCriteria();
   if (synthesis) {
-    for (const auto& [name, q] : synthesis->steering_scales) judged.push_back(*FindCriterion(name));
+    for (const auto& [name, q] : synthesis->scales) {
+      const Criterion& c = *FindCriterion(name);
+      if (c.group != CriterionGroup::kPaper) judged.push_back(c);
+    }
   }
   for (const std::string& name : request.free) {
     if (FindCriterion(name) == nullptr) {

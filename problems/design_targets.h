@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/criterion.h"
-#include "core/mechanism.h"
+#include "core/kinematics/criterion.h"
+#include "core/kinematics/mechanism.h"
 #include "problems/whole_mechanism_problem.h"
 
 namespace suspopt {
@@ -21,7 +21,7 @@ struct TargetRequest {
 };
 
 struct DesignTargets {
-  std::vector<CriterionTarget> targets;  // in the criteria's order (core/criterion.h)
+  std::vector<CriterionTarget> targets;  // in the criteria's order (core/kinematics/criterion.h)
   std::vector<std::string> held;         // the criteria among them held at their initial curves
   std::string source;                    // for people: the file, the synthesis block, gradients
   bool IsHeld(std::string_view criterion) const;

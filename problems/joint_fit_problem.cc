@@ -5,7 +5,7 @@
 #include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt {
 namespace {

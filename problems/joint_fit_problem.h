@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/geometry.h"
-#include "core/mechanism_description.h"
-#include "core/problem.h"
+#include "core/kinematics/geometry.h"
+#include "core/kinematics/mechanism_description.h"
+#include "core/opt/problem.h"
 
 namespace suspopt {
 

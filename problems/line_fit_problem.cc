@@ -3,7 +3,7 @@
 #include <Eigen/SVD>
 #include <limits>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt {
 

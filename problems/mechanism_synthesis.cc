@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "core/carrier_frame.h"
-#include "core/channel.h"
-#include "core/criterion.h"
-#include "core/error.h"
+#include "core/common/error.h"
+#include "core/kinematics/carrier_frame.h"
+#include "core/kinematics/channel.h"
+#include "core/kinematics/criterion.h"
 #include "problems/joint_fit_problem.h"
 #include "problems/line_fit_problem.h"
 
@@ -19,7 +19,7 @@ namespace {
 
 // The criteria of a synthesis: the paper's four and the imposed steering criterion, if any.
 std::vector<Criterion> CriteriaOf(const ScaleCoefficients& scale) {
-  std::vector<Criterion> criteria(PaperCriteria().begin(), PaperCriteria().end());
+  std::vector<Criterion> criteria = PaperCriteria();
   if (!scale.steering.empty()) criteria.push_back(*FindCriterion(scale.steering));
   return criteria;
 }
@@ -38,21 +38,7 @@ ScaleCoefficients ScaleOf(const Mechanism& mechanism, const SynthesisOptions& op
     throw InputError(mechanism.name() +
                      ": no synthesis block: the scale coefficients (synthesis.scale) are needed");
   }
-  ScaleCoefficients q{
-      synthesis->q_track, synthesis->q_wheelbase, synthesis->q_camber, synthesis->q_toe, {}, 1.0};
-  for (const auto& [name, value] : synthesis->steering_scales) {
-    if (name != "caster") {
-      throw InputError(mechanism.name() + ": synthesis.scale." + name + ": " + name +
-                           " is set by the camber and where the ball joints sit on the carrier: "
-                           "the rotation that the paper's four criteria leave free turns the "
-                           "kingpin in side view only, so the per-joint synthesis can impose "
-                           "caster but not kpi or scrub_radius (suspopt optimize can)",
-                       "synthesis.scale." + name);
-    }
-    q.steering = name;
-    q.q_steering = value;
-  }
-  return q;
+  return ScaleCoefficientsOf(*synthesis, mechanism.name(), /*refuse_others=*/true);
 }
 
 // Compares the achieved curve with the imposed one where both exist (the achieved analysis may

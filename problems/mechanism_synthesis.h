@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "core/imposed_trajectory.h"
-#include "core/kinematic_functions.h"
-#include "core/mechanism.h"
-#include "core/newton_sweep.h"
-#include "core/solver.h"
+#include "core/kinematics/imposed_trajectory.h"
+#include "core/kinematics/kinematic_functions.h"
+#include "core/kinematics/mechanism.h"
+#include "core/kinematics/newton_sweep.h"
+#include "core/opt/solver.h"
 
 namespace suspopt {
 

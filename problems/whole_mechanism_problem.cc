@@ -9,11 +9,11 @@
 #include <sstream>
 #include <string>
 
-#include "core/channel.h"
-#include "core/error.h"
-#include "core/input_limits.h"
-#include "core/names.h"
-#include "core/pose_sensitivity.h"
+#include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/names.h"
+#include "core/kinematics/channel.h"
+#include "core/kinematics/pose_sensitivity.h"
 
 namespace suspopt {
 namespace {
@@ -101,14 +101,8 @@ std::vector<CriterionTarget> HeldTargets(const Mechanism& mechanism,
 std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
                                                   const SynthesisDescription& synthesis,
                                                   const NewtonOptions& newton) {
-  std::vector<std::pair<Criterion, double>> scales = {
-      {*FindCriterion("track"), synthesis.q_track},
-      {*FindCriterion("wheelbase"), synthesis.q_wheelbase},
-      {*FindCriterion("toe"), synthesis.q_toe},
-      {*FindCriterion("camber"), synthesis.q_camber}};
-  for (const auto& [name, q] : synthesis.steering_scales) {
-    scales.emplace_back(*FindCriterion(name), q);
-  }
+  std::vector<std::pair<Criterion, double>> scales;
+  for (const auto& [name, q] : synthesis.scales) scales.emplace_back(*FindCriterion(name), q);
   return ScaledTargets(mechanism, scales, newton);
 }
 
@@ -156,8 +150,8 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
     return out;
   };
   std::vector<std::string> known = {"travel_mm"};
-  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
-    for (const Criterion& criterion : list) known.emplace_back(criterion.channel);
+  for (const Criterion& criterion : CriterionRegistry::Global().All()) {
+    known.emplace_back(criterion.channel);
   }
   for (const std::string& name : curves.names) {
     if (std::find(known.begin(), known.end(), name) != known.end()) continue;
@@ -176,11 +170,9 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
   }
   std::string expected;
   bool any = false;
-  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
-    for (const Criterion& criterion : list) {
-      expected += (expected.empty() ? "" : ", ") + std::string(criterion.channel);
-      any = any || curves.Find(criterion.channel) != nullptr;
-    }
+  for (const Criterion& criterion : CriterionRegistry::Global().All()) {
+    expected += (expected.empty() ? "" : ", ") + std::string(criterion.channel);
+    any = any || curves.Find(criterion.channel) != nullptr;
   }
   if (!any) throw InputError(file + ": no criterion column: expected one or more of " + expected);
   const TravelGrid grid = TravelGrid::FromRange(mechanism.description().travel);
@@ -201,32 +193,30 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
     }
   }
   std::vector<CriterionTarget> targets;
-  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
-    for (const Criterion& criterion : list) {
-      const std::vector<double>* column = curves.Find(criterion.channel);
-      if (column == nullptr) continue;
-      const std::string where = std::string(criterion.channel) + ": ";
-      if (const std::string why = WhyNotApplicable(mechanism, *FindChannel(criterion.channel));
-          !why.empty()) {
-        throw InputError(file + ": " + where + "not a target for " + mechanism.name() + ": " + why);
-      }
-      const bool angle = criterion.unit == std::string_view("deg");
-      const double limit = angle ? limits::kMaxAngleDeg : limits::kMaxCoordinateMm;
-      for (std::size_t i = 0; i < column->size(); ++i) {
-        const double value = (*column)[i];
-        if (!std::isfinite(value) || std::abs(value) > limit) {
-          std::ostringstream message;
-          message << file << ":" << curves.lines[i] << ": " << where << value;
-          if (!std::isfinite(value)) {
-            message << " is not a finite target";
-          } else {
-            message << " is beyond the plausible limit of ±" << limit << " " << criterion.unit;
-          }
-          throw InputError(message.str());
-        }
-      }
-      targets.push_back({criterion, *column, 1.0, criterion.from_design});
+  for (const Criterion& criterion : CriterionRegistry::Global().All()) {
+    const std::vector<double>* column = curves.Find(criterion.channel);
+    if (column == nullptr) continue;
+    const std::string where = std::string(criterion.channel) + ": ";
+    if (const std::string why = WhyNotApplicable(mechanism, *FindChannel(criterion.channel));
+        !why.empty()) {
+      throw InputError(file + ": " + where + "not a target for " + mechanism.name() + ": " + why);
     }
+    const bool angle = criterion.unit == std::string_view("deg");
+    const double limit = angle ? limits::kMaxAngleDeg : limits::kMaxCoordinateMm;
+    for (std::size_t i = 0; i < column->size(); ++i) {
+      const double value = (*column)[i];
+      if (!std::isfinite(value) || std::abs(value) > limit) {
+        std::ostringstream message;
+        message << file << ":" << curves.lines[i] << ": " << where << value;
+        if (!std::isfinite(value)) {
+          message << " is not a finite target";
+        } else {
+          message << " is beyond the plausible limit of ±" << limit << " " << criterion.unit;
+        }
+        throw InputError(message.str());
+      }
+    }
+    targets.push_back({criterion, *column, 1.0, criterion.from_design});
   }
   return targets;
 }

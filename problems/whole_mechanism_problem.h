@@ -11,13 +11,13 @@
 #include <utility>
 #include <vector>
 
-#include "core/criterion.h"
-#include "core/csv_table.h"
-#include "core/imposed_trajectory.h"
-#include "core/mechanism.h"
-#include "core/newton_sweep.h"
-#include "core/problem.h"
-#include "core/solver.h"
+#include "core/io/csv_table.h"
+#include "core/kinematics/criterion.h"
+#include "core/kinematics/imposed_trajectory.h"
+#include "core/kinematics/mechanism.h"
+#include "core/kinematics/newton_sweep.h"
+#include "core/opt/problem.h"
+#include "core/opt/solver.h"
 #include "problems/robust_loss.h"
 
 namespace suspopt {

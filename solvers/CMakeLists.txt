@@ -13,5 +13,5 @@ suspopt_library(suspopt_solvers solvers
   nlopt_solver.cc
   pareto_search.cc
   portfolio_solver.cc
-  solver_factory.cc)
+  solver_registry.cc)
 target_link_libraries(suspopt_solvers PUBLIC suspopt_problems PRIVATE Ceres::ceres PkgConfig::IPOPT NLopt::nlopt_cxx Pagmo::pagmo)

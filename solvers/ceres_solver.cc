@@ -287,4 +287,29 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
   summary->iterations = iterations;
 }
 
+CeresOptions WholeMechanismCeresOptions(const SolverSettings& settings) {
+  CeresOptions options;
+  options.max_iterations = settings.max_iterations > 0 ? settings.max_iterations : 1000;
+  options.function_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-10;
+  options.cost_only_line_search = true;
+  return options;
+}
+
+void RegisterCeresSolvers(SolverRegistry& registry) {
+  registry.Add({.name = "ceres",
+                .help = "Ceres Levenberg-Marquardt (dense QR), least squares with bounds and exact "
+                        "Jacobians",
+                .uses = {SolverUse::kGeneral, SolverUse::kWholeMechanism},
+                .make = [](const SolverSettings& settings, SolverUse use) {
+                  if (use == SolverUse::kWholeMechanism) {
+                    return std::make_unique<CeresSolver>(WholeMechanismCeresOptions(settings));
+                  }
+                  CeresOptions options;
+                  if (settings.max_iterations > 0) options.max_iterations = settings.max_iterations;
+                  return std::make_unique<CeresSolver>(options);
+                }});
+}
+
 }  // namespace suspopt

@@ -3,7 +3,8 @@
 
 #include <limits>
 
-#include "core/solver.h"
+#include "core/opt/solver.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt {
 
@@ -53,5 +54,13 @@ class CeresSolver final : public Solver {
 
   CeresOptions options_;
 };
+
+// Levenberg–Marquardt with bounds, tolerances 1e-10, the bounds' line search on costs only and
+// the active bounds held: the preset of the whole-mechanism problems (iterations: 1000 unless
+// settings say otherwise).
+CeresOptions WholeMechanismCeresOptions(const SolverSettings& settings = {});
+
+// Registers "ceres": general use (tolerances at machine epsilon) and the whole-mechanism preset.
+void RegisterCeresSolvers(SolverRegistry& registry);
 
 }  // namespace suspopt

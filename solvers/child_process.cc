@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/forked_child.h"
+#include "core/io/forked_child.h"
 
 namespace suspopt {
 namespace {

@@ -6,6 +6,8 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 
+#include "solvers/isolated_solver.h"
+
 namespace suspopt {
 namespace {
 
@@ -365,6 +367,47 @@ void IpoptSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
     summary->status = SolverStatus::kFailed;
     summary->message += "; Ipopt returned no solution";
   }
+}
+
+namespace {
+
+std::unique_ptr<Solver> MakeIpopt(const std::string& name, IpoptHessian general, IpoptHessian whole,
+                                  const SolverSettings& settings, SolverUse use) {
+  IpoptOptions options;
+  options.hessian = use == SolverUse::kWholeMechanism ? whole : general;
+  if (use == SolverUse::kWholeMechanism) {
+    options.max_iterations = 1000;
+    options.tolerance = 1e-8;
+  }
+  if (settings.max_iterations > 0) options.max_iterations = settings.max_iterations;
+  auto ipopt = std::make_unique<IpoptSolver>(options, name);
+  if (!settings.isolate_ipopt) return ipopt;
+  // MUMPS can abort the process: each Ipopt solve runs in a child of its own.
+  return std::make_unique<IsolatedSolver>(std::move(ipopt));
+}
+
+}  // namespace
+
+void RegisterIpoptSolvers(SolverRegistry& registry) {
+  const auto add = [&](const char* name, const char* help, std::vector<SolverUse> uses,
+                       IpoptHessian general, IpoptHessian whole) {
+    registry.Add({.name = name,
+                  .help = help,
+                  .uses = std::move(uses),
+                  .make = [name, general, whole](const SolverSettings& s, SolverUse use) {
+                    return MakeIpopt(name, general, whole, s, use);
+                  }});
+  };
+  add("ipopt",
+      "Ipopt (MUMPS) with bounds and constraints: the exact Hessian where the problem gives one, "
+      "else Gauss-Newton for least squares, else L-BFGS",
+      {SolverUse::kGeneral, SolverUse::kWholeMechanism}, IpoptHessian::kBest,
+      IpoptHessian::kGaussNewton);
+  add("ipopt-gn", "Ipopt with the Gauss-Newton Hessian of least squares", {SolverUse::kGeneral},
+      IpoptHessian::kGaussNewton, IpoptHessian::kGaussNewton);
+  add("ipopt-lbfgs", "Ipopt with an L-BFGS Hessian",
+      {SolverUse::kGeneral, SolverUse::kWholeMechanism}, IpoptHessian::kLimitedMemory,
+      IpoptHessian::kLimitedMemory);
 }
 
 }  // namespace suspopt

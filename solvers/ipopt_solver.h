@@ -3,7 +3,8 @@
 
 #include <memory>
 
-#include "core/solver.h"
+#include "core/opt/solver.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt {
 
@@ -58,5 +59,11 @@ class IpoptSolver final : public Solver {
   std::string name_;
   std::unique_ptr<Application> application_;
 };
+
+// Registers "ipopt" (the problem's exact Hessian where it gives one, else Gauss–Newton for least
+// squares, else L-BFGS; for the whole mechanism Gauss–Newton at tolerance 1e-8), "ipopt-gn"
+// (Gauss–Newton) and "ipopt-lbfgs" (L-BFGS), each solve in a child process unless
+// SolverSettings::isolate_ipopt is false.
+void RegisterIpoptSolvers(SolverRegistry& registry);
 
 }  // namespace suspopt

@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "core/solver.h"
+#include "core/opt/solver.h"
 
 namespace suspopt {
 

@@ -98,4 +98,13 @@ void LinearizedLeastSquares::Minimize(const CountingProblem& problem, const Solv
   }
 }
 
+void RegisterLinearizedLeastSquares(SolverRegistry& registry) {
+  registry.Add({.name = "lls",
+                .help = "the paper's linearized least squares (eq. 9-22): chassis-joint fits only",
+                .uses = {SolverUse::kGeneral},
+                .make = [](const SolverSettings&, SolverUse) {
+                  return std::make_unique<LinearizedLeastSquares>();
+                }});
+}
+
 }  // namespace suspopt

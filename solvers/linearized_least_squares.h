@@ -1,7 +1,8 @@
 // The paper's linearized least squares for chassis-joint fits (eq. 9–22).
 #pragma once
 
-#include "core/solver.h"
+#include "core/opt/solver.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt {
 
@@ -24,5 +25,8 @@ class LinearizedLeastSquares final : public Solver {
   void Minimize(const CountingProblem& problem, const SolveLimits& limits,
                 SolverSummary* summary) const override;
 };
+
+// Registers "lls" (general use).
+void RegisterLinearizedLeastSquares(SolverRegistry& registry);
 
 }  // namespace suspopt

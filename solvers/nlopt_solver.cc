@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt {
 namespace {
@@ -220,6 +220,30 @@ void NloptSolver::Minimize(const CountingProblem& problem, const SolveLimits& li
   }
   summary->parameters =
       Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+}
+
+void RegisterNloptSolvers(SolverRegistry& registry) {
+  for (const std::string& algorithm : NloptSolver::Algorithms()) {
+    std::vector<SolverUse> uses = {SolverUse::kGeneral};
+    const bool whole = algorithm == "slsqp" || algorithm == "bobyqa";
+    if (whole) uses.push_back(SolverUse::kWholeMechanism);
+    registry.Add({.name = "nlopt-" + algorithm,
+                  .help = "NLopt " + algorithm + " (--max-iterations counts its evaluations)",
+                  .uses = std::move(uses),
+                  .make = [algorithm](const SolverSettings& settings, SolverUse use) {
+                    NloptOptions options;
+                    options.algorithm = algorithm;
+                    if (use == SolverUse::kWholeMechanism) {
+                      // NLopt counts evaluations: a BOBYQA run needs a few hundred per parameter.
+                      options.max_evaluations = 20000;
+                      options.relative_x_tolerance = 1e-10;
+                      options.relative_f_tolerance = 1e-12;
+                    }
+                    if (settings.max_iterations > 0)
+                      options.max_evaluations = settings.max_iterations;
+                    return std::make_unique<NloptSolver>(options);
+                  }});
+  }
 }
 
 }  // namespace suspopt

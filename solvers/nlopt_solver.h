@@ -4,7 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "core/solver.h"
+#include "core/opt/solver.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt {
 
@@ -40,5 +41,10 @@ class NloptSolver final : public Solver {
 
   NloptOptions options_;
 };
+
+// Registers "nlopt-ALGORITHM" for every algorithm (general use; max_iterations limits
+// evaluations) and the whole-mechanism presets of nlopt-slsqp and nlopt-bobyqa (20000 evaluations,
+// tolerances 1e-10 on x and 1e-12 on f).
+void RegisterNloptSolvers(SolverRegistry& registry);
 
 }  // namespace suspopt

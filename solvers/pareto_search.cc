@@ -20,8 +20,8 @@
 #include <pagmo/utils/multi_objective.hpp>
 #include <thread>
 
-#include "core/error.h"
-#include "core/memory_limit.h"
+#include "core/common/error.h"
+#include "core/io/memory_limit.h"
 #include "problems/rms_bounded_problem.h"
 
 namespace suspopt {

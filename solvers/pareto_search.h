@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/solver.h"
+#include "core/opt/solver.h"
 #include "problems/design_objectives.h"
 
 namespace suspopt {

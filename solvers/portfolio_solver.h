@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/solver.h"
+#include "core/opt/solver.h"
 
 namespace suspopt {
 

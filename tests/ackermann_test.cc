@@ -1,15 +1,15 @@
 // The steering rack as a second input: steer angles, the screw axis and the Ackermann percentage
 // against a design constructed by hand (a vertical kingpin, a planar steering linkage), and the
 // invariants of rack sweeps and grids on the McPherson example.
-#include "core/ackermann.h"
+#include "core/kinematics/ackermann.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "core/carrier_frame.h"
-#include "core/constraint_equations.h"
-#include "core/mechanism_file.h"
+#include "core/io/mechanism_file.h"
+#include "core/kinematics/carrier_frame.h"
+#include "core/kinematics/constraint_equations.h"
 #include "test_support.h"
 
 namespace suspopt {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt::bench {
 namespace {

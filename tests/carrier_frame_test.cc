@@ -1,10 +1,10 @@
-#include "core/carrier_frame.h"
+#include "core/kinematics/carrier_frame.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include "core/error.h"
+#include "core/common/error.h"
 #include "test_support.h"
 
 namespace suspopt {

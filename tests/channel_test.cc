@@ -1,4 +1,4 @@
-#include "core/channel.h"
+#include "core/kinematics/channel.h"
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <limits>
 
 #include "cli_test_support.h"
-#include "core/carrier_frame.h"
-#include "core/constraint_equations.h"
-#include "core/kinematic_functions.h"
-#include "core/mechanism_file.h"
+#include "core/io/mechanism_file.h"
+#include "core/kinematics/carrier_frame.h"
+#include "core/kinematics/constraint_equations.h"
+#include "core/kinematics/kinematic_functions.h"
 #include "test_support.h"
 
 namespace suspopt {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
-#include "core/csv_table.h"
+#include "core/io/csv_table.h"
 #include "test_support.h"
 
 namespace suspopt {

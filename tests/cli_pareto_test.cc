@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "cli_test_support.h"
-#include "core/csv_table.h"
-#include "core/mechanism_file.h"
+#include "core/io/csv_table.h"
+#include "core/io/mechanism_file.h"
 #include "problems/whole_mechanism_problem.h"
 #include "test_support.h"
 

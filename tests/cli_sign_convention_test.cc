@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "cli_test_support.h"
-#include "core/criterion.h"
-#include "core/csv_table.h"
-#include "core/mechanism_file.h"
+#include "core/io/csv_table.h"
+#include "core/io/mechanism_file.h"
+#include "core/kinematics/criterion.h"
 #include "test_support.h"
 
 namespace suspopt {

@@ -75,8 +75,8 @@ inline std::string Replaced(std::string text, const std::string& from, const std
   return text.replace(at, from.size(), to);
 }
 
-// Whether `text` (an aligned table, core/text_table.h) has a line whose columns, two or more spaces
-// apart, begin with `cells`.
+// Whether `text` (an aligned table, core/io/text_table.h) has a line whose columns, two or more
+// spaces apart, begin with `cells`.
 inline bool HasRow(const std::string& text, const std::vector<std::string>& cells) {
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {

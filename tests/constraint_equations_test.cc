@@ -1,4 +1,4 @@
-#include "core/constraint_equations.h"
+#include "core/kinematics/constraint_equations.h"
 
 #include <gtest/gtest.h>
 

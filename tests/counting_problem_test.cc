@@ -1,4 +1,4 @@
-#include "core/counting_problem.h"
+#include "core/opt/counting_problem.h"
 
 #include <gtest/gtest.h>
 

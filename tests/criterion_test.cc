@@ -1,9 +1,9 @@
-#include "core/criterion.h"
+#include "core/kinematics/criterion.h"
 
 #include <gtest/gtest.h>
 
-#include "core/channel.h"
-#include "core/imposed_trajectory.h"
+#include "core/kinematics/channel.h"
+#include "core/kinematics/imposed_trajectory.h"
 
 namespace suspopt {
 namespace {
@@ -12,17 +12,17 @@ namespace {
 TEST(CriterionTest, EveryCriterionReadsAValueChannel) {
   ASSERT_EQ(PaperCriteria().size(), 4u);
   ASSERT_EQ(SteeringCriteria().size(), 3u);
-  for (const auto list : {PaperCriteria(), SteeringCriteria()}) {
-    for (const Criterion& c : list) {
-      const Channel* channel = FindChannel(c.channel);
-      ASSERT_NE(channel, nullptr) << c.name;
-      EXPECT_EQ(channel->kind, Channel::Kind::kValue) << c.name;
-      EXPECT_EQ(channel->unit, c.unit) << c.name;
-      EXPECT_GT(c.tolerance, 0.0);
-      EXPECT_EQ(FindCriterion(c.name), &c);
-      // The paper's channels are variations already; the steering ones are absolute.
-      EXPECT_EQ(c.from_design, list.data() == SteeringCriteria().data()) << c.name;
-    }
+  for (const Criterion& c : CriterionRegistry::Global().All()) {
+    const Channel* channel = FindChannel(c.channel);
+    ASSERT_NE(channel, nullptr) << c.name;
+    EXPECT_EQ(channel->kind, Channel::Kind::kValue) << c.name;
+    EXPECT_EQ(channel->unit, c.unit) << c.name;
+    EXPECT_GT(c.tolerance, 0.0);
+    ASSERT_NE(FindCriterion(c.name), nullptr);
+    EXPECT_EQ(FindCriterion(c.name)->channel, c.channel);
+    EXPECT_FALSE(c.sign.empty()) << c.name;
+    // The paper's channels are variations already; the steering ones are absolute.
+    EXPECT_EQ(c.from_design, c.group == CriterionGroup::kSteering) << c.name;
   }
   EXPECT_EQ(FindCriterion("no_such_criterion"), nullptr);
 }

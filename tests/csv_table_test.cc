@@ -1,4 +1,4 @@
-#include "core/csv_table.h"
+#include "core/io/csv_table.h"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "cli_test_support.h"
-#include "core/channel.h"
-#include "core/curves_output.h"
-#include "core/error.h"
+#include "core/common/error.h"
+#include "core/io/curves_output.h"
+#include "core/kinematics/channel.h"
 #include "test_support.h"
 
 namespace suspopt {

@@ -1,8 +1,8 @@
-#include "core/frame_convention.h"
+#include "core/kinematics/frame_convention.h"
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt {
 namespace {

@@ -1,9 +1,9 @@
-#include "core/gnuplot.h"
+#include "core/io/gnuplot.h"
 
 #include <gtest/gtest.h>
 
-#include "core/csv.h"
-#include "core/error.h"
+#include "core/common/error.h"
+#include "core/io/csv.h"
 
 namespace suspopt {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <thread>
 
-#include "solvers/solver_factory.h"
+#include "solvers/solver_registry.h"
 #include "test_problems.h"
 
 namespace suspopt::bench {

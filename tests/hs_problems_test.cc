@@ -1,8 +1,8 @@
-#include "problems/hs_problems.h"
+#include "problems/testsets/hs_problems.h"
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include "core/common/error.h"
 #include "solvers/ipopt_solver.h"
 #include "solvers/nlopt_solver.h"
 

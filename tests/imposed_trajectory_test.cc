@@ -1,10 +1,10 @@
-#include "core/imposed_trajectory.h"
+#include "core/kinematics/imposed_trajectory.h"
 
 #include <gtest/gtest.h>
 
-#include "core/channel.h"
-#include "core/criterion.h"
-#include "core/error.h"
+#include "core/common/error.h"
+#include "core/kinematics/channel.h"
+#include "core/kinematics/criterion.h"
 #include "test_support.h"
 
 namespace suspopt {

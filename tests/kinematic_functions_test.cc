@@ -1,4 +1,4 @@
-#include "core/kinematic_functions.h"
+#include "core/kinematics/kinematic_functions.h"
 
 #include <gtest/gtest.h>
 

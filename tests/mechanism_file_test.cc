@@ -1,11 +1,11 @@
-#include "core/mechanism_file.h"
+#include "core/io/mechanism_file.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "core/error.h"
+#include "core/common/error.h"
 #include "test_support.h"
 
 namespace suspopt {
@@ -57,7 +57,7 @@ TEST(MechanismFileTest, ValidTextParses) {
   EXPECT_EQ(m.chassis_joints()[0].id, "lower_arm.rear");
   EXPECT_EQ(m.chassis_joints()[2].id, "toe_link.inner");
   EXPECT_DOUBLE_EQ(m.chassis_joints()[2].envelope.min.x(), -146.39 - 50.0);
-  EXPECT_DOUBLE_EQ(m.description().synthesis->q_wheelbase, 0.05);
+  EXPECT_DOUBLE_EQ(*m.description().synthesis->Scale("wheelbase"), 0.05);
 }
 
 TEST(MechanismFileTest, EveryExampleLoads) {

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "cli_test_support.h"
-#include "core/error.h"
-#include "core/mechanism_file.h"
-#include "solvers/solver_factory.h"
+#include "core/common/error.h"
+#include "core/io/mechanism_file.h"
+#include "solvers/solver_registry.h"
 #include "test_support.h"
 
 namespace suspopt {

@@ -1,12 +1,12 @@
-#include "problems/mgh_problems.h"
+#include "problems/testsets/mgh_problems.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "core/error.h"
-#include "solvers/solver_factory.h"
+#include "core/common/error.h"
+#include "solvers/solver_registry.h"
 
 namespace suspopt {
 namespace {

@@ -1,8 +1,8 @@
-#include "core/names.h"
+#include "core/common/names.h"
 
 #include <gtest/gtest.h>
 
-#include "core/utf8.h"
+#include "core/common/utf8.h"
 
 namespace suspopt {
 namespace {

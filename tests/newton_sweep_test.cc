@@ -1,12 +1,12 @@
-#include "core/newton_sweep.h"
+#include "core/kinematics/newton_sweep.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/carrier_frame.h"
-#include "core/kinematic_functions.h"
+#include "core/kinematics/carrier_frame.h"
+#include "core/kinematics/kinematic_functions.h"
 #include "test_support.h"
 
 namespace suspopt {

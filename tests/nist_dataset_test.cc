@@ -1,10 +1,10 @@
-#include "problems/nist_dataset.h"
+#include "problems/testsets/nist_dataset.h"
 
 #include <gtest/gtest.h>
 
 #include "cli_test_support.h"
-#include "core/error.h"
-#include "problems/nist_problem.h"
+#include "core/common/error.h"
+#include "problems/testsets/nist_problem.h"
 
 namespace suspopt {
 namespace {

@@ -1,8 +1,8 @@
-#include "problems/nist_problem.h"
+#include "problems/testsets/nist_problem.h"
 
 #include <gtest/gtest.h>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt {
 namespace {

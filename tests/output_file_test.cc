@@ -1,4 +1,4 @@
-#include "core/output_file.h"
+#include "core/io/output_file.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "cli_test_support.h"
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt {
 namespace {

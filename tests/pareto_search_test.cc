@@ -7,9 +7,9 @@
 #include <pagmo/utils/multi_objective.hpp>
 #include <random>
 
-#include "core/error.h"
-#include "core/memory_limit.h"
-#include "solvers/solver_factory.h"
+#include "core/common/error.h"
+#include "core/io/memory_limit.h"
+#include "solvers/solver_registry.h"
 #include "test_support.h"
 
 namespace suspopt {

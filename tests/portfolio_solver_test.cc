@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solvers/solver_factory.h"
+#include "solvers/solver_registry.h"
 #include "test_problems.h"
 
 namespace suspopt {

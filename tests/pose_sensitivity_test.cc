@@ -1,12 +1,12 @@
-#include "core/pose_sensitivity.h"
+#include "core/kinematics/pose_sensitivity.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 
-#include "core/channel.h"
-#include "core/newton_sweep.h"
+#include "core/kinematics/channel.h"
+#include "core/kinematics/newton_sweep.h"
 #include "test_support.h"
 
 namespace suspopt {

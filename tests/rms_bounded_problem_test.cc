@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/error.h"
+#include "core/common/error.h"
 #include "problems/design_objectives.h"
 #include "test_support.h"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt {
 namespace {

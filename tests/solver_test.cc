@@ -1,5 +1,5 @@
 // The solve protocol (Solver::Solve), checked the same way on every adapter the factory makes.
-#include "core/solver.h"
+#include "core/opt/solver.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "solvers/solver_factory.h"
+#include "solvers/solver_registry.h"
 #include "test_problems.h"
 
 namespace suspopt {

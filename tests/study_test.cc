@@ -6,7 +6,7 @@
 
 #include "benchmarks/bench_report.h"
 #include "cli_test_support.h"
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt::bench {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/problem.h"
+#include "core/opt/problem.h"
 
 namespace suspopt::testing {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "core/mechanism.h"
-#include "core/mechanism_file.h"
-#include "core/newton_sweep.h"
+#include "core/io/mechanism_file.h"
+#include "core/kinematics/mechanism.h"
+#include "core/kinematics/newton_sweep.h"
 
 namespace suspopt::testing {
 

@@ -1,10 +1,10 @@
-#include "core/travel_grid.h"
+#include "core/kinematics/travel_grid.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-#include "core/error.h"
+#include "core/common/error.h"
 
 namespace suspopt {
 namespace {

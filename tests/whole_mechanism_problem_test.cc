@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "cli_test_support.h"
-#include "core/curves_output.h"
-#include "core/error.h"
-#include "solvers/solver_factory.h"
+#include "core/common/error.h"
+#include "core/io/curves_output.h"
+#include "solvers/solver_registry.h"
 #include "test_support.h"
 
 namespace suspopt {
@@ -113,7 +113,9 @@ TEST(WholeMechanismProblemTest, JacobianOfScaledSteeringTargetsMatchesCentralDif
     const Mechanism mechanism = testing::LoadExample(file);
     SynthesisDescription synthesis =
         mechanism.description().synthesis.value_or(SynthesisDescription{});
-    synthesis.steering_scales = {{"caster", 0.5}, {"kpi", 0.5}, {"scrub_radius", 0.5}};
+    for (const char* name : {"caster", "kpi", "scrub_radius"}) {
+      synthesis.scales.emplace_back(name, 0.5);
+    }
     WholeMechanismSpec spec;
     spec.targets = TargetsFromSynthesis(mechanism, synthesis, testing::TightNewtonOptions());
     ASSERT_EQ(spec.targets.size(), 7u);

@@ -1,8 +1,8 @@
 // Loads a mechanism, sweeps its travel and prints the largest variation of each criterion.
-#include <suspopt/core/error.h>
-#include <suspopt/core/kinematic_functions.h>
-#include <suspopt/core/mechanism_file.h>
-#include <suspopt/core/newton_sweep.h>
+#include <suspopt/core/common/error.h>
+#include <suspopt/core/io/mechanism_file.h>
+#include <suspopt/core/kinematics/kinematic_functions.h>
+#include <suspopt/core/kinematics/newton_sweep.h>
 
 #include <algorithm>
 #include <cmath>

@@ -2,10 +2,10 @@
 // Ipopt (each fit in a forked child) and prints each criterion's reduction. Its output through a
 // pipe holds every line once: the library flushes the standard streams before it forks and its
 // children write nothing to them (docs/library.md "Processes").
-#include <suspopt/core/error.h>
-#include <suspopt/core/mechanism_file.h>
+#include <suspopt/core/common/error.h>
+#include <suspopt/core/io/mechanism_file.h>
 #include <suspopt/problems/mechanism_synthesis.h>
-#include <suspopt/solvers/solver_factory.h>
+#include <suspopt/solvers/solver_registry.h>
 
 #include <cstdio>
 #include <iostream>

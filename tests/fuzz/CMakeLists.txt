@@ -6,8 +6,8 @@
 # would take minutes to build with the fuzzer's instrumentation and is never reached).
 add_executable(mechanism_reader_fuzz mechanism_reader_fuzz.cc)
 target_link_libraries(mechanism_reader_fuzz PRIVATE suspopt_core)
-add_executable(nist_reader_fuzz nist_reader_fuzz.cc ${PROJECT_SOURCE_DIR}/problems/nist_dataset.cc
-                                ${PROJECT_SOURCE_DIR}/problems/nist_problem.cc)
+add_executable(nist_reader_fuzz nist_reader_fuzz.cc ${PROJECT_SOURCE_DIR}/problems/testsets/nist_dataset.cc
+                                ${PROJECT_SOURCE_DIR}/problems/testsets/nist_problem.cc)
 target_link_libraries(nist_reader_fuzz PRIVATE suspopt_core)
 add_executable(targets_csv_fuzz targets_csv_fuzz.cc)
 target_link_libraries(targets_csv_fuzz PRIVATE suspopt_core)

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string_view>
 
-#include "core/error.h"
-#include "core/mechanism_file.h"
+#include "core/common/error.h"
+#include "core/io/mechanism_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "core/error.h"
-#include "problems/nist_dataset.h"
-#include "problems/nist_problem.h"
+#include "core/common/error.h"
+#include "problems/testsets/nist_dataset.h"
+#include "problems/testsets/nist_problem.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -6,7 +6,7 @@
 #include <string_view>
 
 #include "benchmarks/study.h"
-#include "core/error.h"
+#include "core/common/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

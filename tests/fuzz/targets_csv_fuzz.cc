@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "core/csv_table.h"
-#include "core/error.h"
+#include "core/common/error.h"
+#include "core/io/csv_table.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -1,0 +1,6 @@
+suspopt_library(suspopt_common common
+  names.cc
+  utf8.cc)
+target_include_directories(suspopt_common PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/suspopt>)

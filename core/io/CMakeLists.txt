@@ -1,0 +1,14 @@
+suspopt_library(suspopt_io io
+  csv.cc
+  csv_table.cc
+  curves_output.cc
+  forked_child.cc
+  gnuplot.cc
+  input_file.cc
+  mechanism_file.cc
+  memory_limit.cc
+  output_file.cc
+  text_table.cc)
+target_link_libraries(suspopt_io PUBLIC suspopt_kinematics nlohmann_json::nlohmann_json
+                                 PRIVATE yaml-cpp ${SUSPOPT_CSV_LIBRARY})
+target_include_directories(suspopt_io PRIVATE ${SUSPOPT_CSV_INCLUDE_DIR})

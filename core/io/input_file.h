@@ -1,0 +1,18 @@
+// Reading an input file whole, with a bound on its size.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "core/common/input_limits.h"
+
+namespace suspopt {
+
+// The bytes of the regular file at `path`. Throws InputError "PATH: cannot open the WHAT: <system
+// error>" when it cannot be opened or read, "PATH: is a directory, not a WHAT" for a directory,
+// and "PATH: larger than N MiB, the limit for a WHAT" when more than `max_bytes` can be read
+// (checked while reading, so /dev/zero or a growing pipe stops at the limit).
+std::string ReadInputFile(const std::string& path, const std::string& what,
+                          std::size_t max_bytes = limits::kMaxInputFileBytes);
+
+}  // namespace suspopt

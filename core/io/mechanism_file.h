@@ -1,0 +1,36 @@
+// The mechanism file (YAML; docs/mechanism-file.md).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <string_view>
+
+#include "core/kinematics/mechanism.h"
+#include "core/kinematics/mechanism_description.h"
+
+namespace suspopt {
+
+// Parses mechanism YAML text. `source` names it in messages (a file path). Throws InputError whose
+// message reads "SOURCE:LINE: KEY: what was expected" for an empty or binary text, a YAML syntax
+// error, a second YAML document, a missing or unknown key, a value of the wrong type (a quoted
+// "260" is a string), a NaN or infinite number, a value beyond the plausibility limits
+// (core/common/input_limits.h), a name that breaks the rules of core/common/names.h, or an unknown
+// link type. Does not check the mechanism's consistency: see LoadMechanism.
+MechanismDescription ParseMechanismDescription(std::string_view text, const std::string& source);
+
+// Reads, parses and validates a mechanism file into a Mechanism. Errors found by the validation
+// (Mechanism's constructor) get the file and line of the offending key as well. Throws InputError,
+// also when the file cannot be read, is a directory or is larger than limits::kMaxInputFileBytes.
+Mechanism LoadMechanism(const std::string& path);
+
+// The same from text (for tests and programs that build files in memory).
+Mechanism ParseMechanism(std::string_view text, const std::string& source);
+
+// Writes `description` as a mechanism file that ParseMechanismDescription reads back to the same
+// values (coordinates with 12 significant digits, ample for 1e-6 mm), every string through
+// yaml-cpp's emitter (quoted where YAML needs it). `comment`, when not empty, heads the file as a
+// YAML comment; control characters in it become '?', so it stays one comment line.
+void WriteMechanismFile(const MechanismDescription& description, std::ostream& out,
+                        std::string_view comment = {});
+
+}  // namespace suspopt

@@ -1,0 +1,17 @@
+# The kinematic model and analysis: Eigen only (channel.h uses Ceres' header-only Jet as its
+# forward-mode number; nothing links Ceres).
+suspopt_library(suspopt_kinematics kinematics
+  ackermann.cc
+  carrier_frame.cc
+  channel.cc
+  constraint_equations.cc
+  criterion.cc
+  frame_convention.cc
+  imposed_trajectory.cc
+  kinematic_functions.cc
+  link.cc
+  mechanism.cc
+  newton_sweep.cc
+  pose_sensitivity.cc
+  travel_grid.cc)
+target_link_libraries(suspopt_kinematics PUBLIC suspopt_common Eigen3::Eigen)

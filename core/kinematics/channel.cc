@@ -1,0 +1,852 @@
+#include "core/kinematics/channel.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+namespace suspopt {
+namespace {
+
+double Value(double x) { return x; }
+template <int N>
+double Value(const ceres::Jet<double, N>& x) {
+  return x.a;
+}
+
+Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().a, v.y().a, v.z().a}; }
+
+Vec3 Derivative(const Vec3Of<Dual>& v) { return {v.x().v(0), v.y().v(0), v.z().v(0)}; }
+
+// The angular velocity ω of a rigid motion from two carrier vectors and their rates, ė_i = ω × e_i:
+// the least-squares solution of Σ [e_i]×ᵀ[e_i]× ω = Σ e_i × ė_i, exact for a rigid motion and
+// well posed while e1 and e2 are not parallel (they span the carrier triad).
+// The same system gives the angular acceleration α from ë_i = α × e_i + ω × ė_i with the rates
+// ë_i − ω × ė_i, and the rotation rate of any other motion of the carrier (the rack's): one
+// factorisation of the normal matrix per pose serves them all.
+class RotationRates {
+ public:
+  // The normal matrix is symmetric positive definite while e1 and e2 are not parallel; its
+  // closed-form 3 × 3 inverse (Eigen's cofactors) costs a fraction of a factorisation and solves.
+  explicit RotationRates(const CarrierPose& pose) : e_{pose.gd - pose.gs, pose.g - pose.gs} {
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    for (const Vec3& e : e_)
+      normal += e.squaredNorm() * Eigen::Matrix3d::Identity() - e * e.transpose();
+    inverse_ = normal.inverse();
+  }
+  // ω with ė_i = ω × e_i for the pose rate `rate`.
+  Vec3 Of(const CarrierPose& rate) const {
+    return inverse_ * (e_[0].cross(rate.gd - rate.gs) + e_[1].cross(rate.g - rate.gs));
+  }
+  // α for the second rate `acceleration`, given ω and the first rate `velocity`.
+  Vec3 Of(const CarrierPose& acceleration, const Vec3& omega, const CarrierPose& velocity) const {
+    const Vec3 r0 = acceleration.gd - acceleration.gs - omega.cross(velocity.gd - velocity.gs);
+    const Vec3 r1 = acceleration.g - acceleration.gs - omega.cross(velocity.g - velocity.gs);
+    return inverse_ * (e_[0].cross(r0) + e_[1].cross(r1));
+  }
+
+ private:
+  Vec3 e_[2];
+  Eigen::Matrix3d inverse_;
+};
+
+Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
+  Vec3Of<Dual> v;
+  for (int k = 0; k < 3; ++k) {
+    v(k) = Dual(value(k), Eigen::Matrix<double, 1, 1>(derivative(k)));
+  }
+  return v;
+}
+
+template <typename T>
+Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
+                    const Vec3& triad) {
+  const Vec3Of<T> e1 = gd - gs;
+  const Vec3Of<T> e2 = g - gs;
+  return gs + e1 * T(triad.x()) + e2 * T(triad.y()) + e1.cross(e2) * T(triad.z());
+}
+
+// atan2(y, x); with `value` (the angle itself, known), a Dual's derivative alone, which needs no
+// transcendental: the Dual passes of a gradient share their values (measured on the paper's
+// whole-mechanism Jacobian: atan2 took 17 % of its time).
+template <typename T>
+T Atan2(const T& y, const T& x, const double* value) {
+  using std::atan2;
+  if constexpr (std::is_same_v<T, Dual>) {
+    if (value != nullptr) return Dual(*value, (x.a * y.v - y.a * x.v) / (x.a * x.a + y.a * y.a));
+  }
+  return atan2(y, x);
+}
+
+// The wheel's state at the carrier points. `at`: the same state's values, known (the Dual passes
+// of a gradient), which spares recomputing its angles.
+template <typename T>
+WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                      const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
+                      const Vec3Of<T>* top_mount = nullptr,
+                      const WheelState<double>* at = nullptr) {
+  using std::sqrt;
+  WheelState<T> w;
+  const Vec3Of<T> axis = gd - gs;
+  // atan(x/y) as atan2(s·x, s·y) with s the sign of y: the same angle, and Eigen's AutoDiff has
+  // atan2 but no atan.
+  const double s = Value(axis.y()) < 0.0 ? -1.0 : 1.0;
+  w.delta = Atan2(T(s * axis.x()), T(s * axis.y()), at != nullptr ? &at->delta : nullptr);
+  w.gamma = Atan2(T(s * axis.z()), T(s * axis.y()), at != nullptr ? &at->gamma : nullptr);
+  w.center = gs;
+  const T length = sqrt(T(axis.squaredNorm()));
+  const Vec3Of<T> a = axis * T(-mechanism.axis_orientation()) / length;  // unit, outboard
+  w.spin_axis = a;
+  const Vec3Of<T> up = FrameConvention::Up().cast<T>();
+  const Vec3Of<T> down_in_plane = up - a.dot(up) * a;
+  const T down_norm = sqrt(T(down_in_plane.squaredNorm()));
+  w.contact = gs - down_in_plane * T(T(mechanism.wheel_radius()) / down_norm);
+  const Vec3Of<T> o = mechanism.outboard().cast<T>();
+  const Vec3Of<T> f = mechanism.frame().Forward().cast<T>();
+  w.camber = Atan2(T(-a.dot(up)), T(a.dot(o)), at != nullptr ? &at->camber : nullptr);
+  w.toe_in = Atan2(T(a.dot(f)), T(a.dot(o)), at != nullptr ? &at->toe_in : nullptr);
+  w.lateral_contact = w.contact.dot(o);
+  w.g = g;
+  w.gd = gd;
+  if constexpr (std::is_same_v<T, Dual>) w.center_velocity = Derivative(gs);
+  w.kingpin_lower = w.kingpin_upper = w.kingpin_direction = Vec3Of<T>::Zero();
+  if (joints.found()) {
+    w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
+    if (joints.top_mount) {
+      w.kingpin_upper = top_mount != nullptr ? *top_mount : Vec3Of<T>(joints.top_mount->cast<T>());
+    } else {
+      w.kingpin_upper = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
+    }
+    const Vec3Of<T> d = w.kingpin_upper - w.kingpin_lower;
+    w.kingpin_direction = d * T(T(1.0) / sqrt(T(d.squaredNorm())));
+  }
+  return w;
+}
+
+// Each channel is one template, instantiated for double (its value) and Dual (its rate).
+// The conventional quantities (docs/conventions.md), the same for a left and a right wheel and
+// in either frame: toe (+ = toe-in), camber (+ = top of the wheel outboard), and the contact
+// point's motion outboard and forward.
+template <typename T>
+T ToeDeg(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.toe_in * kDegPerRad;
+}
+template <typename T>
+T CamberDeg(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.camber * kDegPerRad;
+}
+template <typename T>
+T DToeDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  return (w.toe_in - c.design.toe_in) * kDegPerRad;
+}
+template <typename T>
+T DCamberDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  return (w.camber - c.design.camber) * kDegPerRad;
+}
+template <typename T>
+T DTrackMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  return w.lateral_contact - c.design.lateral_contact;
+}
+template <typename T>
+T DWheelbaseMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  return (w.contact - c.design.contact.cast<T>()).dot(c.mechanism.frame().Forward().cast<T>());
+}
+// The paper's own (eq. 1-3), in the file's frame: their signs depend on the frame and the side.
+template <typename T>
+T PaperDeltaDeg(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.delta * kDegPerRad;
+}
+template <typename T>
+T PaperGammaDeg(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.gamma * kDegPerRad;
+}
+template <typename T>
+T PaperDDeltaDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  return (w.delta - c.design.delta) * kDegPerRad;
+}
+template <typename T>
+T PaperDGammaDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  return (w.gamma - c.design.gamma) * kDegPerRad;
+}
+template <typename T>
+T PaperDEMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  return w.contact.y() - c.design.contact.y();
+}
+template <typename T>
+T PaperDLMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  return w.contact.x() - c.design.contact.x();
+}
+template <typename T>
+T CenterXMm(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.center.x();
+}
+template <typename T>
+T CenterYMm(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.center.y();
+}
+template <typename T>
+T CenterZMm(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.center.z();
+}
+template <typename T>
+T ContactXMm(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.contact.x();
+}
+template <typename T>
+T ContactYMm(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.contact.y();
+}
+template <typename T>
+T ContactZMm(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.contact.z();
+}
+template <typename T>
+T LateralContactMm(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.lateral_contact;
+}
+
+// The state at `pose`, and the state at `pose` seeded with the pose direction `direction`.
+WheelState<double> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                           const CarrierPose& pose) {
+  return StateOf<double>(mechanism, joints, pose.g, pose.gs, pose.gd);
+}
+WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                         const CarrierPose& pose, const CarrierPose& direction,
+                         const RotationRates& rates) {
+  WheelState<Dual> w = StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g),
+                                     Seeded(pose.gs, direction.gs), Seeded(pose.gd, direction.gd));
+  w.omega = rates.Of(direction);
+  return w;
+}
+WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                         const CarrierPose& pose, const CarrierPose& direction) {
+  return StateAt(mechanism, joints, pose, direction, RotationRates(pose));
+}
+
+// Below this rotation rate (rad per mm of input) a motion is a translation.
+constexpr double kNoRotation = 1e-12;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The state along the travel with every derivative of the pose: the angular acceleration, and
+// for a mechanism without ball joints the steering axis as the instantaneous screw axis of the
+// carrier's motion under the rack (at fixed wheel-centre height): direction ω_r/|ω_r| (upward),
+// through G_s + ω_r × v_r / |ω_r|², v_r the rack velocity of G_s.
+WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
+                         const CarrierPose& pose, const PoseDerivatives& derivatives) {
+  const RotationRates rates(pose);
+  WheelState<Dual> w = StateAt(mechanism, joints, pose, derivatives.velocity, rates);
+  w.alpha = rates.Of(derivatives.acceleration, w.omega, derivatives.velocity);
+  w.center_acceleration = derivatives.acceleration.gs;
+  if (!joints.found() && mechanism.steering()) {
+    const Vec3 omega = rates.Of(derivatives.rack_velocity);
+    const double rate = omega.norm();
+    Vec3 point = Vec3::Constant(kNaN), direction = Vec3::Constant(kNaN);
+    if (rate > kNoRotation) {
+      direction = omega / rate;
+      if (direction.z() < 0.0) direction = -direction;
+      point = pose.gs + omega.cross(derivatives.rack_velocity.gs) / (rate * rate);
+    }
+    for (int k = 0; k < 3; ++k) {
+      w.kingpin_lower(k) = Dual(point(k));
+      w.kingpin_upper(k) = Dual(point(k) + direction(k));
+      w.kingpin_direction(k) = Dual(direction(k));
+    }
+  }
+  return w;
+}
+
+// Where the steering axis (through the lower ball joint along kingpin_direction) crosses the
+// horizontal plane at height z.
+template <typename T>
+Vec3Of<T> SteeringAxisAt(const WheelState<T>& w, const T& z) {
+  const Vec3Of<T>& s = w.kingpin_direction;
+  return w.kingpin_lower + s * T((z - w.kingpin_lower.z()) / s.z());
+}
+// The wheel's heading: the horizontal direction in the wheel plane (⊥ the spin axis), pointing
+// forward.
+template <typename T>
+Vec3Of<T> Heading(const ChannelContext& c, const WheelState<T>& w) {
+  using std::sqrt;
+  const Vec3Of<T> a = w.spin_axis.cross(FrameConvention::Up().cast<T>());
+  const Vec3Of<T> f = c.mechanism.frame().Forward().cast<T>();
+  const double sign = Value(T(a.dot(f))) < 0.0 ? -1.0 : 1.0;
+  return a * T(T(sign) / sqrt(T(a.squaredNorm())));
+}
+template <typename T>
+T CasterDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  using std::atan2;
+  const Vec3Of<T>& s = w.kingpin_direction;
+  return atan2(T(-s.dot(c.mechanism.frame().Forward().cast<T>())), s.z()) * kDegPerRad;
+}
+template <typename T>
+T KpiDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  using std::atan2;
+  const Vec3Of<T>& s = w.kingpin_direction;
+  return atan2(T(-s.dot(c.mechanism.outboard().cast<T>())), s.z()) * kDegPerRad;
+}
+template <typename T>
+T CasterOffsetMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
+  return T((p - w.contact).dot(c.mechanism.frame().Forward().cast<T>()));
+}
+template <typename T>
+T ScrubRadiusMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
+  return T((w.contact - p).dot(c.mechanism.outboard().cast<T>()));
+}
+template <typename T>
+T MechanicalTrailMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  const Vec3Of<T> p = SteeringAxisAt(w, w.contact.z());
+  return T((p - w.contact).dot(Heading(c, w)));
+}
+// In the chassis' side view (its forward and up axes) the steering axis s meets the ground at P;
+// the contact point's perpendicular distance from that line is the caster offset times cos(caster).
+template <typename T>
+T NormalTrailMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  using std::sqrt;
+  const Vec3Of<T>& s = w.kingpin_direction;
+  const T forward = s.dot(c.mechanism.frame().Forward().cast<T>());
+  return CasterOffsetMm(c, w, -1) * s.z() / sqrt(T(forward * forward + s.z() * s.z()));
+}
+template <typename T>
+T KingpinOffsetWcMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  const Vec3Of<T> q = SteeringAxisAt(w, w.center.z());
+  return T((w.center - q).dot(c.mechanism.outboard().cast<T>()));
+}
+template <typename T>
+T HubTrailMm(const ChannelContext& c, const WheelState<T>& w, int) {
+  const Vec3Of<T> q = SteeringAxisAt(w, w.center.z());
+  return T((q - w.center).dot(c.mechanism.frame().Forward().cast<T>()));
+}
+
+// The instant centre of a view whose motion is a translation is at infinity, reported as +inf in
+// both coordinates (never 0/0).
+Vec3 FrontViewCentre(const WheelState<Dual>& w) {
+  const Vec3 c = ValuesOf(w.center);
+  const Vec3& v = w.center_velocity;
+  if (!(std::abs(w.omega.x()) > kNoRotation)) return Vec3(c.x(), kInfinity, kInfinity);
+  return c + Vec3(0.0, -v.z() / w.omega.x(), v.y() / w.omega.x());
+}
+// The side-view instant centre in the plane Y = Y_Gs: G_s + (v_z/ω_y, 0, −v_x/ω_y).
+Vec3 SideViewCentre(const WheelState<Dual>& w) {
+  const Vec3 c = ValuesOf(w.center);
+  const Vec3& v = w.center_velocity;
+  if (!(std::abs(w.omega.y()) > kNoRotation)) return Vec3(kInfinity, c.y(), kInfinity);
+  return c + Vec3(v.z() / w.omega.y(), 0.0, -v.x() / w.omega.y());
+}
+
+Dual FvicY(const ChannelContext&, const WheelState<Dual>& w, int) {
+  return Dual(FrontViewCentre(w).y());
+}
+Dual FvicZ(const ChannelContext&, const WheelState<Dual>& w, int) {
+  return Dual(FrontViewCentre(w).z());
+}
+Dual SvicX(const ChannelContext&, const WheelState<Dual>& w, int) {
+  return Dual(SideViewCentre(w).x());
+}
+Dual SvicZ(const ChannelContext&, const WheelState<Dual>& w, int) {
+  return Dual(SideViewCentre(w).z());
+}
+// The kinematic roll centre of a symmetric axle: where the line from the contact point K through
+// the front-view instant centre crosses the car's centre plane (Y = 0), as a height above the
+// ground (the horizontal plane through K). That line is normal, in front view, to the velocity of
+// the carrier point at K, so it is defined even when the instant centre is at infinity.
+Dual RollCentreHeight(const ChannelContext&, const WheelState<Dual>& w, int) {
+  const Vec3 k = ValuesOf(w.contact);
+  const Vec3 v_k = w.center_velocity + w.omega.cross(k - ValuesOf(w.center));
+  return Dual(k.y() * v_k.y() / v_k.z());
+}
+// Its derivative along the travel, h = K_y v_y / v_z with v the velocity of the carrier point at
+// K: dK is the contact point's own motion; dv = a_c + α × (K − G_s) + ω × (dK − v_c).
+Dual RollCentreMigration(const ChannelContext&, const WheelState<Dual>& w, int) {
+  const Vec3 c = ValuesOf(w.center);
+  const Vec3 k = ValuesOf(w.contact);
+  const Vec3 dk = Derivative(w.contact);
+  const Vec3 v = w.center_velocity + w.omega.cross(k - c);
+  const Vec3 dv =
+      w.center_acceleration + w.alpha.cross(k - c) + w.omega.cross(dk - w.center_velocity);
+  return Dual(dk.y() * v.y() / v.z() + k.y() * (dv.y() * v.z() - v.y() * dv.z()) / (v.z() * v.z()));
+}
+
+// Anti-geometry (after Milliken, Race Car Vehicle Dynamics, ch. 17): the force of a wheel acts on
+// the carrier at P — the contact point with outboard brakes, the wheel centre for a drive torque
+// reacted by the chassis (half shafts) — and the side-view line from P to the instant centre is
+// normal to P's path, so tan θ = −(v_P · s)/(v_P · u), s the horizontal direction towards the
+// car's middle (rearward at the front axle, forward at the rear) and u up; θ > 0 when the
+// instant centre lies above the ground on the car's side. The percentage is 100 tan θ L/h times
+// the axle's share of the force; defined also when the instant centre is at infinity.
+double TanTheta(const ChannelContext& c, const Vec3& velocity) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  const Vec3 forward = c.mechanism.frame().Forward();
+  const Vec3 s = vehicle.axle == Axle::kFront ? Vec3(-forward) : forward;
+  return -velocity.dot(s) / velocity.dot(FrameConvention::Up());
+}
+Vec3 ContactPointVelocity(const WheelState<Dual>& w) {
+  return w.center_velocity + w.omega.cross(ValuesOf(w.contact) - ValuesOf(w.center));
+}
+double AntiPercent(const ChannelContext& c, double tan_theta, double share) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  return 100.0 * tan_theta * vehicle.wheelbase / vehicle.cg_height * share;
+}
+Dual AntiDive(const ChannelContext& c, const WheelState<Dual>& w, int) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  return Dual(AntiPercent(c, TanTheta(c, ContactPointVelocity(w)), vehicle.brake_front_fraction));
+}
+Dual AntiSquat(const ChannelContext& c, const WheelState<Dual>& w, int) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  return Dual(AntiPercent(c, TanTheta(c, w.center_velocity), 1.0 - vehicle.drive_front_fraction));
+}
+Dual AntiLift(const ChannelContext& c, const WheelState<Dual>& w, int) {
+  const VehicleDescription& vehicle = *c.mechanism.vehicle();
+  if (vehicle.axle == Axle::kFront) {
+    return Dual(AntiPercent(c, TanTheta(c, w.center_velocity), vehicle.drive_front_fraction));
+  }
+  return Dual(
+      AntiPercent(c, TanTheta(c, ContactPointVelocity(w)), 1.0 - vehicle.brake_front_fraction));
+}
+
+// The road-wheel steer angle: the heading's rotation about the vertical from design, + = the wheel
+// turns to the left (ISO 8855, counter-clockwise seen from above). Toe-in turns a left wheel to
+// the right, so steer = −(toe_in − toe_in at design) on the left and + on the right.
+template <typename T>
+T SteerDeg(const ChannelContext& c, const WheelState<T>& w, int) {
+  const double left = c.mechanism.outboard().dot(c.mechanism.frame().Left()) > 0.0 ? 1.0 : -1.0;
+  return (w.toe_in - c.design.toe_in) * T(-left * kDegPerRad);
+}
+
+// A damper's lower end: a carrier point (triad coordinates), or a point of a link's body.
+template <typename T>
+Vec3Of<T> DamperPoint(const ChannelContext& c, const WheelState<T>& w, int damper) {
+  const DamperInfo& d = c.mechanism.dampers()[static_cast<std::size_t>(damper)];
+  if (d.link < 0) return FromTriad(w.g, w.center, w.gd, d.coefficients);
+  const auto at = [&](const BodyPoint& p) -> Vec3Of<T> {
+    if (p.carrier_point < 0) return p.fixed.cast<T>();
+    return FromTriad(w.g, w.center, w.gd, c.mechanism.carrier_triad(p.carrier_point));
+  };
+  const Vec3Of<T> o = at(d.frame[0]);
+  const Vec3Of<T> e1 = at(d.frame[1]) - o;
+  const Vec3Of<T> e2 = at(d.frame[2]) - o;
+  return o + e1 * T(d.coefficients.x()) + e2 * T(d.coefficients.y()) +
+         e1.cross(e2) * T(d.coefficients.z());
+}
+template <typename T>
+T DamperLengthMm(const ChannelContext& c, const WheelState<T>& w, int damper) {
+  using std::sqrt;
+  const Vec3Of<T> d = c.mechanism.dampers()[static_cast<std::size_t>(damper)].chassis.cast<T>() -
+                      DamperPoint(c, w, damper);
+  return sqrt(T(d.squaredNorm()));
+}
+
+const Channel kChannels[] = {
+    Channel{"toe_deg", "deg",
+            "toe atan2(a·f, a·o) in top view, a the spin axis, o outboard, f forward; + = toe-in",
+            Channel::Kind::kValue, &ToeDeg<double>, &ToeDeg<Dual>},
+    Channel{"camber_deg", "deg",
+            "camber atan2(−a·u, a·o) in front view, u up; + = top of the wheel leans outboard "
+            "(negative camber: top inboard)",
+            Channel::Kind::kValue, &CamberDeg<double>, &CamberDeg<Dual>},
+    Channel{"d_toe_deg", "deg", "toe − toe at design; + = more toe-in", Channel::Kind::kValue,
+            &DToeDeg<double>, &DToeDeg<Dual>},
+    Channel{"d_camber_deg", "deg",
+            "camber − camber at design; + = the top of the wheel leans further outboard",
+            Channel::Kind::kValue, &DCamberDeg<double>, &DCamberDeg<Dual>},
+    Channel{"d_track_mm", "mm",
+            "(K − K at design)·o, K the contact point; + = outboard (the half track grows)",
+            Channel::Kind::kValue, &DTrackMm<double>, &DTrackMm<Dual>},
+    Channel{"d_wheelbase_mm", "mm", "(K − K at design)·f; + = the contact point moves forward",
+            Channel::Kind::kValue, &DWheelbaseMm<double>, &DWheelbaseMm<Dual>},
+    Channel{"wheel_center_x_mm", "mm", "X of the wheel centre G_s in the file's frame",
+            Channel::Kind::kValue, &CenterXMm<double>, &CenterXMm<Dual>},
+    Channel{"wheel_center_y_mm", "mm", "Y of the wheel centre G_s in the file's frame",
+            Channel::Kind::kValue, &CenterYMm<double>, &CenterYMm<Dual>},
+    Channel{"wheel_center_z_mm", "mm", "Z of the wheel centre G_s", Channel::Kind::kValue,
+            &CenterZMm<double>, &CenterZMm<Dual>},
+    Channel{"contact_x_mm", "mm",
+            "X of K, the lowest point of the wheel circle, in the file's frame",
+            Channel::Kind::kValue, &ContactXMm<double>, &ContactXMm<Dual>},
+    Channel{"contact_y_mm", "mm", "Y of the contact point K in the file's frame",
+            Channel::Kind::kValue, &ContactYMm<double>, &ContactYMm<Dual>},
+    Channel{"contact_z_mm", "mm", "Z of the contact point K", Channel::Kind::kValue,
+            &ContactZMm<double>, &ContactZMm<Dual>},
+    Channel{"paper_delta_deg", "deg",
+            "the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), in the file's frame (its sign "
+            "depends on the frame and the side)",
+            Channel::Kind::kValue, &PaperDeltaDeg<double>, &PaperDeltaDeg<Dual>},
+    Channel{"paper_gamma_deg", "deg",
+            "the paper's camber γ = atan((Z_Gd − Z_Gs)/(Y_Gd − Y_Gs)), in the file's frame",
+            Channel::Kind::kValue, &PaperGammaDeg<double>, &PaperGammaDeg<Dual>},
+    Channel{"paper_d_delta_deg", "deg", "δ − δ at design (the paper's toe criterion)",
+            Channel::Kind::kValue, &PaperDDeltaDeg<double>, &PaperDDeltaDeg<Dual>},
+    Channel{"paper_d_gamma_deg", "deg", "γ − γ at design (the paper's camber criterion)",
+            Channel::Kind::kValue, &PaperDGammaDeg<double>, &PaperDGammaDeg<Dual>},
+    Channel{"paper_dE_mm", "mm", "the paper's track variation Y_K − Y_K at design",
+            Channel::Kind::kValue, &PaperDEMm<double>, &PaperDEMm<Dual>},
+    Channel{"paper_dL_mm", "mm", "the paper's wheelbase variation X_K − X_K at design",
+            Channel::Kind::kValue, &PaperDLMm<double>, &PaperDLMm<Dual>},
+    Channel{"caster_deg", "deg",
+            "caster: the steering axis s (through the outer ball joints, upward) in side view, "
+            "atan2(−s·f, s·u); + = top of the axis leans rearward",
+            Channel::Kind::kValue, &CasterDeg<double>, &CasterDeg<Dual>, Channel::kSteeringAxis},
+    Channel{"kpi_deg", "deg",
+            "kingpin inclination: s in front view, atan2(−s·o, s·u); + = top of the axis leans "
+            "inboard",
+            Channel::Kind::kValue, &KpiDeg<double>, &KpiDeg<Dual>, Channel::kSteeringAxis},
+    Channel{"caster_offset_mm", "mm",
+            "(P − K)·f, P where the steering axis meets the ground (the horizontal plane through "
+            "K); + = P ahead of the contact point",
+            Channel::Kind::kValue, &CasterOffsetMm<double>, &CasterOffsetMm<Dual>,
+            Channel::kSteeringAxis},
+    Channel{"scrub_radius_mm", "mm",
+            "kingpin offset at the ground (K − P)·o; + = the axis meets the ground inboard of K",
+            Channel::Kind::kValue, &ScrubRadiusMm<double>, &ScrubRadiusMm<Dual>,
+            Channel::kSteeringAxis},
+    Channel{"kingpin_offset_wc_mm", "mm",
+            "(G_s − Q)·o, Q the steering axis at wheel-centre height; + = the axis passes inboard "
+            "of the wheel centre",
+            Channel::Kind::kValue, &KingpinOffsetWcMm<double>, &KingpinOffsetWcMm<Dual>,
+            Channel::kSteeringAxis},
+    Channel{"mechanical_trail_mm", "mm",
+            "(P − K)·h, h the wheel's forward heading (horizontal, in the wheel plane); + = P "
+            "ahead of K along the wheel",
+            Channel::Kind::kValue, &MechanicalTrailMm<double>, &MechanicalTrailMm<Dual>,
+            Channel::kSteeringAxis},
+    Channel{"normal_trail_mm", "mm",
+            "the contact point's perpendicular distance from the steering axis in side view (the "
+            "chassis' forward-up plane), caster_offset_mm · cos(caster); + = the axis meets the "
+            "ground ahead of K (Lotus's 'mechanical trail')",
+            Channel::Kind::kValue, &NormalTrailMm<double>, &NormalTrailMm<Dual>,
+            Channel::kSteeringAxis},
+    Channel{"hub_trail_mm", "mm",
+            "(Q − G_s)·f, the steering axis ahead of the wheel centre at its height; + = ahead",
+            Channel::Kind::kValue, &HubTrailMm<double>, &HubTrailMm<Dual>, Channel::kSteeringAxis},
+    Channel{"steer_deg", "deg",
+            "road-wheel steer angle: the heading's rotation about the vertical from design; + = "
+            "the wheel turns left (counter-clockwise seen from above)",
+            Channel::Kind::kValue, &SteerDeg<double>, &SteerDeg<Dual>, Channel::kRack},
+    Channel{"roll_centre_height_mm", "mm",
+            "height above the ground of the line from K through the front-view instant centre "
+            "where it crosses the centre plane Y = 0 (symmetric axle); + = above the ground",
+            Channel::Kind::kFirstOrder, nullptr, &RollCentreHeight},
+    Channel{"fvic_y_mm", "mm",
+            "Y of the front-view instant centre of the carrier (in the plane X = X_Gs); inf when "
+            "the carrier does not rotate in front view (the centre is at infinity)",
+            Channel::Kind::kFirstOrder, nullptr, &FvicY},
+    Channel{"fvic_z_mm", "mm", "Z of the front-view instant centre", Channel::Kind::kFirstOrder,
+            nullptr, &FvicZ},
+    Channel{"svic_x_mm", "mm",
+            "X of the side-view instant centre (in the plane Y = Y_Gs); inf when the carrier does "
+            "not rotate in side view",
+            Channel::Kind::kFirstOrder, nullptr, &SvicX},
+    Channel{"svic_z_mm", "mm", "Z of the side-view instant centre", Channel::Kind::kFirstOrder,
+            nullptr, &SvicZ},
+    Channel{"rc_migration_mm_per_mm", "mm/mm",
+            "d roll_centre_height_mm / d travel, exact (from the pose's second derivative); + = "
+            "the roll centre rises as the wheel rises",
+            Channel::Kind::kFirstOrder, nullptr, &RollCentreMigration},
+    Channel{"anti_dive_pct", "%",
+            "front axle, braking (outboard brakes): 100 tan θ L/h · brake_front_fraction, θ the "
+            "side-view angle of the contact point's force line; + = the front resists dive",
+            Channel::Kind::kFirstOrder, nullptr, &AntiDive, Channel::kFrontAxle},
+    Channel{"anti_squat_pct", "%",
+            "rear axle, driving (drive torque reacted by the chassis): 100 tan θ L/h · (1 − "
+            "drive_front_fraction), θ from the wheel centre's path; + = the rear resists squat",
+            Channel::Kind::kFirstOrder, nullptr, &AntiSquat, Channel::kRearAxle},
+    Channel{"anti_lift_pct", "%",
+            "front axle driving (from the wheel centre's path, drive_front_fraction) or rear axle "
+            "braking (from the contact point's, 1 − brake_front_fraction); + = resists lift",
+            Channel::Kind::kFirstOrder, nullptr, &AntiLift, Channel::kVehicle},
+    Channel{"camber_gain_deg_per_mm", "deg/mm",
+            "d camber_deg / d travel; + = camber grows (top leans out more) in bump",
+            Channel::Kind::kRate, &CamberDeg<double>, &CamberDeg<Dual>},
+    Channel{"bump_steer_deg_per_mm", "deg/mm",
+            "d toe_deg / d travel; + = the wheel toes in as it rises", Channel::Kind::kRate,
+            &ToeDeg<double>, &ToeDeg<Dual>},
+    Channel{"track_rate_mm_per_mm", "mm/mm",
+            "d (K·o) / d travel, the contact point's outboard motion per mm of bump; + = "
+            "outboard",
+            Channel::Kind::kRate, &LateralContactMm<double>, &LateralContactMm<Dual>},
+};
+
+}  // namespace
+
+WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose) {
+  return StateAt(mechanism, FindSteeringBallJoints(mechanism), pose);
+}
+
+WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
+                                   const PoseDerivatives& derivatives) {
+  return StateAt(mechanism, FindSteeringBallJoints(mechanism), pose, derivatives);
+}
+
+namespace {
+
+WheelState<double> ValuesOf(const WheelState<Dual>& w) {
+  WheelState<double> v;
+  v.delta = w.delta.a;
+  v.gamma = w.gamma.a;
+  v.center = ValuesOf(w.center);
+  v.contact = ValuesOf(w.contact);
+  v.spin_axis = ValuesOf(w.spin_axis);
+  v.camber = w.camber.a;
+  v.toe_in = w.toe_in.a;
+  v.lateral_contact = w.lateral_contact.a;
+  v.kingpin_lower = ValuesOf(w.kingpin_lower);
+  v.kingpin_upper = ValuesOf(w.kingpin_upper);
+  v.kingpin_direction = ValuesOf(w.kingpin_direction);
+  v.g = ValuesOf(w.g);
+  v.gd = ValuesOf(w.gd);
+  return v;
+}
+
+std::vector<Channel> DamperChannels(const Mechanism& mechanism) {
+  std::vector<Channel> channels;
+  for (std::size_t d = 0; d < mechanism.dampers().size(); ++d) {
+    const std::string& name = mechanism.dampers()[d].name;
+    Channel length{name + "_length_mm",
+                   "mm",
+                   "length of damper '" + name + "' from its chassis point to its lower end",
+                   Channel::Kind::kValue,
+                   &DamperLengthMm<double>,
+                   &DamperLengthMm<Dual>,
+                   Channel::kNothing,
+                   static_cast<int>(d)};
+    Channel ratio = length;
+    ratio.name = name + "_motion_ratio";
+    ratio.unit = "mm/mm";
+    ratio.definition = "d " + name +
+                       "_length_mm / d travel: the damper's length change per mm of wheel "
+                       "travel; − = it shortens in bump";
+    ratio.kind = Channel::Kind::kRate;
+    channels.push_back(std::move(length));
+    channels.push_back(std::move(ratio));
+  }
+  return channels;
+}
+
+}  // namespace
+
+std::span<const Channel> KinematicChannels() { return kChannels; }
+
+SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism) {
+  int points[2];
+  int count = 0;
+  const Link* strut = nullptr;
+  for (const Link& link : mechanism.links()) {
+    if (link.type == LinkType::kStrut) strut = &link;
+    if (link.type != LinkType::kRS) continue;
+    if (count == 2) return {};
+    points[count++] = mechanism.FindCarrierPoint(link.carrier[0]);
+  }
+  if (strut != nullptr) {
+    if (count != 1) return {};
+    return {points[0], -1, strut->chassis[0].position};
+  }
+  if (count != 2) return {};
+  const auto height = [&](int p) {
+    return mechanism.carrier_points()[static_cast<std::size_t>(p)].position.z();
+  };
+  if (height(points[0]) > height(points[1])) std::swap(points[0], points[1]);
+  return {points[0], points[1], std::nullopt};
+}
+
+SteeringAxisKind SteeringAxisOf(const Mechanism& mechanism) {
+  if (FindSteeringBallJoints(mechanism).found()) return SteeringAxisKind::kBallJoints;
+  return mechanism.steering() ? SteeringAxisKind::kScrewAxis : SteeringAxisKind::kNone;
+}
+
+std::string WhyNotApplicable(const Mechanism& mechanism, const Channel& channel) {
+  const auto& vehicle = mechanism.vehicle();
+  if ((channel.needs & Channel::kSteeringAxis) &&
+      SteeringAxisOf(mechanism) == SteeringAxisKind::kNone) {
+    return channel.name +
+           " needs a steering axis: two outer ball joints (two RS arms, or a strut and one RS "
+           "arm) or a steering rack (for the screw axis)";
+  }
+  if ((channel.needs & Channel::kRack) && !mechanism.steering()) {
+    return channel.name + " needs a steering rack (the steering block)";
+  }
+  if ((channel.needs & Channel::kVehicle) && !vehicle) {
+    return channel.name + " needs the vehicle block";
+  }
+  if ((channel.needs & Channel::kFrontAxle) && !(vehicle && vehicle->axle == Axle::kFront)) {
+    return channel.name + " needs a vehicle block with axle: front";
+  }
+  if ((channel.needs & Channel::kRearAxle) && !(vehicle && vehicle->axle == Axle::kRear)) {
+    return channel.name + " needs a vehicle block with axle: rear";
+  }
+  return {};
+}
+
+std::vector<Channel> ApplicableChannels(const Mechanism& mechanism) {
+  std::vector<Channel> channels;
+  for (const Channel& c : kChannels) {
+    if (WhyNotApplicable(mechanism, c).empty()) channels.push_back(c);
+  }
+  for (Channel& c : DamperChannels(mechanism)) channels.push_back(std::move(c));
+  return channels;
+}
+
+const Channel* FindChannel(std::string_view name) {
+  for (const Channel& c : kChannels) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+namespace {
+
+void RequireApplies(const Mechanism& mechanism, const Channel& channel) {
+  if (const std::string why = WhyNotApplicable(mechanism, channel); !why.empty()) {
+    throw std::logic_error(why);
+  }
+}
+
+// The steering channels of a screw axis read the rack velocity: they are first-order.
+bool NeedsDerivatives(const Mechanism& mechanism, const Channel& channel) {
+  return channel.kind != Channel::Kind::kValue ||
+         ((channel.needs & Channel::kSteeringAxis) &&
+          SteeringAxisOf(mechanism) == SteeringAxisKind::kScrewAxis);
+}
+
+}  // namespace
+
+namespace {
+
+// A channel that has a derivative along a pose direction: a value channel that applies and does
+// not read a screw axis.
+void RequireDifferentiable(const Mechanism& mechanism, const Channel& channel) {
+  if (channel.kind != Channel::Kind::kValue) {
+    throw std::logic_error(channel.name + " is not a value channel");
+  }
+  RequireApplies(mechanism, channel);
+  if (NeedsDerivatives(mechanism, channel)) {
+    throw std::logic_error(channel.name +
+                           " reads the screw axis, itself a derivative: no directional derivative");
+  }
+}
+
+}  // namespace
+
+double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
+                             const CarrierPose& pose, const CarrierPose& direction) {
+  RequireDifferentiable(mechanism, channel);
+  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
+  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
+  return channel.dual(context, StateAt(mechanism, joints, pose, direction), channel.argument).v(0);
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mechanism,
+                                                           std::span<const Channel* const> channels,
+                                                           const CarrierPose& pose) {
+  bool steering = false;
+  for (const Channel* channel : channels) {
+    RequireDifferentiable(mechanism, *channel);
+    steering = steering || (channel->needs & Channel::kSteeringAxis) != 0;
+  }
+  // Without a steering channel nothing reads the steering axis (nor the top mount, whose columns
+  // stay zero): the state skips it, and the passes for the mount (measured on the paper's
+  // whole-mechanism Jacobian: 3 % of its time in the axis).
+  const SteeringBallJoints joints =
+      steering ? FindSteeringBallJoints(mechanism) : SteeringBallJoints{};
+  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
+  Eigen::Matrix<double, Eigen::Dynamic, 12> gradient =
+      Eigen::Matrix<double, Eigen::Dynamic, 12>::Zero(static_cast<Eigen::Index>(channels.size()),
+                                                      12);
+  // One Dual pass per input: measured faster than one pass of a twelve-derivative Jet, whose
+  // vector arithmetic and copies outweighed the repeated values (atan2 included, which the
+  // passes now share: `at`).
+  const Vec3 top = joints.top_mount ? *joints.top_mount : Vec3::Zero().eval();
+  const int inputs = joints.top_mount ? 12 : 9;
+  const WheelState<double> at = StateAt(mechanism, joints, pose);
+  for (int k = 0; k < inputs; ++k) {
+    const Eigen::Matrix<double, 12, 1> unit = Eigen::Matrix<double, 12, 1>::Unit(k);
+    const Vec3Of<Dual> seeded_top = Seeded(top, unit.segment<3>(9));
+    const WheelState<Dual> state = StateOf<Dual>(
+        mechanism, joints, Seeded(pose.g, unit.segment<3>(0)), Seeded(pose.gs, unit.segment<3>(3)),
+        Seeded(pose.gd, unit.segment<3>(6)), joints.top_mount ? &seeded_top : nullptr, &at);
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      gradient(static_cast<Eigen::Index>(c), k) =
+          channels[c]->dual(context, state, channels[c]->argument).v(0);
+    }
+  }
+  return gradient;
+}
+
+const std::vector<double>& ChannelTable::column(std::string_view name) const {
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    if (channels[c].name == name) return columns[c];
+  }
+  throw std::out_of_range("no channel '" + std::string(name) + "' in the table");
+}
+
+void ChannelTable::Append(const ChannelTable& other) {
+  if (other.channels.size() != channels.size()) {
+    throw std::logic_error("ChannelTable::Append: the tables hold different channels");
+  }
+  travel.insert(travel.end(), other.travel.begin(), other.travel.end());
+  rack.insert(rack.end(), other.rack.begin(), other.rack.end());
+  max_residual_mm.insert(max_residual_mm.end(), other.max_residual_mm.begin(),
+                         other.max_residual_mm.end());
+  iterations.insert(iterations.end(), other.iterations.begin(), other.iterations.end());
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    columns[c].insert(columns[c].end(), other.columns[c].begin(), other.columns[c].end());
+  }
+}
+
+ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sweep,
+                                 std::span<const Channel> channels) {
+  // Found once: the per-position states below only read it.
+  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
+  ChannelTable table;
+  bool rates = false;
+  for (const Channel& c : channels) {
+    RequireApplies(mechanism, c);
+    table.channels.push_back(c);
+    rates = rates || NeedsDerivatives(mechanism, c);
+  }
+  if (rates && !sweep.with_velocities) {
+    throw std::logic_error(
+        "rate and first-order channels (and a screw axis) need a sweep with velocities");
+  }
+  // The reference state is the design position's (travel 0, rack 0), whatever the sweep.
+  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
+  const std::size_t n = sweep.solved_count();
+  table.travel.reserve(n);
+  table.columns.assign(channels.size(), std::vector<double>(n));
+  WheelState<Dual> moving;
+  WheelState<double> state;
+  for (std::size_t i = sweep.first_solved, row = 0; i <= sweep.last_solved; ++i, ++row) {
+    table.travel.push_back(sweep.TravelAt(i));
+    if (mechanism.steering()) table.rack.push_back(sweep.RackAt(i));
+    table.max_residual_mm.push_back(sweep.max_residual_mm[i]);
+    table.iterations.push_back(sweep.iterations[i]);
+    if (rates) {
+      // One evaluation for both: the values of the Dual state are the double state.
+      moving = StateAt(mechanism, joints, sweep.poses[i], sweep.derivatives[i]);
+      state = ValuesOf(moving);
+    } else {
+      state = StateAt(mechanism, joints, sweep.poses[i]);
+    }
+    for (std::size_t c = 0; c < channels.size(); ++c) {
+      const Channel& channel = channels[c];
+      double& value = table.columns[c][row];
+      switch (channel.kind) {
+        case Channel::Kind::kValue:
+          value = channel.value(context, state, channel.argument);
+          break;
+        case Channel::Kind::kRate:
+          value = channel.dual(context, moving, channel.argument).v(0);
+          break;
+        case Channel::Kind::kFirstOrder:
+          value = channel.dual(context, moving, channel.argument).a;
+          break;
+      }
+    }
+  }
+  return table;
+}
+
+}  // namespace suspopt

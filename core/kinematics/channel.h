@@ -1,0 +1,182 @@
+// Output channels: the quantities reported at every solved position, each a described value —
+// name (the column of `analyze --out`), unit, definition with its sign — with its evaluator.
+// Tables, reports and (next) plots, targets and the whole-mechanism optimisation iterate over
+// channels instead of fixed fields, so a new quantity (caster, kingpin inclination, ...) is one
+// entry in the registry, not a change to every writer.
+//
+// Three kinds: a value channel reads the pose; a rate channel is the exact derivative of a
+// quantity with respect to the wheel travel, evaluated in forward mode along the pose velocity
+// (the implicit-function tangent, no finite differences); a first-order channel reads the pose
+// and its derivatives (instant centres, roll centre and its migration, anti-geometry).
+#pragma once
+
+#include <ceres/jet.h>
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/kinematics/carrier_pose.h"
+#include "core/kinematics/mechanism.h"
+#include "core/kinematics/newton_sweep.h"
+
+namespace suspopt {
+
+// A number with one directional derivative (d/d travel here; d/d parameter for sensitivities):
+// Ceres' Jet, whose arithmetic and atan2/sqrt compile to a few scalar operations (Eigen's
+// AutoDiffScalar measured about twice as slow on the channel table).
+using Dual = ceres::Jet<double, 1>;
+inline double ValueOf(const Dual& x) { return x.a; }
+inline double DerivativeOf(const Dual& x) { return x.v(0); }
+
+template <typename T>
+using Vec3Of = Eigen::Matrix<T, 3, 1>;
+
+// The wheel's state at one pose, in scalar type T (double, or Dual for derivatives): the
+// quantities the kinematic channels are made of, each computed once per position.
+template <typename T>
+struct WheelState {
+  T delta;              // the paper's toe δ = atan((X_Gd − X_Gs)/(Y_Gd − Y_Gs)), rad
+  T gamma;              // the paper's camber γ = atan((Z_Gd − Z_Gs)/(Y_Gd − Y_Gs)), rad
+  Vec3Of<T> center;     // G_s, mm
+  Vec3Of<T> contact;    // K = G_s − r·unit(e_z − (e_z·a) a), mm
+  Vec3Of<T> spin_axis;  // a: the unit spin axis, pointing outboard
+  T camber;             // atan2(−a·u, a·o), rad; + = top of the wheel leans outboard
+  T toe_in;             // atan2(a·f, a·o), rad; + = toe-in
+  T lateral_contact;    // K·o, mm: the contact point's outboard coordinate
+  // The steering (kingpin) axis through the lower and upper outer ball joints, where the
+  // mechanism has them (SteeringBallJoints); zero otherwise.
+  Vec3Of<T> kingpin_lower;
+  Vec3Of<T> kingpin_upper;
+  Vec3Of<T> kingpin_direction;  // unit(upper − lower), pointing up
+  // The other two pose points.
+  Vec3Of<T> g;
+  Vec3Of<T> gd;
+  // With Dual only (zero for double): the carrier's twist along the pose velocity, its angular
+  // velocity ω (rad per mm of travel; ė = ω × e for every carrier vector e) and the velocity of
+  // G_s (mm/mm). Computed once per state for the first-order channels.
+  Vec3 omega = Vec3::Zero();
+  Vec3 center_velocity = Vec3::Zero();
+  // With Dual and the pose's second derivative: the angular acceleration dω/d travel and the
+  // acceleration of G_s (zero otherwise).
+  Vec3 alpha = Vec3::Zero();
+  Vec3 center_acceleration = Vec3::Zero();
+};
+
+// The points the steering axis runs through: the outer ball joints of the two RS arms (lower
+// first, by height at design), or a strut's top mount and the ball joint of its one RS arm. Not
+// found otherwise: with a steering rack the instantaneous screw axis of the carrier's motion
+// under the rack stands in (SteeringAxisKind::kScrewAxis); without one the steering channels do
+// not apply.
+struct SteeringBallJoints {
+  int lower = -1;                 // carrier point index
+  int upper = -1;                 // carrier point index; -1 with a strut
+  std::optional<Vec3> top_mount;  // the strut's top mount (fixed in the chassis)
+  bool found() const { return lower >= 0; }
+};
+SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism);
+
+enum class SteeringAxisKind { kNone, kBallJoints, kScrewAxis };
+SteeringAxisKind SteeringAxisOf(const Mechanism& mechanism);
+
+// What a channel reads besides the state: the mechanism and its state at the design position.
+struct ChannelContext {
+  const Mechanism& mechanism;
+  WheelState<double> design;
+};
+
+struct Channel {
+  enum class Kind {
+    kValue,       // the quantity at the pose
+    kRate,        // d quantity / d travel, exact
+    kFirstOrder,  // a quantity of the pose and its derivatives (instant centres, roll centre)
+  };
+  // What a channel needs of the mechanism beyond the carrier (a bit set).
+  enum Needs : unsigned {
+    kNothing = 0,
+    kSteeringAxis = 1,  // a steering axis (SteeringAxisOf ≠ kNone)
+    kRack = 2,          // a steering rack
+    kFrontAxle = 4,     // a vehicle block with axle: front
+    kRearAxle = 8,      // a vehicle block with axle: rear
+    kVehicle = 16,      // a vehicle block
+  };
+  std::string name;        // column name, e.g. "camber_gain_deg_per_mm"
+  std::string_view unit;   // "mm", "deg", "deg/mm", "mm/mm", "%"
+  std::string definition;  // one line: how it is computed and its sign
+  Kind kind = Kind::kValue;
+  // Evaluators: `argument` is the channel's own (a damper's index); the Dual one gives a rate
+  // channel its derivative and a first-order channel its value (`value` is then null).
+  double (*value)(const ChannelContext&, const WheelState<double>&, int argument) = nullptr;
+  Dual (*dual)(const ChannelContext&, const WheelState<Dual>&, int argument) = nullptr;
+  unsigned needs = kNothing;
+  int argument = -1;
+};
+
+// The wheel's state at `pose`; with Dual, `derivatives` seed it (d/d travel; the steering axis of
+// a mechanism without ball joints is the screw axis of derivatives.rack_velocity).
+WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose);
+WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
+                                   const PoseDerivatives& derivatives);
+
+// Every channel of the kinematic analysis that does not depend on the mechanism's own parts, in
+// the column order of `analyze --out`: the paper's and the conventional angles and positions
+// (value channels), the steering axis, instant centres and anti-geometry (first-order), then the
+// rates (camber gain, bump steer, track rate).
+std::span<const Channel> KinematicChannels();
+
+// The channel named `name` among KinematicChannels(), or nullptr.
+const Channel* FindChannel(std::string_view name);
+
+// The kinematic channels that apply to `mechanism`, in the same order, then one length and one
+// motion-ratio channel per damper (NAME_length_mm, NAME_motion_ratio).
+std::vector<Channel> ApplicableChannels(const Mechanism& mechanism);
+
+// Whether `channel` applies to `mechanism` (its needs are met); the reason when it does not.
+std::string WhyNotApplicable(const Mechanism& mechanism, const Channel& channel);
+
+// The derivative of value channel `channel` at `pose` along the pose direction `direction` (a
+// pose velocity, or a column of PoseSensitivity as a CarrierPose): its Dual evaluator with the
+// pose seeded by `direction`, exact. Throws std::logic_error for rate and first-order channels
+// (they would need second derivatives), for channels that do not apply to the mechanism and for
+// the steering channels of a screw axis (it is itself a derivative).
+double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
+                             const CarrierPose& pose, const CarrierPose& direction);
+
+// The gradients of value channels `channels` at `pose`: row c holds channels[c]'s derivatives with
+// respect to the pose (columns 0-8: X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd) and to a strut's
+// top mount (columns 9-11, X Y Z: the steering axis runs through it, so the steering channels
+// depend on it directly; zero without a strut). Exact: one forward-mode (Dual) pass per input.
+// Note that the design state, which the from-design channels subtract, reads the mount too: its
+// mount columns at the design pose are that dependence. Throws as DirectionalDerivative does.
+Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mechanism,
+                                                           std::span<const Channel* const> channels,
+                                                           const CarrierPose& pose);
+
+// The channels' values over the solved part of a sweep: column c holds channels[c] at every
+// solved position, ascending in the swept input, with the inputs and the solver's record of each
+// position. Throws std::logic_error for rate and first-order channels (and the steering channels
+// of a screw axis) without a sweep with velocities (SweepData's with_velocities) and for channels
+// that do not apply to the mechanism (see ApplicableChannels).
+struct ChannelTable {
+  std::vector<Channel> channels;  // copies: the table does not depend on the caller's list
+  std::vector<double> travel;
+  std::vector<double> rack;  // empty unless the mechanism has a steering rack
+  std::vector<double> max_residual_mm;
+  std::vector<int> iterations;
+  std::vector<std::vector<double>> columns;
+
+  std::size_t size() const { return travel.size(); }
+  // The column of channel `name`; throws std::out_of_range when the table does not hold it.
+  const std::vector<double>& column(std::string_view name) const;
+  // Appends the rows of `other`, a table of the same channels (a grid sweep, one rack at a time).
+  void Append(const ChannelTable& other);
+};
+
+// Requires a sweep whose design position converged.
+ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sweep,
+                                 std::span<const Channel> channels);
+
+}  // namespace suspopt

@@ -1,0 +1,563 @@
+#include "core/kinematics/mechanism.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/names.h"
+#include "core/kinematics/carrier_frame.h"
+#include "core/kinematics/criterion.h"
+#include "core/kinematics/travel_grid.h"
+
+namespace suspopt {
+namespace {
+
+// Joints closer than this are one joint; a revolute axis through them is undefined.
+constexpr double kCoincidentMm = 1e-3;
+
+std::string Format(const Vec3& v) {
+  std::ostringstream out;
+  out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return out.str();
+}
+
+void RequireFinite(const Vec3& v, const std::string& what, const std::string& key) {
+  if (!v.allFinite()) throw InputError(what + " has a non-finite coordinate " + Format(v), key);
+  if (v.cwiseAbs().maxCoeff() > limits::kMaxCoordinateMm) {
+    std::ostringstream limit;
+    limit << limits::kMaxCoordinateMm;
+    throw InputError(what + " at " + Format(v) + " is beyond the plausible limit of ±" +
+                         limit.str() + " mm per coordinate",
+                     key);
+  }
+}
+
+void RequirePartName(const std::string& name, const std::string& key) {
+  if (const std::string problem = PartNameProblem(name); !problem.empty()) {
+    throw InputError(problem, key);
+  }
+}
+
+}  // namespace
+
+Mechanism::Mechanism(MechanismDescription description) : description_(std::move(description)) {
+  ValidateNames();
+  ComputeWheelAxis();
+  ComputeDesignPose();
+  BuildConstraints();
+  ResolveEnvelopes();
+  ValidateTravel();
+  ResolveSteering();
+  ResolveDampers();
+  ValidateVehicle();
+}
+
+int Mechanism::FindCarrierPoint(std::string_view name) const {
+  for (std::size_t i = 0; i < description_.carrier.size(); ++i) {
+    if (description_.carrier[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Mechanism::FindChassisJoint(std::string_view id) const {
+  for (std::size_t i = 0; i < chassis_joints_.size(); ++i) {
+    if (chassis_joints_[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void Mechanism::ValidateNames() {
+  if (const std::string problem = MechanismNameProblem(description_.name); !problem.empty()) {
+    throw InputError(problem, "name");
+  }
+  std::set<std::string> seen;
+  for (const CarrierPoint& point : description_.carrier) {
+    const std::string key = "carrier." + point.name;
+    RequirePartName(point.name, "carrier");
+    if (!seen.insert(point.name).second) {
+      throw InputError("carrier point '" + point.name + "' is defined twice", key);
+    }
+    RequireFinite(point.position, "carrier point '" + point.name + "'", key);
+  }
+  if (description_.links.empty()) throw InputError("the mechanism has no links", "links");
+  // Every link adds at least one constraint: more than five cannot make mobility 1 (and would
+  // make the checks below quadratic in the number of links).
+  if (description_.links.size() > static_cast<std::size_t>(kConstraintCount)) {
+    throw InputError("the mechanism has " + std::to_string(description_.links.size()) +
+                         " links; a suspension with one degree of freedom has at most 5",
+                     "links");
+  }
+  std::set<std::string> link_names;
+  int constraint_total = 0;
+  for (const Link& link : description_.links) {
+    const std::string key = "links." + link.name;
+    RequirePartName(link.name, "links");
+    if (!link_names.insert(link.name).second) {
+      throw InputError("link '" + link.name + "' is defined twice", key);
+    }
+    const std::string type(ToString(link.type));
+    const auto joints = static_cast<std::size_t>(ChassisJointCount(link.type));
+    const auto points = static_cast<std::size_t>(CarrierPointCount(link.type));
+    if (link.chassis.size() != joints) {
+      throw InputError("link '" + link.name + "' of type " + type + " needs " +
+                           std::to_string(joints) + " chassis joint" + (joints > 1 ? "s" : "") +
+                           ", found " + std::to_string(link.chassis.size()),
+                       key + ".chassis");
+    }
+    if (link.carrier.size() != points) {
+      throw InputError("link '" + link.name + "' of type " + type + " needs " +
+                           std::to_string(points) + " carrier point" + (points > 1 ? "s" : "") +
+                           ", found " + std::to_string(link.carrier.size()),
+                       key + ".carrier");
+    }
+    std::set<std::string> joint_names;
+    for (const ChassisJoint& joint : link.chassis) {
+      RequirePartName(joint.name, key + ".chassis");
+      if (!joint_names.insert(joint.name).second) {
+        throw InputError(
+            "link '" + link.name + "' has two chassis joints named '" + joint.name + "'",
+            key + ".chassis");
+      }
+      RequireFinite(joint.position, "chassis joint '" + link.name + "." + joint.name + "'",
+                    key + ".chassis." + joint.name);
+    }
+    for (const std::string& point : link.carrier) {
+      RequirePartName(point, key + ".carrier");
+      if (FindCarrierPoint(point) < 0) {
+        throw InputError("link '" + link.name + "' uses carrier point '" + point +
+                             "', which is not in the carrier block",
+                         key + ".carrier");
+      }
+    }
+    if (joints == 2 &&
+        (link.chassis[0].position - link.chassis[1].position).norm() < kCoincidentMm) {
+      throw InputError("the two chassis joints of " + type + " link '" + link.name +
+                           "' coincide at " + Format(link.chassis[0].position) +
+                           ": they do not define a revolute axis",
+                       key + ".chassis");
+    }
+    if (points == 2) {
+      const Vec3& a =
+          description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[0]))]
+              .position;
+      const Vec3& b =
+          description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[1]))]
+              .position;
+      if ((a - b).norm() < kCoincidentMm) {
+        throw InputError("the two carrier points of " + type + " link '" + link.name +
+                             "' coincide: they do not define a revolute axis",
+                         key + ".carrier");
+      }
+    }
+    constraint_total += ConstraintCount(link.type);
+  }
+  if (constraint_total != kConstraintCount) {
+    throw InputError("the links add up to " + std::to_string(constraint_total) +
+                         " constraints; a suspension with one degree of freedom (the wheel "
+                         "travel) needs exactly 5 (SS = 1, RS = SR = strut = 2, RR = 4)",
+                     "links");
+  }
+  if (description_.reference_point.empty()) {
+    description_.reference_point = description_.links.front().carrier.front();
+  }
+  reference_point_ = FindCarrierPoint(description_.reference_point);
+  if (reference_point_ < 0) {
+    throw InputError(
+        "reference_point '" + description_.reference_point + "' is not in the carrier block",
+        "reference_point");
+  }
+}
+
+void Mechanism::ComputeWheelAxis() {
+  const WheelDescription& wheel = description_.wheel;
+  RequireFinite(wheel.center, "wheel centre", "wheel.center");
+  if (!std::isfinite(wheel.radius) || wheel.radius <= 0.0 ||
+      wheel.radius > limits::kMaxWheelRadiusMm) {
+    std::ostringstream limit;
+    limit << limits::kMaxWheelRadiusMm;
+    throw InputError("wheel radius must be a positive number of mm up to " + limit.str(),
+                     "wheel.radius");
+  }
+  const FrameConvention& frame = description_.frame;
+  const double lateral = wheel.center.dot(frame.Left());
+  if (std::abs(lateral) < kCoincidentMm) {
+    throw InputError("wheel centre lies on the car's centre plane (Y = 0): its side is undefined",
+                     "wheel.center");
+  }
+  outboard_ = lateral > 0.0 ? frame.Left() : Vec3(-frame.Left());
+  if (wheel.axis_point.has_value() == wheel.static_angles.has_value()) {
+    throw InputError("give the spin axis by exactly one of wheel.axis_point and wheel.static",
+                     "wheel");
+  }
+  Vec3 axis;
+  if (wheel.axis_point) {
+    RequireFinite(*wheel.axis_point, "wheel axis point", "wheel.axis_point");
+    axis = *wheel.axis_point - wheel.center;
+    if (axis.norm() < CarrierFrame::kMinSeparationMm) {
+      throw InputError("wheel.axis_point coincides with wheel.center", "wheel.axis_point");
+    }
+  } else {
+    const StaticWheelAngles& angles = *wheel.static_angles;
+    if (!std::isfinite(angles.camber_deg) || !std::isfinite(angles.toe_deg) ||
+        std::abs(angles.camber_deg) >= 45.0 || std::abs(angles.toe_deg) >= 45.0) {
+      throw InputError("static camber and toe must be finite and within ±45°", "wheel.static");
+    }
+    // camber = atan2(−a·u, a·o), toe = atan2(a·f, a·o)  ⇒  a ∝ o + tan(toe) f − tan(camber) u.
+    axis = outboard_ + std::tan(angles.toe_deg * kRadPerDeg) * frame.Forward() -
+           std::tan(angles.camber_deg * kRadPerDeg) * FrameConvention::Up();
+  }
+  spin_axis_ = axis.normalized();
+  if (spin_axis_.dot(outboard_) < 0.0) spin_axis_ = -spin_axis_;
+  // The paper's angles (eq. 1) divide by the axis' lateral component.
+  if (spin_axis_.dot(outboard_) < 0.5) {
+    throw InputError("the spin axis is more than 60° away from the lateral direction", "wheel");
+  }
+}
+
+void Mechanism::ComputeDesignPose() {
+  const Vec3& gs = description_.wheel.center;
+  const Vec3& m1 = description_.carrier[static_cast<std::size_t>(reference_point_)].position;
+  // G_d: projection of M1 on the spin axis; G: projection of M1 on Zp, the axis through G_d normal
+  // to the spin axis in the vertical plane that contains it.
+  const Vec3 gd = gs + (m1 - gs).dot(spin_axis_) * spin_axis_;
+  const Vec3 up = FrameConvention::Up();
+  const Vec3 zp = (up - up.dot(spin_axis_) * spin_axis_).normalized();
+  const Vec3 g = gd + (m1 - gd).dot(zp) * zp;
+  design_pose_ = {g, gs, gd};
+  try {
+    const CarrierFrame frame(design_pose_);
+    carrier_local_.clear();
+    carrier_triad_.clear();
+    for (const CarrierPoint& point : description_.carrier) {
+      carrier_local_.push_back(frame.ToLocal(point.position));
+      carrier_triad_.push_back(TriadCoordinates(design_pose_, point.position));
+    }
+  } catch (const InputError& error) {
+    throw InputError(error.what(), "reference_point");
+  }
+  rigid_distances_ = DistancesOf(design_pose_);
+  axis_orientation_ = (gs - gd).dot(spin_axis_) > 0.0 ? 1.0 : -1.0;
+}
+
+void Mechanism::BuildConstraints() {
+  chassis_joints_.clear();
+  std::size_t next = 0;
+  for (std::size_t l = 0; l < description_.links.size(); ++l) {
+    const Link& link = description_.links[l];
+    const int first_joint = static_cast<int>(chassis_joints_.size());
+    for (std::size_t j = 0; j < link.chassis.size(); ++j) {
+      chassis_joints_.push_back({link.JointId(j),
+                                 static_cast<int>(l),
+                                 static_cast<int>(j),
+                                 link.chassis[j].position,
+                                 {}});
+    }
+    if (link.type == LinkType::kStrut) {
+      // The axis through the carrier point and the top mount at design, fixed in the carrier: its
+      // two unit normals, n1 ⊥ the coordinate axis least aligned with it, n2 = u × n1.
+      const int point = FindCarrierPoint(link.carrier[0]);
+      const Vec3& m = description_.carrier[static_cast<std::size_t>(point)].position;
+      const Vec3& top = link.chassis[0].position;
+      if ((top - m).norm() < kCoincidentMm) {
+        throw InputError("strut '" + link.name + "' has no axis: its top mount '" +
+                             link.JointId(0) + "' coincides with carrier point '" +
+                             link.carrier[0] + "'",
+                         "links." + link.name);
+      }
+      const Vec3 u = (top - m).normalized();
+      Eigen::Index least = 0;
+      u.cwiseAbs().minCoeff(&least);
+      const Vec3 n1 = u.cross(Vec3::Unit(least)).normalized();
+      const Vec3 n2 = u.cross(n1);
+      for (const Vec3& n : {n1, n2}) {
+        PositionConstraint& c = constraints_[next++];
+        c.kind = PositionConstraint::Kind::kPointOnLine;
+        c.carrier_point = point;
+        c.chassis_joint = first_joint;
+        c.chassis = top;
+        c.triad = carrier_triad_[static_cast<std::size_t>(point)];
+        c.normal_triad = TriadCoordinates(design_pose_, design_pose_.gs + n);
+      }
+      continue;
+    }
+    for (const std::string& point_name : link.carrier) {
+      const int point = FindCarrierPoint(point_name);
+      for (std::size_t j = 0; j < link.chassis.size(); ++j) {
+        PositionConstraint& c = constraints_[next++];
+        c.carrier_point = point;
+        c.chassis_joint = first_joint + static_cast<int>(j);
+        c.chassis = link.chassis[j].position;
+        c.triad = carrier_triad_[static_cast<std::size_t>(point)];
+        c.length =
+            (description_.carrier[static_cast<std::size_t>(point)].position - c.chassis).norm();
+        if (c.length < kCoincidentMm) {
+          throw InputError("link '" + link.name + "' has zero length: carrier point '" +
+                               point_name + "' coincides with chassis joint '" + link.JointId(j) +
+                               "'",
+                           "links." + link.name);
+        }
+      }
+    }
+  }
+}
+
+void Mechanism::ResolveEnvelopes() {
+  if (!description_.synthesis) return;
+  const SynthesisDescription& synthesis = *description_.synthesis;
+  for (const Criterion& paper : PaperCriteria()) {
+    if (!synthesis.Scale(paper.name)) {
+      throw InputError("no scale coefficient for " + std::string(paper.name), "synthesis.scale");
+    }
+  }
+  for (const auto& [criterion, q] : synthesis.scales) {
+    if (FindCriterion(criterion) == nullptr) {
+      throw InputError(
+          "unknown criterion " + Quoted(criterion) + " (known: " + CriterionNameList() + ")",
+          "synthesis.scale." + criterion);
+    }
+    if (!std::isfinite(q) || q < 0.0 || q > 1.0) {
+      std::ostringstream value;
+      value << q;
+      throw InputError(std::string("scale coefficient ") + criterion + " = " + value.str() +
+                           " is outside [0, 1]",
+                       std::string("synthesis.scale.") + criterion);
+    }
+  }
+  auto box_around = [](const Vec3& center, const Vec3& half_width, const std::string& key) {
+    if (!half_width.allFinite() || (half_width.array() < 0.0).any() ||
+        half_width.maxCoeff() > limits::kMaxHalfWidthMm) {
+      throw InputError("envelope half_width must be finite, non-negative and at most 1e5 mm, got " +
+                           Format(half_width),
+                       key);
+    }
+    return Box{center - half_width, center + half_width};
+  };
+  if (synthesis.default_half_width) {
+    for (ChassisJointInfo& joint : chassis_joints_) {
+      joint.envelope =
+          box_around(joint.position, *synthesis.default_half_width, "synthesis.envelope.default");
+    }
+  }
+  std::set<int> given;
+  for (const auto& [id, envelope] : synthesis.joint_envelopes) {
+    const std::string key = "synthesis.envelope." + id;
+    const int index = FindChassisJoint(id);
+    if (index >= 0 && !given.insert(index).second) {
+      throw InputError("two envelopes for '" + id + "'", key);
+    }
+    if (index < 0) {
+      throw InputError(
+          "envelope for " + Quoted(id) + ", which is not a chassis joint (expected link.joint)",
+          key);
+    }
+    ChassisJointInfo& joint = chassis_joints_[static_cast<std::size_t>(index)];
+    if (envelope.half_width.has_value() == envelope.box.has_value()) {
+      throw InputError("envelope of '" + id + "' needs either half_width or min and max", key);
+    }
+    if (envelope.half_width) {
+      joint.envelope = box_around(joint.position, *envelope.half_width, key);
+    } else {
+      const Box& box = *envelope.box;
+      if (box.min.array().isNaN().any() || box.max.array().isNaN().any()) {
+        throw InputError("envelope of '" + id + "' has a NaN bound", key);
+      }
+      RequireFinite(box.min, "envelope min of '" + id + "'", key);
+      RequireFinite(box.max, "envelope max of '" + id + "'", key);
+      if ((box.min.array() > box.max.array()).any()) {
+        throw InputError(
+            "envelope of '" + id + "' has min " + Format(box.min) + " > max " + Format(box.max),
+            key);
+      }
+      joint.envelope = box;
+    }
+  }
+  for (const ChassisJointInfo& joint : chassis_joints_) {
+    const double violation = joint.envelope.Violation(joint.position);
+    if (violation > Box::kTolerance) {
+      std::ostringstream distance;
+      distance << violation;
+      throw InputError("the initial position " + Format(joint.position) + " of '" + joint.id +
+                           "' lies " + distance.str() + " mm outside its envelope",
+                       "synthesis.envelope." + joint.id);
+    }
+  }
+}
+
+Mechanism Mechanism::WithDefaultEnvelopes(double half_width,
+                                          std::vector<std::string>* defaulted) const {
+  Mechanism copy = *this;
+  for (ChassisJointInfo& joint : copy.chassis_joints_) {
+    if (joint.envelope.IsBounded()) continue;
+    // An axis the file bounds keeps its bounds; the others get the default.
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(joint.envelope.min(k)))
+        joint.envelope.min(k) = joint.position(k) - half_width;
+      if (!std::isfinite(joint.envelope.max(k)))
+        joint.envelope.max(k) = joint.position(k) + half_width;
+    }
+    if (defaulted != nullptr) defaulted->push_back(joint.id);
+  }
+  return copy;
+}
+
+MechanismDescription WithChassisJoints(const Mechanism& mechanism,
+                                       const std::vector<Vec3>& joints) {
+  MechanismDescription d = mechanism.description();
+  const std::vector<ChassisJointInfo>& infos = mechanism.chassis_joints();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    d.links[static_cast<std::size_t>(infos[j].link)]
+        .chassis[static_cast<std::size_t>(infos[j].joint)]
+        .position = joints[j];
+  }
+  if (d.synthesis) {
+    d.synthesis->default_half_width.reset();
+    d.synthesis->joint_envelopes.clear();
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const Box& box = infos[j].envelope;
+      if (box.IsBounded() && box.Violation(joints[j]) <= Box::kTolerance) {
+        d.synthesis->joint_envelopes.emplace_back(infos[j].id, EnvelopeDescription{{}, box});
+      }
+    }
+  }
+  return d;
+}
+
+void Mechanism::ValidateTravel() const { TravelGrid::FromRange(description_.travel); }
+
+void Mechanism::ResolveSteering() {
+  if (!description_.steering) return;
+  const SteeringDescription& steering = *description_.steering;
+  const int joint = FindChassisJoint(steering.joint);
+  if (joint < 0) {
+    throw InputError("steering joint " + Quoted(steering.joint) +
+                         " is not a chassis joint (expected link.joint)",
+                     "steering.joint");
+  }
+  const ChassisJointInfo& info = chassis_joints_[static_cast<std::size_t>(joint)];
+  if (description_.links[static_cast<std::size_t>(info.link)].type == LinkType::kStrut) {
+    throw InputError("steering joint '" + steering.joint +
+                         "' is a strut's top mount: the rack moves a tie rod's inner joint",
+                     "steering.joint");
+  }
+  if (!steering.direction.allFinite() || steering.direction.norm() < 1e-9) {
+    throw InputError("steering direction " + Format(steering.direction) +
+                         " has zero length (or is not finite): the rack needs a direction",
+                     "steering.direction");
+  }
+  try {
+    TravelGrid::FromRange(steering.travel);
+  } catch (const InputError& e) {
+    throw InputError(std::string("rack ") + e.what(), "steering.travel");
+  }
+  steering_ = SteeringRack{joint, steering.direction.normalized()};
+  for (PositionConstraint& c : constraints_) {
+    if (c.chassis_joint == joint) c.rack_direction = steering_->direction;
+  }
+}
+
+void Mechanism::ResolveDampers() {
+  dampers_.clear();
+  std::set<std::string> names;
+  for (const DamperDescription& damper : description_.dampers) {
+    const std::string key = "dampers." + damper.name;
+    RequirePartName(damper.name, "dampers");
+    if (!names.insert(damper.name).second) {
+      throw InputError("damper '" + damper.name + "' is defined twice", key);
+    }
+    RequireFinite(damper.chassis, "damper '" + damper.name + "' chassis point", key + ".chassis");
+    RequireFinite(damper.point, "damper '" + damper.name + "' point", key + ".point");
+    if ((damper.chassis - damper.point).norm() < kCoincidentMm) {
+      throw InputError("damper '" + damper.name + "' has zero length", key);
+    }
+    DamperInfo info;
+    info.name = damper.name;
+    info.chassis = damper.chassis;
+    info.design_length = (damper.chassis - damper.point).norm();
+    if (damper.on == "carrier") {
+      info.coefficients = TriadCoordinates(design_pose_, damper.point);
+      dampers_.push_back(info);
+      continue;
+    }
+    const auto link = std::find_if(description_.links.begin(), description_.links.end(),
+                                   [&](const Link& l) { return l.name == damper.on; });
+    if (link == description_.links.end()) {
+      throw InputError("damper '" + damper.name + "' is on " + Quoted(damper.on) +
+                           ", which is neither 'carrier' nor a link",
+                       key + ".on");
+    }
+    if (link->type == LinkType::kStrut) {
+      throw InputError("damper '" + damper.name + "' is on strut '" + link->name +
+                           "': the strut's lower body is the carrier (on: carrier)",
+                       key + ".on");
+    }
+    info.link = static_cast<int>(link - description_.links.begin());
+    // The link's body: a chassis joint as origin, a carrier point and the second joint or point.
+    const auto carrier_of = [&](const std::string& name) {
+      return BodyPoint{FindCarrierPoint(name), {}};
+    };
+    info.frame[0] = BodyPoint{-1, link->chassis[0].position};
+    info.frame[1] = carrier_of(link->carrier[0]);
+    info.frame[2] = link->chassis.size() == 2   ? BodyPoint{-1, link->chassis[1].position}
+                    : link->carrier.size() == 2 ? carrier_of(link->carrier[1])
+                                                : info.frame[0];
+    const auto at_design = [&](const BodyPoint& p) {
+      return p.carrier_point < 0
+                 ? p.fixed
+                 : description_.carrier[static_cast<std::size_t>(p.carrier_point)].position;
+    };
+    const Vec3 o = at_design(info.frame[0]);
+    const Vec3 e1 = at_design(info.frame[1]) - o;
+    const Vec3 e2 = at_design(info.frame[2]) - o;
+    if (link->type == LinkType::kSS) {
+      // A ball-jointed rod spins freely about its axis: only a point on the axis moves with it.
+      const double along = (damper.point - o).dot(e1) / e1.squaredNorm();
+      const double off = (damper.point - o - along * e1).norm();
+      if (off > 1e-6 * std::max(1.0, e1.norm())) {
+        std::ostringstream distance;
+        distance << off;
+        throw InputError("damper '" + damper.name + "' is " + distance.str() +
+                             " mm off the axis of SS link '" + link->name +
+                             "', which spins freely about it: put the point on the axis",
+                         key + ".point");
+      }
+      info.coefficients = Vec3(along, 0.0, 0.0);
+    } else {
+      Eigen::Matrix3d basis;
+      basis << e1, e2, e1.cross(e2);
+      info.coefficients = basis.partialPivLu().solve(damper.point - o);
+    }
+    dampers_.push_back(info);
+  }
+}
+
+void Mechanism::ValidateVehicle() const {
+  if (!description_.vehicle) return;
+  const VehicleDescription& v = *description_.vehicle;
+  const auto positive = [](double value, const char* key, const char* what) {
+    if (!std::isfinite(value) || value < limits::kMinVehicleDimensionMm ||
+        value > limits::kMaxCoordinateMm) {
+      std::ostringstream text;
+      text << what << " " << value << " mm is outside the plausible range ["
+           << limits::kMinVehicleDimensionMm << ", " << limits::kMaxCoordinateMm << "] mm";
+      throw InputError(text.str(), key);
+    }
+  };
+  positive(v.wheelbase, "vehicle.wheelbase", "wheelbase");
+  positive(v.cg_height, "vehicle.cg_height", "centre-of-gravity height");
+  if (v.track) positive(*v.track, "vehicle.track", "track");
+  const auto fraction = [](double value, const char* key) {
+    if (!std::isfinite(value) || value < 0.0 || value > 1.0) {
+      std::ostringstream text;
+      text << "fraction " << value << " is outside [0, 1]";
+      throw InputError(text.str(), key);
+    }
+  };
+  fraction(v.brake_front_fraction, "vehicle.brake_front_fraction");
+  fraction(v.drive_front_fraction, "vehicle.drive_front_fraction");
+}
+
+}  // namespace suspopt

@@ -1,0 +1,151 @@
+// The immutable, validated model of a suspension mechanism (Pinocchio's Model): geometry at design
+// position plus everything the analysis precomputes once.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/kinematics/carrier_pose.h"
+#include "core/kinematics/mechanism_description.h"
+
+namespace suspopt {
+
+// One scalar position equation between a chassis joint and a carrier point: a constant distance
+// (eq. 8, 23), or one of the two equations that keep a strut's top mount on its axis.
+struct PositionConstraint {
+  enum class Kind {
+    kDistance,     // |M − C| = length
+    kPointOnLine,  // n · (C − M) = 0, n a unit normal of the strut axis fixed in the carrier
+  };
+  Kind kind = Kind::kDistance;
+  int carrier_point = 0;  // index into Mechanism::carrier_points()
+  int chassis_joint = 0;  // index into Mechanism::chassis_joints()
+  Vec3 chassis = Vec3::Zero();
+  Vec3 triad = Vec3::Zero();  // the carrier point's TriadCoordinates
+  double length = 0.0;        // kDistance
+  // kPointOnLine: n = a e1 + b e2 + c (e1 × e2) with (a, b, c) = normal_triad, e1 = G_d − G_s,
+  // e2 = G − G_s (a carrier-fixed direction, unit at design and so at every pose).
+  Vec3 normal_triad = Vec3::Zero();
+  // The rack direction (unit) when the chassis joint moves with the steering rack, else zero: the
+  // joint is at chassis + rack_mm · rack_direction.
+  Vec3 rack_direction = Vec3::Zero();
+};
+
+// A point of a moving body given by three points of it: o + α (p1 − o) + β (p2 − o) +
+// γ (p1 − o) × (p2 − o), each point fixed in the chassis or a carrier point.
+struct BodyPoint {
+  int carrier_point = -1;  // -1: the fixed point `fixed`
+  Vec3 fixed = Vec3::Zero();
+};
+struct DamperInfo {
+  std::string name;
+  Vec3 chassis = Vec3::Zero();
+  int link = -1;  // -1: on the carrier (`coefficients` are then the point's triad coordinates)
+  std::array<BodyPoint, 3> frame;  // o, p1, p2 of the link (p2 = o for an SS link)
+  Vec3 coefficients = Vec3::Zero();
+  double design_length = 0.0;
+};
+
+// The steering rack, resolved: which chassis joint it moves, along which unit direction.
+struct SteeringRack {
+  int joint = -1;  // index into Mechanism::chassis_joints()
+  Vec3 direction = Vec3::UnitY();
+};
+
+struct ChassisJointInfo {
+  std::string id;  // "link.joint"
+  int link = 0;
+  int joint = 0;  // index within the link
+  Vec3 position = Vec3::Zero();
+  Box envelope;  // unbounded unless the synthesis block gives one (or WithDefaultEnvelopes)
+};
+
+class Mechanism {
+ public:
+  static constexpr int kConstraintCount = 5;  // 6 − 5 = one degree of freedom: the wheel travel
+
+  // Validates `description` and precomputes the design pose, the carrier coordinates and the link
+  // lengths. Throws InputError, whose key() names the offending entry, for: non-finite numbers,
+  // unknown or duplicate names, a wrong number of joints or carrier points for a link type,
+  // coincident joints, zero-length links or strut axes, mobility ≠ 1, a degenerate wheel or
+  // reference point, a bad travel range, a bad steering, dampers, vehicle or synthesis block.
+  explicit Mechanism(MechanismDescription description);
+
+  const MechanismDescription& description() const { return description_; }
+  const std::string& name() const { return description_.name; }
+  const FrameConvention& frame() const { return description_.frame; }
+  double wheel_radius() const { return description_.wheel.radius; }
+  const std::vector<CarrierPoint>& carrier_points() const { return description_.carrier; }
+  const std::vector<Link>& links() const { return description_.links; }
+
+  // Unit spin axis at design position, pointing outboard.
+  const Vec3& spin_axis() const { return spin_axis_; }
+  // Unit lateral vector pointing outboard (the wheel's side follows from the sign of its centre's
+  // Y).
+  const Vec3& outboard() const { return outboard_; }
+  // +1 when G_s − G_d points outboard along the spin axis, −1 otherwise; constant over the motion.
+  double axis_orientation() const { return axis_orientation_; }
+
+  int reference_point() const { return reference_point_; }
+  const CarrierPose& design_pose() const { return design_pose_; }
+  const RigidBodyDistances& rigid_distances() const { return rigid_distances_; }
+  // Constant coordinates of carrier point i in the carrier frame (eq. 5) and in the triad basis.
+  const Vec3& carrier_local(int i) const { return carrier_local_[static_cast<std::size_t>(i)]; }
+  const Vec3& carrier_triad(int i) const { return carrier_triad_[static_cast<std::size_t>(i)]; }
+  // The five position equations of the links, in link order (a strut's two are consecutive).
+  const std::array<PositionConstraint, kConstraintCount>& constraints() const {
+    return constraints_;
+  }
+  const std::vector<ChassisJointInfo>& chassis_joints() const { return chassis_joints_; }
+  const std::optional<SteeringRack>& steering() const { return steering_; }
+  const std::vector<DamperInfo>& dampers() const { return dampers_; }
+  const std::optional<VehicleDescription>& vehicle() const { return description_.vehicle; }
+
+  // This mechanism with every chassis joint whose envelope is unbounded (the file gives none)
+  // inside a box of ±`half_width` mm around its design position: the envelope in force for the
+  // optimisation commands (docs/optimisation.md "Envelopes"). `defaulted`, when not null, gets
+  // the ids of the joints that took the default.
+  Mechanism WithDefaultEnvelopes(double half_width,
+                                 std::vector<std::string>* defaulted = nullptr) const;
+
+  // Index of a carrier point or chassis joint ("link.joint") by name; -1 when absent.
+  int FindCarrierPoint(std::string_view name) const;
+  int FindChassisJoint(std::string_view id) const;
+
+ private:
+  void ValidateNames();
+  void ComputeWheelAxis();
+  void ComputeDesignPose();
+  void BuildConstraints();
+  void ResolveEnvelopes();
+  void ValidateTravel() const;
+  void ResolveSteering();
+  void ResolveDampers();
+  void ValidateVehicle() const;
+
+  MechanismDescription description_;
+  Vec3 spin_axis_ = Vec3::UnitY();
+  Vec3 outboard_ = Vec3::UnitY();
+  double axis_orientation_ = 1.0;
+  int reference_point_ = 0;
+  CarrierPose design_pose_;
+  RigidBodyDistances rigid_distances_;
+  std::vector<Vec3> carrier_local_;
+  std::vector<Vec3> carrier_triad_;
+  std::array<PositionConstraint, kConstraintCount> constraints_{};
+  std::vector<ChassisJointInfo> chassis_joints_;
+  std::optional<SteeringRack> steering_;
+  std::vector<DamperInfo> dampers_;
+};
+
+// `mechanism`'s description with its chassis joints (in chassis_joints() order) moved to
+// `joints`. The envelopes become explicit boxes, so that they stay where the chassis can hold the
+// joints rather than following them; a joint outside its envelope drops it (the file would
+// otherwise be invalid; reports say the joint is outside).
+MechanismDescription WithChassisJoints(const Mechanism& mechanism, const std::vector<Vec3>& joints);
+
+}  // namespace suspopt

@@ -1,0 +1,130 @@
+// The mechanism as written in a mechanism file: plain data, not yet validated.
+#pragma once
+
+#include <algorithm>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "core/kinematics/frame_convention.h"
+#include "core/kinematics/geometry.h"
+#include "core/kinematics/link.h"
+
+namespace suspopt {
+
+struct StaticWheelAngles {
+  double camber_deg = 0.0;  // conventional: + = top of the wheel leans outboard
+  double toe_deg = 0.0;     // conventional: + = toe-in
+};
+
+struct WheelDescription {
+  Vec3 center = Vec3::Zero();  // G_s at design position, mm
+  // The spin axis is given by exactly one of: a second point on it, or the static angles.
+  std::optional<Vec3> axis_point;
+  std::optional<StaticWheelAngles> static_angles;
+  double radius = 0.0;  // r = |G_s K|, mm
+};
+
+struct CarrierPoint {
+  std::string name;
+  Vec3 position = Vec3::Zero();  // global coordinates at design position, mm
+};
+
+// Wheel-centre travel dz relative to design, mm; + = bump. The design position dz = 0 lies inside.
+struct TravelRange {
+  double from = -80.0;
+  double to = 80.0;
+  double step = 1.0;
+};
+
+// Axis-aligned box, mm.
+struct Box {
+  Vec3 min = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 max = Vec3::Constant(std::numeric_limits<double>::infinity());
+
+  // Largest distance by which `p` lies outside the box along any axis; 0 inside.
+  double Violation(const Vec3& p) const {
+    return std::max((min - p).cwiseMax(p - max).maxCoeff(), 0.0);
+  }
+  bool IsBounded() const { return min.allFinite() && max.allFinite(); }
+
+  // A point this close outside still counts as inside: solvers meet bounds to about 1e-8
+  // relative, and files store 12 significant digits.
+  static constexpr double kTolerance = 1e-6;
+};
+
+// Where one chassis joint may be placed: a box around its initial position or an explicit box.
+struct EnvelopeDescription {
+  std::optional<Vec3> half_width;
+  std::optional<Box> box;
+};
+
+// The paper's four criteria by name (core/kinematics/criterion.h), each with scale coefficient `q`
+// (eq. 7): what a synthesis block scales before it is read. Defined beside the registry.
+std::vector<std::pair<std::string, double>> PaperScales(double q);
+
+// The scale coefficients of eq. 7 and the chassis envelopes.
+struct SynthesisDescription {
+  // Each criterion the block scales (core/kinematics/criterion.h: the paper's four always, then
+  // any other, caster, kpi, scrub_radius, ...) and its q, in the registry's order. The per-joint
+  // synthesis imposes the paper's four and caster; the whole-mechanism optimisation takes all.
+  // The paper's four at q = 1 unless set.
+  std::vector<std::pair<std::string, double>> scales = PaperScales(1.0);
+  // q of `criterion`; nullopt when the block does not scale it.
+  std::optional<double> Scale(std::string_view criterion) const {
+    for (const auto& [name, q] : scales) {
+      if (name == criterion) return q;
+    }
+    return std::nullopt;
+  }
+  std::optional<Vec3> default_half_width;
+  std::vector<std::pair<std::string, EnvelopeDescription>> joint_envelopes;  // by "link.joint"
+};
+
+// A steering rack: chassis joint `joint` ("link.joint") moves by rack_mm · unit(direction); the
+// rack travel (from, to, step, mm; 0 inside) is swept by `analyze --rack`.
+struct SteeringDescription {
+  std::string joint;
+  Vec3 direction = Vec3::UnitY();
+  TravelRange travel{-30.0, 30.0, 1.0};
+};
+
+// A spring or damper: from a chassis point to a point on the carrier or on a link (`on` is
+// "carrier" or a link's name), both at design position, mm.
+struct DamperDescription {
+  std::string name;
+  Vec3 chassis = Vec3::Zero();
+  std::string on = "carrier";
+  Vec3 point = Vec3::Zero();
+};
+
+enum class Axle { kFront, kRear };
+
+// The car around the suspension, for the anti-geometry and Ackermann (mm; fractions in [0, 1]).
+struct VehicleDescription {
+  Axle axle = Axle::kFront;
+  double wheelbase = 0.0;
+  double cg_height = 0.0;
+  double brake_front_fraction = 0.0;  // of the braking force, on the front axle
+  double drive_front_fraction = 0.0;  // of the driving force, on the front axle
+  std::optional<double> track;        // of the analysed axle, for ackermann_pct
+};
+
+struct MechanismDescription {
+  std::string name;
+  FrameConvention frame;
+  WheelDescription wheel;
+  std::vector<CarrierPoint> carrier;
+  std::string reference_point;  // M1; empty: the first carrier point of the first link
+  std::vector<Link> links;
+  TravelRange travel;
+  std::optional<SteeringDescription> steering;
+  std::vector<DamperDescription> dampers;
+  std::optional<VehicleDescription> vehicle;
+  std::optional<SynthesisDescription> synthesis;
+};
+
+}  // namespace suspopt

@@ -1,0 +1,247 @@
+#include "core/kinematics/newton_sweep.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/kinematics/constraint_equations.h"
+
+namespace suspopt {
+namespace {
+
+// The pose derivatives at a converged pose from one factorisation of the exact ∂F/∂x there.
+// (Measured: a fresh 8 × 8 factorisation and three plain solves cost less than refining the
+// solves of Newton's older factorisation, which take two solves each.)
+PoseDerivatives DerivativesFrom(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm,
+                                const ConstraintJacobian& jacobian) {
+  const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
+  PoseDerivatives d;
+  d.velocity = PoseOfUnknowns(lu.solve(-jacobian.col(kDriverColumn)), 1.0);
+  d.acceleration =
+      PoseOfUnknowns(lu.solve(-ConstraintCurvature(mechanism, pose, d.velocity, rack_mm)), 0.0);
+  d.rack_velocity = mechanism.steering()
+                        ? PoseOfUnknowns(lu.solve(-RackColumn(mechanism, pose, rack_mm)), 0.0)
+                        : CarrierPose{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  return d;
+}
+
+void ApplyStep(const UnknownVector& step, CarrierPose* pose) {
+  pose->g += step.segment<3>(0);
+  pose->gs.x() += step(3);
+  pose->gs.y() += step(4);
+  pose->gd += step.segment<3>(5);
+}
+
+// Lagrange extrapolation of the poses already solved in this direction (design included) to
+// position k, with as many nodes as the predictor's order allows.
+CarrierPose Predict(const SweepData& data, Predictor predictor, std::size_t k, int direction) {
+  const int wanted = 1 + static_cast<int>(predictor);
+  const auto step = static_cast<long>(direction);
+  const auto design = static_cast<long>(data.grid.design_index);
+  std::size_t nodes[4];
+  int count = 0;
+  for (long i = static_cast<long>(k) - step; count < wanted; i -= step) {
+    nodes[count++] = static_cast<std::size_t>(i);
+    if (i == design) break;
+  }
+  const double t = data.grid.travel[k];
+  CarrierPose guess{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  for (int a = 0; a < count; ++a) {
+    double weight = 1.0;
+    const double ta = data.grid.travel[nodes[a]];
+    for (int b = 0; b < count; ++b) {
+      if (b != a) weight *= (t - data.grid.travel[nodes[b]]) / (ta - data.grid.travel[nodes[b]]);
+    }
+    const CarrierPose& p = data.poses[nodes[a]];
+    guess.g += weight * p.g;
+    guess.gs += weight * p.gs;
+    guess.gd += weight * p.gd;
+  }
+  return guess;
+}
+
+}  // namespace
+
+std::string ToString(PositionStatus status) {
+  switch (status) {
+    case PositionStatus::kConverged:
+      return "converged";
+    case PositionStatus::kMaxIterations:
+      return "Newton did not converge (the mechanism cannot assemble there)";
+    case PositionStatus::kSingularJacobian:
+      return "singular Jacobian (toggle or lock-up position)";
+    case PositionStatus::kStepTooLarge:
+      return "Newton diverged (update larger than the limit)";
+    case PositionStatus::kNonFinite:
+      return "a residual became NaN or infinite";
+    case PositionStatus::kBranchChange:
+      return "the Jacobian changed sign: a toggle position was passed";
+  }
+  return "unknown";
+}
+
+PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
+                               const NewtonOptions& options, CarrierPose* pose,
+                               PoseDerivatives* derivatives, double rack_mm) {
+  PositionSolution solution;
+  pose->gs.z() = z_gs;
+  ConstraintResidual residual;
+  ConstraintJacobian jacobian;
+  Eigen::PartialPivLU<UnknownJacobian> lu;
+  double last_step = std::numeric_limits<double>::infinity();
+  for (int iteration = 0;; ++iteration) {
+    const bool refactor = last_step > options.refactor_above_mm;
+    // After an update below the tolerance this is most likely the converged evaluation: with
+    // derivatives wanted, take the exact Jacobian now rather than evaluate again.
+    const bool final_jacobian = derivatives != nullptr && last_step <= options.tolerance_mm;
+    EvaluateConstraintEquations(mechanism, *pose, &residual,
+                                refactor || final_jacobian ? &jacobian : nullptr, rack_mm);
+    solution.iterations = iteration;
+    solution.max_residual_mm = residual.cwiseAbs().maxCoeff();
+    if (!std::isfinite(solution.max_residual_mm)) {
+      solution.status = PositionStatus::kNonFinite;
+      return solution;
+    }
+    if (solution.max_residual_mm <= options.tolerance_mm && last_step <= options.tolerance_mm) {
+      solution.status = PositionStatus::kConverged;
+      if (derivatives != nullptr) {
+        if (!final_jacobian)
+          EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian, rack_mm);
+        *derivatives = DerivativesFrom(mechanism, *pose, rack_mm, jacobian);
+      }
+      return solution;
+    }
+    if (iteration == options.max_iterations) {
+      solution.status = PositionStatus::kMaxIterations;
+      return solution;
+    }
+    if (refactor) {
+      lu.compute(UnknownColumns(jacobian));
+      ++solution.factorizations;
+      const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+      solution.pivot_ratio = pivots.minCoeff() / pivots.maxCoeff();
+      const double determinant = lu.determinant();
+      solution.determinant_sign = determinant > 0.0 ? 1 : (determinant < 0.0 ? -1 : 0);
+      if (!(solution.pivot_ratio > options.singular_pivot_ratio)) {
+        solution.status = PositionStatus::kSingularJacobian;
+        return solution;
+      }
+    }
+    const UnknownVector step = lu.solve(-residual);
+    last_step = step.cwiseAbs().maxCoeff();
+    solution.last_step_mm = last_step;
+    if (!(last_step <= options.max_step_mm)) {
+      solution.status = PositionStatus::kStepTooLarge;
+      return solution;
+    }
+    ApplyStep(step, pose);
+  }
+}
+
+CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm) {
+  ConstraintResidual residual;
+  ConstraintJacobian jacobian;
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
+  const UnknownVector dx = Eigen::PartialPivLU<UnknownJacobian>(UnknownColumns(jacobian))
+                               .solve(-jacobian.col(kDriverColumn));
+  return PoseOfUnknowns(dx, 1.0);
+}
+
+PoseDerivatives ComputePoseDerivatives(const Mechanism& mechanism, const CarrierPose& pose,
+                                       double rack_mm) {
+  ConstraintResidual residual;
+  ConstraintJacobian jacobian;
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
+  return DerivativesFrom(mechanism, pose, rack_mm, jacobian);
+}
+
+SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)
+    : grid(std::move(travel_grid)),
+      with_velocities(velocities_wanted),
+      poses(grid.size()),
+      derivatives(velocities_wanted ? grid.size() : 0),
+      iterations(grid.size(), 0),
+      factorizations(grid.size(), 0),
+      max_residual_mm(grid.size(), 0.0),
+      first_solved(grid.design_index),
+      last_solved(grid.design_index) {}
+
+std::string SweepData::Describe() const {
+  std::ostringstream out;
+  out << "reached " << (input == SweepInput::kTravel ? "travel " : "rack ")
+      << grid.travel[first_solved] << " to " << grid.travel[last_solved] << " mm of "
+      << grid.travel.front() << " to " << grid.travel.back() << " mm";
+  for (const auto* end : {&rebound, &bump}) {
+    if (end->complete) continue;
+    out << "; at " << end->failed_travel_mm << " mm: " << ToString(end->failure.status)
+        << " (residual " << end->failure.max_residual_mm << " mm after " << end->failure.iterations
+        << " iterations, pivot ratio " << end->failure.pivot_ratio << ")";
+  }
+  return out.str();
+}
+
+void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepData& data) {
+  const std::size_t design = data.grid.design_index;
+  const double z0 = mechanism.design_pose().gs.z();
+  const bool rack_sweep = data.input == SweepInput::kRack;
+  data.bump = SweepEnd{};
+  data.rebound = SweepEnd{};
+  data.first_solved = data.last_solved = design;
+  // Solves position k from `guess` at the inputs of the grid.
+  const auto solve = [&](std::size_t k, CarrierPose* guess, PoseDerivatives* derivatives) {
+    return SolvePosition(mechanism, z0 + data.TravelAt(k), options, guess, derivatives,
+                         data.RackAt(k));
+  };
+
+  // eq. 24: the design position as first guess
+  CarrierPose pose = data.start.value_or(mechanism.design_pose());
+  const PositionSolution at_design =
+      solve(design, &pose, data.with_velocities ? &data.derivatives[design] : nullptr);
+  data.poses[design] = pose;
+  data.iterations[design] = at_design.iterations;
+  data.factorizations[design] = at_design.factorizations;
+  data.max_residual_mm[design] = at_design.max_residual_mm;
+  data.design_solved = at_design.status == PositionStatus::kConverged;
+  if (!data.design_solved) {
+    for (SweepEnd* end : {&data.bump, &data.rebound}) {
+      *end = {false, 0.0, 0.0, at_design};
+    }
+    return;
+  }
+
+  auto sweep_direction = [&](int direction, SweepEnd& end, std::size_t& reached) {
+    end = SweepEnd{};
+    int previous_sign = at_design.determinant_sign;
+    const auto last = static_cast<long>(direction > 0 ? data.grid.size() - 1 : 0);
+    for (long i = static_cast<long>(design) + direction; direction > 0 ? i <= last : i >= last;
+         i += direction) {
+      const auto k = static_cast<std::size_t>(i);
+      const std::size_t prev = k - static_cast<std::size_t>(direction);
+      CarrierPose guess = Predict(data, options.predictor, k, direction);
+      // The predictor extrapolates Z_Gs too; a rack sweep holds it.
+      if (rack_sweep) guess.gs.z() = z0 + data.travel_mm;
+      PoseDerivatives derivatives;
+      PositionSolution solution = solve(k, &guess, data.with_velocities ? &derivatives : nullptr);
+      if (solution.status == PositionStatus::kConverged && solution.determinant_sign != 0 &&
+          solution.determinant_sign != previous_sign) {
+        solution.status = PositionStatus::kBranchChange;
+      }
+      if (solution.status != PositionStatus::kConverged) {
+        end = {false, data.grid.travel[prev], data.grid.travel[k], solution};
+        return;
+      }
+      previous_sign = solution.determinant_sign;
+      data.poses[k] = guess;
+      if (data.with_velocities) data.derivatives[k] = derivatives;
+      data.iterations[k] = solution.iterations;
+      data.factorizations[k] = solution.factorizations;
+      data.max_residual_mm[k] = solution.max_residual_mm;
+      reached = k;
+    }
+    end.last_good_travel_mm = data.grid.travel[reached];
+  };
+  sweep_direction(+1, data.bump, data.last_solved);
+  sweep_direction(-1, data.rebound, data.first_solved);
+}
+}  // namespace suspopt

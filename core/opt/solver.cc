@@ -1,0 +1,180 @@
+#include "core/opt/solver.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+namespace suspopt {
+
+std::string ToString(SolverStatus status) {
+  switch (status) {
+    case SolverStatus::kConverged:
+      return "converged";
+    case SolverStatus::kIterationLimit:
+      return "iteration_limit";
+    case SolverStatus::kInfeasible:
+      return "infeasible";
+    case SolverStatus::kNumericalFailure:
+      return "numerical_failure";
+    case SolverStatus::kUnsupported:
+      return "unsupported";
+    case SolverStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
+
+std::string SolverSummary::BriefReport() const {
+  char line[512];
+  const std::string steps = iterations >= 0 ? std::to_string(iterations) + " iterations, " : "";
+  std::snprintf(
+      line, sizeof line,
+      "%s on %s: %s, cost %.6g -> %.6g, violation %.3g, %s%d/%d evaluations, %.3g ms (%s)",
+      solver.c_str(), problem.c_str(), ToString(status).c_str(), initial_cost, final_cost,
+      constraint_violation, steps.c_str(), evaluations.function_evaluations(),
+      evaluations.derivative_evaluations(), wall_time_s * 1e3, message.c_str());
+  return line;
+}
+
+SolverSummary SolverSummaryFromJson(const nlohmann::json& j) {
+  const auto number = [](const nlohmann::json& v) {
+    return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+  };
+  SolverSummary s;
+  s.solver = j.at("solver");
+  s.problem = j.at("problem");
+  const std::string status = j.at("status");
+  for (SolverStatus candidate :
+       {SolverStatus::kConverged, SolverStatus::kIterationLimit, SolverStatus::kInfeasible,
+        SolverStatus::kNumericalFailure, SolverStatus::kUnsupported, SolverStatus::kFailed}) {
+    if (ToString(candidate) == status) s.status = candidate;
+  }
+  s.message = j.at("message");
+  const std::vector<double> parameters = j.at("parameters");
+  s.parameters = Eigen::Map<const Eigen::VectorXd>(parameters.data(),
+                                                   static_cast<Eigen::Index>(parameters.size()));
+  s.initial_cost = number(j.at("initial_cost"));
+  s.final_cost = number(j.at("final_cost"));
+  s.constraint_violation = number(j.at("constraint_violation"));
+  s.iterations = j.at("iterations").is_null() ? -1 : j.at("iterations").get<int>();
+  s.evaluations = EvaluationCountsFromJson(j.at("evaluations"));
+  for (const nlohmann::json& point : j.at("history")) {
+    s.history.push_back({point.at(0).get<int>(), point.at(1).get<double>()});
+  }
+  s.wall_time_s = j.at("wall_time_s");
+  return s;
+}
+
+namespace {
+
+// f(x), NaN when it cannot be evaluated (false, non-finite or an exception).
+double CostAt(const Problem& problem, const Eigen::VectorXd& x) {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  try {
+    if (!problem.Objective(x.data(), &value, nullptr))
+      value = std::numeric_limits<double>::quiet_NaN();
+  } catch (...) {
+    value = std::numeric_limits<double>::quiet_NaN();
+  }
+  return std::isfinite(value) ? value : std::numeric_limits<double>::quiet_NaN();
+}
+
+double ViolationAt(const Problem& problem, const Eigen::VectorXd& x) {
+  try {
+    return ConstraintViolation(problem, x);
+  } catch (...) {
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
+}  // namespace
+
+SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) const {
+  const auto started = std::chrono::steady_clock::now();
+  SolverSummary summary;
+  summary.solver = name();
+  summary.problem = problem.name();
+  summary.message = Unsupported(problem);
+  if (!summary.message.empty()) {
+    summary.status = SolverStatus::kUnsupported;
+    return summary;
+  }
+  const auto finish = [&] {
+    summary.wall_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return summary;
+  };
+  Eigen::VectorXd start;
+  try {
+    start = ProjectIntoBounds(problem.start(), problem.lower_bounds(), problem.upper_bounds());
+  } catch (const std::exception& e) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = std::string("the problem's start or bounds failed: ") + e.what();
+    return finish();
+  }
+  summary.parameters = start;
+  if (start.size() != problem.parameter_count() || !start.allFinite()) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = "the start is not a finite point of the problem's dimension";
+    return finish();
+  }
+  summary.initial_cost = CostAt(problem, start);
+  CountingProblem counted(problem, start, limits);
+  summary.status = SolverStatus::kFailed;
+  try {
+    Minimize(counted, limits, &summary);
+  } catch (const std::exception& e) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = "exception inside " + name() + ": " + e.what();
+  } catch (...) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = "unknown exception inside " + name();
+  }
+  summary.evaluations += counted.counts();
+  if (limits.record_history && summary.history.empty()) summary.history = counted.history();
+  if (summary.parameters.size() != problem.parameter_count()) {
+    summary.parameters = start;
+    if (summary.status == SolverStatus::kConverged) summary.status = SolverStatus::kFailed;
+  }
+  summary.final_cost = CostAt(problem, summary.parameters);
+  if (!std::isfinite(summary.final_cost)) {
+    if (summary.status == SolverStatus::kConverged) {
+      summary.status = SolverStatus::kNumericalFailure;
+      summary.message = "the result cannot be evaluated (" + summary.message + ")";
+    }
+  }
+  summary.constraint_violation = ViolationAt(problem, summary.parameters);
+  if (counted.budget_exhausted() && summary.status != SolverStatus::kConverged &&
+      summary.status != SolverStatus::kFailed) {
+    summary.status = SolverStatus::kIterationLimit;
+    summary.message = "evaluation budget of " + std::to_string(limits.max_evaluations) +
+                      " reached (" + summary.message + ")";
+  }
+  return finish();
+}
+
+nlohmann::json ToJson(const SolverSummary& s) {
+  const auto number = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
+  nlohmann::json history = nlohmann::json::array();
+  for (const HistoryPoint& p : s.history) history.push_back({p.evaluation, p.best_cost});
+  return {{"solver", s.solver},
+          {"problem", s.problem},
+          {"status", ToString(s.status)},
+          {"message", s.message},
+          {"parameters",
+           std::vector<double>(s.parameters.data(), s.parameters.data() + s.parameters.size())},
+          {"initial_cost", number(s.initial_cost)},
+          {"final_cost", number(s.final_cost)},
+          {"constraint_violation", number(s.constraint_violation)},
+          {"iterations", s.iterations >= 0 ? nlohmann::json(s.iterations) : nlohmann::json()},
+          {"evaluations", ToJson(s.evaluations)},
+          {"history", history},
+          {"wall_time_s", s.wall_time_s}};
+}
+
+}  // namespace suspopt

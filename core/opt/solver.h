@@ -1,0 +1,96 @@
+// The solver interface and the record every solve returns (in the spirit of Ceres'
+// Solver::Summary).
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "core/opt/counting_problem.h"
+#include "core/opt/problem.h"
+
+namespace suspopt {
+
+enum class SolverStatus {
+  kConverged,         // the solver's convergence test passed
+  kIterationLimit,    // stopped at the iteration or evaluation limit
+  kInfeasible,        // no point satisfies the constraints (as far as the solver can tell)
+  kNumericalFailure,  // NaN, a failed evaluation or a breakdown of the method
+  kUnsupported,       // the solver does not handle this kind of problem; nothing was run
+  kFailed,            // any other failure, including an exception or crash inside the solver
+};
+
+std::string ToString(SolverStatus status);
+
+// A complete record of one solve.
+struct SolverSummary {
+  std::string solver;
+  std::string problem;
+  SolverStatus status = SolverStatus::kFailed;
+  std::string message;  // why it stopped, in the solver's words
+  Eigen::VectorXd parameters;
+  double initial_cost = std::numeric_limits<double>::quiet_NaN();
+  double final_cost = std::numeric_limits<double>::quiet_NaN();
+  double constraint_violation = 0.0;  // max violation of bounds and constraints at `parameters`
+  // The solver's major iterations: Ceres' trust-region steps (successful or not), Ipopt's
+  // interior-point iterations, 1 for the linearized least squares. -1 when the method does not
+  // report them (NLopt counts evaluations only); JSON null then.
+  int iterations = -1;
+  // Every call the solver made to the problem, counted by the protocol (CountingProblem), not by
+  // the adapter. The protocol's own evaluations (the start's and the result's cost and
+  // violation) are not in it.
+  EvaluationCounts evaluations;
+  // With SolveLimits::record_history: the best feasible cost after each improving evaluation.
+  std::vector<HistoryPoint> history;
+  double wall_time_s = 0.0;
+
+  bool converged() const { return status == SolverStatus::kConverged; }
+  // One line for people: "ceres on fit:lower_arm.front: converged, cost 1.2e-12 → ..., 7
+  // iterations".
+  std::string BriefReport() const;
+};
+
+nlohmann::json ToJson(const SolverSummary& summary);
+// The inverse of ToJson (null numbers read as NaN). Throws nlohmann::json exceptions on a
+// malformed record.
+SolverSummary SolverSummaryFromJson(const nlohmann::json& json);
+
+// A solver adapter. Adapters are immutable after construction and hold their options. Every
+// solve goes through one protocol, Solve; an adapter supplies only its own step, Minimize.
+class Solver {
+ public:
+  virtual ~Solver() = default;
+
+  // The solve protocol, the same for every adapter. Returns kUnsupported without running when
+  // Unsupported(problem) gives a reason. Otherwise: projects problem.start() into the bounds
+  // (every solver starts from the same point); evaluates the start's cost; runs Minimize on a
+  // CountingProblem, which counts every evaluation, enforces limits.max_evaluations and turns a
+  // non-finite output into a failed evaluation (the solver then rejects the step where its method
+  // can, and otherwise stops with kNumericalFailure); turns an exception inside the solver into
+  // kFailed with its message; then evaluates the result's cost and constraint violation (a
+  // result that cannot be evaluated is not converged) and times the whole. Never throws.
+  SolverSummary Solve(const Problem& problem, const SolveLimits& limits = {}) const;
+
+  virtual std::string name() const = 0;
+  // Empty when this solver can solve `problem`; otherwise the reason it cannot (for example "the
+  // linearized least squares solves chassis-joint fits only").
+  virtual std::string Unsupported(const Problem& problem) const = 0;
+  // True when the solver enforces general (linear or nonlinear) constraints.
+  virtual bool handles_constraints() const = 0;
+  // The options in force, for reports.
+  virtual nlohmann::json options() const = 0;
+
+ protected:
+  // The adapter's step: minimise `problem` from problem.start() (already in the bounds) and set
+  // summary->status, message, parameters and iterations. It evaluates only through `problem`
+  // and stops at its first check after problem.budget_exhausted(). An adapter that delegates to
+  // other solvers (a decorator) instead passes problem.inner() and `limits` on to their Solve and
+  // adds the evaluations they report to summary->evaluations (in a child process the counting
+  // problem sees nothing). May throw; the protocol records it.
+  virtual void Minimize(const CountingProblem& problem, const SolveLimits& limits,
+                        SolverSummary* summary) const = 0;
+};
+
+}  // namespace suspopt
