@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 #include "core/common/error.h"
+#include "core/opt/solver.h"
+#include "problems/rms_bounded_problem.h"
 
 namespace suspopt {
 
@@ -22,15 +26,12 @@ WholeMechanismSpec DesignObjectives::Unconstrained(WholeMechanismSpec spec) {
 
 DesignObjectives::DesignObjectives(const Mechanism& mechanism, WholeMechanismSpec spec,
                                    DeviationMeasure measure)
-    : mechanism_(mechanism),
-      spec_(Unconstrained(std::move(spec))),
-      problem_(mechanism, spec_),
-      measure_(measure) {
+    : problem_(mechanism, Unconstrained(std::move(spec))), measure_(measure) {
   lower_ = problem_.lower_bounds();
   upper_ = problem_.upper_bounds();
-  WholeMechanismSpec at_design = spec_;
+  WholeMechanismSpec at_design = this->spec();
   at_design.start.clear();
-  const Eigen::VectorXd design = WholeMechanismProblem(mechanism_, at_design).start();
+  const Eigen::VectorXd design = WholeMechanismProblem(mechanism, at_design).start();
   constexpr double kUnboundedHalfWidthMm = 50.0;
   for (Eigen::Index k = 0; k < lower_.size(); ++k) {
     if (!std::isfinite(lower_(k))) lower_(k) = design(k) - kUnboundedHalfWidthMm;
@@ -47,13 +48,100 @@ std::vector<std::string> DesignObjectives::names() const {
 }
 
 Eigen::VectorXd DesignObjectives::Parameters(const std::vector<Vec3>& joints) const {
-  WholeMechanismSpec at = spec_;
+  WholeMechanismSpec at = spec();
   at.start = joints;
   at.bounded = false;  // joints outside the envelopes still have parameters
-  return WholeMechanismProblem(mechanism_, at).start();
+  return WholeMechanismProblem(mechanism(), at).start();
 }
 
-bool DesignObjectives::Evaluate(const double* x, double* objectives) const {
+bool DesignObjectives::Objective(const double* x, double* value, double* /*gradient*/) const {
+  return objective_count() == 1 && Objectives(x, value);
+}
+
+double DesignObjectives::objective_scale(int c) const {
+  return measure_ == DeviationMeasure::kRms
+             ? 1.0
+             : targets()[static_cast<std::size_t>(c)].criterion.tolerance;
+}
+
+std::optional<Eigen::VectorXd> DesignObjectives::SolveScalarised(const Scalarisation& s,
+                                                                 const Eigen::VectorXd& start,
+                                                                 const Solver& solver,
+                                                                 ScalarisedTally* tally) const {
+  const auto weighted = [&] {
+    std::vector<CriterionTarget> goal = targets();
+    if (s.weights.size() != goal.size()) {
+      throw std::invalid_argument("a weighted scalarisation needs one weight per objective");
+    }
+    for (std::size_t c = 0; c < goal.size(); ++c) goal[c].weight = s.weights[c];
+    return goal;
+  };
+  switch (s.kind) {
+    case Scalarisation::Kind::kOwnWeights:
+      return SolveTowards(start, targets(), solver, tally);
+    case Scalarisation::Kind::kWeighted:
+      return SolveTowards(start, weighted(), solver, tally);
+    case Scalarisation::Kind::kSingle:
+      return SolveTowards(start, {targets().at(static_cast<std::size_t>(s.objective))}, solver,
+                          tally);
+    case Scalarisation::Kind::kEpsilonConstraint:
+      return EpsilonConstraint(s, start, solver, tally);
+  }
+  return std::nullopt;
+}
+
+std::optional<Eigen::VectorXd> DesignObjectives::SolveTowards(const Eigen::VectorXd& x0,
+                                                              std::vector<CriterionTarget> goal,
+                                                              const Solver& solver,
+                                                              ScalarisedTally* tally) const {
+  WholeMechanismSpec at = spec();
+  at.targets = std::move(goal);
+  at.start = Joints(x0.data());
+  const WholeMechanismSolve solve = SolveWholeMechanism(mechanism(), at, solver);
+  for (const SolverSummary& stage : solve.stages) {
+    ++tally->solves;
+    tally->calls += stage.evaluations.problem_calls();
+  }
+  if (solve.joints.empty()) return std::nullopt;
+  return Parameters(solve.joints);
+}
+
+// The targets other than s.objective, weighed by s.weights, with s.objective's RMS deviation held
+// within s.slack of its value at the start.
+std::optional<Eigen::VectorXd> DesignObjectives::EpsilonConstraint(const Scalarisation& s,
+                                                                   const Eigen::VectorXd& start,
+                                                                   const Solver& solver,
+                                                                   ScalarisedTally* tally) const {
+  const std::size_t c = static_cast<std::size_t>(s.objective);
+  WholeMechanismSpec others = spec();
+  others.start = Joints(start.data());
+  others.targets = targets();
+  if (s.weights.size() != others.targets.size() || c >= others.targets.size()) {
+    throw std::invalid_argument("an ε-constraint scalarisation needs one weight per objective");
+  }
+  for (std::size_t k = 0; k < others.targets.size(); ++k) others.targets[k].weight = s.weights[k];
+  others.targets.erase(others.targets.begin() + static_cast<std::ptrdiff_t>(c));
+  WholeMechanismSpec own = others;
+  own.targets = {targets()[c]};
+  const WholeMechanismProblem objective(mechanism(), others);
+  const WholeMechanismProblem bounded(mechanism(), own);
+  const Eigen::VectorXd at_start = objective.start();
+  double mean_square = 0.0;
+  if (!RmsBoundedProblem(objective, bounded, 0.0)
+           .Constraints(at_start.data(), &mean_square, nullptr)) {
+    return std::nullopt;
+  }
+  const RmsBoundedProblem problem(objective, bounded, std::sqrt(mean_square) + s.slack);
+  const SolverSummary summary = solver.Solve(problem);
+  ++tally->solves;
+  tally->calls += summary.evaluations.problem_calls();
+  if (summary.parameters.size() != at_start.size() || !summary.parameters.allFinite()) {
+    return std::nullopt;
+  }
+  return Parameters(objective.Joints(summary.parameters.data()));
+}
+
+bool DesignObjectives::Objectives(const double* x, double* objectives) const {
   const int m = objective_count();
   Eigen::VectorXd residuals(problem_.residual_count());
   if (!problem_.Residuals(x, residuals.data(), nullptr) || !residuals.allFinite()) {

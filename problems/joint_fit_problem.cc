@@ -119,6 +119,23 @@ std::vector<double> JointFitProblem::LengthsFor(const Vec3& joint) const {
 
 Eigen::VectorXd JointFitProblem::start() const { return ParametersFor(spec_.base_joint); }
 
+LinearSystem JointFitProblem::Linearized() const {
+  Eigen::MatrixX3d rows;  // a_k, b_k, c_k
+  Eigen::VectorXd rhs;    // L_k
+  LinearizedSphereSystem(spec_.trajectories, &rows, &rhs);
+  const Vec3 base = -2.0 * spec_.base_joint;  // X', Y', Z'
+  return {.matrix = rows,
+          .rhs = rhs - rows * base,  // eq. 12
+          .basis = free_basis_,      // δ = Q η
+          .rcond = spec_.rcond,
+          .max_step = 2.0 * max_move_mm(),  // δ = −2 (c − c0)
+          .description = "linear solve"};
+}
+
+Eigen::VectorXd JointFitProblem::ParametersForStep(const Eigen::VectorXd& step) const {
+  return ParametersFor(spec_.base_joint - 0.5 * Vec3(step));  // eq. 17–18
+}
+
 bool JointFitProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
   using Dual = Eigen::AutoDiffScalar<Vec3>;  // derivatives with respect to c
   const Vec3 joint = Joint(x);

@@ -9,6 +9,7 @@
 
 #include "core/kinematics/geometry.h"
 #include "core/kinematics/mechanism_description.h"
+#include "core/opt/linearized_form.h"
 #include "core/opt/problem.h"
 
 namespace suspopt {
@@ -43,8 +44,11 @@ struct JointFitSpec {
 // minimiser and removes the near-collinearity of c and l that makes the full problem a curved
 // valley. Derivatives are exact, by automatic differentiation of the residual. With
 // enforce_envelope, three linear constraints keep c inside the envelope box; guarded, |u_i| ≤
-// max_move_mm.
-class JointFitProblem final : public Problem {
+// max_move_mm. Its linear least-squares form is the paper's eq. 11–18: the sphere through each
+// trajectory, linear in the unknowns (X, Y, Z) = −2 c once each trajectory's first row is
+// subtracted, solved for the minimum-norm correction from the base joint along the free
+// directions, that correction bounded by 2 max_move_mm.
+class JointFitProblem final : public Problem, public LinearizedForm {
  public:
   // Throws InputError when there are fewer than 4 positions or a trajectory does not move.
   explicit JointFitProblem(JointFitSpec spec);
@@ -67,6 +71,11 @@ class JointFitProblem final : public Problem {
   bool has_hessian() const override { return true; }
   bool LagrangianHessian(const double* x, double objective_factor, const double* multipliers,
                          double* hessian) const override;
+  const LinearizedForm* linearized_form() const override { return this; }
+  // M = the rows of eq. 11, d = eq. 12's right-hand side less M (−2 c0), Q = the free basis;
+  // the step δ places the joint at c0 − δ/2 (eq. 17–18).
+  LinearSystem Linearized() const override;
+  Eigen::VectorXd ParametersForStep(const Eigen::VectorXd& step) const override;
 
   const JointFitSpec& spec() const { return spec_; }
   int trajectory_count() const { return static_cast<int>(spec_.trajectories.size()); }

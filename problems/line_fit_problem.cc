@@ -61,4 +61,13 @@ bool LineFitProblem::LagrangianHessian(const double* /*x*/, double objective_fac
   return true;
 }
 
+LinearSystem LineFitProblem::Linearized() const {
+  return {.matrix = rows_,
+          .rhs = rhs_,
+          .basis = Eigen::Matrix3d::Identity(),
+          .rcond = 3.0 * std::numeric_limits<double>::epsilon(),  // Eigen's JacobiSVD default
+          .max_step = std::numeric_limits<double>::infinity(),
+          .description = "linear least squares for the point closest to the strut axis lines"};
+}
+
 }  // namespace suspopt

@@ -9,6 +9,7 @@
 
 #include "core/kinematics/geometry.h"
 #include "core/kinematics/mechanism_description.h"
+#include "core/opt/linearized_form.h"
 #include "core/opt/problem.h"
 
 namespace suspopt {
@@ -25,8 +26,9 @@ struct LineFitSpec {
 };
 
 // Parameters x = T − base (mm), residuals r_2i+k = n_k,i · (T − P_i), the distance components of
-// T from line i: linear, so the Jacobian is constant and the Hessian of ½‖r‖² is JᵀJ.
-class LineFitProblem final : public Problem {
+// T from line i: linear, so the Jacobian is constant and the Hessian of ½‖r‖² is JᵀJ, and its
+// linear least-squares form is the problem itself (M = A, d = b, every direction free).
+class LineFitProblem final : public Problem, public LinearizedForm {
  public:
   // Throws InputError when there are fewer than 2 poses or the lines are all parallel (the point
   // along them is undetermined).
@@ -43,6 +45,9 @@ class LineFitProblem final : public Problem {
   bool has_hessian() const override { return true; }
   bool LagrangianHessian(const double* x, double objective_factor, const double* multipliers,
                          double* hessian) const override;
+  const LinearizedForm* linearized_form() const override { return this; }
+  LinearSystem Linearized() const override;
+  Eigen::VectorXd ParametersForStep(const Eigen::VectorXd& step) const override { return step; }
 
   const LineFitSpec& spec() const { return spec_; }
   Vec3 Joint(const double* x) const { return spec_.base_joint + Vec3(x[0], x[1], x[2]); }

@@ -2,22 +2,24 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "core/common/error.h"
 
 namespace suspopt {
 
-RmsBoundedProblem::RmsBoundedProblem(const WholeMechanismProblem& objective,
-                                     const WholeMechanismProblem& bounded, double max_rms)
-    : objective_(objective), bounded_(bounded), max_rms_(max_rms) {
-  if (bounded.targets().size() != 1) {
+RmsBoundedProblem::RmsBoundedProblem(WholeMechanismProblem objective, WholeMechanismProblem bounded,
+                                     double max_rms)
+    : objective_(std::move(objective)), bounded_(std::move(bounded)), max_rms_(max_rms) {
+  if (bounded_.targets().size() != 1) {
     throw InputError("an RMS-bounded problem bounds exactly one target");
   }
   if (!(max_rms >= 0.0) || !std::isfinite(max_rms)) {
     throw InputError("an RMS bound must be a finite number of 0 or more");
   }
-  if (objective.parameter_count() != bounded.parameter_count() ||
-      objective.start() != bounded.start() || objective.lower_bounds() != bounded.lower_bounds()) {
+  if (objective_.parameter_count() != bounded_.parameter_count() ||
+      objective_.start() != bounded_.start() ||
+      objective_.lower_bounds() != bounded_.lower_bounds()) {
     throw InputError("an RMS-bounded problem needs two problems with the same parameters");
   }
 }

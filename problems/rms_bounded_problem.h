@@ -15,11 +15,10 @@ class RmsBoundedProblem final : public Problem {
  public:
   // `objective` and `bounded` are problems of one mechanism with the same start and the same
   // bounds flag (so the same parameters); the constraint is RMS² ≤ max_rms², the RMS taken over
-  // `bounded`'s residuals (with weight 1: (achieved − target)/tolerance). Both must outlive this
-  // object. Throws InputError when their parameters differ, `bounded` has other than one target,
+  // `bounded`'s residuals (with weight 1: (achieved − target)/tolerance). Keeps copies of both.
+  // Throws InputError when their parameters differ, `bounded` has other than one target,
   // or max_rms is not a finite number ≥ 0.
-  RmsBoundedProblem(const WholeMechanismProblem& objective, const WholeMechanismProblem& bounded,
-                    double max_rms);
+  RmsBoundedProblem(WholeMechanismProblem objective, WholeMechanismProblem bounded, double max_rms);
 
   std::string name() const override { return objective_.name() + ":rms-bounded"; }
   int parameter_count() const override { return objective_.parameter_count(); }
@@ -39,8 +38,8 @@ class RmsBoundedProblem final : public Problem {
   bool Constraints(const double* x, double* values, double* jacobian) const override;
 
  private:
-  const WholeMechanismProblem& objective_;
-  const WholeMechanismProblem& bounded_;
+  WholeMechanismProblem objective_;
+  WholeMechanismProblem bounded_;
   double max_rms_;
 };
 

@@ -103,7 +103,7 @@ struct WholeMechanismSpec {
 class WholeMechanismProblem final : public Problem {
  public:
   // Throws InputError when a target's curve does not match the travel grid, or a start lies
-  // outside its envelope with bounds on.
+  // outside its envelope with bounds on. Keeps its own copy of the mechanism.
   WholeMechanismProblem(const Mechanism& mechanism, WholeMechanismSpec spec);
 
   std::string name() const override { return "whole:" + mechanism_.name(); }
@@ -129,6 +129,8 @@ class WholeMechanismProblem final : public Problem {
   MechanismDescription DescriptionAt(const double* x) const;
   std::size_t positions() const { return grid_size_; }
   const std::vector<CriterionTarget>& targets() const { return spec_.targets; }
+  const Mechanism& mechanism() const { return mechanism_; }
+  const WholeMechanismSpec& spec() const { return spec_; }
 
  private:
   struct Coordinate {
@@ -143,7 +145,7 @@ class WholeMechanismProblem final : public Problem {
   void CurveJacobian(const Mechanism& m, const SweepData& sweep,
                      const std::vector<CriterionTarget>& targets,
                      Eigen::Ref<RowMajorMatrix> jacobian) const;
-  const Mechanism& mechanism_;
+  Mechanism mechanism_;
   WholeMechanismSpec spec_;
   std::vector<Coordinate> layout_;
   // A constraint row: the distance between two chassis joints, or between a chassis joint and a

@@ -21,8 +21,9 @@
 #include <thread>
 
 #include "core/common/error.h"
+#include "core/common/names.h"
 #include "core/io/memory_limit.h"
-#include "problems/rms_bounded_problem.h"
+#include "core/opt/scalarised_solves.h"
 
 namespace suspopt {
 namespace {
@@ -61,27 +62,39 @@ void ParallelFor(std::size_t count, int threads, const std::function<void(std::s
   if (failure) std::rethrow_exception(failure);
 }
 
-// The objectives as a pagmo user-defined problem. DesignObjectives::Evaluate touches no shared
-// state, hence thread_safety::constant.
+// Up to `threads` when the problem may be evaluated from several threads at once, else 1.
+int ThreadsFor(const Problem& problem, int threads) {
+  return problem.thread_safety() == ThreadSafety::kConstant ? threads : 1;
+}
+
+// The objectives at x; kInfeasibleObjective everywhere outside the domain.
+std::vector<double> ObjectivesAt(const Problem& problem, const double* x) {
+  std::vector<double> f(static_cast<std::size_t>(problem.objective_count()));
+  if (!problem.Objectives(x, f.data())) std::fill(f.begin(), f.end(), kInfeasibleObjective);
+  return f;
+}
+
+// The problem as a pagmo user-defined problem, as thread-safe as it declares.
 struct ObjectivesUdp {
-  const DesignObjectives* objectives = nullptr;
+  const Problem* problem = nullptr;
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    pagmo::vector_double f(static_cast<std::size_t>(objectives->objective_count()));
-    objectives->Evaluate(x.data(), f.data());
-    return f;
+    return ObjectivesAt(*problem, x.data());
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
-    const Eigen::VectorXd& lower = objectives->lower_bounds();
-    const Eigen::VectorXd& upper = objectives->upper_bounds();
+    const Eigen::VectorXd lower = problem->lower_bounds();
+    const Eigen::VectorXd upper = problem->upper_bounds();
     return {pagmo::vector_double(lower.data(), lower.data() + lower.size()),
             pagmo::vector_double(upper.data(), upper.data() + upper.size())};
   }
   pagmo::vector_double::size_type get_nobj() const {
-    return static_cast<pagmo::vector_double::size_type>(objectives->objective_count());
+    return static_cast<pagmo::vector_double::size_type>(problem->objective_count());
   }
-  pagmo::thread_safety get_thread_safety() const { return pagmo::thread_safety::constant; }
-  std::string get_name() const { return "suspopt whole-mechanism objectives"; }
+  pagmo::thread_safety get_thread_safety() const {
+    return problem->thread_safety() == ThreadSafety::kConstant ? pagmo::thread_safety::constant
+                                                               : pagmo::thread_safety::none;
+  }
+  std::string get_name() const { return "suspopt " + problem->name(); }
 };
 
 struct EvaluationStats {
@@ -105,7 +118,7 @@ struct ParallelEvaluator {
     pagmo::vector_double fitness(count * nf);
     const Clock::time_point start = Clock::now();
     const long long unassembled =
-        EvaluateDesigns(*udp->objectives, batch.data(), count, fitness.data(), threads);
+        EvaluateDesigns(*udp->problem, batch.data(), count, fitness.data(), threads);
     stats->unassembled += unassembled;
     stats->nanoseconds +=
         std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count();
@@ -114,31 +127,18 @@ struct ParallelEvaluator {
   std::string get_name() const { return "suspopt parallel evaluator"; }
 };
 
-// Every call a solve made to its problem, once whatever derivatives it also asked for (the
-// counts of Jacobians, gradients and constraint Jacobians are among these).
-long long ProblemCalls(const EvaluationCounts& e) {
-  return e.residuals + e.objectives + e.constraints;
-}
-
 bool Assembles(const std::vector<double>& objectives) {
-  return !objectives.empty() && objectives[0] < kUnassembledObjective;
-}
-
-std::vector<double> ObjectivesAt(const DesignObjectives& objectives, const Eigen::VectorXd& x) {
-  std::vector<double> f(static_cast<std::size_t>(objectives.objective_count()));
-  objectives.Evaluate(x.data(), f.data());
-  return f;
+  return !objectives.empty() && objectives[0] < kInfeasibleObjective;
 }
 
 // One polish task, from `start`:
-// - kWeighted: towards the weighted sum of every target, each weighed by the inverse of its
-//   deviation at the start (so that the solve improves the criteria in proportion rather than
+// - kWeighted: towards the weighted sum of every objective, each weighed by the inverse of its
+//   value at the start (so that the solve improves the objectives in proportion rather than
 //   sliding along the front);
-// - kEqualWeights: towards `optimize`'s objective (every criterion weighed alike), the front's
-//   balanced compromise, by each polisher;
-// - an anchor (single = a target's index): that target alone by each polisher, then, from the
-//   better result, the others with its RMS deviation bounded (an ε-constraint,
-//   RmsBoundedProblem).
+// - kEqualWeights: towards the problem's own weighting, the front's balanced compromise (for the
+//   mechanism: `optimize`'s objective), by each polisher;
+// - an anchor (single = an objective's index): that objective alone by each polisher, then, from
+//   the better result, the others with it held near its optimum (an ε-constraint).
 struct PolishTask {
   static constexpr int kWeighted = -1;
   static constexpr int kEqualWeights = -2;
@@ -149,15 +149,15 @@ struct PolishTask {
 // What one task found, with the solves it ran and the calls they made to their problems.
 struct PolishOutcome {
   std::vector<ParetoDesign> designs;
-  int solves = 0;
-  long long calls = 0;
+  ScalarisedTally tally;
 };
 
-// Runs polish tasks; const and sharing nothing between calls, so tasks run on several threads.
+// Runs polish tasks through the problem's scalarised solves; const and sharing nothing between
+// calls, so tasks run on several threads.
 class Polish {
  public:
-  Polish(const DesignObjectives& objectives, const ParetoOptions& options)
-      : objectives_(objectives), options_(options) {}
+  Polish(const Problem& problem, const ParetoOptions& options)
+      : problem_(problem), solves_(*problem.scalarised_solves()), options_(options) {}
 
   PolishOutcome Run(const PolishTask& task) const {
     PolishOutcome outcome;
@@ -166,24 +166,26 @@ class Polish {
       // case from the design both reach cost 326.068; before Ceres held its active bounds it
       // stopped at 358.4).
       for (const Solver* solver : Polishers()) {
-        if (auto d = SolveFrom(task.start, objectives_.targets(), *solver, &outcome)) {
+        if (auto d = SolveFrom(task.start, {.kind = Scalarisation::Kind::kOwnWeights}, *solver,
+                               &outcome)) {
           outcome.designs.push_back(std::move(*d));
         }
       }
       return outcome;
     }
     Eigen::VectorXd start = task.start;
-    std::vector<double> start_objectives = ObjectivesAt(objectives_, start);
+    std::vector<double> start_objectives = ObjectivesAt(problem_, start.data());
     if (task.single >= 0) {
-      // The single-criterion optimum by each polisher (they stop at different points of a
-      // criterion's often degenerate optimum: measured before Ceres held its active bounds, Ceres
-      // left 0.013 of a tolerance of toe where SLSQP reached 1e-6); the better one goes on to the
-      // ε-constraint step.
+      // The single-objective optimum by each polisher (they stop at different points of an
+      // objective's often degenerate optimum: measured on the mechanism before Ceres held its
+      // active bounds, Ceres left 0.013 of a tolerance of toe where SLSQP reached 1e-6); the
+      // better one goes on to the ε-constraint step.
       const std::size_t c = static_cast<std::size_t>(task.single);
       std::optional<ParetoDesign> best;
       for (const Solver* solver : Polishers()) {
         std::optional<ParetoDesign> anchor =
-            SolveFrom(start, {objectives_.targets()[c]}, *solver, &outcome);
+            SolveFrom(start, {.kind = Scalarisation::Kind::kSingle, .objective = task.single},
+                      *solver, &outcome);
         if (!anchor) continue;
         anchor->origin = DesignOrigin::kAnchor;
         if (!best || anchor->objectives[c] < best->objectives[c]) best = anchor;
@@ -195,9 +197,19 @@ class Polish {
     }
     if (!Assembles(start_objectives)) return outcome;
     if (task.single >= 0 && options_.constrained_polisher != nullptr) {
-      EpsilonConstraint(static_cast<std::size_t>(task.single), start, start_objectives, &outcome);
-    } else if (auto d =
-                   SolveFrom(start, Weighted(start_objectives), *options_.polisher, &outcome)) {
+      if (auto d = SolveFrom(start,
+                             {.kind = Scalarisation::Kind::kEpsilonConstraint,
+                              .weights = Weights(start_objectives),
+                              .objective = task.single,
+                              .slack = options_.anchor_slack},
+                             *options_.constrained_polisher, &outcome)) {
+        d->origin = DesignOrigin::kAnchor;
+        outcome.designs.push_back(std::move(*d));
+      }
+    } else if (auto d = SolveFrom(
+                   start,
+                   {.kind = Scalarisation::Kind::kWeighted, .weights = Weights(start_objectives)},
+                   *options_.polisher, &outcome)) {
       outcome.designs.push_back(std::move(*d));
     }
     return outcome;
@@ -210,70 +222,29 @@ class Polish {
     return solvers;
   }
 
-  // Every target, weighed by the inverse of its deviation in f (down to 1e-3 of a tolerance).
-  std::vector<CriterionTarget> Weighted(const std::vector<double>& f) const {
-    std::vector<CriterionTarget> goal = objectives_.targets();
-    for (std::size_t c = 0; c < goal.size(); ++c) {
-      const double deviation = objectives_.measure() == DeviationMeasure::kRms
-                                   ? f[c]
-                                   : f[c] / goal[c].criterion.tolerance;
-      goal[c].weight = 1.0 / std::max(deviation, 1e-3);
+  // Each objective weighed by the inverse of its value in f, in its scale (down to 1e-3).
+  std::vector<double> Weights(const std::vector<double>& f) const {
+    std::vector<double> weights(f.size());
+    for (std::size_t c = 0; c < f.size(); ++c) {
+      weights[c] = 1.0 / std::max(f[c] / solves_.objective_scale(static_cast<int>(c)), 1e-3);
     }
-    return goal;
+    return weights;
   }
 
-  void Count(const SolverSummary& summary, PolishOutcome* outcome) const {
-    ++outcome->solves;
-    outcome->calls += ProblemCalls(summary.evaluations);
-  }
-
-  // The design a solve towards `goal` from x0 reaches, when it returns one that assembles.
+  // The design a scalarised solve from x0 reaches, when it returns one inside the domain.
   std::optional<ParetoDesign> SolveFrom(const Eigen::VectorXd& x0,
-                                        std::vector<CriterionTarget> goal, const Solver& solver,
+                                        const Scalarisation& scalarisation, const Solver& solver,
                                         PolishOutcome* outcome) const {
-    WholeMechanismSpec spec = objectives_.spec();
-    spec.targets = std::move(goal);
-    spec.start = objectives_.Joints(x0.data());
-    const WholeMechanismSolve solve = SolveWholeMechanism(objectives_.mechanism(), spec, solver);
-    for (const SolverSummary& s : solve.stages) Count(s, outcome);
-    if (solve.joints.empty()) return std::nullopt;
-    const Eigen::VectorXd x = objectives_.Parameters(solve.joints);
-    std::vector<double> f = ObjectivesAt(objectives_, x);
+    const std::optional<Eigen::VectorXd> x =
+        solves_.SolveScalarised(scalarisation, x0, solver, &outcome->tally);
+    if (!x) return std::nullopt;
+    std::vector<double> f = ObjectivesAt(problem_, x->data());
     if (!Assembles(f)) return std::nullopt;
-    return ParetoDesign{x, std::move(f), DesignOrigin::kPolished};
+    return ParetoDesign{*x, std::move(f), DesignOrigin::kPolished};
   }
 
-  // From an anchor at `start` (objectives f): the other criteria, weighed as in the polish, with
-  // target c's RMS deviation held within anchor_slack of its value there.
-  void EpsilonConstraint(std::size_t c, const Eigen::VectorXd& start, const std::vector<double>& f,
-                         PolishOutcome* outcome) const {
-    WholeMechanismSpec others = objectives_.spec();
-    others.start = objectives_.Joints(start.data());
-    others.targets = Weighted(f);
-    others.targets.erase(others.targets.begin() + static_cast<std::ptrdiff_t>(c));
-    WholeMechanismSpec own = others;
-    own.targets = {objectives_.targets()[c]};
-    const WholeMechanismProblem objective(objectives_.mechanism(), others);
-    const WholeMechanismProblem bounded(objectives_.mechanism(), own);
-    const Eigen::VectorXd at_anchor = objective.start();
-    double mean_square = 0.0;
-    if (!RmsBoundedProblem(objective, bounded, 0.0)
-             .Constraints(at_anchor.data(), &mean_square, nullptr)) {
-      return;
-    }
-    const RmsBoundedProblem problem(objective, bounded,
-                                    std::sqrt(mean_square) + options_.anchor_slack);
-    const SolverSummary summary = options_.constrained_polisher->Solve(problem);
-    Count(summary, outcome);
-    if (summary.parameters.size() != at_anchor.size() || !summary.parameters.allFinite()) return;
-    const Eigen::VectorXd x = objectives_.Parameters(objective.Joints(summary.parameters.data()));
-    std::vector<double> objectives = ObjectivesAt(objectives_, x);
-    if (Assembles(objectives)) {
-      outcome->designs.push_back({x, std::move(objectives), DesignOrigin::kAnchor});
-    }
-  }
-
-  const DesignObjectives& objectives_;
+  const Problem& problem_;
+  const ScalarisedSolves& solves_;
   const ParetoOptions& options_;
 };
 
@@ -327,13 +298,16 @@ std::string_view ToString(DesignOrigin origin) {
   return "evolved";
 }
 
-long long EvaluateDesigns(const DesignObjectives& objectives, const double* designs,
-                          std::size_t count, double* values, int threads) {
-  const std::size_t nx = static_cast<std::size_t>(objectives.parameter_count());
-  const std::size_t nf = static_cast<std::size_t>(objectives.objective_count());
+long long EvaluateDesigns(const Problem& problem, const double* designs, std::size_t count,
+                          double* values, int threads) {
+  const std::size_t nx = static_cast<std::size_t>(problem.parameter_count());
+  const std::size_t nf = static_cast<std::size_t>(problem.objective_count());
   std::atomic<long long> unassembled{0};
-  ParallelFor(count, threads, [&](std::size_t i) {
-    if (!objectives.Evaluate(designs + i * nx, values + i * nf)) ++unassembled;
+  ParallelFor(count, ThreadsFor(problem, threads), [&](std::size_t i) {
+    if (!problem.Objectives(designs + i * nx, values + i * nf)) {
+      std::fill(values + i * nf, values + (i + 1) * nf, kInfeasibleObjective);
+      ++unassembled;
+    }
   });
   return unassembled.load();
 }
@@ -385,7 +359,7 @@ double Hypervolume(const std::vector<std::vector<double>>& points,
   return pagmo::hypervolume(inside, true).compute(reference);
 }
 
-std::string ParetoOptionsProblem(const DesignObjectives& objectives, const ParetoOptions& options) {
+std::string ParetoOptionsProblem(const Problem& objectives, const ParetoOptions& options) {
   if (options.population < 8 || options.population % 4 != 0 || options.population > 100000) {
     return "NSGA-II population: a multiple of 4 from 8 to 100000, got " +
            std::to_string(options.population);
@@ -395,6 +369,13 @@ std::string ParetoOptionsProblem(const DesignObjectives& objectives, const Paret
   }
   if (options.threads < 1 || options.threads > 1024) {
     return "threads: 1 to 1024, got " + std::to_string(options.threads);
+  }
+  if (!objectives.lower_bounds().allFinite() || !objectives.upper_bounds().allFinite()) {
+    return Quoted(objectives.name()) +
+           " has an unbounded parameter; NSGA-II samples its designs inside finite bounds";
+  }
+  if (options.polisher != nullptr && objectives.scalarised_solves() == nullptr) {
+    return Quoted(objectives.name()) + " offers no scalarised solves for the polish";
   }
   const std::size_t need = ParetoMemoryEstimate(options.population, objectives.parameter_count(),
                                                 objectives.objective_count());
@@ -413,7 +394,7 @@ std::string ParetoOptionsProblem(const DesignObjectives& objectives, const Paret
   return {};
 }
 
-ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOptions& options) {
+ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& options) {
   if (const std::string problem = ParetoOptionsProblem(objectives, options); !problem.empty()) {
     throw InputError(problem);
   }
@@ -421,7 +402,7 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
   const std::size_t nx = static_cast<std::size_t>(objectives.parameter_count());
   ParetoResult result;
   const Eigen::VectorXd design = objectives.start();
-  result.initial_objectives = ObjectivesAt(objectives, design);
+  result.initial_objectives = ObjectivesAt(objectives, design.data());
 
   std::vector<ParetoDesign> candidates;
   if (Assembles(result.initial_objectives)) {
@@ -435,7 +416,7 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
   std::vector<ParetoDesign> evolved;
   if (nx > 0) {
     pagmo::problem problem{ObjectivesUdp{&objectives}};
-    const pagmo::bfe evaluator{ParallelEvaluator{options.threads, stats}};
+    const pagmo::bfe evaluator{ParallelEvaluator{ThreadsFor(objectives, options.threads), stats}};
     pagmo::population population(problem, evaluator,
                                  static_cast<pagmo::population::size_type>(options.population),
                                  static_cast<unsigned>(options.seed));
@@ -473,12 +454,12 @@ ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOption
     const Polish polish(objectives, options);
     std::vector<PolishOutcome> outcomes(tasks.size());
     const Clock::time_point polish_start = Clock::now();
-    ParallelFor(tasks.size(), options.threads,
+    ParallelFor(tasks.size(), ThreadsFor(objectives, options.threads),
                 [&](std::size_t k) { outcomes[k] = polish.Run(tasks[k]); });
     result.polish_seconds = SecondsSince(polish_start);
     for (PolishOutcome& outcome : outcomes) {
-      result.polish_solves += outcome.solves;
-      result.polish_calls += outcome.calls;
+      result.polish_solves += outcome.tally.solves;
+      result.polish_calls += outcome.tally.calls;
       for (ParetoDesign& d : outcome.designs) candidates.push_back(std::move(d));
     }
   }

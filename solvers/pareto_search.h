@@ -1,7 +1,8 @@
-// A Pareto front of the whole mechanism: NSGA-II (pagmo) over the chassis joints inside their
-// envelopes, with the objectives of DesignObjectives evaluated in parallel batches, then every
-// front design polished by a gradient-based weighted-sum solve, the single-criterion optima
-// added as anchors (each followed by an ε-constraint solve for the other criteria), and the
+// A Pareto front of any multi-objective problem (Problem::objective_count() > 1; the whole
+// mechanism's is DesignObjectives): NSGA-II (pagmo) inside the problem's bounds, with the
+// objectives evaluated in parallel batches, then, for a problem that offers scalarised solves,
+// every front design polished by a gradient-based weighted-sum solve, the single-objective optima
+// added as anchors (each followed by an ε-constraint solve for the other objectives), and the
 // non-dominated designs of all of them kept.
 #pragma once
 
@@ -12,8 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/opt/problem.h"
 #include "core/opt/solver.h"
-#include "problems/design_objectives.h"
 
 namespace suspopt {
 
@@ -21,15 +22,17 @@ struct ParetoOptions {
   int population = 64;  // NSGA-II needs a multiple of 4, at least 8
   int generations = 100;
   std::uint64_t seed = 1;
-  int threads = 1;  // for the batch evaluations and the polish
+  // For the batch evaluations and the polish; 1 whatever this says for a problem whose
+  // thread_safety() is not kConstant.
+  int threads = 1;
   // Solver of the polish and the anchors (immutable, safe to run on several threads: Ceres or
   // NLopt); nullptr: no polish and no anchors, the NSGA-II front alone.
   const Solver* polisher = nullptr;
   // Solver of the anchors' ε-constraint step (it must take constraints and be as safe on threads:
   // NLopt SLSQP); nullptr: a weighted-sum polish instead.
   const Solver* constrained_polisher = nullptr;
-  // How much of its single-criterion optimum an anchor may give up for the other criteria (RMS, in
-  // tolerances).
+  // How much of its single-objective optimum an anchor may give up for the other objectives (in
+  // the objective's unit: RMS tolerances for the mechanism's).
   double anchor_slack = 0.005;
   // Called after every generation with (generation, generations); may be empty.
   std::function<void(int, int)> progress;
@@ -54,7 +57,7 @@ struct ParetoResult {
   // The non-dominated designs that assemble, without duplicates (objectives equal to 1e-12
   // relative), sorted by their first objective.
   std::vector<ParetoDesign> front;
-  std::vector<double> initial_objectives;  // kUnassembledObjective where the design fails
+  std::vector<double> initial_objectives;  // kInfeasibleObjective where the start fails
   // NSGA-II's batch evaluations (pagmo's count) and the wall time they took.
   long long evaluations = 0;
   long long unassembled_evaluations = 0;
@@ -68,20 +71,24 @@ struct ParetoResult {
   int front_from_polish = 0;  // front designs that are polished or anchors
 };
 
-// Empty when `options` are usable for `objectives`; else why not: options out of range
-// (population not a multiple of 4, below 8 or above 100000, generations < 0, threads < 1) or a
+// Empty when `options` are usable for `problem`; else why not: options out of range
+// (population not a multiple of 4, below 8 or above 100000, generations < 0, threads < 1), a
+// problem without finite bounds, a polisher for a problem that offers no scalarised solves, or a
 // population whose ParetoMemoryEstimate exceeds MemoryLimitBytes() (with the largest that fits).
-std::string ParetoOptionsProblem(const DesignObjectives& objectives, const ParetoOptions& options);
+std::string ParetoOptionsProblem(const Problem& problem, const ParetoOptions& options);
 
 // Throws InputError where ParetoOptionsProblem gives a reason (before anything runs), and where
-// pagmo refuses the problem.
-ParetoResult ParetoSearch(const DesignObjectives& objectives, const ParetoOptions& options);
+// pagmo refuses the problem. A design is feasible where problem.Objectives returns true; its
+// values must then lie below kInfeasibleObjective.
+ParetoResult ParetoSearch(const Problem& problem, const ParetoOptions& options);
 
 // The objectives of `count` designs (`designs`: count × parameter_count values, design after
-// design) into `objectives` (count × objective_count), on up to `threads` threads; returns how
-// many designs did not assemble. The batch evaluation of the search, exposed for its benchmark.
-long long EvaluateDesigns(const DesignObjectives& objectives, const double* designs,
-                          std::size_t count, double* values, int threads);
+// design) into `values` (count × objective_count; kInfeasibleObjective for a design outside the
+// domain), on up to `threads` threads (1 unless the problem's thread_safety() is kConstant);
+// returns how many designs were outside the domain. The batch evaluation of the search, exposed
+// for its benchmark.
+long long EvaluateDesigns(const Problem& problem, const double* designs, std::size_t count,
+                          double* values, int threads);
 
 // An upper bound on the bytes a search of `population` designs needs: pagmo's NSGA-II keeps
 // every dominance pair of each generation's 2 × population designs (up to 16 P² bytes), which

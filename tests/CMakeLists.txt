@@ -108,6 +108,7 @@ suspopt_add_test(robust_loss_test suspopt_problems)
 suspopt_add_test(csv_table_test suspopt_core)
 suspopt_add_test(solver_test suspopt_solvers)
 suspopt_add_test(counting_problem_test suspopt_core)
+suspopt_add_test(autodiff_problem_test suspopt_solvers)
 suspopt_add_test(data_profile_test suspopt_bench)
 suspopt_add_test(bench_compare_test suspopt_bench)
 # Quality against the committed baseline study (Release only: the sanitizers change nothing a

@@ -27,7 +27,7 @@ TEST(DesignObjectivesTest, AreTheDeviationsFromTheTargetsOnEveryExample) {
       ASSERT_EQ(objectives.objective_count(), static_cast<int>(spec.targets.size()));
       const Eigen::VectorXd x = objectives.start();
       std::vector<double> f(spec.targets.size());
-      ASSERT_TRUE(objectives.Evaluate(x.data(), f.data()));
+      ASSERT_TRUE(objectives.Objectives(x.data(), f.data()));
       for (std::size_t c = 0; c < f.size(); ++c) {
         const double expected =
             measure == DeviationMeasure::kRms ? reference.per_criterion[c] : reference.max_abs[c];
@@ -59,12 +59,12 @@ TEST(DesignObjectivesTest, AnUnassembledDesignIsDominatedByEveryOther) {
   x(5) = 560.0;
   x(6) = -45.0;
   std::vector<double> f(spec.targets.size(), 0.0);
-  EXPECT_FALSE(objectives.Evaluate(x.data(), f.data()));
+  EXPECT_FALSE(objectives.Objectives(x.data(), f.data()));
   for (double v : f) EXPECT_EQ(v, kUnassembledObjective);
   x = objectives.start();
   x(0) = std::nan("");
   std::fill(f.begin(), f.end(), 0.0);
-  EXPECT_FALSE(objectives.Evaluate(x.data(), f.data()));
+  EXPECT_FALSE(objectives.Objectives(x.data(), f.data()));
   for (double v : f) EXPECT_EQ(v, kUnassembledObjective);
   EXPECT_THROW(DesignObjectives(mechanism, WholeMechanismSpec{}, DeviationMeasure::kRms),
                InputError);

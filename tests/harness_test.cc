@@ -94,7 +94,7 @@ TEST(HarnessTest, UnsupportedPairsAreRecordedWithoutRunning) {
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0].status, "unsupported");
   EXPECT_FALSE(runs[0].run_failed());
-  EXPECT_NE(runs[0].message.find("chassis-joint fits only"), std::string::npos);
+  EXPECT_NE(runs[0].message.find("linear least-squares form"), std::string::npos);
 }
 
 // The bar for NIST: Ceres LM solves at least 53 of the 54 runs with mean LRE ≥ 9; the

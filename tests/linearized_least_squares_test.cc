@@ -54,7 +54,7 @@ TEST(LinearizedLeastSquaresTest, GuardLimitsTheCorrection) {
 
 TEST(LinearizedLeastSquaresTest, DeclinesOtherProblems) {
   const testing::RosenbrockProblem rosenbrock;
-  EXPECT_NE(LinearizedLeastSquares().Unsupported(rosenbrock).find("chassis-joint fits only"),
+  EXPECT_NE(LinearizedLeastSquares().Unsupported(rosenbrock).find("linear least-squares form"),
             std::string::npos);
   const SolverSummary s = LinearizedLeastSquares().Solve(rosenbrock);
   EXPECT_EQ(s.status, SolverStatus::kUnsupported);

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <pagmo/utils/multi_objective.hpp>
 #include <random>
 
 #include "core/common/error.h"
 #include "core/io/memory_limit.h"
+#include "problems/design_objectives.h"
 #include "solvers/solver_registry.h"
 #include "test_support.h"
 
@@ -195,7 +197,8 @@ TEST(ParetoSearchTest, FrontHoldsTheSingleCriterionOptimaOfTheGradientSolvers) {
       const WholeMechanismSolve solve = SolveWholeMechanism(paper.mechanism, single, *solver);
       ASSERT_FALSE(solve.joints.empty());
       std::vector<double> optimum(paper.targets.size());
-      ASSERT_TRUE(objectives.Evaluate(objectives.Parameters(solve.joints).data(), optimum.data()));
+      ASSERT_TRUE(
+          objectives.Objectives(objectives.Parameters(solve.joints).data(), optimum.data()));
       double best_in_criterion = INFINITY;
       for (const std::vector<double>& p : points) {
         best_in_criterion = std::min(best_in_criterion, p[c]);
@@ -219,6 +222,93 @@ TEST(ParetoSearchTest, FrontHoldsTheSingleCriterionOptimaOfTheGradientSolvers) {
                                     << ", closest design " << ::testing::PrintToString(closest);
     }
   }
+}
+
+// Schaffer's first problem, f = (x², (x − 2)²) on [−10, 10]: its Pareto set is [0, 2] and its
+// front f2 = (√f1 − 2)² dominates 40/3 of the box up to (4, 4) (∫₀⁴ 4√f − f df). A problem
+// that is not a mechanism: the search takes any multi-objective Problem.
+class Schaffer final : public Problem {
+ public:
+  explicit Schaffer(ThreadSafety safety = ThreadSafety::kConstant) : safety_(safety) {}
+  std::string name() const override { return "schaffer"; }
+  int parameter_count() const override { return 1; }
+  Eigen::VectorXd start() const override { return Eigen::VectorXd::Constant(1, 5.0); }
+  Eigen::VectorXd lower_bounds() const override { return Eigen::VectorXd::Constant(1, -10.0); }
+  Eigen::VectorXd upper_bounds() const override { return Eigen::VectorXd::Constant(1, 10.0); }
+  int objective_count() const override { return 2; }
+  bool Objectives(const double* x, double* f) const override {
+    const int now = ++in_flight_;
+    int seen = most_in_flight_.load();
+    while (now > seen && !most_in_flight_.compare_exchange_weak(seen, now)) {
+    }
+    f[0] = x[0] * x[0];
+    f[1] = (x[0] - 2.0) * (x[0] - 2.0);
+    --in_flight_;
+    return true;
+  }
+  ThreadSafety thread_safety() const override { return safety_; }
+  int most_in_flight() const { return most_in_flight_; }
+
+ private:
+  ThreadSafety safety_;
+  mutable std::atomic<int> in_flight_{0}, most_in_flight_{0};
+};
+
+TEST(ParetoSearchTest, FindsTheFrontOfAnyMultiObjectiveProblem) {
+  const Schaffer problem;
+  ParetoOptions options;
+  options.population = 32;
+  options.generations = 60;
+  options.threads = 2;
+  const ParetoResult result = ParetoSearch(problem, options);
+  ASSERT_GE(result.front.size(), 20u);
+  std::vector<std::vector<double>> points;
+  for (const ParetoDesign& d : result.front) {
+    EXPECT_GE(d.parameters[0], -0.05);
+    EXPECT_LE(d.parameters[0], 2.05);
+    points.push_back(d.objectives);
+  }
+  // 32 points on the front miss the slivers between them: about 1/(2 · 32) of the area each side.
+  const double hypervolume = Hypervolume(points, {4.0, 4.0});
+  EXPECT_LE(hypervolume, 40.0 / 3.0 + 1e-9);
+  EXPECT_GE(hypervolume, 0.95 * 40.0 / 3.0);
+  EXPECT_EQ(result.polish_solves, 0);  // it offers no scalarised solves
+}
+
+TEST(ParetoSearchTest, AProblemThatIsNotThreadSafeIsEvaluatedOnOneThread) {
+  const Schaffer problem(ThreadSafety::kNone);
+  ParetoOptions options;
+  options.population = 64;
+  options.generations = 20;
+  options.threads = 4;
+  ParetoSearch(problem, options);
+  EXPECT_EQ(problem.most_in_flight(), 1);
+}
+
+TEST(ParetoSearchTest, RefusesWhatItCannotSearch) {
+  const Schaffer problem;
+  ParetoOptions options;
+  const std::unique_ptr<Solver> ceres = MakeSolver("ceres");
+  options.polisher = ceres.get();
+  EXPECT_EQ(ParetoOptionsProblem(problem, options),
+            "'schaffer' offers no scalarised solves for the polish");
+  EXPECT_THROW(ParetoSearch(problem, options), InputError);
+
+  class Unbounded final : public Problem {
+   public:
+    std::string name() const override { return "unbounded"; }
+    int parameter_count() const override { return 1; }
+    Eigen::VectorXd start() const override { return Eigen::VectorXd::Zero(1); }
+    int objective_count() const override { return 2; }
+    bool Objectives(const double* x, double* f) const override {
+      f[0] = x[0];
+      f[1] = -x[0];
+      return true;
+    }
+  };
+  EXPECT_EQ(ParetoOptionsProblem(Unbounded(), ParetoOptions{}),
+            "'unbounded' has an unbounded parameter; NSGA-II samples its designs inside finite "
+            "bounds");
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ TEST(RmsBoundedProblemTest, ConstraintIsTheMeanSquareWithItsExactGradient) {
   ASSERT_TRUE(problem.Constraints(x.data(), &value, gradient.data()));
   const DesignObjectives rms(s.mechanism, s.Spec(s.targets), DeviationMeasure::kRms);
   std::vector<double> f(4);
-  ASSERT_TRUE(rms.Evaluate(x.data(), f.data()));
+  ASSERT_TRUE(rms.Objectives(x.data(), f.data()));
   EXPECT_NEAR(value, f[3] * f[3], 1e-10 * f[3] * f[3]);
   const double h = 1e-3;
   for (Eigen::Index k = 0; k < x.size(); ++k) {

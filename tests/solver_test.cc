@@ -272,6 +272,92 @@ TEST(SolveProtocolTest, AnExceptionInsideASolveIsAFailedRecord) {
     const SolverSummary s = MakeSolver(name)->Solve(problem);
     SCOPED_TRACE(s.BriefReport());
     EXPECT_FALSE(s.converged());
+    EXPECT_EQ(s.status, SolverStatus::kFailed);
+    // The evaluation's exception, caught before it crosses the solver library's callback (NLopt
+    // meets it in the objective of the residuals).
+    EXPECT_TRUE(s.message == "problem 'throwing': Residuals threw: model exploded" ||
+                s.message == "problem 'throwing': Objective threw: model exploded")
+        << s.message;
+  }
+}
+
+// A problem whose sizes disagree with what it writes fails its solve with a message that says
+// which output was short, instead of the solver reading garbage.
+TEST(SolveProtocolTest, AProblemThatWritesLessThanItsSizesFailsTheSolve) {
+  class Short final : public Problem {
+   public:
+    explicit Short(bool short_jacobian) : short_jacobian_(short_jacobian) {}
+    std::string name() const override { return "short"; }
+    int parameter_count() const override { return 2; }
+    Eigen::VectorXd start() const override { return Eigen::Vector2d(-1.2, 1.0); }
+    int residual_count() const override { return 3; }  // writes 2
+    bool has_derivatives() const override { return true; }
+    bool Residuals(const double* x, double* r, double* j) const override {
+      inner_.Residuals(x, r, j);
+      if (!short_jacobian_) return true;
+      r[2] = 0.0;
+      if (j != nullptr) j[4] = 0.0;  // j[5] unwritten
+      return true;
+    }
+
+   private:
+    bool short_jacobian_;
+    testing::RosenbrockProblem inner_;
+  };
+  const SolverSummary residuals = MakeSolver("ceres")->Solve(Short(false));
+  EXPECT_EQ(residuals.status, SolverStatus::kFailed);
+  EXPECT_EQ(residuals.message,
+            "problem 'short': Residuals returned true but left residual entry 2 of 3 unwritten");
+  const SolverSummary jacobian = MakeSolver("ceres")->Solve(Short(true));
+  EXPECT_EQ(jacobian.status, SolverStatus::kFailed);
+  EXPECT_EQ(jacobian.message,
+            "problem 'short': Residuals returned true but left Jacobian entry 5 of 6 unwritten");
+  // Through the objective of the residuals (NLopt asks for ½‖r‖²): the short write is a NaN, so
+  // a failed evaluation, never a value read from uninitialised memory.
+  const testing::RosenbrockProblem rosenbrock;
+  const Short short_problem(false);
+  double f = 0.0;
+  const double x[2] = {0.5, 0.5};
+  EXPECT_FALSE(CountingProblem(short_problem, rosenbrock.start(), {}).Objective(x, &f, nullptr));
+  EXPECT_FALSE(MakeSolver("nlopt-slsqp")->Solve(short_problem).converged());
+}
+
+// A problem that overrides no objective compiles (a virtual interface cannot refuse it), and its
+// first evaluation says what is missing.
+TEST(SolveProtocolTest, AProblemWithoutAnObjectiveSaysSo) {
+  class Empty final : public Problem {
+   public:
+    std::string name() const override { return "empty"; }
+    int parameter_count() const override { return 2; }
+    Eigen::VectorXd start() const override { return Eigen::Vector2d::Zero(); }
+  };
+  const SolverSummary s = MakeSolver("nlopt-bobyqa")->Solve(Empty());
+  EXPECT_EQ(s.status, SolverStatus::kFailed);
+  EXPECT_EQ(s.message,
+            "problem 'empty': Objective threw: problem 'empty' overrides none of Residuals, "
+            "Objective and Objectives");
+}
+
+// A solver minimises one objective: a problem with several is refused before anything runs.
+TEST(SolveProtocolTest, AMultiObjectiveProblemIsRefused) {
+  class TwoObjectives final : public Problem {
+   public:
+    std::string name() const override { return "two"; }
+    int parameter_count() const override { return 1; }
+    Eigen::VectorXd start() const override { return Eigen::VectorXd::Zero(1); }
+    int objective_count() const override { return 2; }
+    bool Objectives(const double* x, double* f) const override {
+      f[0] = x[0] * x[0];
+      f[1] = (x[0] - 2.0) * (x[0] - 2.0);
+      return true;
+    }
+  };
+  for (const std::string& name : SolverNames()) {
+    const SolverSummary s = MakeSolver(name)->Solve(TwoObjectives());
+    EXPECT_EQ(s.status, SolverStatus::kUnsupported) << name;
+    EXPECT_EQ(s.message,
+              "'two' has 2 objectives; a solver minimises one (ParetoSearch takes several)");
+    EXPECT_EQ(s.evaluations.problem_calls(), 0) << name;
   }
 }
 

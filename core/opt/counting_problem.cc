@@ -1,8 +1,11 @@
 #include "core/opt/counting_problem.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace suspopt {
 namespace {
@@ -12,6 +15,22 @@ bool AllFinite(const double* values, long count) {
     if (!std::isfinite(values[i])) return false;
   }
   return true;
+}
+
+// What the outputs hold before each evaluation: a signalling NaN with a payload no arithmetic
+// produces, so that an entry still holding it after a successful evaluation was not written.
+constexpr std::uint64_t kUnwrittenBits = 0x7ff4'0000'dead'beefULL;
+
+void MarkUnwritten(double* values, long count) {
+  std::fill(values, values + count, std::bit_cast<double>(kUnwrittenBits));
+}
+
+// The first entry still marked, or -1.
+long FirstUnwritten(const double* values, long count) {
+  for (long i = 0; i < count; ++i) {
+    if (std::bit_cast<std::uint64_t>(values[i]) == kUnwrittenBits) return i;
+  }
+  return -1;
 }
 
 }  // namespace
@@ -58,15 +77,55 @@ CountingProblem::CountingProblem(const Problem& inner, Eigen::VectorXd start,
     : inner_(inner),
       start_(std::move(start)),
       limits_(limits),
+      parameters_(inner.parameter_count()),
       residual_rows_(inner.residual_count()),
-      constraint_rows_(inner.constraint_count()) {}
+      constraint_rows_(inner.constraint_count()),
+      lower_(inner.lower_bounds()),
+      upper_(inner.upper_bounds()),
+      constraint_lower_(inner.constraint_lower()),
+      constraint_upper_(inner.constraint_upper()) {}
+
+std::string CountingProblem::contract_violation() const {
+  const std::lock_guard<std::mutex> lock(violation_mutex_);
+  return violation_;
+}
+
+template <class Evaluation>
+bool CountingProblem::Guarded(const char* method, const Evaluation& evaluation) const {
+  try {
+    return evaluation();
+  } catch (const std::exception& e) {
+    Violation(std::string(method) + " threw: " + e.what());
+  } catch (...) {
+    Violation(std::string(method) + " threw an exception that is not a std::exception");
+  }
+  return false;
+}
+
+void CountingProblem::Violation(const std::string& what) const {
+  const std::lock_guard<std::mutex> lock(violation_mutex_);
+  if (violation_.empty()) violation_ = "problem '" + inner_.name() + "': " + what;
+}
+
+bool CountingProblem::AllWritten(const char* method, const char* output, const double* values,
+                                 long count) const {
+  const long first = FirstUnwritten(values, count);
+  if (first < 0) return true;
+  Violation(std::string(method) + " returned true but left " + output + " entry " +
+            std::to_string(first) + " of " + std::to_string(count) + " unwritten");
+  return false;
+}
 
 bool CountingProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
   ++residuals_;
   if (jacobian != nullptr) ++jacobians_;
-  const int m = residual_rows_, n = parameter_count();
-  const bool ok = inner_.Residuals(x, residuals, jacobian) && AllFinite(residuals, m) &&
-                  (jacobian == nullptr || AllFinite(jacobian, static_cast<long>(m) * n));
+  const long m = residual_rows_, n = parameters_;
+  MarkUnwritten(residuals, m);
+  if (jacobian != nullptr) MarkUnwritten(jacobian, m * n);
+  const bool ok = Guarded("Residuals", [&] { return inner_.Residuals(x, residuals, jacobian); }) &&
+                  AllWritten("Residuals", "residual", residuals, m) &&
+                  (jacobian == nullptr || AllWritten("Residuals", "Jacobian", jacobian, m * n)) &&
+                  AllFinite(residuals, m) && (jacobian == nullptr || AllFinite(jacobian, m * n));
   if (!ok) {
     ++failed_;
     return false;
@@ -82,8 +141,13 @@ bool CountingProblem::Residuals(const double* x, double* residuals, double* jaco
 bool CountingProblem::Objective(const double* x, double* value, double* gradient) const {
   ++objectives_;
   if (gradient != nullptr) ++gradients_;
-  const bool ok = inner_.Objective(x, value, gradient) && std::isfinite(*value) &&
-                  (gradient == nullptr || AllFinite(gradient, parameter_count()));
+  MarkUnwritten(value, 1);
+  if (gradient != nullptr) MarkUnwritten(gradient, parameters_);
+  const bool ok =
+      Guarded("Objective", [&] { return inner_.Objective(x, value, gradient); }) &&
+      AllWritten("Objective", "value", value, 1) &&
+      (gradient == nullptr || AllWritten("Objective", "gradient", gradient, parameters_)) &&
+      std::isfinite(*value) && (gradient == nullptr || AllFinite(gradient, parameters_));
   if (!ok) {
     ++failed_;
     return false;
@@ -95,9 +159,14 @@ bool CountingProblem::Objective(const double* x, double* value, double* gradient
 bool CountingProblem::Constraints(const double* x, double* values, double* jacobian) const {
   ++constraints_;
   if (jacobian != nullptr) ++constraint_jacobians_;
-  const int m = constraint_rows_, n = parameter_count();
-  const bool ok = inner_.Constraints(x, values, jacobian) && AllFinite(values, m) &&
-                  (jacobian == nullptr || AllFinite(jacobian, static_cast<long>(m) * n));
+  const long m = constraint_rows_, n = parameters_;
+  MarkUnwritten(values, m);
+  if (jacobian != nullptr) MarkUnwritten(jacobian, m * n);
+  const bool ok =
+      Guarded("Constraints", [&] { return inner_.Constraints(x, values, jacobian); }) &&
+      AllWritten("Constraints", "constraint", values, m) &&
+      (jacobian == nullptr || AllWritten("Constraints", "constraint Jacobian", jacobian, m * n)) &&
+      AllFinite(values, m) && (jacobian == nullptr || AllFinite(jacobian, m * n));
   if (!ok) ++failed_;
   return ok;
 }
@@ -105,9 +174,13 @@ bool CountingProblem::Constraints(const double* x, double* values, double* jacob
 bool CountingProblem::LagrangianHessian(const double* x, double objective_factor,
                                         const double* multipliers, double* hessian) const {
   ++hessians_;
-  const long n = parameter_count();
-  const bool ok = inner_.LagrangianHessian(x, objective_factor, multipliers, hessian) &&
-                  AllFinite(hessian, n * n);
+  const long n = parameters_;
+  MarkUnwritten(hessian, n * n);
+  const bool ok =
+      Guarded(
+          "LagrangianHessian",
+          [&] { return inner_.LagrangianHessian(x, objective_factor, multipliers, hessian); }) &&
+      AllWritten("LagrangianHessian", "Hessian", hessian, n * n) && AllFinite(hessian, n * n);
   if (!ok) ++failed_;
   return ok;
 }
@@ -141,7 +214,7 @@ void CountingProblem::Record(const double* x, double cost) const {
     if (!history_.empty() && cost >= history_.back().best_cost) return;
   }
   // Feasibility through the inner problem: the history's own evaluations are not the solver's.
-  const Eigen::VectorXd point = Eigen::Map<const Eigen::VectorXd>(x, parameter_count());
+  const Eigen::VectorXd point = Eigen::Map<const Eigen::VectorXd>(x, parameters_);
   if (ConstraintViolation(inner_, point) > kFeasibilityTolerance) return;
   const std::lock_guard<std::mutex> lock(history_mutex_);
   if (!history_.empty() && cost >= history_.back().best_cost) return;

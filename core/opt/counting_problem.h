@@ -1,11 +1,13 @@
 // The problem as one solve sees it: evaluations counted, the start projected into the bounds,
-// a failed evaluation meaning the same for every solver, and an optional evaluation budget.
+// a failed evaluation meaning the same for every solver, an optional evaluation budget, and the
+// Problem contract checked on every evaluation.
 #pragma once
 
 #include <Eigen/Core>
 #include <atomic>
 #include <mutex>
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -31,6 +33,11 @@ struct EvaluationCounts {
   int function_evaluations() const { return residuals + objectives; }
   // Evaluations with derivatives of the objective: Jacobians and gradients.
   int derivative_evaluations() const { return jacobians + gradients; }
+  // Every call to the problem, once whatever derivatives it also asked for (the Jacobians,
+  // gradients and constraint Jacobians are among these).
+  long long problem_calls() const {
+    return static_cast<long long>(residuals) + objectives + constraints;
+  }
 
   EvaluationCounts& operator+=(const EvaluationCounts& other);
   friend bool operator==(const EvaluationCounts&, const EvaluationCounts&) = default;
@@ -64,8 +71,11 @@ struct HistoryPoint {
 // Decorator over `inner` for one solve (Solver::Solve makes it; adapters see only this). start()
 // is `start` (the inner start projected into the bounds); every evaluation is forwarded and
 // counted. An evaluation that returns true with a non-finite value or derivative is turned into
-// a failed one (false), so NaN means "outside the domain" to every solver. Safe to evaluate from
-// several threads at once, as the Problem contract asks.
+// a failed one (false), so NaN means "outside the domain" to every solver. One that returns true
+// without writing every entry it was asked for (a problem whose sizes disagree with what it
+// writes) fails too, and contract_violation() says which; Solver::Solve reports it as the solve's
+// failure; so is an evaluation that throws. Sizes and bounds are the inner problem's, read once.
+// Safe to evaluate from several threads at once when the inner problem is (its thread_safety()).
 class CountingProblem final : public Problem {
  public:
   static constexpr double kFeasibilityTolerance = 1e-6;
@@ -76,22 +86,31 @@ class CountingProblem final : public Problem {
   const Problem& inner() const { return inner_; }
 
   std::string name() const override { return inner_.name(); }
-  int parameter_count() const override { return inner_.parameter_count(); }
+  int parameter_count() const override { return parameters_; }
   Eigen::VectorXd start() const override { return start_; }
-  int residual_count() const override { return inner_.residual_count(); }
+  int residual_count() const override { return residual_rows_; }
   bool Residuals(const double* x, double* residuals, double* jacobian) const override;
   bool Objective(const double* x, double* value, double* gradient) const override;
   bool has_derivatives() const override { return inner_.has_derivatives(); }
-  Eigen::VectorXd lower_bounds() const override { return inner_.lower_bounds(); }
-  Eigen::VectorXd upper_bounds() const override { return inner_.upper_bounds(); }
-  int constraint_count() const override { return inner_.constraint_count(); }
-  Eigen::VectorXd constraint_lower() const override { return inner_.constraint_lower(); }
-  Eigen::VectorXd constraint_upper() const override { return inner_.constraint_upper(); }
+  Eigen::VectorXd lower_bounds() const override { return lower_; }
+  Eigen::VectorXd upper_bounds() const override { return upper_; }
+  int constraint_count() const override { return constraint_rows_; }
+  Eigen::VectorXd constraint_lower() const override { return constraint_lower_; }
+  Eigen::VectorXd constraint_upper() const override { return constraint_upper_; }
   bool Constraints(const double* x, double* values, double* jacobian) const override;
   bool constraint_is_linear(int i) const override { return inner_.constraint_is_linear(i); }
   bool has_hessian() const override { return inner_.has_hessian(); }
   bool LagrangianHessian(const double* x, double objective_factor, const double* multipliers,
                          double* hessian) const override;
+  const LinearizedForm* linearized_form() const override { return inner_.linearized_form(); }
+  ThreadSafety thread_safety() const override { return inner_.thread_safety(); }
+
+  // The bounds without a copy.
+  const Eigen::VectorXd& lower() const { return lower_; }
+  const Eigen::VectorXd& upper() const { return upper_; }
+
+  // Empty, or the first evaluation that returned true without writing all it was asked for.
+  std::string contract_violation() const;
 
   EvaluationCounts counts() const;
   // True once the function evaluations reached limits.max_evaluations (never without a budget).
@@ -101,12 +120,22 @@ class CountingProblem final : public Problem {
 
  private:
   void Record(const double* x, double cost) const;
+  // The evaluation's result; false, with the exception recorded as the violation, when it throws
+  // (an exception must not cross a solver library's callback).
+  template <class Evaluation>
+  bool Guarded(const char* method, const Evaluation& evaluation) const;
+  void Violation(const std::string& what) const;
+  bool AllWritten(const char* method, const char* output, const double* values, long count) const;
 
-  const Problem& inner_;
+  const Problem& inner_;  // the solve's: Solver::Solve holds both for the call
   const Eigen::VectorXd start_;
   const SolveLimits limits_;
+  const int parameters_;
   const int residual_rows_;
   const int constraint_rows_;
+  const Eigen::VectorXd lower_, upper_, constraint_lower_, constraint_upper_;
+  mutable std::mutex violation_mutex_;
+  mutable std::string violation_;
   mutable std::atomic<int> residuals_{0}, jacobians_{0}, objectives_{0}, gradients_{0},
       constraints_{0}, constraint_jacobians_{0}, hessians_{0}, failed_{0};
   mutable std::mutex history_mutex_;

@@ -2,24 +2,41 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace suspopt {
 
 bool Problem::Residuals(const double* /*x*/, double* /*residuals*/, double* /*jacobian*/) const {
-  return false;
+  throw std::logic_error("problem '" + name() +
+                         "' overrides none of Residuals, Objective and Objectives");
 }
 
 bool Problem::Objective(const double* x, double* value, double* gradient) const {
   const int m = residual_count();
   const int n = parameter_count();
-  if (m == 0) return false;
-  Eigen::VectorXd r(m);
+  if (m == 0) {
+    if (objective_count() != 1) return false;  // a vector objective has no one value
+    return Residuals(x, nullptr, nullptr);     // which says what is missing
+  }
+  // NaN-filled: an entry the residuals leave unwritten makes the value NaN (a failed
+  // evaluation), not whatever the memory held.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd r = Eigen::VectorXd::Constant(m, nan);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian;
-  if (gradient != nullptr) jacobian.resize(m, n);
+  if (gradient != nullptr) jacobian.setConstant(m, n, nan);
   if (!Residuals(x, r.data(), gradient != nullptr ? jacobian.data() : nullptr)) return false;
   *value = 0.5 * r.squaredNorm();
   if (gradient != nullptr) Eigen::Map<Eigen::VectorXd>(gradient, n) = jacobian.transpose() * r;
   return true;
+}
+
+bool Problem::Objectives(const double* x, double* values) const {
+  if (objective_count() != 1) {
+    throw std::logic_error("problem '" + name() + "' has " + std::to_string(objective_count()) +
+                           " objectives but does not override Objectives");
+  }
+  return Objective(x, values, nullptr);
 }
 
 Eigen::VectorXd Problem::lower_bounds() const {

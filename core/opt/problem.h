@@ -7,17 +7,37 @@
 
 namespace suspopt {
 
+class LinearizedForm;    // core/opt/linearized_form.h
+class ScalarisedSolves;  // core/opt/scalarised_solves.h
+
+// Whether a problem may be evaluated from several threads at once (pagmo's thread_safety).
+enum class ThreadSafety {
+  kNone,      // one thread at a time: its evaluations change state the next one reads
+  kConstant,  // evaluations are const and share nothing mutable (or lock it): any number at once
+};
+
+// The objective value a multi-objective problem gives a point outside its domain (a design that
+// does not assemble): finite, so that crowding distances and hypervolumes stay numbers, and larger
+// than any value inside the domain, so that every such point dominates it.
+inline constexpr double kInfeasibleObjective = 1e12;
+
 // A nonlinear optimisation problem: minimise f(x) subject to
 //   lower_bounds ≤ x ≤ upper_bounds  and  constraint_lower ≤ c(x) ≤ constraint_upper.
 //
 // Required: name(), parameter_count(), start() and the objective, given either as residuals (least
-// squares: f = ½‖r(x)‖², residual_count() > 0, override Residuals) or as a scalar (override
-// Objective). Everything else is optional with the defaults below: no exact derivatives, no bounds,
-// no constraints.
+// squares: f = ½‖r(x)‖², residual_count() > 0, override Residuals), as a scalar (override
+// Objective) or as a vector (objective_count() > 1, override Objectives: a multi-objective problem,
+// for ParetoSearch). Everything else is optional with the defaults below: no exact derivatives, no
+// bounds, no constraints, no capabilities. A problem that overrides none of the objectives fails
+// its first evaluation with a message saying so (the solve's record carries it); AutoDiffProblem
+// (core/opt/autodiff_problem.h) checks the same at compile time.
 //
 // Arrays are plain, contiguous and caller-owned: x has parameter_count() entries; Jacobians are
-// row-major (one row per residual or constraint). A problem is immutable and may be evaluated from
-// several threads at once. Solvers count evaluations; problems do not.
+// row-major (one row per residual or constraint). An evaluation that returns true fills every
+// entry it was asked for; each solve checks that it did (CountingProblem). A problem is immutable;
+// thread_safety() says whether it may be evaluated from several threads at once (the default:
+// yes), and code that runs evaluations on threads asks it. Solvers count evaluations; problems do
+// not.
 class Problem {
  public:
   virtual ~Problem() = default;
@@ -30,7 +50,8 @@ class Problem {
   virtual int residual_count() const { return 0; }
   // Fills r(x) and, when `jacobian` is not null, ∂r/∂x (residual_count() × parameter_count()).
   // `jacobian` is only passed when has_derivatives(). Returns false when x lies outside the
-  // problem's domain; the solver then rejects the step. Default: false (no residuals).
+  // problem's domain; the solver then rejects the step. Default: throws std::logic_error (the
+  // problem overrides no objective).
   virtual bool Residuals(const double* x, double* residuals, double* jacobian) const;
 
   // f(x) and, when `gradient` is not null, ∇f(x). Default: ½‖r(x)‖² and Jᵀr from Residuals.
@@ -61,6 +82,19 @@ class Problem {
                                  const double* /*multipliers*/, double* /*hessian*/) const {
     return false;
   }
+
+  // Multi-objective problems (pagmo's get_nobj): objective_count() values at x into `values`;
+  // false outside the domain. Default: one objective, Objective's value.
+  virtual int objective_count() const { return 1; }
+  virtual bool Objectives(const double* x, double* values) const;
+
+  // Capabilities a solver may use, or nullptr: the problem's own linear least-squares form (the
+  // paper's linearized least squares solves in one step what offers it), and a multi-objective
+  // problem's solves of its scalarisations (ParetoSearch's gradient-based polish).
+  virtual const LinearizedForm* linearized_form() const { return nullptr; }
+  virtual const ScalarisedSolves* scalarised_solves() const { return nullptr; }
+
+  virtual ThreadSafety thread_safety() const { return ThreadSafety::kConstant; }
 
   // Derived facts, for solvers deciding whether they apply.
   bool is_least_squares() const { return residual_count() > 0; }

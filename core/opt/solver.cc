@@ -97,7 +97,12 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
   SolverSummary summary;
   summary.solver = name();
   summary.problem = problem.name();
-  summary.message = Unsupported(problem);
+  if (problem.objective_count() != 1) {
+    summary.message = "'" + problem.name() + "' has " + std::to_string(problem.objective_count()) +
+                      " objectives; a solver minimises one (ParetoSearch takes several)";
+  } else {
+    summary.message = Unsupported(problem);
+  }
   if (!summary.message.empty()) {
     summary.status = SolverStatus::kUnsupported;
     return summary;
@@ -132,6 +137,10 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
   } catch (...) {
     summary.status = SolverStatus::kFailed;
     summary.message = "unknown exception inside " + name();
+  }
+  if (const std::string violation = counted.contract_violation(); !violation.empty()) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = violation;
   }
   summary.evaluations += counted.counts();
   if (limits.record_history && summary.history.empty()) summary.history = counted.history();
