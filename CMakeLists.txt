@@ -47,6 +47,7 @@ endif()
 add_subdirectory(core)
 add_subdirectory(problems)
 add_subdirectory(solvers)
+add_subdirectory(usecases)
 add_subdirectory(benchmarks)
 add_subdirectory(apps)
 
@@ -61,11 +62,11 @@ endif()
 # Umbrella target: what programs linking the library use.
 add_library(suspopt INTERFACE)
 add_library(suspopt::suspopt ALIAS suspopt)
-target_link_libraries(suspopt INTERFACE suspopt_core suspopt_problems suspopt_solvers)
+target_link_libraries(suspopt INTERFACE suspopt_core suspopt_problems suspopt_solvers suspopt_usecases)
 
 include(CMakePackageConfigHelpers)
 install(TARGETS suspopt suspopt_core suspopt_common suspopt_opt suspopt_kinematics suspopt_io
-                suspopt_problems suspopt_testsets suspopt_solvers suspopt_bench EXPORT suspoptTargets
+                suspopt_problems suspopt_testsets suspopt_solvers suspopt_usecases suspopt_bench EXPORT suspoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_INCLUDEDIR}/suspopt)

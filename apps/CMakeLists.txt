@@ -9,14 +9,16 @@ add_library(suspopt_cli_lib STATIC
   mpi_job.cc
   curve_plot.cc
   optimize_command.cc
+  optimize_plot.cc
   option_checks.cc
   pareto_command.cc
   plot_files.cc
+  progress_line.cc
   synthesize_command.cc
   target_options.cc
   travel_option.cc
   cli.cc)
-target_link_libraries(suspopt_cli_lib PUBLIC suspopt_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(suspopt_cli_lib PUBLIC suspopt_usecases suspopt_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
 suspopt_strict_warnings(suspopt_cli_lib)
 add_executable(suspopt_cli main.cc)
 set_target_properties(suspopt_cli PROPERTIES OUTPUT_NAME suspopt)

@@ -67,18 +67,6 @@ std::vector<std::pair<Criterion, double>> ParseGradients(const std::vector<std::
 }
 
 // Where the envelopes in force come from, for the table and the report.
-std::string EnvelopeSource(const Mechanism& mechanism, const std::vector<std::string>& defaulted) {
-  char box[64];
-  std::snprintf(box, sizeof box, "a box of ±%g mm around", limits::kDefaultEnvelopeHalfWidthMm);
-  if (defaulted.empty()) return "the file's";
-  if (defaulted.size() == mechanism.chassis_joints().size()) {
-    return std::string(box) + " every joint (the default: the file gives none)";
-  }
-  std::string ids;
-  for (const std::string& id : defaulted) ids += (ids.empty() ? "" : ", ") + id;
-  return "the file's; " + std::string(box) + " " + ids + " (the default: the file gives none)";
-}
-
 TargetRequest ParseTargetOptions(const TargetOptions& options) {
   return {.curves_csv = options.curves_csv,
           .gradients = ParseGradients(options.gradients),

@@ -38,10 +38,6 @@ std::vector<std::pair<Criterion, double>> ParseCriterionValues(
 // --gradient items (CRITERION=RATE, |RATE| ≤ 1000 per mm of travel).
 std::vector<std::pair<Criterion, double>> ParseGradients(const std::vector<std::string>& items);
 
-// Where the envelopes in force come from (Mechanism::WithDefaultEnvelopes's `defaulted`), for
-// tables and reports: "the file's", or which joints took the default box.
-std::string EnvelopeSource(const Mechanism& mechanism, const std::vector<std::string>& defaulted);
-
 // The request of `options` (the gradients parsed: ParseGradients).
 TargetRequest ParseTargetOptions(const TargetOptions& options);
 

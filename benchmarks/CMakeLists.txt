@@ -8,7 +8,7 @@ suspopt_library(suspopt_bench bench
   provenance.cc
   run_record.cc
   study.cc)
-target_link_libraries(suspopt_bench PUBLIC suspopt_solvers suspopt_testsets)
+target_link_libraries(suspopt_bench PUBLIC suspopt_problems suspopt_solvers suspopt_testsets)
 # The commit the library was built from, refreshed at every build (provenance of a study).
 set(SUSPOPT_STAMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_target(suspopt_build_stamp
@@ -30,17 +30,17 @@ if(SUSPOPT_BUILD_BENCHMARKS)
   suspopt_strict_warnings(sweep_benchmark)
 
   add_executable(synthesis_benchmark synthesis_benchmark.cc)
-  target_link_libraries(synthesis_benchmark PRIVATE suspopt_solvers benchmark::benchmark)
+  target_link_libraries(synthesis_benchmark PRIVATE suspopt_problems suspopt_solvers benchmark::benchmark)
   target_compile_definitions(synthesis_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(synthesis_benchmark)
 
   add_executable(whole_mechanism_benchmark whole_mechanism_benchmark.cc)
-  target_link_libraries(whole_mechanism_benchmark PRIVATE suspopt_solvers benchmark::benchmark)
+  target_link_libraries(whole_mechanism_benchmark PRIVATE suspopt_problems suspopt_solvers benchmark::benchmark)
   target_compile_definitions(whole_mechanism_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(whole_mechanism_benchmark)
 
   add_executable(pareto_benchmark pareto_benchmark.cc)
-  target_link_libraries(pareto_benchmark PRIVATE suspopt_solvers benchmark::benchmark)
+  target_link_libraries(pareto_benchmark PRIVATE suspopt_problems suspopt_solvers benchmark::benchmark)
   target_compile_definitions(pareto_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(pareto_benchmark)
 

@@ -14,4 +14,4 @@ suspopt_library(suspopt_solvers solvers
   pareto_search.cc
   portfolio_solver.cc
   solver_registry.cc)
-target_link_libraries(suspopt_solvers PUBLIC suspopt_problems PRIVATE Ceres::ceres PkgConfig::IPOPT NLopt::nlopt_cxx Pagmo::pagmo)
+target_link_libraries(suspopt_solvers PUBLIC suspopt_opt suspopt_io PRIVATE Ceres::ceres PkgConfig::IPOPT NLopt::nlopt_cxx Pagmo::pagmo)

@@ -35,7 +35,7 @@ struct ParetoOptions {
   // the objective's unit: RMS tolerances for the mechanism's).
   double anchor_slack = 0.005;
   // Called after every generation with (generation, generations); may be empty.
-  std::function<void(int, int)> progress;
+  std::function<void(int, int)> progress = {};
 };
 
 // Where a design of the front comes from.
