@@ -21,6 +21,7 @@
 #include "benchmarks/bench_report.h"
 #include "benchmarks/harness.h"
 #include "benchmarks/provenance.h"
+#include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
 #include "core/io/output_file.h"
@@ -324,11 +325,11 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
       "Solver comparison study: every problem of a suite with every solver, each run in a "
       "process of its own, with JSON/CSV/Markdown reports, performance and data profiles");
   std::string suites;
-  for (const std::string& n : bench::SuiteNames()) suites += (suites.empty() ? "" : ", ") + n;
+  suites += bench::SuiteRegistry::Global().NameList();
   suites +=
       " (all: nist, hs, mgh and suspension; whole runs on its own); several separated by "
       "commas";
-  AddListOption(cmd, "--suite", &options->suites, suites, bench::SuiteNames());
+  AddListOption(cmd, "--suite", &options->suites, suites, bench::SuiteRegistry::Global().Names());
   const std::string known = SolverRegistry::Global().NameList(SolverUse::kGeneral);
   AddListOption(cmd, "--solvers", &options->solvers,
                 "Comma-separated solvers (" + known + "), or a portfolio A+B (the best of both)");

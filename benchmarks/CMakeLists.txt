@@ -7,7 +7,8 @@ suspopt_library(suspopt_bench bench
   harness.cc
   provenance.cc
   run_record.cc
-  study.cc)
+  study.cc
+  suite.cc)
 target_link_libraries(suspopt_bench PUBLIC suspopt_problems suspopt_solvers suspopt_testsets)
 # The commit the library was built from, refreshed at every build (provenance of a study).
 set(SUSPOPT_STAMP_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)

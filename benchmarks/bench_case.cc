@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
+#include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/io/mechanism_file.h"
 #include "problems/mechanism_synthesis.h"
@@ -21,20 +23,6 @@ std::string Fixed(double v, const char* format) {
   char text[64];
   std::snprintf(text, sizeof text, format, v);
   return text;
-}
-
-// A single solve's record; `cost_factor` converts the solver's cost into the record's units.
-void Fill(const SolverSummary& s, RunRecord& record, double cost_factor = 1.0) {
-  record.status = ToString(s.status);
-  record.message = s.message;
-  record.cost = cost_factor * s.final_cost;
-  record.parameters = static_cast<int>(s.parameters.size());
-  record.initial_cost = cost_factor * s.initial_cost;
-  record.iterations = s.iterations;
-  record.evaluations = s.evaluations.function_evaluations();
-  record.derivative_evaluations = s.evaluations.derivative_evaluations();
-  record.history = s.history;
-  for (HistoryPoint& p : record.history) p.best_cost *= cost_factor;
 }
 
 // A synthesis run's record: its status, and cost, iterations and evaluations summed over its fits.
@@ -74,7 +62,7 @@ std::vector<BenchCase> NistSuite(const SuiteData& data) {
       c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
       c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
         const SolverSummary s = solver.Solve(*problem, limits);
-        Fill(s, record, 2.0);  // NIST's RSS is Σ r², the solvers' cost ½ Σ r²
+        FillFromSummary(s, record, 2.0);  // NIST's RSS is Σ r², the solvers' cost ½ Σ r²
         const double lre = LogRelativeError(s.parameters, problem->dataset().certified);
         record.quality = {{"lre", lre}};
         record.solved = lre >= 4.0;
@@ -99,7 +87,7 @@ std::vector<BenchCase> HsSuite() {
     c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
     c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
       const SolverSummary s = solver.Solve(*problem, limits);
-      Fill(s, record);
+      FillFromSummary(s, record);
       const double error = std::isfinite(s.final_cost) ? HsObjectiveError(*problem, s.final_cost)
                                                        : std::numeric_limits<double>::infinity();
       record.quality = {{"f_error", Number(error)},
@@ -129,7 +117,7 @@ std::vector<BenchCase> MghSuite() {
       c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
       c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
         const SolverSummary s = solver.Solve(*problem, limits);
-        Fill(s, record, 2.0);  // the paper's f is Σ r², the solvers' cost ½ Σ r²
+        FillFromSummary(s, record, 2.0);  // the paper's f is Σ r², the solvers' cost ½ Σ r²
         const double f = 2.0 * s.final_cost;
         const double error = std::isfinite(f) ? MghObjectiveError(*problem, f)
                                               : std::numeric_limits<double>::infinity();
@@ -254,7 +242,7 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
     whole.run = [problem, judge](const Solver& solver, const SolveLimits& limits,
                                  RunRecord& record) {
       const SolverSummary s = solver.Solve(*problem, limits);
-      Fill(s, record);
+      FillFromSummary(s, record);
       if (s.parameters.size() != problem->parameter_count()) {
         record.solved = false;
         return;
@@ -267,11 +255,6 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
 }
 
 }  // namespace
-
-const std::vector<std::string>& SuiteNames() {
-  static const std::vector<std::string> names = {"nist", "hs", "mgh", "suspension", "whole", "all"};
-  return names;
-}
 
 void DescribeProblem(const Problem& problem, BenchCase& c) {
   c.variables = problem.parameter_count();
@@ -287,23 +270,84 @@ void DescribeProblem(const Problem& problem, BenchCase& c) {
                                       : "none";
 }
 
-std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data) {
-  if (suite == "nist") return NistSuite(data);
-  if (suite == "hs") return HsSuite();
-  if (suite == "mgh") return MghSuite();
-  if (suite == "suspension") return SuspensionSuite(data);
-  if (suite == "whole") return WholeSuite(data);
-  if (suite == "all") {
-    std::vector<BenchCase> all;
-    // Not "whole": its global-method runs (ISRES, CRS2 on 160 000 evaluations of a sweep each)
-    // take minutes; it runs on its own.
-    for (const char* name : {"nist", "hs", "mgh", "suspension"}) {
-      for (BenchCase& c : MakeSuite(name, data)) all.push_back(std::move(c));
-    }
-    return all;
+// The whole suite's quality cell: the mean weighted RMS deviation of the per-joint and of the
+// whole-mechanism results apart (the suite pits one against the other).
+std::string SummarizeWhole(const std::vector<const RunRecord*>& runs) {
+  double per_joint_sum = 0.0, whole_sum = 0.0;
+  int per_joint_count = 0, whole_count = 0;
+  for (const RunRecord* r : runs) {
+    const nlohmann::json& d = r->quality.value("weighted_rms_deviation", nlohmann::json());
+    if (!d.is_number() || !std::isfinite(d.get<double>())) continue;
+    const bool whole = r->problem.ends_with("/whole");
+    (whole ? whole_sum : per_joint_sum) += d.get<double>();
+    ++(whole ? whole_count : per_joint_count);
   }
-  throw InputError("unknown suite '" + suite +
-                   "' (expected nist, hs, mgh, suspension, whole or all)");
+  const auto mean = [](double sum, int count) {
+    return count > 0 ? Fixed(sum / count, "%.4f") : std::string("-");
+  };
+  return "mean weighted RMS deviation: per-joint " + mean(per_joint_sum, per_joint_count) +
+         ", whole " + mean(whole_sum, whole_count);
+}
+
+void RegisterBuiltinSuites(SuiteRegistry& registry) {
+  using Better = QualityMeasure::Better;
+  using Summary = QualityMeasure::Summary;
+  registry.Add({.name = "nist",
+                .description = "NIST StRD nonlinear regression: 27 datasets from 2 starts",
+                .quality = {{.key = "lre",
+                             .better = Better::kHigher,
+                             .floor = 0.5,
+                             .summary = Summary::kMean,
+                             .label = "mean LRE",
+                             .format = "%.2f"}},
+                .make = NistSuite});
+  registry.Add({.name = "hs",
+                .description = "Hock-Schittkowski: 42 constrained problems",
+                .quality = {{.key = "f_error",
+                             .factor = 10.0,
+                             .floor = 1e-9,
+                             .label = "max |f − f*|",
+                             .format = "%.1e"},
+                            {.key = "constraint_violation",
+                             .factor = 10.0,
+                             .floor = 1e-9,
+                             .label = "max violation",
+                             .format = "%.1e"}},
+                .make = [](const SuiteData&) { return HsSuite(); }});
+  // The median: the worst is a diverged run's, which says nothing about the solver.
+  registry.Add({.name = "mgh",
+                .description = "More-Garbow-Hillstrom: 35 least-squares functions from 3 starts",
+                .quality = {{.key = "f_error",
+                             .factor = 10.0,
+                             .floor = 1e-9,
+                             .summary = Summary::kMedian,
+                             .label = "median |f − f*| / max(1, f*)",
+                             .format = "%.1e"}},
+                .make = [](const SuiteData&) { return MghSuite(); }});
+  registry.Add({.name = "suspension",
+                .description = "per-joint synthesis of the examples (the paper's q, round trips)",
+                .quality = {{.key = "max_deviation",
+                             .factor = 1.001,
+                             .floor = 1e-9,
+                             .label = "max deviation",
+                             .format = "%.2e"}},
+                .make = SuspensionSuite});
+  registry.Add({.name = "whole",
+                .description = "per-joint synthesis against the whole-mechanism optimisation",
+                .quality = {{.key = "weighted_rms_deviation",
+                             .factor = 1.001,
+                             .floor = 1e-9,
+                             .label = "weighted RMS deviation",
+                             .format = "%.4f"}},
+                .make = WholeSuite,
+                .summarize = SummarizeWhole});
+  // Not "whole": its global-method runs (ISRES, CRS2 on 160 000 evaluations of a sweep each)
+  // take minutes; it runs on its own.
+  registry.Add({.name = "all",
+                .description = "nist, hs, mgh and suspension",
+                .quality = {},
+                .make = {},
+                .members = {"nist", "hs", "mgh", "suspension"}});
 }
 
 }  // namespace suspopt::bench

@@ -36,17 +36,6 @@ struct SuiteData {
   std::string examples_dir;  // examples
 };
 
-// The cases of a suite: "nist" (27 datasets × 2 starts), "hs" (42 problems), "mgh" (the 35
-// Moré–Garbow–Hillstrom functions from x₀, 10 x₀ and 100 x₀; 103 cases), "suspension" (the paper
-// case with its q, and a round trip with q = 1 from starts 20 mm off for every example), "whole"
-// (per-joint synthesis and the whole-mechanism problem on every example with a synthesis block,
-// same envelopes and targets), "all" (nist, hs, mgh and suspension; not whole).
-// Throws InputError for an unknown suite or missing data.
-std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data);
-
-// The suite names MakeSuite knows, "all" last.
-const std::vector<std::string>& SuiteNames();
-
 // Sets c's variables, residuals, constraints and bounds from `problem`.
 void DescribeProblem(const Problem& problem, BenchCase& c);
 

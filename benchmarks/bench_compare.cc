@@ -6,16 +6,12 @@
 #include <set>
 #include <sstream>
 
+#include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
 
 namespace suspopt::bench {
 namespace {
-
-double Quality(const RunRecord& r, const char* key) {
-  return r.quality.contains(key) && r.quality[key].is_number() ? r.quality[key].get<double>()
-                                                               : std::nan("");
-}
 
 std::string Number(double v) {
   char text[40];
@@ -27,40 +23,6 @@ std::string SuiteList(const std::set<std::string>& suites) {
   std::string list;
   for (const std::string& s : suites) list += (list.empty() ? "" : ",") + s;
   return list;
-}
-
-// Quality of one run compared: kWorseQuality, kBetterQuality or nothing (-1).
-int CompareQuality(const RunRecord& a, const RunRecord& b, std::string* detail) {
-  const auto grew = [&](const char* key, double factor, double floor) {
-    const double x = Quality(a, key), y = Quality(b, key);
-    if (std::isnan(x) && std::isnan(y)) return 0;
-    *detail = std::string(key) + " " + Number(x) + " -> " + Number(y);
-    if (std::isnan(y) || (std::isinf(y) && !std::isinf(x))) return 1;
-    if (std::isnan(x) || (std::isinf(x) && !std::isinf(y))) return -1;
-    if (y > std::max(factor * x, floor) && y - x > floor) return 1;
-    if (x > std::max(factor * y, floor) && x - y > floor) return -1;
-    return 0;
-  };
-  int verdict = 0;
-  if (a.suite == "nist") {
-    const double x = Quality(a, "lre"), y = Quality(b, "lre");
-    *detail = "lre " + Number(x) + " -> " + Number(y);
-    if (y < x - 0.5) verdict = 1;
-    if (y > x + 0.5) verdict = -1;
-  } else if (a.suite == "hs" || a.suite == "mgh") {
-    std::string f_detail, v_detail;
-    const int f = grew("f_error", 10.0, 1e-9);
-    f_detail = *detail;
-    const int v = grew("constraint_violation", 10.0, 1e-9);
-    v_detail = *detail;
-    verdict = (f > 0 || v > 0) ? 1 : ((f < 0 || v < 0) ? -1 : 0);
-    *detail = (f != 0 || v == 0) ? f_detail : v_detail;
-  } else if (a.suite == "whole") {
-    verdict = grew("weighted_rms_deviation", 1.001, 1e-9);
-  } else {
-    verdict = grew("max_deviation", 1.001, 1e-9);
-  }
-  return verdict;
 }
 
 }  // namespace

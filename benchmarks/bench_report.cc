@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "benchmarks/data_profile.h"
+#include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
 #include "core/io/csv.h"
@@ -128,12 +129,8 @@ std::vector<ProfileCurve> PerformanceProfile(const std::vector<RunRecord>& runs)
 TextTable SummaryTable(const std::vector<RunRecord>& runs) {
   struct Row {
     int runs = 0, solved = 0, unsupported = 0, failed = 0;
-    double quality_sum = 0.0, worst_a = 0.0, worst_b = 0.0, time = 0.0;
-    int quality_count = 0;
-    // whole: the weighted RMS deviations of the per-joint and the whole-mechanism results.
-    double per_joint_sum = 0.0, whole_sum = 0.0;
-    int per_joint_count = 0, whole_count = 0;
-    std::vector<double> errors;  // mgh: every run's relative error (infinity where none)
+    double time = 0.0;
+    std::vector<const RunRecord*> judged;  // the runs that did not fail
   };
   std::vector<std::pair<std::string, std::string>> order;
   std::map<std::pair<std::string, std::string>, Row> rows;
@@ -149,57 +146,14 @@ TextTable SummaryTable(const std::vector<RunRecord>& runs) {
     row.solved += r.solved;
     row.failed += r.run_failed();
     row.time += r.time_median_s;
-    if (r.run_failed()) continue;
-    if (r.suite == "nist") {
-      row.quality_sum += QualityNumber(r.quality, "lre");
-      ++row.quality_count;
-    } else if (r.suite == "mgh") {
-      // The median: the worst is a diverged run's, which says nothing about the solver.
-      const double e = QualityNumber(r.quality, "f_error");
-      row.errors.push_back(std::isfinite(e) ? e : kInf);
-    } else if (r.suite == "hs") {
-      const double e = QualityNumber(r.quality, "f_error");
-      const double v = QualityNumber(r.quality, "constraint_violation");
-      row.worst_a = std::isfinite(e) ? std::max(row.worst_a, e) : kInf;
-      row.worst_b = std::isfinite(v) ? std::max(row.worst_b, v) : kInf;
-    } else if (r.suite == "whole") {
-      const double d = QualityNumber(r.quality, "weighted_rms_deviation");
-      if (!std::isfinite(d)) continue;
-      const bool whole =
-          r.problem.size() > 6 && r.problem.compare(r.problem.size() - 6, 6, "/whole") == 0;
-      (whole ? row.whole_sum : row.per_joint_sum) += d;
-      ++(whole ? row.whole_count : row.per_joint_count);
-    } else {
-      row.worst_a = std::max(row.worst_a, QualityNumber(r.quality, "max_deviation"));
-    }
+    if (!r.run_failed()) row.judged.push_back(&r);
   }
   TextTable table(
       {"suite", "solver", "runs", "solved", "unsupported", "failed runs", "quality", "total time"});
   for (const auto& key : order) {
     const Row& row = rows[key];
-    std::string quality = "-";
-    if (row.runs > row.failed) {
-      if (key.first == "nist") {
-        quality = "mean LRE " + Fixed(row.quality_sum / std::max(1, row.quality_count), "%.2f");
-      } else if (key.first == "hs") {
-        quality = "max |f − f*| " + Fixed(row.worst_a, "%.1e") + ", max violation " +
-                  Fixed(row.worst_b, "%.1e");
-      } else if (key.first == "mgh") {
-        std::vector<double> errors = row.errors;
-        std::sort(errors.begin(), errors.end());
-        const double median = errors.empty() ? std::nan("") : errors[errors.size() / 2];
-        quality = "median |f − f*| / max(1, f*) " + Fixed(median, "%.1e");
-      } else if (key.first == "whole") {
-        const auto mean = [](double sum, int count) {
-          return count > 0 ? Fixed(sum / count, "%.4f") : std::string("-");
-        };
-        quality = "mean weighted RMS deviation: per-joint " +
-                  mean(row.per_joint_sum, row.per_joint_count) + ", whole " +
-                  mean(row.whole_sum, row.whole_count);
-      } else {
-        quality = "max deviation " + Fixed(row.worst_a, "%.2e");
-      }
-    }
+    const Suite* suite = SuiteRegistry::Global().Find(key.first);
+    const std::string quality = suite != nullptr ? SummarizeQuality(*suite, row.judged) : "-";
     table.AddRow({key.first, key.second, std::to_string(row.runs), std::to_string(row.solved),
                   std::to_string(row.unsupported), std::to_string(row.failed), quality,
                   Fixed(row.time, "%.3f") + " s"});

@@ -72,6 +72,7 @@ suspopt_add_test(hs_problems_test suspopt_problems suspopt_solvers suspopt_tests
 suspopt_add_test(nlopt_solver_test suspopt_problems suspopt_solvers)
 suspopt_add_test(portfolio_solver_test suspopt_problems suspopt_solvers)
 suspopt_add_test(harness_test suspopt_bench)
+suspopt_add_test(suite_test suspopt_bench)
 suspopt_add_test(bench_report_test suspopt_bench)
 suspopt_add_test(study_test suspopt_bench)
 suspopt_add_test(cli_bench_test suspopt_core)

@@ -1,5 +1,7 @@
 #include "benchmarks/harness.h"
 
+#include "benchmarks/suite.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
