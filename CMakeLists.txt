@@ -79,7 +79,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/suspoptConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/suspoptConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/suspoptConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/suspopt)
-# Everything a user of the install reads: every example (mechanisms, curves, the consumer
+# Everything a user of the install reads: every example (mechanisms, curves, the library
 # programs, the figures), the reference data, the baseline study and the documentation.
 install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/suspopt/examples)
 install(DIRECTORY problems/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/suspopt/data)

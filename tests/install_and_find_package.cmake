@@ -1,5 +1,5 @@
-# Installs the build tree into a scratch prefix, builds examples/consumer against it with
-# find_package(suspopt) and runs it on the paper's case.
+# Installs the build tree into a scratch prefix, builds examples/library against it with
+# find_package(suspopt) and runs its programs.
 file(REMOVE_RECURSE ${WORK})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/prefix
                 RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -10,29 +10,60 @@ set(flags "")
 if(SANITIZE)
   set(flags "-fsanitize=address,undefined")  # the library was built with them
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE}/examples/consumer -B ${WORK}/consumer
-                        -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release
-                        -DCMAKE_CXX_FLAGS=${flags}
+# The library examples, twice: the sweep alone from the kinematics and io components with
+# Ceres, NLopt and pagmo hidden from find_package (so that a component that looked for them would
+# fail to configure), then all of them.
+foreach(variant kinematics all)
+  set(args -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=${flags})
+  if(variant STREQUAL "kinematics")
+    list(APPEND args -DKINEMATICS_ONLY=ON -DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON
+         -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON -DCMAKE_DISABLE_FIND_PACKAGE_pagmo=ON)
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE}/examples/library -B ${WORK}/${variant}
+                          ${args}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "configuring the library examples (${variant}) failed:\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/${variant}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc)
+    message(FATAL_ERROR "building the library examples (${variant}) failed:\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${WORK}/${variant}/sweep
+                          ${WORK}/prefix/share/suspopt/examples/paper_3link_rear.yaml
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc OR NOT out MATCHES "paper-3link-rear: 161 positions, max \\|d_track\\| 33[.]29")
+    message(FATAL_ERROR "the sweep failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${variant}: ${out}")
+endforeach()
+set(examples ${WORK}/all)
+
+# A problem of the user's own, by AutoDiff, solved by every solver that takes it and run as a
+# suite: the gradient-based solvers converge to b = 0.5016, the suite's reports are written.
+execute_process(COMMAND ${examples}/user_problem ${WORK}/decay
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "configuring the consumer failed:\n${out}\n${err}")
+string(REGEX MATCHALL "on decay: converged" converged "${out}")
+list(LENGTH converged converged_count)
+if(rc OR converged_count LESS 4 OR NOT out MATCHES "decay +ceres +2 +2 +0 +0 +max [|]b - b[*][|] [0-9.]+e-0[6-9]"
+   OR NOT EXISTS ${WORK}/decay/results.json)
+  message(FATAL_ERROR "the user problem failed (${rc}):\n${out}\n${err}")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/consumer
+message(STATUS "user problem: ${converged_count} solvers converged")
+
+# The whole-mechanism optimisation through Optimize.
+execute_process(COMMAND ${examples}/optimize
+                        ${WORK}/prefix/share/suspopt/examples/double_wishbone_front.yaml
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc)
-  message(FATAL_ERROR "building the consumer failed:\n${out}\n${err}")
+if(rc OR NOT out MATCHES "double-wishbone-front optimized with ceres \\(from the design start\\): converged")
+  message(FATAL_ERROR "the optimisation failed (${rc}):\n${out}\n${err}")
 endif()
-execute_process(COMMAND ${WORK}/consumer/sweep_summary
-                        ${WORK}/prefix/share/suspopt/examples/paper_3link_rear.yaml
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(rc OR NOT out MATCHES "paper-3link-rear: 161 positions")
-  message(FATAL_ERROR "the consumer failed (${rc}):\n${out}\n${err}")
-endif()
-message(STATUS "${out}")
+message(STATUS "optimize: converged")
 
 # A consumer that prints, then solves with the default Ipopt (each fit in a forked child), through
 # a pipe: every line once (the library flushes before it forks; its children print nothing).
-execute_process(COMMAND ${WORK}/consumer/synthesis_summary
+execute_process(COMMAND ${examples}/synthesis_summary
                         ${WORK}/prefix/share/suspopt/examples/paper_3link_rear.yaml
                 COMMAND cat
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -50,7 +81,7 @@ message(STATUS "piped consumer: each line once")
 # reference data and the documentation.
 foreach(path bin/suspopt share/suspopt/examples/paper_3link_rear.yaml
              share/suspopt/examples/identification/double_wishbone_front_noisy.csv
-             share/suspopt/examples/consumer/CMakeLists.txt
+             share/suspopt/examples/library/CMakeLists.txt
              share/suspopt/examples/optimize/mcpherson_steering_targets.yaml
              share/suspopt/data/nist/Misra1a.dat share/suspopt/baseline/nist-hs/results.json
              share/suspopt/docs/mechanism-file.md share/suspopt/docs/mechanism.schema.json)

@@ -1,16 +1,18 @@
-// Loads a mechanism, sweeps its travel and prints the largest variation of each criterion.
+// Loads a mechanism, sweeps its travel (the paper's Newton sweep) and prints the largest variation
+// of each of the paper's four criteria (docs/conventions.md signs them). Built from the kinematics
+// and io components alone: it needs neither Ceres, Ipopt, NLopt nor pagmo.
+//
+//   sweep MECHANISM.yaml
 #include <suspopt/core/common/error.h>
 #include <suspopt/core/io/mechanism_file.h>
 #include <suspopt/core/kinematics/kinematic_functions.h>
 #include <suspopt/core/kinematics/newton_sweep.h>
 
-#include <algorithm>
-#include <cmath>
 #include <iostream>
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::cerr << "usage: sweep_summary MECHANISM.yaml\n";
+    std::cerr << "usage: sweep MECHANISM.yaml\n";
     return 2;
   }
   try {
@@ -22,14 +24,12 @@ int main(int argc, char** argv) {
       return 3;
     }
     const suspopt::KinematicCurves curves = suspopt::ComputeKinematicCurves(mechanism, sweep);
-    const auto max_abs = [](const std::vector<double>& v) {
-      double m = 0.0;
-      for (double x : v) m = std::max(m, std::abs(x));
-      return m;
-    };
+    using suspopt::MaxAbsVariation;
     std::cout << mechanism.name() << ": " << curves.size() << " positions, max |d_track| "
-              << max_abs(curves.d_track) << " mm, max |d_wheelbase| " << max_abs(curves.d_wheelbase)
-              << " mm\n";
+              << MaxAbsVariation(curves.d_track) << " mm, max |d_wheelbase| "
+              << MaxAbsVariation(curves.d_wheelbase) << " mm, max |d_toe| "
+              << MaxAbsVariation(curves.d_toe) << " deg, max |d_camber| "
+              << MaxAbsVariation(curves.d_camber) << " deg\n";
     return 0;
   } catch (const suspopt::InputError& e) {
     std::cerr << e.what() << "\n";
