@@ -91,8 +91,27 @@ class FunctorProblem : public Problem {
     }
   }
 
+  static constexpr bool kLeastSquares = ResidualFunctorOf<F, double>;
+  static constexpr bool kConstrained = ConstrainedFunctorOf<F, double>;
+
   std::string name() const override { return name_; }
   int parameter_count() const override { return kN; }
+  int residual_count() const override {
+    if constexpr (kLeastSquares) return F::kResiduals;
+    return 0;
+  }
+  int constraint_count() const override {
+    if constexpr (kConstrained) return F::kConstraints;
+    return 0;
+  }
+  Eigen::VectorXd constraint_lower() const override {
+    if constexpr (kConstrained) return functor_.constraint_lower();
+    return {};
+  }
+  Eigen::VectorXd constraint_upper() const override {
+    if constexpr (kConstrained) return functor_.constraint_upper();
+    return {};
+  }
   Eigen::VectorXd start() const override { return start_; }
   bool has_derivatives() const override { return true; }
   Eigen::VectorXd lower_bounds() const override {
@@ -153,10 +172,6 @@ class AutoDiffProblem final : public internal::FunctorProblem<F> {
   using Base::Base;
   using Base::kN;
 
-  int residual_count() const override {
-    if constexpr (kLeastSquares) return F::kResiduals;
-    return 0;
-  }
   bool Residuals(const double* x, double* residuals, double* jacobian) const override {
     if constexpr (kLeastSquares) {
       if (jacobian == nullptr) return this->functor_(x, residuals);
@@ -173,18 +188,6 @@ class AutoDiffProblem final : public internal::FunctorProblem<F> {
       });
     }
     return Problem::Objective(x, value, gradient);
-  }
-  int constraint_count() const override {
-    if constexpr (kConstrained) return F::kConstraints;
-    return 0;
-  }
-  Eigen::VectorXd constraint_lower() const override {
-    if constexpr (kConstrained) return this->functor_.constraint_lower();
-    return {};
-  }
-  Eigen::VectorXd constraint_upper() const override {
-    if constexpr (kConstrained) return this->functor_.constraint_upper();
-    return {};
   }
   bool Constraints(const double* x, double* values, double* jacobian) const override {
     if constexpr (kConstrained) {
@@ -203,9 +206,9 @@ class AutoDiffProblem final : public internal::FunctorProblem<F> {
 template <class F>
 class NumericDiffProblem final : public internal::FunctorProblem<F> {
   using Base = internal::FunctorProblem<F>;
-  static constexpr bool kLeastSquares = ResidualFunctorOf<F, double>;
+  static constexpr bool kLeastSquares = Base::kLeastSquares;
   static constexpr bool kScalar = ObjectiveFunctorOf<F, double>;
-  static constexpr bool kConstrained = ConstrainedFunctorOf<F, double>;
+  static constexpr bool kConstrained = Base::kConstrained;
   static_assert(HasParameters<F>, "NumericDiffProblem: the functor needs kParameters > 0");
   static_assert(kLeastSquares || kScalar,
                 "NumericDiffProblem: the functor needs kResiduals > 0 with "
@@ -216,10 +219,6 @@ class NumericDiffProblem final : public internal::FunctorProblem<F> {
   using Base::Base;
   using Base::kN;
 
-  int residual_count() const override {
-    if constexpr (kLeastSquares) return F::kResiduals;
-    return 0;
-  }
   bool Residuals(const double* x, double* residuals, double* jacobian) const override {
     if constexpr (kLeastSquares) {
       return Differentiated<F::kResiduals>(
@@ -234,18 +233,6 @@ class NumericDiffProblem final : public internal::FunctorProblem<F> {
       });
     }
     return Problem::Objective(x, value, gradient);
-  }
-  int constraint_count() const override {
-    if constexpr (kConstrained) return F::kConstraints;
-    return 0;
-  }
-  Eigen::VectorXd constraint_lower() const override {
-    if constexpr (kConstrained) return this->functor_.constraint_lower();
-    return {};
-  }
-  Eigen::VectorXd constraint_upper() const override {
-    if constexpr (kConstrained) return this->functor_.constraint_upper();
-    return {};
   }
   bool Constraints(const double* x, double* values, double* jacobian) const override {
     if constexpr (kConstrained) {
