@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <variant>
 
 #include "core/common/error.h"
 #include "core/kinematics/carrier_frame.h"
@@ -113,12 +114,14 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
       // The axis lines of the imposed poses, fixed in the carrier as in the initial design.
       LineFitSpec spec;
       spec.joint_id = info.id;
-      int row = 0;  // a strut's two rows: the first normal, then the second
       for (const PositionConstraint& c : mechanism.constraints()) {
-        if (c.chassis_joint != &info - mechanism.chassis_joints().data()) continue;
-        std::vector<Vec3>& normals = row++ == 0 ? spec.normals1 : spec.normals2;
+        const auto* on_line = std::get_if<PointOnLineConstraint>(&c.kind);
+        if (c.chassis_joint != &info - mechanism.chassis_joints().data() || on_line == nullptr) {
+          continue;
+        }
+        std::vector<Vec3>& normals = on_line->normal == 0 ? spec.normals1 : spec.normals2;
         for (const CarrierPose& pose : result.imposed.poses) {
-          normals.push_back(PointFromTriad(pose, c.normal_triad) - pose.gs);
+          normals.push_back(PointFromTriad(pose, on_line->normal_triad) - pose.gs);
         }
         if (spec.points.empty()) {
           for (const CarrierPose& pose : result.imposed.poses) {

@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <variant>
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
@@ -280,7 +281,7 @@ WholeMechanismProblem::WholeMechanismProblem(const Mechanism& mechanism, WholeMe
     }
     if (spec_.min_link_length_mm > 0.0 || std::isfinite(spec_.max_link_length_mm)) {
       for (const PositionConstraint& c : mechanism.constraints()) {
-        if (c.kind != PositionConstraint::Kind::kDistance) continue;
+        if (!std::holds_alternative<DistanceConstraint>(c.kind)) continue;  // links have lengths
         rows_.push_back(
             {c.chassis_joint, -1,
              mechanism.carrier_points()[static_cast<std::size_t>(c.carrier_point)].position,

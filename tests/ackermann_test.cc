@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <variant>
 
 #include "core/io/mechanism_file.h"
 #include "core/kinematics/carrier_frame.h"
@@ -172,10 +173,13 @@ TEST(AckermannTest, McPhersonRackSweepAndGridKeepTheInvariants) {
       for (const PositionConstraint& c : mechanism.constraints()) {
         const Vec3 m = PointFromTriad(pose, c.triad);
         const Vec3 chassis = c.chassis + sweep.rack_mm * c.rack_direction;
+        const auto* distance = std::get_if<DistanceConstraint>(&c.kind);
+        const auto* on_line = std::get_if<PointOnLineConstraint>(&c.kind);
+        ASSERT_TRUE(distance != nullptr || on_line != nullptr);
         const double error =
-            c.kind == PositionConstraint::Kind::kDistance
-                ? (m - chassis).norm() - c.length
-                : (PointFromTriad(pose, c.normal_triad) - pose.gs).dot(chassis - m);
+            distance != nullptr
+                ? (m - chassis).norm() - distance->length
+                : (PointFromTriad(pose, on_line->normal_triad) - pose.gs).dot(chassis - m);
         EXPECT_NEAR(error, 0.0, 1e-9)
             << "rack " << sweep.rack_mm << " travel " << sweep.grid.travel[i];
       }

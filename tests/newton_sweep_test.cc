@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 #include "core/kinematics/carrier_frame.h"
 #include "core/kinematics/kinematic_functions.h"
@@ -59,11 +60,15 @@ TEST_P(ExampleSweepTest, InvariantsHoldAtEveryPosition) {
     const CarrierFrame frame(pose);
     for (const PositionConstraint& c : mechanism.constraints()) {
       const Vec3 m = frame.ToGlobal(mechanism.carrier_local(c.carrier_point));
-      // A strut's top mount stays on the axis: n · (C − M) = 0 for both carrier-fixed normals.
+      // A link keeps its length; a strut's top mount stays on the axis: n · (C − M) = 0 for
+      // both carrier-fixed normals.
+      const auto* distance = std::get_if<DistanceConstraint>(&c.kind);
+      const auto* on_line = std::get_if<PointOnLineConstraint>(&c.kind);
+      ASSERT_TRUE(distance != nullptr || on_line != nullptr);
       const double error =
-          c.kind == PositionConstraint::Kind::kDistance
-              ? (m - c.chassis).norm() - c.length
-              : (PointFromTriad(pose, c.normal_triad) - pose.gs).dot(c.chassis - m);
+          distance != nullptr
+              ? (m - c.chassis).norm() - distance->length
+              : (PointFromTriad(pose, on_line->normal_triad) - pose.gs).dot(c.chassis - m);
       EXPECT_NEAR(error, 0.0, 1e-9)
           << "travel " << sweep.grid.travel[i] << " joint "
           << mechanism.chassis_joints()[static_cast<std::size_t>(c.chassis_joint)].id;

@@ -13,5 +13,6 @@ suspopt_library(suspopt_kinematics kinematics
   mechanism.cc
   newton_sweep.cc
   pose_sensitivity.cc
+  position_constraint.cc
   travel_grid.cc)
 target_link_libraries(suspopt_kinematics PUBLIC suspopt_common Eigen3::Eigen)

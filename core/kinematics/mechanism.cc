@@ -273,14 +273,15 @@ void Mechanism::BuildConstraints() {
       u.cwiseAbs().minCoeff(&least);
       const Vec3 n1 = u.cross(Vec3::Unit(least)).normalized();
       const Vec3 n2 = u.cross(n1);
-      for (const Vec3& n : {n1, n2}) {
+      for (const int normal : {0, 1}) {
         PositionConstraint& c = constraints_[next++];
-        c.kind = PositionConstraint::Kind::kPointOnLine;
+        c.kind = PointOnLineConstraint{
+            .normal_triad = TriadCoordinates(design_pose_, design_pose_.gs + (normal ? n2 : n1)),
+            .normal = normal};
         c.carrier_point = point;
         c.chassis_joint = first_joint;
         c.chassis = top;
         c.triad = carrier_triad_[static_cast<std::size_t>(point)];
-        c.normal_triad = TriadCoordinates(design_pose_, design_pose_.gs + n);
       }
       continue;
     }
@@ -292,9 +293,10 @@ void Mechanism::BuildConstraints() {
         c.chassis_joint = first_joint + static_cast<int>(j);
         c.chassis = link.chassis[j].position;
         c.triad = carrier_triad_[static_cast<std::size_t>(point)];
-        c.length =
+        const double length =
             (description_.carrier[static_cast<std::size_t>(point)].position - c.chassis).norm();
-        if (c.length < kCoincidentMm) {
+        c.kind = DistanceConstraint{.length = length};
+        if (length < kCoincidentMm) {
           throw InputError("link '" + link.name + "' has zero length: carrier point '" +
                                point_name + "' coincides with chassis joint '" + link.JointId(j) +
                                "'",

@@ -11,29 +11,9 @@
 
 #include "core/kinematics/carrier_pose.h"
 #include "core/kinematics/mechanism_description.h"
+#include "core/kinematics/position_constraint.h"
 
 namespace suspopt {
-
-// One scalar position equation between a chassis joint and a carrier point: a constant distance
-// (eq. 8, 23), or one of the two equations that keep a strut's top mount on its axis.
-struct PositionConstraint {
-  enum class Kind {
-    kDistance,     // |M − C| = length
-    kPointOnLine,  // n · (C − M) = 0, n a unit normal of the strut axis fixed in the carrier
-  };
-  Kind kind = Kind::kDistance;
-  int carrier_point = 0;  // index into Mechanism::carrier_points()
-  int chassis_joint = 0;  // index into Mechanism::chassis_joints()
-  Vec3 chassis = Vec3::Zero();
-  Vec3 triad = Vec3::Zero();  // the carrier point's TriadCoordinates
-  double length = 0.0;        // kDistance
-  // kPointOnLine: n = a e1 + b e2 + c (e1 × e2) with (a, b, c) = normal_triad, e1 = G_d − G_s,
-  // e2 = G − G_s (a carrier-fixed direction, unit at design and so at every pose).
-  Vec3 normal_triad = Vec3::Zero();
-  // The rack direction (unit) when the chassis joint moves with the steering rack, else zero: the
-  // joint is at chassis + rack_mm · rack_direction.
-  Vec3 rack_direction = Vec3::Zero();
-};
 
 // A point of a moving body given by three points of it: o + α (p1 − o) + β (p2 − o) +
 // γ (p1 − o) × (p2 − o), each point fixed in the chassis or a carrier point.

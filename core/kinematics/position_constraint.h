@@ -1,0 +1,110 @@
+// The position equations between a chassis joint and a carrier point, one kind per type: each
+// supplies its residual with its row of ∂F/∂pose, its term of the rack column, its curvature term
+// along a pose direction and its derivative with respect to its chassis joint. The constraint
+// equations, the Newton sweep, the pose sensitivities and the whole-mechanism problem visit the
+// kind (std::visit), so a new kind is a type here and its entry in ConstraintKind: no other code
+// assumes which kinds exist. Hot path: fixed-size types, no allocation.
+#pragma once
+
+#include <Eigen/Core>
+#include <variant>
+
+#include "core/kinematics/carrier_pose.h"
+#include "core/kinematics/geometry.h"
+
+namespace suspopt {
+
+// The carrier's triad at a pose: e1 = G_d − G_s, e2 = G − G_s, e3 = e1 × e2. A carrier point with
+// triad coordinates t is G_s + t_x e1 + t_y e2 + t_z e3 (PointFromTriad).
+struct PoseTriad {
+  Vec3 gs, e1, e2, e3;
+  explicit PoseTriad(const CarrierPose& pose)
+      : gs(pose.gs), e1(pose.gd - pose.gs), e2(pose.g - pose.gs), e3(e1.cross(e2)) {}
+  Vec3 Point(const Vec3& t) const { return gs + t.x() * e1 + t.y() * e2 + t.z() * e3; }
+  Vec3 Direction(const Vec3& t) const { return t.x() * e1 + t.y() * e2 + t.z() * e3; }
+};
+
+// The triad's first and second derivatives along a pose direction v: v1 = v_Gd − v_Gs,
+// v2 = v_G − v_Gs, v3 = v1 × e2 + e1 × v2, and the curvature 2 v1 × v2 of e3.
+struct TriadMotion {
+  Vec3 gs, v1, v2, v3, a3;
+  TriadMotion(const PoseTriad& triad, const CarrierPose& v)
+      : gs(v.gs),
+        v1(v.gd - v.gs),
+        v2(v.g - v.gs),
+        v3(v1.cross(triad.e2) + triad.e1.cross(v2)),
+        a3(2.0 * v1.cross(v2)) {}
+  Vec3 Direction(const Vec3& t) const { return t.x() * v1 + t.y() * v2 + t.z() * v3; }
+};
+
+// One row of ∂F/∂pose: the derivatives with respect to G, G_s and G_d.
+struct PoseRow {
+  Vec3 g = Vec3::Zero();
+  Vec3 gs = Vec3::Zero();
+  Vec3 gd = Vec3::Zero();
+};
+
+// What a kind's derivative with respect to its chassis joint reads: the carrier point at the pose
+// and at design, the joint as displaced (by the rack) and at design, and the two poses.
+struct JointContext {
+  Vec3 point;         // M at the pose
+  Vec3 design_point;  // M at design
+  Vec3 chassis;       // C, moved by the rack
+  Vec3 design_chassis;
+  const CarrierPose* pose;
+  const CarrierPose* design_pose;
+};
+
+// |M − C| = length, written (|M − C|² − l²) / (2 l): the paper's eq. 23 divided by a constant, so
+// its roots and Newton iterates are the paper's while the residual reads as a length error in mm.
+struct DistanceConstraint {
+  double length = 0.0;
+
+  double Residual(const PoseTriad& triad, const Vec3& t, const Vec3& m, const Vec3& chassis,
+                  PoseRow* row) const;
+  double RackTerm(const PoseTriad& triad, const Vec3& m, const Vec3& chassis,
+                  const Vec3& rack) const;
+  double Curvature(const PoseTriad& triad, const TriadMotion& motion, const Vec3& t, const Vec3& m,
+                   const Vec3& chassis) const;
+  // A length defined at design moves with its joint.
+  Vec3 JointDerivative(const JointContext& at) const;
+};
+
+// n · (C − M) = 0: a strut's top mount on the strut axis, n a unit normal of the axis fixed in
+// the carrier, n = a e1 + b e2 + c e3 with (a, b, c) = normal_triad. A strut has two, normal 0
+// and normal 1 (Mechanism's rule: n1 = unit(u × e_k), e_k the coordinate axis least aligned with
+// u = unit(T − M), n2 = u × n1), whose design directions turn with the top mount.
+struct PointOnLineConstraint {
+  Vec3 normal_triad = Vec3::Zero();
+  int normal = 0;
+
+  double Residual(const PoseTriad& triad, const Vec3& t, const Vec3& m, const Vec3& chassis,
+                  PoseRow* row) const;
+  double RackTerm(const PoseTriad& triad, const Vec3& m, const Vec3& chassis,
+                  const Vec3& rack) const;
+  double Curvature(const PoseTriad& triad, const TriadMotion& motion, const Vec3& t, const Vec3& m,
+                   const Vec3& chassis) const;
+  // The axis defined at design through its top mount turns with it.
+  Vec3 JointDerivative(const JointContext& at) const;
+};
+
+using ConstraintKind = std::variant<DistanceConstraint, PointOnLineConstraint>;
+
+// One scalar position equation between a chassis joint and a carrier point.
+struct PositionConstraint {
+  ConstraintKind kind;
+  int carrier_point = 0;  // index into Mechanism::carrier_points()
+  int chassis_joint = 0;  // index into Mechanism::chassis_joints()
+  Vec3 chassis = Vec3::Zero();
+  Vec3 triad = Vec3::Zero();  // the carrier point's TriadCoordinates
+  // The rack direction (unit) when the chassis joint moves with the steering rack, else zero: the
+  // joint is at chassis + rack_mm · rack_direction.
+  Vec3 rack_direction = Vec3::Zero();
+
+  // The joint where the rack has moved it.
+  Vec3 ChassisAt(double rack_mm) const { return chassis + rack_mm * rack_direction; }
+  // The residual at `pose`, by the kind: a length error in mm.
+  double ResidualAt(const CarrierPose& pose, double rack_mm) const;
+};
+
+}  // namespace suspopt
