@@ -1,13 +1,7 @@
 #include "apps/analyze_command.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "apps/curve_plot.h"
@@ -18,10 +12,8 @@
 #include "core/common/error.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
-#include "core/io/output_file.h"
-#include "core/kinematics/ackermann.h"
-#include "core/kinematics/criterion.h"
 #include "core/kinematics/newton_sweep.h"
+#include "usecases/analyze.h"
 
 namespace suspopt::cli {
 namespace {
@@ -40,152 +32,26 @@ struct AnalyzeOptions {
   bool quiet = false;
 };
 
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// The rows of `table` whose rack lies in [from, to].
-ChannelTable RowsInRackRange(const ChannelTable& table, const TravelRange& range) {
-  ChannelTable rows = table;
-  rows.travel.clear();
-  rows.rack.clear();
-  rows.max_residual_mm.clear();
-  rows.iterations.clear();
-  for (auto& column : rows.columns) column.clear();
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    if (table.rack[i] < range.from - 1e-9 || table.rack[i] > range.to + 1e-9) continue;
-    rows.travel.push_back(table.travel[i]);
-    rows.rack.push_back(table.rack[i]);
-    rows.max_residual_mm.push_back(table.max_residual_mm[i]);
-    rows.iterations.push_back(table.iterations[i]);
-    for (std::size_t c = 0; c < table.columns.size(); ++c) {
-      rows.columns[c].push_back(table.columns[c][i]);
-    }
-  }
-  return rows;
-}
-
-void WriteRackTable(const Mechanism& mechanism, const ChannelTable& table, double every_mm,
-                    std::ostream& out) {
-  char line[256];
-  out << mechanism.name() << ": steering over the rack travel\n";
-  std::snprintf(line, sizeof line, "%9s %9s %10s %10s %10s %10s\n", "travel", "rack", "steer",
-                "toe", "camber", "ackermann");
-  out << line;
-  std::snprintf(line, sizeof line, "%9s %9s %10s %10s %10s %10s\n", "mm", "mm", "deg", "deg", "deg",
-                "%");
-  out << line;
-  const bool ackermann = !table.channels.empty() && table.channels.back().name == "ackermann_pct";
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const double phase = std::remainder(table.rack[i], every_mm);
-    const bool end = i == 0 || i + 1 == table.size() || table.travel[i] != table.travel[i - 1] ||
-                     table.travel[i] != table.travel[i + 1];
-    if (!end && std::abs(phase) > 1e-9) continue;
-    std::snprintf(line, sizeof line, "%9.2f %9.2f %10.4f %10.4f %10.4f %10.2f\n", table.travel[i],
-                  table.rack[i], table.column("steer_deg")[i], table.column("toe_deg")[i],
-                  table.column("camber_deg")[i],
-                  ackermann ? table.columns.back()[i] : std::numeric_limits<double>::quiet_NaN());
-    out << line;
-  }
-}
-
-void WriteTable(const std::string& path, const Mechanism& mechanism, const SweepData* sweep,
-                const ChannelTable& table) {
-  std::ostringstream out;
-  if (EndsWith(path, ".json")) {
-    nlohmann::json json =
-        sweep != nullptr ? CurvesToJson(mechanism, *sweep, table) : CurvesToJson(mechanism, table);
-    out << json.dump(1) << "\n";
-  } else {
-    WriteCurvesCsv(table, out);
-  }
-  WriteOutputFile(path, out.str());
-}
-
-// `analyze --rack`: the rack swept at design travel, or with --travel a grid (one travel sweep
-// per rack position, each started from the rack sweep's pose). The rack is swept over the range
-// mirrored about 0 as well, for the other wheel's angle (Ackermann).
+// `analyze --rack`: the rack swept at design travel, or with --travel a grid.
 int RunRackAnalysis(const AnalyzeOptions& options, const Mechanism& mechanism,
                     const NewtonOptions& newton) {
   if (!mechanism.steering()) {
     throw InputError(options.mechanism + ": --rack needs a steering block in the mechanism file");
   }
-  const TravelRange requested = options.rack.empty() ? mechanism.description().steering->travel
-                                                     : ParseTravelOption(options.rack);
-  const double reach = std::max(-requested.from, requested.to);
-  SweepData rack(TravelGrid::FromRange({-reach, reach, requested.step}), /*with_velocities=*/true);
-  rack.input = SweepInput::kRack;
-  RunSweep(mechanism, newton, rack);
-  if (!rack.design_solved) {
-    std::cerr << "suspopt analyze: " << options.mechanism
-              << ": the design position does not solve: " << ToString(rack.bump.failure.status)
-              << "\n";
-    return kIncompleteSweep;
+  const SteeringAnalysis analysis = AnalyzeSteering(
+      mechanism,
+      {.newton = newton,
+       .rack = options.rack.empty() ? std::nullopt : std::optional(ParseTravelOption(options.rack)),
+       .travel_grid = options.travel_given});
+  if (analysis.design_solved) {
+    if (!options.out.empty()) WriteCurvesFile(options.out, mechanism, nullptr, analysis.rows);
+    if (!options.quiet) WriteSteeringTable(mechanism, analysis.rows, options.every_mm, std::cout);
   }
-  const std::vector<Channel> channels = ApplicableChannels(mechanism);
-  ChannelTable all = ComputeChannelTable(mechanism, rack, channels);
-  bool complete = true;
-  std::string incomplete;
-  const double reached_from = rack.grid.travel[rack.first_solved];
-  const double reached_to = rack.grid.travel[rack.last_solved];
-  if (reached_from > requested.from + 1e-9 || reached_to < requested.to - 1e-9) {
-    complete = false;
-    incomplete = rack.Describe();
-  }
-  if (options.travel_given) {
-    // One travel sweep per rack position; the design row of each is its rack sweep position.
-    ChannelTable grid;
-    bool first = true;
-    for (std::size_t k = rack.first_solved; k <= rack.last_solved; ++k) {
-      SweepData sweep(TravelGrid::FromRange(mechanism.description().travel), true);
-      sweep.rack_mm = rack.grid.travel[k];
-      sweep.start = rack.poses[k];
-      RunSweep(mechanism, newton, sweep);
-      if (!sweep.complete() && complete) {
-        complete = false;
-        incomplete = "at rack " + std::to_string(rack.grid.travel[k]) + " mm: " + sweep.Describe();
-      }
-      if (!sweep.design_solved) continue;
-      const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
-      if (first) {
-        grid = table;
-        first = false;
-      } else {
-        grid.Append(table);
-      }
-    }
-    all = grid;
-  }
-  ChannelTable rows = RowsInRackRange(all, requested);
-  if (mechanism.vehicle() && mechanism.vehicle()->track) AddAckermannColumn(mechanism, all, rows);
-  if (!options.out.empty()) WriteTable(options.out, mechanism, nullptr, rows);
-  if (!options.quiet) WriteRackTable(mechanism, rows, options.every_mm, std::cout);
-  if (!complete) {
-    std::cerr << "suspopt analyze: " << options.mechanism << ": " << incomplete << "\n";
+  if (!analysis.complete) {
+    std::cerr << "suspopt analyze: " << options.mechanism << ": " << analysis.failure << "\n";
     return kIncompleteSweep;
   }
   return kSuccess;
-}
-
-// The paper's four criteria over the travel, conventional signs (docs/conventions.md).
-void PlotAnalysis(const Mechanism& mechanism, const SweepData& sweep, const std::string& stem) {
-  std::vector<Channel> channels;
-  for (const Criterion& criterion : PaperCriteria()) {
-    channels.push_back(*FindChannel(criterion.channel));
-  }
-  const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
-  std::vector<CurvePanel> panels;
-  for (const Criterion& criterion : PaperCriteria()) {
-    panels.push_back(
-        {.title = std::string(criterion.name) + " variation (" + std::string(criterion.sign) + ")",
-         .unit = std::string(criterion.unit),
-         .series = {{.label = std::string(criterion.channel),
-                     .values = table.column(criterion.channel),
-                     .style = "lw 2 lc rgb 'black'"}}});
-  }
-  PlotCurvePanels(mechanism.name() + ": kinematic functions over the wheel travel", table.travel,
-                  panels, stem);
 }
 
 int RunAnalyze(const AnalyzeOptions& options) {
@@ -206,31 +72,19 @@ int RunAnalyze(const AnalyzeOptions& options) {
     description.travel = ParseTravelOption(options.travel);
     return Mechanism(std::move(description));
   }();
-  NewtonOptions newton;
-  newton.tolerance_mm = options.tolerance_mm;
-  newton.predictor = options.predictor == "previous"    ? Predictor::kPrevious
-                     : options.predictor == "secant"    ? Predictor::kSecant
-                     : options.predictor == "quadratic" ? Predictor::kQuadratic
-                                                        : Predictor::kCubic;
+  const NewtonOptions newton{.tolerance_mm = options.tolerance_mm,
+                             .predictor = *ParsePredictor(options.predictor)};
   if (options.rack_given) return RunRackAnalysis(options, mechanism, newton);
-  SweepData sweep(TravelGrid::FromRange(mechanism.description().travel),
-                  /*with_velocities=*/!options.out.empty());
-  RunSweep(mechanism, newton, sweep);
-  if (!sweep.design_solved) {
-    std::cerr << "suspopt analyze: " << options.mechanism
-              << ": the design position does not solve: " << ToString(sweep.bump.failure.status)
-              << "\n";
-    return kIncompleteSweep;
+  const TravelAnalysis analysis =
+      AnalyzeTravel(mechanism, {.newton = newton, .with_channels = !options.out.empty()});
+  if (analysis.design_solved()) {
+    if (analysis.channels)
+      WriteCurvesFile(options.out, mechanism, &analysis.sweep, *analysis.channels);
+    if (!options.plot.empty()) PlotPaperCriteria(mechanism, analysis.sweep, PlotStem(options.plot));
+    if (!options.quiet) WriteCurvesTable(mechanism, analysis.curves, options.every_mm, std::cout);
   }
-  const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
-  if (!options.out.empty()) {
-    const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
-    WriteTable(options.out, mechanism, &sweep, table);
-  }
-  if (!options.plot.empty()) PlotAnalysis(mechanism, sweep, PlotStem(options.plot));
-  if (!options.quiet) WriteCurvesTable(mechanism, curves, options.every_mm, std::cout);
-  if (!sweep.complete()) {
-    std::cerr << "suspopt analyze: " << options.mechanism << ": " << sweep.Describe() << "\n";
+  if (!analysis.complete()) {
+    std::cerr << "suspopt analyze: " << options.mechanism << ": " << analysis.failure() << "\n";
     return kIncompleteSweep;
   }
   return kSuccess;
@@ -266,7 +120,7 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--predictor", options->predictor,
                   "First guess at each position: previous (the paper), or extrapolated from "
                   "the previous positions: secant, quadratic, cubic")
-      ->check(CLI::IsMember({"previous", "secant", "quadratic", "cubic"}))
+      ->check(CLI::IsMember(PredictorNames()))
       ->capture_default_str();
   cmd->add_option("--tolerance", options->tolerance_mm,
                   "Newton tolerance on update and residual, mm")

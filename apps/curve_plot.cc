@@ -5,6 +5,8 @@
 
 #include "apps/plot_files.h"
 #include "core/io/gnuplot.h"
+#include "core/kinematics/channel.h"
+#include "core/kinematics/criterion.h"
 
 namespace suspopt::cli {
 namespace {
@@ -60,6 +62,27 @@ void PlotCurvePanels(const std::string& title, const std::vector<double>& travel
   std::snprintf(png_terminal, sizeof png_terminal,
                 "pngcairo size 1200,%.0f enhanced font 'sans,10'", height);
   WritePlotFiles(title, svg_terminal, png_terminal, body, path_stem);
+}
+
+// The paper's four criteria over the travel, conventional signs (docs/conventions.md).
+void PlotPaperCriteria(const Mechanism& mechanism, const SweepData& sweep,
+                       const std::string& stem) {
+  std::vector<Channel> channels;
+  for (const Criterion& criterion : PaperCriteria()) {
+    channels.push_back(*FindChannel(criterion.channel));
+  }
+  const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
+  std::vector<CurvePanel> panels;
+  for (const Criterion& criterion : PaperCriteria()) {
+    panels.push_back(
+        {.title = std::string(criterion.name) + " variation (" + std::string(criterion.sign) + ")",
+         .unit = std::string(criterion.unit),
+         .series = {{.label = std::string(criterion.channel),
+                     .values = table.column(criterion.channel),
+                     .style = "lw 2 lc rgb 'black'"}}});
+  }
+  PlotCurvePanels(mechanism.name() + ": kinematic functions over the wheel travel", table.travel,
+                  panels, stem);
 }
 
 }  // namespace suspopt::cli

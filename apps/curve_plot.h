@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "core/kinematics/mechanism.h"
+#include "core/kinematics/newton_sweep.h"
+
 namespace suspopt::cli {
 
 struct CurveSeries {
@@ -26,5 +29,10 @@ struct CurvePanel {
 // file cannot be written (each written atomically).
 void PlotCurvePanels(const std::string& title, const std::vector<double>& travel,
                      const std::vector<CurvePanel>& panels, const std::string& path_stem);
+
+// The paper's four criteria over the travel of `sweep`, one panel each, titled with their signs
+// (docs/conventions.md): `analyze --plot`. Throws as PlotCurvePanels.
+void PlotPaperCriteria(const Mechanism& mechanism, const SweepData& sweep,
+                       const std::string& path_stem);
 
 }  // namespace suspopt::cli

@@ -37,13 +37,7 @@ struct SynthesizeOptions {
 
 // RESULT.yaml → RESULT.<solver>.yaml when several solvers write.
 std::string PathFor(const std::string& path, const std::string& solver, bool several) {
-  if (path.empty() || !several) return path;
-  const std::size_t dot = path.rfind('.');
-  const std::size_t slash = path.rfind('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) {
-    return path + "." + solver;
-  }
-  return path.substr(0, dot) + "." + solver + path.substr(dot);
+  return path.empty() || !several ? path : TaggedPath(path, solver);
 }
 
 int RunSynthesize(const SynthesizeOptions& options) {
@@ -70,15 +64,8 @@ int RunSynthesize(const SynthesizeOptions& options) {
     if (options.scale.size() != 4) {
       throw UsageError("--scale needs four numbers: track,wheelbase,camber,toe");
     }
-    // The file's caster criterion, if any, stays.
-    synthesis.scale = ScaleCoefficients{
-        options.scale[0], options.scale[1], options.scale[2], options.scale[3], {}, 1.0};
-    if (const auto& file = mechanism.description().synthesis) {
-      const ScaleCoefficients from_file =
-          ScaleCoefficientsOf(*file, mechanism.name(), /*refuse_others=*/false);
-      synthesis.scale->steering = from_file.steering;
-      synthesis.scale->q_steering = from_file.q_steering;
-    }
+    synthesis.scale = WithPaperScales(
+        mechanism, {options.scale[0], options.scale[1], options.scale[2], options.scale[3]});
   }
   std::vector<SynthesisResult> results;
   int exit_code = kSuccess;

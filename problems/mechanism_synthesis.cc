@@ -65,6 +65,18 @@ CriterionOutcome Compare(const Criterion& criterion, const std::vector<double>& 
 
 }  // namespace
 
+ScaleCoefficients WithPaperScales(const Mechanism& mechanism, const std::array<double, 4>& paper) {
+  ScaleCoefficients scale;
+  if (const auto& file = mechanism.description().synthesis) {
+    scale = ScaleCoefficientsOf(*file, mechanism.name(), /*refuse_others=*/false);
+  }
+  scale.track = paper[0];
+  scale.wheelbase = paper[1];
+  scale.camber = paper[2];
+  scale.toe = paper[3];
+  return scale;
+}
+
 SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
                            const SynthesisOptions& options) {
   const auto started = std::chrono::steady_clock::now();

@@ -32,6 +32,11 @@ struct SynthesisOptions {
   SolveLimits limits;
 };
 
+// The scale coefficients of `mechanism`'s synthesis block with the paper's four replaced by
+// `paper` = (track, wheelbase, camber, toe), as `synthesize --scale` gives them: the block's caster
+// criterion, if any, stays.
+ScaleCoefficients WithPaperScales(const Mechanism& mechanism, const std::array<double, 4>& paper);
+
 // Per criterion, over the travel: max |·| of the initial, imposed and achieved variation and the
 // RMS and max |achieved − imposed|.
 struct CriterionOutcome {

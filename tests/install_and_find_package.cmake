@@ -33,7 +33,7 @@ foreach(variant kinematics all)
   execute_process(COMMAND ${WORK}/${variant}/sweep
                           ${WORK}/prefix/share/suspopt/examples/paper_3link_rear.yaml
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(rc OR NOT out MATCHES "paper-3link-rear: 161 positions, max \\|d_track\\| 33[.]29")
+  if(rc OR NOT out MATCHES "paper-3link-rear: 161 positions, max \\|d_track\\| 33[.]29.* max \\|d_camber\\| 4[.]775[0-9]* deg")
     message(FATAL_ERROR "the sweep failed (${rc}):\n${out}\n${err}")
   endif()
   message(STATUS "${variant}: ${out}")

@@ -83,6 +83,27 @@ INSTANTIATE_TEST_SUITE_P(Examples, RoundTripTest, ::testing::ValuesIn(RoundTripC
 
 // The strut's top mount is a linear fit (the point closest to the carrier-fixed axis lines of the
 // imposed poses): every solver recovers it from 20 mm off, the envelope enforced where it can be.
+// synthesize --scale: the paper's four replaced, the block's caster kept; without a block, caster
+// is not imposed.
+TEST(MechanismSynthesisTest, WithPaperScalesKeepsTheBlocksCaster) {
+  MechanismDescription description =
+      testing::LoadExample("double_wishbone_front.yaml").description();
+  SynthesisDescription block;
+  block.scales.emplace_back("caster", 0.25);
+  description.synthesis = block;
+  const ScaleCoefficients scale = WithPaperScales(Mechanism(description), {0.1, 0.2, 0.3, 0.4});
+  EXPECT_EQ(scale.Of("track"), 0.1);
+  EXPECT_EQ(scale.Of("wheelbase"), 0.2);
+  EXPECT_EQ(scale.Of("camber"), 0.3);
+  EXPECT_EQ(scale.Of("toe"), 0.4);
+  EXPECT_EQ(scale.steering, "caster");
+  EXPECT_EQ(scale.q_steering, 0.25);
+  description.synthesis.reset();
+  const ScaleCoefficients bare = WithPaperScales(Mechanism(description), {0.1, 0.2, 0.3, 0.4});
+  EXPECT_EQ(bare.steering, "");
+  EXPECT_EQ(bare.Of("toe"), 0.4);
+}
+
 TEST(MechanismSynthesisTest, StrutTopMountIsRecoveredByEverySolver) {
   const Mechanism mechanism = testing::LoadExample("mcpherson_front.yaml");
   SynthesisOptions options;

@@ -20,6 +20,14 @@ std::size_t EntryCount(const std::string& dir) {
       std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
+TEST(OutputFileTest, TaggedPathPutsTheTagBeforeTheExtension) {
+  EXPECT_EQ(TaggedPath("out/r.yaml", "ceres"), "out/r.ceres.yaml");
+  EXPECT_EQ(TaggedPath("r", "ceres"), "r.ceres");
+  EXPECT_EQ(TaggedPath("out.d/r", "lls"), "out.d/r.lls");
+  EXPECT_EQ(TaggedPath("out.d/r.json", "lls"), "out.d/r.lls.json");
+  EXPECT_EQ(TaggedPath(".hidden", "lls"), ".lls.hidden");
+}
+
 TEST(OutputFileTest, ReplacesTheFileWhole) {
   const std::string dir = Scratch();
   const std::string path = dir + "/out.txt";

@@ -6,9 +6,12 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "core/io/output_file.h"
 
 namespace suspopt {
 namespace {
@@ -151,6 +154,19 @@ void WriteCurvesTable(const Mechanism& mechanism, const KinematicCurves& curves,
       MaxAbsVariation(curves.d_toe) * kDegPerRad, MaxAbsVariation(curves.d_camber) * kDegPerRad,
       MaxAbsVariation(curves.d_track), MaxAbsVariation(curves.d_wheelbase));
   out << line;
+}
+
+void WriteCurvesFile(const std::string& path, const Mechanism& mechanism, const SweepData* sweep,
+                     const ChannelTable& table) {
+  std::ostringstream out;
+  if (path.ends_with(".json")) {
+    const nlohmann::json json =
+        sweep != nullptr ? CurvesToJson(mechanism, *sweep, table) : CurvesToJson(mechanism, table);
+    out << json.dump(1) << "\n";
+  } else {
+    WriteCurvesCsv(table, out);
+  }
+  WriteOutputFile(path, out.str());
 }
 
 }  // namespace suspopt

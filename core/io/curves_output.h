@@ -3,6 +3,7 @@
 
 #include <iosfwd>
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 #include "core/kinematics/channel.h"
 #include "core/kinematics/kinematic_functions.h"
@@ -23,6 +24,11 @@ nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
                             const ChannelTable& table);
 // Without the sweep's record: a table gathered from several sweeps (a rack sweep, a grid).
 nlohmann::json CurvesToJson(const Mechanism& mechanism, const ChannelTable& table);
+
+// CSV (WriteCurvesCsv), or JSON (CurvesToJson, with the sweep's record unless `sweep` is null)
+// when `path` ends in ".json", written atomically (WriteOutputFile; throws OutputError).
+void WriteCurvesFile(const std::string& path, const Mechanism& mechanism, const SweepData* sweep,
+                     const ChannelTable& table);
 
 // A fixed-width table for people, in the conventions of docs/conventions.md: every `every_mm` of
 // travel (and the ends), then the largest variation of each criterion over the travel.

@@ -100,4 +100,13 @@ void CheckWritableDirectory(const std::string& dir) {
   unlink(probe.c_str());
 }
 
+std::string TaggedPath(const std::string& path, const std::string& tag) {
+  const std::size_t dot = path.rfind('.');
+  const std::size_t slash = path.rfind('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) {
+    return path + "." + tag;
+  }
+  return path.substr(0, dot) + "." + tag + path.substr(dot);
+}
+
 }  // namespace suspopt

@@ -20,6 +20,10 @@ namespace suspopt {
 // is then removed.
 void WriteOutputFile(const std::string& path, std::string_view content);
 
+// `path` with `tag` before its extension, for one output per solver: "out/r.yaml" + "ceres" →
+// "out/r.ceres.yaml", "out/r" → "out/r.ceres"; a dot in a directory name is not an extension.
+std::string TaggedPath(const std::string& path, const std::string& tag);
+
 // Creates `dir` (and its parents) when missing and checks that a file can be created in it, so
 // that a long computation does not end in an unwritable directory. Throws OutputError "DIR:
 // cannot write: <system error>".

@@ -5,6 +5,7 @@
 //   sweep MECHANISM.yaml
 #include <suspopt/core/common/error.h>
 #include <suspopt/core/io/mechanism_file.h>
+#include <suspopt/core/kinematics/geometry.h>
 #include <suspopt/core/kinematics/kinematic_functions.h>
 #include <suspopt/core/kinematics/newton_sweep.h>
 
@@ -24,12 +25,14 @@ int main(int argc, char** argv) {
       return 3;
     }
     const suspopt::KinematicCurves curves = suspopt::ComputeKinematicCurves(mechanism, sweep);
+    // The curves' angles are radians (kinematic_functions.h); people read degrees.
+    using suspopt::kDegPerRad;
     using suspopt::MaxAbsVariation;
     std::cout << mechanism.name() << ": " << curves.size() << " positions, max |d_track| "
               << MaxAbsVariation(curves.d_track) << " mm, max |d_wheelbase| "
               << MaxAbsVariation(curves.d_wheelbase) << " mm, max |d_toe| "
-              << MaxAbsVariation(curves.d_toe) << " deg, max |d_camber| "
-              << MaxAbsVariation(curves.d_camber) << " deg\n";
+              << kDegPerRad * MaxAbsVariation(curves.d_toe) << " deg, max |d_camber| "
+              << kDegPerRad * MaxAbsVariation(curves.d_camber) << " deg\n";
     return 0;
   } catch (const suspopt::InputError& e) {
     std::cerr << e.what() << "\n";

@@ -1,0 +1,168 @@
+#include "usecases/analyze.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+#include "core/common/error.h"
+#include "core/kinematics/ackermann.h"
+
+namespace suspopt {
+namespace {
+
+constexpr std::array<std::pair<Predictor, const char*>, 4> kPredictorNames = {{
+    {Predictor::kPrevious, "previous"},
+    {Predictor::kSecant, "secant"},
+    {Predictor::kQuadratic, "quadratic"},
+    {Predictor::kCubic, "cubic"},
+}};
+
+std::string DesignFailure(const SweepData& sweep) {
+  return "the design position does not solve: " + ToString(sweep.bump.failure.status);
+}
+
+// The rows of `table` whose rack lies in [from, to].
+ChannelTable RowsInRackRange(const ChannelTable& table, const TravelRange& range) {
+  ChannelTable rows = table;
+  rows.travel.clear();
+  rows.rack.clear();
+  rows.max_residual_mm.clear();
+  rows.iterations.clear();
+  for (auto& column : rows.columns) column.clear();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (table.rack[i] < range.from - 1e-9 || table.rack[i] > range.to + 1e-9) continue;
+    rows.travel.push_back(table.travel[i]);
+    rows.rack.push_back(table.rack[i]);
+    rows.max_residual_mm.push_back(table.max_residual_mm[i]);
+    rows.iterations.push_back(table.iterations[i]);
+    for (std::size_t c = 0; c < table.columns.size(); ++c) {
+      rows.columns[c].push_back(table.columns[c][i]);
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string ToString(Predictor predictor) {
+  for (const auto& [value, name] : kPredictorNames) {
+    if (value == predictor) return name;
+  }
+  return "unknown";
+}
+
+std::optional<Predictor> ParsePredictor(const std::string& name) {
+  for (const auto& [value, known] : kPredictorNames) {
+    if (name == known) return value;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> PredictorNames() {
+  std::vector<std::string> names;
+  for (const auto& [value, name] : kPredictorNames) names.emplace_back(name);
+  return names;
+}
+
+std::string TravelAnalysis::failure() const {
+  if (!sweep.design_solved) return DesignFailure(sweep);
+  return sweep.complete() ? std::string() : sweep.Describe();
+}
+
+TravelAnalysis AnalyzeTravel(const Mechanism& mechanism, const AnalyzeSpec& spec) {
+  TravelAnalysis analysis{.sweep = SweepData(TravelGrid::FromRange(mechanism.description().travel),
+                                             /*with_velocities=*/spec.with_channels),
+                          .curves = {},
+                          .channels = std::nullopt};
+  RunSweep(mechanism, spec.newton, analysis.sweep);
+  if (!analysis.sweep.design_solved) return analysis;
+  analysis.curves = ComputeKinematicCurves(mechanism, analysis.sweep);
+  if (spec.with_channels) {
+    analysis.channels =
+        ComputeChannelTable(mechanism, analysis.sweep, ApplicableChannels(mechanism));
+  }
+  return analysis;
+}
+
+SteeringAnalysis AnalyzeSteering(const Mechanism& mechanism, const SteeringSpec& spec) {
+  if (!mechanism.steering()) {
+    throw InputError(mechanism.name() + ": the steering analysis needs a steering block");
+  }
+  const TravelRange requested = spec.rack.value_or(mechanism.description().steering->travel);
+  const double reach = std::max(-requested.from, requested.to);
+  SweepData rack(TravelGrid::FromRange({-reach, reach, requested.step}), /*with_velocities=*/true);
+  rack.input = SweepInput::kRack;
+  RunSweep(mechanism, spec.newton, rack);
+  SteeringAnalysis analysis;
+  if (!rack.design_solved) {
+    analysis.complete = false;
+    analysis.failure = DesignFailure(rack);
+    return analysis;
+  }
+  analysis.design_solved = true;
+  const std::vector<Channel> channels = ApplicableChannels(mechanism);
+  ChannelTable all = ComputeChannelTable(mechanism, rack, channels);
+  const double reached_from = rack.grid.travel[rack.first_solved];
+  const double reached_to = rack.grid.travel[rack.last_solved];
+  if (reached_from > requested.from + 1e-9 || reached_to < requested.to - 1e-9) {
+    analysis.complete = false;
+    analysis.failure = rack.Describe();
+  }
+  if (spec.travel_grid) {
+    // One travel sweep per rack position; the design row of each is its rack sweep position.
+    std::optional<ChannelTable> grid;
+    for (std::size_t k = rack.first_solved; k <= rack.last_solved; ++k) {
+      SweepData sweep(TravelGrid::FromRange(mechanism.description().travel), true);
+      sweep.rack_mm = rack.grid.travel[k];
+      sweep.start = rack.poses[k];
+      RunSweep(mechanism, spec.newton, sweep);
+      if (!sweep.complete() && analysis.complete) {
+        analysis.complete = false;
+        analysis.failure =
+            "at rack " + std::to_string(rack.grid.travel[k]) + " mm: " + sweep.Describe();
+      }
+      if (!sweep.design_solved) continue;
+      const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
+      if (grid) {
+        grid->Append(table);
+      } else {
+        grid = table;
+      }
+    }
+    all = grid.value_or(ChannelTable());
+  }
+  analysis.rows = RowsInRackRange(all, requested);
+  if (mechanism.vehicle() && mechanism.vehicle()->track) {
+    AddAckermannColumn(mechanism, all, analysis.rows);
+  }
+  return analysis;
+}
+
+void WriteSteeringTable(const Mechanism& mechanism, const ChannelTable& table, double every_mm,
+                        std::ostream& out) {
+  char line[256];
+  out << mechanism.name() << ": steering over the rack travel\n";
+  std::snprintf(line, sizeof line, "%9s %9s %10s %10s %10s %10s\n", "travel", "rack", "steer",
+                "toe", "camber", "ackermann");
+  out << line;
+  std::snprintf(line, sizeof line, "%9s %9s %10s %10s %10s %10s\n", "mm", "mm", "deg", "deg", "deg",
+                "%");
+  out << line;
+  const bool ackermann = !table.channels.empty() && table.channels.back().name == "ackermann_pct";
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const double phase = std::remainder(table.rack[i], every_mm);
+    const bool end = i == 0 || i + 1 == table.size() || table.travel[i] != table.travel[i - 1] ||
+                     table.travel[i] != table.travel[i + 1];
+    if (!end && std::abs(phase) > 1e-9) continue;
+    std::snprintf(line, sizeof line, "%9.2f %9.2f %10.4f %10.4f %10.4f %10.2f\n", table.travel[i],
+                  table.rack[i], table.column("steer_deg")[i], table.column("toe_deg")[i],
+                  table.column("camber_deg")[i],
+                  ackermann ? table.columns.back()[i] : std::numeric_limits<double>::quiet_NaN());
+    out << line;
+  }
+}
+
+}  // namespace suspopt

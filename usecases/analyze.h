@@ -1,0 +1,74 @@
+// Kinematic analysis as a library call (docs/analysis.md): the Newton sweep over the wheel travel
+// with the curves and channels the reports read, and the steering sweep over the rack, alone or as
+// a travel × rack grid. What `suspopt analyze` runs; the command parses options into an
+// AnalyzeSpec and prints the tables. It calls the kinematics layer only.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "core/kinematics/channel.h"
+#include "core/kinematics/kinematic_functions.h"
+#include "core/kinematics/mechanism.h"
+#include "core/kinematics/newton_sweep.h"
+#include "core/kinematics/travel_grid.h"
+
+namespace suspopt {
+
+// The predictor's name as the command line and the docs spell it ("previous", "secant",
+// "quadratic", "cubic"), and back; nullopt for any other name.
+std::string ToString(Predictor predictor);
+std::optional<Predictor> ParsePredictor(const std::string& name);
+std::vector<std::string> PredictorNames();
+
+struct AnalyzeSpec {
+  NewtonOptions newton = {};
+  // Every channel that applies to the mechanism (ApplicableChannels), with the velocities the
+  // rates need; otherwise only the paper's curves.
+  bool with_channels = false;
+};
+
+// A sweep over the mechanism's travel. When the design position does not solve, curves and
+// channels are empty and `failure` says why; a sweep that stopped early keeps what it solved.
+struct TravelAnalysis {
+  SweepData sweep;
+  KinematicCurves curves;
+  std::optional<ChannelTable> channels;  // with AnalyzeSpec::with_channels
+  bool design_solved() const { return sweep.design_solved; }
+  bool complete() const { return sweep.complete(); }
+  // Why it is not complete: the design's status, or where and how the sweep stopped.
+  std::string failure() const;
+};
+
+TravelAnalysis AnalyzeTravel(const Mechanism& mechanism, const AnalyzeSpec& spec);
+
+struct SteeringSpec {
+  NewtonOptions newton = {};
+  // The rack range, mm; unset: the file's steering.travel. It is swept mirrored about 0 as well,
+  // for the other wheel's angle (the Ackermann column).
+  std::optional<TravelRange> rack = std::nullopt;
+  // One travel sweep over the mechanism's travel per rack position, each started from the rack
+  // sweep's pose: a travel × rack grid instead of the rack at design travel.
+  bool travel_grid = false;
+};
+
+// The rows in the requested rack range, with every applicable channel and, when the vehicle gives
+// a track, the Ackermann percentage.
+struct SteeringAnalysis {
+  bool design_solved = false;
+  ChannelTable rows;
+  bool complete = true;
+  std::string failure;  // when the design does not solve or the sweep is not complete
+};
+
+// Throws InputError when the mechanism has no steering block.
+SteeringAnalysis AnalyzeSteering(const Mechanism& mechanism, const SteeringSpec& spec);
+
+// The steering table: travel, rack, steer, toe, camber and Ackermann, a row every `every_mm` of
+// rack plus each sweep's ends.
+void WriteSteeringTable(const Mechanism& mechanism, const ChannelTable& rows, double every_mm,
+                        std::ostream& out);
+
+}  // namespace suspopt
