@@ -1,10 +1,6 @@
 #include "apps/optimize_command.h"
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdint>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -123,7 +119,7 @@ int RunOptimize(const OptimizeOptions& options) {
               << " random starts found no design that assembles over the travel in 100 draws\n";
   }
   if (result.status == OptimizeStatus::kNoDesign) {
-    std::cerr << "suspopt optimize: " << options.mechanism << ": no solver found a design\n";
+    std::cerr << "suspopt optimize: " << FailureLine(result, spec) << "\n";
     return kSolverFailure;
   }
   const OptimizeRun& best = result.best_run();
@@ -138,17 +134,8 @@ int RunOptimize(const OptimizeOptions& options) {
     WriteOutputFile(options.out, file.str());
   }
   if (!options.quiet) std::cout << OptimizeTable(result, spec);
-  const std::string which = options.mechanism + ": the best design (" + best.solver + " from the " +
-                            best.start + " start)";
-  if (result.status == OptimizeStatus::kConstraintsViolated) {
-    std::cerr << "suspopt optimize: " << which << " breaks the constraints by " << best.violation
-              << " (mm or deg)\n";
-    return kSolverFailure;
-  }
-  if (result.status == OptimizeStatus::kNotConverged) {
-    const SolverSummary& summary = best.solve.final();
-    std::cerr << "suspopt optimize: " << which << " did not converge: " << ToString(summary.status)
-              << ": " << Printable(summary.message, 200) << "\n";
+  if (result.status != OptimizeStatus::kConverged) {
+    std::cerr << "suspopt optimize: " << FailureLine(result, spec) << "\n";
     return kSolverFailure;
   }
   return kSuccess;
@@ -174,7 +161,7 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
                   "Also report the result's largest deviation from these curves (same format as "
                   "--targets; e.g. the noise-free curves of an identification study)");
   cmd->add_option("--loss", options->loss, "Robust loss for measured curves: none, huber, cauchy")
-      ->check(CLI::IsMember({"none", "huber", "cauchy"}))
+      ->check(CLI::IsMember(RobustLossNames()))
       ->capture_default_str();
   cmd->add_option("--loss-scale", options->loss_scale,
                   "Where the loss starts to cut, in residual units (1 = one tolerance: 1 mm, "

@@ -46,9 +46,19 @@ std::string_view ToString(RobustLoss::Kind kind) {
   return "none";
 }
 
+namespace {
+constexpr RobustLoss::Kind kKinds[] = {RobustLoss::Kind::kNone, RobustLoss::Kind::kHuber,
+                                       RobustLoss::Kind::kCauchy};
+}  // namespace
+
+std::vector<std::string> RobustLossNames() {
+  std::vector<std::string> names;
+  for (const auto kind : kKinds) names.emplace_back(ToString(kind));
+  return names;
+}
+
 RobustLoss::Kind ParseRobustLossKind(std::string_view name) {
-  for (const auto kind :
-       {RobustLoss::Kind::kNone, RobustLoss::Kind::kHuber, RobustLoss::Kind::kCauchy}) {
+  for (const auto kind : kKinds) {
     if (ToString(kind) == name) return kind;
   }
   throw UsageError("unknown loss '" + std::string(name) + "' (expected none, huber or cauchy)");

@@ -6,6 +6,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace suspopt {
 
@@ -24,6 +25,7 @@ struct RobustLoss {
 
 // "none", "huber", "cauchy".
 std::string_view ToString(RobustLoss::Kind kind);
+std::vector<std::string> RobustLossNames();
 // The kind named `name`; throws UsageError for any other name.
 RobustLoss::Kind ParseRobustLossKind(std::string_view name);
 

@@ -34,6 +34,7 @@ TEST(OptimizeTest, ReachesAGradientTargetWithTheOthersHeld) {
   ASSERT_EQ(result.status, OptimizeStatus::kConverged);
   ASSERT_TRUE(result.result.has_value());
   EXPECT_TRUE(result.constraints_met());
+  EXPECT_EQ(FailureLine(result, spec), "");
   // The targeted camber curve is met far better than by the design (RMS 0.89 of a tolerance from
   // 11.1, measured), and the held ones stay within a tolerance RMS of their initial curves (the
   // track gives most: 1.0; toe and wheelbase 0.05 and 0.02).

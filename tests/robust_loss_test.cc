@@ -70,6 +70,10 @@ TEST(RobustLossTest, NamesRoundTripAndUnknownNamesAreUsageErrors) {
        {RobustLoss::Kind::kNone, RobustLoss::Kind::kHuber, RobustLoss::Kind::kCauchy}) {
     EXPECT_EQ(ParseRobustLossKind(ToString(kind)), kind);
   }
+  EXPECT_EQ(RobustLossNames(), (std::vector<std::string>{"none", "huber", "cauchy"}));
+  for (const std::string& name : RobustLossNames()) {
+    EXPECT_EQ(ToString(ParseRobustLossKind(name)), name);
+  }
   EXPECT_THROW(ParseRobustLossKind("tukey"), UsageError);
   EXPECT_THROW(ParseRobustLossKind(""), UsageError);
 }

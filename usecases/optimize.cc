@@ -9,6 +9,7 @@
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/common/names.h"
 #include "problems/mechanism_synthesis.h"
 #include "solvers/solver_registry.h"
 
@@ -365,6 +366,24 @@ std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec
     table << line;
   }
   return table.str();
+}
+
+std::string FailureLine(const OptimizeResult& result, const OptimizeSpec& spec) {
+  if (result.status == OptimizeStatus::kConverged) return {};
+  if (result.status == OptimizeStatus::kNoDesign) {
+    return spec.mechanism_path + ": no solver found a design";
+  }
+  const OptimizeRun& best = result.best_run();
+  const std::string which = spec.mechanism_path + ": the best design (" + best.solver +
+                            " from the " + best.start + " start)";
+  if (result.status == OptimizeStatus::kConstraintsViolated) {
+    std::ostringstream line;
+    line << which << " breaks the constraints by " << best.violation << " (mm or deg)";
+    return line.str();
+  }
+  const SolverSummary& summary = best.solve.final();
+  return which + " did not converge: " + ToString(summary.status) + ": " +
+         Printable(summary.message, 200);
 }
 
 }  // namespace suspopt

@@ -96,6 +96,11 @@ OptimizeResult Optimize(const Mechanism& mechanism, const OptimizeSpec& spec);
 // The JSON report of `result` (docs/optimisation.md "The report").
 nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec);
 
+// Why `result` is not a success, in one line naming `spec.mechanism_path` and the best run
+// ("FILE: the best design (ceres from the design start) did not converge: ..."); empty for
+// kConverged.
+std::string FailureLine(const OptimizeResult& result, const OptimizeSpec& spec);
+
 // The table `suspopt optimize` prints: the run, the targets, the envelopes and constraints, the
 // deviation of every criterion before and after, and every joint's move.
 std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec);

@@ -880,60 +880,46 @@ class HsProblemOf final : public HsProblem {
   std::string name_;
 };
 
+template <class Def>
+std::unique_ptr<HsProblem> Make(const std::string& name) {
+  return std::make_unique<HsProblemOf<Def>>(name);
+}
+
+struct HsEntry {
+  const char* name;
+  std::unique_ptr<HsProblem> (*make)(const std::string&);
+};
+
+// Every problem, its name beside its definition, in numerical order.
+constexpr HsEntry kHsProblems[] = {
+    {"HS1", &Make<Hs1>},   {"HS2", &Make<Hs2>},   {"HS3", &Make<Hs3>},   {"HS4", &Make<Hs4>},
+    {"HS5", &Make<Hs5>},   {"HS6", &Make<Hs6>},   {"HS7", &Make<Hs7>},   {"HS8", &Make<Hs8>},
+    {"HS9", &Make<Hs9>},   {"HS10", &Make<Hs10>}, {"HS11", &Make<Hs11>}, {"HS12", &Make<Hs12>},
+    {"HS13", &Make<Hs13>}, {"HS14", &Make<Hs14>}, {"HS15", &Make<Hs15>}, {"HS16", &Make<Hs16>},
+    {"HS18", &Make<Hs18>}, {"HS21", &Make<Hs21>}, {"HS22", &Make<Hs22>}, {"HS23", &Make<Hs23>},
+    {"HS24", &Make<Hs24>}, {"HS26", &Make<Hs26>}, {"HS28", &Make<Hs28>}, {"HS29", &Make<Hs29>},
+    {"HS30", &Make<Hs30>}, {"HS31", &Make<Hs31>}, {"HS32", &Make<Hs32>}, {"HS34", &Make<Hs34>},
+    {"HS35", &Make<Hs35>}, {"HS38", &Make<Hs38>}, {"HS39", &Make<Hs39>}, {"HS40", &Make<Hs40>},
+    {"HS42", &Make<Hs42>}, {"HS43", &Make<Hs43>}, {"HS48", &Make<Hs48>}, {"HS49", &Make<Hs49>},
+    {"HS50", &Make<Hs50>}, {"HS51", &Make<Hs51>}, {"HS52", &Make<Hs52>}, {"HS53", &Make<Hs53>},
+    {"HS71", &Make<Hs71>}, {"HS76", &Make<Hs76>},
+};
+
 }  // namespace
 
 const std::vector<std::string>& HsProblemNames() {
-  static const std::vector<std::string> names = {
-      "HS1",  "HS2",  "HS3",  "HS4",  "HS5",  "HS6",  "HS7",  "HS8",  "HS9",  "HS10", "HS11",
-      "HS12", "HS13", "HS14", "HS15", "HS16", "HS18", "HS21", "HS22", "HS23", "HS24", "HS26",
-      "HS28", "HS29", "HS30", "HS31", "HS32", "HS34", "HS35", "HS38", "HS39", "HS40", "HS42",
-      "HS43", "HS48", "HS49", "HS50", "HS51", "HS52", "HS53", "HS71", "HS76"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const HsEntry& entry : kHsProblems) n.emplace_back(entry.name);
+    return n;
+  }();
   return names;
 }
 
 std::unique_ptr<HsProblem> MakeHsProblem(const std::string& name) {
-  if (name == "HS1") return std::make_unique<HsProblemOf<Hs1>>(name);
-  if (name == "HS2") return std::make_unique<HsProblemOf<Hs2>>(name);
-  if (name == "HS3") return std::make_unique<HsProblemOf<Hs3>>(name);
-  if (name == "HS4") return std::make_unique<HsProblemOf<Hs4>>(name);
-  if (name == "HS5") return std::make_unique<HsProblemOf<Hs5>>(name);
-  if (name == "HS6") return std::make_unique<HsProblemOf<Hs6>>(name);
-  if (name == "HS7") return std::make_unique<HsProblemOf<Hs7>>(name);
-  if (name == "HS8") return std::make_unique<HsProblemOf<Hs8>>(name);
-  if (name == "HS9") return std::make_unique<HsProblemOf<Hs9>>(name);
-  if (name == "HS10") return std::make_unique<HsProblemOf<Hs10>>(name);
-  if (name == "HS11") return std::make_unique<HsProblemOf<Hs11>>(name);
-  if (name == "HS12") return std::make_unique<HsProblemOf<Hs12>>(name);
-  if (name == "HS13") return std::make_unique<HsProblemOf<Hs13>>(name);
-  if (name == "HS14") return std::make_unique<HsProblemOf<Hs14>>(name);
-  if (name == "HS15") return std::make_unique<HsProblemOf<Hs15>>(name);
-  if (name == "HS16") return std::make_unique<HsProblemOf<Hs16>>(name);
-  if (name == "HS18") return std::make_unique<HsProblemOf<Hs18>>(name);
-  if (name == "HS21") return std::make_unique<HsProblemOf<Hs21>>(name);
-  if (name == "HS22") return std::make_unique<HsProblemOf<Hs22>>(name);
-  if (name == "HS23") return std::make_unique<HsProblemOf<Hs23>>(name);
-  if (name == "HS24") return std::make_unique<HsProblemOf<Hs24>>(name);
-  if (name == "HS26") return std::make_unique<HsProblemOf<Hs26>>(name);
-  if (name == "HS28") return std::make_unique<HsProblemOf<Hs28>>(name);
-  if (name == "HS29") return std::make_unique<HsProblemOf<Hs29>>(name);
-  if (name == "HS30") return std::make_unique<HsProblemOf<Hs30>>(name);
-  if (name == "HS31") return std::make_unique<HsProblemOf<Hs31>>(name);
-  if (name == "HS32") return std::make_unique<HsProblemOf<Hs32>>(name);
-  if (name == "HS34") return std::make_unique<HsProblemOf<Hs34>>(name);
-  if (name == "HS35") return std::make_unique<HsProblemOf<Hs35>>(name);
-  if (name == "HS38") return std::make_unique<HsProblemOf<Hs38>>(name);
-  if (name == "HS39") return std::make_unique<HsProblemOf<Hs39>>(name);
-  if (name == "HS40") return std::make_unique<HsProblemOf<Hs40>>(name);
-  if (name == "HS42") return std::make_unique<HsProblemOf<Hs42>>(name);
-  if (name == "HS43") return std::make_unique<HsProblemOf<Hs43>>(name);
-  if (name == "HS48") return std::make_unique<HsProblemOf<Hs48>>(name);
-  if (name == "HS49") return std::make_unique<HsProblemOf<Hs49>>(name);
-  if (name == "HS50") return std::make_unique<HsProblemOf<Hs50>>(name);
-  if (name == "HS51") return std::make_unique<HsProblemOf<Hs51>>(name);
-  if (name == "HS52") return std::make_unique<HsProblemOf<Hs52>>(name);
-  if (name == "HS53") return std::make_unique<HsProblemOf<Hs53>>(name);
-  if (name == "HS71") return std::make_unique<HsProblemOf<Hs71>>(name);
-  if (name == "HS76") return std::make_unique<HsProblemOf<Hs76>>(name);
+  for (const HsEntry& entry : kHsProblems) {
+    if (name == entry.name) return entry.make(name);
+  }
   throw InputError("unknown Hock-Schittkowski problem '" + name + "'");
 }
 
