@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/io/mechanism_file.h"
 #include "problems/whole_mechanism_problem.h"
@@ -51,6 +52,18 @@ void Evaluate(benchmark::State& state, bool with_jacobian) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// What an evaluation spends on the model before its sweep: a Mechanism made (and validated) from
+// the description with its chassis joints moved.
+void RebuildModel(benchmark::State& state) {
+  const PaperCase paper;
+  std::vector<suspopt::Vec3> joints;
+  for (const auto& joint : paper.mechanism.chassis_joints()) joints.push_back(joint.position);
+  for (auto _ : state) {
+    const suspopt::Mechanism moved(suspopt::WithChassisJoints(paper.mechanism, joints));
+    benchmark::DoNotOptimize(moved.constraints().data());
+  }
+}
+
 // `hold_active_bounds` false: Ceres' own projection of the steps on the bounds, for comparison.
 void CeresSolve(benchmark::State& state, bool hold_active_bounds) {
   const PaperCase paper;
@@ -75,6 +88,7 @@ void CeresSolve(benchmark::State& state, bool hold_active_bounds) {
 
 BENCHMARK_CAPTURE(Evaluate, residuals, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(Evaluate, residuals_then_jacobian, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(RebuildModel)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(CeresSolve, held_bounds, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(CeresSolve, plain_bounds, false)->Unit(benchmark::kMillisecond);
 
