@@ -361,7 +361,9 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
   auto compare = std::make_shared<CompareOptions>();
   CLI::App* compare_cmd = cmd->add_subcommand(
       "compare",
-      "Compare two studies run by run: solved <-> unsolved, quality, median time; exits " +
+      "Compare two studies run by run: solved <-> unsolved, quality, median time outside the "
+      "runs' spread of samples; solvers and problems only one study ran are reported once; "
+      "exits " +
           std::to_string(kStudyRegressed) + " on a loss of solved problems or of quality");
   compare_cmd->add_option("OLD_DIR", compare->before, "The earlier study")->required();
   compare_cmd->add_option("NEW_DIR", compare->after, "The later study")->required();

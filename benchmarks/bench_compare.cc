@@ -1,5 +1,6 @@
 #include "benchmarks/bench_compare.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -25,6 +26,44 @@ std::string SuiteList(const std::set<std::string>& suites) {
   return list;
 }
 
+std::string ProblemKey(const RunRecord& r) { return r.suite + "/" + r.problem; }
+
+// What one study ran and the other did not, as whole solvers and problems: their runs are one
+// change each (kind `solver_kind` or `problem_kind`), counted in `runs` by name.
+struct Absent {
+  std::map<std::string, int> solvers, problems;
+  // True when `r`'s run is accounted for by its absent solver or problem.
+  bool Covers(const RunRecord& r) {
+    if (auto it = solvers.find(r.solver); it != solvers.end()) return ++it->second, true;
+    if (auto it = problems.find(ProblemKey(r)); it != problems.end()) return ++it->second, true;
+    return false;
+  }
+};
+
+// The solvers and problems of `of` that `other` has none of.
+Absent AbsentFrom(const Study& of, const Study& other) {
+  std::set<std::string> solvers, problems;
+  for (const RunRecord& r : other.runs) {
+    solvers.insert(r.solver);
+    problems.insert(ProblemKey(r));
+  }
+  Absent absent;
+  for (const RunRecord& r : of.runs) {
+    if (!solvers.count(r.solver)) absent.solvers.emplace(r.solver, 0);
+    if (!problems.count(ProblemKey(r))) absent.problems.emplace(ProblemKey(r), 0);
+  }
+  return absent;
+}
+
+double Spread(const RunRecord& r) { return r.time_min_s > 0.0 ? r.time_max_s / r.time_min_s : 1.0; }
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 1.0;
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  return values[mid];
+}
+
 }  // namespace
 
 std::string ToString(ChangeKind kind) {
@@ -45,6 +84,14 @@ std::string ToString(ChangeKind kind) {
       return "slower";
     case ChangeKind::kFaster:
       return "faster";
+    case ChangeKind::kSolverRemoved:
+      return "removed solver";
+    case ChangeKind::kSolverAdded:
+      return "added solver";
+    case ChangeKind::kProblemRemoved:
+      return "removed problem";
+    case ChangeKind::kProblemAdded:
+      return "added problem";
   }
   return "unknown";
 }
@@ -71,12 +118,15 @@ Comparison CompareStudies(const Study& before, const Study& after, double time_r
     comparison.changes.push_back({id, kind, std::move(detail)});
     comparison.losses += IsLoss(kind);
   };
+  Absent added = AbsentFrom(after, before);
+  Absent removed = AbsentFrom(before, after);
+  std::vector<double> spreads_before, spreads_after;
   for (const RunRecord& b : after.runs) {
     const std::string id = b.id();
     seen.insert(id);
     const auto it = old_runs.find(id);
     if (it == old_runs.end()) {
-      add(id, ChangeKind::kAdded, b.status + (b.solved ? ", solved" : ""));
+      if (!added.Covers(b)) add(id, ChangeKind::kAdded, b.status + (b.solved ? ", solved" : ""));
       continue;
     }
     const RunRecord& a = *it->second;
@@ -92,18 +142,37 @@ Comparison CompareStudies(const Study& before, const Study& after, double time_r
     const int quality = CompareQuality(a, b, &detail);
     if (quality > 0) add(id, ChangeKind::kWorseQuality, detail);
     if (quality < 0) add(id, ChangeKind::kBetterQuality, detail);
+    spreads_before.push_back(Spread(a));
+    spreads_after.push_back(Spread(b));
     if (a.time_median_s > time_floor_s && b.time_median_s > time_floor_s) {
       const double ratio = b.time_median_s / a.time_median_s;
+      const bool slower = ratio > time_ratio, faster = ratio < 1.0 / time_ratio;
+      const bool apart = b.time_min_s > a.time_max_s || b.time_max_s < a.time_min_s;
       const std::string text = "median time " + Number(a.time_median_s) + " s -> " +
-                               Number(b.time_median_s) + " s (x" + Number(ratio) + ")";
-      if (ratio > time_ratio) add(id, ChangeKind::kSlower, text);
-      if (ratio < 1.0 / time_ratio) add(id, ChangeKind::kFaster, text);
+                               Number(b.time_median_s) + " s (x" + Number(ratio) + "; range " +
+                               Number(a.time_min_s) + "-" + Number(a.time_max_s) + " s -> " +
+                               Number(b.time_min_s) + "-" + Number(b.time_max_s) + " s)";
+      if ((slower || faster) && !apart) ++comparison.noise.within_spread;
+      if (slower && apart) add(id, ChangeKind::kSlower, text);
+      if (faster && apart) add(id, ChangeKind::kFaster, text);
     }
   }
   for (const RunRecord& a : before.runs) {
-    if (!seen.count(a.id()))
+    if (!seen.count(a.id()) && !removed.Covers(a)) {
       add(a.id(), ChangeKind::kMissing, "not in " + Printable(after.dir, 200));
+    }
   }
+  const auto runs = [](int n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
+  for (const auto& [name, n] : removed.solvers) add(name, ChangeKind::kSolverRemoved, runs(n));
+  for (const auto& [name, n] : added.solvers) add(name, ChangeKind::kSolverAdded, runs(n));
+  for (const auto& [name, n] : removed.problems) {
+    if (n > 0) add(name, ChangeKind::kProblemRemoved, runs(n));
+  }
+  for (const auto& [name, n] : added.problems) {
+    if (n > 0) add(name, ChangeKind::kProblemAdded, runs(n));
+  }
+  comparison.noise.spread_before = Median(std::move(spreads_before));
+  comparison.noise.spread_after = Median(std::move(spreads_after));
   return comparison;
 }
 
@@ -114,6 +183,17 @@ std::string ComparisonReport(const Comparison& comparison, bool with_times) {
     if (!with_times && (c.kind == ChangeKind::kSlower || c.kind == ChangeKind::kFaster)) continue;
     out << ToString(c.kind) << ": " << c.id << ": " << c.detail << "\n";
     ++shown;
+  }
+  if (with_times) {
+    const TimeNoise& noise = comparison.noise;
+    out << "time noise: median spread of a run's samples x" << Number(noise.spread_before)
+        << " before, x" << Number(noise.spread_after) << " after";
+    if (noise.within_spread > 0) {
+      out << "; " << noise.within_spread
+          << (noise.within_spread == 1 ? " median ratio" : " median ratios")
+          << " past the threshold within the runs' ranges, not reported";
+    }
+    out << "\n";
   }
   out << comparison.compared << " runs compared, " << shown << " changes, " << comparison.losses
       << (comparison.losses == 1 ? " loss" : " losses")

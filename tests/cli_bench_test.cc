@@ -94,6 +94,19 @@ TEST(CliBenchTest, CompareReportsNoChangeBetweenEqualStudiesAndTheLossesOfAWorse
             std::string::npos)
       << worse.stdout_text;
   EXPECT_NE(worse.stderr_text.find("loss(es) of solved problems or of quality"), std::string::npos);
+  // A study that leaves a solver out asked another question: reported as such, not as losses.
+  ASSERT_EQ(
+      RunCli("bench --suite hs --filter HS7 --solvers ipopt --quiet --out " + dir + "/one", dir)
+          .exit_code,
+      0);
+  const auto fewer = RunCli("bench compare " + dir + "/a " + dir + "/one", dir);
+  EXPECT_EQ(fewer.exit_code, 0) << fewer.stdout_text << fewer.stderr_text;
+  EXPECT_NE(fewer.stdout_text.find("removed solver: nlopt-slsqp: 3 runs\n"), std::string::npos)
+      << fewer.stdout_text;
+  EXPECT_NE(fewer.stdout_text.find("time noise: median spread of a run's samples x1 before"),
+            std::string::npos)
+      << fewer.stdout_text;
+  EXPECT_NE(fewer.stdout_text.find("3 runs compared"), std::string::npos) << fewer.stdout_text;
 }
 
 // The whole suite: per-joint synthesis and the whole-mechanism problem on the same targets and

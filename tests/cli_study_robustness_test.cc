@@ -224,6 +224,7 @@ TEST(HostileStudyTest, AMessageIsShownEscapedOnItsOwnLine) {
   EXPECT_EQ(r.stdout_text,
             "lost: hs/HS1/x0 ceres: converged -> failed: HS1\\n2 runs compared, 0 changes, 0 "
             "losses: no loss\\n\\x1B[2J\\x1B[31mPWN\n"
+            "time noise: median spread of a run's samples x2 before, x2 after\n"
             "2 runs compared, 1 changes, 1 loss\n");
 }
 
