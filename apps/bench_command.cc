@@ -101,6 +101,9 @@ StudySetup Prepare(const BenchOptions& options, bool root) {
   StudySetup setup;
   SolverSettings settings;
   settings.max_iterations = options.max_iterations;
+  // Each run is already isolated in a child of its own (benchmarks/harness.h): a second child per
+  // Ipopt solve would be timed as the solver's.
+  settings.isolate_ipopt = false;
   for (const std::string& name : options.solvers) {
     try {
       setup.owned.push_back(MakeSolver(name, settings));
