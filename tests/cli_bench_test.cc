@@ -20,11 +20,12 @@ TEST(CliBenchTest, HsStudyWritesTheReports) {
           dir + "/study",
       dir);
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
-  EXPECT_TRUE(testing::HasRow(r.stdout_text, {"hs", "ipopt", "9", "9", "0", "0"})) << r.stdout_text;
+  // Ipopt with the exact Hessian stops short on HS13 and HS16 (tests/hs_problems_test.cc).
+  EXPECT_TRUE(testing::HasRow(r.stdout_text, {"hs", "ipopt", "9", "7", "0", "0"})) << r.stdout_text;
   EXPECT_TRUE(testing::HasRow(r.stdout_text, {"hs", "nlopt-bobyqa", "1"})) << r.stdout_text;
   // A terminal gets no Markdown escapes; summary.md gets a Markdown table.
   EXPECT_EQ(r.stdout_text.find("\\|"), std::string::npos) << r.stdout_text;
-  EXPECT_NE(testing::ReadFile(dir + "/study/summary.md").find("| hs | ipopt | 9 | 9 | 0 | 0 |"),
+  EXPECT_NE(testing::ReadFile(dir + "/study/summary.md").find("| hs | ipopt | 9 | 7 | 0 | 0 |"),
             std::string::npos);
   EXPECT_NE(r.stderr_text.find("[27/27]"), std::string::npos) << r.stderr_text;  // progress
   const nlohmann::json results =

@@ -818,7 +818,10 @@ Eigen::VectorXd ToVector(const std::vector<double>& v) {
 
 template <class Def>
 class HsProblemOf final : public HsProblem {
-  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, Def::n, 1>>;
+  using Gradient = Eigen::Matrix<double, Def::n, 1>;
+  using Dual = Eigen::AutoDiffScalar<Gradient>;
+  using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<Dual, Def::n, 1>>;
+  static Gradient ZeroGradient() { return Gradient::Zero(); }
 
  public:
   explicit HsProblemOf(std::string name) : name_(std::move(name)) {}
@@ -847,6 +850,30 @@ class HsProblemOf final : public HsProblem {
       out = f.derivatives();
     }
     return std::isfinite(*value);
+  }
+
+  // Forward over forward: a Dual of Duals carries every second derivative.
+  bool has_hessian() const override { return true; }
+  bool LagrangianHessian(const double* x, double objective_factor, const double* multipliers,
+                         double* hessian) const override {
+    std::array<Nested, Def::n> xs;
+    for (int j = 0; j < Def::n; ++j) {
+      xs[static_cast<std::size_t>(j)].value() = Dual(x[j], Def::n, j);
+      auto& d = xs[static_cast<std::size_t>(j)].derivatives();
+      for (int k = 0; k < Def::n; ++k) d(k) = Dual(k == j ? 1.0 : 0.0, ZeroGradient());
+    }
+    Eigen::Map<Eigen::Matrix<double, Def::n, Def::n, Eigen::RowMajor>> h(hessian);
+    const auto add = [&](const Nested& value, double factor) {
+      for (int i = 0; i < Def::n; ++i) h.row(i) += factor * value.derivatives()(i).derivatives();
+    };
+    h.setZero();
+    add(Def::template f<Nested>(xs.data()), objective_factor);
+    if constexpr (Def::m > 0) {
+      std::array<Nested, Def::m> g;
+      Def::template c<Nested>(xs.data(), g.data());
+      for (int i = 0; i < Def::m; ++i) add(g[static_cast<std::size_t>(i)], multipliers[i]);
+    }
+    return h.allFinite();
   }
 
   bool Constraints(const double* x, double* values, double* jacobian) const override {
