@@ -39,6 +39,34 @@ TEST_P(MghProblemsTest, JacobianMatchesCentralDifferences) {
   }
 }
 
+// The exact Hessian of ½‖r‖² (duals of duals) against central differences of its exact gradient
+// Jᵀr at x0 (shifted off symmetric points by 0.1..0.3): symmetric, each column to 1e-6 of its size
+// plus the quotient's rounding ~ε‖Jᵀr‖/h.
+TEST_P(MghProblemsTest, HessianMatchesCentralDifferencesOfTheGradient) {
+  const auto problem = MakeMghProblem(GetParam());
+  ASSERT_TRUE(problem->has_hessian());
+  const int n = problem->parameter_count();
+  const Eigen::VectorXd x = problem->start() + Eigen::VectorXd::LinSpaced(n, 0.1, 0.3);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> h(n, n);
+  ASSERT_TRUE(problem->LagrangianHessian(x.data(), 1.0, nullptr, h.data()));
+  EXPECT_LE((h - h.transpose()).norm(), 1e-12 * std::max(1.0, h.norm()));
+  Eigen::VectorXd g(n), gp(n), gm(n);
+  double f;
+  ASSERT_TRUE(problem->Objective(x.data(), &f, g.data()));
+  for (int k = 0; k < n; ++k) {
+    const double step = 1e-6 * std::max(1.0, std::abs(x(k)));
+    Eigen::VectorXd xp = x, xm = x;
+    xp(k) += step;
+    xm(k) -= step;
+    ASSERT_TRUE(problem->Objective(xp.data(), &f, gp.data()));
+    ASSERT_TRUE(problem->Objective(xm.data(), &f, gm.data()));
+    const Eigen::VectorXd numeric = (gp - gm) / (2.0 * step);
+    const double rounding = 10.0 * std::numeric_limits<double>::epsilon() * g.norm() / step;
+    EXPECT_LT((numeric - h.col(k)).norm(), 1e-6 * std::max(1.0, h.col(k).norm()) + rounding)
+        << problem->name() << " parameter " << k;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(All, MghProblemsTest, ::testing::ValuesIn(MghProblemNames()));
 
 // Σ r² at minimizers the paper states in closed form: its f*.
@@ -70,14 +98,16 @@ TEST(MghProblemsTest, KnownMinimizersGiveTheKnownMinimum) {
   }
 }
 
-// From the standard start every function's known minimum is reached by one of Ceres, Ipopt,
-// SLSQP or BOBYQA (which also checks the data typed from the paper), except Freudenstein–Roth:
-// there all four stop at the local minimum 48.9842 the paper gives.
+// From the standard start every function's known minimum is reached by one of Ceres, Ipopt (with
+// the exact Hessian, or Gauss-Newton's), SLSQP or BOBYQA (which also checks the data typed from
+// the paper), except Freudenstein–Roth: there all stop at the local minimum 48.9842 the paper
+// gives. (On the trigonometric function only Ipopt with Gauss-Newton reaches 0; with the exact
+// Hessian it stops at the local minimum 2.79506e-5, as Ceres does.)
 TEST(MghProblemsTest, EveryMinimumIsReachedFromTheStandardStart) {
   SolverSettings settings;
   settings.isolate_ipopt = false;
   std::vector<std::unique_ptr<Solver>> solvers;
-  for (const char* name : {"ceres", "ipopt", "nlopt-slsqp", "nlopt-bobyqa"}) {
+  for (const char* name : {"ceres", "ipopt", "ipopt-gn", "nlopt-slsqp", "nlopt-bobyqa"}) {
     solvers.push_back(MakeSolver(name, settings));
   }
   for (const std::string& name : MghProblemNames()) {

@@ -13,6 +13,8 @@ namespace {
 // Forward-mode duals with room for the largest standard dimension (12, extended Powell).
 constexpr int kMaxParameters = 12;
 using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxParameters, 1>>;
+// Duals of duals, for second derivatives (forward over forward).
+using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<Dual, Eigen::Dynamic, 1, 0, kMaxParameters, 1>>;
 
 // The residuals r(x) of one function, for n parameters and m residuals. The formulas are the
 // paper's (section 3), written from its text; t, y and the other data likewise.
@@ -24,6 +26,7 @@ using std::atan2, std::cos, std::exp, std::log, std::sin, std::sqrt;
 // The value of a number or a dual, for the branches of a piecewise definition.
 double Value(double v) { return v; }
 double Value(const Dual& v) { return v.value(); }
+double Value(const Nested& v) { return v.value().value(); }
 
 template <typename T>
 void Rosenbrock(const T* x, T* r, int, int) {  // 1
@@ -395,9 +398,10 @@ struct Definition {
   double f_star;  // Σ r² at the (global) minimum, as the paper gives it
   Residuals<double> plain;
   Residuals<Dual> dual;
+  Residuals<Nested> nested;
 };
 
-#define SUSPOPT_MGH(f) &f<double>, &f<Dual>
+#define SUSPOPT_MGH(f) &f<double>, &f<Dual>, &f<Nested>
 
 std::vector<double> Repeated(std::vector<double> block, int n) {
   std::vector<double> x;
@@ -532,6 +536,40 @@ class DefinedMghProblem final : public MghProblem {
       if (!std::isfinite(r[i])) return false;
     }
     return true;
+  }
+
+  // The Hessian of ½‖r‖², Σ ∇r_i ∇r_iᵀ + r_i ∇²r_i, from duals of duals.
+  bool has_hessian() const override { return true; }
+  bool LagrangianHessian(const double* x, double objective_factor, const double*,
+                         double* hessian) const override {
+    const int n = d_.n;
+    std::array<Nested, kMaxParameters> xs;
+    for (int j = 0; j < n; ++j) {
+      Nested& v = xs[static_cast<std::size_t>(j)];
+      v.value() = Dual(x[j], n, j);
+      v.derivatives().resize(n);
+      for (int k = 0; k < n; ++k) {
+        v.derivatives()(k) = Dual(k == j ? 1.0 : 0.0, Dual::DerType::Zero(n));
+      }
+    }
+    std::vector<Nested> r(static_cast<std::size_t>(d_.m));
+    d_.nested(xs.data(), r.data(), n, d_.m);
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> h(hessian, n,
+                                                                                         n);
+    h.setZero();
+    for (const Nested& ri : r) {
+      // A residual that does not depend on x has no derivatives at either level.
+      if (ri.derivatives().size() == 0) continue;
+      Eigen::VectorXd gradient(n);
+      for (int a = 0; a < n; ++a) gradient(a) = ri.derivatives()(a).value();
+      h += gradient * gradient.transpose();
+      for (int a = 0; a < n; ++a) {
+        const auto& row = ri.derivatives()(a).derivatives();
+        if (row.size() == n) h.row(a) += ri.value().value() * row.transpose();
+      }
+    }
+    h *= objective_factor;
+    return h.allFinite();
   }
 
  private:
