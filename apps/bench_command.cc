@@ -39,6 +39,7 @@ struct BenchOptions {
   double time_limit_s = 30.0;
   int max_evaluations = 0;
   int max_iterations = 0;
+  std::optional<unsigned> seed;
   std::string data = DefaultDataDir();
   std::string examples = DefaultExamplesDir();
   std::string filter;
@@ -101,6 +102,7 @@ StudySetup Prepare(const BenchOptions& options, bool root) {
   StudySetup setup;
   SolverSettings settings;
   settings.max_iterations = options.max_iterations;
+  settings.seed = options.seed;
   // Each run is already isolated in a child of its own (benchmarks/harness.h): a second child per
   // Ipopt solve would be timed as the solver's.
   settings.isolate_ipopt = false;
@@ -137,6 +139,7 @@ nlohmann::json StudyDigest(const BenchOptions& options, const StudySetup& setup)
                                 {"--time-limit", options.time_limit_s},
                                 {"--max-evaluations", options.max_evaluations},
                                 {"--max-iterations", options.max_iterations},
+                                {"--seed", options.seed ? nlohmann::json(*options.seed) : nullptr},
                                 {"solver options", solver_options},
                                 {"cases", cases}});
 }
@@ -351,6 +354,10 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--max-iterations", options->max_iterations,
                   "Iteration limit of every solver (NLopt: evaluations). Default: each solver's")
       ->check(CLI::Range(1, 1000000000));
+  cmd->add_option("--seed", options->seed,
+                  "Seed of every stochastic solver (nlopt-isres, ...), recorded with their "
+                  "options in the provenance. Default: each solver's fixed seed")
+      ->check(CLI::Range(0u, 4294967295u));
   cmd->add_option("--data", options->data, "Directory with nist/ and hs/ reference data")
       ->capture_default_str();
   cmd->add_option("--examples", options->examples, "Directory with the example mechanisms")

@@ -241,6 +241,7 @@ void RegisterNloptSolvers(SolverRegistry& registry) {
                     }
                     if (settings.max_iterations > 0)
                       options.max_evaluations = settings.max_iterations;
+                    if (settings.seed) options.seed = *settings.seed;
                     return std::make_unique<NloptSolver>(options);
                   }});
   }

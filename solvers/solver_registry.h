@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +21,9 @@ struct SolverSettings {
   // Run each Ipopt solve in a child process (IsolatedSolver); false runs it in this process, which
   // is about twice as fast here but dies with MUMPS if MUMPS aborts.
   bool isolate_ipopt = true;
+  // The seed of the stochastic solvers (NLopt's global algorithms, e.g. nlopt-isres); unset: each
+  // one's fixed default, so that runs repeat.
+  std::optional<unsigned> seed = std::nullopt;
 };
 
 // What a configuration is set up for: general problems (the paper's fits, the reference suites)

@@ -110,6 +110,30 @@ TEST(CliBenchTest, CompareReportsNoChangeBetweenEqualStudiesAndTheLossesOfAWorse
   EXPECT_NE(fewer.stdout_text.find("3 runs compared"), std::string::npos) << fewer.stdout_text;
 }
 
+// --seed reaches the stochastic solvers and the provenance: the same seed repeats a run exactly,
+// another seed gives another one.
+TEST(CliBenchTest, SeedReachesTheStochasticSolvers) {
+  const std::string dir = Scratch();
+  const auto study = [&](const std::string& out, const std::string& seed) {
+    const auto r = RunCli(
+        "bench --suite hs --filter HS71 --solvers nlopt-isres --max-evaluations "
+        "3000 --quiet --out " +
+            dir + "/" + out + seed,
+        dir);
+    EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+    return nlohmann::json::parse(testing::ReadFile(dir + "/" + out + "/results.json"));
+  };
+  const nlohmann::json a = study("a", " --seed 7"), b = study("b", " --seed 7"),
+                       c = study("c", " --seed 8");
+  EXPECT_EQ(a["provenance"]["solvers"]["nlopt-isres"]["seed"], 7);
+  EXPECT_EQ(c["provenance"]["solvers"]["nlopt-isres"]["seed"], 8);
+  const auto f_error = [](const nlohmann::json& s) {
+    return s["runs"][0]["quality"]["f_error"].get<double>();
+  };
+  EXPECT_EQ(f_error(a), f_error(b));
+  EXPECT_NE(f_error(a), f_error(c));
+}
+
 // The whole suite: per-joint synthesis and the whole-mechanism problem on the same targets and
 // envelopes. On the paper's case with SLSQP both are solved (inside the envelopes) and the whole
 // mechanism comes closer to the targets (1.48 per-joint; measured 1.006 whole).
