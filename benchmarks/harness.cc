@@ -24,6 +24,7 @@ std::string RunRepeats(const BenchCase& c, const Solver& solver, RunRecord recor
       times.push_back(std::chrono::duration<double>(Clock::now() - started).count());
     }
     std::sort(times.begin(), times.end());
+    record.time_samples_s = times;
     record.time_min_s = times.front();
     record.time_max_s = times.back();
     record.time_median_s = times.size() % 2

@@ -184,6 +184,8 @@ class Fields {
 nlohmann::json ToJson(const RunRecord& r) {
   nlohmann::json history = nlohmann::json::array();
   for (const HistoryPoint& p : r.history) history.push_back({p.evaluation, Number(p.best_cost)});
+  nlohmann::json x = nlohmann::json::array();
+  for (double v : r.x) x.push_back(Number(v));
   return {{"suite", r.suite},
           {"problem", r.problem},
           {"start", r.start},
@@ -196,11 +198,17 @@ nlohmann::json ToJson(const RunRecord& r) {
           {"quality", r.quality},
           {"parameters", r.parameters},
           {"initial_cost", Number(r.initial_cost)},
+          {"x", x},
+          {"gradient_norm", Number(r.gradient_norm)},
           {"iterations", r.iterations >= 0 ? nlohmann::json(r.iterations) : nlohmann::json()},
           {"evaluations", r.evaluations},
           {"derivative_evaluations", r.derivative_evaluations},
           {"history", history},
-          {"time_s", {{"median", r.time_median_s}, {"min", r.time_min_s}, {"max", r.time_max_s}}}};
+          {"time_s",
+           {{"median", r.time_median_s},
+            {"min", r.time_min_s},
+            {"max", r.time_max_s},
+            {"samples", r.time_samples_s}}}};
 }
 
 RunRecord RunRecordFromJson(const nlohmann::json& j, const std::string& where) {
@@ -237,12 +245,33 @@ RunRecord RunRecordFromJson(const nlohmann::json& j, const std::string& where) {
       r.history.push_back({p[0].get<int>(), p[1].is_null() ? kNaN : p[1].get<double>()});
     }
   }
+  if (const nlohmann::json* x = f.Find("x")) {
+    if (!x->is_array() || x->size() > 1000000) {
+      f.Fail("x", "expected an array of at most 10^6 numbers or nulls");
+    }
+    for (const nlohmann::json& v : *x) {
+      if (!(v.is_number() || v.is_null())) f.Fail("x", "expected numbers or nulls");
+      r.x.push_back(v.is_null() ? kNaN : v.get<double>());
+    }
+  }
+  if (f.Find("gradient_norm") != nullptr) r.gradient_norm = f.NumberOrNull("gradient_norm");
   const Fields time(f.At("time_s"), f.Where("time_s"));
   r.time_median_s = time.Seconds("median");
   r.time_min_s = time.Seconds("min");
   r.time_max_s = time.Seconds("max");
   if (!(r.time_min_s <= r.time_median_s && r.time_median_s <= r.time_max_s)) {
     f.Fail("time_s", "expected min <= median <= max");
+  }
+  if (const nlohmann::json* samples = time.Find("samples")) {
+    if (!samples->is_array() || samples->size() > 1000) {
+      time.Fail("samples", "expected an array of at most 1000 times");
+    }
+    for (const nlohmann::json& v : *samples) {
+      if (!v.is_number() || !(v.get<double>() >= r.time_min_s && v.get<double>() <= r.time_max_s)) {
+        time.Fail("samples", "expected times within [min, max]");
+      }
+      r.time_samples_s.push_back(v.get<double>());
+    }
   }
   return r;
 }

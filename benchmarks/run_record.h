@@ -27,6 +27,9 @@ struct RunRecord {
   nlohmann::json quality = nlohmann::json::object();
   int parameters = 0;  // the problem's dimension n (data profiles count in units of n + 1)
   double initial_cost = std::numeric_limits<double>::quiet_NaN();  // f(x₀) as the solver saw it
+  std::vector<double> x;  // where the solve ended (SolverSummary::parameters); empty: no solve
+  // SolverSummary::gradient_norm (bounds-only problems); NaN (JSON null) otherwise.
+  double gradient_norm = std::numeric_limits<double>::quiet_NaN();
   int iterations = -1;             // SolverSummary::iterations (summed over fits); -1: unknown
   int evaluations = 0;             // function evaluations (EvaluationCounts)
   int derivative_evaluations = 0;  // Jacobian and gradient evaluations
@@ -36,6 +39,7 @@ struct RunRecord {
   double time_median_s = 0.0;
   double time_min_s = 0.0;
   double time_max_s = 0.0;
+  std::vector<double> time_samples_s;  // every repeat's time, ascending (--repeat N)
 
   // The run failed as a run (not as a solve): the harness caught a crash, hang or exception.
   bool run_failed() const {
@@ -48,10 +52,12 @@ struct RunRecord {
 nlohmann::json ToJson(const RunRecord& record);
 
 // The inverse of ToJson, checked against the schema of docs/benchmarks.md: every key of ToJson
-// present with its type (history optional); suite and status identifiers (letters, digits, '_',
+// present with its type (history, x, gradient_norm and time_s.samples optional: older studies and
+// the baseline lack them); suite and status identifiers (letters, digits, '_',
 // '-'; at most 64 bytes); problem, start and solver printable UTF-8 text of 1 to 256 bytes (no
 // control character, line break or direction override); option and quality keys the same; times
-// finite, at least 0 and min <= median <= max; counts integers >= 0. Throws InputError
+// finite, at least 0 and min <= median <= max, samples within [min, max]; x numbers or null (at
+// most 10^6); counts integers >= 0. Throws InputError
 // "WHERE.KEY: what was expected" (WHERE names the record, e.g. "results.json: runs[3]").
 RunRecord RunRecordFromJson(const nlohmann::json& json, const std::string& where);
 

@@ -167,6 +167,8 @@ void FillFromSummary(const SolverSummary& s, RunRecord& record, double cost_fact
   record.cost = cost_factor * s.final_cost;
   record.parameters = static_cast<int>(s.parameters.size());
   record.initial_cost = cost_factor * s.initial_cost;
+  record.x.assign(s.parameters.data(), s.parameters.data() + s.parameters.size());
+  record.gradient_norm = cost_factor * s.gradient_norm;
   record.iterations = s.iterations;
   record.evaluations = s.evaluations.function_evaluations();
   record.derivative_evaluations = s.evaluations.derivative_evaluations();

@@ -31,6 +31,9 @@ RunRecord MakeRun(const std::string& problem, const std::string& solver) {
   r.time_median_s = 0.2;
   r.time_min_s = 0.1;
   r.time_max_s = 0.3;
+  r.time_samples_s = {0.1, 0.2, 0.3};
+  r.x = {1.0, std::numeric_limits<double>::quiet_NaN(), -2.5};
+  r.gradient_norm = 1e-9;
   return r;
 }
 
@@ -53,6 +56,19 @@ TEST(StudyTest, ReadsBackWhatAStudyWrites) {
   const RunRecord back = RunRecordFromJson(ToJson(unknown), "run");
   EXPECT_TRUE(std::isnan(back.cost));
   EXPECT_EQ(back.iterations, -1);
+  EXPECT_EQ(back.time_samples_s, (std::vector<double>{0.1, 0.2, 0.3}));
+  ASSERT_EQ(back.x.size(), 3u);
+  EXPECT_TRUE(std::isnan(back.x[1]));
+  EXPECT_EQ(back.gradient_norm, 1e-9);
+  // A study written before x, gradient_norm and the samples were recorded still reads.
+  nlohmann::json older = ToJson(unknown);
+  older.erase("x");
+  older.erase("gradient_norm");
+  older["time_s"].erase("samples");
+  const RunRecord old = RunRecordFromJson(older, "run");
+  EXPECT_TRUE(old.x.empty());
+  EXPECT_TRUE(std::isnan(old.gradient_norm));
+  EXPECT_TRUE(old.time_samples_s.empty());
 }
 
 // A refused study is one InputError (ParseStudy) or UsageError (ReadStudy) naming the file and,
@@ -71,6 +87,14 @@ TEST(StudyTest, RefusalsNameTheRunAndTheKey) {
   bad["parameters"] = -1;
   EXPECT_EQ(refusal(nlohmann::json{{"runs", {good, bad}}}.dump()),
             "s.json: runs[1].parameters: expected a whole number from 0 to 2147483647, got -1");
+  bad = good;
+  bad["time_s"]["samples"] = {0.1, 0.5};
+  EXPECT_EQ(refusal(nlohmann::json{{"runs", {bad}}}.dump()),
+            "s.json: runs[0].time_s.samples: expected times within [min, max]");
+  bad = good;
+  bad["x"] = {1.0, "two"};
+  EXPECT_EQ(refusal(nlohmann::json{{"runs", {bad}}}.dump()),
+            "s.json: runs[0].x: expected numbers or nulls");
   EXPECT_EQ(refusal("{\"runs\": [], \"wall_time_s\": \"x\"}"),
             "s.json: wall_time_s: expected a number of seconds");
   EXPECT_EQ(refusal("{\"runs\": [], \"provenance\": 1}"), "s.json: provenance: expected an object");

@@ -1,5 +1,6 @@
 #include "core/opt/solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -59,6 +60,8 @@ SolverSummary SolverSummaryFromJson(const nlohmann::json& j) {
   s.initial_cost = number(j.at("initial_cost"));
   s.final_cost = number(j.at("final_cost"));
   s.constraint_violation = number(j.at("constraint_violation"));
+  s.gradient_norm = j.contains("gradient_norm") ? number(j.at("gradient_norm"))
+                                                : std::numeric_limits<double>::quiet_NaN();
   s.iterations = j.at("iterations").is_null() ? -1 : j.at("iterations").get<int>();
   s.evaluations = EvaluationCountsFromJson(j.at("evaluations"));
   for (const nlohmann::json& point : j.at("history")) {
@@ -87,6 +90,28 @@ double ViolationAt(const Problem& problem, const Eigen::VectorXd& x) {
     return ConstraintViolation(problem, x);
   } catch (...) {
     return std::numeric_limits<double>::infinity();
+  }
+}
+
+// The projected gradient's largest component (SolverSummary::gradient_norm), NaN where it does not
+// apply or cannot be evaluated.
+double GradientNormAt(const Problem& problem, const Eigen::VectorXd& x) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  if (!problem.has_derivatives() || problem.constraint_count() > 0) return kNaN;
+  try {
+    Eigen::VectorXd g(problem.parameter_count());
+    double value = kNaN;
+    if (!problem.Objective(x.data(), &value, g.data()) || !g.allFinite()) return kNaN;
+    const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
+    double largest = 0.0;
+    for (Eigen::Index i = 0; i < g.size(); ++i) {
+      // Downhill is −g: blocked at the lower bound when g > 0, at the upper when g < 0.
+      const bool blocked = (x(i) <= lower(i) && g(i) > 0.0) || (x(i) >= upper(i) && g(i) < 0.0);
+      if (!blocked) largest = std::max(largest, std::abs(g(i)));
+    }
+    return largest;
+  } catch (...) {
+    return kNaN;
   }
 }
 
@@ -156,6 +181,7 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
     }
   }
   summary.constraint_violation = ViolationAt(problem, summary.parameters);
+  summary.gradient_norm = GradientNormAt(problem, summary.parameters);
   if (counted.budget_exhausted() && summary.status != SolverStatus::kConverged &&
       summary.status != SolverStatus::kFailed) {
     summary.status = SolverStatus::kIterationLimit;
@@ -180,6 +206,7 @@ nlohmann::json ToJson(const SolverSummary& s) {
           {"initial_cost", number(s.initial_cost)},
           {"final_cost", number(s.final_cost)},
           {"constraint_violation", number(s.constraint_violation)},
+          {"gradient_norm", number(s.gradient_norm)},
           {"iterations", s.iterations >= 0 ? nlohmann::json(s.iterations) : nlohmann::json()},
           {"evaluations", ToJson(s.evaluations)},
           {"history", history},

@@ -34,6 +34,11 @@ struct SolverSummary {
   double initial_cost = std::numeric_limits<double>::quiet_NaN();
   double final_cost = std::numeric_limits<double>::quiet_NaN();
   double constraint_violation = 0.0;  // max violation of bounds and constraints at `parameters`
+  // First-order optimality at `parameters` for a problem with derivatives and bounds only: the
+  // largest |∂f/∂x_i| over the components free to move downhill (at a bound, only a gradient
+  // pointing inside counts). NaN for problems with general constraints (whose KKT error needs
+  // the multipliers) or without derivatives; JSON null then.
+  double gradient_norm = std::numeric_limits<double>::quiet_NaN();
   // The solver's major iterations: Ceres' trust-region steps (successful or not), Ipopt's
   // interior-point iterations, 1 for the linearized least squares. -1 when the method does not
   // report them (NLopt counts evaluations only); JSON null then.
