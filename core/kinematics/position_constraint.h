@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <concepts>
 #include <variant>
 
 #include "core/kinematics/carrier_pose.h"
@@ -88,7 +89,30 @@ struct PointOnLineConstraint {
   Vec3 JointDerivative(const JointContext& at) const;
 };
 
+// What every kind supplies, checked at compile time for each alternative of ConstraintKind: a kind
+// missing a member or returning another type fails the static_assert below.
+template <class K>
+concept PositionConstraintKind = requires(const K& k, const PoseTriad& triad,
+                                          const TriadMotion& motion, const Vec3& v, PoseRow* row,
+                                          const JointContext& at) {
+  { k.Residual(triad, v, v, v, row) } -> std::same_as<double>;
+  { k.RackTerm(triad, v, v, v) } -> std::same_as<double>;
+  { k.Curvature(triad, motion, v, v, v) } -> std::same_as<double>;
+  { k.JointDerivative(at) } -> std::same_as<Vec3>;
+};
+
 using ConstraintKind = std::variant<DistanceConstraint, PointOnLineConstraint>;
+
+namespace internal {
+template <class Variant>
+struct AllConstraintKinds;
+template <class... Kinds>
+struct AllConstraintKinds<std::variant<Kinds...>> {
+  static constexpr bool value = (PositionConstraintKind<Kinds> && ...);
+};
+}  // namespace internal
+static_assert(internal::AllConstraintKinds<ConstraintKind>::value,
+              "every alternative of ConstraintKind is a PositionConstraintKind");
 
 // One scalar position equation between a chassis joint and a carrier point.
 struct PositionConstraint {
