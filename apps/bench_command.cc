@@ -40,6 +40,7 @@ struct BenchOptions {
   int max_evaluations = 0;
   int max_iterations = 0;
   std::optional<unsigned> seed;
+  bool no_isolation = false;
   std::string data = DefaultDataDir();
   std::string examples = DefaultExamplesDir();
   std::string filter;
@@ -140,6 +141,7 @@ nlohmann::json StudyDigest(const BenchOptions& options, const StudySetup& setup)
                                 {"--max-evaluations", options.max_evaluations},
                                 {"--max-iterations", options.max_iterations},
                                 {"--seed", options.seed ? nlohmann::json(*options.seed) : nullptr},
+                                {"--no-isolation", options.no_isolation},
                                 {"solver options", solver_options},
                                 {"cases", cases}});
 }
@@ -276,6 +278,7 @@ int RunBench(const BenchOptions& options) {
   bench::HarnessOptions harness;
   harness.repeat = options.repeat;
   harness.time_limit_s = options.time_limit_s;
+  harness.isolate = !options.no_isolation;
   harness.limits.max_evaluations = options.max_evaluations;
   harness.limits.record_history = true;
   harness.shard = mpi.rank();
@@ -358,6 +361,9 @@ void AddBenchCommand(CLI::App& app, std::function<int()>* run) {
                   "Seed of every stochastic solver (nlopt-isres, ...), recorded with their "
                   "options in the provenance. Default: each solver's fixed seed")
       ->check(CLI::Range(0u, 4294967295u));
+  cmd->add_flag("--no-isolation", options->no_isolation,
+                "Run every (problem, solver) in this process, for timing studies of trusted "
+                "solvers: no fork, but a crash ends the study and --time-limit is not enforced");
   cmd->add_option("--data", options->data, "Directory with nist/ and hs/ reference data")
       ->capture_default_str();
   cmd->add_option("--examples", options->examples, "Directory with the example mechanisms")

@@ -40,13 +40,19 @@ std::string RunRepeats(const BenchCase& c, const Solver& solver, RunRecord recor
 // The record of an isolated run, or what went wrong with it.
 RunRecord Isolated(const BenchCase& c, const Solver& solver, RunRecord record,
                    const HarnessOptions& options) {
+  const auto started = Clock::now();
   const ChildOutcome child =
       RunInChild([&] { return RunRepeats(c, solver, record, options.repeat, options.limits); },
                  options.time_limit_s);
+  const double wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   using Kind = ChildOutcome::Kind;
   if (child.kind == Kind::kFinished) {
     try {
-      return RunRecordFromJson(nlohmann::json::parse(child.output), "the run's record");
+      RunRecord done = RunRecordFromJson(nlohmann::json::parse(child.output), "the run's record");
+      double solving_s = 0.0;
+      for (double t : done.time_samples_s) solving_s += t;
+      done.overhead_s = std::max(0.0, wall_s - solving_s);
+      return done;
     } catch (const std::exception& e) {
       record.status = "error";
       record.message = std::string("unreadable result: ") + e.what();
@@ -89,7 +95,11 @@ std::vector<RunRecord> RunGrid(const std::vector<BenchCase>& cases,
         record.message = why;
       } else {
         if (progress != nullptr) progress->flush();  // a forked child must not repeat it
-        record = Isolated(c, *solver, record, options);
+        record = options.isolate
+                     ? Isolated(c, *solver, record, options)
+                     : RunRecordFromJson(nlohmann::json::parse(RunRepeats(
+                                             c, *solver, record, options.repeat, options.limits)),
+                                         "the run's record");
       }
       if (record.run_failed()) ++failed;
       records.push_back(std::move(record));

@@ -208,7 +208,8 @@ nlohmann::json ToJson(const RunRecord& r) {
            {{"median", r.time_median_s},
             {"min", r.time_min_s},
             {"max", r.time_max_s},
-            {"samples", r.time_samples_s}}}};
+            {"samples", r.time_samples_s},
+            {"overhead", Number(r.overhead_s)}}}};
 }
 
 RunRecord RunRecordFromJson(const nlohmann::json& j, const std::string& where) {
@@ -261,6 +262,9 @@ RunRecord RunRecordFromJson(const nlohmann::json& j, const std::string& where) {
   r.time_max_s = time.Seconds("max");
   if (!(r.time_min_s <= r.time_median_s && r.time_median_s <= r.time_max_s)) {
     f.Fail("time_s", "expected min <= median <= max");
+  }
+  if (const nlohmann::json* overhead = time.Find("overhead"); overhead && !overhead->is_null()) {
+    r.overhead_s = time.Seconds("overhead");
   }
   if (const nlohmann::json* samples = time.Find("samples")) {
     if (!samples->is_array() || samples->size() > 1000) {

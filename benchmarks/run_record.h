@@ -40,6 +40,9 @@ struct RunRecord {
   double time_min_s = 0.0;
   double time_max_s = 0.0;
   std::vector<double> time_samples_s;  // every repeat's time, ascending (--repeat N)
+  // An isolated run's process overhead: its wall time from the fork to its record read back,
+  // less the repeats' times (fork, start-up, serialisation). NaN (JSON null) in process.
+  double overhead_s = std::numeric_limits<double>::quiet_NaN();
 
   // The run failed as a run (not as a solve): the harness caught a crash, hang or exception.
   bool run_failed() const {
@@ -52,8 +55,8 @@ struct RunRecord {
 nlohmann::json ToJson(const RunRecord& record);
 
 // The inverse of ToJson, checked against the schema of docs/benchmarks.md: every key of ToJson
-// present with its type (history, x, gradient_norm and time_s.samples optional: older studies and
-// the baseline lack them); suite and status identifiers (letters, digits, '_',
+// present with its type (history, x, gradient_norm, time_s.samples and time_s.overhead optional:
+// older studies and the baseline lack them); suite and status identifiers (letters, digits, '_',
 // '-'; at most 64 bytes); problem, start and solver printable UTF-8 text of 1 to 256 bytes (no
 // control character, line break or direction override); option and quality keys the same; times
 // finite, at least 0 and min <= median <= max, samples within [min, max]; x numbers or null (at

@@ -1,12 +1,13 @@
 #include "benchmarks/harness.h"
 
-#include "benchmarks/suite.h"
-
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <thread>
 
+#include "benchmarks/suite.h"
 #include "solvers/solver_registry.h"
 #include "test_problems.h"
 
@@ -88,6 +89,31 @@ TEST(HarnessTest, CrashesHangsAndExceptionsAreFailedRunsAndTheGridGoesOn) {
   EXPECT_LE(runs[3].time_min_s, runs[3].time_median_s);
   EXPECT_LE(runs[3].time_median_s, runs[3].time_max_s);
   EXPECT_LT(elapsed, 5.0);  // the hang was cut at its 1 s limit
+}
+
+// Isolated and in-process runs give the same record; the isolated one also its process overhead
+// (the fork and the record's way back: more than nothing), the in-process one none. Every repeat's
+// time is kept, ascending, between min and max.
+TEST(HarnessTest, InProcessRunsGiveTheSameRecordWithoutOverhead) {
+  const auto ceres = MakeSolver("ceres");
+  HarnessOptions options;
+  options.repeat = 3;
+  const RunRecord isolated = RunGrid({RosenbrockCase()}, {ceres.get()}, options, nullptr).at(0);
+  options.isolate = false;
+  const RunRecord in_process = RunGrid({RosenbrockCase()}, {ceres.get()}, options, nullptr).at(0);
+  for (const RunRecord* r : {&isolated, &in_process}) {
+    EXPECT_EQ(r->status, "converged");
+    EXPECT_TRUE(r->solved);
+    ASSERT_EQ(r->time_samples_s.size(), 3u);
+    EXPECT_TRUE(std::is_sorted(r->time_samples_s.begin(), r->time_samples_s.end()));
+    EXPECT_EQ(r->time_samples_s.front(), r->time_min_s);
+    EXPECT_EQ(r->time_samples_s[1], r->time_median_s);
+    EXPECT_EQ(r->time_samples_s.back(), r->time_max_s);
+  }
+  EXPECT_EQ(in_process.cost, isolated.cost);
+  EXPECT_EQ(in_process.iterations, isolated.iterations);
+  EXPECT_GT(isolated.overhead_s, 0.0);
+  EXPECT_TRUE(std::isnan(in_process.overhead_s));
 }
 
 TEST(HarnessTest, UnsupportedPairsAreRecordedWithoutRunning) {
