@@ -281,6 +281,7 @@ int RunBench(const BenchOptions& options) {
   harness.isolate = !options.no_isolation;
   harness.limits.max_evaluations = options.max_evaluations;
   harness.limits.record_history = true;
+  harness.limits.record_gradient_norm = true;
   harness.shard = mpi.rank();
   harness.shards = mpi.ranks();
   nlohmann::json provenance =

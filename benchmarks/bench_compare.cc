@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "benchmarks/suite.h"
+#include "benchmarks/upper_median.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
 
@@ -28,15 +29,19 @@ std::string SuiteList(const std::set<std::string>& suites) {
 
 std::string ProblemKey(const RunRecord& r) { return r.suite + "/" + r.problem; }
 
-// What one study ran and the other did not, as whole solvers and problems: their runs are one
-// change each (kind `solver_kind` or `problem_kind`), counted in `runs` by name.
+// What one study ran and the other did not, as whole solvers and problems, each with the number of
+// its runs: one change each (kSolverRemoved, kProblemAdded, ...) instead of one per run.
 struct Absent {
   std::map<std::string, int> solvers, problems;
-  // True when `r`'s run is accounted for by its absent solver or problem.
+  // True when `r`'s run is accounted for by its absent solver or problem, which counts it.
   bool Covers(const RunRecord& r) {
-    if (auto it = solvers.find(r.solver); it != solvers.end()) return ++it->second, true;
-    if (auto it = problems.find(ProblemKey(r)); it != problems.end()) return ++it->second, true;
-    return false;
+    return Counted(solvers, r.solver) || Counted(problems, ProblemKey(r));
+  }
+  static bool Counted(std::map<std::string, int>& runs, const std::string& name) {
+    const auto it = runs.find(name);
+    if (it == runs.end()) return false;
+    ++it->second;
+    return true;
   }
 };
 
@@ -56,13 +61,6 @@ Absent AbsentFrom(const Study& of, const Study& other) {
 }
 
 double Spread(const RunRecord& r) { return r.time_min_s > 0.0 ? r.time_max_s / r.time_min_s : 1.0; }
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 1.0;
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
-  return values[mid];
-}
 
 }  // namespace
 
@@ -171,8 +169,8 @@ Comparison CompareStudies(const Study& before, const Study& after, double time_r
   for (const auto& [name, n] : added.problems) {
     if (n > 0) add(name, ChangeKind::kProblemAdded, runs(n));
   }
-  comparison.noise.spread_before = Median(std::move(spreads_before));
-  comparison.noise.spread_after = Median(std::move(spreads_after));
+  comparison.noise.spread_before = UpperMedian(std::move(spreads_before));
+  comparison.noise.spread_after = UpperMedian(std::move(spreads_after));
   return comparison;
 }
 

@@ -13,9 +13,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Runs the case `repeat` times (in the child) and returns its record as JSON.
-std::string RunRepeats(const BenchCase& c, const Solver& solver, RunRecord record, int repeat,
-                       const SolveLimits& limits) {
+// Runs the case `repeat` times (in the child, or in process) and returns its record.
+RunRecord RunRepeats(const BenchCase& c, const Solver& solver, RunRecord record, int repeat,
+                     const SolveLimits& limits) {
   std::vector<double> times;
   try {
     for (int k = 0; k < repeat; ++k) {
@@ -34,16 +34,16 @@ std::string RunRepeats(const BenchCase& c, const Solver& solver, RunRecord recor
     record.status = "error";
     record.message = std::string("exception: ") + e.what();
   }
-  return ToJson(record).dump();
+  return record;
 }
 
 // The record of an isolated run, or what went wrong with it.
 RunRecord Isolated(const BenchCase& c, const Solver& solver, RunRecord record,
                    const HarnessOptions& options) {
   const auto started = Clock::now();
-  const ChildOutcome child =
-      RunInChild([&] { return RunRepeats(c, solver, record, options.repeat, options.limits); },
-                 options.time_limit_s);
+  const ChildOutcome child = RunInChild(
+      [&] { return ToJson(RunRepeats(c, solver, record, options.repeat, options.limits)).dump(); },
+      options.time_limit_s);
   const double wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   using Kind = ChildOutcome::Kind;
   if (child.kind == Kind::kFinished) {
@@ -95,11 +95,8 @@ std::vector<RunRecord> RunGrid(const std::vector<BenchCase>& cases,
         record.message = why;
       } else {
         if (progress != nullptr) progress->flush();  // a forked child must not repeat it
-        record = options.isolate
-                     ? Isolated(c, *solver, record, options)
-                     : RunRecordFromJson(nlohmann::json::parse(RunRepeats(
-                                             c, *solver, record, options.repeat, options.limits)),
-                                         "the run's record");
+        record = options.isolate ? Isolated(c, *solver, record, options)
+                                 : RunRepeats(c, *solver, record, options.repeat, options.limits);
       }
       if (record.run_failed()) ++failed;
       records.push_back(std::move(record));

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "benchmarks/upper_median.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
 
@@ -132,8 +133,7 @@ std::string SummarizeQuality(const Suite& suite, const std::vector<const RunReco
         for (double v : values) value = std::max(value, v);
         break;
       case QualityMeasure::Summary::kMedian:
-        std::sort(values.begin(), values.end());
-        value = values[values.size() / 2];
+        value = UpperMedian(values);
         break;
     }
     text += (text.empty() ? "" : ", ") + (m.label.empty() ? m.key : m.label) + " " +

@@ -12,18 +12,6 @@
 namespace suspopt {
 namespace {
 
-TEST(AnalyzeTest, PredictorNamesRoundTrip) {
-  const std::vector<std::string> names = PredictorNames();
-  ASSERT_EQ(names.size(), 4u);
-  for (const std::string& name : names) {
-    const std::optional<Predictor> predictor = ParsePredictor(name);
-    ASSERT_TRUE(predictor.has_value()) << name;
-    EXPECT_EQ(ToString(*predictor), name);
-  }
-  EXPECT_FALSE(ParsePredictor("Cubic").has_value());
-  EXPECT_FALSE(ParsePredictor("").has_value());
-}
-
 // Every reported position is an assembly of the mechanism: each position equation, evaluated on
 // its own (PositionConstraint::ResidualAt), holds to the Newton tolerance, and the variations are
 // zero at design.

@@ -201,5 +201,17 @@ TEST(NewtonSweepTest, SweepDataIsReusable) {
     EXPECT_EQ(MaxPoseDifference(first[i], sweep.poses[i]), 0.0);
 }
 
+TEST(NewtonSweepTest, PredictorNamesRoundTrip) {
+  const std::vector<std::string> names = PredictorNames();
+  ASSERT_EQ(names.size(), 4u);
+  for (const std::string& name : names) {
+    const std::optional<Predictor> predictor = ParsePredictor(name);
+    ASSERT_TRUE(predictor.has_value()) << name;
+    EXPECT_EQ(ToString(*predictor), name);
+  }
+  EXPECT_FALSE(ParsePredictor("Cubic").has_value());
+  EXPECT_FALSE(ParsePredictor("").has_value());
+}
+
 }  // namespace
 }  // namespace suspopt

@@ -118,12 +118,11 @@ std::vector<std::unique_ptr<Solver>> EveryAdapter() {
   return solvers;
 }
 
-// The protocol's own evaluations on a problem: the start's and the result's cost (Objective), the
-// result's constraint violation (Constraints) and, without constraints, the result's gradient
-// (Objective with its gradient), per Solve; a portfolio's members each add theirs.
+// The protocol's own evaluations on a problem: the start's and the result's cost (Objective) and
+// the result's constraint violation (Constraints), per Solve; a portfolio's members each add
+// theirs.
 struct ProtocolCalls {
   int objectives;
-  int gradients;
   int constraints;
 };
 
@@ -135,20 +134,22 @@ ProtocolCalls ProtocolCallsOf(const Solver& solver, const Problem& problem) {
       if (MakeSolver(member)->Unsupported(problem).empty()) ++solves;
     }
   }
-  const bool gradient = problem.has_derivatives() && !problem.has_constraints();
-  return {(gradient ? 3 : 2) * solves, gradient ? solves : 0,
-          problem.has_constraints() ? solves : 0};
+  return {2 * solves, problem.has_constraints() ? solves : 0};
 }
 
 // The result's first-order optimality: on the bounded Rosenbrock the optimum (0.5, 0.25) sits on
 // the bound x1 <= 0.5 with ∂f/∂x1 = -(1 - x1) = -0.5 pushing outward, which does not count; a
-// constrained problem has none (its KKT error needs the multipliers).
+// constrained problem has none (its KKT error needs the multipliers). Only asked for: a solve
+// evaluates no gradient for it otherwise.
 TEST(SolveProtocolTest, TheResultsProjectedGradientIsRecorded) {
   const std::unique_ptr<Solver> ceres = MakeSolver("ceres");
-  const SolverSummary free = ceres->Solve(testing::RosenbrockProblem());
+  EXPECT_TRUE(std::isnan(ceres->Solve(testing::RosenbrockProblem()).gradient_norm));
+  SolveLimits limits;
+  limits.record_gradient_norm = true;
+  const SolverSummary free = ceres->Solve(testing::RosenbrockProblem(), limits);
   EXPECT_LT(free.gradient_norm, 1e-8) << free.BriefReport();
   const testing::BoundedRosenbrockProblem bounded;
-  const SolverSummary held = ceres->Solve(bounded);
+  const SolverSummary held = ceres->Solve(bounded, limits);
   ASSERT_TRUE(held.converged()) << held.BriefReport();
   EXPECT_NEAR(held.parameters(0), 0.5, 1e-12);
   Eigen::Vector2d g;
@@ -157,7 +158,7 @@ TEST(SolveProtocolTest, TheResultsProjectedGradientIsRecorded) {
   EXPECT_NEAR(g(0), -0.5, 1e-6);
   EXPECT_LT(held.gradient_norm, 1e-6);
   const SolverSummary constrained =
-      MakeSolver("ipopt", {.isolate_ipopt = false})->Solve(testing::Hs071Problem());
+      MakeSolver("ipopt", {.isolate_ipopt = false})->Solve(testing::Hs071Problem(), limits);
   ASSERT_TRUE(constrained.converged()) << constrained.BriefReport();
   EXPECT_TRUE(std::isnan(constrained.gradient_norm));
   EXPECT_EQ(SolverSummaryFromJson(ToJson(held)).gradient_norm, held.gradient_norm);
@@ -180,7 +181,7 @@ TEST(SolveProtocolTest, EveryAdapterReportsExactlyTheCallsItMade) {
       EXPECT_EQ(s.evaluations.residuals, tally.residuals);
       EXPECT_EQ(s.evaluations.jacobians, tally.jacobians);
       EXPECT_EQ(s.evaluations.objectives, tally.objectives - own.objectives);
-      EXPECT_EQ(s.evaluations.gradients, tally.gradients - own.gradients);
+      EXPECT_EQ(s.evaluations.gradients, tally.gradients);
       EXPECT_EQ(s.evaluations.constraints, tally.constraints - own.constraints);
       EXPECT_EQ(s.evaluations.constraint_jacobians, tally.constraint_jacobians);
       EXPECT_EQ(s.evaluations.hessians, tally.hessians);

@@ -1,24 +1,15 @@
 #include "usecases/analyze.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <utility>
 
 #include "core/common/error.h"
 #include "core/kinematics/ackermann.h"
 
 namespace suspopt {
 namespace {
-
-constexpr std::array<std::pair<Predictor, const char*>, 4> kPredictorNames = {{
-    {Predictor::kPrevious, "previous"},
-    {Predictor::kSecant, "secant"},
-    {Predictor::kQuadratic, "quadratic"},
-    {Predictor::kCubic, "cubic"},
-}};
 
 std::string DesignFailure(const SweepData& sweep) {
   return "the design position does not solve: " + ToString(sweep.bump.failure.status);
@@ -46,26 +37,6 @@ ChannelTable RowsInRackRange(const ChannelTable& table, const TravelRange& range
 }
 
 }  // namespace
-
-std::string ToString(Predictor predictor) {
-  for (const auto& [value, name] : kPredictorNames) {
-    if (value == predictor) return name;
-  }
-  return "unknown";
-}
-
-std::optional<Predictor> ParsePredictor(const std::string& name) {
-  for (const auto& [value, known] : kPredictorNames) {
-    if (name == known) return value;
-  }
-  return std::nullopt;
-}
-
-std::vector<std::string> PredictorNames() {
-  std::vector<std::string> names;
-  for (const auto& [value, name] : kPredictorNames) names.emplace_back(name);
-  return names;
-}
 
 std::string TravelAnalysis::failure() const {
   if (!sweep.design_solved) return DesignFailure(sweep);

@@ -17,12 +17,6 @@
 
 namespace suspopt {
 
-// The predictor's name as the command line and the docs spell it ("previous", "secant",
-// "quadratic", "cubic"), and back; nullopt for any other name.
-std::string ToString(Predictor predictor);
-std::optional<Predictor> ParsePredictor(const std::string& name);
-std::vector<std::string> PredictorNames();
-
 struct AnalyzeSpec {
   NewtonOptions newton = {};
   // Every channel that applies to the mechanism (ApplicableChannels), with the velocities the

@@ -1,9 +1,11 @@
 #include "core/kinematics/newton_sweep.h"
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "core/kinematics/constraint_equations.h"
 
@@ -61,7 +63,34 @@ CarrierPose Predict(const SweepData& data, Predictor predictor, std::size_t k, i
   return guess;
 }
 
+constexpr std::array<std::pair<Predictor, const char*>, 4> kPredictorNames = {{
+    {Predictor::kPrevious, "previous"},
+    {Predictor::kSecant, "secant"},
+    {Predictor::kQuadratic, "quadratic"},
+    {Predictor::kCubic, "cubic"},
+}};
+
 }  // namespace
+
+std::string ToString(Predictor predictor) {
+  for (const auto& [value, name] : kPredictorNames) {
+    if (value == predictor) return name;
+  }
+  return "unknown";
+}
+
+std::optional<Predictor> ParsePredictor(const std::string& name) {
+  for (const auto& [value, known] : kPredictorNames) {
+    if (name == known) return value;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> PredictorNames() {
+  std::vector<std::string> names;
+  for (const auto& [value, name] : kPredictorNames) names.emplace_back(name);
+  return names;
+}
 
 std::string ToString(PositionStatus status) {
   switch (status) {

@@ -21,6 +21,12 @@ enum class Predictor {
 };
 // Near design, where fewer previous positions exist, the predictors fall back to lower orders.
 
+// The predictor's name as the command line and the docs spell it ("previous", "secant",
+// "quadratic", "cubic"), and back; nullopt for any other name.
+std::string ToString(Predictor predictor);
+std::optional<Predictor> ParsePredictor(const std::string& name);
+std::vector<std::string> PredictorNames();
+
 struct NewtonOptions {
   // Converged when both the largest update and the largest residual (a length error) are below it.
   double tolerance_mm = 1e-10;

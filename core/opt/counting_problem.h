@@ -58,6 +58,9 @@ struct SolveLimits {
   // first evaluation at which a cost was reached is then known to 5 %. Costs one constraint
   // evaluation per improving function evaluation on constrained problems.
   bool record_history = false;
+  // Evaluate the projected gradient at the result (SolverSummary::gradient_norm): one more
+  // gradient evaluation by the protocol, outside the counts, which only a study needs.
+  bool record_gradient_norm = false;
 };
 
 // A point of a solve's history: after `evaluation` function evaluations, the best objective value

@@ -181,7 +181,9 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
     }
   }
   summary.constraint_violation = ViolationAt(problem, summary.parameters);
-  summary.gradient_norm = GradientNormAt(problem, summary.parameters);
+  if (limits.record_gradient_norm) {
+    summary.gradient_norm = GradientNormAt(problem, summary.parameters);
+  }
   if (counted.budget_exhausted() && summary.status != SolverStatus::kConverged &&
       summary.status != SolverStatus::kFailed) {
     summary.status = SolverStatus::kIterationLimit;

@@ -821,7 +821,6 @@ class HsProblemOf final : public HsProblem {
   using Gradient = Eigen::Matrix<double, Def::n, 1>;
   using Dual = Eigen::AutoDiffScalar<Gradient>;
   using Nested = Eigen::AutoDiffScalar<Eigen::Matrix<Dual, Def::n, 1>>;
-  static Gradient ZeroGradient() { return Gradient::Zero(); }
 
  public:
   explicit HsProblemOf(std::string name) : name_(std::move(name)) {}
@@ -860,7 +859,7 @@ class HsProblemOf final : public HsProblem {
     for (int j = 0; j < Def::n; ++j) {
       xs[static_cast<std::size_t>(j)].value() = Dual(x[j], Def::n, j);
       auto& d = xs[static_cast<std::size_t>(j)].derivatives();
-      for (int k = 0; k < Def::n; ++k) d(k) = Dual(k == j ? 1.0 : 0.0, ZeroGradient());
+      for (int k = 0; k < Def::n; ++k) d(k) = Dual(k == j ? 1.0 : 0.0, Gradient::Zero());
     }
     Eigen::Map<Eigen::Matrix<double, Def::n, Def::n, Eigen::RowMajor>> h(hessian);
     const auto add = [&](const Nested& value, double factor) {
