@@ -30,8 +30,10 @@ find_library(SUSPOPT_CSV_LIBRARY csv REQUIRED)
 # reports' stack traces still name file and line, and the build takes about a quarter less
 # (measured on hs_problems.cc under ASan: 119 s instead of 161 s).
 if(SUSPOPT_SANITIZE)
+  # -O1 (ASan's recommended level) after the build type's -O2: measured a third less compile time
+  # per translation unit here, which the sanitizer phase of CI is mostly made of.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g1)
+                      -fno-sanitize-recover=undefined -g1 -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -45,6 +45,14 @@ if(SUSPOPT_BUILD_BENCHMARKS)
   target_compile_definitions(pareto_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(pareto_benchmark)
 
+  # The bare program calls Ipopt's C interface itself (the solvers' import is theirs).
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IPOPT_C REQUIRED IMPORTED_TARGET ipopt)
+  add_executable(ipopt_hs71_benchmark ipopt_hs71_benchmark.cc)
+  target_link_libraries(ipopt_hs71_benchmark PRIVATE suspopt_bench PkgConfig::IPOPT_C
+                        benchmark::benchmark)
+  suspopt_strict_warnings(ipopt_hs71_benchmark)
+
   add_executable(mechanism_reader_benchmark mechanism_reader_benchmark.cc)
   target_link_libraries(mechanism_reader_benchmark PRIVATE suspopt_core benchmark::benchmark)
   target_compile_definitions(mechanism_reader_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

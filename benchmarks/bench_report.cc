@@ -218,21 +218,29 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
                          "factor of the best time (log scale)", "ratio", true, {{"", steps}});
       figures += "![performance profile, " + suite + "](profile-" + suite + ".svg)\n";
     }
-    const std::vector<DataProfileCurve> data = DataProfiles(of_suite);
-    if (!data.empty()) {
+    for (const ProfileCost cost : {ProfileCost::kSimplexGradients, ProfileCost::kEvaluations}) {
+      const std::vector<DataProfileCurve> data = DataProfiles(of_suite, cost);
+      if (data.empty()) continue;
       std::vector<std::pair<std::string, std::vector<StepCurve>>> panels;
       for (const DataProfileCurve& c : data) {
         const std::string title = "tau = " + Fixed(c.tau, "%.0e");
         if (panels.empty() || panels.back().first != title) panels.push_back({title, {}});
-        panels.back().second.push_back({c.solver, c.simplex_gradients});
+        panels.back().second.push_back({c.solver, c.costs});
       }
-      WriteProfileFigure(dir, "data-profile-" + suite,
+      const bool simplex = cost == ProfileCost::kSimplexGradients;
+      const std::string stem =
+          simplex ? "data-profile-" + suite : "data-profile-evaluations-" + suite;
+      WriteProfileFigure(dir, stem,
                          "Data profiles, " + suite +
-                             " (Moré-Wild): fraction of cases solved within kappa (n + 1) "
-                             "function evaluations",
-                         "kappa: function evaluations / (n + 1) (log scale)", "kappa", true,
-                         panels);
-      figures += "![data profiles, " + suite + "](data-profile-" + suite + ".svg)\n";
+                             (simplex ? " (More-Wild): fraction of cases solved within kappa "
+                                        "simplex gradients (a gradient costs n evaluations)"
+                                      : ": fraction of cases solved within kappa function "
+                                        "evaluations (gradients free)"),
+                         simplex ? "kappa: (evaluations + n gradients) / (n + 1) (log scale)"
+                                 : "kappa: function evaluations (log scale)",
+                         "kappa", true, panels);
+      figures += "![data profiles in " + std::string(ToString(cost)) + ", " + suite + "](" + stem +
+                 ".svg)\n";
     }
   }
   int failed = 0, solved = 0, supported = 0;
@@ -254,8 +262,10 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
         "envelope (compare weighted_rms_deviation). "
         "Total time: the sum of the runs' median times.\n\n"
      << "Performance profiles (time; a case counts for the solvers that ran on its suite, "
-        "unsolved as infinitely slow) and data profiles (function evaluations until f(x0) - f >= "
-        "(1 - tau)(f(x0) - f_L), f_L the best any solver reached; each with its data as CSV):\n\n"
+        "unsolved as infinitely slow) and data profiles (the work until f(x0) - f >= (1 - tau)"
+        "(f(x0) - f_L), f_L the best any solver reached: in simplex gradients, a gradient or "
+        "Jacobian charged as the n evaluations of forward differences, and in function "
+        "evaluations alone; each with its data as CSV):\n\n"
      << figures;
   WriteOutputFile(path("summary.md"), md.str());
 }

@@ -7,7 +7,11 @@
 
 namespace suspopt::bench {
 
-std::vector<DataProfileCurve> DataProfiles(const std::vector<RunRecord>& runs,
+const char* ToString(ProfileCost cost) {
+  return cost == ProfileCost::kSimplexGradients ? "simplex-gradients" : "evaluations";
+}
+
+std::vector<DataProfileCurve> DataProfiles(const std::vector<RunRecord>& runs, ProfileCost cost,
                                            const std::vector<double>& taus) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<std::string> solvers;
@@ -42,17 +46,19 @@ std::vector<DataProfileCurve> DataProfiles(const std::vector<RunRecord>& runs,
         if (r->solver != curve.solver) continue;
         for (const HistoryPoint& p : r->history) {
           if (f0 - p.best_cost >= (1.0 - curve.tau) * (f0 - best)) {
-            needed = static_cast<double>(p.evaluation) / (n + 1);
+            needed =
+                cost == ProfileCost::kEvaluations
+                    ? static_cast<double>(p.evaluation)
+                    : (p.evaluation + static_cast<double>(n) * p.derivative_evaluations) / (n + 1);
             break;
           }
         }
       }
-      curve.simplex_gradients.push_back(needed);
+      curve.costs.push_back(needed);
     }
   }
   if (!any_history) return {};
-  for (DataProfileCurve& c : curves)
-    std::sort(c.simplex_gradients.begin(), c.simplex_gradients.end());
+  for (DataProfileCurve& c : curves) std::sort(c.costs.begin(), c.costs.end());
   return curves;
 }
 

@@ -183,7 +183,9 @@ class Fields {
 
 nlohmann::json ToJson(const RunRecord& r) {
   nlohmann::json history = nlohmann::json::array();
-  for (const HistoryPoint& p : r.history) history.push_back({p.evaluation, Number(p.best_cost)});
+  for (const HistoryPoint& p : r.history) {
+    history.push_back({p.evaluation, Number(p.best_cost), p.derivative_evaluations});
+  }
   nlohmann::json x = nlohmann::json::array();
   for (double v : r.x) x.push_back(Number(v));
   return {{"suite", r.suite},
@@ -238,12 +240,20 @@ RunRecord RunRecordFromJson(const nlohmann::json& j, const std::string& where) {
     for (std::size_t k = 0; k < history->size(); ++k) {
       const nlohmann::json& p = (*history)[k];
       const std::string key = "history[" + std::to_string(k) + "]";
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number_integer() ||
-          p[0].get<long long>() < 0 || p[0].get<long long>() > std::numeric_limits<int>::max() ||
-          !(p[1].is_number() || p[1].is_null())) {
-        f.Fail(key, "expected [EVALUATION, COST]: a whole number from 0 and a number or null");
+      const auto count = [&](std::size_t i) {
+        return p[i].is_number_integer() && p[i].get<long long>() >= 0 &&
+               p[i].get<long long>() <= std::numeric_limits<int>::max();
+      };
+      // A study written before derivative counts were recorded has pairs.
+      if (!p.is_array() || p.size() < 2 || p.size() > 3 || !count(0) ||
+          !(p[1].is_number() || p[1].is_null()) || (p.size() == 3 && !count(2))) {
+        f.Fail(key,
+               "expected [EVALUATION, COST, DERIVATIVE_EVALUATIONS]: whole numbers from 0 and a "
+               "number or null (the third optional)");
       }
-      r.history.push_back({p[0].get<int>(), p[1].is_null() ? kNaN : p[1].get<double>()});
+      r.history.push_back({.evaluation = p[0].get<int>(),
+                           .best_cost = p[1].is_null() ? kNaN : p[1].get<double>(),
+                           .derivative_evaluations = p.size() == 3 ? p[2].get<int>() : 0});
     }
   }
   if (const nlohmann::json* x = f.Find("x")) {

@@ -28,7 +28,7 @@ struct RunRecord {
   int parameters = 0;  // the problem's dimension n (data profiles count in units of n + 1)
   double initial_cost = std::numeric_limits<double>::quiet_NaN();  // f(x₀) as the solver saw it
   std::vector<double> x;  // where the solve ended (SolverSummary::parameters); empty: no solve
-  // SolverSummary::gradient_norm (bounds-only problems); NaN (JSON null) otherwise.
+  // SolverSummary::gradient_norm, the KKT error; NaN (JSON null) without derivatives.
   double gradient_norm = std::numeric_limits<double>::quiet_NaN();
   int iterations = -1;             // SolverSummary::iterations (summed over fits); -1: unknown
   int evaluations = 0;             // function evaluations (EvaluationCounts)

@@ -121,6 +121,12 @@ BENCHMARK_CAPTURE(Sweep, five_link_cubic, "five_link_rear.yaml", suspopt::Predic
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(Sweep, five_link_previous, "five_link_rear.yaml", suspopt::Predictor::kPrevious)
     ->Unit(benchmark::kMicrosecond);
+// The same corner without and with a pushrod rocker: the rocker's dead-point check per position.
+BENCHMARK_CAPTURE(Sweep, double_wishbone_cubic, "double_wishbone_front.yaml",
+                  suspopt::Predictor::kCubic)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Sweep, pushrod_cubic, "pushrod_front.yaml", suspopt::Predictor::kCubic)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndCurves, paper_3link, "paper_3link_rear.yaml")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndPaperColumns, paper_3link, "paper_3link_rear.yaml")
@@ -140,6 +146,10 @@ BENCHMARK_CAPTURE(ChannelTableOfSolvedSweep, paper_3link, "paper_3link_rear.yaml
 BENCHMARK_CAPTURE(SweepWithDerivatives, mcpherson, "mcpherson_front.yaml")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(ChannelTableOfSolvedSweep, mcpherson, "mcpherson_front.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ChannelTableOfSolvedSweep, double_wishbone, "double_wishbone_front.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(ChannelTableOfSolvedSweep, pushrod, "pushrod_front.yaml")
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

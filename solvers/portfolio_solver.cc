@@ -56,7 +56,8 @@ void PortfolioSolver::Minimize(const CountingProblem& problem, const SolveLimits
   bool iterations_known = true;
   std::string story, chosen;
   std::vector<HistoryPoint> history;
-  int spent = 0;  // function evaluations of the members so far
+  int spent = 0;              // function evaluations of the members so far
+  int spent_derivatives = 0;  // and derivative evaluations
   for (const auto& m : members_) {
     if (!m->Unsupported(problem.inner()).empty()) continue;
     SolveLimits member_limits = limits;
@@ -67,9 +68,12 @@ void PortfolioSolver::Minimize(const CountingProblem& problem, const SolveLimits
     SolverSummary s = m->Solve(problem.inner(), member_limits);
     for (const HistoryPoint& p : s.history) {
       if (history.empty() || p.best_cost < history.back().best_cost)
-        history.push_back({spent + p.evaluation, p.best_cost});
+        history.push_back({.evaluation = spent + p.evaluation,
+                           .best_cost = p.best_cost,
+                           .derivative_evaluations = spent_derivatives + p.derivative_evaluations});
     }
     spent += s.evaluations.function_evaluations();
+    spent_derivatives += s.evaluations.derivative_evaluations();
     summary->evaluations += s.evaluations;
     if (s.iterations < 0) iterations_known = false;
     iterations += std::max(s.iterations, 0);

@@ -36,7 +36,7 @@ bool SolveAround(const Mechanism& mechanism, const SweepData& sweep, std::size_t
 
 // The value channels are the kinematic functions of kinematic_functions.h, to rounding.
 TEST(ChannelTest, ValuesAreTheKinematicFunctions) {
-  for (const std::string& file : testing::ExampleFiles()) {
+  for (const std::string& file : testing::AnalysisExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
     const SweepData sweep = Sweep(mechanism, NewtonOptions{});
     const KinematicCurves curves = ComputeKinematicCurves(mechanism, sweep);
@@ -62,15 +62,17 @@ TEST(ChannelTest, ValuesAreTheKinematicFunctions) {
 }
 
 // Every rate channel of every example (camber gain, bump steer, track rate, the dampers' motion
-// ratios) against central differences of its own value, and the roll-centre migration (from the
-// pose's second derivative) against central differences of the roll-centre height, at every
-// position. The positions at z ± h are solved to 1e-12 mm; with h = 0.01 mm the truncation error
-// is below 1e-9 and the rounding error about 1e-10 (the migration differences a first-order
-// channel, whose rounding is ten times that).
+// ratios, the rockers' angle rates) against central differences of its own value, a spring's
+// wheel rate against its rate times the square of its length's central difference, and the
+// roll-centre migration (from the pose's second derivative) against central differences of the
+// roll-centre height, at every position. The positions at z ± h are solved to 1e-12 mm; with h =
+// 0.01 mm the truncation error is below 1e-9 and the rounding error about 1e-10 (the migration
+// differences a first-order channel, whose rounding is ten times that).
 TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
   constexpr double h = 0.01;
   const Channel* height = FindChannel("roll_centre_height_mm");
-  for (const std::string& file : testing::ExampleFiles()) {
+  int wheel_rates = 0;
+  for (const std::string& file : testing::AnalysisExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
     const SweepData sweep = Sweep(mechanism, testing::TightNewtonOptions());
     const std::vector<Channel> channels = ApplicableChannels(mechanism);
@@ -98,6 +100,18 @@ TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
           };
           difference = (at(plus) - at(minus)) / (2 * h);
           floor = 1e-8;
+        } else if (c.name.ends_with("_wheel_rate_n_per_mm")) {
+          // The spring's rate times the square of its length's central difference.
+          const DamperInfo& damper = mechanism.dampers()[static_cast<std::size_t>(c.argument)];
+          const Channel& length = *std::find_if(channels.begin(), channels.end(), [&](auto& l) {
+            return l.name == damper.name + "_length_mm";
+          });
+          const double ratio =
+              (length.value(context, wp, c.argument) - length.value(context, wm, c.argument)) /
+              (2 * h);
+          difference = *damper.rate * ratio * ratio;
+          floor = 1e-7;
+          ++wheel_rates;
         } else {
           continue;
         }
@@ -116,6 +130,7 @@ TEST(ChannelTest, EveryRateAndTheMigrationMatchCentralDifferences) {
     std::snprintf(text, sizeof text, "%.2e", worst);
     RecordProperty(file, text);  // the worst relative error of the rates, for the record
   }
+  EXPECT_GT(wheel_rates, 100);  // pushrod_front.yaml's coil-over has a spring rate
 }
 
 // The sweep's derivatives solve the implicit-function systems at every solved position of every
@@ -128,7 +143,7 @@ TEST(ChannelTest, SweepDerivativesSolveTheirLinearSystems) {
     x << p.g, p.gs, p.gd;
     return x;
   };
-  for (const std::string& file : testing::ExampleFiles()) {
+  for (const std::string& file : testing::AnalysisExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
     const SweepData sweep = Sweep(mechanism, NewtonOptions{});
     for (std::size_t k = sweep.first_solved; k <= sweep.last_solved; ++k) {
@@ -230,7 +245,7 @@ TEST(ChannelTest, SteeringAxisInClosedForm) {
 // channels at every position.
 TEST(ChannelTest, PhysicalChannelsOfEveryExampleAreFrameIndependent) {
   const auto flip = [](const Vec3& p) { return Vec3(-p.x(), -p.y(), p.z()); };
-  for (const std::string& file : testing::ExampleFiles()) {
+  for (const std::string& file : testing::AnalysisExampleFiles()) {
     const Mechanism a = testing::LoadExample(file);
     MechanismDescription d = a.description();
     d.frame = FrameConvention::Parse("rearward", "right");
@@ -241,6 +256,11 @@ TEST(ChannelTest, PhysicalChannelsOfEveryExampleAreFrameIndependent) {
       for (ChassisJoint& j : link.chassis) j.position = flip(j.position);
     }
     if (d.steering) d.steering->direction = flip(d.steering->direction);
+    for (RockerDescription& rocker : d.rockers) {
+      for (Vec3& p : rocker.axis) p = flip(p);
+      rocker.rod.point = flip(rocker.rod.point);
+      rocker.rod.rocker_point = flip(rocker.rod.rocker_point);
+    }
     for (DamperDescription& damper : d.dampers) {
       damper.chassis = flip(damper.chassis);
       damper.point = flip(damper.point);
@@ -310,7 +330,7 @@ TEST(ChannelTest, SteeringChannelsAreFrameIndependent) {
 TEST(ChannelTest, InstantCentresHaveNoVelocityInTheirView) {
   const NewtonOptions tight = testing::TightNewtonOptions();
   constexpr double h = 0.01;
-  for (const std::string& file : testing::ExampleFiles()) {
+  for (const std::string& file : testing::AnalysisExampleFiles()) {
     const Mechanism mechanism = testing::LoadExample(file);
     const SweepData sweep = Sweep(mechanism, tight);
     const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));

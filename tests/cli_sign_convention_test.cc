@@ -42,6 +42,11 @@ std::string WriteCorner(const Corner& corner, const std::string& dir) {
       for (ChassisJoint& j : link.chassis) mirror(j.position);
     }
     if (d.steering) mirror(d.steering->direction);
+    for (RockerDescription& rocker : d.rockers) {
+      for (Vec3& p : rocker.axis) mirror(p);
+      mirror(rocker.rod.point);
+      mirror(rocker.rod.rocker_point);
+    }
     for (DamperDescription& damper : d.dampers) {
       mirror(damper.chassis);
       mirror(damper.point);
@@ -175,7 +180,7 @@ std::vector<Corner> Corners() {
   return corners;
 }
 
-INSTANTIATE_TEST_SUITE_P(Examples, MirrorTest, ::testing::ValuesIn(testing::ExampleFiles()),
+INSTANTIATE_TEST_SUITE_P(Examples, MirrorTest, ::testing::ValuesIn(testing::AnalysisExampleFiles()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param.substr(0, info.param.find('.'));
                          });

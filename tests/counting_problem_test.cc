@@ -94,6 +94,25 @@ TEST(CountingProblemTest, TheHistoryKeepsImprovingFeasiblePointsOnly) {
   EXPECT_EQ(counted.counts().constraints, 0);  // the history's feasibility checks are not counted
 }
 
+// A history point carries the derivative evaluations spent until it (the data profiles charge
+// them): two gradient evaluations, then an improving value alone.
+TEST(CountingProblemTest, TheHistoryCountsTheDerivativesSpent) {
+  const testing::Hs071Problem hs071;
+  SolveLimits limits;
+  limits.record_history = true;
+  const CountingProblem counted(hs071, hs071.start(), limits);
+  double f, g[4];
+  const double start[4] = {1.0, 5.0, 5.0, 1.0};  // infeasible: not recorded
+  const double solution[4] = {1.0, 4.742999643, 3.821149978, 1.379408293};
+  counted.Objective(start, &f, g);
+  counted.Objective(start, &f, g);
+  counted.Objective(solution, &f, nullptr);
+  const std::vector<HistoryPoint> history = counted.history();
+  ASSERT_EQ(history.size(), 1u);
+  EXPECT_EQ(history[0].evaluation, 3);
+  EXPECT_EQ(history[0].derivative_evaluations, 2);
+}
+
 TEST(CountingProblemTest, ProjectIntoBoundsClipsFiniteBoundsOnly) {
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(ProjectIntoBounds(Eigen::Vector3d(-5.0, 5.0, 0.5), Eigen::Vector3d(-1.0, -inf, 0.0),

@@ -61,13 +61,13 @@ TEST(MechanismFileTest, ValidTextParses) {
 }
 
 TEST(MechanismFileTest, EveryExampleLoads) {
-  for (const std::string& file : testing::ExampleFiles()) {
+  for (const std::string& file : testing::AnalysisExampleFiles()) {
     EXPECT_NO_THROW(testing::LoadExample(file)) << file;
   }
 }
 
 TEST(MechanismFileTest, WrittenFileReadsBackTheSame) {
-  for (const std::string& file : testing::ExampleFiles()) {
+  for (const std::string& file : testing::AnalysisExampleFiles()) {
     const Mechanism original = testing::LoadExample(file);
     std::ostringstream text;
     WriteMechanismFile(original.description(), text);
@@ -115,6 +115,19 @@ TEST_P(BadInputTest, HasASpecificMessage) {
 }
 
 const std::string kV = kValid;
+
+// kValid with a rocker (line 27) turned by a rod from the lower arm; each argument replaces the
+// valid one.
+std::string WithRocker(const std::string& name, const std::string& axis, const std::string& on,
+                       const std::string& point, const std::string& rocker_point) {
+  return Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                 "travel: {from: -80.0, to: 80.0, step: 1.0}\nrockers:\n  - {name: " + name +
+                     ", axis: " + axis + ", rod: {on: " + on + ", point: " + point +
+                     ", rocker_point: " + rocker_point + "}}\n");
+}
+const std::string kAxis = "[[-40, 300, 220], [40, 300, 220]]";
+const std::string kRodEnd = "[0, 520, -80]";
+const std::string kRockerEnd = "[0, 350, 250]";
 
 INSTANTIATE_TEST_SUITE_P(
     Table, BadInputTest,
@@ -242,12 +255,58 @@ INSTANTIATE_TEST_SUITE_P(
                          "chassis: [0, 400, 300], on: wishbone, "
                          "point: [0, 550, 0]}\n"),
                  "damper 'd1' is on 'wishbone', which is neither 'carrier' nor a link", 27},
+        BadInput{"damper with a negative spring rate",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\ndampers:\n  - {name: d1, "
+                         "chassis: [0, 400, 300], point: [0, 550, 0], rate: -40}\n"),
+                 "damper 'd1' spring rate -40 N/mm is outside (0, 1e+06] N/mm", 27},
+        BadInput{"damper with an infinite spring rate",
+                 Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
+                         "travel: {from: -80.0, to: 80.0, step: 1.0}\ndampers:\n  - {name: d1, "
+                         "chassis: [0, 400, 300], point: [0, 550, 0], rate: .inf}\n"),
+                 "dampers.d1.rate: infinite value", 27},
         BadInput{"damper off an SS rod's axis",
                  Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
                          "travel: {from: -80.0, to: 80.0, step: 1.0}\ndampers:\n  - {name: d1, "
                          "chassis: [0, 400, 300], on: toe_link, "
                          "point: [-100, 400, 0]}\n"),
                  "off the axis of SS link 'toe_link'", 27},
+        // The rockers.
+        BadInput{
+            "rocker with coincident axis points",
+            WithRocker("r1", "[[0, 300, 220], [0, 300, 220]]", "lower_arm", kRodEnd, kRockerEnd),
+            "rocker 'r1' has coincident axis points", 27},
+        BadInput{"rocker axis of one point",
+                 WithRocker("r1", "[[0, 300, 220]]", "lower_arm", kRodEnd, kRockerEnd),
+                 "rockers.r1.axis: expected a list of two chassis points", 27},
+        BadInput{"rocker rod ending on its axis",
+                 WithRocker("r1", kAxis, "lower_arm", kRodEnd, "[10, 300, 220]"),
+                 "rocker 'r1' rod ends on the rocker's axis", 27},
+        BadInput{"rocker rod of zero length",
+                 WithRocker("r1", kAxis, "lower_arm", kRockerEnd, kRockerEnd),
+                 "rocker 'r1' rod has zero length", 27},
+        BadInput{"rocker at a dead point at design",
+                 WithRocker("r1", kAxis, "lower_arm", "[0, 550, 370]", kRockerEnd),
+                 "rocker 'r1' rod is within 1 degree of a dead point at design", 27},
+        BadInput{"rocker named as a link",
+                 WithRocker("upper_arm", kAxis, "lower_arm", kRodEnd, kRockerEnd),
+                 "rocker 'upper_arm' has the name of a link", 27},
+        BadInput{"rocker rod on an unknown link",
+                 WithRocker("r1", kAxis, "wishbone", kRodEnd, kRockerEnd),
+                 "rocker 'r1' rod is on 'wishbone', which is neither 'carrier' nor a link", 27},
+        BadInput{"rocker with a torsion bar of zero rate",
+                 Replace(WithRocker("r1", kAxis, "lower_arm", kRodEnd, kRockerEnd), "}}\n",
+                         "}, torsion_rate: 0}\n"),
+                 "rocker 'r1' torsion rate 0 N·m/deg is outside (0, 1e+06] N·m/deg", 27},
+        BadInput{"damper with a rocker's name",
+                 WithRocker("r1", kAxis, "lower_arm", kRodEnd, kRockerEnd) +
+                     "dampers:\n  - {name: r1, chassis: [0, 100, 300], on: r1, point: [0, 300, "
+                     "260]}\n",
+                 "damper 'r1' has the name of a rocker", -1},
+        BadInput{"rocker with a NaN axis point",
+                 WithRocker("r1", "[[.nan, 300, 220], [40, 300, 220]]", "lower_arm", kRodEnd,
+                            kRockerEnd),
+                 "rockers.r1.axis: NaN", 27},
         BadInput{"rack direction of zero length",
                  Replace(kV, "travel: {from: -80.0, to: 80.0, step: 1.0}\n",
                          "travel: {from: -80.0, to: 80.0, step: 1.0}\nsteering: {joint: "

@@ -138,8 +138,8 @@ ProtocolCalls ProtocolCallsOf(const Solver& solver, const Problem& problem) {
 }
 
 // The result's first-order optimality: on the bounded Rosenbrock the optimum (0.5, 0.25) sits on
-// the bound x1 <= 0.5 with ∂f/∂x1 = -(1 - x1) = -0.5 pushing outward, which does not count; a
-// constrained problem has none (its KKT error needs the multipliers). Only asked for: a solve
+// the bound x1 <= 0.5 with ∂f/∂x1 = -(1 - x1) = -0.5 pushing outward, which does not count; on a
+// constrained problem it is the KKT error (core/opt/first_order_error.h). Only asked for: a solve
 // evaluates no gradient for it otherwise.
 TEST(SolveProtocolTest, TheResultsProjectedGradientIsRecorded) {
   const std::unique_ptr<Solver> ceres = MakeSolver("ceres");
@@ -160,7 +160,7 @@ TEST(SolveProtocolTest, TheResultsProjectedGradientIsRecorded) {
   const SolverSummary constrained =
       MakeSolver("ipopt", {.isolate_ipopt = false})->Solve(testing::Hs071Problem(), limits);
   ASSERT_TRUE(constrained.converged()) << constrained.BriefReport();
-  EXPECT_TRUE(std::isnan(constrained.gradient_norm));
+  EXPECT_LT(constrained.gradient_norm, 1e-6);  // the KKT error, with fitted multipliers
   EXPECT_EQ(SolverSummaryFromJson(ToJson(held)).gradient_norm, held.gradient_norm);
 }
 

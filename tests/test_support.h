@@ -24,6 +24,18 @@ inline const std::vector<std::string>& ExampleFiles() {
   return files;
 }
 
+// The examples the analysis tests check: ExampleFiles() and the corners whose extra bodies do not
+// change the carrier's motion (pushrod_front.yaml is double_wishbone_front.yaml with a rocker),
+// which the synthesis and optimisation tests would only repeat.
+inline const std::vector<std::string>& AnalysisExampleFiles() {
+  static const std::vector<std::string> files = [] {
+    std::vector<std::string> all = ExampleFiles();
+    all.push_back("pushrod_front.yaml");
+    return all;
+  }();
+  return files;
+}
+
 // Newton options for central-difference references: converged to 1e-12 mm, a fresh
 // factorisation at every iteration.
 inline NewtonOptions TightNewtonOptions() {

@@ -23,6 +23,10 @@ inline constexpr double kMaxAngleDeg = 360.0;
 // Vehicle dimensions (wheelbase, centre-of-gravity height, track): this ≤ value ≤
 // kMaxCoordinateMm, mm.
 inline constexpr double kMinVehicleDimensionMm = 50.0;
+// A spring rate beyond this (N/mm; a stiff race spring is a few hundred) is a typo or a unit error.
+inline constexpr double kMaxSpringRateNPerMm = 1e6;
+// The same for a torsion bar's rate, N·m/deg (an anti-roll bar's is a few hundred).
+inline constexpr double kMaxTorsionRateNmPerDeg = 1e6;
 // Envelope half widths: 0 ≤ h ≤ this, mm.
 inline constexpr double kMaxHalfWidthMm = 1e5;
 

@@ -39,6 +39,9 @@ std::string ShapeExample(const std::string& key) {
       {"steering",
        "steering: {joint: tie_rod.inner, direction: [0, 1, 0], travel: {from: -40, to: 40, step: "
        "1}}"},
+      {"rockers",
+       "rockers: [{name: rocker, axis: [[-30, 330, 290], [30, 330, 290]], rod: {on: lower_arm, "
+       "point: [0, 640, -110], rocker_point: [0, 370, 320]}}] (a list)"},
       {"dampers",
        "dampers: [{name: coilover, chassis: [-20, 520, 420], on: lower_arm, point: [-20, 600, "
        "-95]}] (a list)"},
@@ -398,6 +401,41 @@ SteeringDescription ParseSteering(Reader& r, const YAML::Node& node) {
   return steering;
 }
 
+std::vector<RockerDescription> ParseRockers(Reader& r, const YAML::Node& node) {
+  if (!node.IsSequence()) r.Fail(node, "rockers", Expected("rockers", "a list of rockers"));
+  std::vector<RockerDescription> rockers;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node item = node[i];
+    std::string key = "rockers[" + std::to_string(i) + "]";
+    RockerDescription rocker;
+    const auto entries = r.Entries(item, key, {"name", "axis", "rod", "torsion_rate"});
+    rocker.name = r.Name(r.Require(item, entries, key, "name"), key + ".name");
+    key = "rockers." + rocker.name;
+    r.Record(key, item);
+    const YAML::Node axis = r.Require(item, entries, key, "axis");
+    if (!axis.IsSequence() || axis.size() != 2) {
+      r.Fail(axis, key + ".axis", Expected(key + ".axis", "a list of two chassis points"));
+    }
+    r.Record(key + ".axis", axis);
+    for (std::size_t k = 0; k < 2; ++k) rocker.axis[k] = r.Point(axis[k], key + ".axis");
+    const YAML::Node rod = r.Require(item, entries, key, "rod");
+    r.Record(key + ".rod", rod);
+    // Records rod.on, rod.point and rod.rocker_point under the rocker's name.
+    const auto rod_entries = r.Entries(rod, key + ".rod", {"on", "point", "rocker_point"});
+    if (auto on = Reader::Find(rod_entries, "on")) rocker.rod.on = r.String(*on, key + ".rod.on");
+    rocker.rod.point =
+        r.Point(r.Require(rod, rod_entries, key + ".rod", "point"), key + ".rod.point");
+    rocker.rod.rocker_point = r.Point(r.Require(rod, rod_entries, key + ".rod", "rocker_point"),
+                                      key + ".rod.rocker_point");
+    if (auto rate = Reader::Find(entries, "torsion_rate")) {
+      r.Record(key + ".torsion_rate", *rate);
+      rocker.torsion_rate = r.Number(*rate, key + ".torsion_rate");
+    }
+    rockers.push_back(std::move(rocker));
+  }
+  return rockers;
+}
+
 std::vector<DamperDescription> ParseDampers(Reader& r, const YAML::Node& node) {
   if (!node.IsSequence()) r.Fail(node, "dampers", Expected("dampers", "a list of dampers"));
   std::vector<DamperDescription> dampers;
@@ -405,7 +443,7 @@ std::vector<DamperDescription> ParseDampers(Reader& r, const YAML::Node& node) {
     const YAML::Node item = node[i];
     std::string key = "dampers[" + std::to_string(i) + "]";
     DamperDescription damper;
-    const auto entries = r.Entries(item, key, {"name", "chassis", "on", "point"});
+    const auto entries = r.Entries(item, key, {"name", "chassis", "on", "point", "rate"});
     damper.name = r.Name(r.Require(item, entries, key, "name"), key + ".name");
     key = "dampers." + damper.name;
     r.Record(key, item);
@@ -415,6 +453,10 @@ std::vector<DamperDescription> ParseDampers(Reader& r, const YAML::Node& node) {
       damper.on = r.String(*on, key + ".on");
     }
     damper.point = r.Point(r.Require(item, entries, key, "point"), key + ".point");
+    if (auto rate = Reader::Find(entries, "rate")) {
+      r.Record(key + ".rate", *rate);
+      damper.rate = r.Number(*rate, key + ".rate");
+    }
     r.Record(key + ".chassis", item["chassis"]);
     r.Record(key + ".point", item["point"]);
     dampers.push_back(std::move(damper));
@@ -503,9 +545,10 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
     throw InputError(r.Where(second_document, "") +
                      "a second YAML document (after '---' or '...'): a mechanism file holds one");
   }
-  const auto entries = r.Entries(root, "",
-                                 {"name", "frame", "wheel", "carrier", "reference_point", "links",
-                                  "travel", "steering", "dampers", "vehicle", "synthesis"});
+  const auto entries =
+      r.Entries(root, "",
+                {"name", "frame", "wheel", "carrier", "reference_point", "links", "travel",
+                 "steering", "rockers", "dampers", "vehicle", "synthesis"});
   MechanismDescription d;
   const YAML::Node name = r.Require(root, entries, "", "name");
   d.name = r.String(name, "name");
@@ -544,6 +587,7 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
 
   d.travel = ParseRange(r, r.Require(root, entries, "", "travel"), "travel");
   if (auto steering = Reader::Find(entries, "steering")) d.steering = ParseSteering(r, *steering);
+  if (auto rockers = Reader::Find(entries, "rockers")) d.rockers = ParseRockers(r, *rockers);
   if (auto dampers = Reader::Find(entries, "dampers")) d.dampers = ParseDampers(r, *dampers);
   if (auto vehicle = Reader::Find(entries, "vehicle")) d.vehicle = ParseVehicle(r, *vehicle);
 
@@ -639,6 +683,25 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
     range(d.steering->travel);
     e << YAML::EndMap;
   }
+  if (!d.rockers.empty()) {
+    e << YAML::Key << "rockers" << YAML::Value << YAML::BeginSeq;
+    for (const RockerDescription& rocker : d.rockers) {
+      e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << rocker.name << YAML::Key
+        << "axis" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      point(rocker.axis[0]);
+      point(rocker.axis[1]);
+      e << YAML::EndSeq << YAML::Key << "rod" << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "on" << YAML::Value << rocker.rod.on << YAML::Key << "point" << YAML::Value;
+      point(rocker.rod.point);
+      e << YAML::Key << "rocker_point" << YAML::Value;
+      point(rocker.rod.rocker_point);
+      e << YAML::EndMap;
+      if (rocker.torsion_rate)
+        e << YAML::Key << "torsion_rate" << YAML::Value << *rocker.torsion_rate;
+      e << YAML::EndMap;
+    }
+    e << YAML::EndSeq;
+  }
   if (!d.dampers.empty()) {
     e << YAML::Key << "dampers" << YAML::Value << YAML::BeginSeq;
     for (const DamperDescription& damper : d.dampers) {
@@ -647,6 +710,7 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
       point(damper.chassis);
       e << YAML::Key << "on" << YAML::Value << damper.on << YAML::Key << "point" << YAML::Value;
       point(damper.point);
+      if (damper.rate) e << YAML::Key << "rate" << YAML::Value << *damper.rate;
       e << YAML::EndMap;
     }
     e << YAML::EndSeq;

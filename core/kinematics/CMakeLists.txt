@@ -2,6 +2,7 @@
 # forward-mode number; nothing links Ceres).
 suspopt_library(suspopt_kinematics kinematics
   ackermann.cc
+  body_motion.cc
   carrier_frame.cc
   channel.cc
   constraint_equations.cc

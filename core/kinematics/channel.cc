@@ -7,6 +7,8 @@
 #include <string>
 #include <type_traits>
 
+#include "core/kinematics/body_motion.h"
+
 namespace suspopt {
 namespace {
 
@@ -51,22 +53,6 @@ class RotationRates {
   Vec3 e_[2];
   Eigen::Matrix3d inverse_;
 };
-
-Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
-  Vec3Of<Dual> v;
-  for (int k = 0; k < 3; ++k) {
-    v(k) = Dual(value(k), Eigen::Matrix<double, 1, 1>(derivative(k)));
-  }
-  return v;
-}
-
-template <typename T>
-Vec3Of<T> FromTriad(const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
-                    const Vec3& triad) {
-  const Vec3Of<T> e1 = gd - gs;
-  const Vec3Of<T> e2 = g - gs;
-  return gs + e1 * T(triad.x()) + e2 * T(triad.y()) + e1.cross(e2) * T(triad.z());
-}
 
 // atan2(y, x); with `value` (the angle itself, known), a Dual's derivative alone, which needs no
 // transcendental: the Dual passes of a gradient share their values (measured on the paper's
@@ -417,27 +403,28 @@ T SteerDeg(const ChannelContext& c, const WheelState<T>& w, int) {
   return (w.toe_in - c.design.toe_in) * T(-left * kDegPerRad);
 }
 
-// A damper's lower end: a carrier point (triad coordinates), or a point of a link's body.
-template <typename T>
-Vec3Of<T> DamperPoint(const ChannelContext& c, const WheelState<T>& w, int damper) {
-  const DamperInfo& d = c.mechanism.dampers()[static_cast<std::size_t>(damper)];
-  if (d.link < 0) return FromTriad(w.g, w.center, w.gd, d.coefficients);
-  const auto at = [&](const BodyPoint& p) -> Vec3Of<T> {
-    if (p.carrier_point < 0) return p.fixed.cast<T>();
-    return FromTriad(w.g, w.center, w.gd, c.mechanism.carrier_triad(p.carrier_point));
-  };
-  const Vec3Of<T> o = at(d.frame[0]);
-  const Vec3Of<T> e1 = at(d.frame[1]) - o;
-  const Vec3Of<T> e2 = at(d.frame[2]) - o;
-  return o + e1 * T(d.coefficients.x()) + e2 * T(d.coefficients.y()) +
-         e1.cross(e2) * T(d.coefficients.z());
-}
 template <typename T>
 T DamperLengthMm(const ChannelContext& c, const WheelState<T>& w, int damper) {
   using std::sqrt;
-  const Vec3Of<T> d = c.mechanism.dampers()[static_cast<std::size_t>(damper)].chassis.cast<T>() -
-                      DamperPoint(c, w, damper);
-  return sqrt(T(d.squaredNorm()));
+  const DamperInfo& d = c.mechanism.dampers()[static_cast<std::size_t>(damper)];
+  const Vec3Of<T> v = d.chassis.cast<T>() - BodyPointAt(c.mechanism, d.end, w.g, w.center, w.gd);
+  return sqrt(T(v.squaredNorm()));
+}
+// The spring's rate at the wheel, k · (dL/dz)², from the length's exact rate along the travel.
+Dual WheelRate(const ChannelContext& c, const WheelState<Dual>& w, int damper) {
+  const double ratio = DerivativeOf(DamperLengthMm(c, w, damper));
+  return Dual(*c.mechanism.dampers()[static_cast<std::size_t>(damper)].rate * ratio * ratio);
+}
+// A torsion bar's rate at the wheel, k_θ · (dθ/dz)², k_θ in N·mm/rad.
+Dual TorsionWheelRate(const ChannelContext& c, const WheelState<Dual>& w, int rocker) {
+  const double rate = DerivativeOf(RockerAngleAt(c.mechanism, rocker, w.g, w.center, w.gd));
+  const double n_mm_per_rad =
+      *c.mechanism.rockers()[static_cast<std::size_t>(rocker)].torsion_rate * 1e3 * kDegPerRad;
+  return Dual(n_mm_per_rad * rate * rate);
+}
+template <typename T>
+T RockerAngleDeg(const ChannelContext& c, const WheelState<T>& w, int rocker) {
+  return RockerAngleAt(c.mechanism, rocker, w.g, w.center, w.gd) * T(kDegPerRad);
 }
 
 const Channel kChannels[] = {
@@ -601,27 +588,61 @@ WheelState<double> ValuesOf(const WheelState<Dual>& w) {
   return v;
 }
 
+// Appends `value` and its rate along the travel (the same evaluators, Kind::kRate).
+void AppendWithRate(std::vector<Channel>& channels, Channel value, std::string rate_name,
+                    std::string_view rate_unit, std::string rate_definition) {
+  Channel rate = value;
+  rate.name = std::move(rate_name);
+  rate.unit = rate_unit;
+  rate.definition = std::move(rate_definition);
+  rate.kind = Channel::Kind::kRate;
+  channels.push_back(std::move(value));
+  channels.push_back(std::move(rate));
+}
+
 std::vector<Channel> DamperChannels(const Mechanism& mechanism) {
   std::vector<Channel> channels;
   for (std::size_t d = 0; d < mechanism.dampers().size(); ++d) {
     const std::string& name = mechanism.dampers()[d].name;
-    Channel length{name + "_length_mm",
-                   "mm",
-                   "length of damper '" + name + "' from its chassis point to its lower end",
-                   Channel::Kind::kValue,
-                   &DamperLengthMm<double>,
-                   &DamperLengthMm<Dual>,
-                   Channel::kNothing,
-                   static_cast<int>(d)};
-    Channel ratio = length;
-    ratio.name = name + "_motion_ratio";
-    ratio.unit = "mm/mm";
-    ratio.definition = "d " + name +
-                       "_length_mm / d travel: the damper's length change per mm of wheel "
-                       "travel; − = it shortens in bump";
-    ratio.kind = Channel::Kind::kRate;
-    channels.push_back(std::move(length));
-    channels.push_back(std::move(ratio));
+    AppendWithRate(
+        channels,
+        Channel{name + "_length_mm", "mm",
+                "length of damper '" + name + "' from its chassis point to its lower end",
+                Channel::Kind::kValue, &DamperLengthMm<double>, &DamperLengthMm<Dual>,
+                Channel::kNothing, static_cast<int>(d)},
+        name + "_motion_ratio", "mm/mm",
+        "d " + name +
+            "_length_mm / d travel: the damper's length change per mm of wheel "
+            "travel; − = it shortens in bump");
+    if (!mechanism.dampers()[d].rate) continue;
+    channels.push_back(Channel{name + "_wheel_rate_n_per_mm", "N/mm",
+                               "the spring's rate at the wheel centre: its rate × " + name +
+                                   "_motion_ratio² (its preload and the ratio's change with the "
+                                   "travel not counted)",
+                               Channel::Kind::kFirstOrder, nullptr, &WheelRate, Channel::kNothing,
+                               static_cast<int>(d)});
+  }
+  return channels;
+}
+
+std::vector<Channel> RockerChannels(const Mechanism& mechanism) {
+  std::vector<Channel> channels;
+  for (std::size_t r = 0; r < mechanism.rockers().size(); ++r) {
+    const std::string& name = mechanism.rockers()[r].name;
+    AppendWithRate(channels,
+                   Channel{name + "_angle_deg", "deg",
+                           "rotation of rocker '" + name +
+                               "' about its axis from design; + = the way bump turns it at design",
+                           Channel::Kind::kValue, &RockerAngleDeg<double>, &RockerAngleDeg<Dual>,
+                           Channel::kNothing, static_cast<int>(r)},
+                   name + "_angle_rate_deg_per_mm", "deg/mm",
+                   "d " + name + "_angle_deg / d travel: the rocker's turn per mm of wheel travel");
+    if (!mechanism.rockers()[r].torsion_rate) continue;
+    channels.push_back(Channel{name + "_wheel_rate_n_per_mm", "N/mm",
+                               "the torsion bar's rate at the wheel centre: its rate × (d " + name +
+                                   " angle / d travel)² (its preload not counted)",
+                               Channel::Kind::kFirstOrder, nullptr, &TorsionWheelRate,
+                               Channel::kNothing, static_cast<int>(r)});
   }
   return channels;
 }
@@ -685,6 +706,7 @@ std::vector<Channel> ApplicableChannels(const Mechanism& mechanism) {
   for (const Channel& c : kChannels) {
     if (WhyNotApplicable(mechanism, c).empty()) channels.push_back(c);
   }
+  for (Channel& c : RockerChannels(mechanism)) channels.push_back(std::move(c));
   for (Channel& c : DamperChannels(mechanism)) channels.push_back(std::move(c));
   return channels;
 }

@@ -32,8 +32,12 @@ using Dual = ceres::Jet<double, 1>;
 inline double ValueOf(const Dual& x) { return x.a; }
 inline double DerivativeOf(const Dual& x) { return x.v(0); }
 
-template <typename T>
-using Vec3Of = Eigen::Matrix<T, 3, 1>;
+// `value` with the directional derivative `derivative`.
+inline Vec3Of<Dual> Seeded(const Vec3& value, const Vec3& derivative) {
+  Vec3Of<Dual> v;
+  for (int k = 0; k < 3; ++k) v(k) = Dual(value(k), Eigen::Matrix<double, 1, 1>(derivative(k)));
+  return v;
+}
 
 // The wheel's state at one pose, in scalar type T (double, or Dual for derivatives): the
 // quantities the kinematic channels are made of, each computed once per position.
@@ -104,7 +108,7 @@ struct Channel {
     kVehicle = 16,      // a vehicle block
   };
   std::string name;        // column name, e.g. "camber_gain_deg_per_mm"
-  std::string_view unit;   // "mm", "deg", "deg/mm", "mm/mm", "%"
+  std::string_view unit;   // "mm", "deg", "deg/mm", "mm/mm", "N/mm", "%"
   std::string definition;  // one line: how it is computed and its sign
   Kind kind = Kind::kValue;
   // Evaluators: `argument` is the channel's own (a damper's index); the Dual one gives a rate
@@ -130,8 +134,9 @@ std::span<const Channel> KinematicChannels();
 // The channel named `name` among KinematicChannels(), or nullptr.
 const Channel* FindChannel(std::string_view name);
 
-// The kinematic channels that apply to `mechanism`, in the same order, then one length and one
-// motion-ratio channel per damper (NAME_length_mm, NAME_motion_ratio).
+// The kinematic channels that apply to `mechanism`, in the same order, then one angle and one
+// angle-rate channel per rocker (NAME_angle_deg, NAME_angle_rate_deg_per_mm) and one length and
+// one motion-ratio channel per damper (NAME_length_mm, NAME_motion_ratio).
 std::vector<Channel> ApplicableChannels(const Mechanism& mechanism);
 
 // Whether `channel` applies to `mechanism` (its needs are met); the reason when it does not.

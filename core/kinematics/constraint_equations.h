@@ -9,8 +9,8 @@
 
 namespace suspopt {
 
-inline constexpr int kPoseCoordinates = 9;  // G, G_s, G_d
-inline constexpr int kUnknowns = 8;         // all but Z_Gs, the driver
+inline constexpr int kPoseCoordinates = 9;                     // G, G_s, G_d
+inline constexpr int kUnknowns = Mechanism::kCarrierUnknowns;  // all but Z_Gs, the driver
 
 using ConstraintResidual = Eigen::Matrix<double, kUnknowns, 1>;
 // Columns: X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd.

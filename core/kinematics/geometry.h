@@ -10,6 +10,9 @@ namespace suspopt {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
+// A point or vector in scalar type T: double, or a Jet for derivatives.
+template <typename T>
+using Vec3Of = Eigen::Matrix<T, 3, 1>;
 
 inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;

@@ -9,8 +9,11 @@
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
+#include "core/kinematics/body_motion.h"
 #include "core/kinematics/carrier_frame.h"
+#include "core/kinematics/channel.h"
 #include "core/kinematics/criterion.h"
+#include "core/kinematics/newton_sweep.h"
 #include "core/kinematics/travel_grid.h"
 
 namespace suspopt {
@@ -52,6 +55,7 @@ Mechanism::Mechanism(MechanismDescription description) : description_(std::move(
   ResolveEnvelopes();
   ValidateTravel();
   ResolveSteering();
+  ResolveRockers();
   ResolveDampers();
   ValidateVehicle();
 }
@@ -461,6 +465,148 @@ void Mechanism::ResolveSteering() {
   }
 }
 
+BodyPoint Mechanism::ResolveBodyPoint(const std::string& on, const Vec3& point,
+                                      const std::string& what, const std::string& key,
+                                      bool rockers) const {
+  if (on == "carrier") {
+    return BodyPoint{.body = Body::kCarrier, .coefficients = TriadCoordinates(design_pose_, point)};
+  }
+  if (rockers) {
+    for (std::size_t r = 0; r < rockers_.size(); ++r) {
+      if (rockers_[r].name == on) {
+        return BodyPoint{
+            .body = Body::kRocker, .index = static_cast<int>(r), .coefficients = point};
+      }
+    }
+  }
+  const auto link = std::find_if(description_.links.begin(), description_.links.end(),
+                                 [&](const Link& l) { return l.name == on; });
+  if (link == description_.links.end()) {
+    throw InputError(what + " is on " + Quoted(on) + ", which is neither 'carrier' nor a link" +
+                         (rockers ? " or a rocker" : ""),
+                     key + ".on");
+  }
+  if (link->type == LinkType::kStrut) {
+    throw InputError(what + " is on strut '" + link->name +
+                         "': the strut's lower body is the carrier (on: carrier)",
+                     key + ".on");
+  }
+  BodyPoint body{.body = Body::kLink, .index = static_cast<int>(link - description_.links.begin())};
+  // The link's body: a chassis joint as origin, a carrier point and the second joint or point.
+  const auto carrier_of = [&](const std::string& name) {
+    return FramePoint{.on_carrier = true,
+                      .value = carrier_triad_[static_cast<std::size_t>(FindCarrierPoint(name))]};
+  };
+  body.frame[0] = FramePoint{.value = link->chassis[0].position};
+  body.frame[1] = carrier_of(link->carrier[0]);
+  body.frame[2] = link->chassis.size() == 2   ? FramePoint{.value = link->chassis[1].position}
+                  : link->carrier.size() == 2 ? carrier_of(link->carrier[1])
+                                              : body.frame[0];
+  const auto at_design = [&](const FramePoint& p) {
+    return p.on_carrier ? PointFromTriad(design_pose_, p.value) : p.value;
+  };
+  const Vec3 o = at_design(body.frame[0]);
+  const Vec3 e1 = at_design(body.frame[1]) - o;
+  const Vec3 e2 = at_design(body.frame[2]) - o;
+  if (link->type == LinkType::kSS) {
+    // A ball-jointed rod spins freely about its axis: only a point on the axis moves with it.
+    const double along = (point - o).dot(e1) / e1.squaredNorm();
+    const double off = (point - o - along * e1).norm();
+    if (off > 1e-6 * std::max(1.0, e1.norm())) {
+      std::ostringstream distance;
+      distance << off;
+      throw InputError(what + " is " + distance.str() + " mm off the axis of SS link '" +
+                           link->name + "', which spins freely about it: put the point on the axis",
+                       key + ".point");
+    }
+    body.coefficients = Vec3(along, 0.0, 0.0);
+  } else {
+    Eigen::Matrix3d basis;
+    basis << e1, e2, e1.cross(e2);
+    body.coefficients = basis.partialPivLu().solve(point - o);
+  }
+  return body;
+}
+
+void Mechanism::ResolveRockers() {
+  rockers_.clear();
+  std::set<std::string> names;
+  for (const RockerDescription& rocker : description_.rockers) {
+    const std::string key = "rockers." + rocker.name;
+    const std::string what = "rocker '" + rocker.name + "'";
+    RequirePartName(rocker.name, "rockers");
+    if (!names.insert(rocker.name).second) throw InputError(what + " is defined twice", key);
+    if (rocker.name == "carrier" ||
+        std::any_of(description_.links.begin(), description_.links.end(),
+                    [&](const Link& l) { return l.name == rocker.name; })) {
+      throw InputError(what + " has the name of " +
+                           (rocker.name == "carrier" ? std::string("the carrier") : "a link") +
+                           ": dampers name the body they are on",
+                       key);
+    }
+    RequireFinite(rocker.axis[0], what + " axis point", key + ".axis");
+    RequireFinite(rocker.axis[1], what + " axis point", key + ".axis");
+    RequireFinite(rocker.rod.point, what + " rod's lower end", key + ".rod.point");
+    RequireFinite(rocker.rod.rocker_point, what + " rod's rocker end", key + ".rod.rocker_point");
+    const Vec3 span = rocker.axis[1] - rocker.axis[0];
+    if (span.norm() < kCoincidentMm) {
+      throw InputError(what + " has coincident axis points: its axis is undefined", key + ".axis");
+    }
+    RockerInfo info;
+    info.name = rocker.name;
+    info.pivot = rocker.axis[0];
+    info.axis = span.normalized();
+    const Vec3 r = rocker.rod.rocker_point - info.pivot;
+    info.centre = info.pivot + info.axis * info.axis.dot(r);
+    info.arm = rocker.rod.rocker_point - info.centre;
+    if (info.arm.norm() < kCoincidentMm) {
+      throw InputError(what + " rod ends on the rocker's axis: it cannot turn the rocker",
+                       key + ".rod.rocker_point");
+    }
+    info.arm_normal = info.axis.cross(info.arm);
+    info.rod_length = (rocker.rod.rocker_point - rocker.rod.point).norm();
+    if (info.rod_length < kCoincidentMm) {
+      throw InputError(what + " rod has zero length", key + ".rod");
+    }
+    info.rod_end = ResolveBodyPoint(rocker.rod.on, rocker.rod.point, what + " rod", key + ".rod",
+                                    /*rockers=*/false);
+    // The angle at the circle's centre between the arm and the direction to the rod's lower end
+    // (in the rocker's plane) is atan2(b, a); 0 or 180° is a dead point, where the branches meet.
+    const Vec3 d = info.centre - rocker.rod.point;
+    const double a = info.arm.dot(d);
+    const double b = info.arm_normal.dot(d);
+    const double transmission = std::atan2(b, a);
+    if (std::abs(std::sin(transmission)) < std::sin(1.0 * kRadPerDeg)) {
+      std::ostringstream angle;
+      angle << transmission * kDegPerRad;
+      throw InputError(what +
+                           " rod is within 1 degree of a dead point at design (the rod in line "
+                           "with the rocker's arm, seen along the axis: " +
+                           angle.str() + " deg): the rocker's angle would not follow the travel",
+                       key + ".rod");
+    }
+    info.branch = b > 0.0 ? -1.0 : 1.0;
+    if (rocker.torsion_rate &&
+        !(*rocker.torsion_rate > 0.0 && *rocker.torsion_rate <= limits::kMaxTorsionRateNmPerDeg)) {
+      std::ostringstream text;
+      text << what << " torsion rate " << *rocker.torsion_rate << " N·m/deg is outside (0, "
+           << limits::kMaxTorsionRateNmPerDeg << "] N·m/deg";
+      throw InputError(text.str(), key + ".torsion_rate");
+    }
+    info.torsion_rate = rocker.torsion_rate;
+    rockers_.push_back(info);
+  }
+  // The reported angle grows in bump: its sign at design from the exact pose velocity.
+  if (rockers_.empty()) return;
+  const CarrierPose& p = design_pose_;
+  const CarrierPose v = PoseVelocity(*this, p);
+  for (std::size_t r = 0; r < rockers_.size(); ++r) {
+    const Dual angle = rockers_[r].Angle(BodyPointAt(*this, rockers_[r].rod_end, Seeded(p.g, v.g),
+                                                     Seeded(p.gs, v.gs), Seeded(p.gd, v.gd)));
+    rockers_[r].sense = DerivativeOf(angle) < 0.0 ? -1.0 : 1.0;
+  }
+}
+
 void Mechanism::ResolveDampers() {
   dampers_.clear();
   std::set<std::string> names;
@@ -470,69 +616,31 @@ void Mechanism::ResolveDampers() {
     if (!names.insert(damper.name).second) {
       throw InputError("damper '" + damper.name + "' is defined twice", key);
     }
+    if (std::any_of(rockers_.begin(), rockers_.end(),
+                    [&](const RockerInfo& r) { return r.name == damper.name; })) {
+      throw InputError("damper '" + damper.name +
+                           "' has the name of a rocker: their columns (NAME_wheel_rate_n_per_mm) "
+                           "would clash",
+                       key);
+    }
     RequireFinite(damper.chassis, "damper '" + damper.name + "' chassis point", key + ".chassis");
     RequireFinite(damper.point, "damper '" + damper.name + "' point", key + ".point");
     if ((damper.chassis - damper.point).norm() < kCoincidentMm) {
       throw InputError("damper '" + damper.name + "' has zero length", key);
     }
-    DamperInfo info;
-    info.name = damper.name;
-    info.chassis = damper.chassis;
-    info.design_length = (damper.chassis - damper.point).norm();
-    if (damper.on == "carrier") {
-      info.coefficients = TriadCoordinates(design_pose_, damper.point);
-      dampers_.push_back(info);
-      continue;
+    if (damper.rate && !(*damper.rate > 0.0 && *damper.rate <= limits::kMaxSpringRateNPerMm)) {
+      std::ostringstream text;
+      text << "damper '" << damper.name << "' spring rate " << *damper.rate
+           << " N/mm is outside (0, " << limits::kMaxSpringRateNPerMm << "] N/mm";
+      throw InputError(text.str(), key + ".rate");
     }
-    const auto link = std::find_if(description_.links.begin(), description_.links.end(),
-                                   [&](const Link& l) { return l.name == damper.on; });
-    if (link == description_.links.end()) {
-      throw InputError("damper '" + damper.name + "' is on " + Quoted(damper.on) +
-                           ", which is neither 'carrier' nor a link",
-                       key + ".on");
-    }
-    if (link->type == LinkType::kStrut) {
-      throw InputError("damper '" + damper.name + "' is on strut '" + link->name +
-                           "': the strut's lower body is the carrier (on: carrier)",
-                       key + ".on");
-    }
-    info.link = static_cast<int>(link - description_.links.begin());
-    // The link's body: a chassis joint as origin, a carrier point and the second joint or point.
-    const auto carrier_of = [&](const std::string& name) {
-      return BodyPoint{FindCarrierPoint(name), {}};
-    };
-    info.frame[0] = BodyPoint{-1, link->chassis[0].position};
-    info.frame[1] = carrier_of(link->carrier[0]);
-    info.frame[2] = link->chassis.size() == 2   ? BodyPoint{-1, link->chassis[1].position}
-                    : link->carrier.size() == 2 ? carrier_of(link->carrier[1])
-                                                : info.frame[0];
-    const auto at_design = [&](const BodyPoint& p) {
-      return p.carrier_point < 0
-                 ? p.fixed
-                 : description_.carrier[static_cast<std::size_t>(p.carrier_point)].position;
-    };
-    const Vec3 o = at_design(info.frame[0]);
-    const Vec3 e1 = at_design(info.frame[1]) - o;
-    const Vec3 e2 = at_design(info.frame[2]) - o;
-    if (link->type == LinkType::kSS) {
-      // A ball-jointed rod spins freely about its axis: only a point on the axis moves with it.
-      const double along = (damper.point - o).dot(e1) / e1.squaredNorm();
-      const double off = (damper.point - o - along * e1).norm();
-      if (off > 1e-6 * std::max(1.0, e1.norm())) {
-        std::ostringstream distance;
-        distance << off;
-        throw InputError("damper '" + damper.name + "' is " + distance.str() +
-                             " mm off the axis of SS link '" + link->name +
-                             "', which spins freely about it: put the point on the axis",
-                         key + ".point");
-      }
-      info.coefficients = Vec3(along, 0.0, 0.0);
-    } else {
-      Eigen::Matrix3d basis;
-      basis << e1, e2, e1.cross(e2);
-      info.coefficients = basis.partialPivLu().solve(damper.point - o);
-    }
-    dampers_.push_back(info);
+    dampers_.push_back(DamperInfo{
+        .name = damper.name,
+        .chassis = damper.chassis,
+        .end = ResolveBodyPoint(damper.on, damper.point, "damper '" + damper.name + "'", key,
+                                /*rockers=*/true),
+        .design_length = (damper.chassis - damper.point).norm(),
+        .rate = damper.rate});
   }
 }
 

@@ -9,25 +9,20 @@
 #include <string_view>
 #include <vector>
 
+#include "core/kinematics/body_point.h"
 #include "core/kinematics/carrier_pose.h"
 #include "core/kinematics/mechanism_description.h"
 #include "core/kinematics/position_constraint.h"
+#include "core/kinematics/rocker.h"
 
 namespace suspopt {
 
-// A point of a moving body given by three points of it: o + α (p1 − o) + β (p2 − o) +
-// γ (p1 − o) × (p2 − o), each point fixed in the chassis or a carrier point.
-struct BodyPoint {
-  int carrier_point = -1;  // -1: the fixed point `fixed`
-  Vec3 fixed = Vec3::Zero();
-};
 struct DamperInfo {
   std::string name;
   Vec3 chassis = Vec3::Zero();
-  int link = -1;  // -1: on the carrier (`coefficients` are then the point's triad coordinates)
-  std::array<BodyPoint, 3> frame;  // o, p1, p2 of the link (p2 = o for an SS link)
-  Vec3 coefficients = Vec3::Zero();
+  BodyPoint end;  // its lower end: on the carrier, a link or a rocker
   double design_length = 0.0;
+  std::optional<double> rate;  // the spring's rate, N/mm
 };
 
 // The steering rack, resolved: which chassis joint it moves, along which unit direction.
@@ -46,13 +41,18 @@ struct ChassisJointInfo {
 
 class Mechanism {
  public:
-  static constexpr int kConstraintCount = 5;  // 6 − 5 = one degree of freedom: the wheel travel
+  // The links' equations on the carrier: 6 − 5 = one degree of freedom, the wheel travel.
+  static constexpr int kConstraintCount = 5;
+  // The carrier's unknowns: its three points' nine coordinates but Z_Gs, the driver.
+  static constexpr int kCarrierUnknowns = 8;
 
   // Validates `description` and precomputes the design pose, the carrier coordinates and the link
   // lengths. Throws InputError, whose key() names the offending entry, for: non-finite numbers,
   // unknown or duplicate names, a wrong number of joints or carrier points for a link type,
   // coincident joints, zero-length links or strut axes, mobility ≠ 1, a degenerate wheel or
-  // reference point, a bad travel range, a bad steering, dampers, vehicle or synthesis block.
+  // reference point, a bad travel range, a bad steering, rockers, dampers, vehicle or synthesis
+  // block; a rocker whose axis is degenerate, whose rod is zero-length, ends on its axis or lies
+  // within a degree of a dead point at design.
   explicit Mechanism(MechanismDescription description);
 
   const MechanismDescription& description() const { return description_; }
@@ -82,7 +82,12 @@ class Mechanism {
   }
   const std::vector<ChassisJointInfo>& chassis_joints() const { return chassis_joints_; }
   const std::optional<SteeringRack>& steering() const { return steering_; }
+  const std::vector<RockerInfo>& rockers() const { return rockers_; }
   const std::vector<DamperInfo>& dampers() const { return dampers_; }
+  // The unknowns of the position analysis: the carrier's eight, then one angle per rocker. The
+  // equations are block triangular (the carrier's do not read the rockers), so the sweep solves
+  // the carrier by Newton and each rocker after it in closed form (docs/library.md "Bodies").
+  int unknown_count() const { return kCarrierUnknowns + static_cast<int>(rockers_.size()); }
   const std::optional<VehicleDescription>& vehicle() const { return description_.vehicle; }
 
   // This mechanism with every chassis joint whose envelope is unbounded (the file gives none)
@@ -104,7 +109,12 @@ class Mechanism {
   void ResolveEnvelopes();
   void ValidateTravel() const;
   void ResolveSteering();
+  void ResolveRockers();
   void ResolveDampers();
+  // The point `point` at design on `on` ("carrier", a link's or, with `rockers`, a rocker's
+  // name), for `what` (a message's subject) at file key `key`.
+  BodyPoint ResolveBodyPoint(const std::string& on, const Vec3& point, const std::string& what,
+                             const std::string& key, bool rockers) const;
   void ValidateVehicle() const;
 
   MechanismDescription description_;
@@ -119,6 +129,7 @@ class Mechanism {
   std::array<PositionConstraint, kConstraintCount> constraints_{};
   std::vector<ChassisJointInfo> chassis_joints_;
   std::optional<SteeringRack> steering_;
+  std::vector<RockerInfo> rockers_;
   std::vector<DamperInfo> dampers_;
 };
 

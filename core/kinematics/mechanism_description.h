@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -92,13 +93,31 @@ struct SteeringDescription {
   TravelRange travel{-30.0, 30.0, 1.0};
 };
 
-// A spring or damper: from a chassis point to a point on the carrier or on a link (`on` is
-// "carrier" or a link's name), both at design position, mm.
+// A rocker: a body pivoting on the chassis about the axis through two chassis points, turned by a
+// rod (pushrod or pullrod) from a point on the carrier or on a link (`on`: "carrier" or the link's
+// name) to a point of the rocker, all at design position, mm. Dampers may end on it.
+struct RockerRodDescription {
+  std::string on = "carrier";
+  Vec3 point = Vec3::Zero();         // the rod's lower end, on `on`
+  Vec3 rocker_point = Vec3::Zero();  // the rod's end on the rocker
+};
+struct RockerDescription {
+  std::string name;
+  std::array<Vec3, 2> axis{Vec3::Zero(), Vec3::UnitX()};
+  RockerRodDescription rod;
+  // The rate of a torsion bar on the rocker's axis, N·m/deg, when it springs the rocker.
+  std::optional<double> torsion_rate;
+};
+
+// A spring or damper: from a chassis point to a point on the carrier, a link or a rocker (`on` is
+// "carrier" or the link's or rocker's name), both at design position, mm.
 struct DamperDescription {
   std::string name;
   Vec3 chassis = Vec3::Zero();
   std::string on = "carrier";
   Vec3 point = Vec3::Zero();
+  // The spring's rate along it, N/mm, when it holds one (a coil-over): gives the wheel rate.
+  std::optional<double> rate;
 };
 
 enum class Axle { kFront, kRear };
@@ -122,6 +141,7 @@ struct MechanismDescription {
   std::vector<Link> links;
   TravelRange travel;
   std::optional<SteeringDescription> steering;
+  std::vector<RockerDescription> rockers;
   std::vector<DamperDescription> dampers;
   std::optional<VehicleDescription> vehicle;
   std::optional<SynthesisDescription> synthesis;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "core/kinematics/body_motion.h"
 #include "core/kinematics/constraint_equations.h"
 
 namespace suspopt {
@@ -106,6 +107,8 @@ std::string ToString(PositionStatus status) {
       return "a residual became NaN or infinite";
     case PositionStatus::kBranchChange:
       return "the Jacobian changed sign: a toggle position was passed";
+    case PositionStatus::kRockerDeadPoint:
+      return "a rocker's rod fell in line with its arm (a dead point): the rocker cannot follow";
   }
   return "unknown";
 }
@@ -203,8 +206,12 @@ std::string SweepData::Describe() const {
       << grid.travel.front() << " to " << grid.travel.back() << " mm";
   for (const auto* end : {&rebound, &bump}) {
     if (end->complete) continue;
-    out << "; at " << end->failed_travel_mm << " mm: " << ToString(end->failure.status)
-        << " (residual " << end->failure.max_residual_mm << " mm after " << end->failure.iterations
+    out << "; at " << end->failed_travel_mm << " mm: " << ToString(end->failure.status);
+    if (end->failure.status == PositionStatus::kRockerDeadPoint) {
+      out << " (rockers[" << end->failure.rocker << "] of the file)";
+      continue;
+    }
+    out << " (residual " << end->failure.max_residual_mm << " mm after " << end->failure.iterations
         << " iterations, pivot ratio " << end->failure.pivot_ratio << ")";
   }
   return out.str();
@@ -217,10 +224,15 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
   data.bump = SweepEnd{};
   data.rebound = SweepEnd{};
   data.first_solved = data.last_solved = design;
-  // Solves position k from `guess` at the inputs of the grid.
+  // Solves position k from `guess` at the inputs of the grid: the carrier, then its rockers.
   const auto solve = [&](std::size_t k, CarrierPose* guess, PoseDerivatives* derivatives) {
-    return SolvePosition(mechanism, z0 + data.TravelAt(k), options, guess, derivatives,
-                         data.RackAt(k));
+    PositionSolution solution = SolvePosition(mechanism, z0 + data.TravelAt(k), options, guess,
+                                              derivatives, data.RackAt(k));
+    if (solution.status == PositionStatus::kConverged && !mechanism.rockers().empty()) {
+      solution.rocker = RockerAtDeadPoint(mechanism, *guess);
+      if (solution.rocker >= 0) solution.status = PositionStatus::kRockerDeadPoint;
+    }
+    return solution;
   };
 
   // eq. 24: the design position as first guess

@@ -48,6 +48,7 @@ enum class PositionStatus {
   kStepTooLarge,      // Newton diverged away from the branch
   kNonFinite,         // NaN or infinity appeared
   kBranchChange,      // the Jacobian's determinant changed sign: a toggle lies in between
+  kRockerDeadPoint,   // the carrier is placed, but a rocker's rod fell in line with its arm
 };
 
 std::string ToString(PositionStatus status);
@@ -60,6 +61,7 @@ struct PositionSolution {
   double last_step_mm = 0.0;
   double pivot_ratio = 1.0;  // min/max |pivot| of the last LU, a cheap conditioning measure
   int determinant_sign = 0;  // sign of det(∂F/∂x) at the last factorisation
+  int rocker = -1;           // with kRockerDeadPoint: the rocker's index in Mechanism::rockers()
 };
 
 // The derivatives of a solved pose with respect to the inputs, from the implicit function theorem
@@ -141,7 +143,9 @@ struct SweepData {
 };
 
 // Sweeps the input from its zero outward, up first, then down; every position starts from the
-// predictor's guess. A position that fails ends its direction (recorded in data.bump/rebound); the
+// predictor's guess, and a converged carrier is checked for its rockers' dead points
+// (kRockerDeadPoint; each rocker's angle then follows in closed form, RockerAngleAt). A position
+// that fails ends its direction (recorded in data.bump/rebound); the
 // design position itself failing (a singular design) ends both. Allocates nothing.
 void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepData& data);
 

@@ -209,6 +209,7 @@ std::vector<HistoryPoint> CountingProblem::history() const {
 
 void CountingProblem::Record(const double* x, double cost) const {
   const int evaluation = residuals_ + objectives_;
+  const int derivatives = jacobians_ + gradients_;
   {
     const std::lock_guard<std::mutex> lock(history_mutex_);
     if (!history_.empty() && cost >= history_.back().best_cost) return;
@@ -221,10 +222,16 @@ void CountingProblem::Record(const double* x, double cost) const {
   // Thinned: a point within kHistoryResolution of the one before the last replaces the last, so
   // the history stays O(log evaluations) long and any test is passed at most 5 % later than it was.
   const std::size_t size = history_.size();
-  if (size >= 2 && evaluation <= (1.0 + kHistoryResolution) * history_[size - 2].evaluation) {
-    history_.back() = {evaluation, cost};
+  const HistoryPoint reached{
+      .evaluation = evaluation, .best_cost = cost, .derivative_evaluations = derivatives};
+  const auto near = [](int count, int before) {
+    return count <= (1.0 + kHistoryResolution) * before;
+  };
+  if (size >= 2 && near(evaluation, history_[size - 2].evaluation) &&
+      near(derivatives, history_[size - 2].derivative_evaluations)) {
+    history_.back() = reached;
   } else {
-    history_.push_back({evaluation, cost});
+    history_.push_back(reached);
   }
 }
 

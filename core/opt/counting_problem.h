@@ -54,20 +54,23 @@ struct SolveLimits {
   // of one iteration may pass it), and the record says kIterationLimit.
   int max_evaluations = 0;
   // Record the best feasible objective value after each function evaluation that improved it
-  // (for data profiles), thinned to evaluation counts 5 % apart (exact below 20 evaluations): the
-  // first evaluation at which a cost was reached is then known to 5 %. Costs one constraint
+  // (for data profiles), thinned to points whose evaluation or derivative counts lie 5 % apart
+  // (exact below 20): the first evaluation at which a cost was reached is then known to 5 % in
+  // either count and in any positive combination of them. Costs one constraint
   // evaluation per improving function evaluation on constrained problems.
   bool record_history = false;
-  // Evaluate the projected gradient at the result (SolverSummary::gradient_norm): one more
-  // gradient evaluation by the protocol, outside the counts, which only a study needs.
+  // Evaluate the KKT error at the result (SolverSummary::gradient_norm): one more gradient (and
+  // constraint Jacobian) evaluation by the protocol, outside the counts, which only a study needs.
   bool record_gradient_norm = false;
 };
 
-// A point of a solve's history: after `evaluation` function evaluations, the best objective value
-// among the feasible points evaluated so far (bounds and constraints within kFeasibilityTolerance).
+// A point of a solve's history: after `evaluation` function evaluations (and
+// `derivative_evaluations` Jacobian or gradient evaluations), the best objective value among the
+// feasible points evaluated so far (bounds and constraints within kFeasibilityTolerance).
 struct HistoryPoint {
   int evaluation = 0;
   double best_cost = 0.0;
+  int derivative_evaluations = 0;
   friend bool operator==(const HistoryPoint&, const HistoryPoint&) = default;
 };
 

@@ -8,6 +8,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/opt/first_order_error.h"
+
 namespace suspopt {
 
 std::string ToString(SolverStatus status) {
@@ -65,7 +67,9 @@ SolverSummary SolverSummaryFromJson(const nlohmann::json& j) {
   s.iterations = j.at("iterations").is_null() ? -1 : j.at("iterations").get<int>();
   s.evaluations = EvaluationCountsFromJson(j.at("evaluations"));
   for (const nlohmann::json& point : j.at("history")) {
-    s.history.push_back({point.at(0).get<int>(), point.at(1).get<double>()});
+    s.history.push_back({.evaluation = point.at(0).get<int>(),
+                         .best_cost = point.at(1).get<double>(),
+                         .derivative_evaluations = point.at(2).get<int>()});
   }
   s.wall_time_s = j.at("wall_time_s");
   return s;
@@ -90,28 +94,6 @@ double ViolationAt(const Problem& problem, const Eigen::VectorXd& x) {
     return ConstraintViolation(problem, x);
   } catch (...) {
     return std::numeric_limits<double>::infinity();
-  }
-}
-
-// The projected gradient's largest component (SolverSummary::gradient_norm), NaN where it does not
-// apply or cannot be evaluated.
-double GradientNormAt(const Problem& problem, const Eigen::VectorXd& x) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  if (!problem.has_derivatives() || problem.constraint_count() > 0) return kNaN;
-  try {
-    Eigen::VectorXd g(problem.parameter_count());
-    double value = kNaN;
-    if (!problem.Objective(x.data(), &value, g.data()) || !g.allFinite()) return kNaN;
-    const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
-    double largest = 0.0;
-    for (Eigen::Index i = 0; i < g.size(); ++i) {
-      // Downhill is −g: blocked at the lower bound when g > 0, at the upper when g < 0.
-      const bool blocked = (x(i) <= lower(i) && g(i) > 0.0) || (x(i) >= upper(i) && g(i) < 0.0);
-      if (!blocked) largest = std::max(largest, std::abs(g(i)));
-    }
-    return largest;
-  } catch (...) {
-    return kNaN;
   }
 }
 
@@ -182,7 +164,7 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
   }
   summary.constraint_violation = ViolationAt(problem, summary.parameters);
   if (limits.record_gradient_norm) {
-    summary.gradient_norm = GradientNormAt(problem, summary.parameters);
+    summary.gradient_norm = FirstOrderError(problem, summary.parameters);
   }
   if (counted.budget_exhausted() && summary.status != SolverStatus::kConverged &&
       summary.status != SolverStatus::kFailed) {
@@ -198,7 +180,9 @@ nlohmann::json ToJson(const SolverSummary& s) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
   };
   nlohmann::json history = nlohmann::json::array();
-  for (const HistoryPoint& p : s.history) history.push_back({p.evaluation, p.best_cost});
+  for (const HistoryPoint& p : s.history) {
+    history.push_back({p.evaluation, p.best_cost, p.derivative_evaluations});
+  }
   return {{"solver", s.solver},
           {"problem", s.problem},
           {"status", ToString(s.status)},

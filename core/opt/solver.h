@@ -34,11 +34,10 @@ struct SolverSummary {
   double initial_cost = std::numeric_limits<double>::quiet_NaN();
   double final_cost = std::numeric_limits<double>::quiet_NaN();
   double constraint_violation = 0.0;  // max violation of bounds and constraints at `parameters`
-  // First-order optimality at `parameters` for a problem with derivatives and bounds only: the
-  // largest |∂f/∂x_i| over the components free to move downhill (at a bound, only a gradient
-  // pointing inside counts), with SolveLimits::record_gradient_norm. NaN without it, for
-  // problems with general constraints (whose KKT error needs the multipliers) or without
-  // derivatives; JSON null then.
+  // First-order (KKT) optimality at `parameters`, with SolveLimits::record_gradient_norm: the
+  // largest component of the Lagrangian's gradient with the best-fitting multipliers of the right
+  // sign (FirstOrderError, core/opt/first_order_error.h; with bounds only, the projected
+  // gradient). NaN without it or without derivatives; JSON null then.
   double gradient_norm = std::numeric_limits<double>::quiet_NaN();
   // The solver's major iterations: Ceres' trust-region steps (successful or not), Ipopt's
   // interior-point iterations, 1 for the linearized least squares. -1 when the method does not

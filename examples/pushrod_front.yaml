@@ -1,0 +1,48 @@
+# yaml-language-server: $schema=../docs/mechanism.schema.json
+# The double wishbone front corner of double_wishbone_front.yaml with pushrod actuation: a rod from
+# the lower arm turns a rocker on the chassis, and the coil-over runs from the rocker inboard.
+name: pushrod-front
+frame: {x: forward, y: left}
+wheel:
+  center: [0.0, 768.0, 0.0]
+  static: {camber: 0.8, toe: 0.0}   # conventional signs: camber + = top leans outboard, toe + = toe-in
+  radius: 285.0
+carrier:
+  lower_ball_joint: [13.0, 737.0, -145.0]   # C
+  upper_ball_joint: [-25.0, 680.0, 162.0]   # F
+  drag_link_outer:  [-137.0, 690.0, -88.0]  # Q
+reference_point: lower_ball_joint
+links:
+  - name: lower_arm
+    type: RS
+    chassis: {rear: [-251.0, 320.0, -80.0], front: [148.0, 320.0, -94.0]}   # A, B
+    carrier: [lower_ball_joint]
+  - name: upper_arm
+    type: RS
+    chassis: {rear: [-105.0, 435.0, 196.0], front: [122.0, 435.0, 230.0]}   # D, E
+    carrier: [upper_ball_joint]
+  - name: drag_link
+    type: SS
+    chassis: {rack: [-150.0, 380.0, -38.0]}   # R
+    carrier: [drag_link_outer]
+travel: {from: -60.0, to: 60.0, step: 1.0}
+# The blocks below are ours: a rack that moves the drag link's inner joint sideways, a mid-size
+# car, and the spring's actuation through a pushrod and a rocker instead of a coil-over on the arm.
+steering:
+  joint: drag_link.rack
+  direction: [0.0, 1.0, 0.0]
+  travel: {from: -40.0, to: 40.0, step: 1.0}
+rockers:                                # rocker_angle_deg, rocker_angle_rate_deg_per_mm
+  - name: rocker
+    axis: [[-40.0, 330.0, 300.0], [40.0, 330.0, 300.0]]   # its pivot, on the chassis
+    rod: {on: lower_arm, point: [0.0, 680.0, -125.0], rocker_point: [0.0, 400.0, 330.0]}
+dampers:                                # coilover_length_mm, _motion_ratio, _wheel_rate_n_per_mm
+  - {name: coilover, chassis: [0.0, 80.0, 360.0], on: rocker, point: [0.0, 330.0, 380.0],
+     rate: 60.0}   # N/mm
+vehicle:
+  axle: front
+  wheelbase: 2700.0
+  cg_height: 520.0
+  brake_front_fraction: 0.65
+  drive_front_fraction: 0.0
+  track: 1536.0
