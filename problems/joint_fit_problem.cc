@@ -1,10 +1,10 @@
 #include "problems/joint_fit_problem.h"
 
-#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "core/common/dense_decompositions.h"
 #include "core/common/error.h"
 
 namespace suspopt {
@@ -20,8 +20,7 @@ T GeometricResidual(const Eigen::Matrix<T, 3, 1>& joint, const T& length, const 
 Eigen::Matrix3Xd Complement(const Eigen::Matrix3Xd& frozen) {
   if (frozen.cols() == 0) return Mat3::Identity();
   const Mat3 projector = Mat3::Identity() - frozen * frozen.transpose();
-  Eigen::JacobiSVD<Mat3> svd(projector, Eigen::ComputeFullU);
-  return svd.matrixU().leftCols(3 - frozen.cols());
+  return JacobiSvd(projector, Eigen::ComputeFullU).u.leftCols(3 - frozen.cols());
 }
 
 }  // namespace
@@ -46,11 +45,10 @@ Vec3 RevoluteAxisOfCircles(const std::vector<Eigen::Matrix3Xd>& trajectories) {
   Eigen::MatrixX3d rows;
   Eigen::VectorXd unused;
   LinearizedSphereSystem(trajectories, &rows, &unused);
-  Eigen::JacobiSVD<Eigen::MatrixX3d> svd(rows, Eigen::ComputeFullV);
-  const Vec3 normal = svd.matrixV().col(2);
+  const Vec3 normal = JacobiSvd(rows, Eigen::ComputeFullV).v.col(2);
   if (std::abs(normal.x()) < 0.1) return normal;
   // Eq. 22: [ΔY ΔZ] (r1, r2)ᵀ = −ΔX; the normal is (1, r1, r2) (eq. 20–21, director cosines).
-  const Eigen::Vector2d r = rows.rightCols<2>().colPivHouseholderQr().solve(-rows.col(0));
+  const Eigen::Vector2d r = MinimumNormLeastSquares(rows.rightCols<2>(), -rows.col(0));
   return Vec3(1.0, r.x(), r.y()).normalized();
 }
 
@@ -80,7 +78,7 @@ JointFitProblem::JointFitProblem(JointFitSpec spec) : spec_(std::move(spec)) {
   Eigen::MatrixX3d rows;
   Eigen::VectorXd rhs;
   LinearizedSphereSystem(spec_.trajectories, &rows, &rhs);
-  singular_values_ = Eigen::JacobiSVD<Eigen::MatrixX3d>(rows).singularValues();
+  singular_values_ = JacobiSvd(rows).singular_values;
 
   Eigen::Matrix3Xd frozen(3, 0);
   if (spec_.revolute) revolute_axis_ = RevoluteAxisOfCircles(spec_.trajectories);
@@ -88,10 +86,10 @@ JointFitProblem::JointFitProblem(JointFitSpec spec) : spec_(std::move(spec)) {
     if (revolute_axis_) frozen = *revolute_axis_;
     // Then any direction still (numerically) undetermined in the remaining ones.
     const Eigen::Matrix3Xd remaining = Complement(frozen);
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(rows * remaining, Eigen::ComputeFullV);
-    for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i) {
-      if (svd.singularValues()(i) < spec_.rcond * singular_values_(0)) {
-        const Vec3 direction = remaining * svd.matrixV().col(i);
+    const SingularValueDecomposition svd = JacobiSvd(rows * remaining, Eigen::ComputeFullV);
+    for (Eigen::Index i = 0; i < svd.singular_values.size(); ++i) {
+      if (svd.singular_values(i) < spec_.rcond * singular_values_(0)) {
+        const Vec3 direction = remaining * svd.v.col(i);
         frozen.conservativeResize(3, frozen.cols() + 1);
         frozen.col(frozen.cols() - 1) = direction.normalized();
       }

@@ -1,8 +1,8 @@
 #include "problems/line_fit_problem.h"
 
-#include <Eigen/SVD>
 #include <limits>
 
+#include "core/common/dense_decompositions.h"
 #include "core/common/error.h"
 
 namespace suspopt {
@@ -21,7 +21,7 @@ LineFitProblem::LineFitProblem(LineFitSpec spec) : spec_(std::move(spec)) {
     rhs_(r) = spec_.normals1[i].dot(spec_.points[i] - spec_.base_joint);
     rhs_(r + 1) = spec_.normals2[i].dot(spec_.points[i] - spec_.base_joint);
   }
-  singular_values_ = Eigen::JacobiSVD<Eigen::MatrixX3d>(rows_).singularValues();
+  singular_values_ = JacobiSvd(rows_).singular_values;
   if (!(singular_values_(2) > 1e-9 * singular_values_(0))) {
     throw InputError("fit of " + spec_.joint_id +
                      ": the strut axis does not turn over the travel, so the top mount is "

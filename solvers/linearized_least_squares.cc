@@ -1,9 +1,9 @@
 #include "solvers/linearized_least_squares.h"
 
-#include <Eigen/SVD>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "core/common/dense_decompositions.h"
 #include "core/opt/linearized_form.h"
 
 namespace suspopt {
@@ -30,10 +30,11 @@ struct LinearSolution {
 LinearSolution SolveLinearSystem(const LinearizedForm& form) {
   const LinearSystem system = form.Linearized();
   const Eigen::MatrixXd reduced = system.matrix * system.basis;  // δ = Q η
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(reduced, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const SingularValueDecomposition svd =
+      JacobiSvd(reduced, Eigen::ComputeThinU | Eigen::ComputeThinV);
   // Eq. 13–16 in the SVD basis: η = Σ_i (u_iᵀ d / σ_i) v_i, minimum norm.
-  const Eigen::VectorXd beta = svd.matrixU().transpose() * system.rhs;
-  const Eigen::VectorXd& sigma = svd.singularValues();
+  const Eigen::VectorXd beta = svd.u.transpose() * system.rhs;
+  const Eigen::VectorXd& sigma = svd.singular_values;
   const double rank_floor = system.rcond * (sigma.size() ? sigma(0) : 0.0);
   const auto step = [&](double lambda) {  // damped: σ / (σ² + λ²) instead of 1 / σ
     Eigen::VectorXd eta = Eigen::VectorXd::Zero(sigma.size());
@@ -41,7 +42,7 @@ LinearSolution SolveLinearSystem(const LinearizedForm& form) {
       if (sigma(i) > rank_floor)
         eta(i) = beta(i) * sigma(i) / (sigma(i) * sigma(i) + lambda * lambda);
     }
-    return Eigen::VectorXd(system.basis * (svd.matrixV() * eta));
+    return Eigen::VectorXd(system.basis * (svd.v * eta));
   };
   Eigen::VectorXd delta = step(0.0);
   // Guarded: the least-squares step with |δ| ≤ max_step, i.e. the smallest damping λ whose step

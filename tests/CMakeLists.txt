@@ -8,18 +8,30 @@ target_compile_definitions(suspopt_test_support INTERFACE
   SUSPOPT_CLI="$<TARGET_FILE:suspopt_cli>")
 target_include_directories(suspopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# One executable per unit under test: tests/<unit>_test.cc, linked with the libraries listed;
-# FILTER: a --gtest_filter for the tests to register (all by default).
+# One executable per unit under test: tests/<unit>_test.cc, linked with the libraries listed.
+# RELEASE_ONLY: gtest patterns of tests the sanitizer tree leaves out. Only numerical studies at
+# full size go there (a tolerance met, a minimum reached from every start): the sanitizers change
+# nothing they check, they cost minutes under ASan, and the same code runs in the tree's other
+# tests. END_TO_END: the test drives the suspopt command in child processes; the command is
+# instrumented, so the driver is compiled without the sanitizers (a third of its build time).
 function(suspopt_add_test name)
-  cmake_parse_arguments(ARG "" "FILTER" "" ${ARGN})
+  cmake_parse_arguments(ARG "END_TO_END" "" "RELEASE_ONLY" ${ARGN})
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} suspopt_test_support
                         GTest::gtest_main)
   suspopt_strict_warnings(${name})
-  if(NOT ARG_FILTER)
-    set(ARG_FILTER "*")
+  set(filter "*")
+  if(SUSPOPT_SANITIZE AND ARG_RELEASE_ONLY)
+    list(JOIN ARG_RELEASE_ONLY ":" skipped)
+    set(filter "*-${skipped}")
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${ARG_FILTER}"
+  if(ARG_END_TO_END)
+    add_dependencies(${name} suspopt_cli)
+    if(SUSPOPT_SANITIZE)
+      target_compile_options(${name} PRIVATE -fno-sanitize=all)
+    endif()
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
                        PROPERTIES TIMEOUT 300)
 endfunction()
 
@@ -31,15 +43,18 @@ suspopt_add_test(mechanism_file_test suspopt_core)
 suspopt_add_test(newton_sweep_test suspopt_core)
 suspopt_add_test(rocker_test suspopt_core)
 suspopt_add_test(travel_grid_test suspopt_core)
-suspopt_add_test(cli_analyze_test suspopt_core)
-add_dependencies(cli_analyze_test suspopt_cli)
+suspopt_add_test(cli_analyze_test suspopt_core END_TO_END)
 
-# The installed package works from a prefix: install, then build examples/consumer against it.
-add_test(NAME install_and_find_package
-         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
-                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test -DSANITIZE=${SUSPOPT_SANITIZE} -P
-                 ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
-set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)
+# The installed package works from a prefix: install, then build examples/consumer against it
+# (Release only: it checks the package, not the code, and its second build takes a minute under
+# ASan).
+if(NOT SUSPOPT_SANITIZE)
+  add_test(NAME install_and_find_package
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
+  set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)
+endif()
 
 # Tests written in Python run with Debian's python3 (its python3-jsonschema and python3-yaml, which
 # scripts/setup installs), not whichever python3 comes first on the PATH.
@@ -62,12 +77,13 @@ suspopt_add_test(linearized_least_squares_test suspopt_problems suspopt_solvers)
 suspopt_add_test(ceres_solver_test suspopt_problems suspopt_solvers)
 suspopt_add_test(ipopt_solver_test suspopt_problems suspopt_solvers)
 suspopt_add_test(mechanism_synthesis_test suspopt_problems suspopt_solvers)
-suspopt_add_test(cli_synthesize_test suspopt_core)
-add_dependencies(cli_synthesize_test suspopt_cli)
-suspopt_add_test(cli_optimize_test suspopt_core)
-add_dependencies(cli_optimize_test suspopt_cli)
-suspopt_add_test(cli_pareto_test suspopt_problems)
-add_dependencies(cli_pareto_test suspopt_cli)
+suspopt_add_test(cli_synthesize_test suspopt_core END_TO_END)
+# Two optimisation outcomes at the paper's size (7 and 13 s under ASan; the other tests of the
+# command run the same solves).
+suspopt_add_test(cli_optimize_test suspopt_core END_TO_END
+                 RELEASE_ONLY *PaperCaseBeatsThePerJointSynthesisInsideTheEnvelope
+                              *MaxVariationIsAnEpsilonConstraint)
+suspopt_add_test(cli_pareto_test suspopt_problems END_TO_END)
 suspopt_add_test(nist_problem_test suspopt_testsets)
 suspopt_add_test(hs_problems_test suspopt_problems suspopt_solvers suspopt_testsets)
 suspopt_add_test(nlopt_solver_test suspopt_problems suspopt_solvers)
@@ -76,16 +92,16 @@ suspopt_add_test(harness_test suspopt_bench)
 suspopt_add_test(suite_test suspopt_bench)
 suspopt_add_test(bench_report_test suspopt_bench)
 suspopt_add_test(study_test suspopt_bench)
-suspopt_add_test(cli_bench_test suspopt_core)
-add_dependencies(cli_bench_test suspopt_cli)
+suspopt_add_test(cli_bench_test suspopt_core END_TO_END)
 suspopt_add_test(isolated_solver_test suspopt_problems suspopt_solvers)
-suspopt_add_test(cli_robustness_test suspopt_core)
-add_dependencies(cli_robustness_test suspopt_cli)
-suspopt_add_test(cli_study_robustness_test suspopt_core)
-add_dependencies(cli_study_robustness_test suspopt_cli)
+suspopt_add_test(cli_robustness_test suspopt_core END_TO_END)
+suspopt_add_test(cli_study_robustness_test suspopt_core END_TO_END)
 suspopt_add_test(cli_registry_test suspopt_cli_lib)
-suspopt_add_test(cli_sign_convention_test suspopt_core)
-add_dependencies(cli_sign_convention_test suspopt_cli)
+# Optimisations of every example corner: 4 s each in Release, up to 40 s under ASan; the sanitizer
+# tree optimises the lighter corners.
+suspopt_add_test(cli_sign_convention_test suspopt_core END_TO_END
+                 RELEASE_ONLY *GradientAskedFor/five_link* *GradientAskedFor/paper_3link*
+                              *GradientAskedFor/double_wishbone*)
 suspopt_add_test(names_test suspopt_core)
 suspopt_add_test(output_file_test suspopt_core)
 suspopt_add_test(gnuplot_test suspopt_core)
@@ -95,17 +111,16 @@ suspopt_add_test(channel_test suspopt_core)
 suspopt_add_test(ackermann_test suspopt_core)
 suspopt_add_test(pose_sensitivity_test suspopt_core)
 suspopt_add_test(criterion_test suspopt_core)
-suspopt_add_test(whole_mechanism_problem_test suspopt_problems suspopt_problems suspopt_solvers)
+# Identification of every example: 3 s in Release, 21 s under ASan (the Huber test identifies
+# one under the sanitizers too).
+suspopt_add_test(whole_mechanism_problem_test suspopt_problems suspopt_solvers
+                 RELEASE_ONLY *IdentifiesEveryExampleFromItsCurves)
 suspopt_add_test(design_objectives_test suspopt_problems)
 suspopt_add_test(rms_bounded_problem_test suspopt_problems)
-# The front's quality against the gradient solvers' single-criterion optima (Release only, as the
-# baseline comparison below: what it checks is numerical, which the sanitizers do not change, and
-# it takes 8 s in Release and 220 s under ASan; the other tests run the same code).
-if(SUSPOPT_SANITIZE)
-  suspopt_add_test(pareto_search_test suspopt_problems suspopt_solvers FILTER "-*FrontHoldsTheSingleCriterionOptima*")
-else()
-  suspopt_add_test(pareto_search_test suspopt_problems suspopt_solvers)
-endif()
+# The front's quality against the gradient solvers' single-criterion optima: 8 s in Release,
+# 220 s under ASan.
+suspopt_add_test(pareto_search_test suspopt_problems suspopt_solvers
+                 RELEASE_ONLY *FrontHoldsTheSingleCriterionOptima*)
 suspopt_add_test(robust_loss_test suspopt_problems)
 suspopt_add_test(csv_table_test suspopt_core)
 suspopt_add_test(solver_test suspopt_problems suspopt_solvers)
@@ -127,9 +142,10 @@ if(NOT SUSPOPT_SANITIZE)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/bench_baseline.cmake)
   set_tests_properties(bench_baseline_nist_hs PROPERTIES TIMEOUT 600)
 endif()
-suspopt_add_test(mgh_problems_test suspopt_problems suspopt_solvers suspopt_testsets)
+# Every MGH minimum from its standard start: 4 s in Release, 70 s under ASan.
+suspopt_add_test(mgh_problems_test suspopt_problems suspopt_solvers suspopt_testsets
+                 RELEASE_ONLY *EveryMinimumIsReachedFromTheStandardStart)
 if(SUSPOPT_WITH_MPI)
-  suspopt_add_test(cli_bench_mpi_test suspopt_core)
-  add_dependencies(cli_bench_mpi_test suspopt_cli)
+  suspopt_add_test(cli_bench_mpi_test suspopt_core END_TO_END)
   target_compile_definitions(cli_bench_mpi_test PRIVATE SUSPOPT_MPIEXEC="${SUSPOPT_MPIEXEC}")
 endif()

@@ -6,15 +6,11 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/pre
 if(rc)
   message(FATAL_ERROR "install failed: ${rc}")
 endif()
-set(flags "")
-if(SANITIZE)
-  set(flags "-fsanitize=address,undefined")  # the library was built with them
-endif()
 # The library examples, twice: the sweep alone from the kinematics and io components with
 # Ceres, NLopt and pagmo hidden from find_package (so that a component that looked for them would
 # fail to configure), then all of them.
 foreach(variant kinematics all)
-  set(args -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=${flags})
+  set(args -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release)
   if(variant STREQUAL "kinematics")
     list(APPEND args -DKINEMATICS_ONLY=ON -DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON
          -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON -DCMAKE_DISABLE_FIND_PACKAGE_pagmo=ON)

@@ -1,10 +1,11 @@
 #include "core/opt/first_order_error.h"
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
+
+#include "core/common/dense_decompositions.h"
 
 namespace suspopt {
 namespace {
@@ -35,7 +36,7 @@ Eigen::VectorXd BoundedLeastSquaresResidual(const Eigen::MatrixXd& a, const Eige
     if (columns.empty()) return s;
     Eigen::MatrixXd sub(a.rows(), static_cast<Eigen::Index>(columns.size()));
     for (std::size_t c = 0; c < columns.size(); ++c) sub.col(c) = a.col(columns[c]);
-    const Eigen::VectorXd z = sub.completeOrthogonalDecomposition().solve(b);
+    const Eigen::VectorXd z = MinimumNormLeastSquares(sub, b);
     for (std::size_t c = 0; c < columns.size(); ++c) s(columns[c]) = z(c);
     return s;
   };
