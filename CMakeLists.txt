@@ -31,9 +31,13 @@ find_library(SUSPOPT_CSV_LIBRARY csv REQUIRED)
 # (measured on hs_problems.cc under ASan: 119 s instead of 161 s).
 if(SUSPOPT_SANITIZE)
   # -O1 (ASan's recommended level) after the build type's -O2: measured a third less compile time
-  # per translation unit here, which the sanitizer phase of CI is mostly made of.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g1 -O1)
+  # per translation unit here, which the sanitizer phase of CI is mostly made of. UBSan without
+  # its null and alignment checks, which instrument every pointer dereference: together they
+  # doubled the compile time (core/kinematics/channel.cc: 23 s, 12.7 s without them), a null
+  # dereference is still ASan's SEGV report with its stack, and misalignment is benign on x86-64
+  # in code that does no type punning. Every other UBSan check stays.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,null
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1 -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

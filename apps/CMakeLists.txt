@@ -3,15 +3,19 @@
 add_library(suspopt_cli_lib STATIC
   analyze_command.cc
   bench_command.cc
+  bench_study.cc
+  constraint_options.cc
   criteria_plot.cc
   front_plot.cc
   installed_data.cc
   mpi_job.cc
   curve_plot.cc
   optimize_command.cc
+  optimize_outputs.cc
   optimize_plot.cc
   option_checks.cc
   pareto_command.cc
+  pareto_outputs.cc
   plot_files.cc
   progress_line.cc
   synthesize_command.cc

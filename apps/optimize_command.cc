@@ -3,25 +3,18 @@
 #include <cstdint>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <optional>
-#include <sstream>
 #include <string>
-#include <string_view>
-#include <utility>
 #include <vector>
 
+#include "apps/constraint_options.h"
 #include "apps/exit_codes.h"
-#include "apps/optimize_plot.h"
+#include "apps/optimize_outputs.h"
 #include "apps/option_checks.h"
-#include "apps/plot_files.h"
 #include "apps/progress_line.h"
 #include "apps/target_options.h"
-#include "core/common/error.h"
 #include "core/common/names.h"
 #include "core/io/csv_table.h"
 #include "core/io/mechanism_file.h"
-#include "core/io/output_file.h"
 #include "solvers/solver_registry.h"
 #include "usecases/optimize.h"
 
@@ -40,57 +33,31 @@ struct OptimizeOptions {
   double loss_scale = 1.0;
   int max_iterations = 1000;
   int starts = 0;  // random starts besides the design (and the per-joint result)
-  double min_joint_distance = 50.0;
-  std::string link_length;                 // MIN:MAX, empty: no limits
-  std::vector<std::string> max_variation;  // CRITERION=EPSILON
+  ConstraintOptions constraints;
   std::uint64_t seed = 1;
   bool quiet = false;
 };
 
-// MIN:MAX in mm with 0 <= MIN < MAX.
-std::pair<double, double> ParseLinkLength(const std::string& text) {
-  std::pair<double, double> range;
-  const std::size_t colon = text.find(':');
-  const std::string_view view = text;
-  const bool ok = colon != std::string::npos && ParseDecimal(view.substr(0, colon), &range.first) &&
-                  ParseDecimal(view.substr(colon + 1), &range.second);
-  if (!ok || range.first < 0.0 || range.first >= range.second) {
-    throw UsageError("--link-length: expected MIN:MAX in mm with 0 <= MIN < MAX, got " +
-                     Quoted(text));
-  }
-  return range;
-}
-
 int RunOptimize(const OptimizeOptions& options) {
-  std::vector<std::string> outputs;
-  for (const std::string& path : {options.out, options.report}) {
-    if (!path.empty()) outputs.push_back(path);
-  }
-  if (!options.plot.empty()) {
-    for (const std::string& path : PlotPaths(PlotStem(options.plot))) outputs.push_back(path);
-  }
+  const OptimizeOutputs outputs{.mechanism = options.out,
+                                .report = options.report,
+                                .plot_stem = options.plot.empty() ? "" : PlotStem(options.plot)};
   std::vector<std::string> inputs = {options.mechanism};
   for (const std::string& path : {options.targets.curves_csv, options.reference}) {
     if (!path.empty()) inputs.push_back(path);
   }
-  CheckOutputPaths(inputs, outputs);
+  CheckOutputPaths(inputs, outputs.Paths());
   const Mechanism mechanism = LoadMechanism(options.mechanism);
   ProgressLine progress(!options.quiet);
-  OptimizeSpec spec{
+  const OptimizeSpec spec{
       .solvers = options.solvers,
       .max_iterations = options.max_iterations,
       .targets = ParseTargetOptions(options.targets),
       .mechanism_path = options.mechanism,
       .loss = {ParseRobustLossKind(options.loss), options.loss_scale},
-      .min_joint_distance_mm = options.min_joint_distance,
-      .link_length_mm = options.link_length.empty()
-                            ? std::nullopt
-                            : std::optional(ParseLinkLength(options.link_length)),
-      .max_variation =
-          ParseCriterionValues("--max-variation", options.max_variation,
-                               "CRITERION=BOUND with a criterion of " + CriterionNameList() +
-                                   " and a decimal bound of 0 or more (mm or deg)",
-                               [](double bound) { return bound >= 0.0; }),
+      .min_joint_distance_mm = options.constraints.min_joint_distance,
+      .link_length_mm = LinkLengthLimits(options.constraints),
+      .max_variation = MaxVariationBounds(options.constraints),
       .random_starts = options.starts,
       .seed = options.seed,
       .reference = options.reference.empty()
@@ -105,11 +72,8 @@ int RunOptimize(const OptimizeOptions& options) {
       .on_run =
           [&](const OptimizeRun& run) {
             progress.Clear();
-            for (std::size_t k = 0; !options.quiet && k < run.solve.stages.size(); ++k) {
-              const bool staged = run.solve.stages.size() > 1;
-              std::cerr << "suspopt optimize: " << run.solver << " from the " << run.start
-                        << " start" << (staged ? " (" + run.solve.stage_names[k] + ")" : "") << ": "
-                        << run.solve.stages[k].BriefReport() << "\n";
+            for (const std::string& line : RunLines(run)) {
+              if (!options.quiet) std::cerr << "suspopt optimize: " << line << "\n";
             }
           }};
   const OptimizeResult result = Optimize(mechanism, spec);
@@ -118,27 +82,13 @@ int RunOptimize(const OptimizeOptions& options) {
               << options.starts
               << " random starts found no design that assembles over the travel in 100 draws\n";
   }
-  if (result.status == OptimizeStatus::kNoDesign) {
-    std::cerr << "suspopt optimize: " << FailureLine(result, spec) << "\n";
-    return kSolverFailure;
+  if (result.status != OptimizeStatus::kNoDesign) {
+    outputs.Write(result, spec);
+    if (!options.quiet) std::cout << OptimizeTable(result, spec);
   }
-  const OptimizeRun& best = result.best_run();
-  if (!options.report.empty()) {
-    WriteOutputFile(options.report, ToJson(result, spec).dump(1) + "\n");
-  }
-  if (!options.plot.empty()) PlotOptimization(result, PlotStem(options.plot));
-  if (!options.out.empty()) {
-    std::ostringstream file;
-    WriteMechanismFile(result.result->description(), file,
-                       "optimized by suspopt optimize with " + best.solver);
-    WriteOutputFile(options.out, file.str());
-  }
-  if (!options.quiet) std::cout << OptimizeTable(result, spec);
-  if (result.status != OptimizeStatus::kConverged) {
-    std::cerr << "suspopt optimize: " << FailureLine(result, spec) << "\n";
-    return kSolverFailure;
-  }
-  return kSuccess;
+  if (result.status == OptimizeStatus::kConverged) return kSuccess;
+  std::cerr << "suspopt optimize: " << FailureLine(result, spec) << "\n";
+  return kSolverFailure;
 }
 
 }  // namespace
@@ -176,18 +126,7 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   cmd->add_option("--max-iterations", options->max_iterations, "Iteration limit per solve")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  cmd->add_option(
-         "--min-joint-distance", options->min_joint_distance,
-         "Least distance between the two chassis joints of an RS or RR link, mm (0: none); "
-         "a constraint for ipopt and nlopt-slsqp, checked for every result")
-      ->check(FiniteNumber(0.0, 1e5, /*min_inclusive=*/true))
-      ->capture_default_str();
-  cmd->add_option("--link-length", options->link_length,
-                  "MIN:MAX: every link length (a carrier point to its chassis joint at design), "
-                  "mm; a constraint as --min-joint-distance");
-  AddListOption(cmd, "--max-variation", &options->max_variation,
-                "CRITERION=BOUND,...: |variation from design| of the criterion at most BOUND "
-                "(mm or deg) at every position (an epsilon-constraint, as --min-joint-distance)");
+  AddConstraintOptions(cmd, &options->constraints);
   cmd->add_option("--starts", options->starts,
                   "Random starts inside the envelopes besides the design (each solver from each; "
                   "the best result is kept)")

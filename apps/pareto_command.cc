@@ -3,26 +3,18 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cstdint>
-#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <optional>
-#include <sstream>
 #include <string>
-#include <string_view>
 #include <thread>
 #include <vector>
 
 #include "apps/exit_codes.h"
-#include "apps/front_plot.h"
 #include "apps/option_checks.h"
-#include "apps/plot_files.h"
+#include "apps/pareto_outputs.h"
 #include "apps/target_options.h"
-#include "core/common/error.h"
 #include "core/common/names.h"
 #include "core/io/mechanism_file.h"
 #include "core/io/output_file.h"
@@ -48,42 +40,11 @@ struct ParetoCommandOptions {
   bool quiet = false;
 };
 
-// The design_K.yaml files an earlier run left in `dir` that this run did not export: their K
-// would name other designs of this run's front.
-void RemoveStaleDesigns(const std::string& dir, const std::vector<int>& exports) {
-  constexpr std::string_view kPrefix = "design_", kSuffix = ".yaml";
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() <= kPrefix.size() + kSuffix.size() || !name.starts_with(kPrefix) ||
-        !name.ends_with(kSuffix)) {
-      continue;
-    }
-    const std::string_view digits = std::string_view(name).substr(
-        kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
-    int k = -1;
-    const auto [end, status] = std::from_chars(digits.data(), digits.data() + digits.size(), k);
-    if (status != std::errc() || end != digits.data() + digits.size() ||
-        std::find(exports.begin(), exports.end(), k) != exports.end()) {
-      continue;
-    }
-    std::filesystem::remove(entry.path(), ec);
-  }
-}
-
 int RunPareto(const ParetoCommandOptions& options) {
-  const std::string csv_path = options.out + "/front.csv";
-  const std::string json_path = options.out + "/pareto.json";
-  const std::string plot_stem = options.out + "/front";
-  const auto design_path = [&](int k) {
-    return options.out + "/design_" + std::to_string(k) + ".yaml";
-  };
-  std::vector<std::string> outputs = {csv_path, json_path};
-  for (const std::string& p : PlotPaths(plot_stem)) outputs.push_back(p);
-  for (int k : options.exports) outputs.push_back(design_path(k));
+  const ParetoOutputs outputs(options.out, options.exports);
   std::vector<std::string> inputs = {options.mechanism};
   if (!options.targets.curves_csv.empty()) inputs.push_back(options.targets.curves_csv);
-  CheckOutputPaths(inputs, outputs);
+  CheckOutputPaths(inputs, outputs.Paths());
   const TargetRequest request = ParseTargetOptions(options.targets);
   CheckParetoObjectives(options.objectives);  // a misspelt one before any file is read
   const bool progress = !options.quiet && isatty(STDERR_FILENO) == 1;
@@ -110,43 +71,12 @@ int RunPareto(const ParetoCommandOptions& options) {
   CheckWritableDirectory(options.out);
   const ParetoReport report = study.Run();
   if (progress) std::cerr << "\r\033[K" << std::flush;
-  const std::vector<ParetoDesign>& front = report.search.front;
-  if (front.empty()) {
+  if (report.search.front.empty()) {
     std::cerr << "suspopt pareto: " << options.mechanism
               << ": no design found that assembles over the travel\n";
     return kSolverFailure;
   }
-  // Everything is checked before the first file is written: the directory keeps the earlier
-  // run's files whole when this one fails.
-  for (int k : options.exports) {
-    if (k < 0 || static_cast<std::size_t>(k) >= front.size()) {
-      throw UsageError("--export " + std::to_string(k) + ": the front has designs 0 to " +
-                       std::to_string(front.size() - 1) + "; nothing written");
-    }
-  }
-  WriteOutputFile(csv_path, FrontCsv(report));
-  std::vector<std::string> written = {csv_path};
-  for (int k : options.exports) {
-    std::ostringstream file;
-    WriteMechanismFile(report.designs[static_cast<std::size_t>(k)], file,
-                       "design " + std::to_string(k) + " of the Pareto front of suspopt pareto");
-    WriteOutputFile(design_path(k), file.str());
-    written.push_back(design_path(k));
-  }
-  std::vector<std::string> axes;  // the objectives with their units
-  std::vector<std::vector<double>> points;
-  for (std::size_t k = 0; k < report.names.size(); ++k) {
-    axes.push_back(report.names[k] + " [" + report.units[k] + "]");
-  }
-  for (const ParetoDesign& d : front) points.push_back(d.objectives);
-  PlotFront(
-      report.mechanism + ": Pareto front", axes, points,
-      report.initial_assembles ? std::optional(report.search.initial_objectives) : std::nullopt,
-      plot_stem);
-  written.push_back(plot_stem + ".svg");
-  WriteOutputFile(json_path, ToJson(report, spec).dump(1) + "\n");
-  written.push_back(json_path);
-  RemoveStaleDesigns(options.out, options.exports);
+  const std::vector<std::string> written = outputs.Write(report, spec);
   if (options.quiet) return kSuccess;
   std::cout << ParetoTable(report, spec) << "  wrote";
   for (const std::string& p : written) std::cout << " " << p;

@@ -12,8 +12,9 @@ target_include_directories(suspopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE
 # RELEASE_ONLY: gtest patterns of tests the sanitizer tree leaves out. Only numerical studies at
 # full size go there (a tolerance met, a minimum reached from every start): the sanitizers change
 # nothing they check, they cost minutes under ASan, and the same code runs in the tree's other
-# tests. END_TO_END: the test drives the suspopt command in child processes; the command is
-# instrumented, so the driver is compiled without the sanitizers (a third of its build time).
+# tests. END_TO_END: the test drives the suspopt command in child processes, built first. (Every
+# translation unit of the sanitizer tree is instrumented alike: Eigen allocates differently
+# under ASan, so mixing instrumented and plain code frees memory the other way.)
 function(suspopt_add_test name)
   cmake_parse_arguments(ARG "END_TO_END" "" "RELEASE_ONLY" ${ARGN})
   add_executable(${name} ${name}.cc)
@@ -27,9 +28,6 @@ function(suspopt_add_test name)
   endif()
   if(ARG_END_TO_END)
     add_dependencies(${name} suspopt_cli)
-    if(SUSPOPT_SANITIZE)
-      target_compile_options(${name} PRIVATE -fno-sanitize=all)
-    endif()
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}"
                        PROPERTIES TIMEOUT 300)

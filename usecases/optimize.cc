@@ -368,6 +368,17 @@ std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec
   return table.str();
 }
 
+std::vector<std::string> RunLines(const OptimizeRun& run) {
+  std::vector<std::string> lines;
+  const bool staged = run.solve.stages.size() > 1;
+  for (std::size_t k = 0; k < run.solve.stages.size(); ++k) {
+    lines.push_back(run.solver + " from the " + run.start + " start" +
+                    (staged ? " (" + run.solve.stage_names[k] + ")" : "") + ": " +
+                    run.solve.stages[k].BriefReport());
+  }
+  return lines;
+}
+
 std::string FailureLine(const OptimizeResult& result, const OptimizeSpec& spec) {
   if (result.status == OptimizeStatus::kConverged) return {};
   if (result.status == OptimizeStatus::kNoDesign) {

@@ -101,6 +101,10 @@ nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec);
 // kConverged.
 std::string FailureLine(const OptimizeResult& result, const OptimizeSpec& spec);
 
+// One line per stage of `run` ("ceres from the design start (least squares): BRIEF REPORT"; the
+// stage named only when there are several), as `suspopt optimize` reports each solve.
+std::vector<std::string> RunLines(const OptimizeRun& run);
+
 // The table `suspopt optimize` prints: the run, the targets, the envelopes and constraints, the
 // deviation of every criterion before and after, and every joint's move.
 std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec);

@@ -5,8 +5,7 @@
 
 namespace suspopt {
 
-SingularValueDecomposition JacobiSvd(const Eigen::Ref<const Eigen::MatrixXd>& a,
-                                     unsigned options) {
+SingularValueDecomposition JacobiSvd(const Eigen::Ref<const Eigen::MatrixXd>& a, unsigned options) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a, options);
   return {.singular_values = svd.singularValues(),
           .u = svd.computeU() ? Eigen::MatrixXd(svd.matrixU()) : Eigen::MatrixXd(),

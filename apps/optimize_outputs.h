@@ -1,0 +1,26 @@
+// The files `suspopt optimize` writes: the optimised mechanism (--out), the JSON report
+// (--report) and the plot of every target criterion (--plot STEM: STEM.svg, STEM.png, STEM.gp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "usecases/optimize.h"
+
+namespace suspopt::cli {
+
+// Each path empty when not asked for.
+struct OptimizeOutputs {
+  std::string mechanism;
+  std::string report;
+  std::string plot_stem;
+
+  // Every file Write may write, for the collision checks before the optimisation runs.
+  std::vector<std::string> Paths() const;
+
+  // Writes the files asked for of `result` (run with `spec`), which has a design. Throws
+  // OutputError when a file cannot be written, InputError when gnuplot fails.
+  void Write(const OptimizeResult& result, const OptimizeSpec& spec) const;
+};
+
+}  // namespace suspopt::cli
