@@ -6,6 +6,8 @@ add_library(suspopt_cli_lib STATIC
   bench_study.cc
   constraint_options.cc
   criteria_plot.cc
+  fit_options.cc
+  identify_command.cc
   front_plot.cc
   installed_data.cc
   mpi_job.cc

@@ -14,6 +14,7 @@
 #include "apps/analyze_command.h"
 #include "apps/bench_command.h"
 #include "apps/exit_codes.h"
+#include "apps/identify_command.h"
 #include "apps/optimize_command.h"
 #include "apps/pareto_command.h"
 #include "apps/synthesize_command.h"
@@ -105,6 +106,7 @@ int suspopt::cli::RunSuspopt(int argc, char** argv) {
   suspopt::cli::AddAnalyzeCommand(app, &run);
   suspopt::cli::AddSynthesizeCommand(app, &run);
   suspopt::cli::AddOptimizeCommand(app, &run);
+  suspopt::cli::AddIdentifyCommand(app, &run);
   suspopt::cli::AddParetoCommand(app, &run);
   suspopt::cli::AddBenchCommand(app, &run);
   try {

@@ -21,13 +21,13 @@ std::vector<std::string> OptimizeOutputs::Paths() const {
   return paths;
 }
 
-void OptimizeOutputs::Write(const OptimizeResult& result, const OptimizeSpec& spec) const {
-  if (!report.empty()) WriteOutputFile(report, ToJson(result, spec).dump(1) + "\n");
+void OptimizeOutputs::Write(const OptimizeResult& result, const nlohmann::json& report_json,
+                            const std::string& written_by) const {
+  if (!report.empty()) WriteOutputFile(report, report_json.dump(1) + "\n");
   if (!plot_stem.empty()) PlotOptimization(result, plot_stem);
   if (!mechanism.empty()) {
     std::ostringstream file;
-    WriteMechanismFile(result.result->description(), file,
-                       "optimized by suspopt optimize with " + result.best_run().solver);
+    WriteMechanismFile(result.result->description(), file, written_by);
     WriteOutputFile(mechanism, file.str());
   }
 }

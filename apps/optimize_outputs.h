@@ -1,7 +1,9 @@
-// The files `suspopt optimize` writes: the optimised mechanism (--out), the JSON report
-// (--report) and the plot of every target criterion (--plot STEM: STEM.svg, STEM.png, STEM.gp).
+// The files `suspopt optimize` and `suspopt identify` write: the resulting mechanism (--out), the
+// JSON report (--report) and the plot of every target criterion (--plot STEM: STEM.svg, STEM.png,
+// STEM.gp).
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -18,9 +20,11 @@ struct OptimizeOutputs {
   // Every file Write may write, for the collision checks before the optimisation runs.
   std::vector<std::string> Paths() const;
 
-  // Writes the files asked for of `result` (run with `spec`), which has a design. Throws
-  // OutputError when a file cannot be written, InputError when gnuplot fails.
-  void Write(const OptimizeResult& result, const OptimizeSpec& spec) const;
+  // Writes the files asked for of `result`, which has a design: `report` as the report, and the
+  // mechanism file with the comment `written_by`. Throws OutputError when a file cannot be
+  // written, InputError when gnuplot fails.
+  void Write(const OptimizeResult& result, const nlohmann::json& report,
+             const std::string& written_by) const;
 };
 
 }  // namespace suspopt::cli

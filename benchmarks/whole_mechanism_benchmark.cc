@@ -52,8 +52,26 @@ void Evaluate(benchmark::State& state, bool with_jacobian) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-// What an evaluation spends on the model before its sweep: a Mechanism made (and validated) from
-// the description with its chassis joints moved.
+// What an evaluation spends on the model before its sweep: the joints moved in place
+// (Mechanism::SetChassisJoints, what the problem does), alternating between two designs 1 mm
+// apart; and, for comparison, a Mechanism made (and validated) from the moved description, what
+// it did before.
+void MoveModel(benchmark::State& state) {
+  const PaperCase paper;
+  suspopt::Mechanism moved = paper.mechanism;
+  std::vector<suspopt::Vec3> joints[2];
+  for (const auto& joint : paper.mechanism.chassis_joints()) {
+    joints[0].push_back(joint.position);
+    joints[1].push_back(joint.position + suspopt::Vec3::Constant(1.0));
+  }
+  bool odd = false;
+  for (auto _ : state) {
+    moved.SetChassisJoints(joints[odd]);
+    odd = !odd;
+    benchmark::DoNotOptimize(moved.constraints().data());
+  }
+}
+
 void RebuildModel(benchmark::State& state) {
   const PaperCase paper;
   std::vector<suspopt::Vec3> joints;
@@ -88,6 +106,7 @@ void CeresSolve(benchmark::State& state, bool hold_active_bounds) {
 
 BENCHMARK_CAPTURE(Evaluate, residuals, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(Evaluate, residuals_then_jacobian, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(MoveModel)->Unit(benchmark::kMicrosecond);
 BENCHMARK(RebuildModel)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(CeresSolve, held_bounds, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(CeresSolve, plain_bounds, false)->Unit(benchmark::kMillisecond);

@@ -72,7 +72,7 @@ DesignTargets MakeDesignTargets(const Mechanism& mechanism, const TargetRequest&
   }
   std::vector<Criterion> hold;
   for (const Criterion& c : judged) {
-    if (!targeted(c.name) &&
+    if (request.hold_untargeted && !targeted(c.name) &&
         std::find(request.free.begin(), request.free.end(), c.name) == request.free.end()) {
       hold.push_back(c);
       result.held.emplace_back(c.name);

@@ -16,8 +16,11 @@ namespace suspopt {
 
 struct TargetRequest {
   std::string curves_csv;  // a CSV of curves with `analyze --out` columns; empty: none
-  std::vector<std::pair<Criterion, double>> gradients;  // (criterion, rate per mm of travel)
-  std::vector<std::string> free;  // criteria not to hold at their initial curves
+  std::vector<std::pair<Criterion, double>> gradients = {};  // (criterion, rate per mm of travel)
+  std::vector<std::string> free = {};  // criteria not to hold at their initial curves
+  // Hold the judged criteria nobody targets at their initial curves; an identification, whose
+  // curves are all it knows, holds none.
+  bool hold_untargeted = true;
 };
 
 struct DesignTargets {
@@ -30,7 +33,8 @@ struct DesignTargets {
 // The targets of a run on `mechanism` (read from `mechanism_path`, for messages): the curves of
 // request.curves_csv, or else the synthesis block's scaled curves, each gradient replacing its
 // criterion's target; then every criterion of the paper's four and of the synthesis block that
-// none of these targets, and that request.free does not release, held at its initial curve.
+// none of these targets, and that request.free does not release, held at its initial curve
+// (unless request.hold_untargeted is false).
 // Throws InputError when there is nothing to target (no file, no synthesis block, no gradient)
 // and where TargetsFromCurves, TargetsFromSynthesis and TargetsFromGradients do; UsageError for a
 // name in request.free that is not a criterion, or not one that would be held.

@@ -17,22 +17,27 @@
 #include "core/kinematics/pose_sensitivity.h"
 
 namespace suspopt {
+
+// The last design this thread evaluated, for the Jacobian that Ceres asks for at a point it has
+// just evaluated (an accepted step: measured on the paper's case, 84 of its 85 Jacobians) and for
+// the constraints Ipopt asks for at the point of the objective; each would repeat the design's
+// sweep and curves. The design is the problem's mechanism, copied once per thread and problem and
+// then moved in place (Mechanism::SetChassisJoints), with its sweep's workspace: an evaluation
+// neither rebuilds a mechanism nor reallocates a sweep. Per thread, so that evaluations on
+// several threads share nothing.
+struct WholeMechanismProblem::Evaluation {
+  std::uint64_t problem = 0;  // the problem whose design this is; 0: none
+  std::optional<Mechanism> design;
+  std::optional<SweepData> sweep;
+  std::vector<double> x;                    // where it was evaluated
+  bool solved = false;                      // whether the design at x assembles over the travel
+  std::vector<std::vector<double>> curves;  // of the targets
+  std::vector<std::vector<double>> variation_curves;  // of the ε-bounded criteria
+};
+
 namespace {
 
 std::atomic<std::uint64_t> next_problem_id{1};
-
-// The last design this thread solved in WholeMechanismProblem::Residuals, for the Jacobian that
-// Ceres asks for at a point it has just evaluated (an accepted step): measured on the paper's
-// case, 84 of its 85 Jacobians, each of which would repeat the design's sweep and curves. Per
-// thread, so that evaluations on several threads share nothing.
-struct SolvedEvaluation {
-  std::uint64_t problem = 0;  // the problem's id; 0: nothing held
-  std::vector<double> x;
-  std::optional<Mechanism> design;
-  std::optional<SweepData> sweep;
-  std::vector<std::vector<double>> curves;
-};
-thread_local SolvedEvaluation last_evaluation;
 
 // The criteria's curves over the solved part of `sweep` (all of it when complete).
 std::vector<std::vector<double>> CurvesOf(const Mechanism& mechanism, const SweepData& sweep,
@@ -318,17 +323,15 @@ bool WholeMechanismProblem::Constraints(const double* x, double* values, double*
   const int n = parameter_count();
   if (!variation_targets_.empty()) {
     // The bounded criteria's variations at every position, after the distance rows.
-    SweepData sweep(TravelGrid::FromRange(mechanism_.description().travel));
-    const std::optional<Mechanism> design = SolvedDesign(x, &sweep);
-    if (!design) return false;
-    const std::vector<std::vector<double>> curves = CurvesOf(*design, sweep, variation_targets_);
+    const Evaluation* evaluation = Evaluate(x);
+    if (evaluation == nullptr) return false;
     double* out = values + rows_.size();
-    for (const std::vector<double>& curve : curves)
+    for (const std::vector<double>& curve : evaluation->variation_curves)
       out = std::copy(curve.begin(), curve.end(), out);
     if (jacobian != nullptr) {
       const auto rows = static_cast<Eigen::Index>(variation_targets_.size() * grid_size_);
       Eigen::Map<RowMajorMatrix> j(jacobian + rows_.size() * static_cast<std::size_t>(n), rows, n);
-      CurveJacobian(*design, sweep, variation_targets_, j);
+      CurveJacobian(*evaluation->design, *evaluation->sweep, variation_targets_, j);
     }
   }
   if (jacobian != nullptr)
@@ -373,20 +376,36 @@ MechanismDescription WholeMechanismProblem::DescriptionAt(const double* x) const
   return WithChassisJoints(mechanism_, Joints(x));
 }
 
-std::optional<Mechanism> WholeMechanismProblem::SolvedDesign(const double* x,
-                                                             SweepData* sweep) const {
-  for (int k = 0; k < parameter_count(); ++k) {
-    if (!std::isfinite(x[k])) return std::nullopt;
+const WholeMechanismProblem::Evaluation* WholeMechanismProblem::Evaluate(const double* x) const {
+  thread_local Evaluation last;
+  const std::size_t p = static_cast<std::size_t>(parameter_count());
+  if (last.problem == id_ && last.x.size() == p && std::equal(x, x + p, last.x.begin())) {
+    return last.solved ? &last : nullptr;
   }
-  std::optional<Mechanism> design;
+  if (last.problem != id_) {
+    last.problem = 0;
+    last.design.emplace(mechanism_);
+    last.sweep.emplace(TravelGrid::FromRange(mechanism_.description().travel));
+    last.problem = id_;
+  }
+  last.x.assign(x, x + p);
+  last.solved = false;
+  for (std::size_t k = 0; k < p; ++k) {
+    if (!std::isfinite(x[k])) return nullptr;
+  }
   try {
-    design.emplace(DescriptionAt(x));
+    last.design->SetChassisJoints(Joints(x));
   } catch (const InputError&) {
-    return std::nullopt;  // not a valid mechanism (coincident joints, zero-length links, ...)
+    return nullptr;  // not a valid mechanism (coincident joints, zero-length links, ...)
   }
-  RunSweep(*design, spec_.newton, *sweep);
-  if (!sweep->complete()) return std::nullopt;
-  return design;
+  RunSweep(*last.design, spec_.newton, *last.sweep);
+  if (!last.sweep->complete()) return nullptr;
+  last.curves = CurvesOf(*last.design, *last.sweep, spec_.targets);
+  if (!variation_targets_.empty()) {
+    last.variation_curves = CurvesOf(*last.design, *last.sweep, variation_targets_);
+  }
+  last.solved = true;
+  return &last;
 }
 
 void WholeMechanismProblem::CurveJacobian(const Mechanism& m, const SweepData& sweep,
@@ -434,24 +453,11 @@ void WholeMechanismProblem::CurveJacobian(const Mechanism& m, const SweepData& s
 }
 
 bool WholeMechanismProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
-  SolvedEvaluation& last = last_evaluation;
-  const std::size_t p = static_cast<std::size_t>(parameter_count());
-  const bool held = jacobian != nullptr && last.problem == id_ && last.x.size() == p &&
-                    std::equal(x, x + p, last.x.begin());
-  if (!held) {
-    last.problem = 0;
-    SweepData sweep(TravelGrid::FromRange(mechanism_.description().travel));
-    std::optional<Mechanism> design = SolvedDesign(x, &sweep);
-    if (!design) return false;
-    last.curves = CurvesOf(*design, sweep, spec_.targets);
-    last.design.emplace(std::move(*design));
-    last.sweep.emplace(std::move(sweep));
-    last.x.assign(x, x + p);
-    last.problem = id_;
-  }
-  const Mechanism& design = *last.design;
-  const SweepData& sweep = *last.sweep;
-  const std::vector<std::vector<double>>& curves = last.curves;
+  const Evaluation* evaluation = Evaluate(x);
+  if (evaluation == nullptr) return false;
+  const Mechanism& design = *evaluation->design;
+  const SweepData& sweep = *evaluation->sweep;
+  const std::vector<std::vector<double>>& curves = evaluation->curves;
   const std::size_t n = grid_size_;
   // The loss's chain-rule factor of every residual, for the Jacobian rows.
   std::vector<double> loss_derivative(static_cast<std::size_t>(residual_count_), 1.0);

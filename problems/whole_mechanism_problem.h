@@ -86,8 +86,8 @@ struct WholeMechanismSpec {
   double min_link_length_mm = 0.0;
   double max_link_length_mm = std::numeric_limits<double>::infinity();
   // ε-constraints: |variation from design| ≤ ε at every position, for each criterion listed.
-  std::vector<std::pair<Criterion, double>> max_variation;
-  NewtonOptions newton;
+  std::vector<std::pair<Criterion, double>> max_variation = {};
+  NewtonOptions newton = {};
 };
 
 // Parameters: the chassis joints' coordinates, without the one a joint of an R pair (RS, RR) can
@@ -131,16 +131,20 @@ class WholeMechanismProblem final : public Problem {
   const std::vector<CriterionTarget>& targets() const { return spec_.targets; }
   const Mechanism& mechanism() const { return mechanism_; }
   const WholeMechanismSpec& spec() const { return spec_; }
-
- private:
+  // What parameter k is: coordinate `axis` (0, 1, 2: x, y, z) of chassis joint `joint`.
   struct Coordinate {
     int joint;
-    int axis;  // 0, 1, 2
+    int axis;
   };
+  const std::vector<Coordinate>& coordinates() const { return layout_; }
+
+ private:
   Eigen::VectorXd ConstraintBounds(bool upper) const;
   using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  // The design at x, swept into *sweep; nullopt outside the domain.
-  std::optional<Mechanism> SolvedDesign(const double* x, SweepData* sweep) const;
+  // This thread's evaluation at x (the design moved there, swept, its curves): held from the last
+  // call at the same x, else computed; nullptr outside the domain.
+  struct Evaluation;
+  const Evaluation* Evaluate(const double* x) const;
   // ∂curve/∂x of `targets`' curves (unscaled), rows c · positions + i.
   void CurveJacobian(const Mechanism& m, const SweepData& sweep,
                      const std::vector<CriterionTarget>& targets,

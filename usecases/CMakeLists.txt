@@ -1,4 +1,9 @@
-#The use cases as library calls(docs / library.md "Use cases") : what the commands run, for
-#programs that link the library.
-suspopt_library(suspopt_usecases usecases analyze.cc envelopes.cc optimize.cc pareto_study.cc)
-    target_link_libraries(suspopt_usecases PUBLIC suspopt_problems suspopt_solvers)
+# The use cases as library calls (docs/library.md "Use cases"): what the commands run, for
+# programs that link the library.
+suspopt_library(suspopt_usecases usecases
+  analyze.cc
+  envelopes.cc
+  identify.cc
+  optimize.cc
+  pareto_study.cc)
+target_link_libraries(suspopt_usecases PUBLIC suspopt_problems suspopt_solvers)

@@ -45,8 +45,8 @@ struct OptimizeSpec {
   // Constraints: the two chassis joints of an R pair at least this far apart (0: none), every
   // link length within [min, max] (unset: no limit), and |variation| of a criterion at most ε.
   double min_joint_distance_mm = 50.0;
-  std::optional<std::pair<double, double>> link_length_mm;
-  std::vector<std::pair<Criterion, double>> max_variation;
+  std::optional<std::pair<double, double>> link_length_mm = {};
+  std::vector<std::pair<Criterion, double>> max_variation = {};
   // Random starts inside the envelopes besides the design (and the per-joint result where the
   // synthesis block's targets are the goal), from this seed.
   int random_starts = 0;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <variant>
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
@@ -36,6 +38,17 @@ void RequireFinite(const Vec3& v, const std::string& what, const std::string& ke
     throw InputError(what + " at " + Format(v) + " is beyond the plausible limit of ±" +
                          limit.str() + " mm per coordinate",
                      key);
+  }
+}
+
+// The two chassis joints of an R pair (RS, RR) define its revolute axis.
+void RequireRevoluteAxis(const Link& link) {
+  if (link.chassis.size() == 2 &&
+      (link.chassis[0].position - link.chassis[1].position).norm() < kCoincidentMm) {
+    throw InputError("the two chassis joints of " + std::string(ToString(link.type)) + " link '" +
+                         link.name + "' coincide at " + Format(link.chassis[0].position) +
+                         ": they do not define a revolute axis",
+                     "links." + link.name + ".chassis");
   }
 }
 
@@ -137,13 +150,7 @@ void Mechanism::ValidateNames() {
                          key + ".carrier");
       }
     }
-    if (joints == 2 &&
-        (link.chassis[0].position - link.chassis[1].position).norm() < kCoincidentMm) {
-      throw InputError("the two chassis joints of " + type + " link '" + link.name +
-                           "' coincide at " + Format(link.chassis[0].position) +
-                           ": they do not define a revolute axis",
-                       key + ".chassis");
-    }
+    RequireRevoluteAxis(link);
     if (points == 2) {
       const Vec3& a =
           description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[0]))]
@@ -261,53 +268,110 @@ void Mechanism::BuildConstraints() {
                                  {}});
     }
     if (link.type == LinkType::kStrut) {
-      // The axis through the carrier point and the top mount at design, fixed in the carrier: its
-      // two unit normals, n1 ⊥ the coordinate axis least aligned with it, n2 = u × n1.
-      const int point = FindCarrierPoint(link.carrier[0]);
-      const Vec3& m = description_.carrier[static_cast<std::size_t>(point)].position;
-      const Vec3& top = link.chassis[0].position;
-      if ((top - m).norm() < kCoincidentMm) {
-        throw InputError("strut '" + link.name + "' has no axis: its top mount '" +
-                             link.JointId(0) + "' coincides with carrier point '" +
-                             link.carrier[0] + "'",
-                         "links." + link.name);
-      }
-      const Vec3 u = (top - m).normalized();
-      Eigen::Index least = 0;
-      u.cwiseAbs().minCoeff(&least);
-      const Vec3 n1 = u.cross(Vec3::Unit(least)).normalized();
-      const Vec3 n2 = u.cross(n1);
+      // The strut's two equations: the top mount on the axis, along each of its two normals.
       for (const int normal : {0, 1}) {
         PositionConstraint& c = constraints_[next++];
-        c.kind = PointOnLineConstraint{
-            .normal_triad = TriadCoordinates(design_pose_, design_pose_.gs + (normal ? n2 : n1)),
-            .normal = normal};
-        c.carrier_point = point;
+        c.kind = PointOnLineConstraint{.normal = normal};
+        c.carrier_point = FindCarrierPoint(link.carrier[0]);
         c.chassis_joint = first_joint;
-        c.chassis = top;
-        c.triad = carrier_triad_[static_cast<std::size_t>(point)];
+        PlaceConstraint(c);
       }
       continue;
     }
     for (const std::string& point_name : link.carrier) {
-      const int point = FindCarrierPoint(point_name);
       for (std::size_t j = 0; j < link.chassis.size(); ++j) {
         PositionConstraint& c = constraints_[next++];
-        c.carrier_point = point;
+        c.kind = DistanceConstraint{};
+        c.carrier_point = FindCarrierPoint(point_name);
         c.chassis_joint = first_joint + static_cast<int>(j);
-        c.chassis = link.chassis[j].position;
-        c.triad = carrier_triad_[static_cast<std::size_t>(point)];
-        const double length =
-            (description_.carrier[static_cast<std::size_t>(point)].position - c.chassis).norm();
-        c.kind = DistanceConstraint{.length = length};
-        if (length < kCoincidentMm) {
-          throw InputError("link '" + link.name + "' has zero length: carrier point '" +
-                               point_name + "' coincides with chassis joint '" + link.JointId(j) +
-                               "'",
-                           "links." + link.name);
-        }
+        PlaceConstraint(c);
       }
     }
+  }
+}
+
+void Mechanism::PlaceConstraint(PositionConstraint& c) const {
+  const ChassisJointInfo& info = chassis_joints_[static_cast<std::size_t>(c.chassis_joint)];
+  const Link& link = description_.links[static_cast<std::size_t>(info.link)];
+  const CarrierPoint& point = description_.carrier[static_cast<std::size_t>(c.carrier_point)];
+  c.chassis = info.position;
+  c.triad = carrier_triad_[static_cast<std::size_t>(c.carrier_point)];
+  if (auto* line = std::get_if<PointOnLineConstraint>(&c.kind)) {
+    // The axis through the carrier point and the top mount at design, fixed in the carrier: its
+    // two unit normals, n1 ⊥ the coordinate axis least aligned with it, n2 = u × n1.
+    if ((c.chassis - point.position).norm() < kCoincidentMm) {
+      throw InputError("strut '" + link.name + "' has no axis: its top mount '" + info.id +
+                           "' coincides with carrier point '" + point.name + "'",
+                       "links." + link.name);
+    }
+    const Vec3 u = (c.chassis - point.position).normalized();
+    Eigen::Index least = 0;
+    u.cwiseAbs().minCoeff(&least);
+    const Vec3 n1 = u.cross(Vec3::Unit(least)).normalized();
+    const Vec3 n = line->normal == 0 ? n1 : Vec3(u.cross(n1));
+    line->normal_triad = TriadCoordinates(design_pose_, design_pose_.gs + n);
+    return;
+  }
+  const double length = (point.position - c.chassis).norm();
+  if (length < kCoincidentMm) {
+    throw InputError("link '" + link.name + "' has zero length: carrier point '" + point.name +
+                         "' coincides with chassis joint '" + info.id + "'",
+                     "links." + link.name);
+  }
+  std::get<DistanceConstraint>(c.kind).length = length;
+}
+
+void Mechanism::SetChassisJoints(const std::vector<Vec3>& joints) {
+  if (joints.size() != chassis_joints_.size()) {
+    throw std::invalid_argument("SetChassisJoints: " + std::to_string(joints.size()) +
+                                " joints for a mechanism of " +
+                                std::to_string(chassis_joints_.size()));
+  }
+  // What a move changes, to restore when the moved design is not a mechanism.
+  std::vector<Vec3> before;
+  before.reserve(joints.size());
+  for (const ChassisJointInfo& info : chassis_joints_) before.push_back(info.position);
+  const auto constraints = constraints_;
+  const auto place = [&](const std::vector<Vec3>& positions) {
+    for (std::size_t j = 0; j < positions.size(); ++j) {
+      ChassisJointInfo& info = chassis_joints_[j];
+      info.position = positions[j];
+      description_.links[static_cast<std::size_t>(info.link)]
+          .chassis[static_cast<std::size_t>(info.joint)]
+          .position = positions[j];
+    }
+  };
+  place(joints);
+  try {
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      // The message only where it is thrown: a move allocates nothing for its checks.
+      if (joints[j].allFinite() && joints[j].cwiseAbs().maxCoeff() <= limits::kMaxCoordinateMm) {
+        continue;
+      }
+      const Link& link = description_.links[static_cast<std::size_t>(chassis_joints_[j].link)];
+      RequireFinite(joints[j], "chassis joint '" + chassis_joints_[j].id + "'",
+                    "links." + link.name + ".chassis");
+    }
+    for (const Link& link : description_.links) RequireRevoluteAxis(link);
+    for (PositionConstraint& c : constraints_) PlaceConstraint(c);
+    // Points on links live in frames of their links' joints; the rockers' senses follow the
+    // carrier's motion, which the joints make.
+    if (!rockers_.empty() || !dampers_.empty()) {
+      auto rockers = rockers_;
+      auto dampers = dampers_;
+      try {
+        ResolveRockers();
+        ResolveDampers();
+      } catch (...) {
+        rockers_ = std::move(rockers);
+        dampers_ = std::move(dampers);
+        throw;
+      }
+    }
+  } catch (...) {
+    place(before);
+    constraints_ = constraints;
+    throw;
   }
 }
 

@@ -97,6 +97,16 @@ class Mechanism {
   Mechanism WithDefaultEnvelopes(double half_width,
                                  std::vector<std::string>* defaulted = nullptr) const;
 
+  // Moves every chassis joint (one per chassis_joints(), in that order) in place, as Pinocchio
+  // updates a model: the link lengths (set at design, so they move with their joints), the strut
+  // axis, the points on links and the rockers' senses follow; names, envelopes, the design pose
+  // and everything else stay. The same mechanism as constructing one from
+  // WithChassisJoints(*this, joints) with the envelopes kept as they are, without re-reading the
+  // description. Throws InputError where the constructor would for the moved geometry (a
+  // zero-length link, a strut without an axis, a point off an SS link's axis), leaving the
+  // mechanism as it was; std::invalid_argument for a wrong number of joints.
+  void SetChassisJoints(const std::vector<Vec3>& joints);
+
   // Index of a carrier point or chassis joint ("link.joint") by name; -1 when absent.
   int FindCarrierPoint(std::string_view name) const;
   int FindChassisJoint(std::string_view id) const;
@@ -106,6 +116,9 @@ class Mechanism {
   void ComputeWheelAxis();
   void ComputeDesignPose();
   void BuildConstraints();
+  // The geometry of `c` from its chassis joint's position (a link's length at design, a strut's
+  // axis normals); throws InputError for a degenerate one.
+  void PlaceConstraint(PositionConstraint& c) const;
   void ResolveEnvelopes();
   void ValidateTravel() const;
   void ResolveSteering();

@@ -1,6 +1,7 @@
 suspopt_library(suspopt_opt opt
   counting_problem.cc
   first_order_error.cc
+  parameter_covariance.cc
   problem.cc
   solver.cc)
 target_link_libraries(suspopt_opt PUBLIC suspopt_common Eigen3::Eigen nlohmann_json::nlohmann_json)
