@@ -72,7 +72,8 @@ double HandSteerDeg(double rack_mm) {
 
 ChannelTable RackTable(const Mechanism& mechanism, double travel_mm = 0.0) {
   SweepData sweep(TravelGrid::FromRange(mechanism.description().steering->travel), true);
-  sweep.input = SweepInput::kRack;
+  sweep.input = SweepInput::kDriver;
+  sweep.driver = mechanism.rack_driver();
   sweep.travel_mm = travel_mm;
   RunSweep(mechanism, testing::TightNewtonOptions(), sweep);
   EXPECT_TRUE(sweep.complete()) << sweep.Describe();
@@ -156,13 +157,14 @@ TEST(AckermannTest, McPhersonRackSweepAndGridKeepTheInvariants) {
     EXPECT_LT(rack.column("steer_deg")[i], rack.column("steer_deg")[i - 1]) << rack.rack[i];
   }
   SweepData steer(TravelGrid::FromRange(mechanism.description().steering->travel), false);
-  steer.input = SweepInput::kRack;
+  steer.input = SweepInput::kDriver;
+  steer.driver = mechanism.rack_driver();
   RunSweep(mechanism, NewtonOptions{}, steer);
   ASSERT_TRUE(steer.complete());
   int positions = 0;
   for (std::size_t k = 0; k < steer.grid.size(); k += 10) {
     SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
-    sweep.rack_mm = steer.grid.travel[k];
+    sweep.inputs = mechanism.RackAt(steer.grid.travel[k]);
     sweep.start = steer.poses[k];
     RunSweep(mechanism, NewtonOptions{}, sweep);
     ASSERT_TRUE(sweep.complete()) << sweep.Describe();
@@ -172,7 +174,9 @@ TEST(AckermannTest, McPhersonRackSweepAndGridKeepTheInvariants) {
       EXPECT_NEAR(d.g_gs, mechanism.rigid_distances().g_gs, 1e-9);
       for (const PositionConstraint& c : mechanism.constraints()) {
         const Vec3 m = PointFromTriad(pose, c.triad);
-        const Vec3 chassis = c.chassis + sweep.rack_mm * c.rack_direction;
+        const Vec3 chassis = c.driver < 0
+                                 ? c.chassis
+                                 : Vec3(c.chassis + sweep.inputs[c.driver] * c.driver_direction);
         const auto* distance = std::get_if<DistanceConstraint>(&c.kind);
         const auto* on_line = std::get_if<PointOnLineConstraint>(&c.kind);
         ASSERT_TRUE(distance != nullptr || on_line != nullptr);
@@ -181,7 +185,7 @@ TEST(AckermannTest, McPhersonRackSweepAndGridKeepTheInvariants) {
                 ? (m - chassis).norm() - distance->length
                 : (PointFromTriad(pose, on_line->normal_triad) - pose.gs).dot(chassis - m);
         EXPECT_NEAR(error, 0.0, 1e-9)
-            << "rack " << sweep.rack_mm << " travel " << sweep.grid.travel[i];
+            << "rack " << steer.grid.travel[k] << " travel " << sweep.grid.travel[i];
       }
       ++positions;
     }
@@ -196,18 +200,20 @@ TEST(AckermannTest, RackVelocityMatchesCentralDifferences) {
   const double z = mechanism.design_pose().gs.z() + 30.0;
   for (const double s : {-25.0, 0.0, 17.0}) {
     CarrierPose pose = mechanism.design_pose();
-    ASSERT_EQ(SolvePosition(mechanism, z, tight, &pose, nullptr, s).status,
+    ASSERT_EQ(SolvePosition(mechanism, z, tight, &pose, nullptr, mechanism.RackAt(s)).status,
               PositionStatus::kConverged);
-    const PoseDerivatives d = ComputePoseDerivatives(mechanism, pose, s);
+    const PoseDerivatives d = ComputePoseDerivatives(mechanism, pose, mechanism.RackAt(s));
     constexpr double h = 1e-3;
     CarrierPose plus = pose, minus = pose;
-    ASSERT_EQ(SolvePosition(mechanism, z, tight, &plus, nullptr, s + h).status,
+    ASSERT_EQ(SolvePosition(mechanism, z, tight, &plus, nullptr, mechanism.RackAt(s + h)).status,
               PositionStatus::kConverged);
-    ASSERT_EQ(SolvePosition(mechanism, z, tight, &minus, nullptr, s - h).status,
+    ASSERT_EQ(SolvePosition(mechanism, z, tight, &minus, nullptr, mechanism.RackAt(s - h)).status,
               PositionStatus::kConverged);
     const Vec3 difference = (plus.gd - minus.gd) / (2 * h);
-    EXPECT_LT((difference - d.rack_velocity.gd).cwiseAbs().maxCoeff(), 1e-7) << s;
-    EXPECT_EQ(d.rack_velocity.gs.z(), 0.0);
+    const CarrierPose& rack_velocity =
+        d.driver_velocity[static_cast<std::size_t>(mechanism.rack_driver())];
+    EXPECT_LT((difference - rack_velocity.gd).cwiseAbs().maxCoeff(), 1e-7) << s;
+    EXPECT_EQ(rack_velocity.gs.z(), 0.0);
   }
 }
 

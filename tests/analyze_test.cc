@@ -28,7 +28,7 @@ TEST(AnalyzeTest, TravelSweepReportsAssembledPositions) {
     ASSERT_EQ(analysis.curves.size(), sweep.grid.travel.size());
     for (std::size_t i = sweep.first_solved; i <= sweep.last_solved; ++i) {
       for (const PositionConstraint& c : mechanism.constraints()) {
-        EXPECT_LT(std::abs(c.ResidualAt(sweep.poses[i], 0.0)), 1e-9) << "at " << i;
+        EXPECT_LT(std::abs(c.ResidualAt(sweep.poses[i], {})), 1e-9) << "at " << i;
       }
     }
     const std::size_t design = sweep.grid.design_index;

@@ -167,11 +167,12 @@ TEST(ChannelTest, SweepDerivativesSolveTheirLinearSystems) {
                     .maxCoeff(),
                 bound(d.acceleration) + 1e-12)
           << file << " at " << k;
-      if (mechanism.steering()) {
-        EXPECT_LT((jacobian * coordinates(d.rack_velocity) + RackColumn(mechanism, pose, 0.0))
+      for (int driver = 0; driver < static_cast<int>(mechanism.drivers().size()); ++driver) {
+        const CarrierPose& v = d.driver_velocity[static_cast<std::size_t>(driver)];
+        EXPECT_LT((jacobian * coordinates(v) + DriverColumn(mechanism, pose, {}, driver))
                       .cwiseAbs()
                       .maxCoeff(),
-                  bound(d.rack_velocity) + 1e-12)
+                  bound(v) + 1e-12)
             << file << " at " << k;
       }
     }

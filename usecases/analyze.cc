@@ -65,7 +65,8 @@ SteeringAnalysis AnalyzeSteering(const Mechanism& mechanism, const SteeringSpec&
   const TravelRange requested = spec.rack.value_or(mechanism.description().steering->travel);
   const double reach = std::max(-requested.from, requested.to);
   SweepData rack(TravelGrid::FromRange({-reach, reach, requested.step}), /*with_velocities=*/true);
-  rack.input = SweepInput::kRack;
+  rack.input = SweepInput::kDriver;
+  rack.driver = mechanism.rack_driver();
   RunSweep(mechanism, spec.newton, rack);
   SteeringAnalysis analysis;
   if (!rack.design_solved) {
@@ -87,7 +88,7 @@ SteeringAnalysis AnalyzeSteering(const Mechanism& mechanism, const SteeringSpec&
     std::optional<ChannelTable> grid;
     for (std::size_t k = rack.first_solved; k <= rack.last_solved; ++k) {
       SweepData sweep(TravelGrid::FromRange(mechanism.description().travel), true);
-      sweep.rack_mm = rack.grid.travel[k];
+      sweep.inputs = mechanism.RackAt(rack.grid.travel[k]);
       sweep.start = rack.poses[k];
       RunSweep(mechanism, spec.newton, sweep);
       if (!sweep.complete() && analysis.complete) {

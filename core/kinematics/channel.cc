@@ -227,13 +227,15 @@ WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& j
   w.alpha = rates.Of(derivatives.acceleration, w.omega, derivatives.velocity);
   w.center_acceleration = derivatives.acceleration.gs;
   if (!joints.found() && mechanism.steering()) {
-    const Vec3 omega = rates.Of(derivatives.rack_velocity);
+    const CarrierPose& rack_velocity =
+        derivatives.driver_velocity[static_cast<std::size_t>(mechanism.rack_driver())];
+    const Vec3 omega = rates.Of(rack_velocity);
     const double rate = omega.norm();
     Vec3 point = Vec3::Constant(kNaN), direction = Vec3::Constant(kNaN);
     if (rate > kNoRotation) {
       direction = omega / rate;
       if (direction.z() < 0.0) direction = -direction;
-      point = pose.gs + omega.cross(derivatives.rack_velocity.gs) / (rate * rate);
+      point = pose.gs + omega.cross(rack_velocity.gs) / (rate * rate);
     }
     for (int k = 0; k < 3; ++k) {
       w.kingpin_lower(k) = Dual(point(k));
@@ -842,7 +844,7 @@ ChannelTable ComputeChannelTable(const Mechanism& mechanism, const SweepData& sw
   WheelState<double> state;
   for (std::size_t i = sweep.first_solved, row = 0; i <= sweep.last_solved; ++i, ++row) {
     table.travel.push_back(sweep.TravelAt(i));
-    if (mechanism.steering()) table.rack.push_back(sweep.RackAt(i));
+    if (mechanism.steering()) table.rack.push_back(sweep.InputsAt(i)[mechanism.rack_driver()]);
     table.max_residual_mm.push_back(sweep.max_residual_mm[i]);
     table.iterations.push_back(sweep.iterations[i]);
     if (rates) {

@@ -22,7 +22,7 @@ void DistanceRow(const Vec3& a, const Vec3& b, double d, int col_a, int col_b, d
 
 void EvaluateConstraintEquations(const Mechanism& mechanism, const CarrierPose& pose,
                                  ConstraintResidual* residual, ConstraintJacobian* jacobian,
-                                 double rack_mm) {
+                                 const DriverValues& inputs) {
   constexpr int kG = 0, kGs = 3, kGd = 6;
   const RigidBodyDistances& rigid = mechanism.rigid_distances();
   ConstraintResidual& f = *residual;
@@ -40,7 +40,7 @@ void EvaluateConstraintEquations(const Mechanism& mechanism, const CarrierPose& 
   int row = 3;
   for (const PositionConstraint& c : mechanism.constraints()) {
     const Vec3 m = triad.Point(c.triad);
-    const Vec3 chassis = c.ChassisAt(rack_mm);
+    const Vec3 chassis = c.ChassisAt(inputs);
     if (jacobian == nullptr) {
       f(row) = std::visit(
           [&](const auto& kind) { return kind.Residual(triad, c.triad, m, chassis, nullptr); },
@@ -59,16 +59,17 @@ void EvaluateConstraintEquations(const Mechanism& mechanism, const CarrierPose& 
   }
 }
 
-ConstraintResidual RackColumn(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm) {
+ConstraintResidual DriverColumn(const Mechanism& mechanism, const CarrierPose& pose,
+                                const DriverValues& inputs, int driver) {
   ConstraintResidual column = ConstraintResidual::Zero();
   const PoseTriad triad(pose);
   int row = 3;
   for (const PositionConstraint& c : mechanism.constraints()) {
-    if (!c.rack_direction.isZero()) {
+    if (driver >= 0 && c.driver == driver) {
       const Vec3 m = triad.Point(c.triad);
-      const Vec3 chassis = c.ChassisAt(rack_mm);
+      const Vec3 chassis = c.ChassisAt(inputs);
       column(row) = std::visit(
-          [&](const auto& kind) { return kind.RackTerm(triad, m, chassis, c.rack_direction); },
+          [&](const auto& kind) { return kind.DriverTerm(triad, m, chassis, c.driver_direction); },
           c.kind);
     }
     ++row;
@@ -77,7 +78,7 @@ ConstraintResidual RackColumn(const Mechanism& mechanism, const CarrierPose& pos
 }
 
 ConstraintResidual ConstraintCurvature(const Mechanism& mechanism, const CarrierPose& pose,
-                                       const CarrierPose& v, double rack_mm) {
+                                       const CarrierPose& v, const DriverValues& inputs) {
   ConstraintResidual curvature;
   const RigidBodyDistances& rigid = mechanism.rigid_distances();
   curvature(0) = (v.g - v.gd).squaredNorm() / rigid.g_gd;
@@ -88,7 +89,7 @@ ConstraintResidual ConstraintCurvature(const Mechanism& mechanism, const Carrier
   int row = 3;
   for (const PositionConstraint& c : mechanism.constraints()) {
     const Vec3 m = triad.Point(c.triad);
-    const Vec3 chassis = c.ChassisAt(rack_mm);
+    const Vec3 chassis = c.ChassisAt(inputs);
     curvature(row) = std::visit(
         [&](const auto& kind) { return kind.Curvature(triad, motion, c.triad, m, chassis); },
         c.kind);

@@ -40,18 +40,21 @@ inline CarrierPose PoseOfUnknowns(const UnknownVector& x, double driver) {
 // constraints, eq. 23), each distance written as (|A − B|² − d²) / (2 d): the paper's equation
 // divided by a constant, so the roots and the Newton iterates are the paper's while the residual
 // reads as a length error in mm. A strut's two rows are n · (C − M), also in mm. Carrier points
-// come from their constant triad coordinates (PointFromTriad); the rack's chassis joint is moved
-// by `rack_mm` along the rack. `jacobian`, when not null, receives ∂F/∂pose exactly.
+// come from their constant triad coordinates (PointFromTriad); a driven chassis joint is moved by
+// its driver's value in `inputs` (a driver without one at 0). `jacobian`, when not null, receives
+// ∂F/∂pose exactly.
 void EvaluateConstraintEquations(const Mechanism& mechanism, const CarrierPose& pose,
                                  ConstraintResidual* residual, ConstraintJacobian* jacobian,
-                                 double rack_mm = 0.0);
+                                 const DriverValues& inputs = {});
 
-// ∂F/∂rack at `pose`: nonzero on the rows of the rack's chassis joint (zero without a rack).
-ConstraintResidual RackColumn(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm);
+// ∂F/∂(value of driver `driver`) at `pose`: nonzero on the rows of the chassis joints it moves
+// (zero for a driver the mechanism does not have).
+ConstraintResidual DriverColumn(const Mechanism& mechanism, const CarrierPose& pose,
+                                const DriverValues& inputs, int driver);
 
 // D²F[v, v], the second derivative of the residuals along the pose direction `v` (the curvature
 // term of the pose acceleration: ∂F/∂pose · a = −D²F[v, v] along a solution curve). Exact.
 ConstraintResidual ConstraintCurvature(const Mechanism& mechanism, const CarrierPose& pose,
-                                       const CarrierPose& v, double rack_mm = 0.0);
+                                       const CarrierPose& v, const DriverValues& inputs = {});
 
 }  // namespace suspopt

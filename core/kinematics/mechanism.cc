@@ -496,6 +496,12 @@ MechanismDescription WithChassisJoints(const Mechanism& mechanism,
   return d;
 }
 
+DriverValues Mechanism::RackAt(double rack_mm) const {
+  DriverValues values(static_cast<int>(drivers_.size()));
+  if (rack_driver_ >= 0) values.Set(rack_driver_, rack_mm);
+  return values;
+}
+
 void Mechanism::ValidateTravel() const { TravelGrid::FromRange(description_.travel); }
 
 void Mechanism::ResolveSteering() {
@@ -524,8 +530,16 @@ void Mechanism::ResolveSteering() {
     throw InputError(std::string("rack ") + e.what(), "steering.travel");
   }
   steering_ = SteeringRack{joint, steering.direction.normalized()};
+  rack_driver_ = static_cast<int>(drivers_.size());
+  drivers_.push_back(Driver{.kind = DriverKind::kRack,
+                            .name = "rack",
+                            .joints = {joint},
+                            .direction = steering_->direction});
   for (PositionConstraint& c : constraints_) {
-    if (c.chassis_joint == joint) c.rack_direction = steering_->direction;
+    if (c.chassis_joint == joint) {
+      c.driver = rack_driver_;
+      c.driver_direction = steering_->direction;
+    }
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include "core/kinematics/body_point.h"
 #include "core/kinematics/carrier_pose.h"
+#include "core/kinematics/driver.h"
 #include "core/kinematics/mechanism_description.h"
 #include "core/kinematics/position_constraint.h"
 #include "core/kinematics/rocker.h"
@@ -82,6 +83,13 @@ class Mechanism {
   }
   const std::vector<ChassisJointInfo>& chassis_joints() const { return chassis_joints_; }
   const std::optional<SteeringRack>& steering() const { return steering_; }
+  // The drivers besides the wheel travel (core/kinematics/driver.h): the steering rack, when
+  // there is one. A position's DriverValues follow this order.
+  const std::vector<Driver>& drivers() const { return drivers_; }
+  // The steering rack's index in drivers(), -1 without a rack.
+  int rack_driver() const { return rack_driver_; }
+  // `rack_mm` as the value of the steering rack (at 0 without one), every other driver at 0.
+  DriverValues RackAt(double rack_mm) const;
   const std::vector<RockerInfo>& rockers() const { return rockers_; }
   const std::vector<DamperInfo>& dampers() const { return dampers_; }
   // The unknowns of the position analysis: the carrier's eight, then one angle per rocker. The
@@ -142,6 +150,8 @@ class Mechanism {
   std::array<PositionConstraint, kConstraintCount> constraints_{};
   std::vector<ChassisJointInfo> chassis_joints_;
   std::optional<SteeringRack> steering_;
+  std::vector<Driver> drivers_;
+  int rack_driver_ = -1;
   std::vector<RockerInfo> rockers_;
   std::vector<DamperInfo> dampers_;
 };

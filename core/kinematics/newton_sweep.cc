@@ -16,16 +16,18 @@ namespace {
 // The pose derivatives at a converged pose from one factorisation of the exact ∂F/∂x there.
 // (Measured: a fresh 8 × 8 factorisation and three plain solves cost less than refining the
 // solves of Newton's older factorisation, which take two solves each.)
-PoseDerivatives DerivativesFrom(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm,
-                                const ConstraintJacobian& jacobian) {
+PoseDerivatives DerivativesFrom(const Mechanism& mechanism, const CarrierPose& pose,
+                                const DriverValues& inputs, const ConstraintJacobian& jacobian) {
   const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
   PoseDerivatives d;
   d.velocity = PoseOfUnknowns(lu.solve(-jacobian.col(kDriverColumn)), 1.0);
   d.acceleration =
-      PoseOfUnknowns(lu.solve(-ConstraintCurvature(mechanism, pose, d.velocity, rack_mm)), 0.0);
-  d.rack_velocity = mechanism.steering()
-                        ? PoseOfUnknowns(lu.solve(-RackColumn(mechanism, pose, rack_mm)), 0.0)
-                        : CarrierPose{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+      PoseOfUnknowns(lu.solve(-ConstraintCurvature(mechanism, pose, d.velocity, inputs)), 0.0);
+  const int drivers = static_cast<int>(mechanism.drivers().size());
+  for (int k = 0; k < drivers; ++k) {
+    d.driver_velocity[static_cast<std::size_t>(k)] =
+        PoseOfUnknowns(lu.solve(-DriverColumn(mechanism, pose, inputs, k)), 0.0);
+  }
   return d;
 }
 
@@ -115,7 +117,7 @@ std::string ToString(PositionStatus status) {
 
 PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
                                const NewtonOptions& options, CarrierPose* pose,
-                               PoseDerivatives* derivatives, double rack_mm) {
+                               PoseDerivatives* derivatives, const DriverValues& inputs) {
   PositionSolution solution;
   pose->gs.z() = z_gs;
   ConstraintResidual residual;
@@ -128,7 +130,7 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
     // derivatives wanted, take the exact Jacobian now rather than evaluate again.
     const bool final_jacobian = derivatives != nullptr && last_step <= options.tolerance_mm;
     EvaluateConstraintEquations(mechanism, *pose, &residual,
-                                refactor || final_jacobian ? &jacobian : nullptr, rack_mm);
+                                refactor || final_jacobian ? &jacobian : nullptr, inputs);
     solution.iterations = iteration;
     solution.max_residual_mm = residual.cwiseAbs().maxCoeff();
     if (!std::isfinite(solution.max_residual_mm)) {
@@ -139,8 +141,8 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
       solution.status = PositionStatus::kConverged;
       if (derivatives != nullptr) {
         if (!final_jacobian)
-          EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian, rack_mm);
-        *derivatives = DerivativesFrom(mechanism, *pose, rack_mm, jacobian);
+          EvaluateConstraintEquations(mechanism, *pose, &residual, &jacobian, inputs);
+        *derivatives = DerivativesFrom(mechanism, *pose, inputs, jacobian);
       }
       return solution;
     }
@@ -171,21 +173,22 @@ PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
   }
 }
 
-CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm) {
+CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose,
+                         const DriverValues& inputs) {
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
-  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, inputs);
   const UnknownVector dx = Eigen::PartialPivLU<UnknownJacobian>(UnknownColumns(jacobian))
                                .solve(-jacobian.col(kDriverColumn));
   return PoseOfUnknowns(dx, 1.0);
 }
 
 PoseDerivatives ComputePoseDerivatives(const Mechanism& mechanism, const CarrierPose& pose,
-                                       double rack_mm) {
+                                       const DriverValues& inputs) {
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
-  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
-  return DerivativesFrom(mechanism, pose, rack_mm, jacobian);
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, inputs);
+  return DerivativesFrom(mechanism, pose, inputs, jacobian);
 }
 
 SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)
@@ -220,14 +223,14 @@ std::string SweepData::Describe() const {
 void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepData& data) {
   const std::size_t design = data.grid.design_index;
   const double z0 = mechanism.design_pose().gs.z();
-  const bool rack_sweep = data.input == SweepInput::kRack;
+  const bool driver_sweep = data.input == SweepInput::kDriver;
   data.bump = SweepEnd{};
   data.rebound = SweepEnd{};
   data.first_solved = data.last_solved = design;
   // Solves position k from `guess` at the inputs of the grid: the carrier, then its rockers.
   const auto solve = [&](std::size_t k, CarrierPose* guess, PoseDerivatives* derivatives) {
     PositionSolution solution = SolvePosition(mechanism, z0 + data.TravelAt(k), options, guess,
-                                              derivatives, data.RackAt(k));
+                                              derivatives, data.InputsAt(k));
     if (solution.status == PositionStatus::kConverged && !mechanism.rockers().empty()) {
       solution.rocker = RockerAtDeadPoint(mechanism, *guess);
       if (solution.rocker >= 0) solution.status = PositionStatus::kRockerDeadPoint;
@@ -261,7 +264,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
       const std::size_t prev = k - static_cast<std::size_t>(direction);
       CarrierPose guess = Predict(data, options.predictor, k, direction);
       // The predictor extrapolates Z_Gs too; a rack sweep holds it.
-      if (rack_sweep) guess.gs.z() = z0 + data.travel_mm;
+      if (driver_sweep) guess.gs.z() = z0 + data.travel_mm;
       PoseDerivatives derivatives;
       PositionSolution solution = solve(k, &guess, data.with_velocities ? &derivatives : nullptr);
       if (solution.status == PositionStatus::kConverged && solution.determinant_sign != 0 &&

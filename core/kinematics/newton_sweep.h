@@ -1,6 +1,7 @@
 // Kinematic analysis by Newton–Kantorovich over the wheel travel (paper, eq. 23–25).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -67,12 +68,14 @@ struct PositionSolution {
 // The derivatives of a solved pose with respect to the inputs, from the implicit function theorem
 // (∂F/∂x ẋ = −∂F/∂input; ∂F/∂x ẍ = −D²F[ṗ, ṗ] for the second order along the travel).
 struct PoseDerivatives {
-  CarrierPose velocity;       // d pose / d travel (mm per mm; gs.z() is 1)
-  CarrierPose acceleration;   // d² pose / d travel² (per mm; gs.z() is 0)
-  CarrierPose rack_velocity;  // d pose / d rack at fixed travel (zero without a steering rack)
+  CarrierPose velocity;      // d pose / d travel (mm per mm; gs.z() is 1)
+  CarrierPose acceleration;  // d² pose / d travel² (per mm; gs.z() is 0)
+  // d pose / d (value of driver k) at fixed travel, for each of Mechanism::drivers() (the rest
+  // zero).
+  std::array<CarrierPose, kMaxDrivers> driver_velocity = {};
 };
 
-// Solves the eight equations for the pose with Z_Gs = `z_gs` and the rack at `rack_mm`, starting
+// Solves the eight equations for the pose with Z_Gs = `z_gs` and the drivers at `inputs`, starting
 // from `*pose` (its gs.z() is overwritten). On return `*pose` holds the last iterate; it is a
 // solution only when the status is kConverged. Allocates nothing.
 // With `derivatives`, a converged solve also returns the pose's derivatives from one fresh
@@ -80,15 +83,17 @@ struct PoseDerivatives {
 // of Newton's older factorisation).
 PositionSolution SolvePosition(const Mechanism& mechanism, double z_gs,
                                const NewtonOptions& options, CarrierPose* pose,
-                               PoseDerivatives* derivatives = nullptr, double rack_mm = 0.0);
+                               PoseDerivatives* derivatives = nullptr,
+                               const DriverValues& inputs = {});
 
 // The pose velocity at a solved `pose`: d pose / d travel (mm per mm; gs.z() is 1), the tangent
 // −(∂F/∂x)⁻¹ ∂F/∂z of the implicit function theorem, from one exact Jacobian and LU factorisation
 // at `pose` itself. Allocates nothing.
-CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose, double rack_mm = 0.0);
+CarrierPose PoseVelocity(const Mechanism& mechanism, const CarrierPose& pose,
+                         const DriverValues& inputs = {});
 // All derivatives at a solved `pose`, from one fresh factorisation (what the sweep stores).
 PoseDerivatives ComputePoseDerivatives(const Mechanism& mechanism, const CarrierPose& pose,
-                                       double rack_mm = 0.0);
+                                       const DriverValues& inputs = {});
 
 // How the sweep ended in one direction (bump or rebound) from design.
 struct SweepEnd {
@@ -98,10 +103,10 @@ struct SweepEnd {
   PositionSolution failure;       // the failed solve, when !complete
 };
 
-// Which input a sweep varies; the other stays at SweepData's fixed value.
+// Which input a sweep varies; the others stay at SweepData's fixed values.
 enum class SweepInput {
-  kTravel,  // the wheel travel (the paper's sweep), at rack_mm
-  kRack,    // the steering rack, at travel_mm
+  kTravel,  // the wheel travel (the paper's sweep), the drivers at `inputs`
+  kDriver,  // driver `driver` (a steering rack), at travel_mm, the other drivers at `inputs`
 };
 
 // Per-sweep workspace and results (Pinocchio's Data): allocated once for a grid, reused by every
@@ -113,8 +118,9 @@ struct SweepData {
 
   TravelGrid grid;  // values of the swept input, mm; design_index is where it is 0
   SweepInput input = SweepInput::kTravel;
-  double travel_mm = 0.0;  // the fixed travel of a rack sweep
-  double rack_mm = 0.0;    // the fixed rack of a travel sweep
+  int driver = -1;         // the swept driver of a kDriver sweep (Mechanism::drivers())
+  double travel_mm = 0.0;  // the fixed travel of a driver sweep
+  DriverValues inputs;     // the fixed driver values (none given: all at 0)
   // The first guess at grid.design_index; the design pose when empty (enough at rack 0).
   std::optional<CarrierPose> start;
   bool with_velocities = false;
@@ -135,8 +141,12 @@ struct SweepData {
   double TravelAt(std::size_t i) const {
     return input == SweepInput::kTravel ? grid.travel[i] : travel_mm;
   }
-  double RackAt(std::size_t i) const {
-    return input == SweepInput::kRack ? grid.travel[i] : rack_mm;
+  DriverValues InputsAt(std::size_t i) const {
+    DriverValues values = inputs;
+    if (input == SweepInput::kDriver) {
+      values.Set(driver, grid.travel[i]);
+    }
+    return values;
   }
   // One line for a user: the reached range and why each incomplete direction stopped.
   std::string Describe() const;

@@ -11,7 +11,7 @@ namespace {
 
 // ∂F/∂c for all joints: 8 × 3 joints.
 Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> ConstraintJointDerivatives(
-    const Mechanism& mechanism, const CarrierPose& pose, double rack_mm) {
+    const Mechanism& mechanism, const CarrierPose& pose, const DriverValues& inputs) {
   const int joints = static_cast<int>(mechanism.chassis_joints().size());
   Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> d_f =
       Eigen::Matrix<double, kUnknowns, Eigen::Dynamic>::Zero(kUnknowns, 3 * joints);
@@ -23,7 +23,7 @@ Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> ConstraintJointDerivatives(
         .point = PointFromTriad(pose, c.triad),
         .design_point =
             mechanism.carrier_points()[static_cast<std::size_t>(c.carrier_point)].position,
-        .chassis = c.ChassisAt(rack_mm),
+        .chassis = c.ChassisAt(inputs),
         .design_chassis = c.chassis,
         .pose = &pose,
         .design_pose = &mechanism.design_pose()};
@@ -47,14 +47,15 @@ Eigen::Matrix<double, 9, Eigen::Dynamic> SensitivitiesFrom(
 
 // −(∂F/∂x)⁻¹ ∂F/∂c for columns [first, first + count) of ∂F/∂c (joint j's are 3 j .. 3 j + 2).
 Eigen::Matrix<double, 9, Eigen::Dynamic> SensitivityColumns(const Mechanism& mechanism,
-                                                            const CarrierPose& pose, double rack_mm,
+                                                            const CarrierPose& pose,
+                                                            const DriverValues& inputs,
                                                             Eigen::Index first,
                                                             Eigen::Index count) {
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
-  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, inputs);
   const Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> d_f =
-      ConstraintJointDerivatives(mechanism, pose, rack_mm);
+      ConstraintJointDerivatives(mechanism, pose, inputs);
   const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
   Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> dx(kUnknowns, count);
   for (Eigen::Index col = 0; col < count; ++col) dx.col(col) = lu.solve(-d_f.col(first + col));
@@ -64,23 +65,24 @@ Eigen::Matrix<double, 9, Eigen::Dynamic> SensitivityColumns(const Mechanism& mec
 }  // namespace
 
 Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const CarrierPose& pose,
-                                            int joint, double rack_mm) {
-  return SensitivityColumns(mechanism, pose, rack_mm, 3 * joint, 3);
+                                            int joint, const DriverValues& inputs) {
+  return SensitivityColumns(mechanism, pose, inputs, 3 * joint, 3);
 }
 
 Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mechanism,
                                                            const CarrierPose& pose,
-                                                           double rack_mm) {
-  return SensitivityColumns(mechanism, pose, rack_mm, 0,
+                                                           const DriverValues& inputs) {
+  return SensitivityColumns(mechanism, pose, inputs, 0,
                             3 * static_cast<Eigen::Index>(mechanism.chassis_joints().size()));
 }
 
 Eigen::MatrixXd PoseSensitivityProduct(
     const Mechanism& mechanism, const CarrierPose& pose,
-    const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 9>>& gradients, double rack_mm) {
+    const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 9>>& gradients,
+    const DriverValues& inputs) {
   ConstraintResidual residual;
   ConstraintJacobian jacobian;
-  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, rack_mm);
+  EvaluateConstraintEquations(mechanism, pose, &residual, &jacobian, inputs);
   const Eigen::PartialPivLU<UnknownJacobian> lu(UnknownColumns(jacobian));
   const Eigen::Index rows = gradients.rows();
   Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> adjoint(kUnknowns, rows);
@@ -90,7 +92,7 @@ Eigen::MatrixXd PoseSensitivityProduct(
         gradients.row(r).rightCols<kPoseCoordinates - kDriverColumn - 1>().transpose();
     adjoint.col(r) = lu.transpose().solve(g_x);
   }
-  return -adjoint.transpose() * ConstraintJointDerivatives(mechanism, pose, rack_mm);
+  return -adjoint.transpose() * ConstraintJointDerivatives(mechanism, pose, inputs);
 }
 
 }  // namespace suspopt

@@ -17,16 +17,16 @@ namespace suspopt {
 // Returns the 9 × 3 matrix whose rows are X_G Y_G Z_G X_Gs Y_Gs Z_Gs X_Gd Y_Gd Z_Gd (the Z_Gs row,
 // the driver, is zero) and whose columns are the joint's x, y, z. At the design position it is
 // zero: the design pose does not depend on the chassis joints. A strut's top mount T: its axis is
-// defined at design through T, so ∂F/∂T = n + (∂n/∂T)ᵀ (T − M). `rack_mm`: the pose's rack
+// defined at design through T, so ∂F/∂T = n + (∂n/∂T)ᵀ (T − M). `inputs`: the pose's drivers
 // position.
 Eigen::Matrix<double, 9, 3> PoseSensitivity(const Mechanism& mechanism, const CarrierPose& pose,
-                                            int joint, double rack_mm = 0.0);
+                                            int joint, const DriverValues& inputs = {});
 
 // ∂pose/∂c for every chassis joint at once: one factorisation, 3 × joints back-substitutions.
 // Column 3 j + k is joint j's coordinate k (the columns of PoseSensitivity(…, j)).
 Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mechanism,
                                                            const CarrierPose& pose,
-                                                           double rack_mm = 0.0);
+                                                           const DriverValues& inputs = {});
 
 // gradients · ∂pose/∂c for every chassis joint at once, for `gradients` with respect to the pose at
 // a solved `pose` (rows × 9, the columns of ChannelGradients' pose part): the adjoint form
@@ -37,6 +37,6 @@ Eigen::Matrix<double, 9, Eigen::Dynamic> PoseSensitivities(const Mechanism& mech
 Eigen::MatrixXd PoseSensitivityProduct(
     const Mechanism& mechanism, const CarrierPose& pose,
     const Eigen::Ref<const Eigen::Matrix<double, Eigen::Dynamic, 9>>& gradients,
-    double rack_mm = 0.0);
+    const DriverValues& inputs = {});
 
 }  // namespace suspopt

@@ -50,10 +50,10 @@ Vec3 PointOnLineConstraint::JointDerivative(const JointContext& at) const {
   return n + d_n.transpose() * (at.chassis - at.point);
 }
 
-double PositionConstraint::ResidualAt(const CarrierPose& pose, double rack_mm) const {
+double PositionConstraint::ResidualAt(const CarrierPose& pose, const DriverValues& inputs) const {
   const PoseTriad pose_triad(pose);
   const Vec3 m = pose_triad.Point(triad);
-  const Vec3 at = ChassisAt(rack_mm);
+  const Vec3 at = ChassisAt(inputs);
   return std::visit([&](const auto& k) { return k.Residual(pose_triad, triad, m, at, nullptr); },
                     kind);
 }

@@ -1,5 +1,5 @@
 // The position equations between a chassis joint and a carrier point, one kind per type: each
-// supplies its residual with its row of ∂F/∂pose, its term of the rack column, its curvature term
+// supplies its residual with its row of ∂F/∂pose, its term of a driver's column, its curvature term
 // along a pose direction and its derivative with respect to its chassis joint. The constraint
 // equations, the Newton sweep, the pose sensitivities and the whole-mechanism problem visit the
 // kind (std::visit), so a new kind is a type here and its entry in ConstraintKind: no other code
@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "core/kinematics/carrier_pose.h"
+#include "core/kinematics/driver.h"
 #include "core/kinematics/geometry.h"
 
 namespace suspopt {
@@ -46,11 +47,11 @@ struct PoseRow {
 };
 
 // What a kind's derivative with respect to its chassis joint reads: the carrier point at the pose
-// and at design, the joint as displaced (by the rack) and at design, and the two poses.
+// and at design, the joint as displaced (by its driver) and at design, and the two poses.
 struct JointContext {
   Vec3 point;         // M at the pose
   Vec3 design_point;  // M at design
-  Vec3 chassis;       // C, moved by the rack
+  Vec3 chassis;       // C, moved by its driver
   Vec3 design_chassis;
   const CarrierPose* pose;
   const CarrierPose* design_pose;
@@ -63,8 +64,8 @@ struct DistanceConstraint {
 
   double Residual(const PoseTriad& triad, const Vec3& t, const Vec3& m, const Vec3& chassis,
                   PoseRow* row) const;
-  double RackTerm(const PoseTriad& triad, const Vec3& m, const Vec3& chassis,
-                  const Vec3& rack) const;
+  double DriverTerm(const PoseTriad& triad, const Vec3& m, const Vec3& chassis,
+                    const Vec3& direction) const;
   double Curvature(const PoseTriad& triad, const TriadMotion& motion, const Vec3& t, const Vec3& m,
                    const Vec3& chassis) const;
   // A length defined at design moves with its joint.
@@ -81,8 +82,8 @@ struct PointOnLineConstraint {
 
   double Residual(const PoseTriad& triad, const Vec3& t, const Vec3& m, const Vec3& chassis,
                   PoseRow* row) const;
-  double RackTerm(const PoseTriad& triad, const Vec3& m, const Vec3& chassis,
-                  const Vec3& rack) const;
+  double DriverTerm(const PoseTriad& triad, const Vec3& m, const Vec3& chassis,
+                    const Vec3& direction) const;
   double Curvature(const PoseTriad& triad, const TriadMotion& motion, const Vec3& t, const Vec3& m,
                    const Vec3& chassis) const;
   // The axis defined at design through its top mount turns with it.
@@ -96,7 +97,7 @@ concept PositionConstraintKind = requires(const K& k, const PoseTriad& triad,
                                           const TriadMotion& motion, const Vec3& v, PoseRow* row,
                                           const JointContext& at) {
   { k.Residual(triad, v, v, v, row) } -> std::same_as<double>;
-  { k.RackTerm(triad, v, v, v) } -> std::same_as<double>;
+  { k.DriverTerm(triad, v, v, v) } -> std::same_as<double>;
   { k.Curvature(triad, motion, v, v, v) } -> std::same_as<double>;
   { k.JointDerivative(at) } -> std::same_as<Vec3>;
 };
@@ -121,17 +122,20 @@ struct PositionConstraint {
   int chassis_joint = 0;  // index into Mechanism::chassis_joints()
   Vec3 chassis = Vec3::Zero();
   Vec3 triad = Vec3::Zero();  // the carrier point's TriadCoordinates
-  // The rack direction (unit) when the chassis joint moves with the steering rack, else zero: the
-  // joint is at chassis + rack_mm · rack_direction.
-  Vec3 rack_direction = Vec3::Zero();
+  // The driver (index into Mechanism::drivers()) that moves the chassis joint, -1 for none; the
+  // joint is then at chassis + value · driver_direction (a copy of the driver's unit direction).
+  int driver = -1;
+  Vec3 driver_direction = Vec3::Zero();
 
-  // The joint where the rack has moved it.
-  Vec3 ChassisAt(double rack_mm) const { return chassis + rack_mm * rack_direction; }
+  // The joint where its driver has moved it.
+  Vec3 ChassisAt(const DriverValues& inputs) const {
+    return driver < 0 ? chassis : Vec3(chassis + inputs[driver] * driver_direction);
+  }
   // The residual at `pose`, by the kind: a length error in mm.
-  double ResidualAt(const CarrierPose& pose, double rack_mm) const;
+  double ResidualAt(const CarrierPose& pose, const DriverValues& inputs) const;
 };
 
-// The residuals, rack terms and curvatures are defined here, inline, because the Newton sweep
+// The residuals, driver terms and curvatures are defined here, inline, because the Newton sweep
 // evaluates them for every constraint at every iterate: defined out of line they made
 // sweep_benchmark's Sweep/* about 1.3x slower.
 
@@ -149,9 +153,9 @@ inline double DistanceConstraint::Residual(const PoseTriad& triad, const Vec3& t
   return (diff.squaredNorm() - length * length) / (2.0 * length);
 }
 
-inline double DistanceConstraint::RackTerm(const PoseTriad&, const Vec3& m, const Vec3& chassis,
-                                           const Vec3& rack) const {
-  return -(m - chassis).dot(rack) / length;
+inline double DistanceConstraint::DriverTerm(const PoseTriad&, const Vec3& m, const Vec3& chassis,
+                                             const Vec3& direction) const {
+  return -(m - chassis).dot(direction) / length;
 }
 
 inline double DistanceConstraint::Curvature(const PoseTriad&, const TriadMotion& motion,
@@ -178,9 +182,9 @@ inline double PointOnLineConstraint::Residual(const PoseTriad& triad, const Vec3
   return n.dot(w);
 }
 
-inline double PointOnLineConstraint::RackTerm(const PoseTriad& triad, const Vec3&, const Vec3&,
-                                              const Vec3& rack) const {
-  return triad.Direction(normal_triad).dot(rack);
+inline double PointOnLineConstraint::DriverTerm(const PoseTriad& triad, const Vec3&, const Vec3&,
+                                                const Vec3& direction) const {
+  return triad.Direction(normal_triad).dot(direction);
 }
 
 inline double PointOnLineConstraint::Curvature(const PoseTriad& triad, const TriadMotion& motion,
