@@ -388,5 +388,46 @@ TEST(SolveProtocolTest, AMultiObjectiveProblemIsRefused) {
   }
 }
 
+// Every solver holds its derivatives densely: a problem whose Jacobian would not fit in 1 GiB is
+// refused with one line before anything is evaluated or allocated (an extended Rosenbrock of
+// 10⁵ variables, whose 2 × 10⁵ residuals would need 2 × 10¹⁰ doubles); one just under the limit
+// is not refused for its size.
+TEST(SolveProtocolTest, AProblemTooLargeForDenseDerivativesIsRefused) {
+  class Rosenbrock final : public Problem {
+   public:
+    explicit Rosenbrock(int n) : n_(n) {}
+    std::string name() const override { return "rosenbrock-" + std::to_string(n_); }
+    int parameter_count() const override { return n_; }
+    Eigen::VectorXd start() const override { return Eigen::VectorXd::Constant(n_, -1.2); }
+    int residual_count() const override { return 2 * n_; }
+    bool Residuals(const double* x, double* r, double*) const override {
+      for (int i = 0; i + 1 < n_; i += 2) {
+        r[2 * i] = 10.0 * (x[i + 1] - x[i] * x[i]);
+        r[2 * i + 1] = 1.0 - x[i];
+      }
+      return true;
+    }
+
+   private:
+    int n_;
+  };
+  const Rosenbrock large(100000);
+  for (const std::string& name : SolverNames()) {
+    const SolverSummary s = MakeSolver(name)->Solve(large);
+    EXPECT_EQ(s.status, SolverStatus::kUnsupported) << name;
+    EXPECT_EQ(s.message,
+              "'rosenbrock-100000' has 100000 parameters, 200000 residuals and 0 constraints: "
+              "its dense derivatives would hold 2e+10 doubles (149.012 GiB), beyond the "
+              "1.34218e+08 (1 GiB) a solve holds")
+        << name;
+    EXPECT_EQ(s.evaluations.problem_calls(), 0) << name;
+  }
+  // 8192 parameters and 16384 residuals: 2^27 doubles, at the limit, are refused for another
+  // reason by the solver that takes joint fits only, and not for their size.
+  const SolverSummary at_limit = MakeSolver("lls")->Solve(Rosenbrock(8192));
+  EXPECT_EQ(at_limit.status, SolverStatus::kUnsupported);
+  EXPECT_EQ(at_limit.message.find("dense derivatives"), std::string::npos) << at_limit.message;
+}
+
 }  // namespace
 }  // namespace suspopt

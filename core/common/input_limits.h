@@ -34,6 +34,12 @@ inline constexpr double kMaxHalfWidthMm = 1e5;
 // ± this around its design position, mm (docs/optimisation.md "Envelopes").
 inline constexpr double kDefaultEnvelopeHalfWidthMm = 50.0;
 
+// The largest dense derivative a solve holds: 2^27 doubles (1 GiB) in the Jacobian of the
+// residuals or of the constraints, or in the Hessian. Every solver's derivatives are dense; a
+// larger problem is refused before anything is allocated, where the solvers' own copies of it
+// would exhaust the memory of a workstation.
+inline constexpr double kMaxDenseDerivativeDoubles = 134217728.0;
+
 // Names of links, chassis joints, carrier points, dampers: 1 to this many bytes.
 inline constexpr std::size_t kMaxNameBytes = 64;
 // The mechanism's own name: 1 to this many bytes of printable UTF-8.

@@ -7,7 +7,10 @@
 #include <exception>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
 
+#include "core/common/input_limits.h"
 #include "core/opt/first_order_error.h"
 
 namespace suspopt {
@@ -97,6 +100,22 @@ double ViolationAt(const Problem& problem, const Eigen::VectorXd& x) {
   }
 }
 
+// Why `problem` is too large for dense derivatives (empty when it is not): sizes as doubles, so
+// that no product overflows.
+std::string DenseSizeRefusal(const Problem& problem) {
+  const double n = problem.parameter_count();
+  const double largest = std::max({static_cast<double>(problem.residual_count()) * n,
+                                   static_cast<double>(problem.constraint_count()) * n, n * n});
+  if (largest <= limits::kMaxDenseDerivativeDoubles) return {};
+  std::ostringstream text;
+  text << "'" << problem.name() << "' has " << problem.parameter_count() << " parameters, "
+       << problem.residual_count() << " residuals and " << problem.constraint_count()
+       << " constraints: its dense derivatives would hold " << largest << " doubles ("
+       << largest * 8.0 / (1u << 30) << " GiB), beyond the " << limits::kMaxDenseDerivativeDoubles
+       << " (1 GiB) a solve holds";
+  return text.str();
+}
+
 }  // namespace
 
 SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) const {
@@ -108,7 +127,8 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
     summary.message = "'" + problem.name() + "' has " + std::to_string(problem.objective_count()) +
                       " objectives; a solver minimises one (ParetoSearch takes several)";
   } else {
-    summary.message = Unsupported(problem);
+    summary.message = DenseSizeRefusal(problem);
+    if (summary.message.empty()) summary.message = Unsupported(problem);
   }
   if (!summary.message.empty()) {
     summary.status = SolverStatus::kUnsupported;
