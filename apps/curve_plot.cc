@@ -40,8 +40,9 @@ std::string PlotCommands(const std::string& title, const std::vector<CurvePanel>
       << "\nset xlabel 'wheel travel dz [mm] (+ = bump)'\nset ylabel "
       << GnuplotLabel("[" + panel.unit + "]") << "\nplot ";
     for (std::size_t k = 0; k < panel.series.size(); ++k) {
-      s << (k ? ", " : "") << "$curves using 1:" << column++ << " with lines "
-        << panel.series[k].style << " title " << GnuplotLabel(panel.series[k].label);
+      s << (k ? ", " : "") << "$curves using 1:" << column++
+        << (panel.series[k].points ? " with points " : " with lines ") << panel.series[k].style
+        << " title " << GnuplotLabel(panel.series[k].label);
     }
     s << "\n";
   }

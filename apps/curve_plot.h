@@ -15,6 +15,7 @@ struct CurveSeries {
   std::string label;           // the legend's
   std::vector<double> values;  // one per travel position; NaN where there is none
   std::string style;           // gnuplot's: "lw 2 lc rgb 'black'"
+  bool points = false;         // drawn as points (measurements) rather than a line
 };
 
 struct CurvePanel {

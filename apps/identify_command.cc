@@ -25,7 +25,8 @@ struct IdentifyOptions {
 
 int RunIdentify(const IdentifyOptions& options) {
   const FitOptions& fit = options.fit;
-  const OptimizeOutputs outputs = fit.Outputs();
+  OptimizeOutputs outputs = fit.Outputs();
+  outputs.measured = true;
   std::vector<std::string> inputs = {options.mechanism, options.curves};
   if (!fit.reference.empty()) inputs.push_back(fit.reference);
   CheckOutputPaths(inputs, outputs.Paths());

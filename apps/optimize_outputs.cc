@@ -24,7 +24,7 @@ std::vector<std::string> OptimizeOutputs::Paths() const {
 void OptimizeOutputs::Write(const OptimizeResult& result, const nlohmann::json& report_json,
                             const std::string& written_by) const {
   if (!report.empty()) WriteOutputFile(report, report_json.dump(1) + "\n");
-  if (!plot_stem.empty()) PlotOptimization(result, plot_stem);
+  if (!plot_stem.empty()) PlotOptimization(result, plot_stem, measured);
   if (!mechanism.empty()) {
     std::ostringstream file;
     WriteMechanismFile(result.result->description(), file, written_by);

@@ -16,6 +16,7 @@ struct OptimizeOutputs {
   std::string mechanism;
   std::string report;
   std::string plot_stem;
+  bool measured = false;  // the targets are measured curves: the plot draws them as points
 
   // Every file Write may write, for the collision checks before the optimisation runs.
   std::vector<std::string> Paths() const;

@@ -31,7 +31,7 @@ TEST(CliIdentifyTest, FitsNoisyCurvesAndSaysHowWellEachJointIsKnown) {
       RunCli("identify " + testing::ExamplePath("identification/paper_3link_rear_shifted.yaml") +
                  " --curves " + testing::ExamplePath("identification/paper_3link_rear_noisy.csv") +
                  " --loss huber --loss-scale 0.2 --reference " + dir + "/truth.csv --report " +
-                 dir + "/id.json --out " + dir + "/id.yaml",
+                 dir + "/id.json --out " + dir + "/id.yaml --plot " + dir + "/fit.svg",
              dir);
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
   EXPECT_NE(r.stdout_text.find("identified from"), std::string::npos) << r.stdout_text;
@@ -48,6 +48,15 @@ TEST(CliIdentifyTest, FitsNoisyCurvesAndSaysHowWellEachJointIsKnown) {
   // come within a fraction of σ of the true ones (measured: 0.027 mm track, 0.0015° toe).
   EXPECT_LT(report["criteria"]["track"]["reference_max_abs_deviation"].get<double>(), 0.05);
   EXPECT_LT(report["criteria"]["toe"]["reference_max_abs_deviation"].get<double>(), 0.01);
+  // The plot draws the measured curves as points, one series per criterion.
+  const std::string script = testing::ReadFile(dir + "/fit.gp");
+  EXPECT_NE(script.find("identification (ceres)"), std::string::npos);
+  std::size_t points = 0;
+  for (std::size_t at = script.find("with points"); at != std::string::npos;
+       at = script.find("with points", at + 1)) {
+    ++points;
+  }
+  EXPECT_EQ(points, 7u);  // the paper's four and the three steering criteria
   const auto again = RunCli("analyze " + dir + "/id.yaml --quiet", dir);
   EXPECT_EQ(again.exit_code, 0) << again.stderr_text;
   EXPECT_NE(testing::ReadFile(dir + "/id.yaml").find("identified by suspopt identify"),

@@ -118,7 +118,9 @@ struct SweepData {
 
   TravelGrid grid;  // values of the swept input, mm; design_index is where it is 0
   SweepInput input = SweepInput::kTravel;
-  int driver = -1;         // the swept driver of a kDriver sweep (Mechanism::drivers())
+  // The swept driver of a kDriver sweep (Mechanism::drivers()); RunSweep throws
+  // std::out_of_range for a kDriver sweep without one.
+  int driver = -1;
   double travel_mm = 0.0;  // the fixed travel of a driver sweep
   DriverValues inputs;     // the fixed driver values (none given: all at 0)
   // The first guess at grid.design_index; the design pose when empty (enough at rack 0).
