@@ -63,6 +63,37 @@ CriterionOutcome Compare(const Criterion& criterion, const std::vector<double>& 
   return c;
 }
 
+// A chassis joint's fit follows from the kind of the equations that bind it: constant distances
+// make the paper's sphere fit, a point on a carrier-fixed line the line fit, and a kind of a
+// program's own has none here. The visitor is exhaustive, so a new built-in constraint kind does
+// not compile until it says its fit.
+enum class JointFit { kSpheres, kAxisLine, kNone };
+struct FitOfKind {
+  JointFit operator()(const DistanceConstraint&) const { return JointFit::kSpheres; }
+  JointFit operator()(const PointOnLineConstraint&) const { return JointFit::kAxisLine; }
+  JointFit operator()(const UserConstraint&) const { return JointFit::kNone; }
+};
+
+JointFit FitOf(const Mechanism& mechanism, int joint) {
+  for (const PositionConstraint& c : mechanism.constraints()) {
+    if (c.chassis_joint == joint) return std::visit(FitOfKind{}, c.kind);
+  }
+  return JointFit::kNone;
+}
+
+// Throws InputError naming the first joint the synthesis cannot fit.
+void RequireFits(const Mechanism& mechanism) {
+  for (std::size_t j = 0; j < mechanism.chassis_joints().size(); ++j) {
+    if (FitOf(mechanism, static_cast<int>(j)) != JointFit::kNone) continue;
+    const ChassisJointInfo& info = mechanism.chassis_joints()[j];
+    const Link& link = mechanism.links()[static_cast<std::size_t>(info.link)];
+    throw InputError(mechanism.name() + ": the per-joint synthesis has no fit for joint '" +
+                     info.id + "' of " + std::string(link.type()) + " link '" + link.name +
+                     "' (its equations are of a kind defined outside the library); optimise the "
+                     "whole mechanism instead");
+  }
+}
+
 }  // namespace
 
 ScaleCoefficients WithPaperScales(const Mechanism& mechanism, const std::array<double, 4>& paper) {
@@ -86,6 +117,7 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
   result.solver_options = solver.options();
   result.scale = ScaleOf(mechanism, options);
   result.guarded = options.guarded;
+  RequireFits(mechanism);
 
   // 1. The initial analysis.
   SweepData initial(TravelGrid::FromRange(mechanism.description().travel));
@@ -122,7 +154,8 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
     Vec3 joint = info.position;
     std::optional<JointFitProblem> sphere_fit;
     std::optional<LineFitProblem> line_fit;
-    if (link.type == LinkType::kStrut) {
+    if (FitOf(mechanism, static_cast<int>(&info - mechanism.chassis_joints().data())) ==
+        JointFit::kAxisLine) {
       // The axis lines of the imposed poses, fixed in the carrier as in the initial design.
       LineFitSpec spec;
       spec.joint_id = info.id;

@@ -424,7 +424,7 @@ void WholeMechanismProblem::CurveJacobian(const Mechanism& m, const SweepData& s
   int top_mount = -1;
   for (std::size_t jt = 0; jt < m.chassis_joints().size(); ++jt) {
     const Link& link = m.links()[static_cast<std::size_t>(m.chassis_joints()[jt].link)];
-    if (link.type == LinkType::kStrut) top_mount = static_cast<int>(jt);
+    if (link.kind->steering_role() == SteeringRole::kTopMount) top_mount = static_cast<int>(jt);
   }
   Eigen::Matrix<double, Eigen::Dynamic, 3> top_at_design;
   if (top_mount >= 0) {

@@ -84,7 +84,7 @@ TEST(PoseSensitivityTest, ARevoluteJointAlongItsAxisChangesNothing) {
   RunSweep(mechanism, NewtonOptions{}, sweep);
   for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
     const Link& link = mechanism.links()[static_cast<std::size_t>(info.link)];
-    if (link.type != LinkType::kRS) continue;
+    if (link.type() != "RS") continue;
     const Vec3 axis = (link.chassis[1].position - link.chassis[0].position).normalized();
     const int j = static_cast<int>(&info - mechanism.chassis_joints().data());
     for (std::size_t k = sweep.first_solved; k <= sweep.last_solved; k += 20) {

@@ -343,11 +343,12 @@ Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
   r.Require(node, entries, key, "name");
   const YAML::Node type_node = r.Require(node, entries, key, "type");
   const std::string type = r.String(type_node, key + ".type");
-  const auto parsed = ParseLinkType(type);
-  if (!parsed)
+  link.kind = LinkKindRegistry::Global().Find(type);
+  if (link.kind == nullptr) {
     r.Fail(type_node, key + ".type",
-           "unknown link type '" + type + "' (expected SS, RS, SR, RR or strut)");
-  link.type = *parsed;
+           "unknown link type " + Quoted(type) + " (expected " +
+               LinkKindRegistry::Global().NameList() + ")");
+  }
   const YAML::Node chassis = r.Require(node, entries, key, "chassis");
   for (const auto& [name, point] :
        r.Entries(chassis, key + ".chassis", {}, Reader::Keys::kPartNames)) {
@@ -656,7 +657,7 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
   e << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
   for (const Link& link : d.links) {
     e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << link.name << YAML::Key << "type"
-      << YAML::Value << std::string(ToString(link.type)) << YAML::Key << "chassis" << YAML::Value
+      << YAML::Value << std::string(link.type()) << YAML::Key << "chassis" << YAML::Value
       << YAML::BeginMap;
     for (const ChassisJoint& joint : link.chassis) {
       e << YAML::Key << joint.name << YAML::Value;

@@ -10,7 +10,7 @@ suspopt_library(suspopt_kinematics kinematics
   frame_convention.cc
   imposed_trajectory.cc
   kinematic_functions.cc
-  link.cc
+  link_kind.cc
   mechanism.cc
   newton_sweep.cc
   pose_sensitivity.cc

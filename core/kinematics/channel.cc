@@ -658,8 +658,9 @@ SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism) {
   int count = 0;
   const Link* strut = nullptr;
   for (const Link& link : mechanism.links()) {
-    if (link.type == LinkType::kStrut) strut = &link;
-    if (link.type != LinkType::kRS) continue;
+    const SteeringRole role = link.kind->steering_role();
+    if (role == SteeringRole::kTopMount) strut = &link;
+    if (role != SteeringRole::kBallJoint) continue;
     if (count == 2) return {};
     points[count++] = mechanism.FindCarrierPoint(link.carrier[0]);
   }

@@ -17,4 +17,7 @@ using Vec3Of = Eigen::Matrix<T, 3, 1>;
 inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
+// Points closer than this, mm, are one point: a link or an axis through them is undefined.
+inline constexpr double kCoincidentMm = 1e-3;
+
 }  // namespace suspopt

@@ -21,9 +21,6 @@
 namespace suspopt {
 namespace {
 
-// Joints closer than this are one joint; a revolute axis through them is undefined.
-constexpr double kCoincidentMm = 1e-3;
-
 std::string Format(const Vec3& v) {
   std::ostringstream out;
   out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
@@ -45,7 +42,7 @@ void RequireFinite(const Vec3& v, const std::string& what, const std::string& ke
 void RequireRevoluteAxis(const Link& link) {
   if (link.chassis.size() == 2 &&
       (link.chassis[0].position - link.chassis[1].position).norm() < kCoincidentMm) {
-    throw InputError("the two chassis joints of " + std::string(ToString(link.type)) + " link '" +
+    throw InputError("the two chassis joints of " + std::string(link.type()) + " link '" +
                          link.name + "' coincide at " + Format(link.chassis[0].position) +
                          ": they do not define a revolute axis",
                      "links." + link.name + ".chassis");
@@ -116,9 +113,14 @@ void Mechanism::ValidateNames() {
     if (!link_names.insert(link.name).second) {
       throw InputError("link '" + link.name + "' is defined twice", key);
     }
-    const std::string type(ToString(link.type));
-    const auto joints = static_cast<std::size_t>(ChassisJointCount(link.type));
-    const auto points = static_cast<std::size_t>(CarrierPointCount(link.type));
+    if (link.kind == nullptr) {
+      throw InputError("link '" + link.name + "' has no type (expected " +
+                           LinkKindRegistry::Global().NameList() + ")",
+                       key + ".type");
+    }
+    const std::string type(link.type());
+    const auto joints = static_cast<std::size_t>(link.kind->chassis_joint_count());
+    const auto points = static_cast<std::size_t>(link.kind->carrier_point_count());
     if (link.chassis.size() != joints) {
       throw InputError("link '" + link.name + "' of type " + type + " needs " +
                            std::to_string(joints) + " chassis joint" + (joints > 1 ? "s" : "") +
@@ -164,12 +166,13 @@ void Mechanism::ValidateNames() {
                          key + ".carrier");
       }
     }
-    constraint_total += ConstraintCount(link.type);
+    constraint_total += link.kind->constraint_count();
   }
   if (constraint_total != kConstraintCount) {
     throw InputError("the links add up to " + std::to_string(constraint_total) +
                          " constraints; a suspension with one degree of freedom (the wheel "
-                         "travel) needs exactly 5 (SS = 1, RS = SR = strut = 2, RR = 4)",
+                         "travel) needs exactly 5 (" +
+                         LinkKindRegistry::Global().ConstraintCounts() + ")",
                      "links");
   }
   if (description_.reference_point.empty()) {
@@ -256,69 +259,45 @@ void Mechanism::ComputeDesignPose() {
 
 void Mechanism::BuildConstraints() {
   chassis_joints_.clear();
-  std::size_t next = 0;
+  std::vector<PositionConstraint> equations;
   for (std::size_t l = 0; l < description_.links.size(); ++l) {
     const Link& link = description_.links[l];
-    const int first_joint = static_cast<int>(chassis_joints_.size());
+    std::vector<int> joints, points;
     for (std::size_t j = 0; j < link.chassis.size(); ++j) {
+      joints.push_back(static_cast<int>(chassis_joints_.size()));
       chassis_joints_.push_back({link.JointId(j),
                                  static_cast<int>(l),
                                  static_cast<int>(j),
                                  link.chassis[j].position,
                                  {}});
     }
-    if (link.type == LinkType::kStrut) {
-      // The strut's two equations: the top mount on the axis, along each of its two normals.
-      for (const int normal : {0, 1}) {
-        PositionConstraint& c = constraints_[next++];
-        c.kind = PointOnLineConstraint{.normal = normal};
-        c.carrier_point = FindCarrierPoint(link.carrier[0]);
-        c.chassis_joint = first_joint;
-        PlaceConstraint(c);
-      }
-      continue;
+    for (const std::string& point : link.carrier) points.push_back(FindCarrierPoint(point));
+    const std::size_t before = equations.size();
+    link.kind->AppendConstraints(joints, points, &equations);
+    if (equations.size() - before != static_cast<std::size_t>(link.kind->constraint_count())) {
+      throw std::logic_error("link kind '" + std::string(link.type()) + "' appended " +
+                             std::to_string(equations.size() - before) + " constraints, not its " +
+                             std::to_string(link.kind->constraint_count()));
     }
-    for (const std::string& point_name : link.carrier) {
-      for (std::size_t j = 0; j < link.chassis.size(); ++j) {
-        PositionConstraint& c = constraints_[next++];
-        c.kind = DistanceConstraint{};
-        c.carrier_point = FindCarrierPoint(point_name);
-        c.chassis_joint = first_joint + static_cast<int>(j);
-        PlaceConstraint(c);
-      }
-    }
+  }
+  for (std::size_t k = 0; k < constraints_.size(); ++k) {
+    constraints_[k] = std::move(equations[k]);
+    PlaceConstraint(constraints_[k]);
   }
 }
 
 void Mechanism::PlaceConstraint(PositionConstraint& c) const {
   const ChassisJointInfo& info = chassis_joints_[static_cast<std::size_t>(c.chassis_joint)];
-  const Link& link = description_.links[static_cast<std::size_t>(info.link)];
   const CarrierPoint& point = description_.carrier[static_cast<std::size_t>(c.carrier_point)];
   c.chassis = info.position;
   c.triad = carrier_triad_[static_cast<std::size_t>(c.carrier_point)];
-  if (auto* line = std::get_if<PointOnLineConstraint>(&c.kind)) {
-    // The axis through the carrier point and the top mount at design, fixed in the carrier: its
-    // two unit normals, n1 ⊥ the coordinate axis least aligned with it, n2 = u × n1.
-    if ((c.chassis - point.position).norm() < kCoincidentMm) {
-      throw InputError("strut '" + link.name + "' has no axis: its top mount '" + info.id +
-                           "' coincides with carrier point '" + point.name + "'",
-                       "links." + link.name);
-    }
-    const Vec3 u = (c.chassis - point.position).normalized();
-    Eigen::Index least = 0;
-    u.cwiseAbs().minCoeff(&least);
-    const Vec3 n1 = u.cross(Vec3::Unit(least)).normalized();
-    const Vec3 n = line->normal == 0 ? n1 : Vec3(u.cross(n1));
-    line->normal_triad = TriadCoordinates(design_pose_, design_pose_.gs + n);
-    return;
-  }
-  const double length = (point.position - c.chassis).norm();
-  if (length < kCoincidentMm) {
-    throw InputError("link '" + link.name + "' has zero length: carrier point '" + point.name +
-                         "' coincides with chassis joint '" + info.id + "'",
-                     "links." + link.name);
-  }
-  std::get<DistanceConstraint>(c.kind).length = length;
+  const ConstraintPlacement at{.chassis = c.chassis,
+                               .point = point.position,
+                               .design_pose = design_pose_,
+                               .link = description_.links[static_cast<std::size_t>(info.link)].name,
+                               .joint = info.id,
+                               .carrier_point = point.name};
+  std::visit([&](auto& kind) { kind.Place(at); }, c.kind);
 }
 
 void Mechanism::SetChassisJoints(const std::vector<Vec3>& joints) {
@@ -514,7 +493,8 @@ void Mechanism::ResolveSteering() {
                      "steering.joint");
   }
   const ChassisJointInfo& info = chassis_joints_[static_cast<std::size_t>(joint)];
-  if (description_.links[static_cast<std::size_t>(info.link)].type == LinkType::kStrut) {
+  if (description_.links[static_cast<std::size_t>(info.link)].kind->steering_role() ==
+      SteeringRole::kTopMount) {
     throw InputError("steering joint '" + steering.joint +
                          "' is a strut's top mount: the rack moves a tie rod's inner joint",
                      "steering.joint");
@@ -564,9 +544,10 @@ BodyPoint Mechanism::ResolveBodyPoint(const std::string& on, const Vec3& point,
                          (rockers ? " or a rocker" : ""),
                      key + ".on");
   }
-  if (link->type == LinkType::kStrut) {
-    throw InputError(what + " is on strut '" + link->name +
-                         "': the strut's lower body is the carrier (on: carrier)",
+  if (link->kind->body() == LinkBody::kNone) {
+    throw InputError(what + " is on " + std::string(link->type()) + " link '" + link->name +
+                         "', which has no body of its own: its lower body is the carrier (on: "
+                         "carrier)",
                      key + ".on");
   }
   BodyPoint body{.body = Body::kLink, .index = static_cast<int>(link - description_.links.begin())};
@@ -586,15 +567,16 @@ BodyPoint Mechanism::ResolveBodyPoint(const std::string& on, const Vec3& point,
   const Vec3 o = at_design(body.frame[0]);
   const Vec3 e1 = at_design(body.frame[1]) - o;
   const Vec3 e2 = at_design(body.frame[2]) - o;
-  if (link->type == LinkType::kSS) {
+  if (link->kind->body() == LinkBody::kSpinsOnAxis) {
     // A ball-jointed rod spins freely about its axis: only a point on the axis moves with it.
     const double along = (point - o).dot(e1) / e1.squaredNorm();
     const double off = (point - o - along * e1).norm();
     if (off > 1e-6 * std::max(1.0, e1.norm())) {
       std::ostringstream distance;
       distance << off;
-      throw InputError(what + " is " + distance.str() + " mm off the axis of SS link '" +
-                           link->name + "', which spins freely about it: put the point on the axis",
+      throw InputError(what + " is " + distance.str() + " mm off the axis of " +
+                           std::string(link->type()) + " link '" + link->name +
+                           "', which spins freely about it: put the point on the axis",
                        key + ".point");
     }
     body.coefficients = Vec3(along, 0.0, 0.0);

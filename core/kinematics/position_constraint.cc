@@ -1,7 +1,9 @@
 #include "core/kinematics/position_constraint.h"
 
+#include <string>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "core/common/error.h"
 #include "core/kinematics/carrier_frame.h"
 
 namespace suspopt {
@@ -48,6 +50,33 @@ Vec3 PointOnLineConstraint::JointDerivative(const JointContext& at) const {
     d_n.col(k) = PointFromTriad(pose, triad) - pose.gs;
   }
   return n + d_n.transpose() * (at.chassis - at.point);
+}
+
+void DistanceConstraint::Place(const ConstraintPlacement& at) {
+  length = (at.point - at.chassis).norm();
+  if (length < kCoincidentMm) {
+    throw InputError("link '" + std::string(at.link) + "' has zero length: carrier point '" +
+                         std::string(at.carrier_point) + "' coincides with chassis joint '" +
+                         std::string(at.joint) + "'",
+                     "links." + std::string(at.link));
+  }
+}
+
+void PointOnLineConstraint::Place(const ConstraintPlacement& at) {
+  // The axis through the carrier point and the top mount at design, fixed in the carrier: its
+  // two unit normals, n1 ⊥ the coordinate axis least aligned with it, n2 = u × n1.
+  if ((at.chassis - at.point).norm() < kCoincidentMm) {
+    throw InputError("strut '" + std::string(at.link) + "' has no axis: its top mount '" +
+                         std::string(at.joint) + "' coincides with carrier point '" +
+                         std::string(at.carrier_point) + "'",
+                     "links." + std::string(at.link));
+  }
+  const Vec3 u = (at.chassis - at.point).normalized();
+  Eigen::Index least = 0;
+  u.cwiseAbs().minCoeff(&least);
+  const Vec3 n1 = u.cross(Vec3::Unit(least)).normalized();
+  const Vec3 n = normal == 0 ? n1 : Vec3(u.cross(n1));
+  normal_triad = TriadCoordinates(at.design_pose, at.design_pose.gs + n);
 }
 
 double PositionConstraint::ResidualAt(const CarrierPose& pose, const DriverValues& inputs) const {

@@ -1,13 +1,17 @@
 // The position equations between a chassis joint and a carrier point, one kind per type: each
 // supplies its residual with its row of ∂F/∂pose, its term of a driver's column, its curvature term
-// along a pose direction and its derivative with respect to its chassis joint. The constraint
-// equations, the Newton sweep, the pose sensitivities and the whole-mechanism problem visit the
-// kind (std::visit), so a new kind is a type here and its entry in ConstraintKind: no other code
-// assumes which kinds exist. Hot path: fixed-size types, no allocation.
+// along a pose direction, its derivative with respect to its chassis joint and its placement (its
+// parameters from the design). The constraint equations, the Newton sweep, the pose sensitivities
+// and the whole-mechanism problem visit the kind (std::visit), so the library's kinds are types
+// here with their entry in ConstraintKind, and a program's own kind is a UserConstraintKind
+// (docs/library.md "Link kinds"): no other code assumes which kinds exist. Hot path: fixed-size
+// types, no allocation.
 #pragma once
 
 #include <Eigen/Core>
 #include <concepts>
+#include <memory>
+#include <string_view>
 #include <variant>
 
 #include "core/kinematics/carrier_pose.h"
@@ -57,6 +61,17 @@ struct JointContext {
   const CarrierPose* design_pose;
 };
 
+// What a kind reads to set its parameters at design: the joint and the carrier point there, the
+// design pose, and the names its error messages quote (views valid during the call).
+struct ConstraintPlacement {
+  Vec3 chassis = Vec3::Zero();
+  Vec3 point = Vec3::Zero();
+  CarrierPose design_pose = {};
+  std::string_view link = {};
+  std::string_view joint = {};          // "link.joint"
+  std::string_view carrier_point = {};  // the carrier point's name
+};
+
 // |M − C| = length, written (|M − C|² − l²) / (2 l): the paper's eq. 23 divided by a constant, so
 // its roots and Newton iterates are the paper's while the residual reads as a length error in mm.
 struct DistanceConstraint {
@@ -70,6 +85,8 @@ struct DistanceConstraint {
                    const Vec3& chassis) const;
   // A length defined at design moves with its joint.
   Vec3 JointDerivative(const JointContext& at) const;
+  // The length at design; throws InputError (key links.LINK) when the point and joint coincide.
+  void Place(const ConstraintPlacement& at);
 };
 
 // n · (C − M) = 0: a strut's top mount on the strut axis, n a unit normal of the axis fixed in
@@ -88,21 +105,68 @@ struct PointOnLineConstraint {
                    const Vec3& chassis) const;
   // The axis defined at design through its top mount turns with it.
   Vec3 JointDerivative(const JointContext& at) const;
+  // The normal `normal` of the axis through the carrier point and the top mount at design; throws
+  // InputError (key links.LINK) when they coincide.
+  void Place(const ConstraintPlacement& at);
+};
+
+// A kind of a program's own (a test's, a user's joint): the same members, virtual, so that it
+// needs no change to the library; the built-in kinds stay inline in the Newton sweep's loop and
+// only a mechanism that uses such a kind pays a virtual call per equation. Immutable, so that
+// copies of a mechanism share it across threads: placing makes a new one.
+class UserConstraintKind {
+ public:
+  virtual ~UserConstraintKind() = default;
+  // As DistanceConstraint's: the residual (mm) with its row of ∂F/∂pose when `row` is not null,
+  // ∂F/∂(driver value) for a joint moved along `direction`, d²F along the pose direction of
+  // `motion`, and ∂F/∂(chassis joint) with the parameters defined at design moving with it.
+  virtual double Residual(const PoseTriad& triad, const Vec3& t, const Vec3& m, const Vec3& chassis,
+                          PoseRow* row) const = 0;
+  virtual double DriverTerm(const PoseTriad& triad, const Vec3& m, const Vec3& chassis,
+                            const Vec3& direction) const = 0;
+  virtual double Curvature(const PoseTriad& triad, const TriadMotion& motion, const Vec3& t,
+                           const Vec3& m, const Vec3& chassis) const = 0;
+  virtual Vec3 JointDerivative(const JointContext& at) const = 0;
+  // This kind with its parameters set from the design `at` (never null); throws InputError with
+  // key "links.LINK" when `at` is degenerate for it.
+  virtual std::shared_ptr<const UserConstraintKind> Placed(const ConstraintPlacement& at) const = 0;
+};
+
+// The ConstraintKind alternative that holds a UserConstraintKind.
+struct UserConstraint {
+  std::shared_ptr<const UserConstraintKind> kind;
+
+  double Residual(const PoseTriad& triad, const Vec3& t, const Vec3& m, const Vec3& chassis,
+                  PoseRow* row) const {
+    return kind->Residual(triad, t, m, chassis, row);
+  }
+  double DriverTerm(const PoseTriad& triad, const Vec3& m, const Vec3& chassis,
+                    const Vec3& direction) const {
+    return kind->DriverTerm(triad, m, chassis, direction);
+  }
+  double Curvature(const PoseTriad& triad, const TriadMotion& motion, const Vec3& t, const Vec3& m,
+                   const Vec3& chassis) const {
+    return kind->Curvature(triad, motion, t, m, chassis);
+  }
+  Vec3 JointDerivative(const JointContext& at) const { return kind->JointDerivative(at); }
+  void Place(const ConstraintPlacement& at) { kind = kind->Placed(at); }
 };
 
 // What every kind supplies, checked at compile time for each alternative of ConstraintKind: a kind
 // missing a member or returning another type fails the static_assert below.
 template <class K>
-concept PositionConstraintKind = requires(const K& k, const PoseTriad& triad,
+concept PositionConstraintKind = requires(const K& k, K& placed, const PoseTriad& triad,
                                           const TriadMotion& motion, const Vec3& v, PoseRow* row,
-                                          const JointContext& at) {
+                                          const JointContext& at,
+                                          const ConstraintPlacement& design) {
   { k.Residual(triad, v, v, v, row) } -> std::same_as<double>;
   { k.DriverTerm(triad, v, v, v) } -> std::same_as<double>;
   { k.Curvature(triad, motion, v, v, v) } -> std::same_as<double>;
   { k.JointDerivative(at) } -> std::same_as<Vec3>;
+  { placed.Place(design) } -> std::same_as<void>;
 };
 
-using ConstraintKind = std::variant<DistanceConstraint, PointOnLineConstraint>;
+using ConstraintKind = std::variant<DistanceConstraint, PointOnLineConstraint, UserConstraint>;
 
 namespace internal {
 template <class Variant>
