@@ -13,6 +13,9 @@ option(SUSPOPT_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SUSPOPT_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(SUSPOPT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SUSPOPT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with ASan and UBSan)" OFF)
+# The sanitizer and fuzz trees build no Python module: Python cannot load an instrumented one
+# without preloading the sanitizer runtime.
+option(SUSPOPT_BUILD_PYTHON "Build the Python module where python3-dev and pybind11-dev are" ON)
 
 include(GNUInstallDirs)
 include(cmake/SuspoptTargets.cmake)
@@ -56,6 +59,10 @@ add_subdirectory(solvers)
 add_subdirectory(usecases)
 add_subdirectory(benchmarks)
 add_subdirectory(apps)
+set(SUSPOPT_PYTHON_BUILT OFF)
+if(SUSPOPT_BUILD_PYTHON AND NOT SUSPOPT_SANITIZE AND NOT SUSPOPT_FUZZ)
+  add_subdirectory(python)
+endif()
 
 if(SUSPOPT_BUILD_TESTS)
   enable_testing()

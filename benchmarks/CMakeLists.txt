@@ -26,7 +26,7 @@ target_compile_definitions(suspopt_bench PRIVATE SUSPOPT_VERSION="${PROJECT_VERS
 if(SUSPOPT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(sweep_benchmark sweep_benchmark.cc)
-  target_link_libraries(sweep_benchmark PRIVATE suspopt_core benchmark::benchmark)
+  target_link_libraries(sweep_benchmark PRIVATE suspopt_core suspopt_usecases benchmark::benchmark)
   target_compile_definitions(sweep_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(sweep_benchmark)
 

@@ -5,10 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
 #include "core/kinematics/channel.h"
 #include "core/kinematics/kinematic_functions.h"
 #include "core/kinematics/newton_sweep.h"
+#include "usecases/analyze.h"
 
 namespace {
 
@@ -80,6 +82,19 @@ void SweepAndChannels(benchmark::State& state, const std::string& file) {
   }
 }
 
+// What the Python module's `analyze()` runs, from C++: AnalyzeTravel with every channel (its own
+// sweep workspace per call, as a library user's call has) and the columns of `analyze --out`.
+// Python's figure for the same call: benchmarks/python_analyze_benchmark.py.
+void AnalyzeTravelColumns(benchmark::State& state, const std::string& file) {
+  const suspopt::Mechanism mechanism =
+      suspopt::LoadMechanism(std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file);
+  for (auto _ : state) {
+    const suspopt::TravelAnalysis analysis =
+        suspopt::AnalyzeTravel(mechanism, {.newton = {}, .with_channels = true});
+    benchmark::DoNotOptimize(suspopt::CurvesColumns(*analysis.channels));
+  }
+}
+
 // The two halves of SweepAndChannels: the sweep with pose derivatives at every position, and
 // the channel table of every applicable channel from a solved sweep.
 void SweepWithDerivatives(benchmark::State& state, const std::string& file) {
@@ -132,6 +147,8 @@ BENCHMARK_CAPTURE(SweepAndCurves, paper_3link, "paper_3link_rear.yaml")
 BENCHMARK_CAPTURE(SweepAndPaperColumns, paper_3link, "paper_3link_rear.yaml")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndChannels, paper_3link, "paper_3link_rear.yaml")
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(AnalyzeTravelColumns, paper_3link, "paper_3link_rear.yaml")
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndCurves, mcpherson, "mcpherson_front.yaml")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(SweepAndPaperColumns, mcpherson, "mcpherson_front.yaml")

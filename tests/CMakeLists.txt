@@ -46,22 +46,39 @@ suspopt_add_test(link_kind_test suspopt_problems suspopt_solvers)
 suspopt_add_test(travel_grid_test suspopt_core)
 suspopt_add_test(cli_analyze_test suspopt_core END_TO_END)
 
+# Tests written in Python run with Debian's python3 (its python3-jsonschema, python3-yaml,
+# python3-numpy and python3-pytest, which scripts/setup installs), not whichever python3 comes
+# first on the PATH.
+find_program(SUSPOPT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+
 # The installed package works from a prefix: install, then build examples/consumer against it
 # (Release only: it checks the package, not the code, and its second build takes a minute under
 # ASan).
 if(NOT SUSPOPT_SANITIZE)
+  set(python_dir "")
+  if(SUSPOPT_PYTHON_BUILT)
+    set(python_dir ${SUSPOPT_PYTHON_INSTALL_DIR})
+  endif()
   add_test(NAME install_and_find_package
            COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
-                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test -P
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test -DPYTHON_DIR=${python_dir}
+                   -DPYTHON=${SUSPOPT_SYSTEM_PYTHON} -P
                    ${CMAKE_CURRENT_SOURCE_DIR}/install_and_find_package.cmake)
   set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)
 endif()
 
-# Tests written in Python run with Debian's python3 (its python3-jsonschema and python3-yaml, which
-# scripts/setup installs), not whichever python3 comes first on the PATH.
-find_program(SUSPOPT_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME mechanism_schema
          COMMAND ${SUSPOPT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/mechanism_schema_test.py)
+# The Python module as a user meets it (pytest, Debian's python3-pytest), against the command
+# line's output; where the module is built.
+if(SUSPOPT_PYTHON_BUILT)
+  add_test(NAME python_module
+           COMMAND ${SUSPOPT_SYSTEM_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_suspopt.py)
+  set_tests_properties(python_module PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SUSPOPT_CLI=$<TARGET_FILE:suspopt_cli>"
+                       TIMEOUT 300)
+endif()
 # Every command README.md and docs/ show, with its output where they show it. Release only: it
 # checks the documents, not the code (which the sanitizer tree checks otherwise), and runs the
 # commands at their real size.

@@ -110,3 +110,15 @@ if(NOT data_dir STREQUAL "${WORK}/moved-prefix/share/suspopt/data")
   message(FATAL_ERROR "the installed bench read its data from ${data_dir}")
 endif()
 message(STATUS "installed bench: 38 of 42 HS problems solved with data from ${data_dir}")
+
+# The Python package from the moved prefix, where the module is built: the paper's case swept.
+if(PYTHON_DIR)
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK}/moved-prefix/${PYTHON_DIR} ${PYTHON} -c
+            "import suspopt; m = suspopt.load('${WORK}/moved-prefix/share/suspopt/examples/paper_3link_rear.yaml'); c = m.analyze(as_frame=False); print(m.name, len(c['travel_mm']), round(max(abs(c['d_track_mm'])), 2))"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc OR NOT out MATCHES "paper-3link-rear 161 33[.]29")
+    message(FATAL_ERROR "the installed Python package failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "installed Python package: ${out}")
+endif()

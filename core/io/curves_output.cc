@@ -70,6 +70,21 @@ double Printable(double v, int decimals) {
 
 }  // namespace
 
+std::vector<CurvesColumn> CurvesColumns(const ChannelTable& table) {
+  std::vector<CurvesColumn> out;
+  for (const Column& column : ColumnsOf(table)) {
+    CurvesColumn c{.name = std::string(column.name),
+                   .unit = column.channel != nullptr     ? std::string(column.channel->unit)
+                           : column.name == "iterations" ? ""
+                                                         : "mm",
+                   .values = {}};
+    c.values.reserve(table.size());
+    for (std::size_t i = 0; i < table.size(); ++i) c.values.push_back(ValueAt(column, table, i));
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 void WriteCurvesCsv(const ChannelTable& table, std::ostream& out) {
   const std::vector<Column> columns = ColumnsOf(table);
   for (std::size_t k = 0; k < columns.size(); ++k) out << (k ? "," : "") << columns[k].name;

@@ -4,6 +4,7 @@
 #include <iosfwd>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <vector>
 
 #include "core/kinematics/channel.h"
 #include "core/kinematics/kinematic_functions.h"
@@ -17,6 +18,15 @@ namespace suspopt {
 // contact_{x,y,z}_mm, max_residual_mm, iterations — then the table's other channels in registry
 // order (values, the paper's own among them, first-order, rates).
 void WriteCurvesCsv(const ChannelTable& table, std::ostream& out);
+
+// The columns WriteCurvesCsv writes, in its order, each with its unit ("" for iterations) and
+// every row's value at full precision: what the Python module's analyze returns.
+struct CurvesColumn {
+  std::string name;
+  std::string unit;
+  std::vector<double> values;
+};
+std::vector<CurvesColumn> CurvesColumns(const ChannelTable& table);
 
 // The same columns as arrays, plus the mechanism name, the sweep's reached range and status, and
 // each column's unit and definition.

@@ -110,7 +110,8 @@ class DocsCommandsTest(unittest.TestCase):
                 (scratch / name).symlink_to(ROOT / name)
             (scratch / "build").symlink_to(BUILD)
             env = dict(os.environ)
-            env["PATH"] = f"{BUILD / 'apps'}:{BUILD / 'benchmarks'}:{env['PATH']}"
+            # Debian's python3 (where the Python module's packages are) before any other.
+            env["PATH"] = f"{BUILD / 'apps'}:{BUILD / 'benchmarks'}:/usr/bin:{env['PATH']}"
             env["LC_ALL"] = "C.UTF-8"
             script = ""
             for k, command in enumerate(commands):

@@ -1,0 +1,12 @@
+"""suspopt: kinematic design of car wheel suspensions (docs/python.md).
+
+    import suspopt
+    mech = suspopt.load("examples/paper_3link_rear.yaml")
+    curves = mech.analyze()            # the columns of `suspopt analyze --out`
+    curves["d_toe_deg"]                # numpy arrays, one value per position
+"""
+
+from ._suspopt import InputError, Mechanism, OutputError, SweepError, load
+
+__version__ = "@PROJECT_VERSION@"
+__all__ = ["InputError", "Mechanism", "OutputError", "SweepError", "load"]

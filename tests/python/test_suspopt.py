@@ -1,0 +1,123 @@
+"""The Python module as a user meets it (docs/python.md): what analyze() returns is what the
+command line writes, errors are the command line's one line, and the help says how to call it.
+Run by ctest (python_module) with PYTHONPATH at the build tree's package and SUSPOPT_CLI at the
+suspopt command."""
+import json
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import suspopt
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+CLI = os.environ.get("SUSPOPT_CLI", str(ROOT / "build" / "apps" / "suspopt"))
+
+
+def cli_columns(tmp_path, *args):
+    """The columns `suspopt analyze ARGS --out x.json` writes, at full precision, in the order of
+    the CSV's header (`--out x.csv`)."""
+    out, csv = tmp_path / "curves.json", tmp_path / "curves.csv"
+    run = subprocess.run([CLI, "analyze", *map(str, args), "--out", str(out), "--quiet"],
+                         capture_output=True, text=True)
+    subprocess.run([CLI, "analyze", *map(str, args), "--out", str(csv), "--quiet"],
+                   capture_output=True, text=True)
+    if not out.exists():
+        return run, None
+    columns = json.loads(out.read_text())["columns"]
+    header = csv.read_text().splitlines()[0].split(",")
+    assert sorted(header) == sorted(columns)
+    return run, {name: columns[name] for name in header}
+
+
+def assert_same_columns(python, cli):
+    assert list(python) == list(cli)
+    for name, values in cli.items():
+        np.testing.assert_allclose(python[name], np.asarray(values, dtype=float),
+                                   rtol=0, atol=1e-12, err_msg=name)
+
+
+@pytest.mark.parametrize("example", ["paper_3link_rear.yaml", "mcpherson_front.yaml",
+                                     "double_wishbone_front.yaml", "pushrod_front.yaml"])
+def test_analyze_is_the_command_lines_output(tmp_path, example):
+    mechanism = suspopt.load(str(EXAMPLES / example))
+    start, end, step = mechanism.travel
+    run, cli = cli_columns(tmp_path, EXAMPLES / example)
+    assert run.returncode == 0, run.stderr
+    columns = mechanism.analyze(as_frame=False)
+    assert isinstance(columns["d_toe_deg"], np.ndarray)
+    assert columns["travel_mm"].dtype == np.float64
+    assert columns["travel_mm"].shape == (round((end - start) / step) + 1,)
+    assert_same_columns(columns, cli)
+
+
+def test_travel_and_rack_options_are_the_command_lines(tmp_path):
+    mechanism = suspopt.load(str(EXAMPLES / "double_wishbone_front.yaml"))
+    assert mechanism.has_steering
+    _, cli = cli_columns(tmp_path, EXAMPLES / "double_wishbone_front.yaml", "--travel", "-20:20:5")
+    assert_same_columns(mechanism.analyze(travel=(-20, 20, 5), as_frame=False), cli)
+    _, cli = cli_columns(tmp_path, EXAMPLES / "double_wishbone_front.yaml", "--rack", "-30:30:10")
+    rack = mechanism.analyze(rack=(-30, 30, 10), as_frame=False)
+    assert "rack_mm" in rack
+    assert_same_columns(rack, cli)
+
+
+def test_a_bad_file_raises_the_command_lines_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    text = (EXAMPLES / "paper_3link_rear.yaml").read_text().replace("radius: 260.0", "radius: -1")
+    bad.write_text(text)
+    run = subprocess.run([CLI, "analyze", str(bad)], capture_output=True, text=True)
+    assert run.returncode == 1
+    with pytest.raises(suspopt.InputError) as raised:
+        suspopt.load(str(bad))
+    assert isinstance(raised.value, ValueError)
+    assert run.stderr == f"suspopt: {raised.value}\n"
+    assert str(raised.value).startswith(f"{bad}:20: wheel.radius: ")
+    with pytest.raises(suspopt.InputError, match=r"^text\.yaml:20: wheel\.radius: "):
+        suspopt.Mechanism.from_yaml(text, "text.yaml")
+    with pytest.raises(suspopt.InputError, match="cannot"):
+        suspopt.load(str(tmp_path / "missing.yaml"))
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"travel": (-10, 10, 0)}, "step"),
+    ({"travel": (float("nan"), 10, 1)}, "travel"),
+    ({"predictor": "newton"}, "unknown predictor 'newton'"),
+    ({"tolerance_mm": 0.0}, "tolerance_mm"),
+    ({"rack": True}, "steering block"),
+])
+def test_bad_arguments_raise_input_error(kwargs, message):
+    mechanism = suspopt.load(str(EXAMPLES / "paper_3link_rear.yaml"))
+    with pytest.raises(suspopt.InputError, match=message):
+        mechanism.analyze(**kwargs)
+
+
+def test_an_incomplete_sweep_raises_or_returns_what_solved(tmp_path):
+    mechanism = suspopt.load(str(EXAMPLES / "trailing_arm_rear.yaml"))
+    run, cli = cli_columns(tmp_path, EXAMPLES / "trailing_arm_rear.yaml", "--travel", "-400:400:10")
+    assert run.returncode == 3
+    with pytest.raises(suspopt.SweepError) as raised:
+        mechanism.analyze(travel=(-400, 400, 10))
+    name, failure = str(raised.value).split(": ", 1)
+    assert name == mechanism.name
+    assert run.stderr.endswith(f": {failure}\n")
+    partial = mechanism.analyze(travel=(-400, 400, 10), allow_incomplete=True, as_frame=False)
+    assert partial["travel_mm"][0] == pytest.approx(-390.0)
+    assert_same_columns(partial, cli)
+
+
+def test_the_model_round_trips_and_says_what_it_is():
+    mechanism = suspopt.load(str(EXAMPLES / "pushrod_front.yaml"))
+    again = suspopt.Mechanism.from_yaml(mechanism.to_yaml())
+    assert again.name == mechanism.name
+    assert list(again.joints) == list(mechanism.joints)
+    for joint, position in mechanism.joints.items():
+        np.testing.assert_allclose(again.joints[joint], position, rtol=0, atol=1e-12)
+    assert repr(mechanism).startswith(f"<suspopt.Mechanism '{mechanism.name}': ")
+    assert mechanism.travel == (-60.0, 60.0, 1.0)
+    assert "travel: (from, to, step)" in suspopt.Mechanism.analyze.__doc__
+    assert "InputError" in suspopt.load.__doc__
+    assert suspopt.__version__.count(".") == 2
