@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "apps/option_checks.h"
+#include "core/common/input_limits.h"
 #include "core/io/csv_table.h"
 
 namespace suspopt::cli {
@@ -28,7 +29,7 @@ void AddFitOptions(CLI::App* cmd, FitOptions* options, const std::string& result
   cmd->add_option("--loss-scale", options->loss_scale,
                   "Where the loss starts to cut, in residual units (1 = one tolerance: 1 mm, "
                   "0.1 deg)")
-      ->check(FiniteNumber(1e-3, 1e3, /*min_inclusive=*/true))
+      ->check(FiniteNumber(limits::kMinLossScale, limits::kMaxLossScale, /*min_inclusive=*/true))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "Write the " + result + " mechanism file");
   cmd->add_option("--plot", options->plot,
@@ -36,12 +37,12 @@ void AddFitOptions(CLI::App* cmd, FitOptions* options, const std::string& result
                   "result) to FILE.svg and FILE.png (gnuplot)");
   cmd->add_option("--report", options->report, "Write the JSON report");
   cmd->add_option("--max-iterations", options->max_iterations, "Iteration limit per solve")
-      ->check(CLI::Range(1, 100000))
+      ->check(CLI::Range(1, limits::kMaxFitIterations))
       ->capture_default_str();
   cmd->add_option("--starts", options->starts,
                   "Random starts inside the envelopes besides the design (each solver from each; "
                   "the best result is kept)")
-      ->check(CLI::Range(0, 10000))
+      ->check(CLI::Range(0, limits::kMaxRandomStarts))
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the random starts")
       ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{4294967295u}))

@@ -19,6 +19,7 @@
 #include "core/common/names.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
+#include "python/fit_bindings.h"
 #include "usecases/analyze.h"
 
 namespace py = pybind11;
@@ -233,4 +234,6 @@ solve or (without allow_incomplete) the sweep stops early.)");
       "The mechanism of a mechanism file (YAML).\n\n"
       "Raises InputError with 'PATH:LINE: KEY: ...' for a file that is not a valid mechanism "
       "or cannot be read.");
+
+  AddFitBindings(m);
 }

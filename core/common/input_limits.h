@@ -40,6 +40,13 @@ inline constexpr double kDefaultEnvelopeHalfWidthMm = 50.0;
 // would exhaust the memory of a workstation.
 inline constexpr double kMaxDenseDerivativeDoubles = 134217728.0;
 
+// A fit's options (optimize, identify; the command line and the Python module): iterations per
+// solve, random starts, and where a robust loss starts (in tolerances).
+inline constexpr int kMaxFitIterations = 100000;
+inline constexpr int kMaxRandomStarts = 10000;
+inline constexpr double kMinLossScale = 1e-3;
+inline constexpr double kMaxLossScale = 1e3;
+
 // Names of links, chassis joints, carrier points, dampers: 1 to this many bytes.
 inline constexpr std::size_t kMaxNameBytes = 64;
 // The mechanism's own name: 1 to this many bytes of printable UTF-8.

@@ -6,7 +6,9 @@
     curves["d_toe_deg"]                # numpy arrays, one value per position
 """
 
-from ._suspopt import InputError, Mechanism, OutputError, SweepError, load
+from ._suspopt import (IdentifyResult, InputError, Mechanism, OptimizeResult, OutputError,
+                       SweepError, identify, load, optimize)
 
 __version__ = "@PROJECT_VERSION@"
-__all__ = ["InputError", "Mechanism", "OutputError", "SweepError", "load"]
+__all__ = ["IdentifyResult", "InputError", "Mechanism", "OptimizeResult", "OutputError",
+           "SweepError", "identify", "load", "optimize"]

@@ -1,5 +1,5 @@
 # Type stubs of the suspopt package (docs/python.md).
-from typing import Any, Dict, Optional, Tuple, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -36,3 +36,68 @@ class Mechanism:
     ) -> Union[Dict[str, npt.NDArray[np.float64]], Any]: ...
 
 def load(path: str) -> Mechanism: ...
+
+class OptimizeResult:
+    @property
+    def status(self) -> str: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def mechanism(self) -> Optional[Mechanism]: ...
+    @property
+    def deviation(self) -> float: ...
+    @property
+    def initial_deviation(self) -> float: ...
+    @property
+    def failure(self) -> str: ...
+    def to_json(self) -> str: ...
+    def table(self) -> str: ...
+
+class IdentifyResult:
+    @property
+    def status(self) -> str: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def mechanism(self) -> Optional[Mechanism]: ...
+    @property
+    def joints(self) -> Dict[str, Dict[str, Any]]: ...
+    @property
+    def rank(self) -> int: ...
+    @property
+    def parameter_count(self) -> int: ...
+    @property
+    def weakest_direction(self) -> List[Tuple[str, float]]: ...
+    @property
+    def failure(self) -> str: ...
+    def to_json(self) -> str: ...
+    def table(self) -> str: ...
+
+def optimize(
+    mechanism: Mechanism,
+    *,
+    solvers: Sequence[str] = ("ceres", "ipopt", "nlopt-slsqp"),
+    targets: str = "",
+    gradients: Mapping[str, float] = ...,
+    free: Sequence[str] = (),
+    loss: str = "none",
+    loss_scale: float = 1.0,
+    max_iterations: int = 1000,
+    starts: int = 0,
+    seed: int = 1,
+    min_joint_distance_mm: float = 50.0,
+    link_length_mm: Optional[Tuple[float, float]] = None,
+    max_variation: Mapping[str, float] = ...,
+) -> OptimizeResult: ...
+
+def identify(
+    mechanism: Mechanism,
+    curves: str,
+    *,
+    solvers: Sequence[str] = ("ceres",),
+    loss: str = "none",
+    loss_scale: float = 1.0,
+    max_iterations: int = 1000,
+    starts: int = 0,
+    seed: int = 1,
+) -> IdentifyResult: ...

@@ -121,3 +121,84 @@ def test_the_model_round_trips_and_says_what_it_is():
     assert "travel: (from, to, step)" in suspopt.Mechanism.analyze.__doc__
     assert "InputError" in suspopt.load.__doc__
     assert suspopt.__version__.count(".") == 2
+
+
+def cli_report(tmp_path, command, *args):
+    """The --report JSON of `suspopt COMMAND ARGS`."""
+    report = tmp_path / f"{command}.json"
+    run = subprocess.run([CLI, command, *map(str, args), "--report", str(report), "--quiet"],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    return json.loads(report.read_text())
+
+
+def test_optimize_reports_what_the_command_line_reports(tmp_path):
+    mechanism = suspopt.load(str(EXAMPLES / "double_wishbone_front.yaml"))
+    result = suspopt.optimize(mechanism, solvers=["ceres"], gradients={"camber": -0.02},
+                              free=["track", "wheelbase", "toe"])
+    assert result.converged and result.status == "converged" and result.failure == ""
+    assert result.deviation < 0.01 * result.initial_deviation
+    cli = cli_report(tmp_path, "optimize", EXAMPLES / "double_wishbone_front.yaml", "--gradient",
+                     "camber=-0.02", "--free", "track,wheelbase,toe", "--solver", "ceres")
+    python = json.loads(result.to_json())
+    for key in ("status", "targets", "criteria", "joints", "held"):
+        assert python[key] == cli[key], key
+    assert python["weighted_rms_deviation"] == pytest.approx(cli["weighted_rms_deviation"],
+                                                             rel=1e-12)
+    optimized = result.mechanism
+    assert isinstance(optimized, suspopt.Mechanism)
+    moved = {j: p for j, p in optimized.joints.items()
+             if np.abs(p - mechanism.joints[j]).max() > 1e-6}
+    assert moved, "the optimisation moved no joint"
+    assert "camber" in result.table()
+
+
+def test_identify_gives_each_coordinate_its_standard_error(tmp_path):
+    shifted = EXAMPLES / "identification" / "paper_3link_rear_shifted.yaml"
+    curves = EXAMPLES / "identification" / "paper_3link_rear_noisy.csv"
+    result = suspopt.identify(suspopt.load(str(shifted)), str(curves), loss="huber",
+                              loss_scale=0.2)
+    assert result.converged
+    assert (result.rank, result.parameter_count) == (11, 11)
+    cli = cli_report(tmp_path, "identify", shifted, "--curves", curves, "--loss", "huber",
+                     "--loss-scale", "0.2")
+    python = json.loads(result.to_json())
+    assert python["identification"] == cli["identification"]
+    toe = result.joints["toe_link.inner"]
+    assert toe["status"] == ["determined"] * 3
+    # Known to 0.63 mm in z, to 72 mm along the link (docs/optimisation.md).
+    assert toe["standard_error"][2] == pytest.approx(0.63, abs=0.01)
+    assert toe["standard_error"][0] == pytest.approx(71.7, abs=0.1)
+    assert result.weakest_direction[0][0] == "toe_link.inner.x"
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"solvers": ["nope"]}, "unknown solver 'nope'"),
+    ({"solvers": []}, "solvers is empty"),
+    ({"starts": -1}, "starts must be in"),
+    ({"max_iterations": 0}, "max_iterations must be in"),
+    ({"loss": "l1"}, "unknown loss 'l1'"),
+    ({"loss_scale": float("nan")}, "loss_scale must be in"),
+    ({"gradients": {"toee": 0.1}}, "unknown criterion 'toee'"),
+    ({"gradients": {"toe": float("inf")}}, "not finite"),
+    ({"free": ["wheelbase", "nothing"]}, "nothing"),
+    ({"link_length_mm": (300.0, 100.0)}, "link_length_mm"),
+    ({"targets": "missing.csv"}, "missing.csv"),
+])
+def test_bad_fit_options_raise_input_error(kwargs, message):
+    mechanism = suspopt.load(str(EXAMPLES / "double_wishbone_front.yaml"))
+    arguments = {"gradients": {"camber": -0.02}, "solvers": ["ceres"], **kwargs}
+    with pytest.raises(suspopt.InputError, match=message):
+        suspopt.optimize(mechanism, **arguments)
+
+
+def test_identify_refuses_curves_that_do_not_fit(tmp_path):
+    mechanism = suspopt.load(str(EXAMPLES / "paper_3link_rear.yaml"))
+    with pytest.raises(suspopt.InputError, match="missing.csv"):
+        suspopt.identify(mechanism, str(tmp_path / "missing.csv"))
+    bad = tmp_path / "bad.csv"
+    bad.write_text("travel_mm,d_toe_deg\n0,0\n1,nan\n")
+    with pytest.raises(suspopt.InputError, match=r"bad\.csv: 2 rows where the travel grid"):
+        suspopt.identify(mechanism, str(bad))
+    with pytest.raises(suspopt.InputError, match="loss_scale must be in"):
+        suspopt.identify(mechanism, str(bad), loss="huber", loss_scale=0.0)

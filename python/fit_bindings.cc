@@ -1,0 +1,282 @@
+// suspopt.optimize and suspopt.identify (docs/python.md "Fits"): the library's Optimize and
+// Identify with keyword options that mirror `suspopt optimize` and `suspopt identify`, checked as
+// the command line checks them, and results that keep their spec so that `to_json()` and
+// `table()` write what the command's --report and table do.
+#include "python/fit_bindings.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/common/names.h"
+#include "core/kinematics/criterion.h"
+#include "usecases/identify.h"
+#include "usecases/optimize.h"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+namespace suspopt::python {
+namespace {
+
+struct OptimizeOutcome {
+  OptimizeSpec spec;
+  OptimizeResult result;
+};
+
+struct IdentifyOutcome {
+  IdentifySpec spec;
+  IdentifyResult result;
+};
+
+const Criterion& CriterionNamed(const std::string& name) {
+  if (const Criterion* c = FindCriterion(name)) return *c;
+  std::string names;
+  for (const Criterion& c : CriterionRegistry::Global().All()) {
+    names += (names.empty() ? "" : ", ") + std::string(c.name);
+  }
+  throw InputError("unknown criterion " + Quoted(name) + " (expected one of: " + names + ")");
+}
+
+std::vector<std::pair<Criterion, double>> CriterionValues(
+    const std::map<std::string, double>& values, const std::string& what) {
+  std::vector<std::pair<Criterion, double>> out;
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value)) throw InputError(what + " of " + Quoted(name) + " is not finite");
+    out.emplace_back(CriterionNamed(name), value);
+  }
+  return out;
+}
+
+void RequireRange(double value, double low, double high, const std::string& what) {
+  if (!(value >= low && value <= high)) {
+    std::ostringstream message;
+    message << what << " must be in [" << low << ", " << high << "], not " << value;
+    throw InputError(message.str());
+  }
+}
+
+// The options both fits share, checked as AddFitOptions checks them.
+struct FitArguments {
+  std::vector<std::string> solvers;
+  std::string loss;
+  double loss_scale;
+  int max_iterations;
+  int starts;
+  long long seed;
+
+  RobustLoss Loss() const {
+    RequireRange(loss_scale, limits::kMinLossScale, limits::kMaxLossScale, "loss_scale");
+    try {
+      return {ParseRobustLossKind(loss), loss_scale};
+    } catch (const UsageError& e) {
+      throw InputError(e.what());
+    }
+  }
+  void Check() const {
+    if (solvers.empty()) throw InputError("solvers is empty: name at least one solver");
+    RequireRange(max_iterations, 1, limits::kMaxFitIterations, "max_iterations");
+    RequireRange(starts, 0, limits::kMaxRandomStarts, "starts");
+    RequireRange(static_cast<double>(seed), 0, 4294967295.0, "seed");
+  }
+};
+
+std::shared_ptr<Mechanism> Shared(const std::optional<Mechanism>& m) {
+  return m ? std::make_shared<Mechanism>(*m) : nullptr;
+}
+
+// Runs `fit` without the GIL; a UsageError (an unknown solver) is an InputError to Python.
+template <class Fit>
+auto Unlocked(Fit&& fit) {
+  py::gil_scoped_release release;
+  try {
+    return fit();
+  } catch (const UsageError& e) {
+    throw InputError(e.what());
+  }
+}
+
+OptimizeOutcome RunOptimize(const Mechanism& mechanism, const std::vector<std::string>& solvers,
+                            const std::string& targets,
+                            const std::map<std::string, double>& gradients,
+                            const std::vector<std::string>& free, const std::string& loss,
+                            double loss_scale, int max_iterations, int starts, long long seed,
+                            double min_joint_distance_mm,
+                            const std::optional<std::pair<double, double>>& link_length_mm,
+                            const std::map<std::string, double>& max_variation) {
+  const FitArguments fit{solvers, loss, loss_scale, max_iterations, starts, seed};
+  fit.Check();
+  RequireRange(min_joint_distance_mm, 0.0, 1e4, "min_joint_distance_mm");
+  if (link_length_mm &&
+      !(link_length_mm->first > 0.0 && link_length_mm->first <= link_length_mm->second &&
+        std::isfinite(link_length_mm->second))) {
+    throw InputError("link_length_mm must be (min, max) with 0 < min <= max");
+  }
+  // Everything that may throw before the aggregate: measured, GCC 12 called std::terminate when
+  // an initializer inside this designated-initializer list threw.
+  const RobustLoss robust_loss = fit.Loss();
+  std::vector<std::pair<Criterion, double>> rates = CriterionValues(gradients, "the gradient");
+  std::vector<std::pair<Criterion, double>> bounds =
+      CriterionValues(max_variation, "the largest variation");
+  OptimizeSpec spec{.solvers = solvers,
+                    .max_iterations = max_iterations,
+                    .targets = {.curves_csv = targets, .gradients = std::move(rates), .free = free},
+                    .mechanism_path = mechanism.name(),
+                    .loss = robust_loss,
+                    .min_joint_distance_mm = min_joint_distance_mm,
+                    .link_length_mm = link_length_mm,
+                    .max_variation = std::move(bounds),
+                    .random_starts = starts,
+                    .seed = static_cast<std::uint64_t>(seed),
+                    .reference = {},
+                    .on_solve = {},
+                    .on_run = {}};
+  OptimizeResult result = Unlocked([&] { return Optimize(mechanism, spec); });
+  return {.spec = std::move(spec), .result = std::move(result)};
+}
+
+IdentifyOutcome RunIdentify(const Mechanism& mechanism, const std::string& curves,
+                            const std::vector<std::string>& solvers, const std::string& loss,
+                            double loss_scale, int max_iterations, int starts, long long seed) {
+  const FitArguments fit{solvers, loss, loss_scale, max_iterations, starts, seed};
+  fit.Check();
+  const RobustLoss robust_loss = fit.Loss();
+  IdentifySpec spec{.curves_csv = curves,
+                    .mechanism_path = mechanism.name(),
+                    .solvers = solvers,
+                    .loss = robust_loss,
+                    .max_iterations = max_iterations,
+                    .random_starts = starts,
+                    .seed = static_cast<std::uint64_t>(seed)};
+  IdentifyResult result = Unlocked([&] { return Identify(mechanism, spec); });
+  return {.spec = std::move(spec), .result = std::move(result)};
+}
+
+py::array_t<double> Array(const Vec3& v) {
+  py::array_t<double> a(3);
+  std::copy(v.data(), v.data() + 3, a.mutable_data());
+  return a;
+}
+
+py::dict Estimates(const IdentifyOutcome& outcome) {
+  py::dict joints;
+  for (const JointEstimate& j : outcome.result.joints) {
+    py::list status;
+    for (const EstimateStatus s : j.status) status.append(std::string(ToString(s)));
+    joints[py::str(j.id)] =
+        py::dict("position"_a = Array(j.position), "standard_error"_a = Array(j.standard_error),
+                 "status"_a = status);
+  }
+  return joints;
+}
+
+}  // namespace
+
+void AddFitBindings(py::module_& m) {
+  py::class_<OptimizeOutcome>(
+      m, "OptimizeResult",
+      "What suspopt.optimize returns: the best design and every solve (docs/optimisation.md).")
+      .def_property_readonly(
+          "status", [](const OptimizeOutcome& o) { return std::string(ToString(o.result.status)); },
+          "'converged', 'no_design', 'constraints_violated' or 'not_converged'.")
+      .def_property_readonly(
+          "converged",
+          [](const OptimizeOutcome& o) { return o.result.status == OptimizeStatus::kConverged; })
+      .def_property_readonly(
+          "mechanism", [](const OptimizeOutcome& o) { return Shared(o.result.result); },
+          "The best design, or None when no solver returned one.")
+      .def_property_readonly(
+          "deviation", [](const OptimizeOutcome& o) { return o.result.deviation.total; },
+          "The best design's weighted RMS deviation from the targets (in tolerances).")
+      .def_property_readonly(
+          "initial_deviation",
+          [](const OptimizeOutcome& o) { return o.result.initial_deviation.total; })
+      .def_property_readonly(
+          "failure", [](const OptimizeOutcome& o) { return FailureLine(o.result, o.spec); },
+          "Why the result is not a success, in one line; '' when converged.")
+      .def(
+          "to_json", [](const OptimizeOutcome& o) { return ToJson(o.result, o.spec).dump(2); },
+          "The JSON report of `suspopt optimize --report`.")
+      .def(
+          "table", [](const OptimizeOutcome& o) { return OptimizeTable(o.result, o.spec); },
+          "The table `suspopt optimize` prints.");
+
+  py::class_<IdentifyOutcome>(
+      m, "IdentifyResult",
+      "What suspopt.identify returns: the fit and every joint coordinate's standard error.")
+      .def_property_readonly(
+          "status",
+          [](const IdentifyOutcome& o) { return std::string(ToString(o.result.fit.status)); })
+      .def_property_readonly("converged",
+                             [](const IdentifyOutcome& o) {
+                               return o.result.fit.status == OptimizeStatus::kConverged;
+                             })
+      .def_property_readonly(
+          "mechanism", [](const IdentifyOutcome& o) { return Shared(o.result.fit.result); },
+          "The identified design, or None when no solver returned one.")
+      .def_property_readonly("joints", &Estimates,
+                             "Joint id -> {'position', 'standard_error' (mm), 'status' (per "
+                             "coordinate: determined, undetermined, on_envelope, held)}.")
+      .def_property_readonly(
+          "rank",
+          [](const IdentifyOutcome& o) {
+            return o.result.covariance ? o.result.covariance->rank : 0;
+          },
+          "The rank of the fit's Jacobian at the result (of `parameter_count`).")
+      .def_property_readonly("parameter_count",
+                             [](const IdentifyOutcome& o) { return o.result.parameter_count; })
+      .def_property_readonly(
+          "weakest_direction", [](const IdentifyOutcome& o) { return o.result.weakest_direction; },
+          "The least determined direction's largest components: [('toe_link.inner.x', 1.0)].")
+      .def_property_readonly("failure",
+                             [](const IdentifyOutcome& o) { return FailureLine(o.result, o.spec); })
+      .def(
+          "to_json", [](const IdentifyOutcome& o) { return ToJson(o.result, o.spec).dump(2); },
+          "The JSON report of `suspopt identify --report`.")
+      .def(
+          "table", [](const IdentifyOutcome& o) { return IdentifyTable(o.result, o.spec); },
+          "The table `suspopt identify` prints.");
+
+  m.def("optimize", &RunOptimize, "mechanism"_a, py::kw_only(),
+        "solvers"_a = std::vector<std::string>{"ceres", "ipopt", "nlopt-slsqp"}, "targets"_a = "",
+        "gradients"_a = std::map<std::string, double>{}, "free"_a = std::vector<std::string>{},
+        "loss"_a = "none", "loss_scale"_a = 1.0, "max_iterations"_a = 1000, "starts"_a = 0,
+        "seed"_a = 1, "min_joint_distance_mm"_a = 50.0, "link_length_mm"_a = py::none(),
+        "max_variation"_a = std::map<std::string, double>{},
+        R"(Optimises every chassis joint at once inside its envelope, as `suspopt optimize`.
+
+targets: a CSV of curves (`analyze --out` columns) to follow; '': the synthesis block's.
+gradients: {criterion: rate per mm of travel}, replacing that criterion's target.
+free: criteria not to hold at their initial curves.
+loss, loss_scale: robust loss ('none', 'huber', 'cauchy') and where it starts, in tolerances.
+solvers, max_iterations, starts, seed: each solver from the design, the per-joint synthesis
+    and `starts` random starts; the best kept.
+min_joint_distance_mm, link_length_mm=(min, max), max_variation={criterion: bound}: the
+    constraints.
+Raises InputError for an option out of range, an unknown solver or criterion, or targets the
+mechanism refuses; a solver that fails is a run without a design (status 'no_design').)");
+
+  m.def("identify", &RunIdentify, "mechanism"_a, "curves"_a, py::kw_only(),
+        "solvers"_a = std::vector<std::string>{"ceres"}, "loss"_a = "none", "loss_scale"_a = 1.0,
+        "max_iterations"_a = 1000, "starts"_a = 0, "seed"_a = 1,
+        R"(Fits the mechanism's chassis joints to measured curves, as `suspopt identify`.
+
+curves: a CSV with `analyze --out` columns (travel_mm and any criterion columns).
+loss, loss_scale, solvers, max_iterations, starts, seed: as for optimize.
+The result gives every joint coordinate with its standard error, the rank and the weakest
+direction. Raises InputError for curves that do not fit the mechanism ('FILE:LINE: COLUMN:').)");
+}
+
+}  // namespace suspopt::python
