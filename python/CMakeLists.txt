@@ -14,10 +14,11 @@ endif()
 set(SUSPOPT_PYTHON_BUILT ON PARENT_SCOPE)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/suspopt)
-pybind11_add_module(suspopt_python MODULE suspopt_module.cc fit_bindings.cc)
+pybind11_add_module(suspopt_python MODULE suspopt_module.cc fit_bindings.cc
+                    problem_bindings.cc)
 set_target_properties(suspopt_python PROPERTIES OUTPUT_NAME _suspopt
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-target_link_libraries(suspopt_python PRIVATE suspopt_usecases suspopt_io)
+target_link_libraries(suspopt_python PRIVATE suspopt_usecases suspopt_solvers suspopt_io)
 suspopt_strict_warnings(suspopt_python)
 
 configure_file(suspopt/__init__.py ${package_dir}/__init__.py @ONLY)

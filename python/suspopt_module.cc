@@ -20,6 +20,7 @@
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
 #include "python/fit_bindings.h"
+#include "python/problem_bindings.h"
 #include "usecases/analyze.h"
 
 namespace py = pybind11;
@@ -236,4 +237,5 @@ solve or (without allow_incomplete) the sweep stops early.)");
       "or cannot be read.");
 
   AddFitBindings(m);
+  AddProblemBindings(m);
 }

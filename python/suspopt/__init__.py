@@ -7,8 +7,10 @@
 """
 
 from ._suspopt import (IdentifyResult, InputError, Mechanism, OptimizeResult, OutputError,
-                       SweepError, identify, load, optimize)
+                       Problem, SolveResult, SweepError, identify, load, optimize, solve,
+                       solver_names)
 
 __version__ = "@PROJECT_VERSION@"
 __all__ = ["IdentifyResult", "InputError", "Mechanism", "OptimizeResult", "OutputError",
-           "SweepError", "identify", "load", "optimize"]
+           "Problem", "SolveResult", "SweepError", "identify", "load", "optimize", "solve",
+           "solver_names"]

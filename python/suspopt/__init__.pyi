@@ -1,5 +1,5 @@
 # Type stubs of the suspopt package (docs/python.md).
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -101,3 +101,50 @@ def identify(
     starts: int = 0,
     seed: int = 1,
 ) -> IdentifyResult: ...
+
+ArrayLike = Union[Sequence[float], npt.NDArray[np.float64]]
+
+class Problem:
+    def __init__(
+        self,
+        name: str,
+        start: ArrayLike,
+        *,
+        residuals: Optional[Callable[[npt.NDArray[np.float64]], ArrayLike]] = None,
+        jacobian: Optional[Callable[[npt.NDArray[np.float64]], ArrayLike]] = None,
+        objective: Optional[Callable[[npt.NDArray[np.float64]], float]] = None,
+        gradient: Optional[Callable[[npt.NDArray[np.float64]], ArrayLike]] = None,
+        lower: Optional[ArrayLike] = None,
+        upper: Optional[ArrayLike] = None,
+    ) -> None: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def parameter_count(self) -> int: ...
+    @property
+    def residual_count(self) -> int: ...
+    @property
+    def has_derivatives(self) -> bool: ...
+
+class SolveResult:
+    @property
+    def solver(self) -> str: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def x(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def cost(self) -> float: ...
+    @property
+    def initial_cost(self) -> float: ...
+    @property
+    def iterations(self) -> int: ...
+    @property
+    def evaluations(self) -> int: ...
+    @property
+    def message(self) -> str: ...
+
+def solve(problem: Problem, solver: str = "ceres", *, max_evaluations: int = 0) -> SolveResult: ...
+def solver_names() -> List[str]: ...

@@ -202,3 +202,77 @@ def test_identify_refuses_curves_that_do_not_fit(tmp_path):
         suspopt.identify(mechanism, str(bad))
     with pytest.raises(suspopt.InputError, match="loss_scale must be in"):
         suspopt.identify(mechanism, str(bad), loss="huber", loss_scale=0.0)
+
+
+# y = 2 exp(-0.5 t) sampled without noise: every solver that applies reaches (2, 0.5) at cost 0.
+T = np.linspace(0.0, 4.0, 20)
+Y = 2.0 * np.exp(-0.5 * T)
+
+
+def decay_residuals(x):
+    return x[0] * np.exp(-x[1] * T) - Y
+
+
+def decay_jacobian(x):
+    return np.column_stack([np.exp(-x[1] * T), -x[0] * T * np.exp(-x[1] * T)])
+
+
+def test_a_python_problem_is_solved_by_every_solver_that_takes_it():
+    exact = suspopt.Problem("decay", [1.0, 0.1], residuals=decay_residuals,
+                            jacobian=decay_jacobian)
+    assert (exact.parameter_count, exact.residual_count, exact.has_derivatives) == (2, 20, True)
+    solved = []
+    for name in suspopt.solver_names():
+        result = suspopt.solve(exact, name)
+        if result.status == "unsupported":
+            continue
+        assert result.converged, repr(result)
+        np.testing.assert_allclose(result.x, [2.0, 0.5], atol=1e-5, err_msg=name)
+        assert result.cost < 1e-10 < result.initial_cost
+        assert result.evaluations > 0
+        solved.append(name)
+    assert {"ceres", "ipopt", "nlopt-slsqp", "nlopt-bobyqa"} <= set(solved), solved
+    free = suspopt.Problem("decay", [1.0, 0.1], residuals=decay_residuals)
+    assert suspopt.solve(free, "ceres").status == "unsupported"
+    assert suspopt.solve(free, "nlopt-bobyqa").converged
+
+
+def test_a_scalar_objective_respects_its_bounds():
+    problem = suspopt.Problem("bounded", [0.0, 0.0],
+                              objective=lambda x: float((x[0] - 3.0) ** 2 + (x[1] + 1.0) ** 2),
+                              gradient=lambda x: np.array([2 * (x[0] - 3.0), 2 * (x[1] + 1.0)]),
+                              lower=[-5.0, -5.0], upper=[2.0, 5.0])
+    for name in ("ipopt", "nlopt-slsqp", "nlopt-bobyqa"):
+        result = suspopt.solve(problem, name)
+        assert result.converged, repr(result)
+        np.testing.assert_allclose(result.x, [2.0, -1.0], atol=1e-6, err_msg=name)
+
+
+def test_a_callbacks_error_is_raised_by_solve():
+    def broken(x):
+        raise KeyError("boom")
+    problem = suspopt.Problem("broken", [1.0], objective=lambda x: float(x[0] ** 2),
+                              gradient=broken)
+    with pytest.raises(KeyError, match="boom"):
+        suspopt.solve(problem, "ipopt")
+    wrong = suspopt.Problem("shape", [1.0, 0.1], residuals=decay_residuals,
+                            jacobian=lambda x: np.zeros((3, 3)))
+    with pytest.raises(ValueError, match=r"jacobian\(x\) must return an array of shape \(20, 2\)"):
+        suspopt.solve(wrong, "ceres")
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({}, "exactly one of residuals= and objective="),
+    ({"residuals": decay_residuals, "objective": lambda x: 0.0}, "exactly one"),
+    ({"objective": lambda x: 0.0, "jacobian": decay_jacobian}, "jacobian= goes with residuals="),
+    ({"residuals": decay_residuals, "lower": [0.0]}, "as many entries as start"),
+    ({"residuals": decay_residuals, "lower": [1.0, 1.0], "upper": [0.0, 2.0]}, "at most"),
+    ({"residuals": lambda x: np.zeros(0)}, "no residual"),
+])
+def test_what_makes_no_problem_raises_input_error(kwargs, message):
+    with pytest.raises(suspopt.InputError, match=message):
+        suspopt.Problem("p", [1.0, 0.1], **kwargs)
+    with pytest.raises(suspopt.InputError, match="non-finite"):
+        suspopt.Problem("p", [float("nan"), 0.1], residuals=decay_residuals)
+    with pytest.raises(suspopt.InputError, match="unknown solver 'newton'"):
+        suspopt.solve(suspopt.Problem("p", [1.0, 0.1], residuals=decay_residuals), "newton")
