@@ -15,6 +15,7 @@
 #include "apps/option_checks.h"
 #include "apps/pareto_outputs.h"
 #include "apps/target_options.h"
+#include "core/common/input_limits.h"
 #include "core/common/names.h"
 #include "core/io/mechanism_file.h"
 #include "core/io/output_file.h"
@@ -125,13 +126,13 @@ void AddParetoCommand(CLI::App& app, std::function<int()>* run) {
       ->capture_default_str();
   cmd->add_option("--polish-iterations", options->polish_iterations,
                   "Iteration limit of each polish solve")
-      ->check(CLI::Range(1, 100000))
+      ->check(CLI::Range(1, suspopt::limits::kMaxFitIterations))
       ->capture_default_str();
   cmd->add_option("--reference", options->reference,
                   "Reference point of the hypervolume, one value per objective, comma-separated "
                   "(default: the initial design's objectives)")
       ->delimiter(',')
-      ->check(FiniteNumber(0.0, 1e11));
+      ->check(FiniteNumber(0.0, kMaxParetoReference));
   cmd->add_option("--export", options->exports,
                   "Write design K of front.csv as DIR/design_K.yaml (comma-separated for several)")
       ->delimiter(',')

@@ -14,7 +14,7 @@ endif()
 set(SUSPOPT_PYTHON_BUILT ON PARENT_SCOPE)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/suspopt)
-pybind11_add_module(suspopt_python MODULE suspopt_module.cc fit_bindings.cc
+pybind11_add_module(suspopt_python MODULE suspopt_module.cc usecase_bindings.cc
                     problem_bindings.cc)
 set_target_properties(suspopt_python PROPERTIES OUTPUT_NAME _suspopt
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})

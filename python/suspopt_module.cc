@@ -19,8 +19,8 @@
 #include "core/common/names.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
-#include "python/fit_bindings.h"
 #include "python/problem_bindings.h"
+#include "python/usecase_bindings.h"
 #include "usecases/analyze.h"
 
 namespace py = pybind11;
@@ -236,6 +236,6 @@ solve or (without allow_incomplete) the sweep stops early.)");
       "Raises InputError with 'PATH:LINE: KEY: ...' for a file that is not a valid mechanism "
       "or cannot be read.");
 
-  AddFitBindings(m);
+  AddUseCaseBindings(m);
   AddProblemBindings(m);
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/names.h"
 #include "solvers/solver_registry.h"
 
@@ -84,6 +85,16 @@ ParetoStudy::ParetoStudy(const Mechanism& mechanism, ParetoStudySpec spec)
     throw UsageError("--reference: " + std::to_string(problem.targets.size()) +
                      " values expected (one per objective), got " +
                      std::to_string(spec_.reference.size()));
+  }
+  // What the command line's checks refuse, refused here too for every other caller.
+  for (const double r : spec_.reference) {
+    if (!(r > 0.0 && r <= kMaxParetoReference)) {
+      throw UsageError("--reference: every value must be a number in (0, 1e11]");
+    }
+  }
+  if (spec_.polish_iterations < 1 || spec_.polish_iterations > limits::kMaxFitIterations) {
+    throw UsageError("--polish-iterations: 1 to " + std::to_string(limits::kMaxFitIterations) +
+                     ", got " + std::to_string(spec_.polish_iterations));
   }
   objectives_ = std::make_unique<DesignObjectives>(initial_.mechanism, problem, spec_.measure);
   names_ = objectives_->names();

@@ -20,6 +20,10 @@
 
 namespace suspopt {
 
+// The largest coordinate of a hypervolume reference point (objectives are deviations in
+// tolerances or mm).
+inline constexpr double kMaxParetoReference = 1e11;
+
 struct ParetoStudySpec {
   TargetRequest targets;
   std::string mechanism_path;           // the name the mechanism was read from, for messages

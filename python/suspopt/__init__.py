@@ -7,10 +7,10 @@
 """
 
 from ._suspopt import (IdentifyResult, InputError, Mechanism, OptimizeResult, OutputError,
-                       Problem, SolveResult, SweepError, identify, load, optimize, solve,
-                       solver_names)
+                       ParetoResult, Problem, SolveResult, SweepError, SynthesisResult, identify,
+                       load, optimize, pareto, solve, solver_names, synthesize)
 
 __version__ = "@PROJECT_VERSION@"
 __all__ = ["IdentifyResult", "InputError", "Mechanism", "OptimizeResult", "OutputError",
-           "Problem", "SolveResult", "SweepError", "identify", "load", "optimize", "solve",
-           "solver_names"]
+           "ParetoResult", "Problem", "SolveResult", "SweepError", "SynthesisResult", "identify",
+           "load", "optimize", "pareto", "solve", "solver_names", "synthesize"]

@@ -276,3 +276,60 @@ def test_what_makes_no_problem_raises_input_error(kwargs, message):
         suspopt.Problem("p", [float("nan"), 0.1], residuals=decay_residuals)
     with pytest.raises(suspopt.InputError, match="unknown solver 'newton'"):
         suspopt.solve(suspopt.Problem("p", [1.0, 0.1], residuals=decay_residuals), "newton")
+
+
+def test_synthesize_reports_what_the_command_line_reports(tmp_path):
+    mechanism = suspopt.load(str(EXAMPLES / "paper_3link_rear.yaml"))
+    result = suspopt.synthesize(mechanism)
+    assert result.converged and result.status == "converged"
+    cli = cli_report(tmp_path, "synthesize", EXAMPLES / "paper_3link_rear.yaml")
+    python = json.loads(result.to_json())
+    for key in ("status", "criteria", "joints", "scale"):
+        assert python[key] == cli[key], key
+    # The paper's reduction: the toe variation imposed at 5 %, achieved within 0.3 deg.
+    toe = result.criteria["toe"]
+    assert toe["imposed_max"] == pytest.approx(0.05 * toe["initial_max"], rel=1e-9)
+    assert toe["max_deviation"] < 0.3
+    assert result.mechanism.name == mechanism.name
+    assert "track" in result.table()
+
+
+def test_pareto_writes_the_command_lines_front(tmp_path):
+    mechanism = suspopt.load(str(EXAMPLES / "paper_3link_rear.yaml"))
+    options = {"objectives": ["toe", "camber"], "population": 16, "generations": 5,
+               "polish": "none", "seed": 3}
+    result = suspopt.pareto(mechanism, **options)
+    assert result.names == ["rms_toe", "rms_camber"]
+    assert result.front.shape == (len(result.designs), 2) and len(result.designs) > 1
+    assert np.all(np.diff(result.front[:, 0]) >= 0)  # sorted by the first objective
+    assert result.hypervolume > 0
+    out = tmp_path / "front"
+    run = subprocess.run([CLI, "pareto", str(EXAMPLES / "paper_3link_rear.yaml"), "--objectives",
+                          "toe,camber", "--population", "16", "--generations", "5", "--polish",
+                          "none", "--seed", "3", "--threads", "1", "--out", str(out), "--quiet"],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert result.front_csv() == (out / "front.csv").read_text()
+
+
+@pytest.mark.parametrize("call, kwargs, message", [
+    ("pareto", {"population": 7}, "multiple of 4"),
+    ("pareto", {"generations": -1}, "generations"),
+    ("pareto", {"polish": "x"}, "unknown solver 'x'"),
+    ("pareto", {"polish_iterations": 0}, "polish-iterations"),
+    ("pareto", {"reference": [float("nan"), 1.0]}, "reference"),
+    ("pareto", {"objectives": ["toe"]}, "at least two objectives"),
+    ("pareto", {"objectives": ["toe", "nope"]}, "unknown criterion 'nope'"),
+    ("pareto", {"threads": 0}, "threads"),
+    ("pareto", {"measure": "mean"}, "unknown measure 'mean'"),
+    ("synthesize", {"solver": "x"}, "unknown solver 'x'"),
+    ("synthesize", {"scale": (0.5, 0.5, 2.0, 0.1)}, "scale coefficient"),
+    ("synthesize", {"max_move_mm": 0.0}, "max_move_mm"),
+])
+def test_bad_study_options_raise_input_error(call, kwargs, message):
+    mechanism = suspopt.load(str(EXAMPLES / "paper_3link_rear.yaml"))
+    if call == "pareto":
+        kwargs = {"objectives": ["toe", "camber"], "population": 8, "generations": 1,
+                  "polish": "none", **kwargs}
+    with pytest.raises(suspopt.InputError, match=message):
+        getattr(suspopt, call)(mechanism, **kwargs)

@@ -1,8 +1,8 @@
-// suspopt.optimize and suspopt.identify (docs/python.md "Fits"): the library's Optimize and
-// Identify with keyword options that mirror `suspopt optimize` and `suspopt identify`, checked as
-// the command line checks them, and results that keep their spec so that `to_json()` and
-// `table()` write what the command's --report and table do.
-#include "python/fit_bindings.h"
+// suspopt.synthesize, optimize, identify and pareto (docs/python.md "Use cases"): the library's
+// use cases with keyword options that mirror their commands, checked as the command line checks
+// them, and results that keep their spec so that `to_json()` and `table()` write what the
+// command's report and table do.
+#include "python/usecase_bindings.h"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -22,8 +22,11 @@
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
 #include "core/kinematics/criterion.h"
+#include "problems/mechanism_synthesis.h"
+#include "solvers/solver_registry.h"
 #include "usecases/identify.h"
 #include "usecases/optimize.h"
+#include "usecases/pareto_study.h"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -39,6 +42,15 @@ struct OptimizeOutcome {
 struct IdentifyOutcome {
   IdentifySpec spec;
   IdentifyResult result;
+};
+
+struct ParetoOutcome {
+  ParetoStudySpec spec;
+  ParetoReport report;
+};
+
+struct SynthesisOutcome {
+  SynthesisResult result;
 };
 
 const Criterion& CriterionNamed(const std::string& name) {
@@ -93,6 +105,12 @@ struct FitArguments {
   }
 };
 
+TargetRequest TargetsOf(const std::string& targets, const std::map<std::string, double>& gradients,
+                        const std::vector<std::string>& free) {
+  std::vector<std::pair<Criterion, double>> rates = CriterionValues(gradients, "the gradient");
+  return {.curves_csv = targets, .gradients = std::move(rates), .free = free};
+}
+
 std::shared_ptr<Mechanism> Shared(const std::optional<Mechanism>& m) {
   return m ? std::make_shared<Mechanism>(*m) : nullptr;
 }
@@ -127,12 +145,12 @@ OptimizeOutcome RunOptimize(const Mechanism& mechanism, const std::vector<std::s
   // Everything that may throw before the aggregate: measured, GCC 12 called std::terminate when
   // an initializer inside this designated-initializer list threw.
   const RobustLoss robust_loss = fit.Loss();
-  std::vector<std::pair<Criterion, double>> rates = CriterionValues(gradients, "the gradient");
+  TargetRequest request = TargetsOf(targets, gradients, free);
   std::vector<std::pair<Criterion, double>> bounds =
       CriterionValues(max_variation, "the largest variation");
   OptimizeSpec spec{.solvers = solvers,
                     .max_iterations = max_iterations,
-                    .targets = {.curves_csv = targets, .gradients = std::move(rates), .free = free},
+                    .targets = std::move(request),
                     .mechanism_path = mechanism.name(),
                     .loss = robust_loss,
                     .min_joint_distance_mm = min_joint_distance_mm,
@@ -164,6 +182,59 @@ IdentifyOutcome RunIdentify(const Mechanism& mechanism, const std::string& curve
   return {.spec = std::move(spec), .result = std::move(result)};
 }
 
+SynthesisOutcome RunSynthesize(const Mechanism& mechanism, const std::string& solver_name,
+                               const std::optional<std::array<double, 4>>& scale, bool guarded,
+                               double max_move_mm) {
+  RequireRange(max_move_mm, 1e-3, 1e4, "max_move_mm");
+  std::unique_ptr<Solver> solver;
+  try {
+    solver = MakeSolver(solver_name);
+  } catch (const UsageError& e) {
+    throw InputError(e.what());
+  }
+  SynthesisOptions options;
+  options.guarded = guarded;
+  options.max_move_mm = max_move_mm;
+  if (scale) {
+    for (const double q : *scale) RequireRange(q, 0.0, 1.0, "each scale coefficient");
+    options.scale = WithPaperScales(mechanism, *scale);
+  }
+  py::gil_scoped_release release;
+  return {Synthesize(mechanism, *solver, options)};
+}
+
+ParetoOutcome RunPareto(const Mechanism& mechanism, const std::vector<std::string>& objectives,
+                        const std::string& measure, int population, int generations, long long seed,
+                        int threads, const std::string& polish, int polish_iterations,
+                        const std::vector<double>& reference, const std::string& targets,
+                        const std::map<std::string, double>& gradients,
+                        const std::vector<std::string>& free) {
+  if (measure != "rms" && measure != "max") {
+    throw InputError("unknown measure " + Quoted(measure) + " (expected rms or max)");
+  }
+  RequireRange(static_cast<double>(seed), 0, 4294967295.0, "seed");
+  RequireRange(threads, 1, 256, "threads");
+  TargetRequest request = TargetsOf(targets, gradients, free);
+  ParetoStudySpec spec{
+      .targets = std::move(request),
+      .mechanism_path = mechanism.name(),
+      .objectives = objectives,
+      .measure = measure == "max" ? DeviationMeasure::kMax : DeviationMeasure::kRms,
+      .population = population,
+      .generations = generations,
+      .seed = static_cast<std::uint64_t>(seed),
+      .threads = threads,
+      .polish = polish,
+      .polish_iterations = polish_iterations,
+      .reference = reference,
+      .progress = {}};
+  ParetoReport report = Unlocked([&] {
+    CheckParetoObjectives(spec.objectives);
+    return ParetoStudy(mechanism, spec).Run();
+  });
+  return {.spec = std::move(spec), .report = std::move(report)};
+}
+
 py::array_t<double> Array(const Vec3& v) {
   py::array_t<double> a(3);
   std::copy(v.data(), v.data() + 3, a.mutable_data());
@@ -184,7 +255,116 @@ py::dict Estimates(const IdentifyOutcome& outcome) {
 
 }  // namespace
 
-void AddFitBindings(py::module_& m) {
+void AddUseCaseBindings(py::module_& m) {
+  py::class_<SynthesisOutcome>(m, "SynthesisResult",
+                               "What suspopt.synthesize returns: the paper's per-joint synthesis.")
+      .def_property_readonly(
+          "status", [](const SynthesisOutcome& o) { return o.result.status; },
+          "'converged', 'fit_failed', 'achieved_incomplete' or 'invalid_result'.")
+      .def_property_readonly("converged", [](const SynthesisOutcome& o) { return o.result.ok(); })
+      .def_property_readonly("message", [](const SynthesisOutcome& o) { return o.result.message; })
+      .def_property_readonly(
+          "mechanism",
+          [](const SynthesisOutcome& o) -> std::shared_ptr<Mechanism> {
+            if (o.result.status == "invalid_result") return nullptr;
+            return std::make_shared<Mechanism>(o.result.synthesized);
+          },
+          "The synthesized mechanism, or None when it is not a valid one.")
+      .def_property_readonly(
+          "criteria",
+          [](const SynthesisOutcome& o) {
+            py::dict criteria;
+            for (const CriterionOutcome& c : o.result.criteria) {
+              criteria[py::str(c.name)] = py::dict(
+                  "unit"_a = c.unit, "initial_max"_a = c.initial_max,
+                  "imposed_max"_a = c.imposed_max, "achieved_max"_a = c.achieved_max,
+                  "rms_deviation"_a = c.rms_deviation, "max_deviation"_a = c.max_deviation);
+            }
+            return criteria;
+          },
+          "Per criterion: max |variation| initial, imposed and achieved, and the achieved curve's "
+          "RMS and largest deviation from the imposed one.")
+      .def(
+          "to_json", [](const SynthesisOutcome& o) { return ToJson(o.result).dump(2); },
+          "The JSON report of `suspopt synthesize --report`.")
+      .def(
+          "table",
+          [](const SynthesisOutcome& o) {
+            std::ostringstream out;
+            WriteSynthesisTable(o.result, out);
+            return out.str();
+          },
+          "The table `suspopt synthesize` prints.");
+
+  py::class_<ParetoOutcome>(m, "ParetoResult",
+                            "What suspopt.pareto returns: the front and its hypervolume.")
+      .def_property_readonly(
+          "names", [](const ParetoOutcome& o) { return o.report.names; },
+          "The objectives' columns: MEASURE_CRITERION ('rms_track').")
+      .def_property_readonly(
+          "front",
+          [](const ParetoOutcome& o) {
+            const auto& front = o.report.search.front;
+            const std::size_t k = o.report.names.size();
+            py::array_t<double> values(
+                {static_cast<py::ssize_t>(front.size()), static_cast<py::ssize_t>(k)});
+            auto v = values.mutable_unchecked<2>();
+            for (std::size_t i = 0; i < front.size(); ++i) {
+              for (std::size_t j = 0; j < k; ++j) {
+                v(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) =
+                    front[i].objectives[j];
+              }
+            }
+            return values;
+          },
+          "The front's objectives, one row per design, sorted by the first.")
+      .def_property_readonly(
+          "designs",
+          [](const ParetoOutcome& o) {
+            std::vector<std::shared_ptr<Mechanism>> designs;
+            for (const MechanismDescription& d : o.report.designs) {
+              designs.push_back(std::make_shared<Mechanism>(d));
+            }
+            return designs;
+          },
+          "The front's designs as mechanisms, in the rows' order.")
+      .def_property_readonly("hypervolume",
+                             [](const ParetoOutcome& o) { return o.report.hypervolume; })
+      .def_property_readonly("reference", [](const ParetoOutcome& o) { return o.report.reference; })
+      .def(
+          "to_json", [](const ParetoOutcome& o) { return ToJson(o.report, o.spec).dump(2); },
+          "pareto.json, as `suspopt pareto` writes it.")
+      .def(
+          "front_csv", [](const ParetoOutcome& o) { return FrontCsv(o.report); },
+          "front.csv, as `suspopt pareto` writes it.")
+      .def(
+          "table", [](const ParetoOutcome& o) { return ParetoTable(o.report, o.spec); },
+          "The table `suspopt pareto` prints.");
+
+  m.def("synthesize", &RunSynthesize, "mechanism"_a, py::kw_only(), "solver"_a = "lls",
+        "scale"_a = py::none(), "guarded"_a = true, "max_move_mm"_a = 200.0,
+        R"(The paper's per-joint synthesis, as `suspopt synthesize`.
+
+solver: a general solver of suspopt.solver_names() ('lls', the paper's, 'ceres', 'ipopt').
+scale: (track, wheelbase, camber, toe) coefficients replacing the file's synthesis.scale.
+guarded, max_move_mm: freeze the directions the fit does not determine, and bound the move.
+Raises InputError for a mechanism without scale coefficients or that cannot assemble; a fit
+that fails is the result's status, not an exception.)");
+
+  m.def("pareto", &RunPareto, "mechanism"_a, py::kw_only(),
+        "objectives"_a = std::vector<std::string>{}, "measure"_a = "rms", "population"_a = 64,
+        "generations"_a = 100, "seed"_a = 1, "threads"_a = 1, "polish"_a = "ceres",
+        "polish_iterations"_a = 200, "reference"_a = std::vector<double>{}, "targets"_a = "",
+        "gradients"_a = std::map<std::string, double>{}, "free"_a = std::vector<std::string>{},
+        R"(A Pareto front of the criteria's deviations, as `suspopt pareto`.
+
+objectives: criterion names (at least two; empty: every target's). measure: 'rms' or 'max'.
+population (a multiple of 4 from 8), generations, seed, threads: NSGA-II (pagmo).
+polish, polish_iterations: the gradient-based polish ('none' for the NSGA-II front alone).
+reference: the hypervolume's reference point (empty: the initial design's objectives).
+targets, gradients, free: as for optimize.
+Raises InputError for an option out of range, an unknown objective or one without a target.)");
+
   py::class_<OptimizeOutcome>(
       m, "OptimizeResult",
       "What suspopt.optimize returns: the best design and every solve (docs/optimisation.md).")
