@@ -333,3 +333,21 @@ def test_bad_study_options_raise_input_error(call, kwargs, message):
                   "polish": "none", **kwargs}
     with pytest.raises(suspopt.InputError, match=message):
         getattr(suspopt, call)(mechanism, **kwargs)
+
+
+def test_the_plotting_example_runs_headless(tmp_path):
+    figure = tmp_path / "optimized.png"
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    env.pop("DISPLAY", None)
+    run = subprocess.run(["/usr/bin/python3", str(EXAMPLES / "python" / "optimize_and_plot.py"),
+                          str(EXAMPLES / "double_wishbone_front.yaml"), str(figure)],
+                         capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    before, after = map(float, run.stdout.split("deviation ")[1].split(" (")[0].split(" -> "))
+    assert after < 0.2 * before
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and figure.stat().st_size > 20000
+    bad = subprocess.run(["/usr/bin/python3", str(EXAMPLES / "python" / "optimize_and_plot.py"),
+                          str(tmp_path / "missing.yaml"), str(figure)],
+                         capture_output=True, text=True, env=env)
+    assert bad.returncode == 1
+    assert bad.stderr.startswith("optimize_and_plot.py: ") and bad.stderr.count("\n") == 1
