@@ -18,7 +18,7 @@ pybind11_add_module(suspopt_python MODULE suspopt_module.cc usecase_bindings.cc
                     problem_bindings.cc)
 set_target_properties(suspopt_python PROPERTIES OUTPUT_NAME _suspopt
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-target_link_libraries(suspopt_python PRIVATE suspopt_usecases suspopt_solvers suspopt_io)
+target_link_libraries(suspopt_python PRIVATE suspopt_usecases suspopt_bench suspopt_solvers suspopt_io)
 suspopt_strict_warnings(suspopt_python)
 
 configure_file(suspopt/__init__.py ${package_dir}/__init__.py @ONLY)

@@ -1,6 +1,7 @@
-// suspopt.Problem and suspopt.solve (docs/python.md "Problems of your own"): a problem written in
-// Python (residuals, or a scalar objective, with optional derivatives as numpy arrays) solved by
-// any of the library's solvers through the one solve protocol. The solve runs without the GIL;
+// suspopt.Problem, suspopt.solve and suspopt.bench (docs/python.md "Problems of your own"): a
+// problem written in Python (residuals, or a scalar objective, with optional derivatives as numpy
+// arrays) solved by any of the library's solvers through the one solve protocol, or by a grid of
+// them through the benchmark harness. The solve runs without the GIL;
 // each evaluation takes it for its Python call only. A Python exception in a callback ends that
 // evaluation as failed (the solver sees a point outside the domain) and is raised again, with its
 // traceback, when the solve returns.
@@ -10,13 +11,19 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
 
+#include "benchmarks/bench_report.h"
+#include "benchmarks/harness.h"
+#include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
@@ -101,7 +108,7 @@ class PythonProblem final : public Problem {
     if (residuals_.is_none()) return Problem::Residuals(x, residuals, jacobian);
     return Call([&] {
       const Array at = ToArray(Eigen::Map<const Eigen::VectorXd>(x, parameter_count()));
-      Fill(residuals_(at), residual_count_, 1, residuals, "residuals(x)");
+      Fill(residuals_(at), residual_count_, 0, residuals, "residuals(x)");
       if (jacobian != nullptr) {
         Fill(jacobian_(at), residual_count_, parameter_count(), jacobian, "jacobian(x)");
       }
@@ -113,7 +120,7 @@ class PythonProblem final : public Problem {
     return Call([&] {
       const Array at = ToArray(Eigen::Map<const Eigen::VectorXd>(x, parameter_count()));
       *value = objective_(at).cast<double>();
-      if (gradient != nullptr) Fill(gradient_(at), parameter_count(), 1, gradient, "gradient(x)");
+      if (gradient != nullptr) Fill(gradient_(at), parameter_count(), 0, gradient, "gradient(x)");
     });
   }
 
@@ -132,11 +139,12 @@ class PythonProblem final : public Problem {
     return a;
   }
 
-  // Copies `values` (rows × cols, C order) into `out`; throws ValueError on another shape.
+  // Copies `values` into `out`: `rows` numbers, or with `cols` > 0 a (rows, cols) array in C
+  // order; throws ValueError on another shape.
   static void Fill(const py::object& values, int rows, int cols, double* out,
                    const std::string& what) {
     const Array a = Array::ensure(values);
-    const bool vector = cols == 1;
+    const bool vector = cols == 0;
     if (!a || (vector ? !(a.ndim() == 1 && a.shape(0) == rows)
                       : !(a.ndim() == 2 && a.shape(0) == rows && a.shape(1) == cols))) {
       throw py::value_error(what + " must return an array of shape (" + std::to_string(rows) +
@@ -198,6 +206,83 @@ SolveOutcome Solve(const PythonProblem& problem, const std::string& solver_name,
   }
   if (std::unique_ptr<py::error_already_set> error = problem.TakeError()) throw std::move(*error);
   return {std::move(summary)};
+}
+
+struct BenchOutcome {
+  std::vector<bench::RunRecord> runs;
+};
+
+// The solvers named, in this process (see Solve), or every registered one.
+std::vector<std::unique_ptr<Solver>> SolversNamed(const std::vector<std::string>& names) {
+  std::vector<std::unique_ptr<Solver>> solvers;
+  const SolverSettings settings{.isolate_ipopt = false};
+  for (const std::string& name : names.empty() ? SolverNames() : names) {
+    try {
+      solvers.push_back(MakeSolver(name, settings));
+    } catch (const UsageError& e) {
+      throw InputError(e.what());
+    }
+  }
+  return solvers;
+}
+
+BenchOutcome Bench(const std::vector<std::shared_ptr<PythonProblem>>& problems,
+                   const std::vector<std::string>& solver_names,
+                   const std::vector<double>& best_costs, const std::string& suite, int repeat,
+                   double time_limit_s, const std::string& out) {
+  if (problems.empty()) throw InputError("bench needs at least one problem");
+  if (!best_costs.empty() && best_costs.size() != problems.size()) {
+    throw InputError("best_costs: " + std::to_string(problems.size()) +
+                     " values expected (one per problem), got " +
+                     std::to_string(best_costs.size()));
+  }
+  if (const std::string problem = PartNameProblem(suite); !problem.empty()) {
+    throw InputError("suite: " + problem);
+  }
+  if (repeat < 1 || repeat > 1000) throw InputError("repeat must be 1 to 1000");
+  if (!(time_limit_s > 0.0 && time_limit_s <= 86400.0)) {
+    throw InputError("time_limit_s must be in (0, 86400]");
+  }
+  std::vector<bench::BenchCase> cases;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    // Solved: converged, and within 1e-6 (relative, absolute below 1) of the best cost if known.
+    const std::optional<double> best =
+        best_costs.empty() ? std::nullopt : std::optional(best_costs[k]);
+    const auto error = [best](const SolverSummary& s) { return std::abs(s.final_cost - *best); };
+    cases.push_back(bench::CaseFromProblem(
+        problems[k], suite, "start",
+        [best, error](const SolverSummary& s) {
+          return best ? nlohmann::json{{"f_error", error(s)}} : nlohmann::json::object();
+        },
+        [best, error](const SolverSummary& s) {
+          return s.converged() && (!best || error(s) <= 1e-6 * std::max(1.0, std::abs(*best)));
+        }));
+  }
+  const std::vector<std::unique_ptr<Solver>> solvers = SolversNamed(solver_names);
+  std::vector<const Solver*> grid;
+  for (const auto& s : solvers) grid.push_back(s.get());
+  BenchOutcome outcome;
+  {
+    // In this process: the harness' forked children would call into copies of the interpreter.
+    py::gil_scoped_release release;
+    const auto started = std::chrono::steady_clock::now();
+    bench::HarnessOptions options;
+    options.repeat = repeat;
+    options.time_limit_s = time_limit_s;
+    options.isolate = false;
+    outcome.runs = bench::RunGrid(cases, grid, options, nullptr);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!out.empty()) {
+      bench::WriteReports(outcome.runs, wall, nlohmann::json{{"written_by", "suspopt.bench"}}, out);
+    }
+  }
+  for (const auto& problem : problems) {
+    if (std::unique_ptr<py::error_already_set> error = problem->TakeError()) {
+      throw std::move(*error);
+    }
+  }
+  return outcome;
 }
 
 py::array_t<double> ArrayOf(const Eigen::VectorXd& v) {
@@ -270,6 +355,36 @@ solve protocol: evaluations counted, sizes checked, a complete record returned.
 A solver that does not apply to the problem (e.g. ceres without derivatives) returns status
 'unsupported'; an exception raised by a callback is raised again here. Ipopt runs in this
 process. Raises InputError for an unknown solver.)");
+
+  py::class_<BenchOutcome>(m, "BenchResult", "What suspopt.bench returns: one record per run.")
+      .def_property_readonly(
+          "records",
+          [](const BenchOutcome& o) {
+            py::list records;
+            const py::object loads = py::module_::import("json").attr("loads");
+            for (const bench::RunRecord& r : o.runs) records.append(loads(ToJson(r).dump()));
+            return records;
+          },
+          "Every (problem, solver) run as results.json records it (docs/benchmarks.md).")
+      .def(
+          "table", [](const BenchOutcome& o) { return bench::SummaryTable(o.runs).Aligned(); },
+          "The summary table `suspopt bench` prints.");
+
+  m.def("bench", &Bench, "problems"_a, "solvers"_a = std::vector<std::string>{}, py::kw_only(),
+        "best_costs"_a = std::vector<double>{}, "suite"_a = "python", "repeat"_a = 1,
+        "time_limit_s"_a = 30.0, "out"_a = "",
+        R"(Runs every problem with every solver through the benchmark harness, as a custom suite.
+
+solvers: names of suspopt.solver_names() (empty: all); those that do not take a problem are
+    recorded as unsupported without running.
+best_costs: the known optimum of each problem: a run is solved when it converges within 1e-6
+    of it (relative above 1), and records f_error = |f - f*|; without: when it converges.
+suite, repeat, time_limit_s: the records' suite name, the runs per pair (times are their
+    median) and the time limit per pair (checked between repeats: the runs are in this
+    process, so a hang is not stopped).
+out: a directory for the study's reports (results.json, summary.md, profiles), as
+    `suspopt bench --out` writes them; '': none.
+A callback's exception is raised again when the grid is done.)");
 
   m.def(
       "solver_names", [] { return SolverNames(); },

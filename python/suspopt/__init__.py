@@ -6,11 +6,11 @@
     curves["d_toe_deg"]                # numpy arrays, one value per position
 """
 
-from ._suspopt import (IdentifyResult, InputError, Mechanism, OptimizeResult, OutputError,
+from ._suspopt import (BenchResult, IdentifyResult, InputError, Mechanism, OptimizeResult, OutputError,
                        ParetoResult, Problem, SolveResult, SweepError, SynthesisResult, identify,
-                       load, optimize, pareto, solve, solver_names, synthesize)
+                       bench, load, optimize, pareto, solve, solver_names, synthesize)
 
 __version__ = "@PROJECT_VERSION@"
-__all__ = ["IdentifyResult", "InputError", "Mechanism", "OptimizeResult", "OutputError",
-           "ParetoResult", "Problem", "SolveResult", "SweepError", "SynthesisResult", "identify",
+__all__ = ["BenchResult", "IdentifyResult", "InputError", "Mechanism", "OptimizeResult", "OutputError",
+           "ParetoResult", "Problem", "SolveResult", "SweepError", "SynthesisResult", "bench", "identify",
            "load", "optimize", "pareto", "solve", "solver_names", "synthesize"]

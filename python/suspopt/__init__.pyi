@@ -203,3 +203,19 @@ def pareto(
     gradients: Mapping[str, float] = ...,
     free: Sequence[str] = (),
 ) -> ParetoResult: ...
+
+class BenchResult:
+    @property
+    def records(self) -> List[Dict[str, Any]]: ...
+    def table(self) -> str: ...
+
+def bench(
+    problems: Sequence[Problem],
+    solvers: Sequence[str] = (),
+    *,
+    best_costs: Sequence[float] = (),
+    suite: str = "python",
+    repeat: int = 1,
+    time_limit_s: float = 30.0,
+    out: str = "",
+) -> BenchResult: ...

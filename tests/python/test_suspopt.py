@@ -235,6 +235,10 @@ def test_a_python_problem_is_solved_by_every_solver_that_takes_it():
     free = suspopt.Problem("decay", [1.0, 0.1], residuals=decay_residuals)
     assert suspopt.solve(free, "ceres").status == "unsupported"
     assert suspopt.solve(free, "nlopt-bobyqa").converged
+    # One parameter, one residual: the Jacobian is (1, 1), not a vector.
+    line = suspopt.Problem("line", [3.0], residuals=lambda x: 2.0 * x - 1.0,
+                           jacobian=lambda x: np.array([[2.0]]))
+    np.testing.assert_allclose(suspopt.solve(line, "ceres").x, [0.5], atol=1e-12)
 
 
 def test_a_scalar_objective_respects_its_bounds():
@@ -351,3 +355,47 @@ def test_the_plotting_example_runs_headless(tmp_path):
                          capture_output=True, text=True, env=env)
     assert bad.returncode == 1
     assert bad.stderr.startswith("optimize_and_plot.py: ") and bad.stderr.count("\n") == 1
+
+
+def test_python_problems_run_as_a_custom_suite(tmp_path):
+    near = suspopt.Problem("decay", [1.0, 0.1], residuals=decay_residuals,
+                           jacobian=decay_jacobian)
+    far = suspopt.Problem("decay-far", [5.0, 2.0], residuals=decay_residuals,
+                          jacobian=decay_jacobian)
+    free = suspopt.Problem("decay-free", [1.0, 0.1], residuals=decay_residuals)
+    solvers = ["ceres", "nlopt-bobyqa", "nlopt-slsqp"]
+    result = suspopt.bench([near, far, free], solvers, best_costs=[0.0, 0.0, 0.0], repeat=2,
+                           suite="decays", out=str(tmp_path / "study"))
+    records = {(r["problem"], r["solver"]): r for r in result.records}
+    assert len(records) == 9
+    assert records[("decay-free", "ceres")]["status"] == "unsupported"
+    for (problem, solver), record in records.items():
+        if record["status"] == "unsupported":
+            continue
+        assert record["suite"] == "decays" and record["solved"], (problem, solver, record)
+        assert record["quality"]["f_error"] < 1e-10
+        np.testing.assert_allclose(record["x"], [2.0, 0.5], atol=1e-5)
+        assert len(record["time_s"]["samples"]) == 2
+    study = json.loads((tmp_path / "study" / "results.json").read_text())
+    assert len(study["runs"]) == 9
+    table = result.table()
+    assert "decays" in table and "nlopt-bobyqa" in table
+    assert (tmp_path / "study" / "summary.md").exists()
+
+
+def test_bench_refuses_what_is_no_study():
+    problem = suspopt.Problem("decay", [1.0, 0.1], residuals=decay_residuals)
+    for kwargs, message in [({"problems": []}, "at least one problem"),
+                            ({"best_costs": [0.0, 1.0]}, "1 values expected"),
+                            ({"suite": "a b"}, "suite"),
+                            ({"repeat": 0}, "repeat"),
+                            ({"solvers": ["newton"]}, "unknown solver 'newton'")]:
+        arguments = {"problems": [problem], **kwargs}
+        with pytest.raises(suspopt.InputError, match=message):
+            suspopt.bench(**arguments)
+
+    def broken(x):
+        raise ZeroDivisionError("in the residuals")
+    with pytest.raises(ZeroDivisionError, match="in the residuals"):
+        suspopt.bench([suspopt.Problem("broken", [1.0], residuals=lambda x: x * 1.0,
+                                       jacobian=lambda x: broken(x))], ["ceres"])
