@@ -304,5 +304,44 @@ TEST(LinkKindTest, ItsRefusalsAreOneLine) {
   }
 }
 
+// A kind that appends equations on another link's joint, or a UserConstraint without its kind,
+// is a programming error of the kind's author: std::logic_error, not a mechanism.
+TEST(LinkKindTest, AKindBreakingItsContractIsALogicError) {
+  struct Broken final : LinkKind {
+    bool foreign_joint = true;
+    std::string label;
+    std::string_view name() const override { return label; }
+    int chassis_joint_count() const override { return 1; }
+    int carrier_point_count() const override { return 1; }
+    int constraint_count() const override { return 1; }
+    void AppendConstraints(std::span<const int> joints, std::span<const int> points,
+                           std::vector<PositionConstraint>* out) const override {
+      if (foreign_joint) {
+        out->push_back(PositionConstraint{.kind = DistanceConstraint{},
+                                          .carrier_point = points[0],
+                                          .chassis_joint = joints[0] + 1});
+      } else {
+        out->push_back(PositionConstraint{
+            .kind = UserConstraint{}, .carrier_point = points[0], .chassis_joint = joints[0]});
+      }
+    }
+  };
+  static const bool registered = [] {
+    for (const bool foreign : {true, false}) {
+      auto kind = std::make_shared<Broken>();
+      kind->foreign_joint = foreign;
+      kind->label = foreign ? "test-foreign" : "test-kindless";
+      LinkKindRegistry::Global().Add(std::move(kind));
+    }
+    return true;
+  }();
+  ASSERT_TRUE(registered);
+  for (const char* type : {"test-foreign", "test-kindless"}) {
+    std::string text = testing::ReadFile(testing::ExamplePath("paper_3link_rear.yaml"));
+    text.replace(text.find("type: SS"), 8, std::string("type: ") + type);
+    EXPECT_THROW(ParseMechanism(text, "broken.yaml"), std::logic_error) << type;
+  }
+}
+
 }  // namespace
 }  // namespace suspopt

@@ -274,10 +274,23 @@ void Mechanism::BuildConstraints() {
     for (const std::string& point : link.carrier) points.push_back(FindCarrierPoint(point));
     const std::size_t before = equations.size();
     link.kind->AppendConstraints(joints, points, &equations);
+    // A kind of a program's own is checked as the library's are trusted: its count, its indices
+    // among the link's own joints and points, its constraint kinds present.
+    const std::string kind = "link kind '" + std::string(link.type()) + "' ";
     if (equations.size() - before != static_cast<std::size_t>(link.kind->constraint_count())) {
-      throw std::logic_error("link kind '" + std::string(link.type()) + "' appended " +
-                             std::to_string(equations.size() - before) + " constraints, not its " +
+      throw std::logic_error(kind + "appended " + std::to_string(equations.size() - before) +
+                             " constraints, not its " +
                              std::to_string(link.kind->constraint_count()));
+    }
+    for (std::size_t k = before; k < equations.size(); ++k) {
+      const PositionConstraint& c = equations[k];
+      if (std::find(joints.begin(), joints.end(), c.chassis_joint) == joints.end() ||
+          std::find(points.begin(), points.end(), c.carrier_point) == points.end()) {
+        throw std::logic_error(kind + "appended a constraint on a joint or point not its link's");
+      }
+      if (const auto* user = std::get_if<UserConstraint>(&c.kind); user && !user->kind) {
+        throw std::logic_error(kind + "appended a UserConstraint without its kind");
+      }
     }
   }
   for (std::size_t k = 0; k < constraints_.size(); ++k) {
