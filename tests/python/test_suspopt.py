@@ -399,3 +399,14 @@ def test_bench_refuses_what_is_no_study():
     with pytest.raises(ZeroDivisionError, match="in the residuals"):
         suspopt.bench([suspopt.Problem("broken", [1.0], residuals=lambda x: x * 1.0,
                                        jacobian=lambda x: broken(x))], ["ceres"])
+
+
+def test_analyze_gives_a_data_frame_where_pandas_imports():
+    pandas = pytest.importorskip("pandas")
+    mechanism = suspopt.load(str(EXAMPLES / "paper_3link_rear.yaml"))
+    frame = mechanism.analyze()
+    assert isinstance(frame, pandas.DataFrame)
+    columns = mechanism.analyze(as_frame=False)
+    assert list(frame.columns) == list(columns)
+    np.testing.assert_array_equal(frame["d_camber_deg"].to_numpy(), columns["d_camber_deg"])
+    assert isinstance(mechanism.analyze(as_frame=True), pandas.DataFrame)
