@@ -43,6 +43,7 @@ suspopt_add_test(rocker_test suspopt_core)
 suspopt_add_test(mechanism_test suspopt_core)
 suspopt_add_test(driver_test suspopt_core)
 suspopt_add_test(link_kind_test suspopt_problems suspopt_solvers)
+suspopt_add_test(mirror_test suspopt_core)
 suspopt_add_test(travel_grid_test suspopt_core)
 suspopt_add_test(cli_analyze_test suspopt_core END_TO_END)
 

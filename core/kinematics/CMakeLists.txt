@@ -12,6 +12,7 @@ suspopt_library(suspopt_kinematics kinematics
   kinematic_functions.cc
   link_kind.cc
   mechanism.cc
+  mirror.cc
   newton_sweep.cc
   pose_sensitivity.cc
   position_constraint.cc

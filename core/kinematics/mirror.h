@@ -1,0 +1,19 @@
+// A corner mirrored through the car's centre plane (y = 0): the other side of an axle from one
+// corner's file (docs/library.md "Mirrored corners").
+#pragma once
+
+#include "core/kinematics/mechanism_description.h"
+
+namespace suspopt {
+
+// `corner` with every point and direction reflected through the centre plane (y → −y in the
+// file's frame): the wheel, its spin axis point, the carrier points, the chassis joints, the
+// rockers, the dampers, the rack's direction and the envelopes' boxes. Names, the travel, the
+// static angles (per-side quantities, docs/conventions.md), the vehicle data and the scale
+// coefficients stay. So the mirrored corner's curves are the original's, every lateral coordinate
+// negated; its own rack is mirrored too (its positive rack steers its wheel as the original's
+// steers), so on an axle whose rack moves both track rods one way the mirrored corner sees the
+// rack's value negated. Mirrored(Mirrored(d)) is d.
+MechanismDescription Mirrored(MechanismDescription corner);
+
+}  // namespace suspopt
