@@ -19,6 +19,7 @@
 #include "core/common/names.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
+#include "core/kinematics/mirror.h"
 #include "python/problem_bindings.h"
 #include "python/usecase_bindings.h"
 #include "usecases/analyze.h"
@@ -202,6 +203,13 @@ PYBIND11_MODULE(_suspopt, m) {
           "has_steering", [](const Mechanism& self) { return self.steering().has_value(); },
           "Whether the file has a steering rack (so that analyze(rack=...) applies).")
       .def("to_yaml", &ToYaml, "The mechanism as a mechanism file's text.")
+      .def(
+          "mirrored",
+          [](const Mechanism& self) {
+            return std::make_shared<Mechanism>(Mirrored(self.description()));
+          },
+          "The corner mirrored through the car's centre plane (y -> -y): the other side of the "
+          "axle, with the same per-side curves (docs/library.md \"Mirrored corners\").")
       .def("__repr__", &Repr)
       .def("analyze", &Analyze, "travel"_a = py::none(), "rack"_a = py::none(), py::kw_only(),
            "tolerance_mm"_a = 1e-10, "predictor"_a = "cubic", "allow_incomplete"_a = false,

@@ -410,3 +410,14 @@ def test_analyze_gives_a_data_frame_where_pandas_imports():
     assert list(frame.columns) == list(columns)
     np.testing.assert_array_equal(frame["d_camber_deg"].to_numpy(), columns["d_camber_deg"])
     assert isinstance(mechanism.analyze(as_frame=True), pandas.DataFrame)
+
+
+def test_the_mirrored_corner_has_the_same_per_side_curves():
+    mechanism = suspopt.load(str(EXAMPLES / "double_wishbone_front.yaml"))
+    mirrored = mechanism.mirrored()
+    for joint, position in mechanism.joints.items():
+        np.testing.assert_array_equal(mirrored.joints[joint], position * [1.0, -1.0, 1.0])
+    a, b = mechanism.analyze(as_frame=False), mirrored.analyze(as_frame=False)
+    for name in ("d_toe_deg", "d_camber_deg", "d_track_mm", "caster_deg", "kpi_deg"):
+        np.testing.assert_allclose(b[name], a[name], rtol=0, atol=1e-9, err_msg=name)
+    np.testing.assert_allclose(b["wheel_center_y_mm"], -a["wheel_center_y_mm"], atol=1e-9)
