@@ -12,6 +12,7 @@
 #include "core/kinematics/carrier_frame.h"
 #include "core/kinematics/constraint_equations.h"
 #include "core/kinematics/kinematic_functions.h"
+#include "core/kinematics/mirror.h"
 #include "test_support.h"
 
 namespace suspopt {
@@ -245,27 +246,11 @@ TEST(ChannelTest, SteeringAxisInClosedForm) {
 // {x: rearward, y: right} (x → −x, y → −y: the same physical points) gives the same physical
 // channels at every position.
 TEST(ChannelTest, PhysicalChannelsOfEveryExampleAreFrameIndependent) {
-  const auto flip = [](const Vec3& p) { return Vec3(-p.x(), -p.y(), p.z()); };
+  const Vec3 flip(-1.0, -1.0, 1.0);  // the same points in the frame {x: rearward, y: right}
   for (const std::string& file : testing::AnalysisExampleFiles()) {
     const Mechanism a = testing::LoadExample(file);
-    MechanismDescription d = a.description();
+    MechanismDescription d = Reflected(a.description(), flip);
     d.frame = FrameConvention::Parse("rearward", "right");
-    d.wheel.center = flip(d.wheel.center);
-    if (d.wheel.axis_point) d.wheel.axis_point = flip(*d.wheel.axis_point);
-    for (CarrierPoint& p : d.carrier) p.position = flip(p.position);
-    for (Link& link : d.links) {
-      for (ChassisJoint& j : link.chassis) j.position = flip(j.position);
-    }
-    if (d.steering) d.steering->direction = flip(d.steering->direction);
-    for (RockerDescription& rocker : d.rockers) {
-      for (Vec3& p : rocker.axis) p = flip(p);
-      rocker.rod.point = flip(rocker.rod.point);
-      rocker.rod.rocker_point = flip(rocker.rod.rocker_point);
-    }
-    for (DamperDescription& damper : d.dampers) {
-      damper.chassis = flip(damper.chassis);
-      damper.point = flip(damper.point);
-    }
     d.synthesis.reset();
     const Mechanism b(d);
     const SweepData sa = Sweep(a, NewtonOptions{}), sb = Sweep(b, NewtonOptions{});

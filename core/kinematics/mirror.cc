@@ -3,45 +3,41 @@
 #include <utility>
 
 namespace suspopt {
-namespace {
 
-// The frame's lateral axis is y whichever way it points (FrameConvention::Left), so the centre
-// plane's reflection negates y.
-Vec3 Reflected(const Vec3& v) { return Vec3(v.x(), -v.y(), v.z()); }
-
-Box Reflected(const Box& box) {
-  Box out = box;
-  out.min.y() = -box.max.y();
-  out.max.y() = -box.min.y();
-  return out;
-}
-
-}  // namespace
-
-MechanismDescription Mirrored(MechanismDescription corner) {
+MechanismDescription Reflected(MechanismDescription corner, const Vec3& signs) {
+  const auto reflect = [&](const Vec3& v) { return Vec3(v.cwiseProduct(signs)); };
   WheelDescription& wheel = corner.wheel;
-  wheel.center = Reflected(wheel.center);
-  if (wheel.axis_point) wheel.axis_point = Reflected(*wheel.axis_point);
-  for (CarrierPoint& point : corner.carrier) point.position = Reflected(point.position);
+  wheel.center = reflect(wheel.center);
+  if (wheel.axis_point) wheel.axis_point = reflect(*wheel.axis_point);
+  for (CarrierPoint& point : corner.carrier) point.position = reflect(point.position);
   for (Link& link : corner.links) {
-    for (ChassisJoint& joint : link.chassis) joint.position = Reflected(joint.position);
+    for (ChassisJoint& joint : link.chassis) joint.position = reflect(joint.position);
   }
-  if (corner.steering) corner.steering->direction = Reflected(corner.steering->direction);
+  if (corner.steering) corner.steering->direction = reflect(corner.steering->direction);
   for (RockerDescription& rocker : corner.rockers) {
-    for (Vec3& point : rocker.axis) point = Reflected(point);
-    rocker.rod.point = Reflected(rocker.rod.point);
-    rocker.rod.rocker_point = Reflected(rocker.rod.rocker_point);
+    for (Vec3& point : rocker.axis) point = reflect(point);
+    rocker.rod.point = reflect(rocker.rod.point);
+    rocker.rod.rocker_point = reflect(rocker.rod.rocker_point);
   }
   for (DamperDescription& damper : corner.dampers) {
-    damper.chassis = Reflected(damper.chassis);
-    damper.point = Reflected(damper.point);
+    damper.chassis = reflect(damper.chassis);
+    damper.point = reflect(damper.point);
   }
   if (corner.synthesis) {
     for (auto& [joint, envelope] : corner.synthesis->joint_envelopes) {
-      if (envelope.box) envelope.box = Reflected(*envelope.box);
+      if (!envelope.box) continue;
+      // A negated axis swaps its bounds (infinite ones included: ±1 keeps them numbers).
+      const Vec3 a = reflect(envelope.box->min), b = reflect(envelope.box->max);
+      envelope.box->min = a.cwiseMin(b);
+      envelope.box->max = a.cwiseMax(b);
     }
   }
   return corner;
+}
+
+// The frame's lateral axis is y whichever way it points (FrameConvention::Left).
+MechanismDescription Mirrored(MechanismDescription corner) {
+  return Reflected(std::move(corner), Vec3(1.0, -1.0, 1.0));
 }
 
 }  // namespace suspopt
