@@ -16,6 +16,7 @@ option(SUSPOPT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with ASan
 # The sanitizer and fuzz trees build no Python module: Python cannot load an instrumented one
 # without preloading the sanitizer runtime.
 option(SUSPOPT_BUILD_PYTHON "Build the Python module where python3-dev and pybind11-dev are" ON)
+option(SUSPOPT_BUILD_REPORT_PAGE "Build the HTML report's page where Node.js and npm are" ON)
 
 include(GNUInstallDirs)
 include(cmake/SuspoptTargets.cmake)
@@ -62,6 +63,11 @@ add_subdirectory(apps)
 set(SUSPOPT_PYTHON_BUILT OFF)
 if(SUSPOPT_BUILD_PYTHON AND NOT SUSPOPT_SANITIZE AND NOT SUSPOPT_FUZZ)
   add_subdirectory(python)
+endif()
+
+set(SUSPOPT_REPORT_PAGE_BUILT OFF)
+if(SUSPOPT_BUILD_REPORT_PAGE AND NOT SUSPOPT_SANITIZE AND NOT SUSPOPT_FUZZ)
+  add_subdirectory(web)
 endif()
 
 if(SUSPOPT_BUILD_TESTS)

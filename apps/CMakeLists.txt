@@ -20,6 +20,7 @@ add_library(suspopt_cli_lib STATIC
   pareto_outputs.cc
   plot_files.cc
   progress_line.cc
+  report_command.cc
   synthesize_command.cc
   target_options.cc
   travel_option.cc
@@ -33,7 +34,8 @@ suspopt_strict_warnings(suspopt_cli)
 install(TARGETS suspopt_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(suspopt_cli_lib PRIVATE
   SUSPOPT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/problems/data"
-  SUSPOPT_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  SUSPOPT_SOURCE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  SUSPOPT_BUILD_WEB_DIR="${PROJECT_BINARY_DIR}/web")
 
 # A study over the processes of an MPI job (mpirun -np N suspopt bench ...). Not in the sanitizer
 # and fuzz trees: Open MPI's own allocations at exit would read as leaks there.

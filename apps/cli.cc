@@ -17,6 +17,7 @@
 #include "apps/identify_command.h"
 #include "apps/optimize_command.h"
 #include "apps/pareto_command.h"
+#include "apps/report_command.h"
 #include "apps/synthesize_command.h"
 #include "benchmarks/provenance.h"
 #include "core/common/error.h"
@@ -108,6 +109,7 @@ int suspopt::cli::RunSuspopt(int argc, char** argv) {
   suspopt::cli::AddOptimizeCommand(app, &run);
   suspopt::cli::AddIdentifyCommand(app, &run);
   suspopt::cli::AddParetoCommand(app, &run);
+  suspopt::cli::AddReportCommand(app, &run);
   suspopt::cli::AddBenchCommand(app, &run);
   try {
     app.parse(argc, argv);

@@ -27,4 +27,12 @@ std::string DefaultExamplesDir() {
   return installed.empty() ? SUSPOPT_SOURCE_EXAMPLES_DIR : installed;
 }
 
+std::string DefaultReportTemplate() {
+  std::error_code error;
+  const std::string installed = Installed("web");
+  const std::filesystem::path page =
+      std::filesystem::path(installed.empty() ? SUSPOPT_BUILD_WEB_DIR : installed) / "report.html";
+  return std::filesystem::is_regular_file(page, error) ? page.string() : std::string();
+}
+
 }  // namespace suspopt::cli

@@ -11,4 +11,9 @@ namespace suspopt::cli {
 std::string DefaultDataDir();
 std::string DefaultExamplesDir();
 
+// The HTML report's page template (web/report.html with its scripts bundled): the installed
+// PREFIX/share/suspopt/web/report.html, else the build tree's; empty when neither exists (the
+// build found no npm).
+std::string DefaultReportTemplate();
+
 }  // namespace suspopt::cli

@@ -6,6 +6,7 @@
 #include "core/common/error.h"
 #include "core/common/names.h"
 #include "core/io/input_file.h"
+#include "core/io/json_input.h"
 
 namespace suspopt::bench {
 namespace {
@@ -56,10 +57,7 @@ struct StudyBuilder {
 }  // namespace
 
 Study ParseStudy(std::string_view text, const std::string& path) {
-  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    throw InputError(path + ": byte " + std::to_string(nul + 1) +
-                     ": a NUL byte: not the JSON text of a study");
-  }
+  RefuseNulBytes(text, path, "study");
   StudyBuilder builder{.path = path};
   nlohmann::json top;
   try {
@@ -67,12 +65,7 @@ Study ParseStudy(std::string_view text, const std::string& path) {
       return builder(depth, event, parsed);
     });
   } catch (const nlohmann::json::exception& e) {
-    // e.what() is "[json.exception.parse_error.N] parse error at line L, column C: ...", with
-    // the bytes last read, which may be anything (or out_of_range.406 for a number too large
-    // for a double).
-    std::string what = e.what();
-    if (const std::size_t at = what.find("] "); at != std::string::npos) what.erase(0, at + 2);
-    throw InputError(path + ": not JSON: " + Printable(what, 160));
+    throw NotJsonError(e, path);
   }
   if (!top.is_object()) throw InputError(path + ": expected a JSON object with a \"runs\" list");
   if (!builder.runs_seen || !top.at("runs").is_array()) {

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/common/error.h"
+#include "core/io/mechanism_file.h"
 #include "core/kinematics/carrier_frame.h"
 #include "core/kinematics/channel.h"
 #include "core/kinematics/criterion.h"
@@ -113,6 +114,7 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
   const auto started = std::chrono::steady_clock::now();
   SynthesisResult result;
   result.mechanism = mechanism.name();
+  result.mechanism_file = MechanismFileText(mechanism.description());
   result.solver = solver.name();
   result.solver_options = solver.options();
   result.scale = ScaleOf(mechanism, options);
@@ -324,7 +326,9 @@ nlohmann::json ToJson(const SynthesisResult& r) {
     if (f.revolute_axis) fit["revolute_axis"] = point(*f.revolute_axis);
     fits.push_back(std::move(fit));
   }
-  return {{"mechanism", r.mechanism},
+  return {{"command", "synthesize"},
+          {"mechanism", r.mechanism},
+          {"mechanism_file", r.mechanism_file},
           {"solver", r.solver},
           {"solver_options", r.solver_options},
           {"status", r.status},

@@ -72,6 +72,7 @@ struct FitOutcome {
 
 struct SynthesisResult {
   std::string mechanism;
+  std::string mechanism_file;  // the mechanism synthesized from, as a file (MechanismFileText)
   std::string solver;
   nlohmann::json solver_options;
   ScaleCoefficients scale;

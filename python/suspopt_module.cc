@@ -136,9 +136,7 @@ py::dict Joints(const Mechanism& mechanism) {
 }
 
 std::string ToYaml(const Mechanism& mechanism) {
-  std::ostringstream out;
-  WriteMechanismFile(mechanism.description(), out);
-  return out.str();
+  return MechanismFileText(mechanism.description());
 }
 
 std::string Repr(const Mechanism& mechanism) {

@@ -46,6 +46,8 @@ suspopt_add_test(link_kind_test suspopt_problems suspopt_solvers)
 suspopt_add_test(mirror_test suspopt_core)
 suspopt_add_test(travel_grid_test suspopt_core)
 suspopt_add_test(cli_analyze_test suspopt_core END_TO_END)
+suspopt_add_test(mechanism_scene_test suspopt_usecases)
+suspopt_add_test(cli_report_test suspopt_core END_TO_END)
 
 # Tests written in Python run with Debian's python3 (its python3-jsonschema, python3-yaml,
 # python3-numpy and python3-pytest, which scripts/setup installs), not whichever python3 comes
@@ -79,6 +81,20 @@ if(SUSPOPT_PYTHON_BUILT)
   set_tests_properties(python_module PROPERTIES
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SUSPOPT_CLI=$<TARGET_FILE:suspopt_cli>"
                        TIMEOUT 300)
+endif()
+# The HTML report's pages in headless Chromium (Debian's chromium, which scripts/setup installs),
+# driven by Playwright; where the page is built.
+if(SUSPOPT_REPORT_PAGE_BUILT)
+  find_program(SUSPOPT_CHROMIUM NAMES chromium chromium-browser)
+  if(NOT SUSPOPT_CHROMIUM)
+    message(WARNING "suspopt: no chromium: the report_pages test will fail (scripts/setup installs it)")
+    set(SUSPOPT_CHROMIUM chromium)
+  endif()
+  add_test(NAME report_pages
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_pages.sh $<TARGET_FILE:suspopt_cli>
+                   ${PROJECT_SOURCE_DIR}/examples ${SUSPOPT_NODE} ${SUSPOPT_WEB_MODULES}
+                   ${SUSPOPT_CHROMIUM})
+  set_tests_properties(report_pages PROPERTIES TIMEOUT 300)
 endif()
 # Every command README.md and docs/ show, with its output where they show it. Release only: it
 # checks the documents, not the code (which the sanitizer tree checks otherwise), and runs the

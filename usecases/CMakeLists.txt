@@ -3,7 +3,10 @@
 suspopt_library(suspopt_usecases usecases
   analyze.cc
   envelopes.cc
+  html_report.cc
   identify.cc
+  mechanism_scene.cc
   optimize.cc
-  pareto_study.cc)
+  pareto_study.cc
+  result_record.cc)
 target_link_libraries(suspopt_usecases PUBLIC suspopt_problems suspopt_solvers)

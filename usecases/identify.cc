@@ -125,6 +125,7 @@ IdentifyResult Identify(const Mechanism& mechanism, const IdentifySpec& spec) {
 
 nlohmann::json ToJson(const IdentifyResult& result, const IdentifySpec& spec) {
   nlohmann::json report = ToJson(result.fit, spec.AsOptimizeSpec());
+  report["command"] = "identify";
   if (!result.covariance) {
     report["identification"] = nullptr;
     return report;

@@ -10,6 +10,7 @@
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
+#include "core/io/mechanism_file.h"
 #include "problems/mechanism_synthesis.h"
 #include "solvers/solver_registry.h"
 
@@ -250,7 +251,9 @@ nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec) {
   for (const auto& [criterion, epsilon] : spec.max_variation) {
     max_variation[std::string(criterion.name)] = epsilon;
   }
-  return {{"mechanism", mechanism.name()},
+  return {{"command", "optimize"},
+          {"mechanism", mechanism.name()},
+          {"mechanism_file", MechanismFileText(mechanism.description())},
           {"solver", best_summary.solver},
           {"start", best.start},
           {"status", ToString(best_summary.status)},

@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
+#include "core/io/mechanism_file.h"
 #include "solvers/solver_registry.h"
 
 namespace suspopt {
@@ -120,6 +121,7 @@ ParetoReport ParetoStudy::Run() const {
                        .progress = spec_.progress};
   const Mechanism& mechanism = initial_.mechanism;
   ParetoReport report{.mechanism = mechanism.name(),
+                      .mechanism_file = MechanismFileText(mechanism.description()),
                       .names = names_,
                       .search = ParetoSearch(*objectives_, search),
                       .targets_source = targets_.source,
@@ -194,6 +196,9 @@ nlohmann::json ToJson(const ParetoReport& report, const ParetoStudySpec& spec) {
   for (std::size_t d = 0; d < result.front.size(); ++d) {
     nlohmann::json row = {{"design", d}, {"origin", std::string(ToString(result.front[d].origin))}};
     for (std::size_t k = 0; k < names.size(); ++k) row[names[k]] = result.front[d].objectives[k];
+    nlohmann::json joints = nlohmann::json::array();
+    for (const Vec3& p : report.joints[d]) joints.push_back({p.x(), p.y(), p.z()});
+    row["joints"] = std::move(joints);
     front.push_back(row);
   }
   nlohmann::json best = nlohmann::json::object();
@@ -207,7 +212,10 @@ nlohmann::json ToJson(const ParetoReport& report, const ParetoStudySpec& spec) {
   const double rate = result.evaluation_seconds > 0.0
                           ? static_cast<double>(result.evaluations) / result.evaluation_seconds
                           : 0.0;
-  return {{"mechanism", report.mechanism},
+  return {{"command", "pareto"},
+          {"mechanism", report.mechanism},
+          {"mechanism_file", report.mechanism_file},
+          {"joint_ids", report.joint_ids},
           {"objectives", names},
           {"measure", std::string(ToString(spec.measure))},
           {"algorithm",

@@ -46,6 +46,7 @@ struct ParetoStudySpec {
 
 struct ParetoReport {
   std::string mechanism = {};
+  std::string mechanism_file = {};      // the mechanism studied, as a file (MechanismFileText)
   std::vector<std::string> names = {};  // the objectives' columns: MEASURE_CRITERION ("rms_track")
   std::vector<std::string> units = {};  // "tolerances of 1 mm" (rms) or "mm" (max)
   ParetoResult search = {};

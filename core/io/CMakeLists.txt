@@ -5,6 +5,7 @@ suspopt_library(suspopt_io io
   forked_child.cc
   gnuplot.cc
   input_file.cc
+  json_input.cc
   mechanism_file.cc
   memory_limit.cc
   output_file.cc

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/mechanism_file.h"
 #include "core/io/output_file.h"
 
 namespace suspopt {
@@ -132,6 +133,8 @@ nlohmann::json CurvesToJson(const Mechanism& mechanism, const ChannelTable& tabl
 nlohmann::json CurvesToJson(const Mechanism& mechanism, const SweepData& sweep,
                             const ChannelTable& table) {
   nlohmann::json json = CurvesToJson(mechanism, table);
+  json["command"] = "analyze";
+  json["mechanism_file"] = MechanismFileText(mechanism.description());
   json["complete"] = sweep.complete();
   json["reached_mm"] = {sweep.grid.travel[sweep.first_solved],
                         sweep.grid.travel[sweep.last_solved]};

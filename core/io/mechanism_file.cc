@@ -618,6 +618,12 @@ Mechanism LoadMechanism(const std::string& path) {
   return ParseMechanism(ReadInputFile(path, "mechanism file"), path);
 }
 
+std::string MechanismFileText(const MechanismDescription& description) {
+  std::ostringstream out;
+  WriteMechanismFile(description, out);
+  return out.str();
+}
+
 void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
                         std::string_view comment) {
   YAML::Emitter e;

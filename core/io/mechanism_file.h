@@ -33,4 +33,8 @@ Mechanism ParseMechanism(std::string_view text, const std::string& source);
 void WriteMechanismFile(const MechanismDescription& description, std::ostream& out,
                         std::string_view comment = {});
 
+// The same file as text: what a result's JSON holds under "mechanism_file" (docs/report.md), so
+// that `suspopt report` and programs can rebuild the mechanism a result came from.
+std::string MechanismFileText(const MechanismDescription& description);
+
 }  // namespace suspopt
