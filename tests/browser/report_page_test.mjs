@@ -1,10 +1,11 @@
 // The HTML report as a person sees it (docs/report.md): each page opened from file:// in headless
 // Chromium, driven by Playwright. Checks that the 3D canvas drew the mechanism (pixels other than
 // the background), that moving the travel slider moves it (two screenshots differ), that the
-// curves are SVG paths, that the tables hold the joints, and that nothing was logged as an error
-// or fetched from the network.
+// legend's check box shows and hides a design, that the curves are SVG paths, that the tables are
+// there, and that nothing was logged as an error or fetched from the network.
 // Usage: node report_page_test.mjs NODE_MODULES_DIR CHROMIUM PAGE.html...
-// With REPORT_SCREENSHOTS=DIR, each page's full screenshot and its first view go to DIR.
+// With REPORT_SCREENSHOTS=DIR, each page's full screenshot and its 3D view at design (-first) and
+// at the last position (-last) go to DIR.
 import { strict as assert } from 'node:assert';
 import { writeFileSync } from 'node:fs';
 import { basename, join } from 'node:path';
@@ -75,10 +76,21 @@ try {
       const moved = differingPixels(first, last) / (first.width * first.height);
       assert.ok(moved > 0.002, `${page}: moving the slider changed ${(100 * moved).toFixed(3)} % of the view`);
       const readout = await tab.locator('#travel-value').textContent();
+      // With several designs, unticking the last one's box takes it out of the view.
+      const boxes = tab.locator('#legend input[type=checkbox]');
+      let hidden = null;
+      if (await boxes.count() > 1) {
+        await boxes.nth(1).setChecked(!(await boxes.nth(1).isChecked()));
+        await tab.evaluate(() => new Promise((done) => requestAnimationFrame(() => done())));
+        const toggled = PNG.sync.read(await canvas.screenshot());
+        hidden = differingPixels(last, toggled) / (first.width * first.height);
+        assert.ok(hidden > 0.002, `${page}: the legend's box changed ${(100 * hidden).toFixed(3)} % of the view`);
+      }
       if (process.env.REPORT_SCREENSHOTS) {
         const stem = join(process.env.REPORT_SCREENSHOTS, basename(page, '.html'));
         await tab.screenshot({ path: `${stem}.png`, fullPage: true });
         writeFileSync(`${stem}-first.png`, PNG.sync.write(first));
+        writeFileSync(`${stem}-last.png`, PNG.sync.write(last));
       }
       const curves = await tab.locator('#curves svg path.curve').count();
       assert.ok(curves >= 4, `${page}: ${curves} criterion curves`);
@@ -87,7 +99,9 @@ try {
       assert.deepEqual(errors, [], `${page}: console errors`);
       assert.deepEqual(requests, [], `${page}: network requests`);
       console.log(`${page}: ${positions} positions, ${(100 * share).toFixed(1)} % drawn, ` +
-        `slider to ${readout} mm changed ${(100 * moved).toFixed(2)} %, ${curves} criterion curves`);
+        `slider to ${readout} mm changed ${(100 * moved).toFixed(2)} %, ` +
+        (hidden === null ? '' : `the second design's box ${(100 * hidden).toFixed(2)} %, `) +
+        `${curves} criterion curves`);
     } catch (e) {
       failures += 1;
       console.error(`FAIL ${e.message}`);

@@ -2,7 +2,7 @@
 // travel the slider shows.
 import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleLinear } from 'd3-scale';
-import { select } from 'd3-selection';
+import { select, selectAll } from 'd3-selection';
 import { line } from 'd3-shape';
 
 import { designColour } from './format.js';
@@ -43,6 +43,15 @@ export class CurvePanels {
     const panel = select(container).append('div').attr('class', 'panel').attr('data-channel', name);
     panel.append('h3').text(`${name}${channel.unit ? ` (${channel.unit})` : ''}`)
       .attr('title', channel.definition || '');
+    if (series.length > 1) {
+      const legend = panel.append('div').attr('class', 'curve-legend');
+      for (const s of series) {
+        const item = legend.append('span').attr('data-design', s.index);
+        item.append('i').style('border-top-color', designColour(s.index))
+          .style('border-top-style', s.index === 0 ? 'dashed' : 'solid');
+        item.append('span').text(s.label);
+      }
+    }
     const svg = panel.append('svg').attr('viewBox', `0 0 ${WIDTH} ${HEIGHT}`)
       .attr('role', 'img').attr('aria-label', `${name} over the wheel travel`);
     svg.append('g').attr('class', 'axis')
@@ -54,7 +63,7 @@ export class CurvePanels {
       .text('wheel travel, mm (+ = bump)');
     const path = line().x((p) => x(p[0])).y((p) => y(p[1]));
     for (const s of series) {
-      svg.append('path').attr('class', 'curve').attr('fill', 'none')
+      svg.append('path').attr('class', 'curve').attr('data-design', s.index).attr('fill', 'none')
         .attr('stroke', designColour(s.index)).attr('stroke-width', s.index === 0 ? 1.5 : 2)
         .attr('stroke-dasharray', s.index === 0 && series.length > 1 ? '5 3' : null)
         .attr('d', path(s.points))
@@ -63,6 +72,11 @@ export class CurvePanels {
     const marker = svg.append('line').attr('class', 'marker')
       .attr('y1', MARGIN.top).attr('y2', HEIGHT - MARGIN.bottom);
     this.markers.push({ marker, x });
+  }
+
+  // Shows or hides design `index`'s curves and legend entries.
+  setVisible(index, visible) {
+    selectAll(`.panel [data-design="${index}"]`).style('display', visible ? null : 'none');
   }
 
   // Moves every panel's marker to `travel` (mm).

@@ -21,16 +21,6 @@ const readout = document.getElementById('travel-value');
 slider.max = String(Math.max(travels.length - 1, 0));
 slider.value = String(Math.max(travels.indexOf(0), 0));
 
-const legend = document.getElementById('legend');
-data.designs.forEach((design, index) => {
-  const item = document.createElement('span');
-  const swatch = document.createElement('i');
-  swatch.style.background = designColour(data.designs.length > 1 ? index : 1);
-  item.appendChild(swatch);
-  item.appendChild(document.createTextNode(design.label));
-  legend.appendChild(item);
-});
-
 renderFailures(document.getElementById('failures'), data.designs);
 const panels = new CurvePanels(data.designs, data.channels);
 for (const name of data.channel_order) {
@@ -40,6 +30,26 @@ renderTables(document.getElementById('tables'), data.tables);
 renderSummary(document.getElementById('summary'), data.summary);
 
 const view = travels.length > 0 ? new SceneView(document.getElementById('scene'), data) : null;
+
+// The legend: a check box per design. With many (a Pareto front's best designs) only the initial
+// design and the first result start shown.
+const legend = document.getElementById('legend');
+data.designs.forEach((design, index) => {
+  const item = document.createElement('label');
+  const box = document.createElement('input');
+  box.type = 'checkbox';
+  box.checked = data.designs.length <= 3 || index <= 1;
+  const swatch = document.createElement('i');
+  swatch.style.background = designColour(data.designs.length > 1 ? index : 1);
+  item.append(box, swatch, document.createTextNode(design.label));
+  legend.appendChild(item);
+  const apply = () => {
+    panels.setVisible(index, box.checked);
+    if (view) view.setVisible(index, box.checked);
+  };
+  box.addEventListener('change', apply);
+  if (!box.checked) apply();
+});
 
 function setPosition(index) {
   const i = Math.min(Math.max(Math.round(index), 0), travels.length - 1);

@@ -26,6 +26,7 @@ class DesignView {
     this.design = design;
     this.topology = topology;
     this.group = new Group();
+    this.hidden = false;
     this.index = new Map(design.travel.map((t, i) => [key(t), i]));
     const opacity = pale ? 0.45 : 1.0;
     const material = new MeshLambertMaterial({
@@ -76,7 +77,7 @@ class DesignView {
   // none (its sweep stopped short).
   show(travel) {
     const i = this.index.get(key(travel));
-    this.group.visible = i !== undefined;
+    this.group.visible = i !== undefined && !this.hidden;
     if (i === undefined) return;
     const frame = this.design.frames[i];
     const at = (k) => new Vector3(frame[3 * k], frame[3 * k + 1], frame[3 * k + 2]);
@@ -125,13 +126,15 @@ export class SceneView {
 
     const drawn = data.designs.filter((d) => d.travel.length > 0);
     const several = data.designs.length > 1;
-    this.views = data.designs.map((design, index) => {
-      if (design.travel.length === 0) return null;
+    // One view per design that reached its design position, by the design's index.
+    this.views = new Map();
+    data.designs.forEach((design, index) => {
+      if (design.travel.length === 0) return;
       const view = new DesignView(design, topology, designColour(several ? index : 1),
         several && index === 0, radius);
       this.scene.add(view.group);
-      return view;
-    }).filter((v) => v !== null);
+      this.views.set(index, view);
+    });
 
     for (const envelope of topology.envelopes) {
       const min = new Vector3(...envelope.min);
@@ -166,7 +169,7 @@ export class SceneView {
 
     this.camera = new PerspectiveCamera(35, 1, span / 100, span * 50);
     this.camera.up.set(0, 0, 1);
-    this.camera.position.copy(centre).add(new Vector3(-1.3, 1.9, 0.9).multiplyScalar(span));
+    this.camera.position.copy(centre).add(new Vector3(-1.15, 1.65, 0.8).multiplyScalar(span));
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.copy(centre);
     this.controls.update();
@@ -185,7 +188,18 @@ export class SceneView {
   }
 
   show(travel) {
-    for (const view of this.views) view.show(travel);
+    this.travel = travel;
+    for (const view of this.views.values()) view.show(travel);
+    this.render();
+  }
+
+  // Shows or hides design `index` (the legend's check boxes).
+  setVisible(index, visible) {
+    const view = this.views.get(index);
+    if (!view) return;
+    view.hidden = !visible;
+    if (this.travel === undefined) return;
+    view.show(this.travel);
     this.render();
   }
 
