@@ -152,8 +152,7 @@ TextTable SummaryTable(const std::vector<RunRecord>& runs) {
       {"suite", "solver", "runs", "solved", "unsupported", "failed runs", "quality", "total time"});
   for (const auto& key : order) {
     const Row& row = rows[key];
-    const Suite* suite = SuiteRegistry::Global().Find(key.first);
-    const std::string quality = suite != nullptr ? SummarizeQuality(*suite, row.judged) : "-";
+    const std::string quality = SummarizeQuality(SuiteOrCustom(key.first), row.judged);
     table.AddRow({key.first, key.second, std::to_string(row.runs), std::to_string(row.solved),
                   std::to_string(row.unsupported), std::to_string(row.failed), quality,
                   Fixed(row.time, "%.3f") + " s"});

@@ -119,10 +119,13 @@ std::string SummarizeQuality(const Suite& suite, const std::vector<const RunReco
   std::string text;
   for (const QualityMeasure& m : suite.quality) {
     std::vector<double> values;
+    bool any = false;
     for (const RunRecord* r : runs) {
       const double v = QualityOf(*r, m.key);
+      any = any || !std::isnan(v);
       values.push_back(std::isnan(v) && m.summary != QualityMeasure::Summary::kMean ? kInf : v);
     }
+    if (!any) continue;  // no run measured it (a program's cases without a known best cost)
     double value = 0.0;
     switch (m.summary) {
       case QualityMeasure::Summary::kMean:
@@ -142,9 +145,21 @@ std::string SummarizeQuality(const Suite& suite, const std::vector<const RunReco
   return text.empty() ? "-" : text;
 }
 
+const Suite& SuiteOrCustom(std::string_view name) {
+  static const Suite custom{.name = "custom",
+                            .description = "a program's own cases",
+                            .quality = {{.key = "f_error",
+                                         .factor = 10.0,
+                                         .floor = 1e-9,
+                                         .label = "max |f − f*|",
+                                         .format = "%.1e"}},
+                            .make = {}};
+  const Suite* suite = SuiteRegistry::Global().Find(name);
+  return suite != nullptr ? *suite : custom;
+}
+
 int CompareQuality(const RunRecord& before, const RunRecord& after, std::string* detail) {
-  const Suite* suite = SuiteRegistry::Global().Find(before.suite);
-  if (suite == nullptr) return 0;
+  const Suite* suite = &SuiteOrCustom(before.suite);
   int verdict = 0;
   std::string first_detail, verdict_detail;
   for (const QualityMeasure& m : suite->quality) {

@@ -63,17 +63,23 @@ class SuiteRegistry {
   std::deque<Suite> suites_;
 };
 
+// The registered suite `name`, else the schema of a program's own cases (CaseFromProblem with a
+// known best cost, the Python module's bench): "f_error", |f − f*|, summarized by its maximum and
+// compared as HS's (ten times worse and beyond 1e-9). Its `make` is empty.
+const Suite& SuiteOrCustom(std::string_view name);
+
 // The cases of a registered suite (its members' for a composite one). Throws InputError for an
 // unknown suite or missing data.
 std::vector<BenchCase> MakeSuite(const std::string& suite, const SuiteData& data);
 
 // The summary of `runs` (one solver on one suite, none of them failed runs) by the suite's
-// schema or its own summarize; "-" without runs.
+// schema or its own summarize; a measure none of them has is left out; "-" without runs or
+// measures.
 std::string SummarizeQuality(const Suite& suite, const std::vector<const RunRecord*>& runs);
 
 // Of one run between two studies: 1 when its quality got worse by the suite's schema (a loss),
 // -1 when better, 0 otherwise; *detail says which measure and how ("f_error 1e-12 -> 3e-06").
-// Runs of a suite this process does not know compare as having no quality.
+// Runs of a suite this process does not know compare by SuiteOrCustom's schema.
 int CompareQuality(const RunRecord& before, const RunRecord& after, std::string* detail);
 
 // A case of `problem` from its start, solved by Solver::Solve: the record filled from the

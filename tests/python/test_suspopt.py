@@ -380,6 +380,12 @@ def test_python_problems_run_as_a_custom_suite(tmp_path):
     assert len(study["runs"]) == 9
     table = result.table()
     assert "decays" in table and "nlopt-bobyqa" in table
+    # The quality column: the largest |f - f*| of each solver's runs, each below 1e-10.
+    rows = [line for line in table.splitlines() if line.startswith("decays")]
+    assert len(rows) == 3
+    for row in rows:
+        assert "max |f − f*| " in row, row
+        assert float(row.split("max |f − f*| ")[1].split()[0]) < 1e-10, row
     assert (tmp_path / "study" / "summary.md").exists()
 
 
