@@ -30,6 +30,10 @@ if(SUSPOPT_BUILD_BENCHMARKS)
   target_compile_definitions(sweep_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(sweep_benchmark)
 
+  add_executable(large_problem_benchmark large_problem_benchmark.cc)
+  target_link_libraries(large_problem_benchmark PRIVATE suspopt_testsets suspopt_solvers benchmark::benchmark)
+  suspopt_strict_warnings(large_problem_benchmark)
+
   add_executable(synthesis_benchmark synthesis_benchmark.cc)
   target_link_libraries(synthesis_benchmark PRIVATE suspopt_problems suspopt_solvers benchmark::benchmark)
   target_compile_definitions(synthesis_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

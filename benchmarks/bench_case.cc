@@ -10,6 +10,7 @@
 #include "core/io/mechanism_file.h"
 #include "problems/mechanism_synthesis.h"
 #include "problems/testsets/hs_problems.h"
+#include "problems/testsets/large_problems.h"
 #include "problems/testsets/mgh_problems.h"
 #include "problems/testsets/nist_problem.h"
 #include "problems/whole_mechanism_problem.h"
@@ -125,6 +126,30 @@ std::vector<BenchCase> MghSuite() {
         record.solved =
             std::isfinite(f) && std::abs(f - problem->f_star()) <= 1e-4 * problem->f_star() + 1e-10;
       };
+      cases.push_back(std::move(c));
+    }
+  }
+  return cases;
+}
+
+// Every large problem at every size: solved when ½‖r‖² ≤ 1e-8 (f* = 0), which a solver's
+// convergence alone does not promise.
+std::vector<BenchCase> LargeSuite() {
+  std::vector<BenchCase> cases;
+  for (const std::string& name : LargeProblemNames()) {
+    for (const int n : LargeProblemSizes()) {
+      std::shared_ptr<const Problem> problem = MakeLargeProblem(name, n);
+      BenchCase c = CaseFromProblem(
+          problem, "large", "x0",
+          [](const SolverSummary& s) {
+            return nlohmann::json{{"f_error", Number(std::abs(s.final_cost))}};
+          },
+          [](const SolverSummary& s) {
+            return std::isfinite(s.final_cost) && s.final_cost <= 1e-8;
+          });
+      c.optimum = "f* = 0";
+      c.source = name == "bratu" ? "COPS (Dolan, More & Munson 2004), Bratu, lambda = 5"
+                                 : "More, Garbow & Hillstrom (1981), variable dimension";
       cases.push_back(std::move(c));
     }
   }
@@ -324,6 +349,13 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
                              .label = "median |f − f*| / max(1, f*)",
                              .format = "%.1e"}},
                 .make = [](const SuiteData&) { return MghSuite(); }});
+  registry.Add(
+      {.name = "large",
+       .description = "sparse least squares at 10^2 to 10^5 unknowns (MGH's scalable "
+                      "functions, COPS' Bratu); not in all",
+       .quality =
+           {{.key = "f_error", .factor = 10.0, .floor = 1e-9, .label = "max f", .format = "%.1e"}},
+       .make = [](const SuiteData&) { return LargeSuite(); }});
   registry.Add({.name = "suspension",
                 .description = "per-joint synthesis of the examples (the paper's q, round trips)",
                 .quality = {{.key = "max_deviation",

@@ -258,7 +258,7 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
         "violation ≤ 1e-8; suspension: every fit converged, the result assembles over the travel "
         "and (round trips) the achieved curves match the imposed ones within 1e-6 mm / 1e-6°; "
         "whole: the solve converged, the result assembles and every joint lies inside its "
-        "envelope (compare weighted_rms_deviation). "
+        "envelope (compare weighted_rms_deviation); large: ½‖r‖² ≤ 1e-8. "
         "Total time: the sum of the runs' median times.\n\n"
      << "Performance profiles (time; a case counts for the solvers that ran on its suite, "
         "unsolved as infinitely slow) and data profiles (the work until f(x0) - f >= (1 - tau)"

@@ -1,6 +1,6 @@
 // A benchmark suite: its cases, and the schema of the quality its runs record, which the reports
 // and `bench compare` read instead of knowing suites by name (docs/benchmarks.md "Suites"). The
-// built-in suites (nist, hs, mgh, suspension, whole, all) are registered like any other; a
+// built-in suites (nist, hs, mgh, large, suspension, whole, all) are registered like any other; a
 // program adds its own and runs it through RunGrid and WriteReports.
 #pragma once
 

@@ -49,6 +49,73 @@ class ProblemCostFunction final : public ceres::CostFunction {
   mutable RowMajorMatrix full_jacobian_;
 };
 
+// The whole problem evaluated once per Ceres evaluation, at the point the parameter blocks (the
+// entries of x) hold: Ceres calls PrepareForEvaluation before it evaluates any residual block,
+// and each block then reads its row from here.
+class SparseEvaluation final : public ceres::EvaluationCallback {
+ public:
+  SparseEvaluation(const CountingProblem& problem, const double* x)
+      : problem_(problem),
+        pattern_(*problem.residual_sparsity()),
+        x_(x),
+        residuals_(static_cast<std::size_t>(problem.residual_count())),
+        values_(pattern_.nonzeros()),
+        row_start_(static_cast<std::size_t>(problem.residual_count()) + 1, 0) {
+    for (const int row : pattern_.rows) ++row_start_[static_cast<std::size_t>(row) + 1];
+    for (std::size_t i = 1; i < row_start_.size(); ++i) row_start_[i] += row_start_[i - 1];
+  }
+
+  void PrepareForEvaluation(bool evaluate_jacobians, bool /*new_evaluation_point*/) override {
+    ok_ = problem_.SparseResiduals(x_, residuals_.data(),
+                                   evaluate_jacobians ? values_.data() : nullptr);
+  }
+
+  bool ok() const { return ok_; }
+  double residual(int row) const { return residuals_[static_cast<std::size_t>(row)]; }
+  // The row's entries: [row_start(row), row_start(row + 1)) into the pattern and the values.
+  std::size_t row_start(int row) const { return row_start_[static_cast<std::size_t>(row)]; }
+  double value(std::size_t k) const { return values_[k]; }
+  int column(std::size_t k) const { return pattern_.cols[k]; }
+
+ private:
+  const CountingProblem& problem_;
+  const SparsityPattern& pattern_;
+  const double* const x_;
+  std::vector<double> residuals_;
+  std::vector<double> values_;
+  std::vector<std::size_t> row_start_;
+  bool ok_ = false;
+};
+
+// Residual `row` of the problem, on the parameter blocks of its row's columns (one scalar each).
+class SparseRowCost final : public ceres::CostFunction {
+ public:
+  SparseRowCost(const SparseEvaluation& evaluation, int row) : evaluation_(evaluation), row_(row) {
+    set_num_residuals(1);
+    const std::size_t end = evaluation.row_start(row + 1);
+    for (std::size_t k = evaluation.row_start(row); k < end; ++k) {
+      mutable_parameter_block_sizes()->push_back(1);
+    }
+  }
+
+  bool Evaluate(double const* const* /*parameters*/, double* residuals,
+                double** jacobians) const override {
+    if (!evaluation_.ok()) return false;
+    residuals[0] = evaluation_.residual(row_);
+    if (jacobians == nullptr) return true;
+    const std::size_t first = evaluation_.row_start(row_);
+    const std::size_t end = evaluation_.row_start(row_ + 1);
+    for (std::size_t k = first; k < end; ++k) {
+      if (jacobians[k - first] != nullptr) jacobians[k - first][0] = evaluation_.value(k);
+    }
+    return true;
+  }
+
+ private:
+  const SparseEvaluation& evaluation_;
+  const int row_;
+};
+
 // Ends a round once the same free parameters have sat on their bounds for `steps` successful
 // steps in a row. Reads the iterate, so Solver::Options::update_state_every_iteration must be set.
 class ActiveBoundsWatch final : public ceres::IterationCallback {
@@ -135,6 +202,7 @@ std::string CeresSolver::Unsupported(const Problem& problem) const {
 nlohmann::json CeresSolver::options() const {
   return {{"method", "levenberg_marquardt"},
           {"linear_solver", "dense_qr"},
+          {"sparse_linear_solver", "sparse_normal_cholesky (SuiteSparse)"},
           {"max_iterations", options_.max_iterations},
           {"function_tolerance", options_.function_tolerance},
           {"gradient_tolerance", options_.gradient_tolerance},
@@ -154,6 +222,68 @@ struct RoundResult {
   bool stalled = false;
   std::vector<int> newly_active;  // indices into the whole parameter vector
 };
+
+// Options both paths share.
+ceres::Solver::Options SolverOptions(const CeresOptions& settings, int max_iterations) {
+  ceres::Solver::Options options;
+  options.minimizer_type = ceres::TRUST_REGION;
+  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = max_iterations;
+  options.function_tolerance = settings.function_tolerance;
+  options.gradient_tolerance = settings.gradient_tolerance;
+  options.parameter_tolerance = settings.parameter_tolerance;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  options.use_nonmonotonic_steps = settings.nonmonotonic_steps;
+  if (settings.cost_only_line_search) options.line_search_interpolation_type = ceres::QUADRATIC;
+  return options;
+}
+
+// The sparse path (CeresSolver::uses_residual_sparsity): from and into `x`.
+RoundResult SolveSparse(const CountingProblem& problem, const CeresOptions& settings,
+                        Eigen::VectorXd* x) {
+  SparseEvaluation evaluation(problem, x->data());
+  ceres::Problem::Options problem_options;
+  problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+  problem_options.evaluation_callback = &evaluation;
+  ceres::Problem ceres_problem(problem_options);
+  const SparsityPattern& pattern = *problem.residual_sparsity();
+  const Eigen::VectorXd lower = problem.lower_bounds();
+  const Eigen::VectorXd upper = problem.upper_bounds();
+  for (Eigen::Index j = 0; j < x->size(); ++j) {
+    double* block = x->data() + j;
+    ceres_problem.AddParameterBlock(block, 1);
+    if (lower[j] >= upper[j]) {
+      ceres_problem.SetParameterBlockConstant(block);
+      continue;
+    }
+    if (std::isfinite(lower[j])) ceres_problem.SetParameterLowerBound(block, 0, lower[j]);
+    if (std::isfinite(upper[j])) ceres_problem.SetParameterUpperBound(block, 0, upper[j]);
+  }
+  std::vector<double*> blocks;
+  for (int row = 0; row < problem.residual_count(); ++row) {
+    // A residual of no parameter is a constant: it moves no step (the cost is the protocol's).
+    if (evaluation.row_start(row) == evaluation.row_start(row + 1)) continue;
+    blocks.clear();
+    for (std::size_t k = evaluation.row_start(row); k < evaluation.row_start(row + 1); ++k) {
+      blocks.push_back(x->data() + pattern.cols[k]);
+    }
+    ceres_problem.AddResidualBlock(new SparseRowCost(evaluation, row), nullptr, blocks);
+  }
+  ceres::Solver::Options options = SolverOptions(settings, settings.max_iterations);
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  BudgetCallback budget(problem);
+  if (problem.max_evaluations() > 0) options.callbacks.push_back(&budget);
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &ceres_problem, &summary);
+  RoundResult result;
+  result.termination = summary.termination_type;
+  result.message = summary.message;
+  result.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  return result;
+}
 
 // One Ceres solve for the parameters not held, from and into `x`; `all_lower` and `all_upper`
 // are the problem's bounds.
@@ -184,19 +314,8 @@ RoundResult SolveRound(const CountingProblem& problem, const CeresOptions& setti
     if (std::isfinite(lower[i])) ceres_problem.SetParameterLowerBound(y.data(), index, lower[i]);
     if (std::isfinite(upper[i])) ceres_problem.SetParameterUpperBound(y.data(), index, upper[i]);
   }
-  ceres::Solver::Options options;
-  options.minimizer_type = ceres::TRUST_REGION;
-  options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  options.linear_solver_type = ceres::DENSE_QR;
-  options.max_num_iterations = max_iterations;
-  options.function_tolerance = settings.function_tolerance;
-  options.gradient_tolerance = settings.gradient_tolerance;
-  options.parameter_tolerance = settings.parameter_tolerance;
-  options.num_threads = 1;
-  options.logging_type = ceres::SILENT;
-  options.use_nonmonotonic_steps = settings.nonmonotonic_steps;
+  ceres::Solver::Options options = SolverOptions(settings, max_iterations);
   if (radius > 0.0) options.initial_trust_region_radius = radius;
-  if (settings.cost_only_line_search) options.line_search_interpolation_type = ceres::QUADRATIC;
   BudgetCallback budget(problem);
   if (problem.max_evaluations() > 0) options.callbacks.push_back(&budget);
   ActiveBoundsWatch watch(y, lower, upper, CeresSolver::kStallSteps);
@@ -243,6 +362,14 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
                            SolverSummary* summary) const {
   QuietenGlog();
   Eigen::VectorXd x = problem.start();
+  if (problem.residual_sparsity() != nullptr) {
+    const RoundResult sparse = SolveSparse(problem, options_, &x);
+    summary->status = StatusOf(sparse.termination);
+    summary->message = sparse.message;
+    summary->parameters = x;
+    summary->iterations = sparse.iterations;
+    return;
+  }
   // Ceres refuses a parameter whose bounds are equal ("infeasible bound"): it is held throughout.
   const Eigen::VectorXd lower = problem.lower_bounds();
   const Eigen::VectorXd upper = problem.upper_bounds();

@@ -46,6 +46,11 @@ class CeresSolver final : public Solver {
   std::string name() const override { return "ceres"; }
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override { return false; }
+  // A problem with a residual_sparsity() is solved sparsely: a parameter block per parameter, a
+  // residual block per residual reading the columns of its row, one evaluation of the whole
+  // problem per Ceres evaluation (an EvaluationCallback), and sparse normal Cholesky
+  // (SuiteSparse) for the steps. Bounds are Ceres' own there (no rounds holding active bounds).
+  bool uses_residual_sparsity() const override { return true; }
   nlohmann::json options() const override;
 
  private:

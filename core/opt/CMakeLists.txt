@@ -3,5 +3,6 @@ suspopt_library(suspopt_opt opt
   first_order_error.cc
   parameter_covariance.cc
   problem.cc
+  sparsity_pattern.cc
   solver.cc)
 target_link_libraries(suspopt_opt PUBLIC suspopt_common Eigen3::Eigen nlohmann_json::nlohmann_json)

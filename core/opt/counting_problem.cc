@@ -80,6 +80,7 @@ CountingProblem::CountingProblem(const Problem& inner, Eigen::VectorXd start,
       parameters_(inner.parameter_count()),
       residual_rows_(inner.residual_count()),
       constraint_rows_(inner.constraint_count()),
+      sparsity_(inner.residual_sparsity()),
       lower_(inner.lower_bounds()),
       upper_(inner.upper_bounds()),
       constraint_lower_(inner.constraint_lower()),
@@ -135,6 +136,34 @@ bool CountingProblem::Residuals(const double* x, double* residuals, double* jaco
     for (int i = 0; i < m; ++i) cost += residuals[i] * residuals[i];
     Record(x, 0.5 * cost);
   }
+  return true;
+}
+
+bool CountingProblem::SparseResiduals(const double* x, double* residuals,
+                                      double* jacobian_values) const {
+  ++residuals_;
+  if (jacobian_values != nullptr) ++jacobians_;
+  if (sparsity_ == nullptr) {
+    Violation("SparseResiduals asked of a problem with no sparsity pattern");
+    ++failed_;
+    return false;
+  }
+  const long m = residual_rows_, nonzeros = static_cast<long>(sparsity_->nonzeros());
+  MarkUnwritten(residuals, m);
+  if (jacobian_values != nullptr) MarkUnwritten(jacobian_values, nonzeros);
+  const bool ok = Guarded("SparseResiduals",
+                          [&] { return inner_.SparseResiduals(x, residuals, jacobian_values); }) &&
+                  AllWritten("SparseResiduals", "residual", residuals, m) &&
+                  (jacobian_values == nullptr ||
+                   AllWritten("SparseResiduals", "Jacobian value", jacobian_values, nonzeros)) &&
+                  AllFinite(residuals, m) &&
+                  (jacobian_values == nullptr || AllFinite(jacobian_values, nonzeros));
+  if (!ok) {
+    ++failed_;
+    return false;
+  }
+  if (limits_.record_history)
+    Record(x, 0.5 * Eigen::Map<const Eigen::VectorXd>(residuals, m).squaredNorm());
   return true;
 }
 

@@ -96,6 +96,9 @@ class CountingProblem final : public Problem {
   Eigen::VectorXd start() const override { return start_; }
   int residual_count() const override { return residual_rows_; }
   bool Residuals(const double* x, double* residuals, double* jacobian) const override;
+  const SparsityPattern* residual_sparsity() const override { return sparsity_; }
+  // Counted as Residuals (a Jacobian when `jacobian_values` is not null), checked the same way.
+  bool SparseResiduals(const double* x, double* residuals, double* jacobian_values) const override;
   bool Objective(const double* x, double* value, double* gradient) const override;
   bool has_derivatives() const override { return inner_.has_derivatives(); }
   Eigen::VectorXd lower_bounds() const override { return lower_; }
@@ -139,6 +142,9 @@ class CountingProblem final : public Problem {
   const int parameters_;
   const int residual_rows_;
   const int constraint_rows_;
+  // The inner problem's (Solver::Solve checks it against the sizes first); null when it states
+  // none.
+  const SparsityPattern* const sparsity_;
   const Eigen::VectorXd lower_, upper_, constraint_lower_, constraint_upper_;
   mutable std::mutex violation_mutex_;
   mutable std::string violation_;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace suspopt {
 
@@ -23,12 +24,31 @@ bool Problem::Objective(const double* x, double* value, double* gradient) const 
   // evaluation), not whatever the memory held.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Eigen::VectorXd r = Eigen::VectorXd::Constant(m, nan);
+  if (const SparsityPattern* pattern = residual_sparsity(); pattern != nullptr) {
+    std::vector<double> values(gradient != nullptr ? pattern->nonzeros() : 0, nan);
+    if (!SparseResiduals(x, r.data(), gradient != nullptr ? values.data() : nullptr)) return false;
+    *value = 0.5 * r.squaredNorm();
+    if (gradient != nullptr) {
+      Eigen::Map<Eigen::VectorXd> g(gradient, n);
+      g.setZero();
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        g[pattern->cols[k]] += values[k] * r[pattern->rows[k]];
+      }
+    }
+    return true;
+  }
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian;
   if (gradient != nullptr) jacobian.setConstant(m, n, nan);
   if (!Residuals(x, r.data(), gradient != nullptr ? jacobian.data() : nullptr)) return false;
   *value = 0.5 * r.squaredNorm();
   if (gradient != nullptr) Eigen::Map<Eigen::VectorXd>(gradient, n) = jacobian.transpose() * r;
   return true;
+}
+
+bool Problem::SparseResiduals(const double* /*x*/, double* /*residuals*/,
+                              double* /*jacobian_values*/) const {
+  throw std::logic_error("problem '" + name() +
+                         "' states no residual sparsity but was asked for sparse residuals");
 }
 
 bool Problem::Objectives(const double* x, double* values) const {

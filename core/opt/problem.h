@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "core/opt/sparsity_pattern.h"
+
 namespace suspopt {
 
 class LinearizedForm;    // core/opt/linearized_form.h
@@ -54,7 +56,18 @@ class Problem {
   // problem overrides no objective).
   virtual bool Residuals(const double* x, double* residuals, double* jacobian) const;
 
-  // f(x) and, when `gradient` is not null, ∇f(x). Default: ½‖r(x)‖² and Jᵀr from Residuals.
+  // Sparse least squares (pagmo's gradient_sparsity): the structure of ∂r/∂x, fixed for the
+  // problem, or nullptr (a dense Jacobian). A problem that states it fills SparseResiduals: r(x)
+  // and, when `jacobian_values` is not null, the pattern's nonzeros() values in its order. Solvers
+  // that use it (ceres) call SparseResiduals instead of Residuals with a Jacobian; the others ask
+  // Residuals for the dense one, which a problem may decline beyond its size (the solve refuses
+  // dense derivatives past limits::kMaxDenseDerivativeDoubles before evaluating anything).
+  // Default SparseResiduals: throws std::logic_error.
+  virtual const SparsityPattern* residual_sparsity() const { return nullptr; }
+  virtual bool SparseResiduals(const double* x, double* residuals, double* jacobian_values) const;
+
+  // f(x) and, when `gradient` is not null, ∇f(x). Default: ½‖r(x)‖² and Jᵀr from Residuals (from
+  // SparseResiduals where the problem states a residual_sparsity()).
   virtual bool Objective(const double* x, double* value, double* gradient) const;
 
   // True when the derivative outputs of Residuals, Objective and Constraints are filled exactly

@@ -101,11 +101,14 @@ double ViolationAt(const Problem& problem, const Eigen::VectorXd& x) {
 }
 
 // Why `problem` is too large for dense derivatives (empty when it is not): sizes as doubles, so
-// that no product overflows.
-std::string DenseSizeRefusal(const Problem& problem) {
+// that no product overflows. A solver of sparse least squares holds no dense Jacobian of the
+// residuals and no n × n matrix.
+std::string DenseSizeRefusal(const Problem& problem, bool sparse_residuals) {
   const double n = problem.parameter_count();
-  const double largest = std::max({static_cast<double>(problem.residual_count()) * n,
-                                   static_cast<double>(problem.constraint_count()) * n, n * n});
+  const double residuals = sparse_residuals ? 0.0 : static_cast<double>(problem.residual_count());
+  const double largest =
+      std::max({residuals * n, static_cast<double>(problem.constraint_count()) * n,
+                sparse_residuals ? 0.0 : n * n});
   if (largest <= limits::kMaxDenseDerivativeDoubles) return {};
   std::ostringstream text;
   text << "'" << problem.name() << "' has " << problem.parameter_count() << " parameters, "
@@ -127,7 +130,8 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
     summary.message = "'" + problem.name() + "' has " + std::to_string(problem.objective_count()) +
                       " objectives; a solver minimises one (ParetoSearch takes several)";
   } else {
-    summary.message = DenseSizeRefusal(problem);
+    summary.message = DenseSizeRefusal(
+        problem, uses_residual_sparsity() && problem.residual_sparsity() != nullptr);
     if (summary.message.empty()) summary.message = Unsupported(problem);
   }
   if (!summary.message.empty()) {
@@ -152,6 +156,14 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
     summary.status = SolverStatus::kFailed;
     summary.message = "the start is not a finite point of the problem's dimension";
     return finish();
+  }
+  if (const SparsityPattern* pattern = problem.residual_sparsity(); pattern != nullptr) {
+    const std::string why = pattern->Problem(problem.residual_count(), problem.parameter_count());
+    if (!why.empty()) {
+      summary.status = SolverStatus::kFailed;
+      summary.message = "'" + problem.name() + "': " + why;
+      return finish();
+    }
   }
   summary.initial_cost = CostAt(problem, start);
   CountingProblem counted(problem, start, limits);

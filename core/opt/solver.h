@@ -70,7 +70,8 @@ class Solver {
 
   // The solve protocol, the same for every adapter. Returns kUnsupported without running when
   // Unsupported(problem) gives a reason. Otherwise: projects problem.start() into the bounds
-  // (every solver starts from the same point); evaluates the start's cost; runs Minimize on a
+  // (every solver starts from the same point); checks a residual_sparsity() against the sizes
+  // (kFailed with the reason); evaluates the start's cost; runs Minimize on a
   // CountingProblem, which counts every evaluation, enforces limits.max_evaluations and turns a
   // non-finite output into a failed evaluation (the solver then rejects the step where its method
   // can, and otherwise stops with kNumericalFailure); turns an exception inside the solver into
@@ -84,6 +85,10 @@ class Solver {
   virtual std::string Unsupported(const Problem& problem) const = 0;
   // True when the solver enforces general (linear or nonlinear) constraints.
   virtual bool handles_constraints() const = 0;
+  // True when the solver evaluates a problem's residual_sparsity() instead of its dense Jacobian
+  // (Problem::SparseResiduals): the protocol's refusal of dense derivatives too large to hold then
+  // spares the residuals' Jacobian.
+  virtual bool uses_residual_sparsity() const { return false; }
   // The options in force, for reports.
   virtual nlohmann::json options() const = 0;
 

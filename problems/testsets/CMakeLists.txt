@@ -1,5 +1,6 @@
 suspopt_library(suspopt_testsets testsets
   hs_problems.cc
+  large_problems.cc
   mgh_problems.cc
   nist_dataset.cc
   nist_problem.cc)

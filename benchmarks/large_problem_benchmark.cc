@@ -1,0 +1,53 @@
+// Google Benchmark of sparse least squares at scale: Ceres' sparse path (a parameter block per
+// unknown, sparse normal Cholesky) on each problem of the `large` suite at n = 10² to 10⁵, from
+// its start to convergence. Each benchmark also reports the process's peak resident memory, which
+// means the size's own when one size runs per process:
+//   build/benchmarks/large_problem_benchmark --benchmark_filter='/100000$'
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <memory>
+#include <string>
+
+#include "problems/testsets/large_problems.h"
+#include "solvers/solver_registry.h"
+
+namespace {
+
+void Solve(benchmark::State& state, const std::string& name) {
+  const std::unique_ptr<suspopt::Problem> problem =
+      suspopt::MakeLargeProblem(name, static_cast<int>(state.range(0)));
+  const std::unique_ptr<suspopt::Solver> ceres =
+      suspopt::SolverRegistry::Global().Make("ceres", {}, suspopt::SolverUse::kGeneral);
+  suspopt::SolverSummary summary;
+  for (auto _ : state) {
+    summary = ceres->Solve(*problem);
+    benchmark::DoNotOptimize(summary.final_cost);
+  }
+  if (summary.status != suspopt::SolverStatus::kConverged || !(summary.final_cost <= 1e-8)) {
+    state.SkipWithError(("not solved: " + summary.message).c_str());
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["n"] = problem->parameter_count();
+  state.counters["iterations"] = summary.iterations;
+  state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+}  // namespace
+
+#define SUSPOPT_LARGE(NAME)             \
+  BENCHMARK_CAPTURE(Solve, NAME, #NAME) \
+      ->Arg(100)                        \
+      ->Arg(1000)                       \
+      ->Arg(10000)                      \
+      ->Arg(100000)                     \
+      ->Unit(benchmark::kMillisecond)
+
+SUSPOPT_LARGE(extended_rosenbrock);
+SUSPOPT_LARGE(broyden_tridiagonal);
+SUSPOPT_LARGE(broyden_banded);
+SUSPOPT_LARGE(discrete_boundary_value);
+SUSPOPT_LARGE(bratu);
+
+BENCHMARK_MAIN();

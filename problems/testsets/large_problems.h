@@ -1,0 +1,32 @@
+// Scalable sparse least-squares problems with known solutions, for studies at 10² to 10⁵
+// unknowns (the `large` suite): four of Moré, Garbow and Hillstrom's variable-dimension functions
+// (extended Rosenbrock 21, Broyden tridiagonal 30, Broyden banded 31, discrete boundary value 28)
+// and the Bratu problem of COPS (Dolan, Moré & Munson 2004) as its discretised equations. Every
+// one has a zero-residual solution (f* = 0) and a few unknowns per residual; Jacobians are exact
+// and sparse (core/opt/sparse_autodiff_problem.h).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/opt/problem.h"
+
+namespace suspopt {
+
+// "extended_rosenbrock", "broyden_tridiagonal", "broyden_banded", "discrete_boundary_value",
+// "bratu".
+const std::vector<std::string>& LargeProblemNames();
+
+// The sizes the `large` suite runs each problem at.
+inline const std::vector<int>& LargeProblemSizes() {
+  static const std::vector<int> sizes = {100, 1000, 10000, 100000};
+  return sizes;
+}
+
+// Problem `name` with about `n` unknowns: exactly n, except the extended Rosenbrock's (n rounded
+// down to even) and Bratu's (the largest m² ≤ n on an m × m grid). Named "NAME_nN" with the
+// actual N. Throws InputError for an unknown name or n outside [4, 10⁷].
+std::unique_ptr<Problem> MakeLargeProblem(const std::string& name, int n);
+
+}  // namespace suspopt

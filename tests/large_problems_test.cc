@@ -1,0 +1,170 @@
+// The scalable sparse problems and the sparse path they take: each problem's sparse Jacobian
+// against central differences and against its own dense form, the known solutions, Ceres' sparse
+// solve against its dense one at n = 10² (the same point, the same cost), and a problem too large
+// for dense derivatives solved sparsely while dense solvers refuse it with one line.
+#include "problems/testsets/large_problems.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/common/error.h"
+#include "solvers/solver_registry.h"
+
+namespace suspopt {
+namespace {
+
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// `inner` without its sparsity: what a solver of dense derivatives sees.
+class DenseView final : public Problem {
+ public:
+  explicit DenseView(const Problem& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name() + "/dense"; }
+  int parameter_count() const override { return inner_.parameter_count(); }
+  Eigen::VectorXd start() const override { return inner_.start(); }
+  int residual_count() const override { return inner_.residual_count(); }
+  bool Residuals(const double* x, double* r, double* j) const override {
+    return inner_.Residuals(x, r, j);
+  }
+  bool has_derivatives() const override { return true; }
+
+ private:
+  const Problem& inner_;
+};
+
+std::unique_ptr<Solver> Make(const std::string& name) {
+  return SolverRegistry::Global().Make(name, {}, SolverUse::kGeneral);
+}
+
+TEST(LargeProblemsTest, SparseJacobiansAreExactAndAgreeWithTheDenseForm) {
+  for (const std::string& name : LargeProblemNames()) {
+    const std::unique_ptr<Problem> problem = MakeLargeProblem(name, 100);
+    const int n = problem->parameter_count(), m = problem->residual_count();
+    const SparsityPattern* pattern = problem->residual_sparsity();
+    ASSERT_NE(pattern, nullptr) << name;
+    EXPECT_EQ(pattern->Problem(m, n), "") << name;
+    // Away from the start, where every term of every element is alive.
+    const Eigen::VectorXd x = problem->start() + Eigen::VectorXd::LinSpaced(n, 0.1, 0.3);
+    Eigen::VectorXd r(m), r_dense(m);
+    std::vector<double> values(pattern->nonzeros());
+    ASSERT_TRUE(problem->SparseResiduals(x.data(), r.data(), values.data())) << name;
+    RowMajorMatrix dense(m, n);
+    ASSERT_TRUE(problem->Residuals(x.data(), r_dense.data(), dense.data())) << name;
+    EXPECT_EQ(r, r_dense) << name;
+    RowMajorMatrix scattered = RowMajorMatrix::Zero(m, n);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      scattered(pattern->rows[k], pattern->cols[k]) = values[k];
+    }
+    EXPECT_EQ(scattered, dense) << name;
+    // Central differences, step 1e-6: truncation ~1e-12 times the third derivatives.
+    RowMajorMatrix differences(m, n);
+    Eigen::VectorXd up(m), down(m);
+    for (int j = 0; j < n; ++j) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[j] += 1e-6;
+      xm[j] -= 1e-6;
+      ASSERT_TRUE(problem->Residuals(xp.data(), up.data(), nullptr));
+      ASSERT_TRUE(problem->Residuals(xm.data(), down.data(), nullptr));
+      differences.col(j) = (up - down) / 2e-6;
+    }
+    const double scale = std::max(1.0, dense.cwiseAbs().maxCoeff());
+    EXPECT_LE((differences - dense).cwiseAbs().maxCoeff(), 1e-6 * scale) << name;
+  }
+}
+
+TEST(LargeProblemsTest, SizesNamesAndKnownSolutions) {
+  EXPECT_EQ(MakeLargeProblem("extended_rosenbrock", 101)->name(), "extended_rosenbrock_n100");
+  EXPECT_EQ(MakeLargeProblem("bratu", 1000)->name(), "bratu_n961");  // a 31 × 31 grid
+  EXPECT_EQ(MakeLargeProblem("broyden_banded", 1000)->parameter_count(), 1000);
+  EXPECT_THROW(MakeLargeProblem("chebyquad", 100), InputError);
+  EXPECT_THROW(MakeLargeProblem("bratu", 3), InputError);
+  // The extended Rosenbrock function is zero at x = 1, and its start is (−1.2, 1, ...).
+  const std::unique_ptr<Problem> rosenbrock = MakeLargeProblem("extended_rosenbrock", 100);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(100);
+  Eigen::VectorXd r(100);
+  ASSERT_TRUE(rosenbrock->Residuals(ones.data(), r.data(), nullptr));
+  EXPECT_EQ(r.squaredNorm(), 0.0);
+  EXPECT_EQ(rosenbrock->start()[0], -1.2);
+  EXPECT_EQ(rosenbrock->start()[1], 1.0);
+}
+
+// Ceres from the same start, sparse (a parameter block per unknown, SuiteSparse) and dense (one
+// block, dense QR): both reach f ≤ 1e-20 at the same point.
+TEST(LargeProblemsTest, CeresSolvesEachProblemSparselyAsItDoesDensely) {
+  const std::unique_ptr<Solver> ceres = Make("ceres");
+  for (const std::string& name : LargeProblemNames()) {
+    const std::unique_ptr<Problem> problem = MakeLargeProblem(name, 100);
+    const SolverSummary sparse = ceres->Solve(*problem);
+    const SolverSummary dense = ceres->Solve(DenseView(*problem));
+    ASSERT_EQ(sparse.status, SolverStatus::kConverged) << name << ": " << sparse.message;
+    ASSERT_EQ(dense.status, SolverStatus::kConverged) << name << ": " << dense.message;
+    EXPECT_LE(sparse.final_cost, 1e-20) << name;
+    EXPECT_LE(dense.final_cost, 1e-20) << name;
+    EXPECT_LE((sparse.parameters - dense.parameters).cwiseAbs().maxCoeff(), 1e-8) << name;
+    EXPECT_GT(sparse.evaluations.jacobians, 0) << name;
+  }
+}
+
+// 20 000 unknowns and residuals: a dense Jacobian of 4·10⁸ doubles (3 GiB). Ceres solves it
+// sparsely; a dense solver refuses it before evaluating anything.
+TEST(LargeProblemsTest, AProblemTooLargeForDenseDerivativesIsSolvedSparsely) {
+  const std::unique_ptr<Problem> problem = MakeLargeProblem("extended_rosenbrock", 20000);
+  const SolverSummary sparse = Make("ceres")->Solve(*problem);
+  ASSERT_EQ(sparse.status, SolverStatus::kConverged) << sparse.message;
+  EXPECT_LE(sparse.final_cost, 1e-20);
+  EXPECT_LE((sparse.parameters - Eigen::VectorXd::Ones(20000)).cwiseAbs().maxCoeff(), 1e-8);
+  for (const char* dense_solver : {"nlopt-slsqp", "ipopt"}) {
+    const SolverSummary refused = Make(dense_solver)->Solve(*problem);
+    EXPECT_EQ(refused.status, SolverStatus::kUnsupported) << dense_solver;
+    EXPECT_NE(refused.message.find("its dense derivatives would hold"), std::string::npos)
+        << refused.message;
+    EXPECT_EQ(refused.evaluations.function_evaluations(), 0);
+  }
+}
+
+// A problem whose pattern breaks its contract (an entry repeated) fails its sparse solve with the
+// reason, and one that leaves Jacobian values unwritten fails as the dense contract does.
+TEST(LargeProblemsTest, ASparseContractBrokenIsTheSolvesFailure) {
+  class Broken final : public Problem {
+   public:
+    explicit Broken(bool repeated) : repeated_(repeated) {
+      pattern_ = {.row_count = 2, .col_count = 2, .rows = {0, 1}, .cols = {0, 1}};
+      if (repeated_) pattern_ = {.row_count = 2, .col_count = 2, .rows = {0, 0}, .cols = {1, 1}};
+    }
+    std::string name() const override { return "broken"; }
+    int parameter_count() const override { return 2; }
+    int residual_count() const override { return 2; }
+    Eigen::VectorXd start() const override { return Eigen::Vector2d(1.0, 2.0); }
+    bool has_derivatives() const override { return true; }
+    const SparsityPattern* residual_sparsity() const override { return &pattern_; }
+    bool SparseResiduals(const double* x, double* r, double* values) const override {
+      r[0] = x[0] - 3.0;
+      r[1] = x[1];
+      if (values != nullptr) values[0] = 1.0;  // values[1] left unwritten
+      return true;
+    }
+    bool Residuals(const double* x, double* r, double* j) const override {
+      return SparseResiduals(x, r, j);
+    }
+
+   private:
+    bool repeated_;
+    SparsityPattern pattern_;
+  };
+  const std::unique_ptr<Solver> ceres = Make("ceres");
+  const SolverSummary repeated = ceres->Solve(Broken(true));
+  EXPECT_EQ(repeated.status, SolverStatus::kFailed);
+  EXPECT_NE(repeated.message.find("out of order or repeated"), std::string::npos)
+      << repeated.message;
+  const SolverSummary unwritten = ceres->Solve(Broken(false));
+  EXPECT_EQ(unwritten.status, SolverStatus::kFailed);
+  EXPECT_NE(unwritten.message.find("left Jacobian value entry 1 of 2 unwritten"), std::string::npos)
+      << unwritten.message;
+}
+
+}  // namespace
+}  // namespace suspopt
