@@ -328,11 +328,7 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
                 .make = NistSuite});
   registry.Add({.name = "hs",
                 .description = "Hock-Schittkowski: 42 constrained problems",
-                .quality = {{.key = "f_error",
-                             .factor = 10.0,
-                             .floor = 1e-9,
-                             .label = "max |f − f*|",
-                             .format = "%.1e"},
+                .quality = {CostErrorMeasure(),
                             {.key = "constraint_violation",
                              .factor = 10.0,
                              .floor = 1e-9,

@@ -1,7 +1,8 @@
 // Google Benchmark of sparse least squares at scale: Ceres' sparse path (a parameter block per
-// unknown, sparse normal Cholesky) on each problem of the `large` suite at n = 10² to 10⁵, from
-// its start to convergence. Each benchmark also reports the process's peak resident memory, which
-// means the size's own when one size runs per process:
+// unknown, sparse normal Cholesky) and Ipopt's (the sparse Gauss–Newton Hessian, MUMPS; in this
+// process) on each problem of the `large` suite at n = 10² to 10⁵, from its start to
+// convergence. Each benchmark also reports the process's peak resident memory, which means the
+// size's own when one size runs per process:
 //   build/benchmarks/large_problem_benchmark --benchmark_filter='/100000$'
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -14,14 +15,14 @@
 
 namespace {
 
-void Solve(benchmark::State& state, const std::string& name) {
+void Solve(benchmark::State& state, const std::string& name, const std::string& solver_name) {
   const std::unique_ptr<suspopt::Problem> problem =
       suspopt::MakeLargeProblem(name, static_cast<int>(state.range(0)));
-  const std::unique_ptr<suspopt::Solver> ceres =
-      suspopt::SolverRegistry::Global().Make("ceres", {}, suspopt::SolverUse::kGeneral);
+  const std::unique_ptr<suspopt::Solver> solver = suspopt::SolverRegistry::Global().Make(
+      solver_name, {.isolate_ipopt = false}, suspopt::SolverUse::kGeneral);
   suspopt::SolverSummary summary;
   for (auto _ : state) {
-    summary = ceres->Solve(*problem);
+    summary = solver->Solve(*problem);
     benchmark::DoNotOptimize(summary.final_cost);
   }
   if (summary.status != suspopt::SolverStatus::kConverged || !(summary.final_cost <= 1e-8)) {
@@ -36,13 +37,13 @@ void Solve(benchmark::State& state, const std::string& name) {
 
 }  // namespace
 
-#define SUSPOPT_LARGE(NAME)             \
-  BENCHMARK_CAPTURE(Solve, NAME, #NAME) \
-      ->Arg(100)                        \
-      ->Arg(1000)                       \
-      ->Arg(10000)                      \
-      ->Arg(100000)                     \
-      ->Unit(benchmark::kMillisecond)
+// clang-format off
+#define SUSPOPT_LARGE(NAME)                                                            \
+  BENCHMARK_CAPTURE(Solve, NAME/ceres, #NAME, "ceres")                                 \
+      ->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);   \
+  BENCHMARK_CAPTURE(Solve, NAME/ipopt, #NAME, "ipopt")                                 \
+      ->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)
+// clang-format on
 
 SUSPOPT_LARGE(extended_rosenbrock);
 SUSPOPT_LARGE(broyden_tridiagonal);

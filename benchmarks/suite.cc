@@ -145,14 +145,15 @@ std::string SummarizeQuality(const Suite& suite, const std::vector<const RunReco
   return text.empty() ? "-" : text;
 }
 
+QualityMeasure CostErrorMeasure() {
+  return {
+      .key = "f_error", .factor = 10.0, .floor = 1e-9, .label = "max |f − f*|", .format = "%.1e"};
+}
+
 const Suite& SuiteOrCustom(std::string_view name) {
   static const Suite custom{.name = "custom",
                             .description = "a program's own cases",
-                            .quality = {{.key = "f_error",
-                                         .factor = 10.0,
-                                         .floor = 1e-9,
-                                         .label = "max |f − f*|",
-                                         .format = "%.1e"}},
+                            .quality = {CostErrorMeasure()},
                             .make = {}};
   const Suite* suite = SuiteRegistry::Global().Find(name);
   return suite != nullptr ? *suite : custom;

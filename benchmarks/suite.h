@@ -33,6 +33,10 @@ struct QualityMeasure {
   std::string format = "%.2e";  // printf format of the summary's number
 };
 
+// |f − f*| against a known optimum, worse when ten times larger and beyond 1e-9: the measure of
+// HS and of a program's own cases (SuiteOrCustom).
+QualityMeasure CostErrorMeasure();
+
 struct Suite {
   std::string name;
   std::string description;  // for --help and docs

@@ -3,8 +3,11 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
 
 #include "solvers/isolated_solver.h"
 
@@ -18,7 +21,45 @@ constexpr double kInfinity = 1e19;  // Ipopt's default nlp_*_bound_inf
 
 double ToIpopt(double bound) { return std::max(-kInfinity, std::min(kInfinity, bound)); }
 
-// The problem seen through Ipopt's TNLP interface; dense constraint Jacobian.
+// The Gauss–Newton Hessian JᵀJ of sparse least squares as Ipopt's triplets: its lower triangle's
+// entries (sorted, unique) and, per pair of one residual's Jacobian values, the entry it adds to.
+struct SparseGaussNewton {
+  explicit SparseGaussNewton(const SparsityPattern& jacobian) {
+    struct Term {
+      int row, col;
+      std::size_t a, b;  // the two Jacobian values
+    };
+    std::vector<Term> terms;
+    for (std::size_t first = 0; first < jacobian.nonzeros();) {
+      std::size_t end = first;
+      while (end < jacobian.nonzeros() && jacobian.rows[end] == jacobian.rows[first]) ++end;
+      for (std::size_t a = first; a < end; ++a) {
+        for (std::size_t b = first; b <= a; ++b) {
+          terms.push_back({jacobian.cols[a], jacobian.cols[b], a, b});  // cols ascending: a ≥ b
+        }
+      }
+      first = end;
+    }
+    std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) {
+      return x.row != y.row ? x.row < y.row : x.col < y.col;
+    });
+    for (const Term& t : terms) {
+      if (rows.empty() || rows.back() != t.row || cols.back() != t.col) {
+        rows.push_back(t.row);
+        cols.push_back(t.col);
+      }
+      contributions.push_back({t.a, t.b, rows.size() - 1});
+    }
+  }
+  struct Contribution {
+    std::size_t a, b, entry;
+  };
+  std::vector<int> rows, cols;
+  std::vector<Contribution> contributions;
+};
+
+// The problem seen through Ipopt's TNLP interface: dense constraint Jacobian; least squares with
+// a residual_sparsity() sparse (IpoptSolver::uses_residual_sparsity).
 class ProblemNlp final : public Ipopt::TNLP {
  public:
   ProblemNlp(const CountingProblem& problem, HessianSource hessian)
@@ -26,8 +67,11 @@ class ProblemNlp final : public Ipopt::TNLP {
         n_(problem.parameter_count()),
         m_(problem.constraint_count()),
         least_squares_(problem.residual_count() > 0 && problem.has_derivatives()),
+        sparse_(least_squares_ ? problem.residual_sparsity() : nullptr),
         gauss_newton_(hessian == HessianSource::kGaussNewton),
-        gives_hessian_(hessian != HessianSource::kLimitedMemory) {}
+        gives_hessian_(hessian != HessianSource::kLimitedMemory) {
+    if (sparse_ != nullptr && gives_hessian_) sparse_hessian_.emplace(*sparse_);
+  }
 
   bool gives_hessian() const { return gives_hessian_; }
 
@@ -36,7 +80,9 @@ class ProblemNlp final : public Ipopt::TNLP {
     n = n_;
     m = m_;
     nnz_jac_g = n_ * m_;
-    nnz_h_lag = gives_hessian() ? n_ * (n_ + 1) / 2 : 0;
+    nnz_h_lag = !gives_hessian()  ? 0
+                : sparse_hessian_ ? static_cast<Index>(sparse_hessian_->rows.size())
+                                  : n_ * (n_ + 1) / 2;
     index_style = C_STYLE;
     return true;
   }
@@ -85,7 +131,15 @@ class ProblemNlp final : public Ipopt::TNLP {
   bool eval_grad_f(Index, const Number* x, bool, Number* gradient) override {
     if (least_squares_) {
       if (!Evaluate(x, true)) return false;
-      Eigen::Map<Eigen::VectorXd>(gradient, n_) = jacobian_.transpose() * residuals_;
+      Eigen::Map<Eigen::VectorXd> g(gradient, n_);
+      if (sparse_ == nullptr) {
+        g = jacobian_.transpose() * residuals_;
+        return true;
+      }
+      g.setZero();
+      for (std::size_t k = 0; k < values_.size(); ++k) {
+        g[sparse_->cols[k]] += values_[k] * residuals_[sparse_->rows[k]];
+      }
       return true;
     }
     double value;
@@ -113,6 +167,19 @@ class ProblemNlp final : public Ipopt::TNLP {
 
   bool eval_h(Index, const Number* x, bool, Number objective_factor, Index, const Number* lambda,
               bool, Index, Index* rows, Index* cols, Number* values) override {
+    if (sparse_hessian_) {
+      if (values == nullptr) {
+        std::copy(sparse_hessian_->rows.begin(), sparse_hessian_->rows.end(), rows);
+        std::copy(sparse_hessian_->cols.begin(), sparse_hessian_->cols.end(), cols);
+        return true;
+      }
+      if (!Evaluate(x, true)) return false;
+      std::fill(values, values + sparse_hessian_->rows.size(), 0.0);
+      for (const SparseGaussNewton::Contribution& c : sparse_hessian_->contributions) {
+        values[c.entry] += objective_factor * values_[c.a] * values_[c.b];
+      }
+      return true;
+    }
     if (values == nullptr) {
       for (Index i = 0, k = 0; i < n_; ++i) {
         for (Index j = 0; j <= i; ++j, ++k) {
@@ -166,6 +233,13 @@ class ProblemNlp final : public Ipopt::TNLP {
     if (same && (has_jacobian_ || !with_jacobian)) return true;
     x_ = point;
     residuals_.resize(problem_.residual_count());
+    if (sparse_ != nullptr) {
+      if (with_jacobian) values_.resize(sparse_->nonzeros());
+      valid_ =
+          problem_.SparseResiduals(x, residuals_.data(), with_jacobian ? values_.data() : nullptr);
+      has_jacobian_ = valid_ && with_jacobian;
+      return valid_;
+    }
     if (with_jacobian) jacobian_.resize(problem_.residual_count(), n_);
     valid_ = problem_.Residuals(x, residuals_.data(), with_jacobian ? jacobian_.data() : nullptr);
     has_jacobian_ = valid_ && with_jacobian;
@@ -176,10 +250,13 @@ class ProblemNlp final : public Ipopt::TNLP {
   const Index n_;
   const Index m_;
   const bool least_squares_;
+  const SparsityPattern* const sparse_;  // the residuals' Jacobian pattern, or dense
   const bool gauss_newton_;
   const bool gives_hessian_;
+  std::optional<SparseGaussNewton> sparse_hessian_;
   Eigen::VectorXd x_;
   Eigen::VectorXd residuals_;
+  std::vector<double> values_;  // sparse: the Jacobian's values
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian_;
   bool valid_ = false;
   bool has_jacobian_ = false;
@@ -316,6 +393,11 @@ std::string ToString(HessianSource source) {
 
 HessianSource IpoptSolver::HessianFor(const Problem& problem) const {
   const bool gauss_newton_possible = problem.is_least_squares() && problem.has_derivatives();
+  // Sparse least squares: the Gauss–Newton Hessian, sparse, in place of a dense exact one.
+  if (gauss_newton_possible && problem.residual_sparsity() != nullptr &&
+      options_.hessian != IpoptHessian::kLimitedMemory) {
+    return HessianSource::kGaussNewton;
+  }
   const HessianSource otherwise =
       problem.has_hessian() ? HessianSource::kExact : HessianSource::kLimitedMemory;
   switch (options_.hessian) {

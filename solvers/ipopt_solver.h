@@ -44,10 +44,15 @@ class IpoptSolver final : public Solver {
   explicit IpoptSolver(IpoptOptions options = {}, std::string name = "ipopt");
   ~IpoptSolver() override;
   std::string name() const override { return name_; }
-  // Where the Hessian of a solve of `problem` comes from.
+  // Where the Hessian of a solve of `problem` comes from (Gauss–Newton for sparse least squares
+  // unless L-BFGS is asked for).
   HessianSource HessianFor(const Problem& problem) const;
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override { return true; }
+  // A least-squares problem with a residual_sparsity() is solved sparsely: the gradient Jᵀr from
+  // the sparse values and, unless L-BFGS is asked for, the Gauss–Newton Hessian JᵀJ as sparse
+  // triplets (its lower triangle: each residual's pairs of columns), for MUMPS.
+  bool uses_residual_sparsity() const override { return true; }
   nlohmann::json options() const override;
 
  private:

@@ -21,6 +21,7 @@ class IsolatedSolver final : public Solver {
     return inner_->Unsupported(problem);
   }
   bool handles_constraints() const override { return inner_->handles_constraints(); }
+  bool uses_residual_sparsity() const override { return inner_->uses_residual_sparsity(); }
   nlohmann::json options() const override;
 
  private:

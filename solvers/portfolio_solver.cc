@@ -30,6 +30,13 @@ std::string PortfolioSolver::Unsupported(const Problem& problem) const {
   return reasons;
 }
 
+bool PortfolioSolver::uses_residual_sparsity() const {
+  for (const auto& m : members_) {
+    if (m->uses_residual_sparsity()) return true;
+  }
+  return false;
+}
+
 bool PortfolioSolver::handles_constraints() const {
   for (const auto& m : members_) {
     if (!m->handles_constraints()) return false;

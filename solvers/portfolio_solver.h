@@ -19,6 +19,8 @@ class PortfolioSolver final : public Solver {
   std::string name() const override;
   std::string Unsupported(const Problem& problem) const override;
   bool handles_constraints() const override;
+  // When a member does: each member's own solve refuses what it cannot hold.
+  bool uses_residual_sparsity() const override;
   nlohmann::json options() const override;
 
  private:

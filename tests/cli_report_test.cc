@@ -42,6 +42,15 @@ json Report(const std::string& record, const std::string& dir, int expected_exit
   return json::parse(page.substr(begin, page.size() - begin - std::string(kSuffix).size()));
 }
 
+// The record of the paper case's synthesis, written to DIR/s.json.
+json SynthesisRecord(const std::string& dir) {
+  const auto r = RunCli("synthesize " + testing::ExamplePath("paper_3link_rear.yaml") +
+                            " --quiet --report " + dir + "/s.json",
+                        dir);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  return json::parse(testing::ReadFile(dir + "/s.json"));
+}
+
 double MaxDifference(const json& a, const json& b) {
   EXPECT_EQ(a.size(), b.size());
   double worst = 0.0;
@@ -167,12 +176,7 @@ TEST(CliReportTest, AParetoFrontShowsTheBestDesignOfEachObjective) {
 // element and open another is escaped, and reads back unchanged.
 TEST(CliReportTest, ARecordsTextCannotBreakOutOfTheDataElement) {
   const std::string dir = Scratch();
-  ASSERT_EQ(RunCli("synthesize " + testing::ExamplePath("paper_3link_rear.yaml") +
-                       " --quiet --report " + dir + "/s.json",
-                   dir)
-                .exit_code,
-            0);
-  json record = json::parse(testing::ReadFile(dir + "/s.json"));
+  json record = SynthesisRecord(dir);
   const std::string payload = "</script><script>alert(1)</script><!-- & \x1b[31m";
   record["message"] = payload;
   testing::WriteFile(dir + "/s.json", record.dump());
@@ -192,12 +196,7 @@ TEST(CliReportTest, ARecordsTextCannotBreakOutOfTheDataElement) {
 // where it stopped, exit 3.
 TEST(CliReportTest, AResultThatStopsShortIsReportedWithExitThree) {
   const std::string dir = Scratch();
-  ASSERT_EQ(RunCli("synthesize " + testing::ExamplePath("paper_3link_rear.yaml") +
-                       " --quiet --report " + dir + "/s.json",
-                   dir)
-                .exit_code,
-            0);
-  json record = json::parse(testing::ReadFile(dir + "/s.json"));
+  json record = SynthesisRecord(dir);
   // The toe link's inner joint 250 mm outboard of its outer one: a link too short to follow the
   // carrier far.
   for (json& joint : record["joints"]) {

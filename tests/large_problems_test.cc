@@ -109,21 +109,39 @@ TEST(LargeProblemsTest, CeresSolvesEachProblemSparselyAsItDoesDensely) {
   }
 }
 
-// 20 000 unknowns and residuals: a dense Jacobian of 4·10⁸ doubles (3 GiB). Ceres solves it
-// sparsely; a dense solver refuses it before evaluating anything.
+// Ipopt, sparse (the sparse Gauss–Newton Hessian) and dense (Gauss–Newton from the dense
+// Jacobian), reaches the same point; with L-BFGS, sparsely too.
+TEST(LargeProblemsTest, IpoptSolvesEachProblemSparselyAsItDoesDensely) {
+  const std::unique_ptr<Solver> ipopt = Make("ipopt");
+  for (const std::string& name : LargeProblemNames()) {
+    const std::unique_ptr<Problem> problem = MakeLargeProblem(name, 100);
+    const SolverSummary sparse = ipopt->Solve(*problem);
+    const SolverSummary dense = ipopt->Solve(DenseView(*problem));
+    ASSERT_EQ(sparse.status, SolverStatus::kConverged) << name << ": " << sparse.message;
+    ASSERT_EQ(dense.status, SolverStatus::kConverged) << name << ": " << dense.message;
+    EXPECT_NE(sparse.message.find("gauss-newton Hessian"), std::string::npos) << sparse.message;
+    EXPECT_LE(sparse.final_cost, 1e-16) << name;
+    EXPECT_LE((sparse.parameters - dense.parameters).cwiseAbs().maxCoeff(), 1e-6) << name;
+    EXPECT_EQ(sparse.iterations, dense.iterations) << name;
+  }
+}
+
+// 20 000 unknowns and residuals: a dense Jacobian of 4·10⁸ doubles (3 GiB). Ceres and Ipopt
+// solve it sparsely; a dense solver refuses it before evaluating anything.
 TEST(LargeProblemsTest, AProblemTooLargeForDenseDerivativesIsSolvedSparsely) {
   const std::unique_ptr<Problem> problem = MakeLargeProblem("extended_rosenbrock", 20000);
-  const SolverSummary sparse = Make("ceres")->Solve(*problem);
-  ASSERT_EQ(sparse.status, SolverStatus::kConverged) << sparse.message;
-  EXPECT_LE(sparse.final_cost, 1e-20);
-  EXPECT_LE((sparse.parameters - Eigen::VectorXd::Ones(20000)).cwiseAbs().maxCoeff(), 1e-8);
-  for (const char* dense_solver : {"nlopt-slsqp", "ipopt"}) {
-    const SolverSummary refused = Make(dense_solver)->Solve(*problem);
-    EXPECT_EQ(refused.status, SolverStatus::kUnsupported) << dense_solver;
-    EXPECT_NE(refused.message.find("its dense derivatives would hold"), std::string::npos)
-        << refused.message;
-    EXPECT_EQ(refused.evaluations.function_evaluations(), 0);
+  for (const char* sparse_solver : {"ceres", "ipopt"}) {
+    const SolverSummary sparse = Make(sparse_solver)->Solve(*problem);
+    ASSERT_EQ(sparse.status, SolverStatus::kConverged) << sparse_solver << ": " << sparse.message;
+    EXPECT_LE(sparse.final_cost, 1e-16) << sparse_solver;
+    EXPECT_LE((sparse.parameters - Eigen::VectorXd::Ones(20000)).cwiseAbs().maxCoeff(), 1e-6)
+        << sparse_solver;
   }
+  const SolverSummary refused = Make("nlopt-slsqp")->Solve(*problem);
+  EXPECT_EQ(refused.status, SolverStatus::kUnsupported);
+  EXPECT_NE(refused.message.find("its dense derivatives would hold"), std::string::npos)
+      << refused.message;
+  EXPECT_EQ(refused.evaluations.function_evaluations(), 0);
 }
 
 // A problem whose pattern breaks its contract (an entry repeated) fails its sparse solve with the

@@ -11,12 +11,21 @@ namespace {
 
 using std::exp;  // for the Jets, ceres::exp by argument-dependent lookup
 
-// MGH 21: r_{2k} = 10 (x_{2k+1} − x_{2k}²), r_{2k+1} = 1 − x_{2k}; x* = 1; x0 = (−1.2, 1, ...).
-struct ExtendedRosenbrock {
-  static constexpr int kMaxVariables = 2;
+// What the MGH functions share: n equations in n unknowns.
+struct SquareSystem {
   int n;
   int parameter_count() const { return n; }
   int residual_count() const { return n; }
+};
+
+// The unknowns i − below to i + above that exist.
+void Band(int i, int below, int above, int n, std::vector<int>* v) {
+  for (int j = std::max(0, i - below); j <= std::min(n - 1, i + above); ++j) v->push_back(j);
+}
+
+// MGH 21: r_{2k} = 10 (x_{2k+1} − x_{2k}²), r_{2k+1} = 1 − x_{2k}; x* = 1; x0 = (−1.2, 1, ...).
+struct ExtendedRosenbrock : SquareSystem {
+  static constexpr int kMaxVariables = 2;
   void Variables(int i, std::vector<int>* v) const {
     v->push_back(i - i % 2);
     if (i % 2 == 0) v->push_back(i + 1);
@@ -33,14 +42,9 @@ struct ExtendedRosenbrock {
 };
 
 // MGH 30: r_i = (3 − 2 x_i) x_i − x_{i−1} − 2 x_{i+1} + 1, x_0 = x_{n+1} = 0; x0 = −1.
-struct BroydenTridiagonal {
+struct BroydenTridiagonal : SquareSystem {
   static constexpr int kMaxVariables = 3;
-  int n;
-  int parameter_count() const { return n; }
-  int residual_count() const { return n; }
-  void Variables(int i, std::vector<int>* v) const {
-    for (int j = std::max(0, i - 1); j <= std::min(n - 1, i + 1); ++j) v->push_back(j);
-  }
+  void Variables(int i, std::vector<int>* v) const { Band(i, 1, 1, n, v); }
   template <class T>
   T Residual(int i, const T* v) const {
     const int c = i > 0 ? 1 : 0;  // where x_i sits among the variables
@@ -54,14 +58,9 @@ struct BroydenTridiagonal {
 
 // MGH 31: r_i = x_i (2 + 5 x_i²) + 1 − Σ_{j ∈ J_i} x_j (1 + x_j), J_i = {j ≠ i : i − 5 ≤ j ≤ i +
 // 1}; x0 = −1.
-struct BroydenBanded {
+struct BroydenBanded : SquareSystem {
   static constexpr int kMaxVariables = 7;
-  int n;
-  int parameter_count() const { return n; }
-  int residual_count() const { return n; }
-  void Variables(int i, std::vector<int>* v) const {
-    for (int j = std::max(0, i - 5); j <= std::min(n - 1, i + 1); ++j) v->push_back(j);
-  }
+  void Variables(int i, std::vector<int>* v) const { Band(i, 5, 1, n, v); }
   template <class T>
   T Residual(int i, const T* v) const {
     const int first = std::max(0, i - 5);
@@ -78,15 +77,10 @@ struct BroydenBanded {
 
 // MGH 28: r_i = 2 x_i − x_{i−1} − x_{i+1} + h² (x_i + t_i + 1)³ / 2, h = 1/(n + 1), t_i = i h,
 // x_0 = x_{n+1} = 0; x0_i = t_i (t_i − 1).
-struct DiscreteBoundaryValue {
+struct DiscreteBoundaryValue : SquareSystem {
   static constexpr int kMaxVariables = 3;
-  int n;
   double h() const { return 1.0 / (n + 1); }
-  int parameter_count() const { return n; }
-  int residual_count() const { return n; }
-  void Variables(int i, std::vector<int>* v) const {
-    for (int j = std::max(0, i - 1); j <= std::min(n - 1, i + 1); ++j) v->push_back(j);
-  }
+  void Variables(int i, std::vector<int>* v) const { Band(i, 1, 1, n, v); }
   template <class T>
   T Residual(int i, const T* v) const {
     const int c = i > 0 ? 1 : 0;
@@ -160,10 +154,10 @@ std::unique_ptr<Problem> MakeLargeProblem(const std::string& name, int n) {
   if (n < 4 || n > 10000000) {
     throw InputError("a large problem has 4 to 10^7 unknowns, not " + std::to_string(n));
   }
-  if (name == "extended_rosenbrock") return Made(name, ExtendedRosenbrock{.n = n - n % 2});
-  if (name == "broyden_tridiagonal") return Made(name, BroydenTridiagonal{.n = n});
-  if (name == "broyden_banded") return Made(name, BroydenBanded{.n = n});
-  if (name == "discrete_boundary_value") return Made(name, DiscreteBoundaryValue{.n = n});
+  if (name == "extended_rosenbrock") return Made(name, ExtendedRosenbrock{{n - n % 2}});
+  if (name == "broyden_tridiagonal") return Made(name, BroydenTridiagonal{{n}});
+  if (name == "broyden_banded") return Made(name, BroydenBanded{{n}});
+  if (name == "discrete_boundary_value") return Made(name, DiscreteBoundaryValue{{n}});
   if (name == "bratu") {
     return Made(name, Bratu{.m = static_cast<int>(std::floor(std::sqrt(static_cast<double>(n))))});
   }
