@@ -181,7 +181,10 @@ if(NOT SUSPOPT_SANITIZE)
   set_tests_properties(bench_baseline_nist_hs PROPERTIES TIMEOUT 600)
 endif()
 # Every MGH minimum from its standard start: 4 s in Release, 70 s under ASan.
-suspopt_add_test(large_problems_test suspopt_problems suspopt_solvers suspopt_testsets)
+# The 20 000-unknown solves (Ceres and Ipopt) in the Release tree only: the n = 100 tests run the
+# same sparse paths under the sanitizers.
+suspopt_add_test(large_problems_test suspopt_problems suspopt_solvers suspopt_testsets
+                 RELEASE_ONLY *AProblemTooLargeForDenseDerivativesIsSolvedSparsely)
 suspopt_add_test(mgh_problems_test suspopt_problems suspopt_solvers suspopt_testsets
                  RELEASE_ONLY *EveryMinimumIsReachedFromTheStandardStart)
 if(SUSPOPT_WITH_MPI)
