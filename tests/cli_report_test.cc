@@ -211,6 +211,25 @@ TEST(CliReportTest, AResultThatStopsShortIsReportedWithExitThree) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/page.html"));
 }
 
+// A travel of 160 001 positions (a 0.001 mm step) is drawn at a step that keeps the page to at
+// most 1001, and the page says so: a million-position record cannot make a gigabyte page.
+TEST(CliReportTest, AFineTravelIsDrawnAtACoarserStep) {
+  const std::string dir = Scratch();
+  const std::string mechanism = testing::Replaced(
+      testing::ReadFile(testing::ExamplePath("paper_3link_rear.yaml")),
+      "travel: {from: -80.0, to: 80.0, step: 1.0}", "travel: {from: -80.0, to: 80.0, step: 0.001}");
+  testing::WriteFile(dir + "/fine.json",
+                     json{{"command", "analyze"}, {"mechanism_file", mechanism}}.dump());
+  const json data = Report(dir + "/fine.json", dir);
+  const json& travel = data["designs"][0]["travel"];
+  EXPECT_LE(travel.size(), 1001u);
+  EXPECT_GE(travel.size(), 900u);
+  EXPECT_EQ(travel.front(), -80.0);
+  EXPECT_EQ(travel.back(), 80.0);
+  EXPECT_NE(data["note"].get<std::string>().find("more than 1001 positions"), std::string::npos)
+      << data["note"];
+}
+
 // Hostile records and command lines: one line, the right status, no page left behind.
 std::vector<testing::Case> HostileCases() {
   const std::string t = "/*SUSPOPT_REPORT_DATA*/";

@@ -10,6 +10,7 @@
 #include "core/io/curves_output.h"
 #include "core/io/input_file.h"
 #include "core/io/output_file.h"
+#include "core/kinematics/travel_grid.h"
 #include "usecases/analyze.h"
 #include "usecases/mechanism_scene.h"
 
@@ -67,9 +68,19 @@ json TopologyJson(const MechanismScene& scene) {
           {"wheel_radius_mm", scene.wheel_radius}};
 }
 
+// `mechanism` with a travel step coarse enough for at most kMaxPagePositions positions (a page of
+// a million would hold gigabytes); itself when its own step is.
+Mechanism OnPageGrid(const Mechanism& mechanism) {
+  const std::size_t positions = TravelGrid::FromRange(mechanism.description().travel).size();
+  if (positions <= kMaxPagePositions) return mechanism;
+  MechanismDescription coarse = mechanism.description();
+  coarse.travel.step *= std::ceil(static_cast<double>(positions) / kMaxPagePositions);
+  return Mechanism(std::move(coarse));
+}
+
 // One design swept: its frames (every point, flat, 0.001 mm) and every channel's curve.
-json DesignJson(const std::string& label, const Mechanism& mechanism, json* topology,
-                json* channels) {
+json DesignJson(const std::string& label, const Mechanism& file, json* topology, json* channels) {
+  const Mechanism mechanism = OnPageGrid(file);
   const TravelAnalysis analysis = AnalyzeTravel(mechanism, {.with_channels = true});
   json design = {{"label", label}, {"complete", analysis.complete()}};
   if (!analysis.complete()) design["failure"] = analysis.failure();
@@ -106,7 +117,6 @@ json DesignJson(const std::string& label, const Mechanism& mechanism, json* topo
   design["frames"] = std::move(frames);
   design["wheel"] = std::move(wheel);
   design["curves"] = std::move(curves);
-  std::vector<std::array<double, 3>> joints;
   json joint_list = json::array();
   for (const ChassisJointInfo& j : mechanism.chassis_joints())
     joint_list.push_back(PointJson(j.position));
@@ -267,16 +277,24 @@ json ReportData(const ResultRecord& record) {
     }
     tables.push_back({{"title", "the Pareto front"}, {"columns", columns}, {"rows", rows}});
   }
-  return {{"title", record.mechanism.name() + ": " + std::string(ToString(record.command))},
-          {"command", std::string(ToString(record.command))},
-          {"mechanism", record.mechanism.name()},
-          {"source", std::filesystem::path(record.path).filename().string()},
-          {"summary", Summary(record.json)},
-          {"channels", std::move(channels)},
-          {"channel_order", std::move(order)},
-          {"topology", std::move(topology)},
-          {"designs", std::move(designs)},
-          {"tables", std::move(tables)}};
+  json data = {{"title", record.mechanism.name() + ": " + std::string(ToString(record.command))},
+               {"command", std::string(ToString(record.command))},
+               {"mechanism", record.mechanism.name()},
+               {"source", std::filesystem::path(record.path).filename().string()},
+               {"summary", Summary(record.json)},
+               {"channels", std::move(channels)},
+               {"channel_order", std::move(order)},
+               {"topology", std::move(topology)},
+               {"designs", std::move(designs)},
+               {"tables", std::move(tables)}};
+  const TravelRange& file = record.mechanism.description().travel;
+  const double step = OnPageGrid(record.mechanism).description().travel.step;
+  if (step != file.step) {
+    data["note"] = "drawn every " + std::to_string(step) + " mm of travel: the file's step of " +
+                   std::to_string(file.step) + " mm gives more than " +
+                   std::to_string(kMaxPagePositions) + " positions";
+  }
+  return data;
 }
 
 std::string ReportPage(const json& data, std::string_view page_template) {

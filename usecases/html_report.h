@@ -5,6 +5,7 @@
 // the reader rotates and scrubs along the travel, the initial design and the result overlaid.
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -13,6 +14,10 @@
 #include "usecases/result_record.h"
 
 namespace suspopt {
+
+// The most travel positions a page holds: a finer travel is drawn at a coarser step (the data's
+// "note" says which).
+inline constexpr std::size_t kMaxPagePositions = 1001;
 
 // What the page shows, as the JSON its script reads (docs/report.md "The page's data"): every
 // design swept over the mechanism's travel (its scene, MechanismScene, and every applicable

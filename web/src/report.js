@@ -12,7 +12,8 @@ const CRITERIA = ['d_track_mm', 'd_wheelbase_mm', 'd_toe_deg', 'd_camber_deg'];
 document.title = data.title;
 document.getElementById('title').textContent = data.title;
 document.getElementById('subtitle').textContent =
-  `${data.source}: ${data.designs.map((d) => d.label).join(' vs ')}`;
+  `${data.source}: ${data.designs.map((d) => d.label).join(' vs ')}` +
+  (data.note ? ` (${data.note})` : '');
 
 // The slider runs over every travel a design reached, ascending.
 const travels = [...new Set(data.designs.flatMap((d) => d.travel))].sort((a, b) => a - b);
