@@ -60,10 +60,7 @@ class SparseEvaluation final : public ceres::EvaluationCallback {
         x_(x),
         residuals_(static_cast<std::size_t>(problem.residual_count())),
         values_(pattern_.nonzeros()),
-        row_start_(static_cast<std::size_t>(problem.residual_count()) + 1, 0) {
-    for (const int row : pattern_.rows) ++row_start_[static_cast<std::size_t>(row) + 1];
-    for (std::size_t i = 1; i < row_start_.size(); ++i) row_start_[i] += row_start_[i - 1];
-  }
+        row_start_(pattern_.RowStarts()) {}
 
   void PrepareForEvaluation(bool evaluate_jacobians, bool /*new_evaluation_point*/) override {
     ok_ = problem_.SparseResiduals(x_, residuals_.data(),

@@ -30,15 +30,13 @@ struct SparseGaussNewton {
       std::size_t a, b;  // the two Jacobian values
     };
     std::vector<Term> terms;
-    for (std::size_t first = 0; first < jacobian.nonzeros();) {
-      std::size_t end = first;
-      while (end < jacobian.nonzeros() && jacobian.rows[end] == jacobian.rows[first]) ++end;
-      for (std::size_t a = first; a < end; ++a) {
-        for (std::size_t b = first; b <= a; ++b) {
+    const std::vector<std::size_t> starts = jacobian.RowStarts();
+    for (std::size_t i = 0; i + 1 < starts.size(); ++i) {
+      for (std::size_t a = starts[i]; a < starts[i + 1]; ++a) {
+        for (std::size_t b = starts[i]; b <= a; ++b) {
           terms.push_back({jacobian.cols[a], jacobian.cols[b], a, b});  // cols ascending: a ≥ b
         }
       }
-      first = end;
     }
     std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) {
       return x.row != y.row ? x.row < y.row : x.col < y.col;
@@ -137,9 +135,7 @@ class ProblemNlp final : public Ipopt::TNLP {
         return true;
       }
       g.setZero();
-      for (std::size_t k = 0; k < values_.size(); ++k) {
-        g[sparse_->cols[k]] += values_[k] * residuals_[sparse_->rows[k]];
-      }
+      sparse_->AddTransposeTimes(values_.data(), residuals_.data(), gradient);
       return true;
     }
     double value;

@@ -31,9 +31,7 @@ bool Problem::Objective(const double* x, double* value, double* gradient) const 
     if (gradient != nullptr) {
       Eigen::Map<Eigen::VectorXd> g(gradient, n);
       g.setZero();
-      for (std::size_t k = 0; k < values.size(); ++k) {
-        g[pattern->cols[k]] += values[k] * r[pattern->rows[k]];
-      }
+      pattern->AddTransposeTimes(values.data(), r.data(), gradient);
     }
     return true;
   }

@@ -41,8 +41,6 @@ class SparseAutoDiffProblem final : public Problem {
     const int m = functor_.residual_count();
     const int n = functor_.parameter_count();
     pattern_ = {.row_count = m, .col_count = n};
-    row_start_.reserve(static_cast<std::size_t>(m) + 1);
-    row_start_.push_back(0);
     std::vector<int> variables;
     for (int i = 0; i < m; ++i) {
       variables.clear();
@@ -60,8 +58,8 @@ class SparseAutoDiffProblem final : public Problem {
         pattern_.rows.push_back(i);
         pattern_.cols.push_back(variables[k]);
       }
-      row_start_.push_back(pattern_.rows.size());
     }
+    row_start_ = pattern_.RowStarts();
   }
 
   std::string name() const override { return name_; }

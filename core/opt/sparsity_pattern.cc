@@ -2,6 +2,17 @@
 
 namespace suspopt {
 
+std::vector<std::size_t> SparsityPattern::RowStarts() const {
+  std::vector<std::size_t> starts(static_cast<std::size_t>(row_count) + 1, 0);
+  for (const int row : rows) ++starts[static_cast<std::size_t>(row) + 1];
+  for (std::size_t i = 1; i < starts.size(); ++i) starts[i] += starts[i - 1];
+  return starts;
+}
+
+void SparsityPattern::AddTransposeTimes(const double* values, const double* r, double* out) const {
+  for (std::size_t k = 0; k < rows.size(); ++k) out[cols[k]] += values[k] * r[rows[k]];
+}
+
 std::string SparsityPattern::Problem(int expected_rows, int expected_cols) const {
   if (row_count != expected_rows || col_count != expected_cols) {
     return "the sparsity pattern is " + std::to_string(row_count) + " × " +

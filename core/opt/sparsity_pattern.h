@@ -17,6 +17,11 @@ struct SparsityPattern {
   std::vector<int> cols = {};
 
   std::size_t nonzeros() const { return rows.size(); }
+  // Where each row's entries start: row i's are [starts[i], starts[i + 1]), row_count + 1 offsets.
+  std::vector<std::size_t> RowStarts() const;
+  // out += Jᵀ r for the matrix J of these entries with `values` (col_count entries of `out`,
+  // row_count of `r`): the gradient of ½‖r‖².
+  void AddTransposeTimes(const double* values, const double* r, double* out) const;
   // Why the pattern is not one of a row_count × col_count matrix as above (sizes that disagree,
   // an index out of range, entries out of order or repeated); empty when it is.
   std::string Problem(int expected_rows, int expected_cols) const;
