@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "core/common/error.h"
 #include "core/io/mechanism_file.h"
 #include "problems/mechanism_synthesis.h"
+#include "problems/simultaneous_mechanism_problem.h"
 #include "problems/testsets/hs_problems.h"
 #include "problems/testsets/large_problems.h"
 #include "problems/testsets/mgh_problems.h"
@@ -279,6 +281,107 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
   return cases;
 }
 
+// A staged solve's record: the last stage's status, message and result, iterations and
+// evaluations summed over the stages.
+void FillFromStages(const WholeMechanismSolve& solve, RunRecord& record) {
+  FillFromSummary(solve.final(), record);
+  record.initial_cost = solve.stages.front().initial_cost;
+  record.iterations = 0;
+  record.evaluations = 0;
+  record.derivative_evaluations = 0;
+  for (const SolverSummary& stage : solve.stages) {
+    record.iterations += stage.iterations;
+    record.evaluations += stage.evaluations.function_evaluations();
+    record.derivative_evaluations += stage.evaluations.derivative_evaluations();
+  }
+}
+
+// The whole-mechanism problem at scale, nested against simultaneous: every example of the whole
+// suite on its 161 positions, every criterion it has (the synthesis block's scaled, the others
+// held at their initial curves). "MECH/nested" solves WholeMechanismProblem (a sweep per
+// evaluation, a dense Jacobian of 13-15 columns), "MECH/simultaneous" the simultaneous
+// formulation in stages with the sparse Jacobian (some 1 300 unknowns, 2 000 residuals), and
+// "MECH/simultaneous_dense" the same with the sparsity hidden. Quality as the whole suite's,
+// and for the simultaneous runs how far their poses are from assembling their joints.
+std::vector<BenchCase> SimultaneousSuite(const SuiteData& data) {
+  std::vector<BenchCase> cases;
+  for (const char* file : {"paper_3link_rear.yaml", "five_link_rear.yaml", "trailing_arm_rear.yaml",
+                           "sr_wishbone_front.yaml", "mcpherson_front.yaml"}) {
+    auto mechanism = std::make_shared<Mechanism>(LoadMechanism(data.examples_dir + "/" + file));
+    std::vector<Criterion> criteria;
+    for (const Criterion& c : CriterionRegistry::Global().All()) {
+      if (WhyNotApplicable(*mechanism, *FindChannel(c.channel)).empty()) criteria.push_back(c);
+    }
+    auto spec = std::make_shared<WholeMechanismSpec>();
+    spec->targets =
+        ReplaceTargets(HeldTargets(*mechanism, criteria),
+                       TargetsFromSynthesis(*mechanism, *mechanism->description().synthesis));
+    const auto judge = [mechanism, spec](const std::vector<Vec3>& joints, bool converged,
+                                         RunRecord& record) {
+      double violation = 0.0;
+      for (std::size_t j = 0; j < joints.size(); ++j) {
+        violation =
+            std::max(violation, mechanism->chassis_joints()[j].envelope.Violation(joints[j]));
+      }
+      record.quality["envelope_violation_mm"] = Number(violation);
+      record.quality["weighted_rms_deviation"] = nullptr;
+      record.solved = false;
+      if (joints.empty()) return;
+      try {
+        const Mechanism achieved(WithChassisJoints(*mechanism, joints));
+        record.quality["weighted_rms_deviation"] =
+            Number(WeightedRmsDeviation(achieved, spec->targets).total);
+        record.solved = converged && violation <= Box::kTolerance;
+      } catch (const InputError& e) {
+        record.message += std::string(record.message.empty() ? "" : "; ") + e.what();
+      }
+    };
+    auto nested = std::make_shared<WholeMechanismProblem>(*mechanism, *spec);
+    BenchCase n;
+    n.suite = "simultaneous";
+    n.problem = mechanism->name() + "/nested";
+    n.start = "initial";
+    DescribeProblem(*nested, n);
+    n.source = std::string("examples/") + file + ": a sweep per evaluation";
+    n.unsupported = [nested](const Solver& solver) { return solver.Unsupported(*nested); };
+    n.run = [nested, judge](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
+      const SolverSummary s = solver.Solve(*nested, limits);
+      FillFromSummary(s, record);
+      const bool usable = s.parameters.size() == nested->parameter_count();
+      judge(usable ? nested->Joints(s.parameters.data()) : std::vector<Vec3>{}, s.converged(),
+            record);
+    };
+    cases.push_back(std::move(n));
+    auto simultaneous = std::make_shared<SimultaneousMechanismProblem>(*mechanism, *spec);
+    for (const bool dense : {false, true}) {
+      BenchCase c;
+      c.suite = "simultaneous";
+      c.problem = mechanism->name() + (dense ? "/simultaneous_dense" : "/simultaneous");
+      c.start = "initial";
+      DescribeProblem(*simultaneous, c);
+      c.source = std::string("examples/") + file + ": poses as unknowns, in stages, " +
+                 (dense ? "dense" : "sparse") + " Jacobian";
+      c.unsupported = [simultaneous](const Solver& solver) {
+        return solver.Unsupported(*simultaneous);
+      };
+      c.run = [mechanism, spec, judge, dense](const Solver& solver, const SolveLimits& limits,
+                                              RunRecord& record) {
+        const WholeMechanismSolve solve =
+            SolveSimultaneous(*mechanism, *spec, solver, {.dense = dense, .limits = limits});
+        FillFromStages(solve, record);
+        judge(solve.joints, solve.final().converged(), record);
+        const SimultaneousMechanismProblem last(*mechanism, *spec, 1e-4);
+        const bool usable = solve.final().parameters.size() == last.parameter_count();
+        record.quality["position_error_mm"] =
+            Number(usable ? last.MaxPositionError(solve.final().parameters.data())
+                          : std::numeric_limits<double>::infinity());
+      };
+      cases.push_back(std::move(c));
+    }
+  }
+  return cases;
+}
+
 }  // namespace
 
 void DescribeProblem(const Problem& problem, BenchCase& c) {
@@ -369,6 +472,15 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
                              .format = "%.4f"}},
                 .make = WholeSuite,
                 .summarize = SummarizeWhole});
+  registry.Add({.name = "simultaneous",
+                .description = "the whole-mechanism problem at 161 positions, every criterion: "
+                               "nested against simultaneous (sparse and dense); not in all",
+                .quality = {{.key = "weighted_rms_deviation",
+                             .factor = 1.001,
+                             .floor = 1e-9,
+                             .label = "weighted RMS deviation",
+                             .format = "%.4f"}},
+                .make = SimultaneousSuite});
   // Not "whole": its global-method runs (ISRES, CRS2 on 160 000 evaluations of a sweep each)
   // take minutes; it runs on its own.
   registry.Add({.name = "all",

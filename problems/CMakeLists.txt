@@ -5,6 +5,7 @@ suspopt_library(suspopt_problems problems
   design_targets.cc
   rms_bounded_problem.cc
   robust_loss.cc
+  simultaneous_mechanism_problem.cc
   whole_mechanism_problem.cc
   mechanism_synthesis.cc)
 target_link_libraries(suspopt_problems PUBLIC suspopt_core)

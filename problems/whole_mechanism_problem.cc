@@ -39,9 +39,22 @@ namespace {
 
 std::atomic<std::uint64_t> next_problem_id{1};
 
-// The criteria's curves over the solved part of `sweep` (all of it when complete).
-std::vector<std::vector<double>> CurvesOf(const Mechanism& mechanism, const SweepData& sweep,
-                                          const std::vector<CriterionTarget>& targets) {
+}  // namespace
+
+std::uint64_t NewProblemId() { return next_problem_id++; }
+
+int TopMountJoint(const Mechanism& mechanism) {
+  for (std::size_t j = 0; j < mechanism.chassis_joints().size(); ++j) {
+    const Link& link =
+        mechanism.links()[static_cast<std::size_t>(mechanism.chassis_joints()[j].link)];
+    if (link.kind->steering_role() == SteeringRole::kTopMount) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+std::vector<std::vector<double>> CriterionCurvesOf(const Mechanism& mechanism,
+                                                   const SweepData& sweep,
+                                                   const std::vector<CriterionTarget>& targets) {
   std::vector<Channel> channels;
   for (const CriterionTarget& t : targets) channels.push_back(*FindChannel(t.criterion.channel));
   const ChannelTable table = ComputeChannelTable(mechanism, sweep, channels);
@@ -54,8 +67,6 @@ std::vector<std::vector<double>> CurvesOf(const Mechanism& mechanism, const Swee
   }
   return curves;
 }
-
-}  // namespace
 
 namespace {
 
@@ -78,7 +89,7 @@ std::vector<CriterionTarget> ScaledTargets(const Mechanism& mechanism,
     }
     targets.push_back({criterion, {}, 1.0});
   }
-  const std::vector<std::vector<double>> curves = CurvesOf(mechanism, sweep, targets);
+  const std::vector<std::vector<double>> curves = CriterionCurvesOf(mechanism, sweep, targets);
   for (std::size_t c = 0; c < targets.size(); ++c) {
     for (const double v : curves[c]) targets[c].target.push_back(scales[c].second * v);
   }
@@ -228,7 +239,7 @@ std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const
 }
 
 WholeMechanismProblem::WholeMechanismProblem(const Mechanism& mechanism, WholeMechanismSpec spec)
-    : mechanism_(mechanism), spec_(std::move(spec)), id_(next_problem_id++) {
+    : mechanism_(mechanism), spec_(std::move(spec)), id_(NewProblemId()) {
   grid_size_ = TravelGrid::FromRange(mechanism.description().travel).size();
   for (const CriterionTarget& t : spec_.targets) {
     if (t.target.size() != grid_size_) {
@@ -400,9 +411,9 @@ const WholeMechanismProblem::Evaluation* WholeMechanismProblem::Evaluate(const d
   }
   RunSweep(*last.design, spec_.newton, *last.sweep);
   if (!last.sweep->complete()) return nullptr;
-  last.curves = CurvesOf(*last.design, *last.sweep, spec_.targets);
+  last.curves = CriterionCurvesOf(*last.design, *last.sweep, spec_.targets);
   if (!variation_targets_.empty()) {
-    last.variation_curves = CurvesOf(*last.design, *last.sweep, variation_targets_);
+    last.variation_curves = CriterionCurvesOf(*last.design, *last.sweep, variation_targets_);
   }
   last.solved = true;
   return &last;
@@ -421,11 +432,7 @@ void WholeMechanismProblem::CurveJacobian(const Mechanism& m, const SweepData& s
   for (const CriterionTarget& t : targets) channels.push_back(FindChannel(t.criterion.channel));
   // A strut's top mount is a point of the steering axis: the steering criteria depend on it
   // directly too, at every position and (from_design criteria) at design.
-  int top_mount = -1;
-  for (std::size_t jt = 0; jt < m.chassis_joints().size(); ++jt) {
-    const Link& link = m.links()[static_cast<std::size_t>(m.chassis_joints()[jt].link)];
-    if (link.kind->steering_role() == SteeringRole::kTopMount) top_mount = static_cast<int>(jt);
-  }
+  const int top_mount = TopMountJoint(m);
   Eigen::Matrix<double, Eigen::Dynamic, 3> top_at_design;
   if (top_mount >= 0) {
     top_at_design = ChannelGradients(m, channels, m.design_pose()).rightCols<3>();
@@ -580,7 +587,7 @@ std::vector<std::vector<double>> CriterionCurves(const Mechanism& mechanism,
   if (!sweep.complete()) {
     throw InputError(mechanism.name() + ": cannot assemble over the travel: " + sweep.Describe());
   }
-  return CurvesOf(mechanism, sweep, targets);
+  return CriterionCurvesOf(mechanism, sweep, targets);
 }
 
 WeightedDeviation WeightedRmsDeviation(const Mechanism& mechanism,

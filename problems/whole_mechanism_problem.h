@@ -194,6 +194,22 @@ WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeM
 std::vector<std::vector<Vec3>> RandomStarts(const Mechanism& mechanism, int count,
                                             std::uint64_t seed, const NewtonOptions& newton = {});
 
+// The curves the targets compare over the solved part of `sweep`, a sweep of `mechanism` (one per
+// target, in order: the criterion's variation from the sweep's design position, or its value for
+// an absolute target). Value channels need only the poses; rate and first-order channels need a
+// sweep with velocities (else std::logic_error, as ComputeChannelTable).
+std::vector<std::vector<double>> CriterionCurvesOf(const Mechanism& mechanism,
+                                                   const SweepData& sweep,
+                                                   const std::vector<CriterionTarget>& targets);
+
+// The chassis joint of a strut's top mount (an index into Mechanism::chassis_joints()), or -1: a
+// point of the steering axis, on which the steering criteria depend directly.
+int TopMountJoint(const Mechanism& mechanism);
+
+// A number no other problem of this process has: what a problem's per-thread evaluation cache
+// is keyed by (a copy, being the same problem, shares it).
+std::uint64_t NewProblemId();
+
 // The curves the targets compare, of `mechanism` over its travel grid (one per target, in order:
 // the criterion's variation from design, or its value for an absolute target). Throws InputError
 // when the mechanism cannot assemble over its travel.

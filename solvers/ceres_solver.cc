@@ -4,6 +4,7 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <utility>
@@ -237,21 +238,22 @@ ceres::Solver::Options SolverOptions(const CeresOptions& settings, int max_itera
   return options;
 }
 
-// The sparse path (CeresSolver::uses_residual_sparsity): from and into `x`.
-RoundResult SolveSparse(const CountingProblem& problem, const CeresOptions& settings,
-                        Eigen::VectorXd* x) {
+// The sparse path (CeresSolver::uses_residual_sparsity), a round as SolveRound's: a parameter
+// block per parameter, the held ones constant; from and into `x`.
+RoundResult SolveSparseRound(const CountingProblem& problem, const CeresOptions& settings,
+                             const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                             const std::vector<bool>& held, int max_iterations, double radius,
+                             bool watch_bounds, Eigen::VectorXd* x) {
   SparseEvaluation evaluation(problem, x->data());
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   problem_options.evaluation_callback = &evaluation;
   ceres::Problem ceres_problem(problem_options);
   const SparsityPattern& pattern = *problem.residual_sparsity();
-  const Eigen::VectorXd lower = problem.lower_bounds();
-  const Eigen::VectorXd upper = problem.upper_bounds();
   for (Eigen::Index j = 0; j < x->size(); ++j) {
     double* block = x->data() + j;
     ceres_problem.AddParameterBlock(block, 1);
-    if (lower[j] >= upper[j]) {
+    if (held[static_cast<std::size_t>(j)]) {
       ceres_problem.SetParameterBlockConstant(block);
       continue;
     }
@@ -268,17 +270,34 @@ RoundResult SolveSparse(const CountingProblem& problem, const CeresOptions& sett
     }
     ceres_problem.AddResidualBlock(new SparseRowCost(evaluation, row), nullptr, blocks);
   }
-  ceres::Solver::Options options = SolverOptions(settings, settings.max_iterations);
+  ceres::Solver::Options options = SolverOptions(settings, max_iterations);
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  if (radius > 0.0) options.initial_trust_region_radius = radius;
   BudgetCallback budget(problem);
   if (problem.max_evaluations() > 0) options.callbacks.push_back(&budget);
+  // The watch sees the free parameters' bounds only: the held ones sit on theirs throughout.
+  Eigen::VectorXd watched_lower = lower, watched_upper = upper;
+  for (Eigen::Index j = 0; j < x->size(); ++j) {
+    if (!held[static_cast<std::size_t>(j)]) continue;
+    watched_lower[j] = -std::numeric_limits<double>::infinity();
+    watched_upper[j] = std::numeric_limits<double>::infinity();
+  }
+  ActiveBoundsWatch watch(*x, watched_lower, watched_upper, CeresSolver::kStallSteps);
+  if (watch_bounds) {
+    options.callbacks.push_back(&watch);
+    options.update_state_every_iteration = true;
+  }
   ceres::Solver::Summary summary;
   ceres::Solve(options, &ceres_problem, &summary);
   RoundResult result;
   result.termination = summary.termination_type;
   result.message = summary.message;
   result.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  if (!summary.iterations.empty())
+    result.final_radius = summary.iterations.back().trust_region_radius;
+  result.stalled = watch.stalled() && !problem.budget_exhausted();
+  if (result.stalled) result.newly_active = watch.active();
   return result;
 }
 
@@ -336,14 +355,14 @@ RoundResult SolveRound(const CountingProblem& problem, const CeresOptions& setti
 }
 
 // The held parameters whose gradient points into the box, where releasing them lowers the cost.
-// Gradients below `tolerance` are taken as zero. Empty when the Jacobian cannot be evaluated.
+// Gradients below `tolerance` are taken as zero. Empty when the gradient cannot be evaluated.
 std::vector<int> HeldToRelease(const CountingProblem& problem, const Eigen::VectorXd& lower,
                                const Eigen::VectorXd& upper, const Eigen::VectorXd& x,
                                const std::vector<bool>& held, double tolerance) {
-  Eigen::VectorXd r(problem.residual_count());
-  RowMajorMatrix jacobian(problem.residual_count(), problem.parameter_count());
-  if (!problem.Residuals(x.data(), r.data(), jacobian.data())) return {};
-  const Eigen::VectorXd gradient = jacobian.transpose() * r;
+  // Jᵀr, from the sparse Jacobian where the problem states one (Problem::Objective).
+  Eigen::VectorXd gradient(x.size());
+  double cost = 0.0;
+  if (!problem.Objective(x.data(), &cost, gradient.data())) return {};
   std::vector<int> release;
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     if (!held[i] || lower[i] >= upper[i]) continue;  // a parameter its bounds fix stays held
@@ -359,14 +378,7 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
                            SolverSummary* summary) const {
   QuietenGlog();
   Eigen::VectorXd x = problem.start();
-  if (problem.residual_sparsity() != nullptr) {
-    const RoundResult sparse = SolveSparse(problem, options_, &x);
-    summary->status = StatusOf(sparse.termination);
-    summary->message = sparse.message;
-    summary->parameters = x;
-    summary->iterations = sparse.iterations;
-    return;
-  }
+  const bool sparse = problem.residual_sparsity() != nullptr;
   // Ceres refuses a parameter whose bounds are equal ("infeasible bound"): it is held throughout.
   const Eigen::VectorXd lower = problem.lower_bounds();
   const Eigen::VectorXd upper = problem.upper_bounds();
@@ -380,8 +392,10 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
   while (true) {
     const bool watch = options_.hold_active_bounds && rounds < kMaxRounds;
     if (!watch) held = fixed;
-    round = SolveRound(problem, options_, lower, upper, held,
-                       std::max(0, options_.max_iterations - iterations), radius, watch, &x);
+    const int budget = std::max(0, options_.max_iterations - iterations);
+    round = sparse
+                ? SolveSparseRound(problem, options_, lower, upper, held, budget, radius, watch, &x)
+                : SolveRound(problem, options_, lower, upper, held, budget, radius, watch, &x);
     ++rounds;
     iterations += round.iterations;
     if (iterations >= options_.max_iterations || !watch) break;

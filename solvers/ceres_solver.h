@@ -49,7 +49,8 @@ class CeresSolver final : public Solver {
   // A problem with a residual_sparsity() is solved sparsely: a parameter block per parameter, a
   // residual block per residual reading the columns of its row, one evaluation of the whole
   // problem per Ceres evaluation (an EvaluationCallback), and sparse normal Cholesky
-  // (SuiteSparse) for the steps. Bounds are Ceres' own there (no rounds holding active bounds).
+  // (SuiteSparse) for the steps; the rounds of hold_active_bounds hold a parameter by making its
+  // block constant.
   bool uses_residual_sparsity() const override { return true; }
   nlohmann::json options() const override;
 

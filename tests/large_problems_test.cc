@@ -12,29 +12,13 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/opt/dense_view.h"
 #include "solvers/solver_registry.h"
 
 namespace suspopt {
 namespace {
 
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// `inner` without its sparsity: what a solver of dense derivatives sees.
-class DenseView final : public Problem {
- public:
-  explicit DenseView(const Problem& inner) : inner_(inner) {}
-  std::string name() const override { return inner_.name() + "/dense"; }
-  int parameter_count() const override { return inner_.parameter_count(); }
-  Eigen::VectorXd start() const override { return inner_.start(); }
-  int residual_count() const override { return inner_.residual_count(); }
-  bool Residuals(const double* x, double* r, double* j) const override {
-    return inner_.Residuals(x, r, j);
-  }
-  bool has_derivatives() const override { return true; }
-
- private:
-  const Problem& inner_;
-};
 
 std::unique_ptr<Solver> Make(const std::string& name) {
   return SolverRegistry::Global().Make(name, {}, SolverUse::kGeneral);
@@ -97,9 +81,9 @@ TEST(LargeProblemsTest, SizesNamesAndKnownSolutions) {
 TEST(LargeProblemsTest, CeresSolvesEachProblemSparselyAsItDoesDensely) {
   const std::unique_ptr<Solver> ceres = Make("ceres");
   for (const std::string& name : LargeProblemNames()) {
-    const std::unique_ptr<Problem> problem = MakeLargeProblem(name, 100);
+    const std::shared_ptr<const Problem> problem = MakeLargeProblem(name, 100);
     const SolverSummary sparse = ceres->Solve(*problem);
-    const SolverSummary dense = ceres->Solve(DenseView(*problem));
+    const SolverSummary dense = ceres->Solve(DenseView(problem));
     ASSERT_EQ(sparse.status, SolverStatus::kConverged) << name << ": " << sparse.message;
     ASSERT_EQ(dense.status, SolverStatus::kConverged) << name << ": " << dense.message;
     EXPECT_LE(sparse.final_cost, 1e-20) << name;
@@ -114,9 +98,9 @@ TEST(LargeProblemsTest, CeresSolvesEachProblemSparselyAsItDoesDensely) {
 TEST(LargeProblemsTest, IpoptSolvesEachProblemSparselyAsItDoesDensely) {
   const std::unique_ptr<Solver> ipopt = Make("ipopt");
   for (const std::string& name : LargeProblemNames()) {
-    const std::unique_ptr<Problem> problem = MakeLargeProblem(name, 100);
+    const std::shared_ptr<const Problem> problem = MakeLargeProblem(name, 100);
     const SolverSummary sparse = ipopt->Solve(*problem);
-    const SolverSummary dense = ipopt->Solve(DenseView(*problem));
+    const SolverSummary dense = ipopt->Solve(DenseView(problem));
     ASSERT_EQ(sparse.status, SolverStatus::kConverged) << name << ": " << sparse.message;
     ASSERT_EQ(dense.status, SolverStatus::kConverged) << name << ": " << dense.message;
     EXPECT_NE(sparse.message.find("gauss-newton Hessian"), std::string::npos) << sparse.message;

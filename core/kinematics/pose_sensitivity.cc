@@ -7,9 +7,7 @@
 #include "core/kinematics/constraint_equations.h"
 
 namespace suspopt {
-namespace {
 
-// ∂F/∂c for all joints: 8 × 3 joints.
 Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> ConstraintJointDerivatives(
     const Mechanism& mechanism, const CarrierPose& pose, const DriverValues& inputs) {
   const int joints = static_cast<int>(mechanism.chassis_joints().size());
@@ -34,6 +32,8 @@ Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> ConstraintJointDerivatives(
   }
   return d_f;
 }
+
+namespace {
 
 Eigen::Matrix<double, 9, Eigen::Dynamic> SensitivitiesFrom(
     const Eigen::Matrix<double, kUnknowns, Eigen::Dynamic>& dx) {

@@ -5,9 +5,18 @@
 #include <Eigen/Core>
 
 #include "core/kinematics/carrier_pose.h"
+#include "core/kinematics/constraint_equations.h"
 #include "core/kinematics/mechanism.h"
 
 namespace suspopt {
+
+// ∂F/∂c at `pose` (any pose, solved or not) for every chassis joint: the 8 position equations
+// (rows, as EvaluateConstraintEquations orders them) by 3 × joints columns (joint j's x y z at
+// 3 j .. 3 j + 2), with the link lengths and a strut's axis defined at design as below. Rows 0-2,
+// the carrier's rigid-body distances, are zero; row 3 + k is nonzero only in the columns of the
+// chassis joint of Mechanism::constraints()[k].
+Eigen::Matrix<double, kUnknowns, Eigen::Dynamic> ConstraintJointDerivatives(
+    const Mechanism& mechanism, const CarrierPose& pose, const DriverValues& inputs = {});
 
 // ∂pose/∂c at a solved `pose` (any travel) for chassis joint `joint` (an index into
 // Mechanism::chassis_joints()), by the implicit function theorem: −(∂F/∂x)⁻¹ ∂F/∂c, one LU
