@@ -134,13 +134,27 @@ std::vector<BenchCase> MghSuite() {
   return cases;
 }
 
-// Every large problem at every size: solved when ½‖r‖² ≤ 1e-8 (f* = 0), which a solver's
-// convergence alone does not promise.
+// Every large problem at every size. Least squares: solved when ½‖r‖² ≤ 1e-8 (f* = 0), which a
+// solver's convergence alone does not promise. The minimal surface, whose optimum is known by its
+// first-order conditions only: solved when the solver converged; its quality the KKT error of
+// the result (the projected gradient, SolverSummary::gradient_norm).
 std::vector<BenchCase> LargeSuite() {
   std::vector<BenchCase> cases;
   for (const std::string& name : LargeProblemNames()) {
     for (const int n : LargeProblemSizes()) {
       std::shared_ptr<const Problem> problem = MakeLargeProblem(name, n);
+      if (!problem->is_least_squares()) {
+        BenchCase c = CaseFromProblem(
+            problem, "large", "x0",
+            [](const SolverSummary& s) {
+              return nlohmann::json{{"kkt_error", Number(s.gradient_norm)}};
+            },
+            [](const SolverSummary& s) { return s.converged(); });
+        c.optimum = "a first-order point (KKT)";
+        c.source = "COPS (Dolan, More & Munson 2004), minimal surface with obstacle";
+        cases.push_back(std::move(c));
+        continue;
+      }
       BenchCase c = CaseFromProblem(
           problem, "large", "x0",
           [](const SolverSummary& s) {
@@ -450,10 +464,15 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
                 .make = [](const SuiteData&) { return MghSuite(); }});
   registry.Add(
       {.name = "large",
-       .description = "sparse least squares at 10^2 to 10^5 unknowns (MGH's scalable "
-                      "functions, COPS' Bratu); not in all",
+       .description = "sparse problems at 10^2 to 10^5 unknowns (MGH's scalable functions, "
+                      "COPS' Bratu and minimal surface); not in all",
        .quality =
-           {{.key = "f_error", .factor = 10.0, .floor = 1e-9, .label = "max f", .format = "%.1e"}},
+           {{.key = "f_error", .factor = 10.0, .floor = 1e-9, .label = "max f", .format = "%.1e"},
+            {.key = "kkt_error",
+             .factor = 10.0,
+             .floor = 1e-9,
+             .label = "max KKT error",
+             .format = "%.1e"}},
        .make = [](const SuiteData&) { return LargeSuite(); }});
   registry.Add({.name = "suspension",
                 .description = "per-joint synthesis of the examples (the paper's q, round trips)",

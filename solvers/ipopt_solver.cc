@@ -67,7 +67,8 @@ class ProblemNlp final : public Ipopt::TNLP {
         least_squares_(problem.residual_count() > 0 && problem.has_derivatives()),
         sparse_(least_squares_ ? problem.residual_sparsity() : nullptr),
         gauss_newton_(hessian == HessianSource::kGaussNewton),
-        gives_hessian_(hessian != HessianSource::kLimitedMemory) {
+        gives_hessian_(hessian != HessianSource::kLimitedMemory),
+        sparse_exact_(hessian == HessianSource::kExact ? problem.hessian_sparsity() : nullptr) {
     if (sparse_ != nullptr && gives_hessian_) sparse_hessian_.emplace(*sparse_);
   }
 
@@ -79,6 +80,7 @@ class ProblemNlp final : public Ipopt::TNLP {
     m = m_;
     nnz_jac_g = n_ * m_;
     nnz_h_lag = !gives_hessian()  ? 0
+                : sparse_exact_   ? static_cast<Index>(sparse_exact_->nonzeros())
                 : sparse_hessian_ ? static_cast<Index>(sparse_hessian_->rows.size())
                                   : n_ * (n_ + 1) / 2;
     index_style = C_STYLE;
@@ -163,6 +165,14 @@ class ProblemNlp final : public Ipopt::TNLP {
 
   bool eval_h(Index, const Number* x, bool, Number objective_factor, Index, const Number* lambda,
               bool, Index, Index* rows, Index* cols, Number* values) override {
+    if (sparse_exact_ != nullptr) {
+      if (values == nullptr) {
+        std::copy(sparse_exact_->rows.begin(), sparse_exact_->rows.end(), rows);
+        std::copy(sparse_exact_->cols.begin(), sparse_exact_->cols.end(), cols);
+        return true;
+      }
+      return problem_.SparseLagrangianHessian(x, objective_factor, lambda, values);
+    }
     if (sparse_hessian_) {
       if (values == nullptr) {
         std::copy(sparse_hessian_->rows.begin(), sparse_hessian_->rows.end(), rows);
@@ -250,6 +260,7 @@ class ProblemNlp final : public Ipopt::TNLP {
   const bool gauss_newton_;
   const bool gives_hessian_;
   std::optional<SparseGaussNewton> sparse_hessian_;
+  const SparsityPattern* const sparse_exact_;  // the problem's exact Hessian pattern, or dense
   Eigen::VectorXd x_;
   Eigen::VectorXd residuals_;
   std::vector<double> values_;  // sparse: the Jacobian's values

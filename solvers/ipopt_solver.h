@@ -53,6 +53,8 @@ class IpoptSolver final : public Solver {
   // the sparse values and, unless L-BFGS is asked for, the Gauss–Newton Hessian JᵀJ as sparse
   // triplets (its lower triangle: each residual's pairs of columns), for MUMPS.
   bool uses_residual_sparsity() const override { return true; }
+  // A problem with an exact Hessian and a hessian_sparsity() gives it as those triplets.
+  bool uses_hessian_sparsity() const override { return true; }
   nlohmann::json options() const override;
 
  private:

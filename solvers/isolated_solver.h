@@ -22,6 +22,7 @@ class IsolatedSolver final : public Solver {
   }
   bool handles_constraints() const override { return inner_->handles_constraints(); }
   bool uses_residual_sparsity() const override { return inner_->uses_residual_sparsity(); }
+  bool uses_hessian_sparsity() const override { return inner_->uses_hessian_sparsity(); }
   nlohmann::json options() const override;
 
  private:

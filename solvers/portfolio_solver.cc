@@ -37,6 +37,13 @@ bool PortfolioSolver::uses_residual_sparsity() const {
   return false;
 }
 
+bool PortfolioSolver::uses_hessian_sparsity() const {
+  for (const auto& m : members_) {
+    if (m->uses_hessian_sparsity()) return true;
+  }
+  return false;
+}
+
 bool PortfolioSolver::handles_constraints() const {
   for (const auto& m : members_) {
     if (!m->handles_constraints()) return false;

@@ -21,6 +21,7 @@ class PortfolioSolver final : public Solver {
   bool handles_constraints() const override;
   // When a member does: each member's own solve refuses what it cannot hold.
   bool uses_residual_sparsity() const override;
+  bool uses_hessian_sparsity() const override;
   nlohmann::json options() const override;
 
  private:

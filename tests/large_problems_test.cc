@@ -13,6 +13,7 @@
 
 #include "core/common/error.h"
 #include "core/opt/dense_view.h"
+#include "core/opt/first_order_error.h"
 #include "solvers/solver_registry.h"
 
 namespace suspopt {
@@ -27,6 +28,7 @@ std::unique_ptr<Solver> Make(const std::string& name) {
 TEST(LargeProblemsTest, SparseJacobiansAreExactAndAgreeWithTheDenseForm) {
   for (const std::string& name : LargeProblemNames()) {
     const std::unique_ptr<Problem> problem = MakeLargeProblem(name, 100);
+    if (!problem->is_least_squares()) continue;  // the minimal surface: its own tests below
     const int n = problem->parameter_count(), m = problem->residual_count();
     const SparsityPattern* pattern = problem->residual_sparsity();
     ASSERT_NE(pattern, nullptr) << name;
@@ -82,6 +84,7 @@ TEST(LargeProblemsTest, CeresSolvesEachProblemSparselyAsItDoesDensely) {
   const std::unique_ptr<Solver> ceres = Make("ceres");
   for (const std::string& name : LargeProblemNames()) {
     const std::shared_ptr<const Problem> problem = MakeLargeProblem(name, 100);
+    if (!problem->is_least_squares()) continue;
     const SolverSummary sparse = ceres->Solve(*problem);
     const SolverSummary dense = ceres->Solve(DenseView(problem));
     ASSERT_EQ(sparse.status, SolverStatus::kConverged) << name << ": " << sparse.message;
@@ -99,6 +102,7 @@ TEST(LargeProblemsTest, IpoptSolvesEachProblemSparselyAsItDoesDensely) {
   const std::unique_ptr<Solver> ipopt = Make("ipopt");
   for (const std::string& name : LargeProblemNames()) {
     const std::shared_ptr<const Problem> problem = MakeLargeProblem(name, 100);
+    if (!problem->is_least_squares()) continue;
     const SolverSummary sparse = ipopt->Solve(*problem);
     const SolverSummary dense = ipopt->Solve(DenseView(problem));
     ASSERT_EQ(sparse.status, SolverStatus::kConverged) << name << ": " << sparse.message;
@@ -126,6 +130,82 @@ TEST(LargeProblemsTest, AProblemTooLargeForDenseDerivativesIsSolvedSparsely) {
   EXPECT_NE(refused.message.find("its dense derivatives would hold"), std::string::npos)
       << refused.message;
   EXPECT_EQ(refused.evaluations.function_evaluations(), 0);
+}
+
+// The minimal surface's gradient against central differences of its objective, and its sparse
+// Hessian (lower triangle) against central differences of the gradient, both triangles of the
+// dense form and the sparse values agreeing. h = 1e-5: the area is smooth, its third
+// derivatives of order 1/h_grid² = 121, so truncation is below 1e-8.
+TEST(LargeProblemsTest, MinimalSurfaceDerivativesAreExact) {
+  const std::unique_ptr<Problem> problem = MakeLargeProblem("minimal_surface", 100);
+  ASSERT_EQ(problem->name(), "minimal_surface_n100");
+  ASSERT_FALSE(problem->is_least_squares());
+  const int n = problem->parameter_count();
+  const SparsityPattern* pattern = problem->hessian_sparsity();
+  ASSERT_NE(pattern, nullptr);
+  EXPECT_EQ(pattern->LowerTriangleProblem(n), "");
+  // A 10 × 10 grid: each unknown couples to itself and its four neighbours and two diagonal ones.
+  EXPECT_EQ(pattern->nonzeros(), 100u + 90u + 90u + 81u);
+  const Eigen::VectorXd x = problem->start() + Eigen::VectorXd::LinSpaced(n, 0.1, 0.4);
+  double f = 0.0;
+  Eigen::VectorXd g(n);
+  ASSERT_TRUE(problem->Objective(x.data(), &f, g.data()));
+  std::vector<double> values(pattern->nonzeros());
+  ASSERT_TRUE(problem->SparseLagrangianHessian(x.data(), 2.0, nullptr, values.data()));
+  RowMajorMatrix dense(n, n);
+  ASSERT_TRUE(problem->LagrangianHessian(x.data(), 2.0, nullptr, dense.data()));
+  EXPECT_EQ(dense, dense.transpose());
+  RowMajorMatrix scattered = RowMajorMatrix::Zero(n, n);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    scattered(pattern->rows[k], pattern->cols[k]) = values[k];
+  }
+  EXPECT_EQ(RowMajorMatrix(dense.triangularView<Eigen::Lower>()), scattered);
+  constexpr double h = 1e-5;
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd xp = x, xm = x, gp(n), gm(n);
+    xp[j] += h;
+    xm[j] -= h;
+    double fp = 0.0, fm = 0.0;
+    ASSERT_TRUE(problem->Objective(xp.data(), &fp, gp.data()));
+    ASSERT_TRUE(problem->Objective(xm.data(), &fm, gm.data()));
+    EXPECT_NEAR(g[j], (fp - fm) / (2 * h), 1e-8) << j;
+    const Eigen::VectorXd column = 2.0 * (gp - gm) / (2 * h);
+    EXPECT_LE((column - dense.col(j)).cwiseAbs().maxCoeff(), 1e-6) << j;
+  }
+}
+
+// Ipopt with the exact sparse Hessian solves the minimal surface on a 20 × 20 grid to a first-order
+// point lying on the obstacle, as it does with the dense Hessian (the same iterations, the same
+// area).
+TEST(LargeProblemsTest, IpoptSolvesTheMinimalSurfaceWithItsExactSparseHessian) {
+  const std::shared_ptr<const Problem> problem = MakeLargeProblem("minimal_surface", 400);
+  const std::unique_ptr<Solver> ipopt = Make("ipopt");
+  const SolverSummary sparse = ipopt->Solve(*problem);
+  const SolverSummary dense = ipopt->Solve(DenseView(problem));
+  ASSERT_EQ(sparse.status, SolverStatus::kConverged) << sparse.message;
+  ASSERT_EQ(dense.status, SolverStatus::kConverged) << dense.message;
+  EXPECT_NE(sparse.message.find("exact Hessian"), std::string::npos) << sparse.message;
+  EXPECT_EQ(sparse.iterations, dense.iterations);
+  EXPECT_NEAR(sparse.final_cost, dense.final_cost, 1e-12);
+  // Ipopt ends inside the box, the coordinates it puts on the obstacle up to 1e-4 above it; moved
+  // onto it, the point is a KKT point (measured: a projected gradient of 3.9e-10, where Ipopt's
+  // own point, with those coordinates off their bounds, shows 1.2e-5 and the start 1.7e-2).
+  const Eigen::VectorXd lower = problem->lower_bounds();
+  Eigen::VectorXd snapped = sparse.parameters;
+  for (Eigen::Index i = 0; i < snapped.size(); ++i) {
+    if (snapped[i] - lower[i] <= 1e-4) snapped[i] = lower[i];
+  }
+  EXPECT_LE(FirstOrderError(*problem, snapped), 1e-8);
+  EXPECT_GE(FirstOrderError(*problem, problem->start()), 1e-2);
+  int on_obstacle = 0;
+  for (Eigen::Index i = 0; i < lower.size(); ++i) {
+    EXPECT_GE(sparse.parameters[i], lower[i] - 1e-9);
+    on_obstacle += lower[i] == 1.0 && snapped[i] == 1.0;
+  }
+  EXPECT_GT(on_obstacle, 0);
+  // The area exceeds the unit square's and is less than the start's.
+  EXPECT_GT(sparse.final_cost, 1.0);
+  EXPECT_LT(sparse.final_cost, sparse.initial_cost);
 }
 
 // A problem whose pattern breaks its contract (an entry repeated) fails its sparse solve with the

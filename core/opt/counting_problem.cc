@@ -81,6 +81,7 @@ CountingProblem::CountingProblem(const Problem& inner, Eigen::VectorXd start,
       residual_rows_(inner.residual_count()),
       constraint_rows_(inner.constraint_count()),
       sparsity_(inner.residual_sparsity()),
+      hessian_sparsity_(inner.hessian_sparsity()),
       lower_(inner.lower_bounds()),
       upper_(inner.upper_bounds()),
       constraint_lower_(inner.constraint_lower()),
@@ -210,6 +211,27 @@ bool CountingProblem::LagrangianHessian(const double* x, double objective_factor
           "LagrangianHessian",
           [&] { return inner_.LagrangianHessian(x, objective_factor, multipliers, hessian); }) &&
       AllWritten("LagrangianHessian", "Hessian", hessian, n * n) && AllFinite(hessian, n * n);
+  if (!ok) ++failed_;
+  return ok;
+}
+
+bool CountingProblem::SparseLagrangianHessian(const double* x, double objective_factor,
+                                              const double* multipliers, double* values) const {
+  ++hessians_;
+  if (hessian_sparsity_ == nullptr) {
+    Violation("SparseLagrangianHessian asked of a problem with no Hessian sparsity pattern");
+    ++failed_;
+    return false;
+  }
+  const long nonzeros = static_cast<long>(hessian_sparsity_->nonzeros());
+  MarkUnwritten(values, nonzeros);
+  const bool ok =
+      Guarded("SparseLagrangianHessian",
+              [&] {
+                return inner_.SparseLagrangianHessian(x, objective_factor, multipliers, values);
+              }) &&
+      AllWritten("SparseLagrangianHessian", "Hessian value", values, nonzeros) &&
+      AllFinite(values, nonzeros);
   if (!ok) ++failed_;
   return ok;
 }

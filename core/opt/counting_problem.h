@@ -111,6 +111,10 @@ class CountingProblem final : public Problem {
   bool has_hessian() const override { return inner_.has_hessian(); }
   bool LagrangianHessian(const double* x, double objective_factor, const double* multipliers,
                          double* hessian) const override;
+  const SparsityPattern* hessian_sparsity() const override { return hessian_sparsity_; }
+  // Counted as LagrangianHessian, checked the same way.
+  bool SparseLagrangianHessian(const double* x, double objective_factor, const double* multipliers,
+                               double* values) const override;
   const LinearizedForm* linearized_form() const override { return inner_.linearized_form(); }
   ThreadSafety thread_safety() const override { return inner_.thread_safety(); }
 
@@ -145,6 +149,7 @@ class CountingProblem final : public Problem {
   // The inner problem's (Solver::Solve checks it against the sizes first); null when it states
   // none.
   const SparsityPattern* const sparsity_;
+  const SparsityPattern* const hessian_sparsity_;
   const Eigen::VectorXd lower_, upper_, constraint_lower_, constraint_upper_;
   mutable std::mutex violation_mutex_;
   mutable std::string violation_;

@@ -84,11 +84,28 @@ double FirstOrderError(const Problem& problem, const Eigen::VectorXd& x) {
     Eigen::VectorXd g(n);
     double value = kNaN;
     if (!problem.Objective(x.data(), &value, g.data()) || !g.allFinite()) return kNaN;
+    const int m = problem.constraint_count();
+    const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
+    if (m == 0) {
+      // Bounds alone: each active bound's multiplier takes its component of the gradient where
+      // the sign allows, so the error is the projected gradient's, in O(n) (the general path
+      // below would hold n doubles per active bound: 10⁹ for the obstacle of a 10⁵-unknown
+      // minimal surface).
+      double largest = 0.0;
+      for (int i = 0; i < n; ++i) {
+        const bool at_lower = AtLower(x(i), lower(i)), at_upper = AtUpper(x(i), upper(i));
+        const double error = at_lower && at_upper ? 0.0
+                             : at_lower           ? std::max(0.0, -g(i))
+                             : at_upper           ? std::max(0.0, g(i))
+                                                  : std::abs(g(i));
+        largest = std::max(largest, error);
+      }
+      return largest;
+    }
     // The active constraints' and bounds' normals, each as the direction its multiplier pushes.
     std::vector<Eigen::VectorXd> normals;
     std::vector<bool> signed_;
-    const int m = problem.constraint_count();
-    if (m > 0) {
+    {
       Eigen::VectorXd c(m);
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(m, n);
       if (!problem.Constraints(x.data(), c.data(), jacobian.data()) || !jacobian.allFinite() ||
@@ -110,7 +127,6 @@ double FirstOrderError(const Problem& problem, const Eigen::VectorXd& x) {
         }
       }
     }
-    const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
     for (int i = 0; i < n; ++i) {
       const bool at_lower = AtLower(x(i), lower(i)), at_upper = AtUpper(x(i), upper(i));
       if (!at_lower && !at_upper) continue;

@@ -49,6 +49,12 @@ bool Problem::SparseResiduals(const double* /*x*/, double* /*residuals*/,
                          "' states no residual sparsity but was asked for sparse residuals");
 }
 
+bool Problem::SparseLagrangianHessian(const double* /*x*/, double /*objective_factor*/,
+                                      const double* /*multipliers*/, double* /*values*/) const {
+  throw std::logic_error("problem '" + name() +
+                         "' states no Hessian sparsity but was asked for a sparse Hessian");
+}
+
 bool Problem::Objectives(const double* x, double* values) const {
   if (objective_count() != 1) {
     throw std::logic_error("problem '" + name() + "' has " + std::to_string(objective_count()) +

@@ -95,6 +95,16 @@ class Problem {
                                  const double* /*multipliers*/, double* /*hessian*/) const {
     return false;
   }
+  // Sparse second derivatives, with has_hessian(): the structure of the Lagrangian Hessian's lower
+  // triangle (every entry row ≥ column, sorted by row, then column), fixed for the problem, or
+  // nullptr (dense: LagrangianHessian). A problem that states it fills SparseLagrangianHessian
+  // with the pattern's nonzeros() values of the same matrix; solvers that use it (ipopt) call it
+  // instead of LagrangianHessian, which such a problem may decline beyond its size (the solve
+  // refuses n² doubles past limits::kMaxDenseDerivativeDoubles for the other solvers). Default
+  // SparseLagrangianHessian: throws std::logic_error.
+  virtual const SparsityPattern* hessian_sparsity() const { return nullptr; }
+  virtual bool SparseLagrangianHessian(const double* x, double objective_factor,
+                                       const double* multipliers, double* values) const;
 
   // Multi-objective problems (pagmo's get_nobj): objective_count() values at x into `values`;
   // false outside the domain. Default: one objective, Objective's value.

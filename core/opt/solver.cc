@@ -103,12 +103,12 @@ double ViolationAt(const Problem& problem, const Eigen::VectorXd& x) {
 // Why `problem` is too large for dense derivatives (empty when it is not): sizes as doubles, so
 // that no product overflows. A solver of sparse least squares holds no dense Jacobian of the
 // residuals and no n × n matrix.
-std::string DenseSizeRefusal(const Problem& problem, bool sparse_residuals) {
+std::string DenseSizeRefusal(const Problem& problem, bool sparse_residuals, bool sparse_hessian) {
   const double n = problem.parameter_count();
   const double residuals = sparse_residuals ? 0.0 : static_cast<double>(problem.residual_count());
   const double largest =
       std::max({residuals * n, static_cast<double>(problem.constraint_count()) * n,
-                sparse_residuals ? 0.0 : n * n});
+                sparse_residuals || sparse_hessian ? 0.0 : n * n});
   if (largest <= limits::kMaxDenseDerivativeDoubles) return {};
   std::ostringstream text;
   text << "'" << problem.name() << "' has " << problem.parameter_count() << " parameters, "
@@ -131,7 +131,8 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
                       " objectives; a solver minimises one (ParetoSearch takes several)";
   } else {
     summary.message = DenseSizeRefusal(
-        problem, uses_residual_sparsity() && problem.residual_sparsity() != nullptr);
+        problem, uses_residual_sparsity() && problem.residual_sparsity() != nullptr,
+        uses_hessian_sparsity() && problem.has_hessian() && problem.hessian_sparsity() != nullptr);
     if (summary.message.empty()) summary.message = Unsupported(problem);
   }
   if (!summary.message.empty()) {
@@ -162,6 +163,15 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
     if (!why.empty()) {
       summary.status = SolverStatus::kFailed;
       summary.message = "'" + problem.name() + "': " + why;
+      return finish();
+    }
+  }
+  if (const SparsityPattern* pattern = problem.hessian_sparsity();
+      pattern != nullptr && problem.has_hessian()) {
+    const std::string why = pattern->LowerTriangleProblem(problem.parameter_count());
+    if (!why.empty()) {
+      summary.status = SolverStatus::kFailed;
+      summary.message = "'" + problem.name() + "': Hessian: " + why;
       return finish();
     }
   }

@@ -70,7 +70,8 @@ class Solver {
 
   // The solve protocol, the same for every adapter. Returns kUnsupported without running when
   // Unsupported(problem) gives a reason. Otherwise: projects problem.start() into the bounds
-  // (every solver starts from the same point); checks a residual_sparsity() against the sizes
+  // (every solver starts from the same point); checks a residual_sparsity() and a
+  // hessian_sparsity() against the sizes
   // (kFailed with the reason); evaluates the start's cost; runs Minimize on a
   // CountingProblem, which counts every evaluation, enforces limits.max_evaluations and turns a
   // non-finite output into a failed evaluation (the solver then rejects the step where its method
@@ -89,6 +90,9 @@ class Solver {
   // (Problem::SparseResiduals): the protocol's refusal of dense derivatives too large to hold then
   // spares the residuals' Jacobian.
   virtual bool uses_residual_sparsity() const { return false; }
+  // True when the solver evaluates a problem's hessian_sparsity() instead of its dense Hessian
+  // (Problem::SparseLagrangianHessian): the refusal then spares the n² of the Hessian.
+  virtual bool uses_hessian_sparsity() const { return false; }
   // The options in force, for reports.
   virtual nlohmann::json options() const = 0;
 

@@ -32,4 +32,15 @@ std::string SparsityPattern::Problem(int expected_rows, int expected_cols) const
   return {};
 }
 
+std::string SparsityPattern::LowerTriangleProblem(int n) const {
+  if (std::string why = Problem(n, n); !why.empty()) return why;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k] < cols[k]) {
+      return "the sparsity pattern's entry " + std::to_string(k) +
+             " lies above the diagonal (a Hessian's pattern is its lower triangle)";
+    }
+  }
+  return {};
+}
+
 }  // namespace suspopt

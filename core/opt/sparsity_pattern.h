@@ -25,6 +25,9 @@ struct SparsityPattern {
   // Why the pattern is not one of a row_count × col_count matrix as above (sizes that disagree,
   // an index out of range, entries out of order or repeated); empty when it is.
   std::string Problem(int expected_rows, int expected_cols) const;
+  // As Problem, for the lower triangle of an n × n matrix (a Hessian's): also every entry's row ≥
+  // its column.
+  std::string LowerTriangleProblem(int n) const;
 };
 
 }  // namespace suspopt

@@ -1,15 +1,18 @@
 #include "problems/testsets/large_problems.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/common/error.h"
+#include "core/opt/sparse_autodiff_objective.h"
 #include "core/opt/sparse_autodiff_problem.h"
 
 namespace suspopt {
 namespace {
 
-using std::exp;  // for the Jets, ceres::exp by argument-dependent lookup
+using std::exp;  // for the Jets, ceres::exp and ceres::sqrt by argument-dependent lookup
+using std::sqrt;
 
 // What the MGH functions share: n equations in n unknowns.
 struct SquareSystem {
@@ -134,19 +137,105 @@ struct Bratu {
   Eigen::VectorXd start() const { return Eigen::VectorXd::Zero(m * m); }
 };
 
+// After COPS' minimal surface with obstacle: the area of the surface v over the unit square,
+// piecewise linear on the triangles of an (m + 1) × (m + 1) grid of cells (h = 1/(m + 1)), each
+// cell split into a lower and an upper triangle whose area is (h²/2) √(1 + (Δ_x v/h)² +
+// (Δ_y v/h)²) with the differences along its two legs; v on the edge is v_D = 1 − (2x − 1)² for
+// y = 0 and y = 1 and 0 for x = 0 and x = 1; the obstacle v ≥ 1 on [1/4, 3/4]², v ≥ 0
+// elsewhere (bounds); v0 = 1 − (2x − 1)², which the solve protocol lifts onto the obstacle. The
+// unknowns are the m² interior values, row by row (i along x fastest); an element's variables are
+// its interior corners.
+struct MinimalSurface {
+  static constexpr int kMaxVariables = 3;
+  int m;
+  int parameter_count() const { return m * m; }
+  int element_count() const { return 2 * (m + 1) * (m + 1); }
+  double h() const { return 1.0 / (m + 1); }
+  bool interior(int i, int j) const { return i >= 1 && i <= m && j >= 1 && j <= m; }
+  int index(int i, int j) const { return (i - 1) + m * (j - 1); }
+  double edge(int i, int j) const {  // v_D at grid node (i, j) of the edge
+    const double x = i * h();
+    return j == 0 || j == m + 1 ? 1.0 - (2.0 * x - 1.0) * (2.0 * x - 1.0) : 0.0;
+  }
+  // Element e's corners (i, j), in ascending order of their unknowns: a lower triangle's right
+  // angle first, then its x and its y neighbour; an upper triangle's y neighbour, x neighbour,
+  // then its right angle. The right angle is corner `Corner(..., 0)` of the legs below.
+  std::array<std::array<int, 2>, 3> Corners(int e) const {
+    const int cells = (m + 1) * (m + 1);
+    if (e < cells) {
+      const int i = e % (m + 1), j = e / (m + 1);
+      return {{{i, j}, {i + 1, j}, {i, j + 1}}};
+    }
+    const int i = 1 + (e - cells) % (m + 1), j = 1 + (e - cells) / (m + 1);
+    return {{{i, j - 1}, {i - 1, j}, {i, j}}};
+  }
+  void Variables(int e, std::vector<int>* v) const {
+    for (const auto& [i, j] : Corners(e)) {
+      if (interior(i, j)) v->push_back(index(i, j));
+    }
+  }
+  template <class T>
+  T Element(int e, const T* v) const {
+    std::array<T, 3> corner;
+    int k = 0;
+    const auto corners = Corners(e);
+    for (int c = 0; c < 3; ++c) {
+      const auto [i, j] = corners[static_cast<std::size_t>(c)];
+      corner[static_cast<std::size_t>(c)] = interior(i, j) ? v[k++] : Constant<T>(edge(i, j));
+    }
+    const bool lower = e < (m + 1) * (m + 1);
+    const T& right = lower ? corner[0] : corner[2];  // the right angle's value
+    const T& along_x = corner[1];
+    const T& along_y = lower ? corner[2] : corner[0];
+    const T dx = (along_x - right) * Constant<T>(1.0 / h()), dy = (along_y - right) * Constant<T>(1.0 / h());
+    return Constant<T>(0.5 * h() * h()) * sqrt(Constant<T>(1.0) + dx * dx + dy * dy);
+  }
+  Eigen::VectorXd start() const {
+    Eigen::VectorXd v(m * m);
+    for (int j = 1; j <= m; ++j) {
+      for (int i = 1; i <= m; ++i) {
+        const double x = i * h();
+        v(index(i, j)) = 1.0 - (2.0 * x - 1.0) * (2.0 * x - 1.0);
+      }
+    }
+    return v;
+  }
+  Eigen::VectorXd lower_bounds() const {
+    Eigen::VectorXd lower(m * m);
+    for (int j = 1; j <= m; ++j) {
+      for (int i = 1; i <= m; ++i) {
+        const bool on = std::abs(i * h() - 0.5) <= 0.25 && std::abs(j * h() - 0.5) <= 0.25;
+        lower(index(i, j)) = on ? 1.0 : 0.0;
+      }
+    }
+    return lower;
+  }
+};
+
 template <class F>
 std::unique_ptr<Problem> Made(const std::string& name, F functor) {
   const int n = functor.parameter_count();
-  return std::make_unique<SparseAutoDiffProblem<F>>(name + "_n" + std::to_string(n),
-                                                    std::move(functor));
+  if constexpr (requires(const F& f) { f.element_count(); }) {
+    return std::make_unique<SparseAutoDiffObjective<F>>(name + "_n" + std::to_string(n),
+                                                        std::move(functor));
+  } else {
+    return std::make_unique<SparseAutoDiffProblem<F>>(name + "_n" + std::to_string(n),
+                                                      std::move(functor));
+  }
 }
+
+// The side of the largest m × m grid with m² ≤ n.
+int GridSide(int n) { return static_cast<int>(std::floor(std::sqrt(static_cast<double>(n)))); }
 
 }  // namespace
 
 const std::vector<std::string>& LargeProblemNames() {
-  static const std::vector<std::string> names = {"extended_rosenbrock", "broyden_tridiagonal",
-                                                 "broyden_banded", "discrete_boundary_value",
-                                                 "bratu"};
+  static const std::vector<std::string> names = {"extended_rosenbrock",
+                                                 "broyden_tridiagonal",
+                                                 "broyden_banded",
+                                                 "discrete_boundary_value",
+                                                 "bratu",
+                                                 "minimal_surface"};
   return names;
 }
 
@@ -158,9 +247,8 @@ std::unique_ptr<Problem> MakeLargeProblem(const std::string& name, int n) {
   if (name == "broyden_tridiagonal") return Made(name, BroydenTridiagonal{{n}});
   if (name == "broyden_banded") return Made(name, BroydenBanded{{n}});
   if (name == "discrete_boundary_value") return Made(name, DiscreteBoundaryValue{{n}});
-  if (name == "bratu") {
-    return Made(name, Bratu{.m = static_cast<int>(std::floor(std::sqrt(static_cast<double>(n))))});
-  }
+  if (name == "bratu") return Made(name, Bratu{.m = GridSide(n)});
+  if (name == "minimal_surface") return Made(name, MinimalSurface{.m = GridSide(n)});
   throw InputError("no large problem '" + name + "'");
 }
 
