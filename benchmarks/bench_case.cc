@@ -313,10 +313,11 @@ void FillFromStages(const WholeMechanismSolve& solve, RunRecord& record) {
 // The whole-mechanism problem at scale, nested against simultaneous: every example of the whole
 // suite on its 161 positions, every criterion it has (the synthesis block's scaled, the others
 // held at their initial curves). "MECH/nested" solves WholeMechanismProblem (a sweep per
-// evaluation, a dense Jacobian of 13-15 columns), "MECH/simultaneous" the simultaneous
-// formulation in stages with the sparse Jacobian (some 1 300 unknowns, 2 000 residuals), and
-// "MECH/simultaneous_dense" the same with the sparsity hidden. Quality as the whole suite's,
-// and for the simultaneous runs how far their poses are from assembling their joints.
+// evaluation, a dense Jacobian of 7 to 15 columns), "MECH/simultaneous" the simultaneous
+// formulation in stages with the sparse Jacobian (some 1 290 unknowns, 1 924 to 2 407
+// residuals), and "MECH/simultaneous_dense" the same with the sparsity hidden. Quality as the
+// whole suite's, and for the simultaneous runs how far their poses are from assembling their
+// joints.
 std::vector<BenchCase> SimultaneousSuite(const SuiteData& data) {
   std::vector<BenchCase> cases;
   for (const char* file : {"paper_3link_rear.yaml", "five_link_rear.yaml", "trailing_arm_rear.yaml",

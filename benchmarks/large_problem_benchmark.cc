@@ -1,8 +1,9 @@
-// Google Benchmark of sparse least squares at scale: Ceres' sparse path (a parameter block per
+// Google Benchmark of sparse problems at scale: Ceres' sparse path (a parameter block per
 // unknown, sparse normal Cholesky) and Ipopt's (the sparse Gauss–Newton Hessian, MUMPS; in this
-// process) on each problem of the `large` suite at n = 10² to 10⁵, from its start to
-// convergence. Each benchmark also reports the process's peak resident memory, which means the
-// size's own when one size runs per process:
+// process) on each least-squares problem of the `large` suite at n = 10² to 10⁵, and Ipopt with
+// the exact sparse Hessian on the minimal surface, from its start to convergence. Each benchmark
+// also reports the process's peak resident memory, which means the size's own when one size runs
+// per process:
 //   build/benchmarks/large_problem_benchmark --benchmark_filter='/100000$'
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -25,7 +26,10 @@ void Solve(benchmark::State& state, const std::string& name, const std::string& 
     summary = solver->Solve(*problem);
     benchmark::DoNotOptimize(summary.final_cost);
   }
-  if (summary.status != suspopt::SolverStatus::kConverged || !(summary.final_cost <= 1e-8)) {
+  // Least squares have f* = 0; the minimal surface is solved when Ipopt converges.
+  const bool solved = summary.status == suspopt::SolverStatus::kConverged &&
+                      (!problem->is_least_squares() || summary.final_cost <= 1e-8);
+  if (!solved) {
     state.SkipWithError(("not solved: " + summary.message).c_str());
   }
   rusage usage{};
@@ -50,5 +54,9 @@ SUSPOPT_LARGE(broyden_tridiagonal);
 SUSPOPT_LARGE(broyden_banded);
 SUSPOPT_LARGE(discrete_boundary_value);
 SUSPOPT_LARGE(bratu);
+// clang-format off
+BENCHMARK_CAPTURE(Solve, minimal_surface/ipopt, "minimal_surface", "ipopt")
+    ->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+// clang-format on
 
 BENCHMARK_MAIN();
