@@ -257,7 +257,8 @@ INSTANTIATE_TEST_SUITE_P(
         Usage("all and one of its suites", "$S bench --suite all,hs --out s",
               "--suite: 'all' already holds nist, hs, mgh and suspension"),
         Usage("an unknown suite", "$S bench --suite hs,foo --out s",
-              "--suite: 'foo' is not one of nist, hs, mgh, large, suspension, whole, simultaneous, all"),
+              "--suite: 'foo' is not one of nist, hs, mgh, large, suspension, whole, simultaneous, "
+              "all"),
         Usage("optimize: a solver twice", "$S optimize mech.yaml --solver ceres,ceres",
               "--solver: 'ceres' given twice"),
         Usage("synthesize: an empty solver", "$S synthesize mech.yaml --solver lls,,ceres",
