@@ -165,7 +165,9 @@ std::vector<BenchCase> LargeSuite() {
           });
       c.optimum = "f* = 0";
       c.source = name == "bratu" ? "COPS (Dolan, More & Munson 2004), Bratu, lambda = 5"
-                                 : "More, Garbow & Hillstrom (1981), variable dimension";
+                 : name == "discrete_integral_equation"
+                     ? "More, Garbow & Hillstrom (1981), problem 29, its running sums as unknowns"
+                     : "More, Garbow & Hillstrom (1981), variable dimension";
       cases.push_back(std::move(c));
     }
   }

@@ -53,6 +53,7 @@ SUSPOPT_LARGE(extended_rosenbrock);
 SUSPOPT_LARGE(broyden_tridiagonal);
 SUSPOPT_LARGE(broyden_banded);
 SUSPOPT_LARGE(discrete_boundary_value);
+SUSPOPT_LARGE(discrete_integral_equation);
 SUSPOPT_LARGE(bratu);
 // clang-format off
 BENCHMARK_CAPTURE(Solve, minimal_surface/ipopt, "minimal_surface", "ipopt")

@@ -132,6 +132,45 @@ TEST(LargeProblemsTest, AProblemTooLargeForDenseDerivativesIsSolvedSparsely) {
   EXPECT_EQ(refused.evaluations.function_evaluations(), 0);
 }
 
+// MGH 29 in its own form: every residual a sum over all the unknowns.
+Eigen::VectorXd MghIntegralEquation(const Eigen::VectorXd& x) {
+  const Eigen::Index n = x.size();
+  const double h = 1.0 / static_cast<double>(n + 1);
+  Eigen::VectorXd r(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double ti = static_cast<double>(i + 1) * h;
+    double below = 0.0, above = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double tj = static_cast<double>(j + 1) * h, c = x[j] + tj + 1.0;
+      (j <= i ? below : above) += (j <= i ? tj : 1.0 - tj) * c * c * c;
+    }
+    r[i] = x[i] + h * ((1.0 - ti) * below + ti * above) / 2.0;
+  }
+  return r;
+}
+
+// The lifted integral equation is MGH's: at the start its first residual of each triple is MGH's
+// residual at MGH's start, and Ceres' zero of the lifted system zeroes MGH's own.
+TEST(LargeProblemsTest, TheLiftedIntegralEquationSolvesMghsOwn) {
+  const std::unique_ptr<Problem> problem = MakeLargeProblem("discrete_integral_equation", 100);
+  ASSERT_EQ(problem->name(), "discrete_integral_equation_n99");
+  const auto x_of = [](const Eigen::VectorXd& z) {
+    Eigen::VectorXd x(z.size() / 3);
+    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = z[3 * i];
+    return x;
+  };
+  const Eigen::VectorXd z0 = problem->start();
+  Eigen::VectorXd r(problem->residual_count());
+  ASSERT_TRUE(problem->Residuals(z0.data(), r.data(), nullptr));
+  const Eigen::VectorXd mgh0 = MghIntegralEquation(x_of(z0));
+  EXPECT_GT(mgh0.cwiseAbs().maxCoeff(), 1e-2);
+  for (Eigen::Index i = 0; i < mgh0.size(); ++i) EXPECT_NEAR(r[3 * i], mgh0[i], 1e-14) << i;
+  const SolverSummary s = Make("ceres")->Solve(*problem);
+  ASSERT_EQ(s.status, SolverStatus::kConverged) << s.message;
+  EXPECT_LE(s.final_cost, 1e-20);
+  EXPECT_LE(MghIntegralEquation(x_of(s.parameters)).cwiseAbs().maxCoeff(), 1e-10);
+}
+
 // The minimal surface's gradient against central differences of its objective, and its sparse
 // Hessian (lower triangle) against central differences of the gradient, both triangles of the
 // dense form and the sparse values agreeing. h = 1e-5: the area is smooth, its third

@@ -104,6 +104,74 @@ struct DiscreteBoundaryValue : SquareSystem {
   }
 };
 
+// MGH 29, the discrete integral equation, lifted so that its Jacobian is sparse: MGH's residual
+//   x_i + (h/2) [(1 − t_i) Σ_{j ≤ i} t_j c_j³ + t_i Σ_{j > i} (1 − t_j) c_j³],  c_j = x_j + t_j +
+//   1,
+// h = 1/(k + 1), t_i = i h, depends on every x_j; with the two sums as unknowns of their own,
+// s_i = Σ_{j ≤ i} t_j c_j³ and a_i = Σ_{j > i} (1 − t_j) c_j³, each residual reads three:
+//   x_i + (h/2) [(1 − t_i) s_i + t_i a_i],
+//   s_i − s_{i−1} − t_i c_i³                 (s_0 = 0),
+//   a_i − a_{i+1} − (1 − t_{i+1}) c_{i+1}³   (a_k = 0: the last row is a_k itself).
+// At a zero of these 3k residuals the sums are MGH's and x solves MGH's k equations, so f* = 0 and
+// x* is MGH's. Unknowns (x_i, s_i, a_i) per i, in that order; x0 as MGH's, x0_i = t_i (t_i − 1),
+// with its own sums.
+struct DiscreteIntegralEquation {
+  static constexpr int kMaxVariables = 3;
+  int k;  // MGH's n
+  int parameter_count() const { return 3 * k; }
+  int residual_count() const { return 3 * k; }
+  double h() const { return 1.0 / (k + 1); }
+  double t(int i) const { return (i + 1) * h(); }  // 0-based i
+  void Variables(int row, std::vector<int>* v) const {
+    const int i = row / 3;
+    switch (row % 3) {
+      case 0:  // MGH's residual: x_i, s_i, a_i
+        v->insert(v->end(), {3 * i, 3 * i + 1, 3 * i + 2});
+        break;
+      case 1:  // the s recursion: s_{i−1}, x_i, s_i
+        if (i > 0) v->push_back(3 * i - 2);
+        v->insert(v->end(), {3 * i, 3 * i + 1});
+        break;
+      default:  // the a recursion: a_i, x_{i+1}, a_{i+1}
+        v->push_back(3 * i + 2);
+        if (i < k - 1) v->insert(v->end(), {3 * i + 3, 3 * i + 5});
+        break;
+    }
+  }
+  template <class T>
+  T Residual(int row, const T* v) const {
+    const int i = row / 3;
+    const auto cube = [&](const T& x, int j) {
+      const T c = x + T(t(j) + 1.0);
+      return c * c * c;
+    };
+    switch (row % 3) {
+      case 0:
+        return v[0] + T(0.5 * h()) * (T(1.0 - t(i)) * v[1] + T(t(i)) * v[2]);
+      case 1:
+        return i > 0 ? v[2] - v[0] - T(t(i)) * cube(v[1], i) : v[1] - T(t(i)) * cube(v[0], i);
+      default:
+        return i < k - 1 ? v[0] - v[2] - T(1.0 - t(i + 1)) * cube(v[1], i + 1) : v[0];
+    }
+  }
+  Eigen::VectorXd start() const {
+    Eigen::VectorXd z(3 * k);
+    for (int i = 0; i < k; ++i) z[3 * i] = t(i) * (t(i) - 1.0);
+    const auto term = [&](int j) { return std::pow(z[3 * j] + t(j) + 1.0, 3); };
+    double below = 0.0;
+    for (int i = 0; i < k; ++i) {
+      below += t(i) * term(i);
+      z[3 * i + 1] = below;
+    }
+    double above = 0.0;
+    for (int i = k - 1; i >= 0; --i) {
+      z[3 * i + 2] = above;
+      above += (1.0 - t(i)) * term(i);
+    }
+    return z;
+  }
+};
+
 // COPS' Bratu problem as its equations: −Δu = λ eᵘ on the unit square, u = 0 on its edge, the
 // five-point Laplacian on an m × m grid of interior points (h = 1/(m + 1)), λ = 5 (below the
 // turning point λ* ≈ 6.81, where the lower solution exists): r = (4 u − Σ neighbours) / h² − λ eᵘ;
@@ -187,7 +255,8 @@ struct MinimalSurface {
     const T& right = lower ? corner[0] : corner[2];  // the right angle's value
     const T& along_x = corner[1];
     const T& along_y = lower ? corner[2] : corner[0];
-    const T dx = (along_x - right) * Constant<T>(1.0 / h()), dy = (along_y - right) * Constant<T>(1.0 / h());
+    const T dx = (along_x - right) * Constant<T>(1.0 / h()),
+            dy = (along_y - right) * Constant<T>(1.0 / h());
     return Constant<T>(0.5 * h() * h()) * sqrt(Constant<T>(1.0) + dx * dx + dy * dy);
   }
   Eigen::VectorXd start() const {
@@ -230,12 +299,10 @@ int GridSide(int n) { return static_cast<int>(std::floor(std::sqrt(static_cast<d
 }  // namespace
 
 const std::vector<std::string>& LargeProblemNames() {
-  static const std::vector<std::string> names = {"extended_rosenbrock",
-                                                 "broyden_tridiagonal",
-                                                 "broyden_banded",
-                                                 "discrete_boundary_value",
-                                                 "bratu",
-                                                 "minimal_surface"};
+  static const std::vector<std::string> names = {
+      "extended_rosenbrock",     "broyden_tridiagonal",        "broyden_banded",
+      "discrete_boundary_value", "discrete_integral_equation", "bratu",
+      "minimal_surface"};
   return names;
 }
 
@@ -247,6 +314,9 @@ std::unique_ptr<Problem> MakeLargeProblem(const std::string& name, int n) {
   if (name == "broyden_tridiagonal") return Made(name, BroydenTridiagonal{{n}});
   if (name == "broyden_banded") return Made(name, BroydenBanded{{n}});
   if (name == "discrete_boundary_value") return Made(name, DiscreteBoundaryValue{{n}});
+  if (name == "discrete_integral_equation") {
+    return Made(name, DiscreteIntegralEquation{.k = std::max(1, n / 3)});
+  }
   if (name == "bratu") return Made(name, Bratu{.m = GridSide(n)});
   if (name == "minimal_surface") return Made(name, MinimalSurface{.m = GridSide(n)});
   throw InputError("no large problem '" + name + "'");
