@@ -21,41 +21,6 @@ constexpr double kInfinity = 1e19;  // Ipopt's default nlp_*_bound_inf
 
 double ToIpopt(double bound) { return std::max(-kInfinity, std::min(kInfinity, bound)); }
 
-// The Gauss–Newton Hessian JᵀJ of sparse least squares as Ipopt's triplets: its lower triangle's
-// entries (sorted, unique) and, per pair of one residual's Jacobian values, the entry it adds to.
-struct SparseGaussNewton {
-  explicit SparseGaussNewton(const SparsityPattern& jacobian) {
-    struct Term {
-      int row, col;
-      std::size_t a, b;  // the two Jacobian values
-    };
-    std::vector<Term> terms;
-    const std::vector<std::size_t> starts = jacobian.RowStarts();
-    for (std::size_t i = 0; i + 1 < starts.size(); ++i) {
-      for (std::size_t a = starts[i]; a < starts[i + 1]; ++a) {
-        for (std::size_t b = starts[i]; b <= a; ++b) {
-          terms.push_back({jacobian.cols[a], jacobian.cols[b], a, b});  // cols ascending: a ≥ b
-        }
-      }
-    }
-    std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) {
-      return x.row != y.row ? x.row < y.row : x.col < y.col;
-    });
-    for (const Term& t : terms) {
-      if (rows.empty() || rows.back() != t.row || cols.back() != t.col) {
-        rows.push_back(t.row);
-        cols.push_back(t.col);
-      }
-      contributions.push_back({t.a, t.b, rows.size() - 1});
-    }
-  }
-  struct Contribution {
-    std::size_t a, b, entry;
-  };
-  std::vector<int> rows, cols;
-  std::vector<Contribution> contributions;
-};
-
 // The problem seen through Ipopt's TNLP interface: dense constraint Jacobian; least squares with
 // a residual_sparsity() sparse (IpoptSolver::uses_residual_sparsity).
 class ProblemNlp final : public Ipopt::TNLP {
@@ -69,7 +34,11 @@ class ProblemNlp final : public Ipopt::TNLP {
         gauss_newton_(hessian == HessianSource::kGaussNewton),
         gives_hessian_(hessian != HessianSource::kLimitedMemory),
         sparse_exact_(hessian == HessianSource::kExact ? problem.hessian_sparsity() : nullptr) {
-    if (sparse_ != nullptr && gives_hessian_) sparse_hessian_.emplace(*sparse_);
+    // The Gauss–Newton Hessian JᵀJ of sparse least squares: each residual's pairs of columns.
+    if (sparse_ != nullptr && gives_hessian_) {
+      row_starts_ = sparse_->RowStarts();
+      sparse_hessian_.emplace(LowerTriangleOfGroups(n_, sparse_->cols, row_starts_));
+    }
   }
 
   bool gives_hessian() const { return gives_hessian_; }
@@ -81,7 +50,7 @@ class ProblemNlp final : public Ipopt::TNLP {
     nnz_jac_g = n_ * m_;
     nnz_h_lag = !gives_hessian()  ? 0
                 : sparse_exact_   ? static_cast<Index>(sparse_exact_->nonzeros())
-                : sparse_hessian_ ? static_cast<Index>(sparse_hessian_->rows.size())
+                : sparse_hessian_ ? static_cast<Index>(sparse_hessian_->pattern.nonzeros())
                                   : n_ * (n_ + 1) / 2;
     index_style = C_STYLE;
     return true;
@@ -174,15 +143,22 @@ class ProblemNlp final : public Ipopt::TNLP {
       return problem_.SparseLagrangianHessian(x, objective_factor, lambda, values);
     }
     if (sparse_hessian_) {
+      const SparsityPattern& pattern = sparse_hessian_->pattern;
       if (values == nullptr) {
-        std::copy(sparse_hessian_->rows.begin(), sparse_hessian_->rows.end(), rows);
-        std::copy(sparse_hessian_->cols.begin(), sparse_hessian_->cols.end(), cols);
+        std::copy(pattern.rows.begin(), pattern.rows.end(), rows);
+        std::copy(pattern.cols.begin(), pattern.cols.end(), cols);
         return true;
       }
       if (!Evaluate(x, true)) return false;
-      std::fill(values, values + sparse_hessian_->rows.size(), 0.0);
-      for (const SparseGaussNewton::Contribution& c : sparse_hessian_->contributions) {
-        values[c.entry] += objective_factor * values_[c.a] * values_[c.b];
+      std::fill(values, values + pattern.nonzeros(), 0.0);
+      const std::vector<std::size_t>& entry = sparse_hessian_->entry_of_pair;
+      std::size_t pair = 0;
+      for (std::size_t i = 0; i + 1 < row_starts_.size(); ++i) {
+        for (std::size_t a = row_starts_[i]; a < row_starts_[i + 1]; ++a) {
+          for (std::size_t b = row_starts_[i]; b <= a; ++b, ++pair) {
+            values[entry[pair]] += objective_factor * values_[a] * values_[b];
+          }
+        }
       }
       return true;
     }
@@ -259,7 +235,8 @@ class ProblemNlp final : public Ipopt::TNLP {
   const SparsityPattern* const sparse_;  // the residuals' Jacobian pattern, or dense
   const bool gauss_newton_;
   const bool gives_hessian_;
-  std::optional<SparseGaussNewton> sparse_hessian_;
+  std::optional<GroupPairs> sparse_hessian_;   // JᵀJ's pattern, or none
+  std::vector<std::size_t> row_starts_;        // the Jacobian's rows' first values
   const SparsityPattern* const sparse_exact_;  // the problem's exact Hessian pattern, or dense
   Eigen::VectorXd x_;
   Eigen::VectorXd residuals_;

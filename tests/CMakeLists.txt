@@ -151,6 +151,10 @@ suspopt_add_test(criterion_test suspopt_core)
 # one under the sanitizers too).
 suspopt_add_test(whole_mechanism_problem_test suspopt_problems suspopt_solvers
                  RELEASE_ONLY *IdentifiesEveryExampleFromItsCurves)
+# The staged solves (0.5 s in Release, 5.2 s under ASan) in the Release tree only: the Jacobian
+# and start tests run the evaluation's code under the sanitizers.
+suspopt_add_test(simultaneous_mechanism_problem_test suspopt_problems suspopt_solvers
+                 RELEASE_ONLY *CeresInStagesReachesTheNestedOptimum *SparseAndDenseCeresAgree)
 suspopt_add_test(design_objectives_test suspopt_problems)
 suspopt_add_test(rms_bounded_problem_test suspopt_problems)
 # The front's quality against the gradient solvers' single-criterion optima: 8 s in Release,
@@ -182,13 +186,14 @@ if(NOT SUSPOPT_SANITIZE)
 endif()
 # Every MGH minimum from its standard start: 4 s in Release, 70 s under ASan.
 # The 20 000-unknown solves (Ceres and Ipopt) in the Release tree only: the n = 100 tests run the
-# same sparse paths under the sanitizers.
+# same sparse paths under the sanitizers. So is the minimal surface's solve (0.2 s in Release,
+# 2.3 s under ASan): its derivatives test runs the sparse Hessian's code there.
 suspopt_add_test(large_problems_test suspopt_problems suspopt_solvers suspopt_testsets
-                 RELEASE_ONLY *AProblemTooLargeForDenseDerivativesIsSolvedSparsely)
+                 RELEASE_ONLY *AProblemTooLargeForDenseDerivativesIsSolvedSparsely
+                              *IpoptSolvesTheMinimalSurfaceWithItsExactSparseHessian)
 suspopt_add_test(mgh_problems_test suspopt_problems suspopt_solvers suspopt_testsets
                  RELEASE_ONLY *EveryMinimumIsReachedFromTheStandardStart)
 if(SUSPOPT_WITH_MPI)
   suspopt_add_test(cli_bench_mpi_test suspopt_core END_TO_END)
   target_compile_definitions(cli_bench_mpi_test PRIVATE SUSPOPT_MPIEXEC="${SUSPOPT_MPIEXEC}")
 endif()
-suspopt_add_test(simultaneous_mechanism_problem_test suspopt_problems suspopt_solvers)

@@ -60,44 +60,16 @@ class SparseAutoDiffObjective final : public Problem {
     const int elements = functor_.element_count();
     starts_.push_back(0);
     std::vector<int> v;
-    // Each pair (a ≥ b) of an element's variables adds to the Hessian entry (v[a], v[b]).
-    struct Term {
-      int row, col;
-      std::size_t pair;  // its index among all elements' pairs
-    };
-    std::vector<Term> terms;
     for (int e = 0; e < elements; ++e) {
       v.clear();
       functor_.Variables(e, &v);
-      if (static_cast<int>(v.size()) > kK) {
-        throw std::invalid_argument(name_ + ": element " + std::to_string(e) + " has " +
-                                    std::to_string(v.size()) + " variables, more than " +
-                                    std::to_string(kK));
-      }
-      for (std::size_t k = 0; k < v.size(); ++k) {
-        if (v[k] < 0 || v[k] >= n || (k > 0 && v[k] <= v[k - 1])) {
-          throw std::invalid_argument(name_ + ": element " + std::to_string(e) +
-                                      "'s variables are not ascending parameters");
-        }
-      }
-      for (std::size_t a = 0; a < v.size(); ++a) {
-        for (std::size_t b = 0; b <= a; ++b) terms.push_back({v[a], v[b], terms.size()});
-      }
+      CheckVariables(name_, "element", e, v, kK, n);
       variables_.insert(variables_.end(), v.begin(), v.end());
       starts_.push_back(variables_.size());
     }
-    std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) {
-      return x.row != y.row ? x.row < y.row : x.col < y.col;
-    });
-    hessian_ = {.row_count = n, .col_count = n};
-    entry_of_pair_.resize(terms.size());
-    for (const Term& t : terms) {
-      if (hessian_.rows.empty() || hessian_.rows.back() != t.row || hessian_.cols.back() != t.col) {
-        hessian_.rows.push_back(t.row);
-        hessian_.cols.push_back(t.col);
-      }
-      entry_of_pair_[t.pair] = hessian_.rows.size() - 1;
-    }
+    GroupPairs pairs = LowerTriangleOfGroups(n, variables_, starts_);
+    hessian_ = std::move(pairs.pattern);
+    entry_of_pair_ = std::move(pairs.entry_of_pair);
   }
 
   std::string name() const override { return name_; }

@@ -45,18 +45,10 @@ class SparseAutoDiffProblem final : public Problem {
     for (int i = 0; i < m; ++i) {
       variables.clear();
       functor_.Variables(i, &variables);
-      if (static_cast<int>(variables.size()) > kK) {
-        throw std::invalid_argument(name_ + ": residual " + std::to_string(i) + " has " +
-                                    std::to_string(variables.size()) + " variables, more than " +
-                                    std::to_string(kK));
-      }
-      for (std::size_t k = 0; k < variables.size(); ++k) {
-        if (variables[k] < 0 || variables[k] >= n || (k > 0 && variables[k] <= variables[k - 1])) {
-          throw std::invalid_argument(name_ + ": residual " + std::to_string(i) +
-                                      "'s variables are not ascending parameters");
-        }
+      CheckVariables(name_, "residual", i, variables, kK, n);
+      for (const int v : variables) {
         pattern_.rows.push_back(i);
-        pattern_.cols.push_back(variables[k]);
+        pattern_.cols.push_back(v);
       }
     }
     row_start_ = pattern_.RowStarts();

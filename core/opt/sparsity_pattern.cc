@@ -1,5 +1,7 @@
 #include "core/opt/sparsity_pattern.h"
 
+#include <algorithm>
+
 namespace suspopt {
 
 std::vector<std::size_t> SparsityPattern::RowStarts() const {
@@ -30,6 +32,50 @@ std::string SparsityPattern::Problem(int expected_rows, int expected_cols) const
     }
   }
   return {};
+}
+
+GroupPairs LowerTriangleOfGroups(int n, const std::vector<int>& cols,
+                                 const std::vector<std::size_t>& starts) {
+  struct Term {
+    int row, col;
+    std::size_t pair;
+  };
+  std::vector<Term> terms;
+  for (std::size_t g = 0; g + 1 < starts.size(); ++g) {
+    for (std::size_t a = starts[g]; a < starts[g + 1]; ++a) {
+      for (std::size_t b = starts[g]; b <= a; ++b) {
+        terms.push_back({cols[a], cols[b], terms.size()});  // ascending columns: cols[a] ≥ cols[b]
+      }
+    }
+  }
+  std::sort(terms.begin(), terms.end(), [](const Term& x, const Term& y) {
+    return x.row != y.row ? x.row < y.row : x.col < y.col;
+  });
+  GroupPairs result{.pattern = {.row_count = n, .col_count = n},
+                    .entry_of_pair = std::vector<std::size_t>(terms.size())};
+  SparsityPattern& p = result.pattern;
+  for (const Term& t : terms) {
+    if (p.rows.empty() || p.rows.back() != t.row || p.cols.back() != t.col) {
+      p.rows.push_back(t.row);
+      p.cols.push_back(t.col);
+    }
+    result.entry_of_pair[t.pair] = p.rows.size() - 1;
+  }
+  return result;
+}
+
+void CheckVariables(const std::string& name, const char* what, int index,
+                    const std::vector<int>& variables, int max, int n) {
+  const std::string which = name + ": " + what + " " + std::to_string(index);
+  if (static_cast<int>(variables.size()) > max) {
+    throw std::invalid_argument(which + " has " + std::to_string(variables.size()) +
+                                " variables, more than " + std::to_string(max));
+  }
+  for (std::size_t k = 0; k < variables.size(); ++k) {
+    if (variables[k] < 0 || variables[k] >= n || (k > 0 && variables[k] <= variables[k - 1])) {
+      throw std::invalid_argument(which + "'s variables are not ascending parameters");
+    }
+  }
 }
 
 std::string SparsityPattern::LowerTriangleProblem(int n) const {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,24 @@ struct SparsityPattern {
   // its column.
   std::string LowerTriangleProblem(int n) const;
 };
+
+// The lower triangle of Σ_g x_g x_gᵀ for groups of columns of an n × n matrix, each x_g nonzero on
+// its group only: the Gauss–Newton Hessian JᵀJ (a group per residual, its Jacobian's columns) and
+// a sum of elements' Hessians (a group per element, its variables). Group g holds the ascending
+// columns cols[starts[g]] … cols[starts[g + 1] − 1]. `pattern` holds the entries, sorted and
+// unique; a group's pairs (a, b) with b ≤ a, taken group by group, a then b ascending, are the
+// pairs p = 0, 1, …, and pair p adds to entry entry_of_pair[p].
+struct GroupPairs {
+  SparsityPattern pattern;
+  std::vector<std::size_t> entry_of_pair;
+};
+GroupPairs LowerTriangleOfGroups(int n, const std::vector<int>& cols,
+                                 const std::vector<std::size_t>& starts);
+
+// For the element-wise automatic differentiation: throws std::invalid_argument ("NAME: WHAT I has
+// K variables, more than MAX", "NAME: WHAT I's variables are not ascending parameters") unless
+// `variables` are at most `max` ascending indices in [0, n). WHAT: "residual", "element".
+void CheckVariables(const std::string& name, const char* what, int index,
+                    const std::vector<int>& variables, int max, int n);
 
 }  // namespace suspopt
