@@ -434,6 +434,19 @@ std::string SummarizeWhole(const std::vector<const RunRecord*>& runs) {
          ", whole " + mean(whole_sum, whole_count);
 }
 
+namespace {
+
+// The whole-mechanism suites' measure: the result's weighted RMS deviation from the targets.
+QualityMeasure WeightedDeviationMeasure() {
+  return {.key = "weighted_rms_deviation",
+          .factor = 1.001,
+          .floor = 1e-9,
+          .label = "weighted RMS deviation",
+          .format = "%.4f"};
+}
+
+}  // namespace
+
 void RegisterBuiltinSuites(SuiteRegistry& registry) {
   using Better = QualityMeasure::Better;
   using Summary = QualityMeasure::Summary;
@@ -487,21 +500,13 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
                 .make = SuspensionSuite});
   registry.Add({.name = "whole",
                 .description = "per-joint synthesis against the whole-mechanism optimisation",
-                .quality = {{.key = "weighted_rms_deviation",
-                             .factor = 1.001,
-                             .floor = 1e-9,
-                             .label = "weighted RMS deviation",
-                             .format = "%.4f"}},
+                .quality = {WeightedDeviationMeasure()},
                 .make = WholeSuite,
                 .summarize = SummarizeWhole});
   registry.Add({.name = "simultaneous",
                 .description = "the whole-mechanism problem at 161 positions, every criterion: "
                                "nested against simultaneous (sparse and dense); not in all",
-                .quality = {{.key = "weighted_rms_deviation",
-                             .factor = 1.001,
-                             .floor = 1e-9,
-                             .label = "weighted RMS deviation",
-                             .format = "%.4f"}},
+                .quality = {WeightedDeviationMeasure()},
                 .make = SimultaneousSuite});
   // Not "whole": its global-method runs (ISRES, CRS2 on 160 000 evaluations of a sweep each)
   // take minutes; it runs on its own.
