@@ -452,6 +452,7 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
   using Summary = QualityMeasure::Summary;
   registry.Add({.name = "nist",
                 .description = "NIST StRD nonlinear regression: 27 datasets from 2 starts",
+                .solved_when = "LRE ≥ 4",
                 .quality = {{.key = "lre",
                              .better = Better::kHigher,
                              .floor = 0.5,
@@ -461,6 +462,8 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
                 .make = NistSuite});
   registry.Add({.name = "hs",
                 .description = "Hock-Schittkowski: 42 constrained problems",
+                .solved_when = "|f − f*| ≤ 1e-6 (relative, absolute where f* = 0) and constraint "
+                               "violation ≤ 1e-8",
                 .quality = {CostErrorMeasure(),
                             {.key = "constraint_violation",
                              .factor = 10.0,
@@ -471,6 +474,7 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
   // The median: the worst is a diverged run's, which says nothing about the solver.
   registry.Add({.name = "mgh",
                 .description = "More-Garbow-Hillstrom: 35 least-squares functions from 3 starts",
+                .solved_when = "|Σr² − f*| ≤ 1e-4 f* + 1e-10",
                 .quality = {{.key = "f_error",
                              .factor = 10.0,
                              .floor = 1e-9,
@@ -482,6 +486,7 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
       {.name = "large",
        .description = "sparse problems at 10^2 to 10^5 unknowns (MGH's scalable functions, "
                       "COPS' Bratu and minimal surface); not in all",
+       .solved_when = "½‖r‖² ≤ 1e-8 (least squares), the solver converged (the minimal surface)",
        .quality =
            {{.key = "f_error", .factor = 10.0, .floor = 1e-9, .label = "max f", .format = "%.1e"},
             {.key = "kkt_error",
@@ -492,6 +497,9 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
        .make = [](const SuiteData&) { return LargeSuite(); }});
   registry.Add({.name = "suspension",
                 .description = "per-joint synthesis of the examples (the paper's q, round trips)",
+                .solved_when = "every fit converged, the result assembles over the travel and "
+                               "(round trips) the achieved curves match the imposed ones within "
+                               "1e-6 mm / 1e-6°",
                 .quality = {{.key = "max_deviation",
                              .factor = 1.001,
                              .floor = 1e-9,
@@ -500,12 +508,16 @@ void RegisterBuiltinSuites(SuiteRegistry& registry) {
                 .make = SuspensionSuite});
   registry.Add({.name = "whole",
                 .description = "per-joint synthesis against the whole-mechanism optimisation",
+                .solved_when = "the solve converged, the result assembles and every joint lies "
+                               "inside its envelope (compare weighted_rms_deviation)",
                 .quality = {WeightedDeviationMeasure()},
                 .make = WholeSuite,
                 .summarize = SummarizeWhole});
   registry.Add({.name = "simultaneous",
                 .description = "the whole-mechanism problem at 161 positions, every criterion: "
                                "nested against simultaneous (sparse and dense); not in all",
+                .solved_when = "as whole's (compare weighted_rms_deviation and, for the "
+                               "simultaneous runs, position_error_mm)",
                 .quality = {WeightedDeviationMeasure()},
                 .make = SimultaneousSuite});
   // Not "whole": its global-method runs (ISRES, CRS2 on 160 000 evaluations of a sweep each)

@@ -33,6 +33,21 @@ double QualityNumber(const nlohmann::json& q, const char* key) {
   return q.contains(key) && q[key].is_number() ? q[key].get<double>() : std::nan("");
 }
 
+// "Solved: SUITE: when; ... " for the suites of `runs` that say when (SuiteOrCustom), in the order
+// they first appear; empty when none does.
+std::string SolvedLegend(const std::vector<RunRecord>& runs) {
+  std::vector<std::string> seen;
+  std::string legend;
+  for (const RunRecord& r : runs) {
+    if (std::find(seen.begin(), seen.end(), r.suite) != seen.end()) continue;
+    seen.push_back(r.suite);
+    const std::string& when = SuiteOrCustom(r.suite).solved_when;
+    if (when.empty()) continue;
+    legend += (legend.empty() ? "Solved: " : "; ") + r.suite + ": " + when;
+  }
+  return legend.empty() ? legend : legend + ". ";
+}
+
 // One solver's profile: the sorted per-case values (infinity: never solved).
 struct StepCurve {
   std::string solver;
@@ -254,12 +269,7 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
      << failed << " failed runs (crash, time-out or error); "
      << "wall time " << Fixed(wall_time_s, "%.1f") << " s.\n\n"
      << SummaryTable(runs).Markdown() << "\n"
-     << "Solved: NIST LRE ≥ 4; HS |f − f*| ≤ 1e-6 (relative, absolute where f* = 0) and constraint "
-        "violation ≤ 1e-8; suspension: every fit converged, the result assembles over the travel "
-        "and (round trips) the achieved curves match the imposed ones within 1e-6 mm / 1e-6°; "
-        "whole: the solve converged, the result assembles and every joint lies inside its "
-        "envelope (compare weighted_rms_deviation); large: ½‖r‖² ≤ 1e-8. "
-        "Total time: the sum of the runs' median times.\n\n"
+     << SolvedLegend(runs) << "Total time: the sum of the runs' median times.\n\n"
      << "Performance profiles (time; a case counts for the solvers that ran on its suite, "
         "unsolved as infinitely slow) and data profiles (the work until f(x0) - f >= (1 - tau)"
         "(f(x0) - f_L), f_L the best any solver reached: in simplex gradients, a gradient or "

@@ -153,6 +153,9 @@ QualityMeasure CostErrorMeasure() {
 const Suite& SuiteOrCustom(std::string_view name) {
   static const Suite custom{.name = "custom",
                             .description = "a program's own cases",
+                            .solved_when =
+                                "as the program's cases judge (their f_error where "
+                                "they know the optimum)",
                             .quality = {CostErrorMeasure()},
                             .make = {}};
   const Suite* suite = SuiteRegistry::Global().Find(name);

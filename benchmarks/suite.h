@@ -40,6 +40,8 @@ QualityMeasure CostErrorMeasure();
 struct Suite {
   std::string name;
   std::string description;  // for --help and docs
+  // When a run counts as solved, for the study's summary: "LRE ≥ 4".
+  std::string solved_when = {};
   std::vector<QualityMeasure> quality;
   // The cases; throws InputError when the data it needs is missing.
   std::function<std::vector<BenchCase>(const SuiteData&)> make;

@@ -113,11 +113,12 @@ suspopt_add_test(ceres_solver_test suspopt_problems suspopt_solvers)
 suspopt_add_test(ipopt_solver_test suspopt_problems suspopt_solvers)
 suspopt_add_test(mechanism_synthesis_test suspopt_problems suspopt_solvers)
 suspopt_add_test(cli_synthesize_test suspopt_core END_TO_END)
-# Two optimisation outcomes at the paper's size (7 and 13 s under ASan; the other tests of the
+# Three optimisation outcomes at the paper's size (7 to 13 s under ASan; the other tests of the
 # command run the same solves).
 suspopt_add_test(cli_optimize_test suspopt_core END_TO_END
                  RELEASE_ONLY *PaperCaseBeatsThePerJointSynthesisInsideTheEnvelope
-                              *MaxVariationIsAnEpsilonConstraint)
+                              *MaxVariationIsAnEpsilonConstraint
+                              *RandomStartsAreSeededAndJoinTheRuns)
 suspopt_add_test(cli_identify_test suspopt_core END_TO_END)
 suspopt_add_test(cli_pareto_test suspopt_problems END_TO_END)
 suspopt_add_test(nist_problem_test suspopt_testsets)
@@ -133,11 +134,12 @@ suspopt_add_test(isolated_solver_test suspopt_problems suspopt_solvers)
 suspopt_add_test(cli_robustness_test suspopt_core END_TO_END)
 suspopt_add_test(cli_study_robustness_test suspopt_core END_TO_END)
 suspopt_add_test(cli_registry_test suspopt_cli_lib)
-# Optimisations of every example corner: 4 s each in Release, up to 40 s under ASan; the sanitizer
-# tree optimises the lighter corners.
+# Optimisations of every example corner: 4 s each in Release, 5 to 40 s under ASan; the sanitizer
+# tree optimises the lightest, the trailing arm's (the same command and code as the others').
 suspopt_add_test(cli_sign_convention_test suspopt_core END_TO_END
                  RELEASE_ONLY *GradientAskedFor/five_link* *GradientAskedFor/paper_3link*
-                              *GradientAskedFor/double_wishbone*)
+                              *GradientAskedFor/double_wishbone* *GradientAskedFor/mcpherson*
+                              *GradientAskedFor/sr_wishbone* *GradientAskedFor/parallelogram*)
 suspopt_add_test(names_test suspopt_core)
 suspopt_add_test(output_file_test suspopt_core)
 suspopt_add_test(gnuplot_test suspopt_core)
@@ -158,9 +160,11 @@ suspopt_add_test(simultaneous_mechanism_problem_test suspopt_problems suspopt_so
 suspopt_add_test(design_objectives_test suspopt_problems)
 suspopt_add_test(rms_bounded_problem_test suspopt_problems)
 # The front's quality against the gradient solvers' single-criterion optima: 8 s in Release,
-# 220 s under ASan.
+# 220 s under ASan; the same front on one and two threads, 12 s under ASan (the other tests evaluate
+# on threads there too).
 suspopt_add_test(pareto_search_test suspopt_problems suspopt_solvers
-                 RELEASE_ONLY *FrontHoldsTheSingleCriterionOptima*)
+                 RELEASE_ONLY *FrontHoldsTheSingleCriterionOptima*
+                              *AFixedSeedGivesTheSameFrontOnAnyNumberOfThreads)
 suspopt_add_test(robust_loss_test suspopt_problems)
 suspopt_add_test(csv_table_test suspopt_core)
 suspopt_add_test(solver_test suspopt_problems suspopt_solvers)
