@@ -48,6 +48,31 @@ void FillFromSynthesis(const SynthesisResult& r, RunRecord& record) {
   }
 }
 
+// A whole-mechanism result `result` of `mechanism`: its weighted RMS deviation from `targets` and
+// its largest envelope violation as the record's quality; solved when `converged`, it assembles
+// over the travel and every joint lies inside its envelope. A result that is no valid mechanism
+// or cannot assemble has no deviation (null) and says why in the message.
+void JudgeWholeResult(const Mechanism& mechanism, const std::vector<CriterionTarget>& targets,
+                      const MechanismDescription& result, bool converged, RunRecord& record) {
+  const Mechanism achieved(result);
+  double violation = 0.0;
+  for (std::size_t j = 0; j < mechanism.chassis_joints().size(); ++j) {
+    violation = std::max(violation, mechanism.chassis_joints()[j].envelope.Violation(
+                                        achieved.chassis_joints()[j].position));
+  }
+  try {
+    const WeightedDeviation d = WeightedRmsDeviation(achieved, targets);
+    record.quality = {{"weighted_rms_deviation", Number(d.total)},
+                      {"envelope_violation_mm", Number(violation)}};
+    record.solved = converged && violation <= Box::kTolerance;
+  } catch (const InputError& e) {
+    record.quality = {{"weighted_rms_deviation", nullptr},
+                      {"envelope_violation_mm", Number(violation)}};
+    record.solved = false;
+    record.message += std::string(record.message.empty() ? "" : "; ") + e.what();
+  }
+}
+
 std::vector<BenchCase> NistSuite(const SuiteData& data) {
   std::vector<BenchCase> cases;
   for (const std::string& name : NistDatasetNames()) {
@@ -234,23 +259,7 @@ std::vector<BenchCase> WholeSuite(const SuiteData& data) {
     // Quality of a result: its deviation and envelope violation; false when it cannot assemble.
     const auto judge = [mechanism, targets](const MechanismDescription& result, bool converged,
                                             RunRecord& record) {
-      const Mechanism achieved(result);
-      double violation = 0.0;
-      for (std::size_t j = 0; j < mechanism->chassis_joints().size(); ++j) {
-        violation = std::max(violation, mechanism->chassis_joints()[j].envelope.Violation(
-                                            achieved.chassis_joints()[j].position));
-      }
-      try {
-        const WeightedDeviation d = WeightedRmsDeviation(achieved, *targets);
-        record.quality = {{"weighted_rms_deviation", Number(d.total)},
-                          {"envelope_violation_mm", Number(violation)}};
-        record.solved = converged && violation <= Box::kTolerance;
-      } catch (const InputError& e) {
-        record.quality = {{"weighted_rms_deviation", nullptr},
-                          {"envelope_violation_mm", Number(violation)}};
-        record.solved = false;
-        record.message += std::string(record.message.empty() ? "" : "; ") + e.what();
-      }
+      JudgeWholeResult(*mechanism, *targets, result, converged, record);
     };
     BenchCase per_joint;
     per_joint.suite = "whole";
@@ -333,25 +342,15 @@ std::vector<BenchCase> SimultaneousSuite(const SuiteData& data) {
     spec->targets =
         ReplaceTargets(HeldTargets(*mechanism, criteria),
                        TargetsFromSynthesis(*mechanism, *mechanism->description().synthesis));
+    // Joints that a solve left (none when it returned no usable parameters).
     const auto judge = [mechanism, spec](const std::vector<Vec3>& joints, bool converged,
                                          RunRecord& record) {
-      double violation = 0.0;
-      for (std::size_t j = 0; j < joints.size(); ++j) {
-        violation =
-            std::max(violation, mechanism->chassis_joints()[j].envelope.Violation(joints[j]));
+      if (joints.empty()) {
+        record.solved = false;
+        return;
       }
-      record.quality["envelope_violation_mm"] = Number(violation);
-      record.quality["weighted_rms_deviation"] = nullptr;
-      record.solved = false;
-      if (joints.empty()) return;
-      try {
-        const Mechanism achieved(WithChassisJoints(*mechanism, joints));
-        record.quality["weighted_rms_deviation"] =
-            Number(WeightedRmsDeviation(achieved, spec->targets).total);
-        record.solved = converged && violation <= Box::kTolerance;
-      } catch (const InputError& e) {
-        record.message += std::string(record.message.empty() ? "" : "; ") + e.what();
-      }
+      JudgeWholeResult(*mechanism, spec->targets, WithChassisJoints(*mechanism, joints), converged,
+                       record);
     };
     auto nested = std::make_shared<WholeMechanismProblem>(*mechanism, *spec);
     BenchCase n;
@@ -381,16 +380,16 @@ std::vector<BenchCase> SimultaneousSuite(const SuiteData& data) {
       c.unsupported = [simultaneous](const Solver& solver) {
         return solver.Unsupported(*simultaneous);
       };
-      c.run = [mechanism, spec, judge, dense](const Solver& solver, const SolveLimits& limits,
-                                              RunRecord& record) {
+      c.run = [mechanism, spec, simultaneous, judge, dense](
+                  const Solver& solver, const SolveLimits& limits, RunRecord& record) {
         const WholeMechanismSolve solve =
             SolveSimultaneous(*mechanism, *spec, solver, {.dense = dense, .limits = limits});
         FillFromStages(solve, record);
         judge(solve.joints, solve.final().converged(), record);
-        const SimultaneousMechanismProblem last(*mechanism, *spec, 1e-4);
-        const bool usable = solve.final().parameters.size() == last.parameter_count();
+        // The poses' error depends on the parameters alone, not on the stage's tolerance.
+        const bool usable = solve.final().parameters.size() == simultaneous->parameter_count();
         record.quality["position_error_mm"] =
-            Number(usable ? last.MaxPositionError(solve.final().parameters.data())
+            Number(usable ? simultaneous->MaxPositionError(solve.final().parameters.data())
                           : std::numeric_limits<double>::infinity());
       };
       cases.push_back(std::move(c));

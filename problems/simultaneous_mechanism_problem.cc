@@ -28,16 +28,6 @@ struct SimultaneousMechanismProblem::Evaluation {
   std::vector<std::vector<double>> curves;
 };
 
-namespace {
-
-std::vector<const Channel*> ChannelsOf(const std::vector<CriterionTarget>& targets) {
-  std::vector<const Channel*> channels;
-  for (const CriterionTarget& t : targets) channels.push_back(FindChannel(t.criterion.channel));
-  return channels;
-}
-
-}  // namespace
-
 SimultaneousMechanismProblem::SimultaneousMechanismProblem(const Mechanism& mechanism,
                                                            WholeMechanismSpec spec,
                                                            double constraint_tolerance_mm,
@@ -56,7 +46,7 @@ SimultaneousMechanismProblem::SimultaneousMechanismProblem(const Mechanism& mech
   if (!(tolerance_ > 0.0) || !std::isfinite(tolerance_)) {
     throw InputError("the position equations' tolerance must be a positive number of mm");
   }
-  const std::vector<const Channel*> channels = ChannelsOf(s.targets);
+  const std::vector<const Channel*> channels = TargetChannels(s.targets);
   for (std::size_t c = 0; c < channels.size(); ++c) {
     if (channels[c]->kind != Channel::Kind::kValue) {
       throw InputError("criterion " + std::string(s.targets[c].criterion.name) + " reads " +
@@ -194,15 +184,8 @@ bool SimultaneousMechanismProblem::SparseResiduals(const double* x, double* resi
   std::vector<const Channel*> channels;
   Eigen::Matrix<double, Eigen::Dynamic, 3> mount_at_design;
   if (values != nullptr) {
-    channels = ChannelsOf(targets);
-    if (top_mount_ >= 0) {
-      // A from-design criterion subtracts its design value, which reads the mount too.
-      mount_at_design = ChannelGradients(m, channels, m.design_pose()).rightCols<3>();
-      for (std::size_t c = 0; c < targets.size(); ++c) {
-        if (!targets[c].criterion.from_design || targets[c].absolute)
-          mount_at_design.row(c).setZero();
-      }
-    }
+    channels = TargetChannels(targets);
+    if (top_mount_ >= 0) mount_at_design = TopMountAtDesign(m, targets);
   }
   double* r = residuals;
   double* v = values;

@@ -52,6 +52,24 @@ int TopMountJoint(const Mechanism& mechanism) {
   return -1;
 }
 
+std::vector<const Channel*> TargetChannels(const std::vector<CriterionTarget>& targets) {
+  std::vector<const Channel*> channels;
+  for (const CriterionTarget& t : targets) channels.push_back(FindChannel(t.criterion.channel));
+  return channels;
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 3> TopMountAtDesign(
+    const Mechanism& mechanism, const std::vector<CriterionTarget>& targets) {
+  Eigen::Matrix<double, Eigen::Dynamic, 3> at_design =
+      ChannelGradients(mechanism, TargetChannels(targets), mechanism.design_pose()).rightCols<3>();
+  for (std::size_t c = 0; c < targets.size(); ++c) {
+    const CriterionTarget& t = targets[c];
+    if (!t.criterion.from_design || t.absolute)
+      at_design.row(static_cast<Eigen::Index>(c)).setZero();
+  }
+  return at_design;
+}
+
 std::vector<std::vector<double>> CriterionCurvesOf(const Mechanism& mechanism,
                                                    const SweepData& sweep,
                                                    const std::vector<CriterionTarget>& targets) {
@@ -428,19 +446,12 @@ void WholeMechanismProblem::CurveJacobian(const Mechanism& m, const SweepData& s
   const std::size_t n = grid_size_;
   const int p = parameter_count();
   jacobian.setZero();
-  std::vector<const Channel*> channels;
-  for (const CriterionTarget& t : targets) channels.push_back(FindChannel(t.criterion.channel));
+  const std::vector<const Channel*> channels = TargetChannels(targets);
   // A strut's top mount is a point of the steering axis: the steering criteria depend on it
   // directly too, at every position and (from_design criteria) at design.
   const int top_mount = TopMountJoint(m);
   Eigen::Matrix<double, Eigen::Dynamic, 3> top_at_design;
-  if (top_mount >= 0) {
-    top_at_design = ChannelGradients(m, channels, m.design_pose()).rightCols<3>();
-    for (std::size_t c = 0; c < targets.size(); ++c) {
-      const CriterionTarget& t = targets[c];
-      if (!t.criterion.from_design || t.absolute) top_at_design.row(c).setZero();
-    }
-  }
+  if (top_mount >= 0) top_at_design = TopMountAtDesign(m, targets);
   for (std::size_t i = 0; i < n; ++i) {
     const CarrierPose& pose = sweep.poses[i];
     const Eigen::Matrix<double, Eigen::Dynamic, 12> gradients = ChannelGradients(m, channels, pose);

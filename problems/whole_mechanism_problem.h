@@ -206,6 +206,15 @@ std::vector<std::vector<double>> CriterionCurvesOf(const Mechanism& mechanism,
 // point of the steering axis, on which the steering criteria depend directly.
 int TopMountJoint(const Mechanism& mechanism);
 
+// The channel each target reads, in order.
+std::vector<const Channel*> TargetChannels(const std::vector<CriterionTarget>& targets);
+
+// ∂(design value)/∂(top mount) of each target's channel (targets × 3: X Y Z of the mount), which a
+// from-design criterion subtracts from its value at every position; zero rows for the other
+// targets. Requires a strut (TopMountJoint ≥ 0).
+Eigen::Matrix<double, Eigen::Dynamic, 3> TopMountAtDesign(
+    const Mechanism& mechanism, const std::vector<CriterionTarget>& targets);
+
 // A number no other problem of this process has: what a problem's per-thread evaluation cache
 // is keyed by (a copy, being the same problem, shares it).
 std::uint64_t NewProblemId();
