@@ -1,5 +1,6 @@
 #include "apps/analyze_command.h"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -10,6 +11,8 @@
 #include "apps/plot_files.h"
 #include "apps/travel_option.h"
 #include "core/common/error.h"
+#include "core/io/axle_output.h"
+#include "core/io/axle_sweep_table.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
 #include "core/kinematics/newton_sweep.h"
@@ -24,6 +27,7 @@ struct AnalyzeOptions {
   bool travel_given = false;
   std::string rack;
   bool rack_given = false;
+  std::string sweep;
   std::string out;
   std::string plot;
   double every_mm = 10.0;
@@ -54,6 +58,42 @@ int RunRackAnalysis(const AnalyzeOptions& options, const Mechanism& mechanism,
   return kSuccess;
 }
 
+// `analyze AXLE --sweep KIND|FILE.csv`: both corners along the axle's path.
+int RunAxleAnalysis(const AnalyzeOptions& options, const NewtonOptions& newton) {
+  if (!options.plot.empty()) {
+    throw UsageError("--plot draws a corner's travel sweep; an axle's sweep writes --out");
+  }
+  const AxleMechanism axle = LoadAxle(options.mechanism);
+  const TravelRange travel = options.travel_given ? ParseTravelOption(options.travel)
+                                                  : axle.corner(Side::kLeft).description().travel;
+  AxlePath path = [&] {
+    if (options.sweep == "bump") return AxlePath::Bump(travel);
+    if (options.sweep == "roll") return AxlePath::Roll(travel);
+    if (options.sweep == "steer") {
+      if (!axle.steers()) {
+        throw InputError(options.mechanism + ": --sweep steer needs a steering block (a rack)");
+      }
+      return AxlePath::Steer(options.rack.empty()
+                                 ? axle.corner(Side::kLeft).description().steering->travel
+                                 : ParseTravelOption(options.rack));
+    }
+    return ReadAxleSweepTable(options.sweep);
+  }();
+  const AxleAnalysis analysis = AnalyzeAxle(axle, std::move(path), newton);
+  if (analysis.table) {
+    if (!options.out.empty()) WriteAxleFile(options.out, axle, analysis.sweep, *analysis.table);
+    if (!options.quiet) {
+      const auto every = static_cast<std::size_t>(std::max(1.0, options.every_mm));
+      WriteAxleSummary(*analysis.table, every, std::cout);
+    }
+  }
+  if (!analysis.complete()) {
+    std::cerr << "suspopt analyze: " << options.mechanism << ": " << analysis.failure() << "\n";
+    return kIncompleteSweep;
+  }
+  return kSuccess;
+}
+
 int RunAnalyze(const AnalyzeOptions& options) {
   {
     std::vector<std::string> outputs;
@@ -63,6 +103,9 @@ int RunAnalyze(const AnalyzeOptions& options) {
     }
     CheckOutputPaths({options.mechanism}, outputs);
   }
+  const NewtonOptions newton{.tolerance_mm = options.tolerance_mm,
+                             .predictor = *ParsePredictor(options.predictor)};
+  if (!options.sweep.empty()) return RunAxleAnalysis(options, newton);
   if (options.rack_given && !options.plot.empty()) {
     throw UsageError("--plot draws the travel sweep; it does not combine with --rack");
   }
@@ -72,8 +115,6 @@ int RunAnalyze(const AnalyzeOptions& options) {
     description.travel = ParseTravelOption(options.travel);
     return Mechanism(std::move(description));
   }();
-  const NewtonOptions newton{.tolerance_mm = options.tolerance_mm,
-                             .predictor = *ParsePredictor(options.predictor)};
   if (options.rack_given) return RunRackAnalysis(options, mechanism, newton);
   const TravelAnalysis analysis =
       AnalyzeTravel(mechanism, {.newton = newton, .with_channels = !options.out.empty()});
@@ -109,6 +150,11 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
                       "Sweep the steering rack as FROM:TO:STEP in mm (empty: the file's "
                       "steering.travel) at design travel; with --travel, a grid travel × rack")
           ->expected(0, 1);
+  cmd->add_option("--sweep", options->sweep,
+                  "An axle's sweep (a file with an axle block, docs/axles.md): bump (both "
+                  "wheels over --travel or the file's travel), roll (the left wheel up, the "
+                  "right down), steer (the rack over --rack or steering.travel), or FILE.csv "
+                  "(columns travel_mm_left, travel_mm_right, rack_mm); --every counts rows");
   cmd->add_option("--out", options->out,
                   "Write the curves to FILE.csv, or FILE.json (by extension)");
   cmd->add_option("--plot", options->plot,

@@ -36,6 +36,12 @@ inline const std::vector<std::string>& AnalysisExampleFiles() {
   return files;
 }
 
+// The axle examples (docs/axles.md): files with an axle block, read with LoadAxle.
+inline const std::vector<std::string>& AxleExampleFiles() {
+  static const std::vector<std::string> files = {"pushrod_axle.yaml"};
+  return files;
+}
+
 // Newton options for central-difference references: converged to 1e-12 mm, a fresh
 // factorisation at every iteration.
 inline NewtonOptions TightNewtonOptions() {

@@ -137,4 +137,11 @@ void WriteSteeringTable(const Mechanism& mechanism, const ChannelTable& table, d
   }
 }
 
+AxleAnalysis AnalyzeAxle(const AxleMechanism& axle, AxlePath path, const NewtonOptions& newton) {
+  AxleAnalysis analysis{.sweep = AxleSweepData(std::move(path), /*with_velocities=*/true)};
+  RunAxleSweep(axle, newton, analysis.sweep);
+  if (analysis.design_solved()) analysis.table = ComputeAxleTable(axle, analysis.sweep);
+  return analysis;
+}
+
 }  // namespace suspopt

@@ -9,6 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "core/kinematics/axle_mechanism.h"
+#include "core/kinematics/axle_quantities.h"
+#include "core/kinematics/axle_sweep.h"
 #include "core/kinematics/channel.h"
 #include "core/kinematics/kinematic_functions.h"
 #include "core/kinematics/mechanism.h"
@@ -64,5 +67,18 @@ SteeringAnalysis AnalyzeSteering(const Mechanism& mechanism, const SteeringSpec&
 // rack plus each sweep's ends.
 void WriteSteeringTable(const Mechanism& mechanism, const ChannelTable& rows, double every_mm,
                         std::ostream& out);
+
+// An axle's sweep along `path` (docs/axles.md): both corners solved position by position, and the
+// axle's table over the positions both reached. When a corner's design position does not solve,
+// the table is empty and `failure` says why; a sweep that stopped early keeps what it solved.
+struct AxleAnalysis {
+  AxleSweepData sweep;
+  std::optional<AxleTable> table = std::nullopt;
+  bool design_solved() const { return sweep.design_solved(); }
+  bool complete() const { return sweep.complete(); }
+  std::string failure() const { return sweep.Describe(); }
+};
+
+AxleAnalysis AnalyzeAxle(const AxleMechanism& axle, AxlePath path, const NewtonOptions& newton);
 
 }  // namespace suspopt

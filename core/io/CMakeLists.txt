@@ -1,4 +1,6 @@
 suspopt_library(suspopt_io io
+  axle_output.cc
+  axle_sweep_table.cc
   csv.cc
   csv_table.cc
   curves_output.cc

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -51,6 +52,9 @@ std::string ShapeExample(const std::string& key) {
       {"synthesis",
        "synthesis: {scale: {track: 0.5, wheelbase: 0.5, camber: 0.5, toe: 0.2}, envelope: "
        "{default: {half_width: [40, 40, 40]}}}"},
+      {"axle",
+       "axle: {right: mirror, anti_roll_bar: {axis: [[-150, 300, 250], [-150, -300, 250]], left: "
+       "{arm: [-50, 320, 250], drop_link: {on: rocker, point: [-50, 340, 380]}}, rate: 4.0}}"},
       {"synthesis.scale", "scale: {track: 0.5, wheelbase: 0.5, camber: 0.5, toe: 0.2}"},
       {"synthesis.envelope",
        "envelope: {default: {half_width: [40, 40, 40]}, lower_arm.front: {min: [100, 300, -150], "
@@ -527,6 +531,65 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
   return synthesis;
 }
 
+BodyPointDescription ParseBodyPoint(Reader& r, const YAML::Node& node, const std::string& key) {
+  const auto entries = r.Entries(node, key, {"on", "point"});
+  r.Record(key, node);
+  BodyPointDescription end;
+  if (auto on = Reader::Find(entries, "on")) end.on = r.String(*on, key + ".on");
+  end.point = r.Point(r.Require(node, entries, key, "point"), key + ".point");
+  return end;
+}
+
+AntiRollBarSide ParseBarSide(Reader& r, const YAML::Node& node, const std::string& key) {
+  const auto entries = r.Entries(node, key, {"arm", "drop_link"});
+  r.Record(key, node);
+  AntiRollBarSide side;
+  side.arm = r.Point(r.Require(node, entries, key, "arm"), key + ".arm");
+  side.drop = ParseBodyPoint(r, r.Require(node, entries, key, "drop_link"), key + ".drop_link");
+  return side;
+}
+
+AxleDescription ParseAxle(Reader& r, const YAML::Node& node) {
+  const auto entries = r.Entries(node, "axle", {"right", "anti_roll_bar", "heave_link"});
+  AxleDescription axle;
+  const YAML::Node right = r.Require(node, entries, "axle", "right");
+  const std::string right_text = r.String(right, "axle.right");
+  if (right_text != "mirror") axle.right_file = right_text;
+  if (auto bar_node = Reader::Find(entries, "anti_roll_bar")) {
+    const std::string key = "axle.anti_roll_bar";
+    const auto bar_entries = r.Entries(*bar_node, key, {"name", "axis", "left", "right", "rate"});
+    AntiRollBarDescription bar;
+    if (auto name = Reader::Find(bar_entries, "name")) bar.name = r.Name(*name, key + ".name");
+    const YAML::Node axis = r.Require(*bar_node, bar_entries, key, "axis");
+    if (!axis.IsSequence() || axis.size() != 2) {
+      r.Fail(axis, key + ".axis", Expected(key + ".axis", "a list of two chassis points"));
+    }
+    r.Record(key + ".axis", axis);
+    for (std::size_t k = 0; k < 2; ++k) bar.axis[k] = r.Point(axis[k], key + ".axis");
+    bar.left = ParseBarSide(r, r.Require(*bar_node, bar_entries, key, "left"), key + ".left");
+    if (auto side = Reader::Find(bar_entries, "right")) {
+      bar.right = ParseBarSide(r, *side, key + ".right");
+    }
+    if (auto rate = Reader::Find(bar_entries, "rate")) {
+      r.Record(key + ".rate", *rate);
+      bar.rate = r.Number(*rate, key + ".rate");
+    }
+    axle.anti_roll_bar = std::move(bar);
+  }
+  if (auto link_node = Reader::Find(entries, "heave_link")) {
+    const std::string key = "axle.heave_link";
+    const auto link_entries = r.Entries(*link_node, key, {"name", "left", "right"});
+    HeaveLinkDescription link;
+    if (auto name = Reader::Find(link_entries, "name")) link.name = r.Name(*name, key + ".name");
+    link.left = ParseBodyPoint(r, r.Require(*link_node, link_entries, key, "left"), key + ".left");
+    if (auto end = Reader::Find(link_entries, "right")) {
+      link.right = ParseBodyPoint(r, *end, key + ".right");
+    }
+    axle.heave_link = std::move(link);
+  }
+  return axle;
+}
+
 MechanismDescription Parse(Reader& r, std::string_view text, const std::string& source) {
   CheckText(text, source);
   YAML::Node root;
@@ -549,7 +612,7 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
   const auto entries =
       r.Entries(root, "",
                 {"name", "frame", "wheel", "carrier", "reference_point", "links", "travel",
-                 "steering", "rockers", "dampers", "vehicle", "synthesis"});
+                 "steering", "rockers", "dampers", "vehicle", "synthesis", "axle"});
   MechanismDescription d;
   const YAML::Node name = r.Require(root, entries, "", "name");
   d.name = r.String(name, "name");
@@ -594,6 +657,7 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
 
   if (auto synthesis = Reader::Find(entries, "synthesis"))
     d.synthesis = ParseSynthesis(r, *synthesis);
+  if (auto axle = Reader::Find(entries, "axle")) d.axle = ParseAxle(r, *axle);
   return d;
 }
 
@@ -616,6 +680,41 @@ Mechanism ParseMechanism(std::string_view text, const std::string& source) {
 
 Mechanism LoadMechanism(const std::string& path) {
   return ParseMechanism(ReadInputFile(path, "mechanism file"), path);
+}
+
+AxleMechanism ParseAxle(std::string_view text, const std::string& source) {
+  Reader reader(source);
+  MechanismDescription left = Parse(reader, text, source);
+  if (!left.axle) {
+    throw InputError(reader.Where(-1, "axle") +
+                         "no axle block: this is a corner (an axle file adds `axle: {right: "
+                         "mirror}` or names its right corner's file)",
+                     "axle");
+  }
+  std::optional<MechanismDescription> right;
+  if (left.axle->right_file) {
+    const std::filesystem::path file =
+        std::filesystem::path(source).parent_path() / *left.axle->right_file;
+    // Read and validated alone first, so that its errors name its own file and line.
+    Mechanism corner = LoadMechanism(file.string());
+    if (corner.description().axle) {
+      throw InputError(file.string() +
+                           ": axle: the right corner's file has an axle block: it is "
+                           "a corner of the axle " +
+                           source,
+                       "axle");
+    }
+    right = corner.description();
+  }
+  try {
+    return AxleMechanism(std::move(left), std::move(right));
+  } catch (const InputError& e) {
+    throw InputError(reader.Where(reader.LineOf(e.key()), e.key()) + e.what(), e.key());
+  }
+}
+
+AxleMechanism LoadAxle(const std::string& path) {
+  return ParseAxle(ReadInputFile(path, "mechanism file"), path);
 }
 
 std::string MechanismFileText(const MechanismDescription& description) {
@@ -759,6 +858,43 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
         }
         e << YAML::EndMap;
       }
+      e << YAML::EndMap;
+    }
+    e << YAML::EndMap;
+  }
+  if (d.axle) {
+    const AxleDescription& a = *d.axle;
+    const auto body_point = [&](const char* key, const BodyPointDescription& end) {
+      e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "on"
+        << YAML::Value << end.on << YAML::Key << "point" << YAML::Value;
+      point(end.point);
+      e << YAML::EndMap;
+    };
+    e << YAML::Key << "axle" << YAML::Value << YAML::BeginMap << YAML::Key << "right" << YAML::Value
+      << a.right_file.value_or("mirror");
+    if (const auto& bar = a.anti_roll_bar) {
+      e << YAML::Key << "anti_roll_bar" << YAML::Value << YAML::BeginMap << YAML::Key << "name"
+        << YAML::Value << bar->name << YAML::Key << "axis" << YAML::Value << YAML::Flow
+        << YAML::BeginSeq;
+      point(bar->axis[0]);
+      point(bar->axis[1]);
+      e << YAML::EndSeq;
+      const auto side = [&](const char* key, const AntiRollBarSide& s) {
+        e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "arm" << YAML::Value;
+        point(s.arm);
+        body_point("drop_link", s.drop);
+        e << YAML::EndMap;
+      };
+      side("left", bar->left);
+      if (bar->right) side("right", *bar->right);
+      if (bar->rate) e << YAML::Key << "rate" << YAML::Value << *bar->rate;
+      e << YAML::EndMap;
+    }
+    if (const auto& link = a.heave_link) {
+      e << YAML::Key << "heave_link" << YAML::Value << YAML::BeginMap << YAML::Key << "name"
+        << YAML::Value << link->name;
+      body_point("left", link->left);
+      if (link->right) body_point("right", *link->right);
       e << YAML::EndMap;
     }
     e << YAML::EndMap;

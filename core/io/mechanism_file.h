@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/kinematics/axle_mechanism.h"
 #include "core/kinematics/mechanism.h"
 #include "core/kinematics/mechanism_description.h"
 
@@ -25,6 +26,15 @@ Mechanism LoadMechanism(const std::string& path);
 
 // The same from text (for tests and programs that build files in memory).
 Mechanism ParseMechanism(std::string_view text, const std::string& source);
+
+// Reads an axle (docs/axles.md): the file's corner, which is the left one, with its `axle` block,
+// and the right corner's file when the block names one (a path relative to the file's directory,
+// read as LoadMechanism reads it). Throws InputError: the file's own errors as LoadMechanism's,
+// the right file's with its own path and line, "FILE:LINE: axle...: what" for the axle's (see
+// AxleMechanism), and for a file without an axle block or a right file with one.
+AxleMechanism LoadAxle(const std::string& path);
+// The same from text; `source` is its path (a right file is found beside it).
+AxleMechanism ParseAxle(std::string_view text, const std::string& source);
 
 // Writes `description` as a mechanism file that ParseMechanismDescription reads back to the same
 // values (coordinates with 12 significant digits, ample for 1e-6 mm), every string through

@@ -2,11 +2,15 @@
 # forward-mode number; nothing links Ceres).
 suspopt_library(suspopt_kinematics kinematics
   ackermann.cc
+  axle_mechanism.cc
+  axle_quantities.cc
+  axle_sweep.cc
   body_motion.cc
   carrier_frame.cc
   channel.cc
   constraint_equations.cc
   criterion.cc
+  description_checks.cc
   frame_convention.cc
   imposed_trajectory.cc
   kinematic_functions.cc

@@ -15,43 +15,21 @@
 #include "core/kinematics/carrier_frame.h"
 #include "core/kinematics/channel.h"
 #include "core/kinematics/criterion.h"
+#include "core/kinematics/description_checks.h"
 #include "core/kinematics/newton_sweep.h"
 #include "core/kinematics/travel_grid.h"
 
 namespace suspopt {
 namespace {
 
-std::string Format(const Vec3& v) {
-  std::ostringstream out;
-  out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
-  return out.str();
-}
-
-void RequireFinite(const Vec3& v, const std::string& what, const std::string& key) {
-  if (!v.allFinite()) throw InputError(what + " has a non-finite coordinate " + Format(v), key);
-  if (v.cwiseAbs().maxCoeff() > limits::kMaxCoordinateMm) {
-    std::ostringstream limit;
-    limit << limits::kMaxCoordinateMm;
-    throw InputError(what + " at " + Format(v) + " is beyond the plausible limit of ±" +
-                         limit.str() + " mm per coordinate",
-                     key);
-  }
-}
-
 // The two chassis joints of an R pair (RS, RR) define its revolute axis.
 void RequireRevoluteAxis(const Link& link) {
   if (link.chassis.size() == 2 &&
       (link.chassis[0].position - link.chassis[1].position).norm() < kCoincidentMm) {
     throw InputError("the two chassis joints of " + std::string(link.type()) + " link '" +
-                         link.name + "' coincide at " + Format(link.chassis[0].position) +
+                         link.name + "' coincide at " + FormatPoint(link.chassis[0].position) +
                          ": they do not define a revolute axis",
                      "links." + link.name + ".chassis");
-  }
-}
-
-void RequirePartName(const std::string& name, const std::string& key) {
-  if (const std::string problem = PartNameProblem(name); !problem.empty()) {
-    throw InputError(problem, key);
   }
 }
 
@@ -393,7 +371,7 @@ void Mechanism::ResolveEnvelopes() {
     if (!half_width.allFinite() || (half_width.array() < 0.0).any() ||
         half_width.maxCoeff() > limits::kMaxHalfWidthMm) {
       throw InputError("envelope half_width must be finite, non-negative and at most 1e5 mm, got " +
-                           Format(half_width),
+                           FormatPoint(half_width),
                        key);
     }
     return Box{center - half_width, center + half_width};
@@ -430,9 +408,9 @@ void Mechanism::ResolveEnvelopes() {
       RequireFinite(box.min, "envelope min of '" + id + "'", key);
       RequireFinite(box.max, "envelope max of '" + id + "'", key);
       if ((box.min.array() > box.max.array()).any()) {
-        throw InputError(
-            "envelope of '" + id + "' has min " + Format(box.min) + " > max " + Format(box.max),
-            key);
+        throw InputError("envelope of '" + id + "' has min " + FormatPoint(box.min) + " > max " +
+                             FormatPoint(box.max),
+                         key);
       }
       joint.envelope = box;
     }
@@ -442,7 +420,7 @@ void Mechanism::ResolveEnvelopes() {
     if (violation > Box::kTolerance) {
       std::ostringstream distance;
       distance << violation;
-      throw InputError("the initial position " + Format(joint.position) + " of '" + joint.id +
+      throw InputError("the initial position " + FormatPoint(joint.position) + " of '" + joint.id +
                            "' lies " + distance.str() + " mm outside its envelope",
                        "synthesis.envelope." + joint.id);
     }
@@ -513,7 +491,7 @@ void Mechanism::ResolveSteering() {
                      "steering.joint");
   }
   if (!steering.direction.allFinite() || steering.direction.norm() < 1e-9) {
-    throw InputError("steering direction " + Format(steering.direction) +
+    throw InputError("steering direction " + FormatPoint(steering.direction) +
                          " has zero length (or is not finite): the rack needs a direction",
                      "steering.direction");
   }
@@ -641,8 +619,19 @@ void Mechanism::ResolveRockers() {
     if (info.rod_length < kCoincidentMm) {
       throw InputError(what + " rod has zero length", key + ".rod");
     }
+    const auto later =
+        std::find_if(description_.rockers.begin() + static_cast<long>(rockers_.size()) + 1,
+                     description_.rockers.end(),
+                     [&](const RockerDescription& r) { return r.name == rocker.rod.on; });
+    if (later != description_.rockers.end()) {
+      throw InputError(what + " rod is on rocker '" + later->name +
+                           "', which is listed after it: list the rocker it hangs on first",
+                       key + ".rod.on");
+    }
+    // A rod may end on a rocker listed before this one (an anti-roll bar's drop link on a
+    // rocker): rockers_ holds just those, so a chain is solved in file order and cannot loop.
     info.rod_end = ResolveBodyPoint(rocker.rod.on, rocker.rod.point, what + " rod", key + ".rod",
-                                    /*rockers=*/false);
+                                    /*rockers=*/true);
     // The angle at the circle's centre between the arm and the direction to the rod's lower end
     // (in the rocker's plane) is atan2(b, a); 0 or 180° is a dead point, where the branches meet.
     const Vec3 d = info.centre - rocker.rod.point;

@@ -115,6 +115,13 @@ class Mechanism {
   // mechanism as it was; std::invalid_argument for a wrong number of joints.
   void SetChassisJoints(const std::vector<Vec3>& joints);
 
+  // The point `point` (at design, mm) fixed in body `on`: "carrier", a link's name or, with
+  // `rockers`, a rocker's, as BodyPointAt places it at any pose. Throws InputError at `key`.on
+  // naming `what` (a message's subject) for an unknown body or a link without a body, at
+  // `key`.point for a point off the axis of a link that spins about it.
+  BodyPoint ResolveBodyPoint(const std::string& on, const Vec3& point, const std::string& what,
+                             const std::string& key, bool rockers) const;
+
   // Index of a carrier point or chassis joint ("link.joint") by name; -1 when absent.
   int FindCarrierPoint(std::string_view name) const;
   int FindChassisJoint(std::string_view id) const;
@@ -132,10 +139,6 @@ class Mechanism {
   void ResolveSteering();
   void ResolveRockers();
   void ResolveDampers();
-  // The point `point` at design on `on` ("carrier", a link's or, with `rockers`, a rocker's
-  // name), for `what` (a message's subject) at file key `key`.
-  BodyPoint ResolveBodyPoint(const std::string& on, const Vec3& point, const std::string& what,
-                             const std::string& key, bool rockers) const;
   void ValidateVehicle() const;
 
   MechanismDescription description_;

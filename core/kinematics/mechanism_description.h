@@ -106,7 +106,7 @@ struct RockerDescription {
   std::array<Vec3, 2> axis{Vec3::Zero(), Vec3::UnitX()};
   RockerRodDescription rod;
   // The rate of a torsion bar on the rocker's axis, N·m/deg, when it springs the rocker.
-  std::optional<double> torsion_rate;
+  std::optional<double> torsion_rate = std::nullopt;
 };
 
 // A spring or damper: from a chassis point to a point on the carrier, a link or a rocker (`on` is
@@ -132,6 +132,44 @@ struct VehicleDescription {
   std::optional<double> track;        // of the analysed axle, for ackermann_pct
 };
 
+// A point fixed in one of a corner's bodies: "carrier", a link's or a rocker's name; at design, mm.
+struct BodyPointDescription {
+  std::string on = "carrier";
+  Vec3 point = Vec3::Zero();
+};
+
+// A U-bar anti-roll bar: a torsion bar turning in two chassis bearings on `axis`, with an arm at
+// each end; a drop link joins each arm's end to a point of its corner (a rocker, a wishbone or the
+// upright). Each arm is a rocker of its corner about the bar's axis, turned by the drop link; the
+// bar's twist is the difference of the two arms' angles (docs/axles.md).
+struct AntiRollBarSide {
+  Vec3 arm = Vec3::Zero();    // the arm's end, where the drop link meets it, at design
+  BodyPointDescription drop;  // the drop link's lower end
+};
+struct AntiRollBarDescription {
+  std::string name = "arb";
+  std::array<Vec3, 2> axis{Vec3::Zero(), Vec3::UnitY()};  // the bar's bearings (chassis points)
+  AntiRollBarSide left;
+  std::optional<AntiRollBarSide> right;  // unset: the left's mirror (a mirrored axle only)
+  std::optional<double> rate;            // N·m per degree of twist
+};
+
+// A heave link (a third, "heave" spring's rod): from a point of the left corner to a point of
+// the right corner (usually the two rockers); its length is reported.
+struct HeaveLinkDescription {
+  std::string name = "heave_link";
+  BodyPointDescription left;
+  std::optional<BodyPointDescription> right;  // unset: the left's mirror (a mirrored axle only)
+};
+
+// The `axle` block: the file's own corner is the left one; the right one is its mirror through
+// y = 0 or another corner file. One rack, when the corners steer, moves both track rods.
+struct AxleDescription {
+  std::optional<std::string> right_file;  // unset: `right: mirror`
+  std::optional<AntiRollBarDescription> anti_roll_bar;
+  std::optional<HeaveLinkDescription> heave_link;
+};
+
 struct MechanismDescription {
   std::string name;
   FrameConvention frame;
@@ -145,6 +183,8 @@ struct MechanismDescription {
   std::vector<DamperDescription> dampers;
   std::optional<VehicleDescription> vehicle;
   std::optional<SynthesisDescription> synthesis;
+  // An axle: this corner is its left one (docs/axles.md). A corner's own analysis ignores it.
+  std::optional<AxleDescription> axle;
 };
 
 }  // namespace suspopt

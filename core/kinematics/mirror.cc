@@ -23,6 +23,21 @@ MechanismDescription Reflected(MechanismDescription corner, const Vec3& signs) {
     damper.chassis = reflect(damper.chassis);
     damper.point = reflect(damper.point);
   }
+  if (corner.axle) {
+    const auto reflect_end = [&](BodyPointDescription& end) { end.point = reflect(end.point); };
+    if (auto& bar = corner.axle->anti_roll_bar) {
+      for (Vec3& point : bar->axis) point = reflect(point);
+      for (AntiRollBarSide* side : {&bar->left, bar->right ? &*bar->right : nullptr}) {
+        if (side == nullptr) continue;
+        side->arm = reflect(side->arm);
+        reflect_end(side->drop);
+      }
+    }
+    if (auto& link = corner.axle->heave_link) {
+      reflect_end(link->left);
+      if (link->right) reflect_end(*link->right);
+    }
+  }
   if (corner.synthesis) {
     for (auto& [joint, envelope] : corner.synthesis->joint_envelopes) {
       if (!envelope.box) continue;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "core/kinematics/body_motion.h"
@@ -204,9 +205,21 @@ SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)
 
 std::string SweepData::Describe() const {
   std::ostringstream out;
-  out << "reached " << (input == SweepInput::kTravel ? "travel " : "rack ")
-      << grid.travel[first_solved] << " to " << grid.travel[last_solved] << " mm of "
-      << grid.travel.front() << " to " << grid.travel.back() << " mm";
+  if (input == SweepInput::kPath) {
+    // A path's parameter has no unit of its own: name the positions by their inputs.
+    const auto at = [&](std::size_t i) {
+      std::ostringstream p;
+      p << "travel " << path_travel[i] << " mm";
+      for (int d = 0; d < path_inputs[i].size(); ++d) p << ", input " << path_inputs[i][d] << " mm";
+      return p.str();
+    };
+    out << "reached positions " << first_solved + 1 << " to " << last_solved + 1 << " of "
+        << grid.size() << " (" << at(first_solved) << " to " << at(last_solved) << ")";
+  } else {
+    out << "reached " << (input == SweepInput::kTravel ? "travel " : "rack ")
+        << grid.travel[first_solved] << " to " << grid.travel[last_solved] << " mm of "
+        << grid.travel.front() << " to " << grid.travel.back() << " mm";
+  }
   for (const auto* end : {&rebound, &bump}) {
     if (end->complete) continue;
     out << "; at " << end->failed_travel_mm << " mm: " << ToString(end->failure.status);
@@ -224,6 +237,11 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
   const std::size_t design = data.grid.design_index;
   const double z0 = mechanism.design_pose().gs.z();
   const bool driver_sweep = data.input == SweepInput::kDriver;
+  if (data.input == SweepInput::kPath && (data.path_travel.size() != data.grid.size() ||
+                                          data.path_inputs.size() != data.grid.size())) {
+    throw std::invalid_argument(
+        "RunSweep: a path sweep needs one travel and one input per position");
+  }
   data.bump = SweepEnd{};
   data.rebound = SweepEnd{};
   data.first_solved = data.last_solved = design;

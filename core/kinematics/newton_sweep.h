@@ -107,6 +107,8 @@ struct SweepEnd {
 enum class SweepInput {
   kTravel,  // the wheel travel (the paper's sweep), the drivers at `inputs`
   kDriver,  // driver `driver` (a steering rack), at travel_mm, the other drivers at `inputs`
+  kPath,    // travel and drivers together: position i at path_travel[i] and path_inputs[i] (an
+            // axle's bump, roll and steer sweeps; grid.travel is then the path's parameter)
 };
 
 // Per-sweep workspace and results (Pinocchio's Data): allocated once for a grid, reused by every
@@ -123,6 +125,10 @@ struct SweepData {
   int driver = -1;
   double travel_mm = 0.0;  // the fixed travel of a driver sweep
   DriverValues inputs;     // the fixed driver values (none given: all at 0)
+  // A kPath sweep's inputs, one per grid position (the design position's at 0): set both, of the
+  // grid's size, before RunSweep, which throws std::invalid_argument otherwise.
+  std::vector<double> path_travel;
+  std::vector<DriverValues> path_inputs;
   // The first guess at grid.design_index; the design pose when empty (enough at rack 0).
   std::optional<CarrierPose> start;
   bool with_velocities = false;
@@ -141,9 +147,11 @@ struct SweepData {
   std::size_t solved_count() const { return last_solved - first_solved + 1; }
   // The inputs at position i.
   double TravelAt(std::size_t i) const {
+    if (input == SweepInput::kPath) return path_travel[i];
     return input == SweepInput::kTravel ? grid.travel[i] : travel_mm;
   }
   DriverValues InputsAt(std::size_t i) const {
+    if (input == SweepInput::kPath) return path_inputs[i];
     DriverValues values = inputs;
     if (input == SweepInput::kDriver) {
       values.Set(driver, grid.travel[i]);

@@ -1,0 +1,52 @@
+#include "core/io/axle_sweep_table.h"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "core/common/error.h"
+#include "core/common/input_limits.h"
+#include "core/io/csv_table.h"
+
+namespace suspopt {
+
+AxlePath ReadAxleSweepTable(const std::string& path) {
+  const CsvTable table = ReadCsvTable(path);
+  static constexpr std::array<const char*, 3> kColumns{"travel_mm_left", "travel_mm_right",
+                                                       "rack_mm"};
+  std::array<const std::vector<double>*, 3> columns{};
+  bool any = false;
+  for (std::size_t k = 0; k < kColumns.size(); ++k) {
+    columns[k] = table.Find(kColumns[k]);
+    any = any || columns[k] != nullptr;
+  }
+  if (!any) {
+    throw InputError(path + ": sweep: none of the columns travel_mm_left, travel_mm_right, rack_mm",
+                     "sweep");
+  }
+  std::vector<AxleInput> positions(table.rows());
+  for (std::size_t row = 0; row < table.rows(); ++row) {
+    std::array<double, 3> values{};
+    for (std::size_t k = 0; k < kColumns.size(); ++k) {
+      if (columns[k] == nullptr) continue;
+      const double v = (*columns[k])[row];
+      if (!std::isfinite(v) || std::abs(v) > limits::kMaxCoordinateMm) {
+        std::ostringstream text;
+        text << path << ":" << table.lines[row] << ": " << kColumns[k] << ": " << v
+             << " is not a finite input within ±" << limits::kMaxCoordinateMm << " mm";
+        throw InputError(text.str(), kColumns[k]);
+      }
+      values[k] = v;
+    }
+    positions[row] = AxleInput{values[0], values[1], values[2]};
+  }
+  try {
+    return AxlePath::Of("table", std::move(positions));
+  } catch (const InputError& e) {
+    throw InputError(path + ": sweep: " + e.what(), e.key());
+  }
+}
+
+}  // namespace suspopt
