@@ -15,6 +15,7 @@
 #include "core/io/axle_sweep_table.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
+#include "core/kinematics/axle_roll.h"
 #include "core/kinematics/newton_sweep.h"
 #include "usecases/analyze.h"
 
@@ -28,6 +29,7 @@ struct AnalyzeOptions {
   std::string rack;
   bool rack_given = false;
   std::string sweep;
+  std::string roll;
   std::string out;
   std::string plot;
   double every_mm = 10.0;
@@ -63,12 +65,22 @@ int RunAxleAnalysis(const AnalyzeOptions& options, const NewtonOptions& newton) 
   if (!options.plot.empty()) {
     throw UsageError("--plot draws a corner's travel sweep; an axle's sweep writes --out");
   }
+  if (!options.roll.empty() && options.sweep != "roll") {
+    throw UsageError("--roll gives the angles of --sweep roll");
+  }
   const AxleMechanism axle = LoadAxle(options.mechanism);
   const TravelRange travel = options.travel_given ? ParseTravelOption(options.travel)
                                                   : axle.corner(Side::kLeft).description().travel;
   AxlePath path = [&] {
     if (options.sweep == "bump") return AxlePath::Bump(travel);
-    if (options.sweep == "roll") return AxlePath::Roll(travel);
+    if (options.sweep == "roll") {
+      if (options.roll.empty()) return AxlePath::Roll(travel);
+      try {
+        return RollPath(axle, ParseTravelOption(options.roll), newton);
+      } catch (const InputError& e) {
+        throw InputError(options.mechanism + ": " + e.what(), e.key());
+      }
+    }
     if (options.sweep == "steer") {
       if (!axle.steers()) {
         throw InputError(options.mechanism + ": --sweep steer needs a steering block (a rack)");
@@ -105,7 +117,7 @@ int RunAnalyze(const AnalyzeOptions& options) {
   }
   const NewtonOptions newton{.tolerance_mm = options.tolerance_mm,
                              .predictor = *ParsePredictor(options.predictor)};
-  if (!options.sweep.empty()) return RunAxleAnalysis(options, newton);
+  if (!options.sweep.empty() || !options.roll.empty()) return RunAxleAnalysis(options, newton);
   if (options.rack_given && !options.plot.empty()) {
     throw UsageError("--plot draws the travel sweep; it does not combine with --rack");
   }
@@ -155,6 +167,10 @@ void AddAnalyzeCommand(CLI::App& app, std::function<int()>* run) {
                   "wheels over --travel or the file's travel), roll (the left wheel up, the "
                   "right down), steer (the rack over --rack or steering.travel), or FILE.csv "
                   "(columns travel_mm_left, travel_mm_right, rack_mm); --every counts rows");
+  cmd->add_option("--roll", options->roll,
+                  "With --sweep roll: the body's roll angles as FROM:TO:STEP in degrees (+ = the "
+                  "left side rises) at the design heave, instead of opposite travels")
+      ->check(TravelValue());
   cmd->add_option("--out", options->out,
                   "Write the curves to FILE.csv, or FILE.json (by extension)");
   cmd->add_option("--plot", options->plot,

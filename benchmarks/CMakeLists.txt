@@ -30,6 +30,11 @@ if(SUSPOPT_BUILD_BENCHMARKS)
   target_compile_definitions(sweep_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   suspopt_strict_warnings(sweep_benchmark)
 
+  add_executable(axle_benchmark axle_benchmark.cc)
+  target_link_libraries(axle_benchmark PRIVATE suspopt_core benchmark::benchmark)
+  target_compile_definitions(axle_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  suspopt_strict_warnings(axle_benchmark)
+
   add_executable(large_problem_benchmark large_problem_benchmark.cc)
   target_link_libraries(large_problem_benchmark PRIVATE suspopt_testsets suspopt_solvers benchmark::benchmark)
   suspopt_strict_warnings(large_problem_benchmark)

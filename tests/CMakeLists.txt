@@ -5,6 +5,7 @@ add_library(suspopt_test_support INTERFACE)
 target_compile_definitions(suspopt_test_support INTERFACE
   SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   SUSPOPT_DATA_DIR="${PROJECT_SOURCE_DIR}/problems/data"
+  SUSPOPT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SUSPOPT_CLI="$<TARGET_FILE:suspopt_cli>")
 target_include_directories(suspopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -46,6 +47,7 @@ suspopt_add_test(link_kind_test suspopt_problems suspopt_solvers)
 suspopt_add_test(mirror_test suspopt_core)
 suspopt_add_test(axle_sweep_test suspopt_core)
 suspopt_add_test(axle_mechanism_test suspopt_core)
+suspopt_add_test(axle_roll_test suspopt_core)
 suspopt_add_test(travel_grid_test suspopt_core)
 suspopt_add_test(cli_analyze_test suspopt_core END_TO_END)
 suspopt_add_test(mechanism_scene_test suspopt_usecases)

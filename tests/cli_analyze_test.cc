@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
+#include "core/io/csv_table.h"
 #include "test_support.h"
 
 namespace suspopt {
@@ -147,6 +148,50 @@ TEST(CliAnalyzeTest, TravelPastAssemblyReportsTheReachedRange) {
   EXPECT_EQ(CountLines(testing::ReadFile(csv)), 1u + 40u);  // the reached part is written
 }
 
+// An axle's sweeps: the axle's columns and each corner's with its suffix, one row per position;
+// its own output read back as a --sweep table gives the same rows; the roll in degrees is met.
+TEST(CliAnalyzeTest, AnAxleSweepWritesTheAxleTableAndReadsItBack) {
+  const std::string axle = testing::ExamplePath("pushrod_axle.yaml");
+  const std::string csv = Scratch() + "/roll.csv";
+  auto r = RunCli("analyze " + axle + " --sweep roll --travel=-40:40:2 --out " + csv, Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_NE(r.stdout_text.find("roll_stiffness_nm_per_deg"), std::string::npos) << r.stdout_text;
+  const std::string text = testing::ReadFile(csv);
+  const std::string header = text.substr(0, text.find('\n')) + ",";
+  EXPECT_EQ(header.rfind("travel_mm_left,travel_mm_right,rack_mm,roll_deg,heave_mm,track_mm,", 0),
+            0u)
+      << header;
+  for (const char* column :
+       {",arb_twist_deg,", ",arb_twist_rate_deg_per_mm_left,", ",heave_link_length_mm,",
+        ",roll_stiffness_nm_per_deg,", ",camber_deg_left,", ",camber_deg_right,",
+        ",coilover_motion_ratio_left,", ",rocker_angle_deg_right,", ",arb_angle_deg_left,",
+        ",coilover_wheel_rate_n_per_mm_right,"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+  EXPECT_EQ(CountLines(text), 42u);  // header + 41 positions
+  const std::string back = Scratch() + "/back.csv";
+  r = RunCli("analyze " + axle + " --sweep " + csv + " --quiet --out " + back, Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  EXPECT_EQ(testing::ReadFile(back), text);
+  r = RunCli("analyze " + axle + " --sweep roll --roll=-2:2:1 --out " + csv + " --quiet",
+             Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const CsvTable rolled = ReadCsvTable(csv);
+  ASSERT_EQ(rolled.rows(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_NEAR((*rolled.Find("roll_deg"))[i], -2.0 + static_cast<double>(i), 1e-9);
+    EXPECT_NEAR((*rolled.Find("heave_mm"))[i], 0.0, 1e-8);
+  }
+  r = RunCli("analyze " + axle + " --sweep steer --rack=-20:20:10 --out " + Scratch() +
+                 "/steer.json --quiet",
+             Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const nlohmann::json json = nlohmann::json::parse(testing::ReadFile(Scratch() + "/steer.json"));
+  EXPECT_EQ(json["sweep"], "steer");
+  EXPECT_EQ(json["columns"]["rack_mm"].size(), 5u);
+  EXPECT_EQ(json["units"]["roll_stiffness_nm_per_deg"], "N·m/deg");
+}
+
 struct BadCommand {
   const char* label;
   std::string args;
@@ -189,7 +234,25 @@ INSTANTIATE_TEST_SUITE_P(
         BadCommand{"NaN coordinate", "",
                    "name: x\nframe: {x: forward, y: left}\nwheel: {center: [0, .nan, 0], "
                    "axis_point: [0, 1, 0], radius: 1}\n",
-                   "bad.yaml:3: wheel.center: NaN", 1}));
+                   "bad.yaml:3: wheel.center: NaN", 1},
+        BadCommand{"an axle sweep of a corner", kExample + " --sweep roll", "", "no axle block", 1},
+        BadCommand{"an axle sweep with --plot",
+                   testing::ExamplePath("pushrod_axle.yaml") + " --sweep bump --plot p", "",
+                   "--plot draws a corner's travel sweep", 2},
+        BadCommand{"--roll without a roll sweep",
+                   testing::ExamplePath("pushrod_axle.yaml") + " --sweep bump --roll=-1:1:1", "",
+                   "--roll gives the angles of --sweep roll", 2},
+        BadCommand{"a roll the axle cannot reach",
+                   testing::ExamplePath("pushrod_axle.yaml") + " --sweep roll --roll=-30:30:1", "",
+                   "pushrod_axle.yaml: a roll of", 1},
+        BadCommand{"a sweep table without a design row",
+                   testing::ExamplePath("pushrod_axle.yaml") + " --sweep " +
+                       std::string(SUSPOPT_TEST_DATA_DIR) + "/no_design_sweep.csv",
+                   "", "no_design_sweep.csv: sweep: no position is the design position", 1},
+        BadCommand{"a sweep table with NaN",
+                   testing::ExamplePath("pushrod_axle.yaml") + " --sweep " +
+                       std::string(SUSPOPT_TEST_DATA_DIR) + "/nan_sweep.csv",
+                   "", "nan_sweep.csv:3: travel_mm_right: nan is not a finite input", 1}));
 
 }  // namespace
 }  // namespace suspopt

@@ -4,6 +4,7 @@ suspopt_library(suspopt_kinematics kinematics
   ackermann.cc
   axle_mechanism.cc
   axle_quantities.cc
+  axle_roll.cc
   axle_sweep.cc
   body_motion.cc
   carrier_frame.cc

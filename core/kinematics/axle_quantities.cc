@@ -15,26 +15,15 @@
 namespace suspopt {
 namespace {
 
-// A number with its derivatives with respect to the left (0) and the right (1) wheel's travel.
-using Jet2 = ceres::Jet<double, 2>;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-Jet2 OnSide(const Dual& x, Side side) {
-  Jet2 y(x.a);
-  y.v(static_cast<int>(IndexOf(side))) = x.v(0);
-  return y;
-}
-Vec3Of<Jet2> OnSide(const Vec3Of<Dual>& v, Side side) {
-  return Vec3Of<Jet2>(OnSide(v.x(), side), OnSide(v.y(), side), OnSide(v.z(), side));
-}
 
 // What the axle's quantities read of one corner at one position.
 struct CornerState {
   WheelState<Dual> wheel;
-  Vec3Of<Jet2> contact = Vec3Of<Jet2>::Zero();
-  Vec3 contact_velocity = Vec3::Zero();          // of the carrier point at K, mm/mm
-  std::optional<Jet2> bar_angle = std::nullopt;  // the bar's arm, rad, + in this side's bump
-  std::optional<Vec3Of<Jet2>> heave_end = std::nullopt;
+  Vec3Of<AxleJet> contact = Vec3Of<AxleJet>::Zero();
+  Vec3 contact_velocity = Vec3::Zero();             // of the carrier point at K, mm/mm
+  std::optional<AxleJet> bar_angle = std::nullopt;  // the bar's arm, rad, + in this side's bump
+  std::optional<Vec3Of<AxleJet>> heave_end = std::nullopt;
   double wheel_rate = 0.0;  // N/mm: every spring of the corner at the wheel
 };
 
@@ -81,20 +70,6 @@ bool HasRates(const AxleMechanism& axle) {
   return !axle.anti_roll_bar() || axle.anti_roll_bar()->rate.has_value();
 }
 
-// The road line through the two contact points, in the car's lateral (left) and up coordinates.
-struct RoadLine {
-  Jet2 roll;   // rad: + = the body's left side rises (the road falls to the left, seen in the body)
-  Jet2 heave;  // the road's height at the centre plane, mm
-  Jet2 track;  // the contact points' lateral distance, mm
-};
-RoadLine RoadOf(const AxleMechanism& axle, const CornerState& l, const CornerState& r) {
-  const Vec3 left = axle.frame().Left();
-  const Jet2 yl = l.contact.dot(left.cast<Jet2>()), yr = r.contact.dot(left.cast<Jet2>());
-  const Jet2 zl = l.contact.z(), zr = r.contact.z();
-  return RoadLine{
-      .roll = atan2(zr - zl, yl - yr), .heave = zl + (zr - zl) * yl / (yl - yr), .track = yl - yr};
-}
-
 // The roll centre: where the lines from each contact point normal (in front view) to its carrier
 // point's velocity meet, as (height above the road line, lateral position along it from the
 // contact points' midpoint, + towards the car's left); +inf for parallel lines.
@@ -102,7 +77,7 @@ std::pair<double, double> RollCentre(const AxleMechanism& axle, const CornerStat
                                      const CornerState& r) {
   const Vec3 left = axle.frame().Left();
   const auto front = [&](const Vec3& p) { return Eigen::Vector2d(p.dot(left), p.z()); };
-  const auto value = [](const Vec3Of<Jet2>& p) { return Vec3(p.x().a, p.y().a, p.z().a); };
+  const auto value = [](const Vec3Of<AxleJet>& p) { return Vec3(p.x().a, p.y().a, p.z().a); };
   const Eigen::Vector2d kl = front(value(l.contact)), kr = front(value(r.contact));
   const Eigen::Vector2d vl = front(l.contact_velocity), vr = front(r.contact_velocity);
   const Eigen::Vector2d nl(vl.y(), -vl.x()), nr(vr.y(), -vr.x());
@@ -124,6 +99,25 @@ AxleColumn Column(std::string name, std::string unit, std::string definition) {
 }
 
 }  // namespace
+
+AxleJet OnSide(const Dual& x, Side side) {
+  AxleJet y(x.a);
+  y.v(static_cast<int>(IndexOf(side))) = x.v(0);
+  return y;
+}
+Vec3Of<AxleJet> OnSide(const Vec3Of<Dual>& v, Side side) {
+  return Vec3Of<AxleJet>(OnSide(v.x(), side), OnSide(v.y(), side), OnSide(v.z(), side));
+}
+
+RoadLine RoadOf(const FrameConvention& frame, const Vec3Of<AxleJet>& left_contact,
+                const Vec3Of<AxleJet>& right_contact) {
+  const Vec3 left = frame.Left();
+  const AxleJet yl = left_contact.dot(left.cast<AxleJet>());
+  const AxleJet yr = right_contact.dot(left.cast<AxleJet>());
+  const AxleJet zl = left_contact.z(), zr = right_contact.z();
+  return RoadLine{
+      .roll = atan2(zr - zl, yl - yr), .heave = zl + (zr - zl) * yl / (yl - yr), .track = yl - yr};
+}
 
 const AxleColumn& AxleTable::column(std::string_view name) const {
   for (const AxleColumn& c : columns) {
@@ -202,10 +196,11 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
     return StateOf(axle, side, sweep.poses[i], sweep.derivatives[i]);
   };
   const std::size_t design = data.path.design_index;
-  const RoadLine road0 = RoadOf(axle, state(Side::kLeft, design), state(Side::kRight, design));
+  const RoadLine road0 =
+      RoadOf(axle.frame(), state(Side::kLeft, design).contact, state(Side::kRight, design).contact);
   for (std::size_t i = data.first_solved; i <= data.last_solved; ++i) {
     const CornerState l = state(Side::kLeft, i), r = state(Side::kRight, i);
-    const RoadLine road = RoadOf(axle, l, r);
+    const RoadLine road = RoadOf(axle.frame(), l.contact, r.contact);
     std::size_t c = 0;
     const auto put = [&](double v) { table.columns[c++].values.push_back(v); };
     const AxleInput& input = data.path.positions[i];
@@ -218,7 +213,7 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
     const auto [height, lateral] = RollCentre(axle, l, r);
     put(height);
     put(lateral);
-    Jet2 twist(0.0);
+    AxleJet twist(0.0);
     if (bar) {
       twist = (*l.bar_angle - *r.bar_angle) * kDegPerRad;
       put(twist.a);
@@ -226,7 +221,7 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
       put(twist.v(1));
     }
     if (link) {
-      const Jet2 length = (*l.heave_end - *r.heave_end).norm();
+      const AxleJet length = (*l.heave_end - *r.heave_end).norm();
       put(length.a);
       put(length.v(0));
       put(length.v(1));

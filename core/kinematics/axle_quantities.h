@@ -3,14 +3,36 @@
 // channel of each corner with the suffix _left or _right (docs/axles.md "Columns").
 #pragma once
 
+#include <ceres/jet.h>
+
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/kinematics/axle_mechanism.h"
 #include "core/kinematics/axle_sweep.h"
+#include "core/kinematics/channel.h"
+#include "core/kinematics/frame_convention.h"
+#include "core/kinematics/geometry.h"
 
 namespace suspopt {
+
+// A number with its derivatives with respect to the left (component 0) and the right (1) wheel's
+// travel.
+using AxleJet = ceres::Jet<double, 2>;
+// `x`, a derivative along `side`'s own travel, as an AxleJet.
+AxleJet OnSide(const Dual& x, Side side);
+Vec3Of<AxleJet> OnSide(const Vec3Of<Dual>& v, Side side);
+
+// The road's line through the two contact points, seen in the body (front view: the car's lateral
+// and up axes).
+struct RoadLine {
+  AxleJet roll;   // rad: + = the body's left side rises (the road falls to the left, in the body)
+  AxleJet heave;  // the line's height at the centre plane, mm
+  AxleJet track;  // the contact points' lateral distance, mm
+};
+RoadLine RoadOf(const FrameConvention& frame, const Vec3Of<AxleJet>& left_contact,
+                const Vec3Of<AxleJet>& right_contact);
 
 struct AxleColumn {
   std::string name;        // e.g. "roll_deg", "camber_deg_left"
