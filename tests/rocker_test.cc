@@ -88,6 +88,36 @@ TEST(RockerTest, TheAngleDoesNotDependOnTheAxisOrder) {
 // A torsion bar on the rocker's axis: its wheel rate is its rate (N·m/deg, so 1e3 · 180/π N·mm/rad)
 // times the square of the angle's rate, here against the central difference of the angle at
 // positions solved 0.01 mm apart on either side.
+// A planar lever with a known ratio. The parallelogram's carrier translates without turning and,
+// at design (horizontal arms), straight up at 1 mm per mm of travel. A vertical rod from the
+// carrier meets the rocker's arm at a = 100 mm from its axis, the arm horizontal: the rocker turns
+// at 1/a rad per mm. A vertical damper on the same rocker at b = 80 mm the other side of the axis
+// moves by b/a per mm, its end going down as the rod's goes up: the damper lengthens, motion ratio
+// +b/a = 0.8, exactly.
+TEST(RockerTest, APlanarLeverGivesItsLeverRatioExactly) {
+  MechanismDescription d = testing::LoadExample("parallelogram_wishbone.yaml").description();
+  d.rockers.push_back(
+      RockerDescription{.name = "lever",
+                        .axis = {Vec3(-50.0, 600.0, 250.0), Vec3(50.0, 600.0, 250.0)},
+                        .rod = {.on = "carrier",
+                                .point = Vec3(0.0, 700.0, 50.0),
+                                .rocker_point = Vec3(0.0, 700.0, 250.0)}});
+  d.dampers.push_back(DamperDescription{.name = "spring",
+                                        .chassis = Vec3(0.0, 520.0, 450.0),
+                                        .on = "lever",
+                                        .point = Vec3(0.0, 520.0, 250.0),
+                                        .rate = 50.0});
+  const Mechanism mechanism(std::move(d));
+  SweepData sweep(TravelGrid::FromRange({-10.0, 10.0, 1.0}), /*with_velocities=*/true);
+  RunSweep(mechanism, testing::TightNewtonOptions(), sweep);
+  ASSERT_TRUE(sweep.complete()) << sweep.Describe();
+  const ChannelTable table = ComputeChannelTable(mechanism, sweep, ApplicableChannels(mechanism));
+  const std::size_t design = sweep.grid.design_index - sweep.first_solved;
+  EXPECT_NEAR(table.column("lever_angle_rate_deg_per_mm")[design], 0.01 * 180.0 / kPi, 1e-12);
+  EXPECT_NEAR(table.column("spring_motion_ratio")[design], 0.8, 1e-12);
+  EXPECT_NEAR(table.column("spring_wheel_rate_n_per_mm")[design], 50.0 * 0.64, 1e-10);
+}
+
 TEST(RockerTest, ATorsionBarsWheelRateIsItsRateTimesTheAngleRateSquared) {
   MechanismDescription d = testing::LoadExample("pushrod_front.yaml").description();
   d.rockers.at(0).torsion_rate = 25.0;

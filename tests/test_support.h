@@ -38,7 +38,8 @@ inline const std::vector<std::string>& AnalysisExampleFiles() {
 
 // The axle examples (docs/axles.md): files with an axle block, read with LoadAxle.
 inline const std::vector<std::string>& AxleExampleFiles() {
-  static const std::vector<std::string> files = {"pushrod_axle.yaml"};
+  static const std::vector<std::string> files = {"pushrod_axle.yaml", "pullrod_axle.yaml",
+                                                 "mcpherson_axle.yaml"};
   return files;
 }
 
