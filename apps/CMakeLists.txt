@@ -11,6 +11,7 @@ add_library(suspopt_cli_lib STATIC
   front_plot.cc
   installed_data.cc
   mpi_job.cc
+  axle_plot.cc
   curve_plot.cc
   optimize_command.cc
   optimize_outputs.cc

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/axle_plot.h"
 #include "apps/curve_plot.h"
 #include "apps/exit_codes.h"
 #include "apps/option_checks.h"
@@ -62,9 +63,6 @@ int RunRackAnalysis(const AnalyzeOptions& options, const Mechanism& mechanism,
 
 // `analyze AXLE --sweep KIND|FILE.csv`: both corners along the axle's path.
 int RunAxleAnalysis(const AnalyzeOptions& options, const NewtonOptions& newton) {
-  if (!options.plot.empty()) {
-    throw UsageError("--plot draws a corner's travel sweep; an axle's sweep writes --out");
-  }
   if (!options.roll.empty() && options.sweep != "roll") {
     throw UsageError("--roll gives the angles of --sweep roll");
   }
@@ -94,6 +92,9 @@ int RunAxleAnalysis(const AnalyzeOptions& options, const NewtonOptions& newton) 
   const AxleAnalysis analysis = AnalyzeAxle(axle, std::move(path), newton);
   if (analysis.table) {
     if (!options.out.empty()) WriteAxleFile(options.out, axle, analysis.sweep, *analysis.table);
+    if (!options.plot.empty()) {
+      PlotAxleSweep(axle.name(), analysis.sweep.path, *analysis.table, PlotStem(options.plot));
+    }
     if (!options.quiet) {
       const auto every = static_cast<std::size_t>(std::max(1.0, options.every_mm));
       WriteAxleSummary(*analysis.table, every, std::cout);

@@ -29,16 +29,16 @@ std::string Datablock(const std::vector<double>& travel, const std::vector<Curve
   return data + "EOD\n";
 }
 
-std::string PlotCommands(const std::string& title, const std::vector<CurvePanel>& panels) {
+std::string PlotCommands(const std::string& title, const std::vector<CurvePanel>& panels,
+                         const std::string& x_label) {
   std::ostringstream s;
   const std::size_t rows = (panels.size() + 1) / 2;
   s << "set multiplot layout " << rows << ",2 title " << GnuplotLabel(title)
     << "\nset grid\nset key top left box opaque\n";
   int column = 2;
   for (const CurvePanel& panel : panels) {
-    s << "set title " << GnuplotLabel(panel.title)
-      << "\nset xlabel 'wheel travel dz [mm] (+ = bump)'\nset ylabel "
-      << GnuplotLabel("[" + panel.unit + "]") << "\nplot ";
+    s << "set title " << GnuplotLabel(panel.title) << "\nset xlabel " << GnuplotLabel(x_label)
+      << "\nset ylabel " << GnuplotLabel("[" + panel.unit + "]") << "\nplot ";
     for (std::size_t k = 0; k < panel.series.size(); ++k) {
       s << (k ? ", " : "") << "$curves using 1:" << column++
         << (panel.series[k].points ? " with points " : " with lines ") << panel.series[k].style
@@ -53,9 +53,10 @@ std::string PlotCommands(const std::string& title, const std::vector<CurvePanel>
 }  // namespace
 
 void PlotCurvePanels(const std::string& title, const std::vector<double>& travel,
-                     const std::vector<CurvePanel>& panels, const std::string& path_stem) {
+                     const std::vector<CurvePanel>& panels, const std::string& path_stem,
+                     const std::string& x_label) {
   if (panels.empty()) return;
-  const std::string body = Datablock(travel, panels) + PlotCommands(title, panels);
+  const std::string body = Datablock(travel, panels) + PlotCommands(title, panels, x_label);
   const double height = 300.0 * static_cast<double>((panels.size() + 1) / 2);
   char svg_terminal[96], png_terminal[96];
   std::snprintf(svg_terminal, sizeof svg_terminal,

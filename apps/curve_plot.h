@@ -28,8 +28,10 @@ struct CurvePanel {
 // (the script with its data inline, which draws the SVG again). Names reach the script only as
 // gnuplot string literals. Throws InputError when gnuplot is missing or fails, OutputError when a
 // file cannot be written (each written atomically).
+// `x_label` names the abscissa (`travel`'s values).
 void PlotCurvePanels(const std::string& title, const std::vector<double>& travel,
-                     const std::vector<CurvePanel>& panels, const std::string& path_stem);
+                     const std::vector<CurvePanel>& panels, const std::string& path_stem,
+                     const std::string& x_label = "wheel travel dz [mm] (+ = bump)");
 
 // The paper's four criteria over the travel of `sweep`, one panel each, titled with their signs
 // (docs/conventions.md): `analyze --plot`. Throws as PlotCurvePanels.

@@ -190,6 +190,14 @@ TEST(CliAnalyzeTest, AnAxleSweepWritesTheAxleTableAndReadsItBack) {
   EXPECT_EQ(json["sweep"], "steer");
   EXPECT_EQ(json["columns"]["rack_mm"].size(), 5u);
   EXPECT_EQ(json["units"]["roll_stiffness_nm_per_deg"], "N·m/deg");
+  r = RunCli(
+      "analyze " + axle + " --sweep roll --roll=-2:2:0.5 --quiet --plot " + Scratch() + "/roll",
+      Scratch());
+  ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+  const std::string svg = testing::ReadFile(Scratch() + "/roll.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("anti-roll bar twist"), std::string::npos);
+  EXPECT_NE(testing::ReadFile(Scratch() + "/roll.gp").find("body roll [deg]"), std::string::npos);
 }
 
 struct BadCommand {
@@ -236,9 +244,6 @@ INSTANTIATE_TEST_SUITE_P(
                    "axis_point: [0, 1, 0], radius: 1}\n",
                    "bad.yaml:3: wheel.center: NaN", 1},
         BadCommand{"an axle sweep of a corner", kExample + " --sweep roll", "", "no axle block", 1},
-        BadCommand{"an axle sweep with --plot",
-                   testing::ExamplePath("pushrod_axle.yaml") + " --sweep bump --plot p", "",
-                   "--plot draws a corner's travel sweep", 2},
         BadCommand{"--roll without a roll sweep",
                    testing::ExamplePath("pushrod_axle.yaml") + " --sweep bump --roll=-1:1:1", "",
                    "--roll gives the angles of --sweep roll", 2},
