@@ -97,7 +97,11 @@ void WriteAxleSummary(const AxleTable& table, std::size_t every, std::ostream& o
   for (std::size_t i = 0; i < table.size(); ++i) {
     if (i % step != 0 && i + 1 != table.size()) continue;
     std::vector<std::string> row;
-    for (const AxleColumn* c : shown) row.push_back(Number(c->values[i], "%.3f"));
+    for (const AxleColumn* c : shown) {
+      // No "-0.000": a value that rounds to zero prints as zero.
+      const double v = c->values[i];
+      row.push_back(Number(std::abs(v) < 5e-4 ? 0.0 : v, "%.3f"));
+    }
     text.AddRow(std::move(row));
   }
   out << text.Aligned();
