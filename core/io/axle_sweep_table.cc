@@ -12,8 +12,10 @@
 
 namespace suspopt {
 
-AxlePath ReadAxleSweepTable(const std::string& path) {
-  const CsvTable table = ReadCsvTable(path);
+AxlePath ReadAxleSweepTable(const std::string& path) { return AxleSweepOf(ReadCsvTable(path)); }
+
+AxlePath AxleSweepOf(const CsvTable& table) {
+  const std::string& path = table.path;
   static constexpr std::array<const char*, 3> kColumns{"travel_mm_left", "travel_mm_right",
                                                        "rack_mm"};
   std::array<const std::vector<double>*, 3> columns{};

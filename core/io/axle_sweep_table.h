@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "core/io/csv_table.h"
 #include "core/kinematics/axle_sweep.h"
 
 namespace suspopt {
@@ -13,5 +14,7 @@ namespace suspopt {
 // value that is not finite or beyond limits::kMaxCoordinateMm, "FILE: ..." for a table with none
 // of the three columns or without a design row (all three 0), and ReadCsvTable's errors.
 AxlePath ReadAxleSweepTable(const std::string& path);
+// The same from a table already read (its path names it in messages).
+AxlePath AxleSweepOf(const CsvTable& table);
 
 }  // namespace suspopt

@@ -1,14 +1,19 @@
 // libFuzzer target: the mechanism file reader and the Mechanism's validation. Any input either
 // gives a Mechanism or an InputError; every other exception, a crash, a hang or a leak is a bug.
 // Also writes each accepted mechanism back and reads it again: the writer's quoting must hold
-// for whatever the reader accepts.
+// for whatever the reader accepts. A mirrored axle (an axle block with `right: mirror`) is built
+// and swept too: the axle's validation, its bump and roll paths and its table (a right corner's
+// file is not read: the fuzzer's text would name files on the machine).
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
 #include <string_view>
+#include <utility>
 
 #include "core/common/error.h"
 #include "core/io/mechanism_file.h"
+#include "core/kinematics/axle_quantities.h"
+#include "core/kinematics/axle_sweep.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -20,6 +25,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (again.name() != mechanism.name() ||
         again.chassis_joints().size() != mechanism.chassis_joints().size()) {
       __builtin_trap();
+    }
+    if (mechanism.description().axle && !mechanism.description().axle->right_file) {
+      const suspopt::AxleMechanism axle = suspopt::ParseAxle(text, "fuzz.yaml");
+      for (const suspopt::TravelRange range : {suspopt::TravelRange{-5.0, 5.0, 5.0}}) {
+        for (suspopt::AxlePath path :
+             {suspopt::AxlePath::Bump(range), suspopt::AxlePath::Roll(range)}) {
+          suspopt::AxleSweepData data(std::move(path), /*with_velocities=*/true);
+          suspopt::RunAxleSweep(axle, {}, data);
+          if (data.design_solved()) suspopt::ComputeAxleTable(axle, data);
+        }
+      }
     }
   } catch (const suspopt::InputError&) {
   }

@@ -1,11 +1,13 @@
 // libFuzzer target: the CSV table reader (targets and reference curves). Any input gives a table
 // or an InputError; every other exception, a crash, a hang or a leak is a bug. A table read has
-// a name per column and a value per row and column.
+// a name per column and a value per row and column. A table is also read as an axle's sweep
+// (`analyze --sweep FILE.csv`): a path or an InputError.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
 #include "core/common/error.h"
+#include "core/io/axle_sweep_table.h"
 #include "core/io/csv_table.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -19,6 +21,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& column : table.columns) {
       if (column.size() != table.rows()) __builtin_trap();
     }
+    const suspopt::AxlePath path = suspopt::AxleSweepOf(table);
+    if (path.size() != table.rows() || path.design_index >= path.size()) __builtin_trap();
   } catch (const suspopt::InputError&) {
   }
   return 0;

@@ -1,0 +1,47 @@
+// An axle's sweep table: the rows in order with missing columns at 0, and the refusals, each one
+// line naming the file (and the line and column where there is one).
+#include "core/io/axle_sweep_table.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/common/error.h"
+#include "core/io/csv_table.h"
+
+namespace suspopt {
+namespace {
+
+TEST(AxleSweepTableTest, ReadsTheRowsInOrderWithMissingColumnsAtZero) {
+  const AxlePath path = AxleSweepOf(
+      ParseCsvTable("rack_mm,travel_mm_left,other\n5,1,9\n0,0,9\n-5,-1,9\n", "sweep.csv"));
+  EXPECT_EQ(path.kind, "table");
+  ASSERT_EQ(path.size(), 3u);
+  EXPECT_EQ(path.design_index, 1u);
+  EXPECT_EQ(path.positions[0].rack_mm, 5.0);
+  EXPECT_EQ(path.positions[0].travel_left_mm, 1.0);
+  EXPECT_EQ(path.positions[0].travel_right_mm, 0.0);
+  EXPECT_EQ(path.positions[2].travel_left_mm, -1.0);
+}
+
+TEST(AxleSweepTableTest, RefusesWithOneLine) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"a,b\n0,0\n", "sweep.csv: sweep: none of the columns travel_mm_left"},
+      {"travel_mm_left\n1\n2\n", "sweep.csv: sweep: no position is the design position"},
+      {"travel_mm_left\n0\ninf\n", "sweep.csv:3: travel_mm_left: inf is not a finite input"},
+      {"rack_mm\n0\n1e9\n", "sweep.csv:3: rack_mm: 1e+09 is not a finite input within"},
+  };
+  for (const auto& [text, message] : cases) {
+    try {
+      AxleSweepOf(ParseCsvTable(text, "sweep.csv"));
+      ADD_FAILURE() << text << ": accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace suspopt
