@@ -2,6 +2,7 @@
 
 #include <ceres/jet.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -127,6 +128,22 @@ const AxleColumn& AxleTable::column(std::string_view name) const {
 }
 
 std::vector<AxleColumn> AxleQuantityColumns(const AxleMechanism& axle) {
+  // The road's and the roll centre's columns, after the inputs.
+  static constexpr std::array<std::array<const char*, 3>, 5> kRoad{{
+      {"roll_deg", "deg",
+       "the body's roll from design, from the contact points' line in front view; + = the body's "
+       "left side rises"},
+      {"heave_mm", "mm",
+       "the contact points' line at the centre plane, from design; + = bump (the body comes down "
+       "to the road)"},
+      {"track_mm", "mm", "the contact points' lateral distance"},
+      {"roll_centre_height_mm", "mm",
+       "where the corners' lines from K normal to its velocity meet, above the contact points' "
+       "line (inf: parallel)"},
+      {"roll_centre_lateral_mm", "mm",
+       "the same point along the contact points' line from their midpoint; + = towards the car's "
+       "left"},
+  }};
   std::vector<AxleColumn> columns;
   columns.push_back(Column("travel_mm_left", "mm", "the left wheel's travel, + = bump"));
   columns.push_back(Column("travel_mm_right", "mm", "the right wheel's travel, + = bump"));
@@ -135,39 +152,26 @@ std::vector<AxleColumn> AxleQuantityColumns(const AxleMechanism& axle) {
                              "the rack, + along the left corner's steering direction (both "
                              "corners' rack_mm: their own signs)"));
   }
-  columns.push_back(Column("roll_deg", "deg",
-                           "the body's roll from design, from the contact points' line in front "
-                           "view; + = the body's left side rises"));
-  columns.push_back(Column("heave_mm", "mm",
-                           "the contact points' line at the centre plane, from design; + = bump "
-                           "(the body comes down to the road)"));
-  columns.push_back(Column("track_mm", "mm", "the contact points' lateral distance"));
-  columns.push_back(Column("roll_centre_height_mm", "mm",
-                           "where the corners' lines from K normal to its velocity meet, above "
-                           "the contact points' line (inf: parallel)"));
-  columns.push_back(Column("roll_centre_lateral_mm", "mm",
-                           "the same point along the contact points' line from their midpoint; "
-                           "+ = towards the car's left"));
-  if (const auto& bar = axle.anti_roll_bar()) {
-    columns.push_back(Column(bar->name + "_twist_deg", "deg",
-                             "the bar's twist: left arm's angle − right arm's, each + in its "
-                             "side's bump; + = the left wheel up relative to the right"));
+  for (const auto& [name, unit, definition] : kRoad)
+    columns.push_back(Column(name, unit, definition));
+  // A quantity of both corners and its exact derivative along each wheel's travel.
+  const auto with_rates = [&](const std::string& name, const std::string& unit,
+                              const std::string& rate_stem, const std::string& definition) {
+    columns.push_back(Column(name, unit, definition));
     for (Side side : kSides) {
-      columns.push_back(Column(bar->name + "_twist_rate_deg_per_mm" + std::string(SuffixOf(side)),
-                               "deg/mm",
-                               "d " + bar->name + "_twist_deg / d travel of the " +
-                                   std::string(NameOf(side)) + " wheel, exact"));
+      columns.push_back(Column(
+          rate_stem + std::string(SuffixOf(side)), unit + "/mm",
+          "d " + name + " / d travel of the " + std::string(NameOf(side)) + " wheel, exact"));
     }
+  };
+  if (const auto& bar = axle.anti_roll_bar()) {
+    with_rates(bar->name + "_twist_deg", "deg", bar->name + "_twist_rate_deg_per_mm",
+               "the bar's twist: left arm's angle − right arm's, each + in its side's bump; + = "
+               "the left wheel up relative to the right");
   }
   if (const auto& link = axle.heave_link()) {
-    columns.push_back(
-        Column(link->name + "_length_mm", "mm", "the heave link's length, end to end"));
-    for (Side side : kSides) {
-      columns.push_back(Column(link->name + "_length_rate_mm_per_mm" + std::string(SuffixOf(side)),
-                               "mm/mm",
-                               "d " + link->name + "_length_mm / d travel of the " +
-                                   std::string(NameOf(side)) + " wheel, exact (+ = lengthens)"));
-    }
+    with_rates(link->name + "_length_mm", "mm", link->name + "_length_rate_mm_per_mm",
+               "the heave link's length, end to end");
   }
   if (HasRates(axle)) {
     columns.push_back(Column("roll_stiffness_nm_per_deg", "N·m/deg",
