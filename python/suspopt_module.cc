@@ -17,8 +17,10 @@
 
 #include "core/common/error.h"
 #include "core/common/names.h"
+#include "core/io/axle_sweep_table.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
+#include "core/kinematics/axle_roll.h"
 #include "core/kinematics/mirror.h"
 #include "python/problem_bindings.h"
 #include "python/usecase_bindings.h"
@@ -61,13 +63,7 @@ NewtonOptions NewtonOf(double tolerance_mm, const std::string& predictor) {
 
 // The columns as numpy arrays: a pandas DataFrame when `as_frame` (None: when pandas imports),
 // else a dict in the CSV's column order.
-py::object ColumnsObject(const ChannelTable& table, const py::object& as_frame) {
-  py::dict columns;
-  for (const CurvesColumn& c : CurvesColumns(table)) {
-    py::array_t<double> values(static_cast<py::ssize_t>(c.values.size()));
-    std::copy(c.values.begin(), c.values.end(), values.mutable_data());
-    columns[py::str(c.name)] = std::move(values);
-  }
+py::object FrameOrDict(const py::dict& columns, const py::object& as_frame) {
   bool frame = false;
   py::object pandas;
   if (as_frame.is_none()) {
@@ -82,6 +78,55 @@ py::object ColumnsObject(const ChannelTable& table, const py::object& as_frame) 
     if (frame) pandas = py::module_::import("pandas");
   }
   return frame ? pandas.attr("DataFrame")(columns) : py::object(columns);
+}
+
+// `values` as a numpy array under `name`.
+template <typename Values>
+void Put(py::dict& columns, const std::string& name, const Values& values) {
+  py::array_t<double> array(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), array.mutable_data());
+  columns[py::str(name)] = std::move(array);
+}
+
+py::object ColumnsObject(const ChannelTable& table, const py::object& as_frame) {
+  py::dict columns;
+  for (const CurvesColumn& c : CurvesColumns(table)) Put(columns, c.name, c.values);
+  return FrameOrDict(columns, as_frame);
+}
+
+// An axle's sweep (docs/axles.md): `sweep` is "bump", "roll", "steer" or a CSV file's path.
+py::object AnalyzeAxleSweep(const AxleMechanism& axle, const std::string& sweep,
+                            const std::optional<Range>& travel, const std::optional<Range>& rack,
+                            const std::optional<Range>& roll, double tolerance_mm,
+                            const std::string& predictor, bool allow_incomplete,
+                            const py::object& as_frame) {
+  const NewtonOptions newton = NewtonOf(tolerance_mm, predictor);
+  std::optional<AxleAnalysis> analysis;
+  {
+    py::gil_scoped_release release;
+    const TravelRange range =
+        travel ? RangeOf(*travel) : axle.corner(Side::kLeft).description().travel;
+    if (roll && sweep != "roll") throw InputError("roll gives the angles of the sweep \"roll\"");
+    AxlePath path = [&] {
+      if (sweep == "bump") return AxlePath::Bump(range);
+      if (sweep == "roll")
+        return roll ? RollPath(axle, RangeOf(*roll), newton) : AxlePath::Roll(range);
+      if (sweep == "steer") {
+        if (!axle.steers())
+          throw InputError(axle.name() + ": a steer sweep needs a steering block");
+        return AxlePath::Steer(rack ? RangeOf(*rack)
+                                    : axle.corner(Side::kLeft).description().steering->travel);
+      }
+      return ReadAxleSweepTable(sweep);
+    }();
+    analysis = AnalyzeAxle(axle, std::move(path), newton);
+  }
+  if (!analysis->complete() && (!analysis->design_solved() || !allow_incomplete)) {
+    throw SweepFailure(axle.name() + ": " + analysis->failure());
+  }
+  py::dict columns;
+  for (const AxleColumn& c : analysis->table->columns) Put(columns, c.name, c.values);
+  return FrameOrDict(columns, as_frame);
 }
 
 py::object Analyze(const Mechanism& mechanism, const std::optional<Range>& travel,
@@ -230,6 +275,50 @@ rack), toe_deg, camber_deg, d_toe_deg, d_camber_deg, d_track_mm, d_wheelbase_mm,
 centre and contact point, max_residual_mm, iterations, then every channel that applies.
 Raises InputError for a bad range or option, SweepError when the design position does not
 solve or (without allow_incomplete) the sweep stops early.)");
+
+  py::class_<AxleMechanism, std::shared_ptr<AxleMechanism>>(
+      m, "Axle",
+      "An axle: the file's corner on the left, its mirror or a right corner's file on the right, "
+      "one rack, an anti-roll bar, a heave link (docs/axles.md). Immutable; thread-safe to "
+      "analyse.")
+      .def_property_readonly("name", &AxleMechanism::name, "The file's `name`.")
+      .def_property_readonly("mirrored", &AxleMechanism::mirrored,
+                             "Whether the right corner is the left one mirrored.")
+      .def_property_readonly("has_steering", &AxleMechanism::steers,
+                             "Whether one rack steers both corners (analyze(\"steer\")).")
+      .def(
+          "corner",
+          [](const AxleMechanism& self, const std::string& side) {
+            if (side != "left" && side != "right") {
+              throw InputError("side must be \"left\" or \"right\", not " + Quoted(side));
+            }
+            return std::make_shared<Mechanism>(
+                self.corner(side == "left" ? Side::kLeft : Side::kRight));
+          },
+          "side"_a, "The left or right corner as a Mechanism (with the bar's arm as a rocker).")
+      .def("analyze", &AnalyzeAxleSweep, "sweep"_a, py::kw_only(), "travel"_a = py::none(),
+           "rack"_a = py::none(), "roll"_a = py::none(), "tolerance_mm"_a = 1e-10,
+           "predictor"_a = "cubic", "allow_incomplete"_a = false, "as_frame"_a = py::none(),
+           R"(Sweeps the axle and returns the columns of `suspopt analyze AXLE --sweep --out`.
+
+sweep: "bump" (both wheels over `travel`), "roll" (opposite travels over `travel`, or with
+    `roll` the body's roll in degrees at the design heave), "steer" (the rack over `rack`),
+    or the path of a CSV file with columns travel_mm_left, travel_mm_right, rack_mm.
+travel, rack, roll: (from, to, step); None: the file's travel and steering.travel.
+Columns: the axle's own (roll_deg, heave_mm, track_mm, roll_centre_height_mm, ...), then
+each corner's with the suffix _left or _right (docs/axles.md "Columns").
+Raises InputError for a bad sweep or range, SweepError when a corner stops (without
+allow_incomplete) or its design does not solve.)");
+
+  m.def(
+      "load_axle",
+      [](const std::string& path) {
+        py::gil_scoped_release release;
+        return std::make_shared<AxleMechanism>(LoadAxle(path));
+      },
+      "path"_a,
+      "The axle of a mechanism file with an axle block (docs/axles.md).\n\n"
+      "Raises InputError with 'PATH:LINE: KEY: ...' for a file that is not a valid axle.");
 
   m.def(
       "load",

@@ -38,6 +38,26 @@ TEST(AxleRollTest, TheTravelsRollTheBodyByTheAngleAtTheDesignHeave) {
   }
 }
 
+// Steps of 3° (some 40 mm of travel each): the corners' sweeps start from the poses the roll's
+// Newton solved, so coarse steps solve too, to the same values as fine ones.
+TEST(AxleRollTest, CoarseStepsGiveTheFineStepsValues) {
+  const AxleMechanism axle = LoadAxle(testing::ExamplePath("pushrod_axle.yaml"));
+  const auto table_of = [&](const TravelRange& range) {
+    AxleSweepData data(RollPath(axle, range), true);
+    RunAxleSweep(axle, {}, data);
+    EXPECT_TRUE(data.complete()) << data.Describe();
+    return ComputeAxleTable(axle, data);
+  };
+  const AxleTable coarse = table_of({-3.0, 3.0, 3.0});
+  const AxleTable fine = table_of({-3.0, 3.0, 0.25});
+  ASSERT_EQ(coarse.size(), 3u);
+  ASSERT_EQ(fine.size(), 25u);
+  for (const char* name : {"arb_twist_deg", "camber_deg_left", "roll_centre_lateral_mm"}) {
+    EXPECT_NEAR(coarse.column(name).values[0], fine.column(name).values[0], 1e-8) << name;
+    EXPECT_NEAR(coarse.column(name).values[2], fine.column(name).values[24], 1e-8) << name;
+  }
+}
+
 TEST(AxleRollTest, RefusesAnglesItCannotReach) {
   const AxleMechanism axle = LoadAxle(testing::ExamplePath("pushrod_axle.yaml"));
   EXPECT_THROW(RollPath(axle, {-50.0, 3.0, 1.0}), InputError);

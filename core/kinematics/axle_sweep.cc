@@ -98,6 +98,7 @@ void RunAxleSweep(const AxleMechanism& axle, const NewtonOptions& options, AxleS
       sweep.path_travel[i] = side == Side::kLeft ? p.travel_left_mm : p.travel_right_mm;
       sweep.path_inputs[i] = axle.InputsAt(side, p.rack_mm);
     }
+    sweep.path_guesses = data.path.poses[IndexOf(side)];
     RunSweep(axle.corner(side), options, sweep);
   }
   data.first_solved = std::max(data.corners[0].first_solved, data.corners[1].first_solved);

@@ -27,6 +27,9 @@ struct AxlePath {
   std::string kind;  // "bump", "roll", "steer" or "table": what the rows are
   std::vector<AxleInput> positions = {};
   std::size_t design_index = 0;
+  // Optionally, each corner's pose at each position, solved before (RollPath's): the corners'
+  // sweeps start from them instead of extrapolating, so that large steps along the path solve.
+  std::array<std::vector<CarrierPose>, 2> poses = {};
 
   std::size_t size() const { return positions.size(); }
 

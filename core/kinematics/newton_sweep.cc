@@ -280,7 +280,9 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
          i += direction) {
       const auto k = static_cast<std::size_t>(i);
       const std::size_t prev = k - static_cast<std::size_t>(direction);
-      CarrierPose guess = Predict(data, options.predictor, k, direction);
+      CarrierPose guess = data.path_guesses.size() == data.grid.size()
+                              ? data.path_guesses[k]
+                              : Predict(data, options.predictor, k, direction);
       // The predictor extrapolates Z_Gs too; a rack sweep holds it.
       if (driver_sweep) guess.gs.z() = z0 + data.travel_mm;
       PoseDerivatives derivatives;

@@ -129,6 +129,9 @@ struct SweepData {
   // grid's size, before RunSweep, which throws std::invalid_argument otherwise.
   std::vector<double> path_travel;
   std::vector<DriverValues> path_inputs;
+  // Optionally, a kPath sweep's first guess at each position (a pose solved there before, as an
+  // axle's roll in degrees has): used instead of the predictor when it holds one per position.
+  std::vector<CarrierPose> path_guesses;
   // The first guess at grid.design_index; the design pose when empty (enough at rack 0).
   std::optional<CarrierPose> start;
   bool with_velocities = false;

@@ -38,6 +38,29 @@ class Mechanism:
 
 def load(path: str) -> Mechanism: ...
 
+class Axle:
+    @property
+    def name(self) -> str: ...
+    @property
+    def mirrored(self) -> bool: ...
+    @property
+    def has_steering(self) -> bool: ...
+    def corner(self, side: str) -> Mechanism: ...
+    def analyze(
+        self,
+        sweep: str,
+        *,
+        travel: Optional[Range] = None,
+        rack: Optional[Range] = None,
+        roll: Optional[Range] = None,
+        tolerance_mm: float = 1e-10,
+        predictor: str = "cubic",
+        allow_incomplete: bool = False,
+        as_frame: Optional[bool] = None,
+    ) -> Union[Dict[str, npt.NDArray[np.float64]], Any]: ...
+
+def load_axle(path: str) -> Axle: ...
+
 class OptimizeResult:
     @property
     def status(self) -> str: ...

@@ -427,3 +427,21 @@ def test_the_mirrored_corner_has_the_same_per_side_curves():
     for name in ("d_toe_deg", "d_camber_deg", "d_track_mm", "caster_deg", "kpi_deg"):
         np.testing.assert_allclose(b[name], a[name], rtol=0, atol=1e-9, err_msg=name)
     np.testing.assert_allclose(b["wheel_center_y_mm"], -a["wheel_center_y_mm"], atol=1e-9)
+
+
+def test_an_axle_rolls_by_the_angle_asked_with_both_sides_columns():
+    axle = suspopt.load_axle(str(EXAMPLES / "pushrod_axle.yaml"))
+    assert axle.mirrored and axle.has_steering
+    rolled = axle.analyze("roll", roll=(-2.0, 2.0, 1.0), as_frame=False)
+    np.testing.assert_allclose(rolled["roll_deg"], [-2.0, -1.0, 0.0, 1.0, 2.0], atol=1e-9)
+    np.testing.assert_allclose(rolled["heave_mm"], 0.0, atol=1e-8)
+    # The mirrored axle's sides: the right's camber at +φ is the left's at −φ.
+    np.testing.assert_allclose(rolled["camber_deg_right"], rolled["camber_deg_left"][::-1],
+                               atol=1e-9)
+    assert rolled["roll_stiffness_nm_per_deg"][2] > 0.0
+    with pytest.raises(suspopt.InputError, match="roll gives the angles"):
+        axle.analyze("bump", roll=(-1.0, 1.0, 1.0))
+    with pytest.raises(suspopt.SweepError, match="corner"):
+        axle.analyze("roll", travel=(-400.0, 400.0, 10.0))
+    with pytest.raises(suspopt.InputError, match="no axle block"):
+        suspopt.load_axle(str(EXAMPLES / "pushrod_front.yaml"))
