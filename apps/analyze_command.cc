@@ -13,10 +13,8 @@
 #include "apps/travel_option.h"
 #include "core/common/error.h"
 #include "core/io/axle_output.h"
-#include "core/io/axle_sweep_table.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
-#include "core/kinematics/axle_roll.h"
 #include "core/kinematics/newton_sweep.h"
 #include "usecases/analyze.h"
 
@@ -67,29 +65,16 @@ int RunAxleAnalysis(const AnalyzeOptions& options, const NewtonOptions& newton) 
     throw UsageError("--roll gives the angles of --sweep roll");
   }
   const AxleMechanism axle = LoadAxle(options.mechanism);
-  const TravelRange travel = options.travel_given ? ParseTravelOption(options.travel)
-                                                  : axle.corner(Side::kLeft).description().travel;
-  AxlePath path = [&] {
-    if (options.sweep == "bump") return AxlePath::Bump(travel);
-    if (options.sweep == "roll") {
-      if (options.roll.empty()) return AxlePath::Roll(travel);
-      try {
-        return RollPath(axle, ParseTravelOption(options.roll), newton);
-      } catch (const InputError& e) {
-        throw InputError(options.mechanism + ": " + e.what(), e.key());
-      }
-    }
-    if (options.sweep == "steer") {
-      if (!axle.steers()) {
-        throw InputError(options.mechanism + ": --sweep steer needs a steering block (a rack)");
-      }
-      return AxlePath::Steer(options.rack.empty()
-                                 ? axle.corner(Side::kLeft).description().steering->travel
-                                 : ParseTravelOption(options.rack));
-    }
-    return ReadAxleSweepTable(options.sweep);
-  }();
-  const AxleAnalysis analysis = AnalyzeAxle(axle, std::move(path), newton);
+  const AxleSweepSpec spec{
+      .sweep = options.sweep,
+      .travel =
+          options.travel_given ? std::optional(ParseTravelOption(options.travel)) : std::nullopt,
+      .rack = options.rack.empty() ? std::nullopt : std::optional(ParseTravelOption(options.rack)),
+      .roll_deg =
+          options.roll.empty() ? std::nullopt : std::optional(ParseTravelOption(options.roll)),
+      .newton = newton};
+  const AxleAnalysis analysis =
+      AnalyzeAxle(axle, AxlePathOf(axle, spec, options.mechanism), newton);
   if (analysis.table) {
     if (!options.out.empty()) WriteAxleFile(options.out, axle, analysis.sweep, *analysis.table);
     if (!options.plot.empty()) {

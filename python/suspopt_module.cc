@@ -17,10 +17,8 @@
 
 #include "core/common/error.h"
 #include "core/common/names.h"
-#include "core/io/axle_sweep_table.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
-#include "core/kinematics/axle_roll.h"
 #include "core/kinematics/mirror.h"
 #include "python/problem_bindings.h"
 #include "python/usecase_bindings.h"
@@ -104,22 +102,15 @@ py::object AnalyzeAxleSweep(const AxleMechanism& axle, const std::string& sweep,
   std::optional<AxleAnalysis> analysis;
   {
     py::gil_scoped_release release;
-    const TravelRange range =
-        travel ? RangeOf(*travel) : axle.corner(Side::kLeft).description().travel;
-    if (roll && sweep != "roll") throw InputError("roll gives the angles of the sweep \"roll\"");
-    AxlePath path = [&] {
-      if (sweep == "bump") return AxlePath::Bump(range);
-      if (sweep == "roll")
-        return roll ? RollPath(axle, RangeOf(*roll), newton) : AxlePath::Roll(range);
-      if (sweep == "steer") {
-        if (!axle.steers())
-          throw InputError(axle.name() + ": a steer sweep needs a steering block");
-        return AxlePath::Steer(rack ? RangeOf(*rack)
-                                    : axle.corner(Side::kLeft).description().steering->travel);
-      }
-      return ReadAxleSweepTable(sweep);
-    }();
-    analysis = AnalyzeAxle(axle, std::move(path), newton);
+    const auto range_of = [](const std::optional<Range>& r) {
+      return r ? std::optional(RangeOf(*r)) : std::nullopt;
+    };
+    const AxleSweepSpec spec{.sweep = sweep,
+                             .travel = range_of(travel),
+                             .rack = range_of(rack),
+                             .roll_deg = range_of(roll),
+                             .newton = newton};
+    analysis = AnalyzeAxle(axle, AxlePathOf(axle, spec, axle.name()), newton);
   }
   if (!analysis->complete() && (!analysis->design_solved() || !allow_incomplete)) {
     throw SweepFailure(axle.name() + ": " + analysis->failure());

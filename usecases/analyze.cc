@@ -6,7 +6,9 @@
 #include <limits>
 
 #include "core/common/error.h"
+#include "core/io/axle_sweep_table.h"
 #include "core/kinematics/ackermann.h"
+#include "core/kinematics/axle_roll.h"
 
 namespace suspopt {
 namespace {
@@ -142,6 +144,31 @@ AxleAnalysis AnalyzeAxle(const AxleMechanism& axle, AxlePath path, const NewtonO
   RunAxleSweep(axle, newton, analysis.sweep);
   if (analysis.design_solved()) analysis.table = ComputeAxleTable(axle, analysis.sweep);
   return analysis;
+}
+
+AxlePath AxlePathOf(const AxleMechanism& axle, const AxleSweepSpec& spec,
+                    const std::string& source) {
+  if (spec.roll_deg && spec.sweep != "roll") {
+    throw InputError(source + ": roll gives the angles of the sweep \"roll\"", "sweep");
+  }
+  const MechanismDescription& left = axle.corner(Side::kLeft).description();
+  const TravelRange travel = spec.travel.value_or(left.travel);
+  if (spec.sweep == "bump") return AxlePath::Bump(travel);
+  if (spec.sweep == "roll") {
+    if (!spec.roll_deg) return AxlePath::Roll(travel);
+    try {
+      return RollPath(axle, *spec.roll_deg, spec.newton);
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what(), e.key());
+    }
+  }
+  if (spec.sweep == "steer") {
+    if (!axle.steers()) {
+      throw InputError(source + ": a steer sweep needs a steering block (a rack)", "sweep");
+    }
+    return AxlePath::Steer(spec.rack.value_or(left.steering->travel));
+  }
+  return ReadAxleSweepTable(spec.sweep);
 }
 
 }  // namespace suspopt

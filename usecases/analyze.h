@@ -81,4 +81,21 @@ struct AxleAnalysis {
 
 AxleAnalysis AnalyzeAxle(const AxleMechanism& axle, AxlePath path, const NewtonOptions& newton);
 
+// An axle's sweep by name, as `analyze AXLE --sweep` and Python's Axle.analyze give it.
+struct AxleSweepSpec {
+  std::string sweep;  // "bump", "roll", "steer" or the path of a CSV table (AxleSweepOf)
+  std::optional<TravelRange> travel = std::nullopt;  // bump, roll: unset, the left corner's
+  std::optional<TravelRange> rack = std::nullopt;    // steer: unset, its steering.travel
+  // roll: the body's roll in degrees (RollPath) instead of opposite travels.
+  std::optional<TravelRange> roll_deg = std::nullopt;
+  NewtonOptions newton = {};
+};
+
+// The path `spec` names. `source` (the axle's file or name) heads the messages of the axle's own
+// refusals. Throws InputError for roll angles with another sweep, a steer sweep of an axle
+// without a rack, a roll the axle cannot reach (RollPath), a bad range (TravelGrid) and a table's
+// errors (ReadAxleSweepTable, which name the table).
+AxlePath AxlePathOf(const AxleMechanism& axle, const AxleSweepSpec& spec,
+                    const std::string& source);
+
 }  // namespace suspopt

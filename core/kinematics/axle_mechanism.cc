@@ -1,5 +1,6 @@
 #include "core/kinematics/axle_mechanism.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -73,15 +74,13 @@ MechanismDescription WithoutAxle(MechanismDescription d) {
 
 // A mirrored axle's bar must be one bar: the mirror of its axis the same line.
 void RequireSymmetricAxis(const AntiRollBarDescription& bar) {
-  const Vec3 a = bar.axis[0], b = bar.axis[1];
-  const Vec3 along = (b - a).normalized();
-  for (const Vec3& p : {a, b}) {
-    const Vec3 mirrored(p.x(), -p.y(), p.z());
-    const Vec3 off = (mirrored - a) - along * along.dot(mirrored - a);
-    if (off.norm() > 1e-6) {
+  const auto axis = Eigen::ParametrizedLine<double, 3>::Through(bar.axis[0], bar.axis[1]);
+  for (const Vec3& p : bar.axis) {
+    const double off = axis.distance(Vec3(p.x(), -p.y(), p.z()));
+    if (off > 1e-6) {
       std::ostringstream text;
       text << "anti-roll bar '" << bar.name << "' axis is not symmetric about y = 0 (its mirror is "
-           << off.norm() << " mm off it): a mirrored axle has one bar across the car";
+           << off << " mm off it): a mirrored axle has one bar across the car";
       throw InputError(text.str(), std::string(kBarKey) + ".axis");
     }
   }
