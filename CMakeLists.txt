@@ -17,6 +17,11 @@ option(SUSPOPT_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; with ASan
 # without preloading the sanitizer runtime.
 option(SUSPOPT_BUILD_PYTHON "Build the Python module where python3-dev and pybind11-dev are" ON)
 option(SUSPOPT_BUILD_REPORT_PAGE "Build the HTML report's page where Node.js and npm are" ON)
+# The libraries compile their sources in batches of up to 8 (CMake's unity build): the headers'
+# templates (Eigen, Ceres' Jets, nlohmann-json) are then instantiated once per batch, not once per
+# file. Measured in docs/performance.md "Continuous integration". OFF builds file by file, as
+# the fuzz tree does, which keeps the sources correct either way.
+option(SUSPOPT_UNITY_BUILD "Compile each library's sources in batches (faster cold builds)" ON)
 
 include(GNUInstallDirs)
 include(cmake/SuspoptTargets.cmake)

@@ -8,6 +8,7 @@ add_library(suspopt_cli_lib STATIC
   criteria_plot.cc
   fit_options.cc
   identify_command.cc
+  import_command.cc
   front_plot.cc
   installed_data.cc
   mpi_job.cc
@@ -28,6 +29,7 @@ add_library(suspopt_cli_lib STATIC
   cli.cc)
 target_link_libraries(suspopt_cli_lib PUBLIC suspopt_usecases suspopt_bench CLI11::CLI11 nlohmann_json::nlohmann_json)
 suspopt_strict_warnings(suspopt_cli_lib)
+suspopt_unity_build(suspopt_cli_lib)
 add_executable(suspopt_cli main.cc)
 set_target_properties(suspopt_cli PROPERTIES OUTPUT_NAME suspopt)
 target_link_libraries(suspopt_cli PRIVATE suspopt_cli_lib)

@@ -15,6 +15,7 @@
 #include "apps/bench_command.h"
 #include "apps/exit_codes.h"
 #include "apps/identify_command.h"
+#include "apps/import_command.h"
 #include "apps/optimize_command.h"
 #include "apps/pareto_command.h"
 #include "apps/report_command.h"
@@ -110,6 +111,7 @@ int suspopt::cli::RunSuspopt(int argc, char** argv) {
   suspopt::cli::AddIdentifyCommand(app, &run);
   suspopt::cli::AddParetoCommand(app, &run);
   suspopt::cli::AddReportCommand(app, &run);
+  suspopt::cli::AddImportCommand(app, &run);
   suspopt::cli::AddBenchCommand(app, &run);
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "benchmarks/number_format.h"
 #include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/io/mechanism_file.h"
@@ -19,14 +20,6 @@
 
 namespace suspopt::bench {
 namespace {
-
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
-std::string Fixed(double v, const char* format) {
-  char text[64];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
 
 // A synthesis run's record: its status, and cost, iterations and evaluations summed over its fits.
 void FillFromSynthesis(const SynthesisResult& r, RunRecord& record) {
@@ -62,12 +55,12 @@ void JudgeWholeResult(const Mechanism& mechanism, const std::vector<CriterionTar
   }
   try {
     const WeightedDeviation d = WeightedRmsDeviation(achieved, targets);
-    record.quality = {{"weighted_rms_deviation", Number(d.total)},
-                      {"envelope_violation_mm", Number(violation)}};
+    record.quality = {{"weighted_rms_deviation", JsonNumber(d.total)},
+                      {"envelope_violation_mm", JsonNumber(violation)}};
     record.solved = converged && violation <= Box::kTolerance;
   } catch (const InputError& e) {
     record.quality = {{"weighted_rms_deviation", nullptr},
-                      {"envelope_violation_mm", Number(violation)}};
+                      {"envelope_violation_mm", JsonNumber(violation)}};
     record.solved = false;
     record.message += std::string(record.message.empty() ? "" : "; ") + e.what();
   }
@@ -85,7 +78,7 @@ std::vector<BenchCase> NistSuite(const SuiteData& data) {
       c.problem = name;
       c.start = std::to_string(start);
       DescribeProblem(*problem, c);
-      c.optimum = "certified RSS " + Fixed(dataset->certified_rss, "%.10g");
+      c.optimum = "certified RSS " + Formatted(dataset->certified_rss, "%.10g");
       c.source = "NIST StRD nonlinear regression, certified values";
       c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
       c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
@@ -110,7 +103,7 @@ std::vector<BenchCase> HsSuite() {
     c.problem = name;
     c.start = "x0";
     DescribeProblem(*problem, c);
-    c.optimum = "f* = " + Fixed(problem->f_star(), "%.10g");
+    c.optimum = "f* = " + Formatted(problem->f_star(), "%.10g");
     c.source = "Hock & Schittkowski (1981), problem " + name.substr(2);
     c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
     c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
@@ -118,8 +111,8 @@ std::vector<BenchCase> HsSuite() {
       FillFromSummary(s, record);
       const double error = std::isfinite(s.final_cost) ? HsObjectiveError(*problem, s.final_cost)
                                                        : std::numeric_limits<double>::infinity();
-      record.quality = {{"f_error", Number(error)},
-                        {"constraint_violation", Number(s.constraint_violation)}};
+      record.quality = {{"f_error", JsonNumber(error)},
+                        {"constraint_violation", JsonNumber(s.constraint_violation)}};
       record.solved = error <= 1e-6 && s.constraint_violation <= 1e-8;
     };
     cases.push_back(std::move(c));
@@ -140,7 +133,7 @@ std::vector<BenchCase> MghSuite() {
       c.problem = name;
       c.start = scale == 1.0 ? "x0" : (scale == 10.0 ? "10x0" : "100x0");
       DescribeProblem(*problem, c);
-      c.optimum = "f* = " + Fixed(problem->f_star(), "%.6g") + " (sum of squares)";
+      c.optimum = "f* = " + Formatted(problem->f_star(), "%.6g") + " (sum of squares)";
       c.source = "More, Garbow & Hillstrom (1981), problem " + std::to_string(problem->number());
       c.unsupported = [problem](const Solver& solver) { return solver.Unsupported(*problem); };
       c.run = [problem](const Solver& solver, const SolveLimits& limits, RunRecord& record) {
@@ -149,7 +142,7 @@ std::vector<BenchCase> MghSuite() {
         const double f = 2.0 * s.final_cost;
         const double error = std::isfinite(f) ? MghObjectiveError(*problem, f)
                                               : std::numeric_limits<double>::infinity();
-        record.quality = {{"f_error", Number(error)}};
+        record.quality = {{"f_error", JsonNumber(error)}};
         record.solved =
             std::isfinite(f) && std::abs(f - problem->f_star()) <= 1e-4 * problem->f_star() + 1e-10;
       };
@@ -172,7 +165,7 @@ std::vector<BenchCase> LargeSuite() {
         BenchCase c = CaseFromProblem(
             problem, "large", "x0",
             [](const SolverSummary& s) {
-              return nlohmann::json{{"kkt_error", Number(s.gradient_norm)}};
+              return nlohmann::json{{"kkt_error", JsonNumber(s.gradient_norm)}};
             },
             [](const SolverSummary& s) { return s.converged(); });
         c.optimum = "a first-order point (KKT)";
@@ -183,7 +176,7 @@ std::vector<BenchCase> LargeSuite() {
       BenchCase c = CaseFromProblem(
           problem, "large", "x0",
           [](const SolverSummary& s) {
-            return nlohmann::json{{"f_error", Number(std::abs(s.final_cost))}};
+            return nlohmann::json{{"f_error", JsonNumber(std::abs(s.final_cost))}};
           },
           [](const SolverSummary& s) {
             return std::isfinite(s.final_cost) && s.final_cost <= 1e-8;
@@ -389,8 +382,8 @@ std::vector<BenchCase> SimultaneousSuite(const SuiteData& data) {
         // The poses' error depends on the parameters alone, not on the stage's tolerance.
         const bool usable = solve.final().parameters.size() == simultaneous->parameter_count();
         record.quality["position_error_mm"] =
-            Number(usable ? simultaneous->MaxPositionError(solve.final().parameters.data())
-                          : std::numeric_limits<double>::infinity());
+            JsonNumber(usable ? simultaneous->MaxPositionError(solve.final().parameters.data())
+                              : std::numeric_limits<double>::infinity());
       };
       cases.push_back(std::move(c));
     }
@@ -427,7 +420,7 @@ std::string SummarizeWhole(const std::vector<const RunRecord*>& runs) {
     ++(whole ? whole_count : per_joint_count);
   }
   const auto mean = [](double sum, int count) {
-    return count > 0 ? Fixed(sum / count, "%.4f") : std::string("-");
+    return count > 0 ? Formatted(sum / count, "%.4f") : std::string("-");
   };
   return "mean weighted RMS deviation: per-joint " + mean(per_joint_sum, per_joint_count) +
          ", whole " + mean(whole_sum, whole_count);

@@ -15,7 +15,7 @@
 namespace suspopt::bench {
 namespace {
 
-std::string Number(double v) {
+std::string FourDigits(double v) {
   char text[40];
   std::snprintf(text, sizeof text, "%.4g", v);
   return text;
@@ -146,10 +146,11 @@ Comparison CompareStudies(const Study& before, const Study& after, double time_r
       const double ratio = b.time_median_s / a.time_median_s;
       const bool slower = ratio > time_ratio, faster = ratio < 1.0 / time_ratio;
       const bool apart = b.time_min_s > a.time_max_s || b.time_max_s < a.time_min_s;
-      const std::string text = "median time " + Number(a.time_median_s) + " s -> " +
-                               Number(b.time_median_s) + " s (x" + Number(ratio) + "; range " +
-                               Number(a.time_min_s) + "-" + Number(a.time_max_s) + " s -> " +
-                               Number(b.time_min_s) + "-" + Number(b.time_max_s) + " s)";
+      const std::string text = "median time " + FourDigits(a.time_median_s) + " s -> " +
+                               FourDigits(b.time_median_s) + " s (x" + FourDigits(ratio) +
+                               "; range " + FourDigits(a.time_min_s) + "-" +
+                               FourDigits(a.time_max_s) + " s -> " + FourDigits(b.time_min_s) +
+                               "-" + FourDigits(b.time_max_s) + " s)";
       if ((slower || faster) && !apart) ++comparison.noise.within_spread;
       if (slower && apart) add(id, ChangeKind::kSlower, text);
       if (faster && apart) add(id, ChangeKind::kFaster, text);
@@ -184,8 +185,8 @@ std::string ComparisonReport(const Comparison& comparison, bool with_times) {
   }
   if (with_times) {
     const TimeNoise& noise = comparison.noise;
-    out << "time noise: median spread of a run's samples x" << Number(noise.spread_before)
-        << " before, x" << Number(noise.spread_after) << " after";
+    out << "time noise: median spread of a run's samples x" << FourDigits(noise.spread_before)
+        << " before, x" << FourDigits(noise.spread_after) << " after";
     if (noise.within_spread > 0) {
       out << "; " << noise.within_spread
           << (noise.within_spread == 1 ? " median ratio" : " median ratios")

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "benchmarks/data_profile.h"
+#include "benchmarks/number_format.h"
 #include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
@@ -22,12 +23,6 @@ namespace suspopt::bench {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string Fixed(double v, const char* format) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
-}
 
 double QualityNumber(const nlohmann::json& q, const char* key) {
   return q.contains(key) && q[key].is_number() ? q[key].get<double>() : std::nan("");
@@ -84,17 +79,18 @@ void WriteProfileFigure(const std::string& dir, const std::string& stem, const s
     for (std::size_t i = 0; i < curves.size(); ++i) {
       const StepCurve& c = curves[i];
       const double n = static_cast<double>(c.values.size());
-      data +=
-          "# " + OneLine(panel) + " " + OneLine(c.solver) + "\n" + Fixed(left, "%.10g") + " 0\n";
+      data += "# " + OneLine(panel) + " " + OneLine(c.solver) + "\n" + Formatted(left, "%.10g") +
+              " 0\n";
       double solved = 0.0;
       for (std::size_t k = 0; k < c.values.size() && std::isfinite(c.values[k]); ++k) {
         const double fraction = static_cast<double>(k + 1) / n;
-        data += Fixed(c.values[k], "%.10g") + " " + Fixed(fraction, "%.10g") + "\n";
-        csv += CsvField(panel) + "," + CsvField(c.solver) + "," + Fixed(c.values[k], "%.10g") +
-               "," + Fixed(fraction, "%.10g") + "\n";
+        data += Formatted(c.values[k], "%.10g") + " " + Formatted(fraction, "%.10g") + "\n";
+        csv += CsvField(panel) + "," + CsvField(c.solver) + "," + Formatted(c.values[k], "%.10g") +
+               "," + Formatted(fraction, "%.10g") + "\n";
         solved = k + 1;
       }
-      data += Fixed(right, "%.10g") + " " + Fixed(n > 0 ? solved / n : 0.0, "%.10g") + "\n\n\n";
+      data +=
+          Formatted(right, "%.10g") + " " + Formatted(n > 0 ? solved / n : 0.0, "%.10g") + "\n\n\n";
       plot << (i ? ", " : "") << "$profile index " << block++ << " using 1:2 with steps lw 2 title "
            << GnuplotLabel(c.solver);
     }
@@ -170,7 +166,7 @@ TextTable SummaryTable(const std::vector<RunRecord>& runs) {
     const std::string quality = SummarizeQuality(SuiteOrCustom(key.first), row.judged);
     table.AddRow({key.first, key.second, std::to_string(row.runs), std::to_string(row.solved),
                   std::to_string(row.unsupported), std::to_string(row.failed), quality,
-                  Fixed(row.time, "%.3f") + " s"});
+                  Formatted(row.time, "%.3f") + " s"});
   }
   return table;
 }
@@ -198,17 +194,17 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
     for (const RunRecord& r : runs) {
       const auto q = [&](const char* key) {
         const double v = QualityNumber(r.quality, key);
-        return std::isfinite(v) ? Fixed(v, "%.10g") : std::string();
+        return std::isfinite(v) ? Formatted(v, "%.10g") : std::string();
       };
       csv += CsvField(r.suite) + "," + CsvField(r.problem) + "," + CsvField(r.start) + "," +
              CsvField(r.solver) + "," + CsvField(r.status) + "," + (r.solved ? "true" : "false") +
-             "," + (std::isfinite(r.cost) ? Fixed(r.cost, "%.10g") : "") + "," + q("lre") + "," +
-             q("f_error") + "," + q("constraint_violation") + "," + q("max_deviation") + "," +
+             "," + (std::isfinite(r.cost) ? Formatted(r.cost, "%.10g") : "") + "," + q("lre") +
+             "," + q("f_error") + "," + q("constraint_violation") + "," + q("max_deviation") + "," +
              q("weighted_rms_deviation") + "," +
              (r.iterations >= 0 ? std::to_string(r.iterations) : std::string()) + "," +
              std::to_string(r.evaluations) + "," + std::to_string(r.derivative_evaluations) + "," +
-             Fixed(r.time_median_s, "%.6g") + "," + Fixed(r.time_min_s, "%.6g") + "," +
-             Fixed(r.time_max_s, "%.6g") + "," + CsvField(r.message) + "\n";
+             Formatted(r.time_median_s, "%.6g") + "," + Formatted(r.time_min_s, "%.6g") + "," +
+             Formatted(r.time_max_s, "%.6g") + "," + CsvField(r.message) + "\n";
     }
     WriteOutputFile(path("results.csv"), csv);
   }
@@ -237,7 +233,7 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
       if (data.empty()) continue;
       std::vector<std::pair<std::string, std::vector<StepCurve>>> panels;
       for (const DataProfileCurve& c : data) {
-        const std::string title = "tau = " + Fixed(c.tau, "%.0e");
+        const std::string title = "tau = " + Formatted(c.tau, "%.0e");
         if (panels.empty() || panels.back().first != title) panels.push_back({title, {}});
         panels.back().second.push_back({c.solver, c.costs});
       }
@@ -267,7 +263,7 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
   md << "# suspopt benchmark study\n\n"
      << runs.size() << " (case, solver) pairs, " << supported << " run, " << solved << " solved, "
      << failed << " failed runs (crash, time-out or error); "
-     << "wall time " << Fixed(wall_time_s, "%.1f") << " s.\n\n"
+     << "wall time " << Formatted(wall_time_s, "%.1f") << " s.\n\n"
      << SummaryTable(runs).Markdown() << "\n"
      << SolvedLegend(runs) << "Total time: the sum of the runs' median times.\n\n"
      << "Performance profiles (time; a case counts for the solvers that ran on its suite, "

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <limits>
 
+#include "benchmarks/number_format.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
 
@@ -16,8 +17,6 @@ constexpr std::size_t kMaxIdentifierBytes = 64;
 constexpr std::size_t kMaxLabelBytes = 256;
 constexpr std::size_t kMaxMessageBytes = 65536;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 // Empty when `text` is 1 to 64 letters, digits, '_' and '-' (a suite's or a status's name); else
 // why not.
@@ -184,10 +183,10 @@ class Fields {
 nlohmann::json ToJson(const RunRecord& r) {
   nlohmann::json history = nlohmann::json::array();
   for (const HistoryPoint& p : r.history) {
-    history.push_back({p.evaluation, Number(p.best_cost), p.derivative_evaluations});
+    history.push_back({p.evaluation, JsonNumber(p.best_cost), p.derivative_evaluations});
   }
   nlohmann::json x = nlohmann::json::array();
-  for (double v : r.x) x.push_back(Number(v));
+  for (double v : r.x) x.push_back(JsonNumber(v));
   return {{"suite", r.suite},
           {"problem", r.problem},
           {"start", r.start},
@@ -196,12 +195,12 @@ nlohmann::json ToJson(const RunRecord& r) {
           {"status", r.status},
           {"message", r.message},
           {"solved", r.solved},
-          {"cost", Number(r.cost)},
+          {"cost", JsonNumber(r.cost)},
           {"quality", r.quality},
           {"parameters", r.parameters},
-          {"initial_cost", Number(r.initial_cost)},
+          {"initial_cost", JsonNumber(r.initial_cost)},
           {"x", x},
-          {"gradient_norm", Number(r.gradient_norm)},
+          {"gradient_norm", JsonNumber(r.gradient_norm)},
           {"iterations", r.iterations >= 0 ? nlohmann::json(r.iterations) : nlohmann::json()},
           {"evaluations", r.evaluations},
           {"derivative_evaluations", r.derivative_evaluations},
@@ -211,7 +210,7 @@ nlohmann::json ToJson(const RunRecord& r) {
             {"min", r.time_min_s},
             {"max", r.time_max_s},
             {"samples", r.time_samples_s},
-            {"overhead", Number(r.overhead_s)}}}};
+            {"overhead", JsonNumber(r.overhead_s)}}}};
 }
 
 RunRecord RunRecordFromJson(const nlohmann::json& j, const std::string& where) {

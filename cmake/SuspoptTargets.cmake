@@ -3,6 +3,13 @@ function(suspopt_strict_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
 endfunction()
 
+# Each library's sources in batches of 8 when SUSPOPT_UNITY_BUILD is on (see CMakeLists.txt).
+function(suspopt_unity_build target)
+  if(SUSPOPT_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
+
 # A static library of the project, suspopt::<export_name>, built from the current folder's sources
 # with strict warnings; its headers install to include/suspopt/<folder>, the folder's path in the
 # source tree (core/kinematics, solvers, ...).
@@ -11,6 +18,7 @@ function(suspopt_library target export_name)
   add_library(suspopt::${export_name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON)
   suspopt_strict_warnings(${target})
+  suspopt_unity_build(${target})
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspopt/${folder}
           FILES_MATCHING PATTERN "*.h" PATTERN "data" EXCLUDE)

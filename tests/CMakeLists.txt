@@ -22,6 +22,11 @@ function(suspopt_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} suspopt_test_support
                         GTest::gtest_main)
   suspopt_strict_warnings(${name})
+  # The test's own code at -O1: what it checks runs in the libraries, built as the tree is; the
+  # tests' compilation is the larger part of a cold build (measured: cli_report_test.cc 22.6 s at
+  # -O3, 15.3 s at -O1). At -O1 GCC 12 takes Eigen's copy of an empty dynamic vector for a read of
+  # uninitialised memory (a false positive it does not raise at -O3): that warning is off here.
+  target_compile_options(${name} PRIVATE -O1 -Wno-maybe-uninitialized)
   set(filter "*")
   if(SUSPOPT_SANITIZE AND ARG_RELEASE_ONLY)
     list(JOIN ARG_RELEASE_ONLY ":" skipped)
@@ -49,10 +54,12 @@ suspopt_add_test(axle_sweep_test suspopt_core)
 suspopt_add_test(axle_mechanism_test suspopt_core)
 suspopt_add_test(axle_roll_test suspopt_core)
 suspopt_add_test(axle_sweep_table_test suspopt_core)
+suspopt_add_test(suspension_explorer_test suspopt_usecases)
 suspopt_add_test(travel_grid_test suspopt_core)
 suspopt_add_test(cli_analyze_test suspopt_core END_TO_END)
 suspopt_add_test(mechanism_scene_test suspopt_usecases)
 suspopt_add_test(cli_report_test suspopt_core END_TO_END)
+suspopt_add_test(cli_import_test suspopt_core END_TO_END)
 
 # Tests written in Python run with Debian's python3 (its python3-jsonschema, python3-yaml,
 # python3-numpy and python3-pytest, which scripts/setup installs), not whichever python3 comes

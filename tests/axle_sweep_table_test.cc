@@ -25,6 +25,20 @@ TEST(AxleSweepTableTest, ReadsTheRowsInOrderWithMissingColumnsAtZero) {
   EXPECT_EQ(path.positions[2].travel_left_mm, -1.0);
 }
 
+TEST(AxleSweepTableTest, TheWrittenTableReadsBackToTheSameValues) {
+  const std::vector<AxleInput> positions = {
+      {.travel_left_mm = 0.0, .travel_right_mm = 0.0, .rack_mm = 0.0},
+      {.travel_left_mm = 1.0 / 3.0, .travel_right_mm = -12.5, .rack_mm = 1e-7},
+      {.travel_left_mm = -40.0, .travel_right_mm = 40.0, .rack_mm = -3.25}};
+  const AxlePath path = AxleSweepOf(ParseCsvTable(AxleSweepTableText(positions), "sweep.csv"));
+  ASSERT_EQ(path.size(), positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    EXPECT_EQ(path.positions[i].travel_left_mm, positions[i].travel_left_mm);
+    EXPECT_EQ(path.positions[i].travel_right_mm, positions[i].travel_right_mm);
+    EXPECT_EQ(path.positions[i].rack_mm, positions[i].rack_mm);
+  }
+}
+
 TEST(AxleSweepTableTest, RefusesWithOneLine) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"a,b\n0,0\n", "sweep.csv: sweep: none of the columns travel_mm_left"},

@@ -227,6 +227,25 @@ TEST(AxleSweepTest, APathWithoutTheDesignPositionIsRefused) {
   EXPECT_EQ(path.design_index, 1u);
 }
 
+// A path may go out and back (a table, the peer's sweeps): each run is predicted from its own
+// steps, so the way back solves and meets the way out.
+TEST(AxleSweepTest, AnOutAndBackPathMeetsItselfOnTheWayBack) {
+  const AxleMechanism axle = LoadAxleExample("pushrod_axle.yaml");
+  std::vector<AxleInput> positions;
+  for (double t : {0.0, 10.0, 20.0, 30.0, 40.0, 30.0, 20.0, 10.0, 0.0, -10.0, -20.0, -10.0, 0.0}) {
+    positions.push_back({.travel_left_mm = t, .travel_right_mm = -t, .rack_mm = 0.0});
+  }
+  const AxleSweepData data = Sweep(axle, AxlePath::Of("table", positions));
+  ASSERT_TRUE(data.complete()) << data.Describe();
+  for (const auto& [out, back] :
+       std::vector<std::pair<int, int>>{{3, 5}, {0, 8}, {9, 11}, {0, 12}}) {
+    for (const SweepData& corner : data.corners) {
+      EXPECT_LT((corner.poses[out].g - corner.poses[back].g).norm(), 1e-9) << out << " " << back;
+      EXPECT_LT((corner.poses[out].gd - corner.poses[back].gd).norm(), 1e-9);
+    }
+  }
+}
+
 // A corner that cannot reach a position ends the axle's rows there, and says which corner.
 TEST(AxleSweepTest, ACornerThatStopsEndsTheAxlesRows) {
   const AxleMechanism axle = LoadAxleExample("pushrod_axle.yaml");

@@ -5,6 +5,7 @@ suspopt_library(suspopt_usecases usecases
   envelopes.cc
   html_report.cc
   identify.cc
+  import_mechanism.cc
   mechanism_scene.cc
   optimize.cc
   pareto_study.cc

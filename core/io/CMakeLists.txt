@@ -11,7 +11,9 @@ suspopt_library(suspopt_io io
   mechanism_file.cc
   memory_limit.cc
   output_file.cc
-  text_table.cc)
+  suspension_explorer.cc
+  text_table.cc
+  yaml_reader.cc)
 target_link_libraries(suspopt_io PUBLIC suspopt_kinematics nlohmann_json::nlohmann_json
                                  PRIVATE yaml-cpp ${SUSPOPT_CSV_LIBRARY})
 target_include_directories(suspopt_io PRIVATE ${SUSPOPT_CSV_INCLUDE_DIR})

@@ -11,13 +11,16 @@
 #include "core/io/csv_table.h"
 
 namespace suspopt {
+namespace {
+
+constexpr std::array<const char*, 3> kColumns{"travel_mm_left", "travel_mm_right", "rack_mm"};
+
+}  // namespace
 
 AxlePath ReadAxleSweepTable(const std::string& path) { return AxleSweepOf(ReadCsvTable(path)); }
 
 AxlePath AxleSweepOf(const CsvTable& table) {
   const std::string& path = table.path;
-  static constexpr std::array<const char*, 3> kColumns{"travel_mm_left", "travel_mm_right",
-                                                       "rack_mm"};
   std::array<const std::vector<double>*, 3> columns{};
   bool any = false;
   for (std::size_t k = 0; k < kColumns.size(); ++k) {
@@ -49,6 +52,16 @@ AxlePath AxleSweepOf(const CsvTable& table) {
   } catch (const InputError& e) {
     throw InputError(path + ": sweep: " + e.what(), e.key());
   }
+}
+
+std::string AxleSweepTableText(const std::vector<AxleInput>& positions) {
+  std::ostringstream out;
+  out.precision(17);
+  out << kColumns[0] << ',' << kColumns[1] << ',' << kColumns[2] << '\n';
+  for (const AxleInput& p : positions) {
+    out << p.travel_left_mm << ',' << p.travel_right_mm << ',' << p.rack_mm << '\n';
+  }
+  return out.str();
 }
 
 }  // namespace suspopt

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/io/csv_table.h"
 #include "core/kinematics/axle_sweep.h"
@@ -16,5 +17,9 @@ namespace suspopt {
 AxlePath ReadAxleSweepTable(const std::string& path);
 // The same from a table already read (its path names it in messages).
 AxlePath AxleSweepOf(const CsvTable& table);
+
+// `positions` as the CSV table ReadAxleSweepTable reads back to the same values (a header row,
+// then one row per position, 17 significant digits).
+std::string AxleSweepTableText(const std::vector<AxleInput>& positions);
 
 }  // namespace suspopt

@@ -1,7 +1,5 @@
 #include "core/io/mechanism_file.h"
 
-#include <yaml-cpp/depthguard.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -10,14 +8,13 @@
 #include <map>
 #include <optional>
 #include <sstream>
-#include <unordered_set>
 #include <vector>
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
-#include "core/common/utf8.h"
 #include "core/io/input_file.h"
+#include "core/io/yaml_reader.h"
 #include "core/kinematics/criterion.h"
 
 namespace suspopt {
@@ -83,227 +80,7 @@ std::string ShapeExample(const std::string& key) {
   return {};
 }
 
-// `what` was expected at `key`, with an example where there is one.
-std::string Expected(const std::string& key, const std::string& what) {
-  const std::string example = ShapeExample(key);
-  return "expected " + what + (example.empty() ? "" : ", e.g. " + example);
-}
-
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& key,
-                         const std::string& message) const {
-    int line = -1;
-    if (node.IsDefined() && node.Mark().line >= 0) line = node.Mark().line + 1;
-    throw InputError(Where(line, key) + message, key);
-  }
-
-  std::string Where(int line, const std::string& key) const {
-    std::string where = source_;
-    if (line > 0) {
-      where += ':';
-      where += std::to_string(line);
-    }
-    where += ": ";
-    // Keys can hold text from the file that was refused: keep the message on one line.
-    if (!key.empty()) where += OneLine(key) + ": ";
-    return where;
-  }
-
-  // Line of `key` or of its nearest recorded parent; -1 when unknown.
-  int LineOf(std::string key) const {
-    while (true) {
-      if (const auto it = lines_.find(key); it != lines_.end()) return it->second;
-      const std::size_t dot = key.rfind('.');
-      if (dot == std::string::npos) return -1;
-      key.resize(dot);
-    }
-  }
-
-  void Record(const std::string& key, const YAML::Node& node) {
-    if (node.IsDefined()) lines_.emplace(key, node.Mark().line + 1);
-  }
-
-  // What the keys of a mapping are: fixed words (`allowed`), names of parts (validated by
-  // PartNameProblem), or anything (joint ids, checked later against the mechanism).
-  enum class Keys { kWords, kPartNames, kAny };
-
-  // The entries of a mapping, in file order, each recorded under `key.entry`. Fails on anything
-  // but a mapping, on duplicate keys (in linear time: a hash set), on keys outside `allowed`
-  // (kWords) and on invalid names (kPartNames).
-  std::vector<std::pair<std::string, YAML::Node>> Entries(const YAML::Node& node,
-                                                          const std::string& key,
-                                                          const std::vector<std::string>& allowed,
-                                                          Keys keys = Keys::kWords) {
-    if (!node.IsMap()) Fail(node, key, Expected(key, "a mapping (key: value pairs)"));
-    std::vector<std::pair<std::string, YAML::Node>> entries;
-    std::unordered_set<std::string> seen;
-    for (const auto& entry : node) {
-      if (!entry.first.IsScalar()) Fail(entry.first, key, "expected a plain key");
-      const std::string name = entry.first.Scalar();
-      if (keys == Keys::kPartNames) {
-        if (const std::string problem = PartNameProblem(name); !problem.empty()) {
-          Fail(entry.first, key, problem);
-        }
-      }
-      const std::string child = key.empty() ? name : key + "." + name;
-      if (!seen.insert(name).second) Fail(entry.first, child, "key appears twice");
-      if (keys == Keys::kWords &&
-          std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-        std::string expected;
-        for (const std::string& a : allowed) {
-          if (!expected.empty()) expected += ", ";
-          expected += a;
-        }
-        Fail(entry.first, key,
-             "unknown key " + Quoted(name) + " (expected one of: " + expected + ")");
-      }
-      Record(child, entry.first);
-      entries.emplace_back(name, entry.second);
-    }
-    return entries;
-  }
-
-  static std::optional<YAML::Node> Find(
-      const std::vector<std::pair<std::string, YAML::Node>>& entries, const std::string& name) {
-    for (const auto& [key, value] : entries) {
-      if (key == name) return value;
-    }
-    return std::nullopt;
-  }
-
-  YAML::Node Require(const YAML::Node& map,
-                     const std::vector<std::pair<std::string, YAML::Node>>& entries,
-                     const std::string& key, const std::string& name) const {
-    if (auto value = Find(entries, name)) return *value;
-    Fail(map, key.empty() ? name : key + "." + name, "missing required key '" + name + "'");
-  }
-
-  // A plain (unquoted) or !!float / !!int tagged scalar that reads as a finite number: "260" in
-  // quotes is a string, not a number.
-  double Number(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar()) Fail(node, key, "expected a number");
-    const std::string& text = node.Scalar();
-    const std::string& tag = node.Tag();
-    if (tag != "?" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int") {
-      Fail(node, key,
-           "expected a number, got the string " + Quoted(text) +
-               (tag == "!" ? " (a quoted value is text: remove the quotes)" : ""));
-    }
-    double value = 0.0;
-    if (!YAML::convert<double>::decode(node, value)) {
-      Fail(node, key, "expected a number, got " + Quoted(text));
-    }
-    if (std::isnan(value)) Fail(node, key, "NaN is not a valid number here");
-    if (!std::isfinite(value))
-      Fail(node, key, "infinite value " + Quoted(text) + " is not allowed");
-    return value;
-  }
-
-  // A number with limit ≥ |value|.
-  double Bounded(const YAML::Node& node, const std::string& key, double limit,
-                 const char* what) const {
-    const double value = Number(node, key);
-    if (std::abs(value) > limit) {
-      std::ostringstream text;
-      text << what << " " << value << " is beyond the plausible limit of ±" << limit << " mm";
-      Fail(node, key, text.str());
-    }
-    return value;
-  }
-
-  Vec3 Point(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 3) {
-      Fail(node, key, Expected(key, "a point [x, y, z] of three numbers in mm"));
-    }
-    const double limit = limits::kMaxCoordinateMm;
-    return {Bounded(node[0], key, limit, "coordinate"), Bounded(node[1], key, limit, "coordinate"),
-            Bounded(node[2], key, limit, "coordinate")};
-  }
-
-  std::string String(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsScalar() || node.Scalar().empty()) Fail(node, key, "expected a name");
-    return node.Scalar();
-  }
-
-  // A part name (link, joint, carrier point): see core/common/names.h.
-  std::string Name(const YAML::Node& node, const std::string& key) const {
-    std::string name = String(node, key);
-    if (const std::string problem = PartNameProblem(name); !problem.empty()) {
-      Fail(node, key, problem);
-    }
-    return name;
-  }
-
- private:
-  std::string source_;
-  std::map<std::string, int> lines_;
-};
-
-// Counts documents without building them; only the start of the second one is kept.
-class DocumentStarts final : public YAML::EventHandler {
- public:
-  void OnDocumentStart(const YAML::Mark& mark) override { line_ = mark.line; }
-  void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
-  int line() const { return line_; }
-
- private:
-  int line_ = -1;
-};
-
-// The 1-based line where a second YAML document starts, 0 when there is none. Two calls of
-// HandleNextDocument at most: yaml-cpp 0.7's LoadAll loops forever, allocating, on input such as
-// "," (its issue #1040), so it is not used.
-int SecondDocumentLine(std::string_view text) {
-  std::istringstream in{std::string(text)};
-  YAML::Parser parser(in);
-  DocumentStarts starts;
-  if (!parser.HandleNextDocument(starts)) return 0;
-  if (!parser.HandleNextDocument(starts)) return 0;
-  // The mark can lie on the previous document's last line: report the separator's line.
-  int line = 0;
-  for (std::size_t begin = 0; begin < text.size(); ++line) {
-    const std::size_t end = std::min(text.find('\n', begin), text.size());
-    const std::string_view row = text.substr(begin, end - begin);
-    if (line >= starts.line() && (row.rfind("---", 0) == 0 || row.rfind("...", 0) == 0)) {
-      return line + 1;
-    }
-    begin = end + 1;
-  }
-  return std::max(starts.line(), 0) + 1;
-}
-
-int LineAt(std::string_view text, std::size_t offset) {
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
-}
-
-void CheckText(std::string_view text, const std::string& source) {
-  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    throw InputError(source + ":" + std::to_string(LineAt(text, nul)) +
-                     ": binary data (NUL bytes): not a YAML mechanism file");
-  }
-  // Strict UTF-8 (no overlong forms, no surrogates): a binary file would otherwise surface as an
-  // odd parse error, and names must be valid text for every output.
-  if (const auto bad = FirstInvalidUtf8(text)) {
-    throw InputError(source + ":" + std::to_string(LineAt(text, *bad)) +
-                     ": not UTF-8 text (an invalid byte sequence): not a YAML mechanism file");
-  }
-  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
-    throw InputError(source + ": the file is empty");
-  }
-}
+using Reader = YamlReader;
 
 void ParseWheel(Reader& r, const YAML::Node& node, WheelDescription& wheel) {
   const auto entries = r.Entries(node, "wheel", {"center", "axis_point", "static", "radius"});
@@ -360,7 +137,8 @@ Link ParseLink(Reader& r, const YAML::Node& node, std::size_t index) {
   }
   const YAML::Node carrier = r.Require(node, entries, key, "carrier");
   if (!carrier.IsSequence())
-    r.Fail(carrier, key + ".carrier", Expected(key + ".carrier", "a list of carrier point names"));
+    r.Fail(carrier, key + ".carrier",
+           r.Expected(key + ".carrier", "a list of carrier point names"));
   r.Record(key + ".carrier", carrier);
   for (const auto& point : carrier) link.carrier.push_back(r.Name(point, key + ".carrier"));
   return link;
@@ -379,7 +157,7 @@ EnvelopeDescription ParseEnvelope(Reader& r, const YAML::Node& node, const std::
   if (min) envelope.box = Box{r.Point(*min, key + ".min"), r.Point(*max, key + ".max")};
   if (envelope.half_width.has_value() == envelope.box.has_value()) {
     r.Fail(node, key,
-           Expected(key, "either {half_width: [x, y, z]} or {min: [x, y, z], max: [x, y, z]}"));
+           r.Expected(key, "either {half_width: [x, y, z]} or {min: [x, y, z], max: [x, y, z]}"));
   }
   return envelope;
 }
@@ -407,7 +185,7 @@ SteeringDescription ParseSteering(Reader& r, const YAML::Node& node) {
 }
 
 std::vector<RockerDescription> ParseRockers(Reader& r, const YAML::Node& node) {
-  if (!node.IsSequence()) r.Fail(node, "rockers", Expected("rockers", "a list of rockers"));
+  if (!node.IsSequence()) r.Fail(node, "rockers", r.Expected("rockers", "a list of rockers"));
   std::vector<RockerDescription> rockers;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
@@ -419,7 +197,7 @@ std::vector<RockerDescription> ParseRockers(Reader& r, const YAML::Node& node) {
     r.Record(key, item);
     const YAML::Node axis = r.Require(item, entries, key, "axis");
     if (!axis.IsSequence() || axis.size() != 2) {
-      r.Fail(axis, key + ".axis", Expected(key + ".axis", "a list of two chassis points"));
+      r.Fail(axis, key + ".axis", r.Expected(key + ".axis", "a list of two chassis points"));
     }
     r.Record(key + ".axis", axis);
     for (std::size_t k = 0; k < 2; ++k) rocker.axis[k] = r.Point(axis[k], key + ".axis");
@@ -442,7 +220,7 @@ std::vector<RockerDescription> ParseRockers(Reader& r, const YAML::Node& node) {
 }
 
 std::vector<DamperDescription> ParseDampers(Reader& r, const YAML::Node& node) {
-  if (!node.IsSequence()) r.Fail(node, "dampers", Expected("dampers", "a list of dampers"));
+  if (!node.IsSequence()) r.Fail(node, "dampers", r.Expected("dampers", "a list of dampers"));
   std::vector<DamperDescription> dampers;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
@@ -517,7 +295,7 @@ SynthesisDescription ParseSynthesis(Reader& r, const YAML::Node& node) {
       if (id == "half_width" || id == "min" || id == "max") {
         r.Fail(value, "synthesis.envelope",
                "the envelope holds one box per joint id, or a default for every joint: " +
-                   Expected("synthesis.envelope", "joint ids or default"));
+                   r.Expected("synthesis.envelope", "joint ids or default"));
       }
       if (id == "default") {
         const auto d = r.Entries(value, key, {"half_width"});
@@ -562,7 +340,7 @@ AxleDescription ParseAxle(Reader& r, const YAML::Node& node) {
     if (auto name = Reader::Find(bar_entries, "name")) bar.name = r.Name(*name, key + ".name");
     const YAML::Node axis = r.Require(*bar_node, bar_entries, key, "axis");
     if (!axis.IsSequence() || axis.size() != 2) {
-      r.Fail(axis, key + ".axis", Expected(key + ".axis", "a list of two chassis points"));
+      r.Fail(axis, key + ".axis", r.Expected(key + ".axis", "a list of two chassis points"));
     }
     r.Record(key + ".axis", axis);
     for (std::size_t k = 0; k < 2; ++k) bar.axis[k] = r.Point(axis[k], key + ".axis");
@@ -590,25 +368,10 @@ AxleDescription ParseAxle(Reader& r, const YAML::Node& node) {
   return axle;
 }
 
-MechanismDescription Parse(Reader& r, std::string_view text, const std::string& source) {
-  CheckText(text, source);
-  YAML::Node root;
-  int second_document = 0;  // its line, 0 when there is none
-  try {
-    root = YAML::Load(std::string(text));
-    second_document = SecondDocumentLine(text);
-  } catch (const YAML::DeepRecursion& e) {
-    throw InputError(r.Where(e.mark.line + 1, "") + "nested " + std::to_string(e.depth()) +
-                     " levels deep, beyond yaml-cpp's limit");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(r.Where(e.mark.line + 1, "") + "YAML syntax error: " + e.msg);
-  }
+MechanismDescription Parse(Reader& r, std::string_view text) {
+  const YAML::Node root = r.Load(text, "a YAML mechanism file");
   if (!root.IsMap())
     r.Fail(root, "", "expected a mechanism (a YAML mapping with name, frame, ...)");
-  if (second_document != 0) {
-    throw InputError(r.Where(second_document, "") +
-                     "a second YAML document (after '---' or '...'): a mechanism file holds one");
-  }
   const auto entries =
       r.Entries(root, "",
                 {"name", "frame", "wheel", "carrier", "reference_point", "links", "travel",
@@ -645,7 +408,7 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
 
   const YAML::Node links = r.Require(root, entries, "", "links");
   if (!links.IsSequence() || links.size() == 0) {
-    r.Fail(links, "links", Expected("links", "a list of links"));
+    r.Fail(links, "links", r.Expected("links", "a list of links"));
   }
   for (std::size_t i = 0; i < links.size(); ++i) d.links.push_back(ParseLink(r, links[i], i));
 
@@ -664,13 +427,13 @@ MechanismDescription Parse(Reader& r, std::string_view text, const std::string& 
 }  // namespace
 
 MechanismDescription ParseMechanismDescription(std::string_view text, const std::string& source) {
-  Reader reader(source);
-  return Parse(reader, text, source);
+  Reader reader(source, ShapeExample);
+  return Parse(reader, text);
 }
 
 Mechanism ParseMechanism(std::string_view text, const std::string& source) {
-  Reader reader(source);
-  MechanismDescription description = Parse(reader, text, source);
+  Reader reader(source, ShapeExample);
+  MechanismDescription description = Parse(reader, text);
   try {
     return Mechanism(std::move(description));
   } catch (const InputError& e) {
@@ -683,8 +446,8 @@ Mechanism LoadMechanism(const std::string& path) {
 }
 
 AxleMechanism ParseAxle(std::string_view text, const std::string& source) {
-  Reader reader(source);
-  MechanismDescription left = Parse(reader, text, source);
+  Reader reader(source, ShapeExample);
+  MechanismDescription left = Parse(reader, text);
   if (!left.axle) {
     throw InputError(reader.Where(-1, "axle") +
                          "no axle block: this is a corner (an axle file adds `axle: {right: "
@@ -717,9 +480,9 @@ AxleMechanism LoadAxle(const std::string& path) {
   return ParseAxle(ReadInputFile(path, "mechanism file"), path);
 }
 
-std::string MechanismFileText(const MechanismDescription& description) {
+std::string MechanismFileText(const MechanismDescription& description, std::string_view comment) {
   std::ostringstream out;
-  WriteMechanismFile(description, out);
+  WriteMechanismFile(description, out, comment);
   return out.str();
 }
 

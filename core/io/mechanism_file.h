@@ -45,6 +45,8 @@ void WriteMechanismFile(const MechanismDescription& description, std::ostream& o
 
 // The same file as text: what a result's JSON holds under "mechanism_file" (docs/report.md), so
 // that `suspopt report` and programs can rebuild the mechanism a result came from.
-std::string MechanismFileText(const MechanismDescription& description);
+// `comment` as WriteMechanismFile's.
+std::string MechanismFileText(const MechanismDescription& description,
+                              std::string_view comment = {});
 
 }  // namespace suspopt

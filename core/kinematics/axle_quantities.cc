@@ -16,7 +16,7 @@
 namespace suspopt {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kAtInfinity = std::numeric_limits<double>::infinity();
 
 // What the axle's quantities read of one corner at one position.
 struct CornerState {
@@ -85,7 +85,7 @@ std::pair<double, double> RollCentre(const AxleMechanism& axle, const CornerStat
   Eigen::Matrix2d a;
   a << nl, -nr;
   const double det = a.determinant();
-  if (!(std::abs(det) > 1e-12 * nl.norm() * nr.norm())) return {kInfinity, kInfinity};
+  if (!(std::abs(det) > 1e-12 * nl.norm() * nr.norm())) return {kAtInfinity, kAtInfinity};
   const Eigen::Vector2d centre = kl + nl * a.partialPivLu().solve(kr - kl)(0);
   const Eigen::Vector2d along = (kl - kr).normalized();  // towards the left
   Eigen::Vector2d up(-along.y(), along.x());

@@ -117,7 +117,7 @@ struct DamperDescription {
   std::string on = "carrier";
   Vec3 point = Vec3::Zero();
   // The spring's rate along it, N/mm, when it holds one (a coil-over): gives the wheel rate.
-  std::optional<double> rate;
+  std::optional<double> rate = std::nullopt;
 };
 
 enum class Axle { kFront, kRear };

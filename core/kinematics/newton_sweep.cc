@@ -39,16 +39,34 @@ void ApplyStep(const UnknownVector& step, CarrierPose* pose) {
   pose->gd += step.segment<3>(5);
 }
 
+// The dot product of a path's steps a → b and c → d in its inputs (the travel and the drivers).
+double PathStepDot(const SweepData& data, std::size_t a, std::size_t b, std::size_t c,
+                   std::size_t d) {
+  double dot =
+      (data.path_travel[b] - data.path_travel[a]) * (data.path_travel[d] - data.path_travel[c]);
+  const DriverValues &ua = data.path_inputs[a], &ub = data.path_inputs[b];
+  const DriverValues &uc = data.path_inputs[c], &ud = data.path_inputs[d];
+  for (int i = 0; i < ub.size(); ++i) dot += (ub[i] - ua[i]) * (ud[i] - uc[i]);
+  return dot;
+}
+
 // Lagrange extrapolation of the poses already solved in this direction (design included) to
-// position k, with as many nodes as the predictor's order allows.
+// position k, with as many nodes as the predictor's order allows. A path need not move one way
+// (a table can go out and back): its nodes are those of the run that leads to k, the same way.
 CarrierPose Predict(const SweepData& data, Predictor predictor, std::size_t k, int direction) {
   const int wanted = 1 + static_cast<int>(predictor);
   const auto step = static_cast<long>(direction);
   const auto design = static_cast<long>(data.grid.design_index);
+  const std::size_t prev = static_cast<std::size_t>(static_cast<long>(k) - step);
   std::size_t nodes[4];
   int count = 0;
-  for (long i = static_cast<long>(k) - step; count < wanted; i -= step) {
-    nodes[count++] = static_cast<std::size_t>(i);
+  for (long i = static_cast<long>(prev); count < wanted; i -= step) {
+    const auto node = static_cast<std::size_t>(i);
+    if (count > 0 && data.input == SweepInput::kPath &&
+        !(PathStepDot(data, node, nodes[count - 1], prev, k) > 0.0)) {
+      break;
+    }
+    nodes[count++] = node;
     if (i == design) break;
   }
   const double t = data.grid.travel[k];

@@ -3,7 +3,9 @@
 // Also writes each accepted mechanism back and reads it again: the writer's quoting must hold
 // for whatever the reader accepts. A mirrored axle (an axle block with `right: mirror`) is built
 // and swept too: the axle's validation, its bump and roll paths and its table (a right corner's
-// file is not read: the fuzzer's text would name files on the machine).
+// file is not read: the fuzzer's text would name files on the machine). The same text goes
+// through the suspension-explorer importer, and whatever it converts is built (an explicit right
+// corner as its own Mechanism) and read back from the file it writes.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -12,6 +14,7 @@
 
 #include "core/common/error.h"
 #include "core/io/mechanism_file.h"
+#include "core/io/suspension_explorer.h"
 #include "core/kinematics/axle_quantities.h"
 #include "core/kinematics/axle_sweep.h"
 
@@ -37,6 +40,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
       }
     }
+  } catch (const suspopt::InputError&) {
+  }
+  try {
+    suspopt::SuspensionExplorerImport imported =
+        suspopt::ParseSuspensionExplorer(text, "fuzz.yaml", std::nullopt, "", {});
+    if (imported.right) {
+      imported.corner.axle->right_file = "right.yaml";  // as ImportSuspensionExplorer names it
+      suspopt::AxleMechanism{imported.corner, imported.right};
+    } else if (imported.is_axle()) {
+      suspopt::AxleMechanism{imported.corner};
+    } else {
+      suspopt::Mechanism{imported.corner};
+    }
+    const suspopt::Mechanism back =
+        suspopt::ParseMechanism(suspopt::MechanismFileText(imported.corner), "imported.yaml");
+    if (back.name() != imported.corner.name) __builtin_trap();
   } catch (const suspopt::InputError&) {
   }
   return 0;
