@@ -64,6 +64,7 @@ void PlotAxleSweep(const std::string& name, const AxlePath& path, const AxleTabl
       One(table.column("roll_centre_lateral_mm"), "roll centre lateral (+ = to the left)")};
   for (const AxleColumn& c : table.columns) {
     if (c.name.ends_with("_twist_deg")) panels.push_back(One(c, "anti-roll bar twist"));
+    if (c.name.ends_with("_heave_angle_deg")) panels.push_back(One(c, "T-bar heave angle"));
     if (c.name.ends_with("_length_mm") && !c.name.ends_with("_left") && !c.name.ends_with("_right"))
       panels.push_back(One(c, "heave link length"));
   }

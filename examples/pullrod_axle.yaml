@@ -1,8 +1,8 @@
 # yaml-language-server: $schema=../docs/mechanism.schema.json
 # A pullrod axle (docs/axles.md): the double wishbone corner of double_wishbone_front.yaml with a
 # pullrod from the upper arm to a rocker low on the chassis, mirrored to the right; the coil-over
-# lies across the car from the rocker, a U-bar is worked by drop links from the rockers, and a
-# heave link joins the two rockers.
+# lies across the car from the rocker, a T-bar anti-roll bar is worked by drop links from the
+# rockers, and a heave link joins the two rockers.
 name: pullrod-axle
 frame: {x: forward, y: left}
 wheel:
@@ -48,13 +48,13 @@ vehicle:
   track: 1536.0
 axle:
   right: mirror
-  anti_roll_bar:
-    name: arb
-    axis: [[-140.0, 360.0, -100.0], [-140.0, -360.0, -100.0]]
+  t_bar:                                # t_bar_twist_deg, t_bar_heave_angle_deg
+    name: t_bar
+    pivot: [-240.0, 0.0, -160.0]        # the stem's pivot, on the car's centre plane
     left:
-      arm: [-40.0, 360.0, -100.0]
-      drop_link: {on: rocker, point: [-40.0, 360.0, -40.0]}
-    rate: 20.0
+      end: [-40.0, 400.0, -160.0]                            # the crossbar's end
+      drop_link: {on: rocker, point: [-40.0, 400.0, -40.0]}  # up to the rocker
+    rate: 400.0                         # N·m per degree of twist
   heave_link:
     name: heave_link
     left: {on: rocker, point: [30.0, 330.0, 20.0]}

@@ -79,8 +79,36 @@ struct Refusal {
 
 TEST(AxleMechanismTest, RefusesWhatIsNotAnAxleWithOneLineNamingTheKey) {
   const std::string axle = ExampleText("pushrod_axle.yaml");
+  const std::string t_bar = ExampleText("pullrod_axle.yaml");
   const std::string right = RightCornerText();
   const std::vector<Refusal> cases = {
+      {"a U-bar and a T-bar",
+       Replaced(t_bar, "  heave_link:",
+                "  anti_roll_bar:\n    axis: [[-140, 360, -100], [-140, -360, -100]]\n    left: "
+                "{arm: [-40, 360, -100], drop_link: {on: rocker, point: [-40, 360, -40]}}\n"
+                "  heave_link:"),
+       "axle.t_bar: an axle has one anti-roll bar"},
+      {"a T-bar pivot off the centre plane",
+       Replaced(t_bar, "pivot: [-240.0, 0.0, -160.0]", "pivot: [-240.0, 5.0, -160.0]"),
+       "axle.t_bar.pivot: T-bar 't_bar' pivot lies 5 mm off the car's centre plane"},
+      {"a T-bar in line",
+       Replaced(t_bar, "pivot: [-240.0, 0.0, -160.0]", "pivot: [-40.0, 0.0, -160.0]"),
+       "axle.t_bar: T-bar 't_bar' is not a T"},
+      {"a T-bar drop link of no length",
+       Replaced(t_bar, "end: [-40.0, 400.0, -160.0]", "end: [-40.0, 400.0, -40.0]"),
+       "axle.t_bar.left.drop_link: T-bar 't_bar' left drop link has zero length"},
+      {"a T-bar drop link on no body",
+       Replaced(t_bar, "drop_link: {on: rocker, point: [-40.0, 400.0",
+                "drop_link: {on: crank, "
+                "point: [-40.0, 400.0"),
+       "axle.t_bar.left.drop_link.on: T-bar 't_bar' left drop link is on 'crank'"},
+      {"a T-bar rate", Replaced(t_bar, "    rate: 400.0", "    rate: 0.0"),
+       "axle.t_bar.rate: T-bar 't_bar' rate 0 N·m/deg is outside"},
+      {"a T-bar's right side on a mirror",
+       Replaced(t_bar, "    rate: 400.0",
+                "    right: {end: [-40, -400, -160], drop_link: {on: rocker, point: [-40, -400, "
+                "-40]}}\n    rate: 400.0"),
+       "axle.t_bar.right: T-bar 't_bar' has a right side on a mirrored axle"},
       {"a corner", ExampleText("pushrod_front.yaml"), "no axle block"},
       {"unknown key", Replaced(axle, "  right: mirror", "  right: mirror\n  spring: 3"),
        "axle: unknown key 'spring'"},
@@ -211,6 +239,20 @@ TEST(AxleMechanismTest, TheAxleBlockRoundTripsThroughTheWriter) {
   EXPECT_EQ(b.rate, a.rate);
   EXPECT_EQ(back.axle->heave_link->right->point, d.axle->heave_link->right->point);
   EXPECT_EQ(back.axle->heave_link->left.on, d.axle->heave_link->left.on);
+  // The T-bar of the pullrod example, written and read back.
+  const MechanismDescription p =
+      ParseMechanismDescription(ExampleText("pullrod_axle.yaml"), "pullrod_axle.yaml");
+  const MechanismDescription q = ParseMechanismDescription(MechanismFileText(p), "back.yaml");
+  ASSERT_TRUE(q.axle && q.axle->t_bar);
+  const TBarDescription& t = *p.axle->t_bar;
+  const TBarDescription& u = *q.axle->t_bar;
+  EXPECT_EQ(u.name, t.name);
+  EXPECT_EQ(u.pivot, t.pivot);
+  EXPECT_EQ(u.left.end, t.left.end);
+  EXPECT_EQ(u.left.drop.on, t.left.drop.on);
+  EXPECT_EQ(u.left.drop.point, t.left.drop.point);
+  EXPECT_EQ(u.rate, t.rate);
+  EXPECT_FALSE(u.right.has_value());
 }
 
 }  // namespace

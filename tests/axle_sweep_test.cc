@@ -151,6 +151,12 @@ TEST(AxleSweepTest, TheRateColumnsMatchCentralDifferences) {
           pairs.emplace_back(bar->name + "_twist_rate_deg_per_mm" + suffix,
                              bar->name + "_twist_deg");
         }
+        if (const auto& bar = axle.t_bar()) {
+          pairs.emplace_back(bar->name + "_twist_rate_deg_per_mm" + suffix,
+                             bar->name + "_twist_deg");
+          pairs.emplace_back(bar->name + "_heave_angle_rate_deg_per_mm" + suffix,
+                             bar->name + "_heave_angle_deg");
+        }
         if (const auto& link = axle.heave_link()) {
           pairs.emplace_back(link->name + "_length_rate_mm_per_mm" + suffix,
                              link->name + "_length_mm");
@@ -178,26 +184,69 @@ TEST(AxleSweepTest, TheRateColumnsMatchCentralDifferences) {
 // At design a mirrored axle's millimetre roll is pure roll to first order (heave is even in it),
 // so the roll stiffness is Σ k_wheel (dz/dφ)² · 180/π / 1000 + k_bar (d twist/dφ)², the rates of
 // roll and twist by central differences along the roll sweep.
+// The same for the pullrod axle's T-bar, whose twist is its turn about its stem.
 TEST(AxleSweepTest, TheRollStiffnessFollowsFromTheRollAndTwistRates) {
-  const AxleMechanism axle = LoadAxleExample("pushrod_axle.yaml");
-  const double h = 1e-3;
-  const AxleSweepData data = Sweep(axle, AxlePath::Roll({-h, h, h}), testing::TightNewtonOptions());
-  const AxleTable table = ComputeAxleTable(axle, data);
-  ASSERT_EQ(table.size(), 3u);
-  const auto& roll = table.column("roll_deg").values;
-  const auto& twist = table.column("arb_twist_deg").values;
-  const double roll_per_mm = (roll[2] - roll[0]) / (2.0 * h);  // deg per mm of left travel
-  const double twist_per_deg = (twist[2] - twist[0]) / (roll[2] - roll[0]);
-  const double dz = 1.0 / roll_per_mm;  // mm of each wheel's travel per degree
-  double wheel_rate = 0.0;
-  for (Side side : kSides) {
-    wheel_rate +=
-        table.column("coilover_wheel_rate_n_per_mm" + std::string(SuffixOf(side))).values[1];
+  for (const auto& [file, bar] :
+       {std::pair{"pushrod_axle.yaml", "arb"}, std::pair{"pullrod_axle.yaml", "t_bar"}}) {
+    const AxleMechanism axle = LoadAxleExample(file);
+    const double h = 1e-3;
+    const AxleSweepData data =
+        Sweep(axle, AxlePath::Roll({-h, h, h}), testing::TightNewtonOptions());
+    const AxleTable table = ComputeAxleTable(axle, data);
+    ASSERT_EQ(table.size(), 3u);
+    const auto& roll = table.column("roll_deg").values;
+    const auto& twist = table.column(std::string(bar) + "_twist_deg").values;
+    const double roll_per_mm = (roll[2] - roll[0]) / (2.0 * h);  // deg per mm of left travel
+    const double twist_per_deg = (twist[2] - twist[0]) / (roll[2] - roll[0]);
+    const double dz = 1.0 / roll_per_mm;  // mm of each wheel's travel per degree
+    double wheel_rate = 0.0;
+    for (Side side : kSides) {
+      wheel_rate +=
+          table.column("coilover_wheel_rate_n_per_mm" + std::string(SuffixOf(side))).values[1];
+    }
+    const double bar_rate =
+        axle.anti_roll_bar() ? *axle.anti_roll_bar()->rate : *axle.t_bar()->rate;
+    const double expected =
+        wheel_rate * dz * dz * kDegPerRad * 1e-3 + bar_rate * twist_per_deg * twist_per_deg;
+    EXPECT_NEAR(table.column("roll_stiffness_nm_per_deg").values[1], expected, 1e-6 * expected)
+        << file;
+    EXPECT_GT(bar_rate * twist_per_deg * twist_per_deg, 100.0) << file;  // the bar counts
   }
-  const double expected = wheel_rate * dz * dz * kDegPerRad * 1e-3 +
-                          *axle.anti_roll_bar()->rate * twist_per_deg * twist_per_deg;
-  EXPECT_NEAR(table.column("roll_stiffness_nm_per_deg").values[1], expected, 1e-6 * expected);
-  EXPECT_GT(expected, 100.0);  // the bar and the springs both count
+}
+
+// The T-bar along bump, roll and steer: both drop links keep their lengths, the crossbar's
+// midpoint stays on the car's centre plane; bump turns it about the lateral axis without
+// twisting it, and roll twists it.
+TEST(AxleSweepTest, TheTBarHoldsItsDropLinksAndFollowsBumpAndRoll) {
+  const AxleMechanism axle = LoadAxleExample("pullrod_axle.yaml");
+  const TBarInfo& bar = *axle.t_bar();
+  for (AxlePath& path : PathsOf(axle)) {
+    const std::string kind = path.kind;
+    const AxleSweepData data = Sweep(axle, std::move(path));
+    ASSERT_TRUE(data.complete()) << kind << ": " << data.Describe();
+    for (std::size_t i = data.first_solved; i <= data.last_solved; ++i) {
+      const auto ends = TBarEnds<double>(bar, data.t_bar[i].heave_rad, data.t_bar[i].twist_rad);
+      for (Side side : kSides) {
+        const CarrierPose& pose = data.corners[IndexOf(side)].poses[i];
+        const Vec3 drop = BodyPointAt<double>(axle.corner(side), bar.drops[IndexOf(side)], pose.g,
+                                              pose.gs, pose.gd);
+        EXPECT_NEAR((ends[IndexOf(side)] - drop).norm(), bar.drop_length[IndexOf(side)], 1e-9)
+            << kind << " " << i;
+      }
+      EXPECT_NEAR(0.5 * (ends[0] + ends[1]).y(), 0.0, 1e-9) << kind << " " << i;
+    }
+    const AxleTable table = ComputeAxleTable(axle, data);
+    const auto& twist = table.column("t_bar_twist_deg").values;
+    const auto& heave = table.column("t_bar_heave_angle_deg").values;
+    const std::size_t last = table.size() - 1;
+    if (kind == "bump") {
+      EXPECT_NEAR(twist[last], 0.0, 1e-9);
+      EXPECT_GT(heave[last], 1.0);  // + in bump
+    } else if (kind == "roll") {
+      EXPECT_GT(twist[last], 1.0);              // the left wheel up: +
+      EXPECT_NEAR(heave[last], heave[0], 1e-7);  // the mirror: the same either way
+    }
+  }
 }
 
 // At design the mirrored axle's two lines from the contact points meet on the centre plane: the

@@ -88,10 +88,10 @@ std::vector<testing::Case> BadCases() {
   const std::string run = "$S import suspension-explorer mech.yaml --out out.yaml";
   return {
       c("a missing file", "", run, 1, "mech.yaml: cannot open the suspension-explorer geometry"),
-      c("a T-bar",
-        testing::Replaced(testing::ReadFile(DataPath("pushrod_axle.yaml")), "type: u_bar",
-                          "type: t_bar"),
-        run, 1, "axle_config.anti_roll.type: a T-bar anti-roll bar is not modelled"),
+      c("a multi-link",
+        testing::Replaced(testing::ReadFile(DataPath("pushrod_axle.yaml")), "type: double_wishbone",
+                          "type: multi_link"),
+        run, 1, "type: 'multi_link' is not imported"),
       c("a rocker point on its axis",
         testing::Replaced(testing::ReadFile(DataPath("pushrod_axle.yaml")),
                           "pushrod_inboard: {x: 0, y: 400, z: 647}",

@@ -177,6 +177,25 @@ TEST(SuspensionExplorerTest, MacPhersonCornersAndAxlesBuildAndSweep) {
   EXPECT_NEAR(roll[0], roll[8], 1e-9);
 }
 
+// The peer's T-bar: the pivot on the centre line, each crossbar end joined to its rocker.
+TEST(SuspensionExplorerTest, AT_BarAxleImportsAndTwistsInRoll) {
+  std::string text = Text("pushrod_axle.yaml");
+  text = testing::Replaced(text, "type: u_bar", "type: t_bar");
+  text = testing::Replaced(text, "    droplink_u_bar: {x: -40, y: 390, z: 517}",
+                           "    droplink_t_bar: {x: -40, y: 390, z: 417}");
+  text = testing::Replaced(text, "    arb_u_bar_axis_a: {x: -140, y: 390, z: 517}\n", "");
+  text = testing::Replaced(text, "    arb_u_bar_axis_b: {x: -140, y: -390, z: 517}",
+                           "    arb_t_bar_pivot: {x: -240, y: 0, z: 417}");
+  const SuspensionExplorerImport imported =
+      ParseSuspensionExplorer(text, "t_bar.yaml", std::nullopt, "", {});
+  ASSERT_TRUE(imported.corner.axle->t_bar.has_value());
+  EXPECT_FALSE(imported.corner.axle->anti_roll_bar.has_value());
+  const AxleMechanism axle(imported.corner, std::nullopt);
+  const AxleAnalysis a = Analyze(axle, AxlePath::Roll({.from = -30.0, .to = 30.0, .step = 10.0}));
+  ASSERT_TRUE(a.complete()) << a.failure();
+  EXPECT_GT(a.table->column("t_bar_twist_deg").values.back(), 1.0);
+}
+
 // ---- Refusals: one line, naming the key ----
 
 struct RefusalCase {
@@ -194,7 +213,8 @@ std::vector<RefusalCase> RefusalCases() {
   return {
       {"OtherType", axle, "type: double_wishbone", "type: multi_link", "",
        "type: 'multi_link' is not imported"},
-      {"TBar", axle, "type: u_bar", "type: t_bar", "", "axle_config.anti_roll.type: a T-bar"},
+      {"TBarWithoutPivot", axle, "type: u_bar", "type: t_bar", "",
+       "hardpoints.center: missing hardpoint 'arb_t_bar_pivot'"},
       {"ShimAwayFromDesign", corner, "setup_thickness: 3.0", "setup_thickness: 4.5", "",
        "config.camber_shim.setup_thickness: a camber shim set to 4.5 mm"},
       {"Units", axle, "units: millimeters", "units: inches", "",

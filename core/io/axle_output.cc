@@ -85,8 +85,8 @@ void WriteAxleSummary(const AxleTable& table, std::size_t every, std::ostream& o
                         n == "roll_deg" || n == "heave_mm" || n == "track_mm" ||
                         n == "roll_centre_height_mm" || n == "roll_centre_lateral_mm" ||
                         n.starts_with("camber_deg_") || n.starts_with("toe_deg_") ||
-                        n.ends_with("_twist_deg") || n.ends_with("_length_mm") ||
-                        n == "roll_stiffness_nm_per_deg";
+                        n.ends_with("_twist_deg") || n.ends_with("_heave_angle_deg") ||
+                        n.ends_with("_length_mm") || n == "roll_stiffness_nm_per_deg";
     // The corners' columns end in their side's suffix: "_length_mm" is the heave link's alone.
     if (!wanted) continue;
     shown.push_back(&c);

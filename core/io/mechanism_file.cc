@@ -327,8 +327,33 @@ AntiRollBarSide ParseBarSide(Reader& r, const YAML::Node& node, const std::strin
   return side;
 }
 
+TBarSide ParseTBarSide(Reader& r, const YAML::Node& node, const std::string& key) {
+  const auto entries = r.Entries(node, key, {"end", "drop_link"});
+  r.Record(key, node);
+  TBarSide side;
+  side.end = r.Point(r.Require(node, entries, key, "end"), key + ".end");
+  side.drop = ParseBodyPoint(r, r.Require(node, entries, key, "drop_link"), key + ".drop_link");
+  return side;
+}
+
+TBarDescription ParseTBar(Reader& r, const YAML::Node& node) {
+  const std::string key = "axle.t_bar";
+  const auto entries = r.Entries(node, key, {"name", "pivot", "left", "right", "rate"});
+  TBarDescription bar;
+  if (auto name = Reader::Find(entries, "name")) bar.name = r.Name(*name, key + ".name");
+  bar.pivot = r.Point(r.Require(node, entries, key, "pivot"), key + ".pivot");
+  bar.left = ParseTBarSide(r, r.Require(node, entries, key, "left"), key + ".left");
+  if (auto side = Reader::Find(entries, "right"))
+    bar.right = ParseTBarSide(r, *side, key + ".right");
+  if (auto rate = Reader::Find(entries, "rate")) {
+    r.Record(key + ".rate", *rate);
+    bar.rate = r.Number(*rate, key + ".rate");
+  }
+  return bar;
+}
+
 AxleDescription ParseAxle(Reader& r, const YAML::Node& node) {
-  const auto entries = r.Entries(node, "axle", {"right", "anti_roll_bar", "heave_link"});
+  const auto entries = r.Entries(node, "axle", {"right", "anti_roll_bar", "t_bar", "heave_link"});
   AxleDescription axle;
   const YAML::Node right = r.Require(node, entries, "axle", "right");
   const std::string right_text = r.String(right, "axle.right");
@@ -354,6 +379,7 @@ AxleDescription ParseAxle(Reader& r, const YAML::Node& node) {
     }
     axle.anti_roll_bar = std::move(bar);
   }
+  if (auto t_bar = Reader::Find(entries, "t_bar")) axle.t_bar = ParseTBar(r, *t_bar);
   if (auto link_node = Reader::Find(entries, "heave_link")) {
     const std::string key = "axle.heave_link";
     const auto link_entries = r.Entries(*link_node, key, {"name", "left", "right"});
@@ -645,6 +671,21 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
       const auto side = [&](const char* key, const AntiRollBarSide& s) {
         e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "arm" << YAML::Value;
         point(s.arm);
+        body_point("drop_link", s.drop);
+        e << YAML::EndMap;
+      };
+      side("left", bar->left);
+      if (bar->right) side("right", *bar->right);
+      if (bar->rate) e << YAML::Key << "rate" << YAML::Value << *bar->rate;
+      e << YAML::EndMap;
+    }
+    if (const auto& bar = a.t_bar) {
+      e << YAML::Key << "t_bar" << YAML::Value << YAML::BeginMap << YAML::Key << "name"
+        << YAML::Value << bar->name << YAML::Key << "pivot" << YAML::Value;
+      point(bar->pivot);
+      const auto side = [&](const char* key, const TBarSide& s) {
+        e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "end" << YAML::Value;
+        point(s.end);
         body_point("drop_link", s.drop);
         e << YAML::EndMap;
       };

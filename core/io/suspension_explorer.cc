@@ -276,11 +276,6 @@ void CheckSetup(const YamlReader& r, const YAML::Node& root, const std::string& 
   if (s.damper == "linear" && !rocker) {
     r.Fail(root, key + ".damper.type", "a linear damper ends on the rocker: pushrod_rocker only");
   }
-  if (s.anti_roll == "t_bar") {
-    r.Fail(root, key + ".anti_roll.type",
-           "a T-bar anti-roll bar is not modelled by suspopt yet (docs/axles.md): import the "
-           "axle with anti_roll: none, or a U-bar");
-  }
   if (s.anti_roll == "u_bar" && !rocker) {
     r.Fail(root, key + ".anti_roll.type",
            "a U-bar's drop links end on the rockers: pushrod_rocker");
@@ -578,6 +573,20 @@ void ImportAxle(YamlReader& r, const YAML::Node& root, const std::string& type,
                  center->Take(r, "arb_u_bar_axis_b", why)},
         .left = side(left),
         .right = right ? std::optional<AntiRollBarSide>(side(*right)) : std::nullopt,
+        .rate = std::nullopt};
+  }
+  if (s.anti_roll == "t_bar") {
+    if (!center) r.Fail(hardpoints, "hardpoints.center", "missing: the T-bar's pivot is there");
+    const auto side = [&](PointSet& p) {
+      const std::string why = "the T-bar's drop link";
+      return TBarSide{.end = p.Take(r, "droplink_t_bar", why),
+                      .drop = {.on = "rocker", .point = p.Take(r, "droplink_rocker", why)}};
+    };
+    axle.t_bar = TBarDescription{
+        .name = "t_bar",
+        .pivot = center->Take(r, "arb_t_bar_pivot", "the T-bar's pivot"),
+        .left = side(left),
+        .right = right ? std::optional<TBarSide>(side(*right)) : std::nullopt,
         .rate = std::nullopt};
   }
   if (s.heave_link == "rocker_to_rocker") {

@@ -39,7 +39,7 @@ struct SuspensionExplorerImport {
 // usecases/import_mechanism.h). Throws InputError, one line "SOURCE:LINE: KEY: what", for what
 // the peer's own reader refuses (a YAML error, an unknown or missing key, a number that is not
 // one) and for what suspopt does not model: a suspension type other than double_wishbone and
-// macpherson, a T-bar, a camber shim set away from its design thickness, units other than
+// macpherson, a camber shim set away from its design thickness, units other than
 // millimetres, a sweep target other than the wheel centre's height and the rack, a corner sweep
 // moving both at once or not an even range through the design, an axle sweep without a design
 // position.

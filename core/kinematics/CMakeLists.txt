@@ -21,5 +21,6 @@ suspopt_library(suspopt_kinematics kinematics
   newton_sweep.cc
   pose_sensitivity.cc
   position_constraint.cc
+  t_bar.cc
   travel_grid.cc)
 target_link_libraries(suspopt_kinematics PUBLIC suspopt_common Eigen3::Eigen)

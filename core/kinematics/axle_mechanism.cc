@@ -17,6 +17,20 @@ namespace {
 
 constexpr const char* kBarKey = "axle.anti_roll_bar";
 constexpr const char* kHeaveKey = "axle.heave_link";
+constexpr const char* kTBarKey = "axle.t_bar";
+
+// `p` mirrored through the car's centre plane y = 0.
+Vec3 MirrorOf(const Vec3& p) { return Vec3(p.x(), -p.y(), p.z()); }
+
+// A point's distance from the car's centre plane, for the T-bar's checks.
+void RequireOnCentrePlane(const Vec3& p, const std::string& what, const std::string& key) {
+  if (std::abs(p.y()) > 1e-6) {
+    std::ostringstream text;
+    text << what << " lies " << std::abs(p.y())
+         << " mm off the car's centre plane (y = 0): the T-bar's midpoint moves in that plane";
+    throw InputError(text.str(), key);
+  }
+}
 
 // The bar's arm on one side as a rocker of that corner about the bar's axis, its drop link the
 // rod.
@@ -123,6 +137,19 @@ std::array<MechanismDescription, 2> CornerDescriptions(
     corners[0].rockers.push_back(ArmRocker(*bar, bar->left));
     if (!mirrored) corners[1].rockers.push_back(ArmRocker(*bar, *bar->right));
   }
+  if (const auto& bar = axle.t_bar) {
+    if (axle.anti_roll_bar) {
+      throw InputError("an axle has one anti-roll bar: a U-bar (anti_roll_bar) or a T-bar (t_bar)",
+                       kTBarKey);
+    }
+    if (mirrored == bar->right.has_value()) {
+      throw InputError(
+          "T-bar '" + bar->name +
+              (mirrored ? "' has a right side on a mirrored axle: the mirror gives it"
+                        : "' has no right side: an axle with an explicit right corner gives it"),
+          std::string(kTBarKey) + ".right");
+    }
+  }
   if (const auto& link = axle.heave_link) {
     if (mirrored == link->right.has_value()) {
       throw InputError(
@@ -203,6 +230,51 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
     }
     anti_roll_bar_ = std::move(info);
   }
+  if (const auto& bar = axle.t_bar) {
+    const std::string key = kTBarKey;
+    RequirePartName(bar->name, key + ".name");
+    RequireFinite(bar->pivot, "T-bar '" + bar->name + "' pivot", key + ".pivot");
+    RequireOnCentrePlane(bar->pivot, "T-bar '" + bar->name + "' pivot", key + ".pivot");
+    const TBarSide right = bar->right ? *bar->right
+                                      : TBarSide{.end = MirrorOf(bar->left.end),
+                                                 .drop = {.on = bar->left.drop.on,
+                                                          .point = MirrorOf(bar->left.drop.point)}};
+    const std::array<const TBarSide*, 2> sides{&bar->left, &right};
+    TBarInfo info{.name = bar->name, .pivot = bar->pivot, .lateral = car_left, .rate = bar->rate};
+    for (Side side : kSides) {
+      const TBarSide& s = *sides[IndexOf(side)];
+      const std::string at = key + "." + std::string(NameOf(side));
+      const std::string what = "T-bar '" + bar->name + "' " + std::string(NameOf(side));
+      RequireFinite(s.end, what + " end", at + ".end");
+      RequireFinite(s.drop.point, what + " drop link", at + ".drop_link.point");
+      info.ends[IndexOf(side)] = s.end;
+      info.drops[IndexOf(side)] = corner(side).ResolveBodyPoint(
+          s.drop.on, s.drop.point, what + " drop link", at + ".drop_link", /*rockers=*/true);
+      info.drop_length[IndexOf(side)] = (s.end - s.drop.point).norm();
+      if (info.drop_length[IndexOf(side)] < kCoincidentMm) {
+        throw InputError(what + " drop link has zero length at design", at + ".drop_link");
+      }
+    }
+    const Vec3 middle = 0.5 * (info.ends[0] + info.ends[1]);
+    RequireOnCentrePlane(middle, "T-bar '" + bar->name + "' crossbar's midpoint", key);
+    const Vec3 stem = middle - bar->pivot;
+    const Vec3 crossbar = info.ends[0] - info.ends[1];
+    if (stem.norm() < kCoincidentMm || crossbar.norm() < kCoincidentMm ||
+        stem.normalized().cross(crossbar).norm() < kCoincidentMm) {
+      throw InputError("T-bar '" + bar->name +
+                           "' is not a T: its pivot, crossbar ends and their midpoint must not "
+                           "lie on one line",
+                       key);
+    }
+    info.stem = stem.normalized();
+    if (bar->rate && !(*bar->rate > 0.0 && *bar->rate <= limits::kMaxTorsionRateNmPerDeg)) {
+      std::ostringstream text;
+      text << "T-bar '" << bar->name << "' rate " << *bar->rate << " N·m/deg is outside (0, "
+           << limits::kMaxTorsionRateNmPerDeg << "] N·m/deg";
+      throw InputError(text.str(), key + ".rate");
+    }
+    t_bar_ = std::move(info);
+  }
   if (const auto& link = axle.heave_link) {
     HeaveLinkInfo info{.name = link->name};
     RequirePartName(link->name, std::string(kHeaveKey) + ".name");
@@ -211,7 +283,7 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
             ? *link->right
             : BodyPointDescription{
                   .on = link->left.on,
-                  .point = Vec3(link->left.point.x(), -link->left.point.y(), link->left.point.z())};
+                  .point = MirrorOf(link->left.point)};
     const std::array<const BodyPointDescription*, 2> ends{&link->left, &right_end};
     for (Side side : kSides) {
       const BodyPointDescription& end = *ends[IndexOf(side)];

@@ -1,5 +1,5 @@
 // An axle: two corners, a left and a right, joined by what acts across the car — one steering
-// rack moving both track rods, a U-bar anti-roll bar, a heave link (docs/axles.md). Immutable, as
+// rack moving both track rods, a U-bar or T-bar anti-roll bar, a heave link (docs/axles.md). Immutable, as
 // Mechanism is: the per-sweep state lives in AxleSweepData (core/kinematics/axle_sweep.h).
 //
 // Each corner stays a one-degree-of-freedom Mechanism driven by its own wheel travel and the
@@ -19,6 +19,7 @@
 #include "core/kinematics/driver.h"
 #include "core/kinematics/mechanism.h"
 #include "core/kinematics/mechanism_description.h"
+#include "core/kinematics/t_bar.h"
 
 namespace suspopt {
 
@@ -54,7 +55,9 @@ class AxleMechanism {
   // corner with a rack and the other without; racks that are not parallel; a bar whose axis a
   // mirrored axle's mirror does not map onto itself; a bar or heave link without its right side on
   // an axle with an explicit right corner; a bar's name taken by a rocker, a damper or a link; a
-  // non-positive or absurd bar rate; a heave link whose ends coincide at design.
+  // non-positive or absurd bar rate; a heave link whose ends coincide at design; a U-bar and a
+  // T-bar together; a T-bar whose pivot or crossbar midpoint is off the car's centre plane (y =
+  // 0), whose crossbar ends lie on its stem's line, or whose drop link has no length.
   explicit AxleMechanism(MechanismDescription left,
                          std::optional<MechanismDescription> right = std::nullopt);
 
@@ -72,6 +75,7 @@ class AxleMechanism {
   DriverValues InputsAt(Side side, double rack_mm) const;
 
   const std::optional<AntiRollBarInfo>& anti_roll_bar() const { return anti_roll_bar_; }
+  const std::optional<TBarInfo>& t_bar() const { return t_bar_; }
   const std::optional<HeaveLinkInfo>& heave_link() const { return heave_link_; }
   const std::optional<VehicleDescription>& vehicle() const { return corners_[0].vehicle(); }
 
@@ -83,6 +87,7 @@ class AxleMechanism {
   std::array<Mechanism, 2> corners_;
   std::array<double, 2> rack_sign_{1.0, 1.0};
   std::optional<AntiRollBarInfo> anti_roll_bar_;
+  std::optional<TBarInfo> t_bar_;
   std::optional<HeaveLinkInfo> heave_link_;
 };
 

@@ -25,6 +25,7 @@ struct CornerState {
   Vec3 contact_velocity = Vec3::Zero();             // of the carrier point at K, mm/mm
   std::optional<AxleJet> bar_angle = std::nullopt;  // the bar's arm, rad, + in this side's bump
   std::optional<Vec3Of<AxleJet>> heave_end = std::nullopt;
+  std::optional<Vec3Of<AxleJet>> t_bar_drop = std::nullopt;  // the T-bar drop link's lower end
   double wheel_rate = 0.0;  // N/mm: every spring of the corner at the wheel
 };
 
@@ -42,6 +43,9 @@ CornerState StateOf(const AxleMechanism& axle, Side side, const CarrierPose& pos
   }
   if (const auto& link = axle.heave_link()) {
     s.heave_end = OnSide(BodyPointAt(m, link->ends[IndexOf(side)], w.g, w.center, w.gd), side);
+  }
+  if (const auto& bar = axle.t_bar()) {
+    s.t_bar_drop = OnSide(BodyPointAt(m, bar->drops[IndexOf(side)], w.g, w.center, w.gd), side);
   }
   for (const DamperInfo& d : m.dampers()) {
     if (!d.rate) continue;
@@ -68,7 +72,14 @@ bool HasRates(const AxleMechanism& axle) {
     for (const RockerInfo& r : m.rockers()) spring = spring || r.torsion_rate.has_value();
     if (!spring) return false;
   }
-  return !axle.anti_roll_bar() || axle.anti_roll_bar()->rate.has_value();
+  return (!axle.anti_roll_bar() || axle.anti_roll_bar()->rate.has_value()) &&
+         (!axle.t_bar() || axle.t_bar()->rate.has_value());
+}
+
+// The T-bar's heave angle and twist (rad) as Jets along both travels at position i.
+std::array<AxleJet, 2> TBarJets(const TBarInfo& bar, const AxleSweepData& data, std::size_t i,
+                                const CornerState& l, const CornerState& r) {
+  return TBarPoseJets<AxleJet>(bar, {*l.t_bar_drop, *r.t_bar_drop}, data.t_bar[i]);
 }
 
 // The roll centre: where the lines from each contact point normal (in front view) to its carrier
@@ -169,6 +180,14 @@ std::vector<AxleColumn> AxleQuantityColumns(const AxleMechanism& axle) {
                "the bar's twist: left arm's angle − right arm's, each + in its side's bump; + = "
                "the left wheel up relative to the right");
   }
+  if (const auto& bar = axle.t_bar()) {
+    with_rates(bar->name + "_twist_deg", "deg", bar->name + "_twist_rate_deg_per_mm",
+               "the T-bar's turn about its stem from design; + = the left wheel up relative to "
+               "the right");
+    with_rates(bar->name + "_heave_angle_deg", "deg", bar->name + "_heave_angle_rate_deg_per_mm",
+               "the T-bar's turn about the lateral axis through its pivot from design; + = both "
+               "wheels up (bump)");
+  }
   if (const auto& link = axle.heave_link()) {
     with_rates(link->name + "_length_mm", "mm", link->name + "_length_rate_mm_per_mm",
                "the heave link's length, end to end");
@@ -193,6 +212,7 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
   for (AxleColumn& c : table.columns) c.values.reserve(n);
   const auto& bar = axle.anti_roll_bar();
   const auto& link = axle.heave_link();
+  const auto& t_bar = axle.t_bar();
   const bool rates = HasRates(axle);
 
   const auto state = [&](Side side, std::size_t i) {
@@ -200,8 +220,16 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
     return StateOf(axle, side, sweep.poses[i], sweep.derivatives[i]);
   };
   const std::size_t design = data.path.design_index;
-  const RoadLine road0 =
-      RoadOf(axle.frame(), state(Side::kLeft, design).contact, state(Side::kRight, design).contact);
+  const CornerState l0 = state(Side::kLeft, design), r0 = state(Side::kRight, design);
+  const RoadLine road0 = RoadOf(axle.frame(), l0.contact, r0.contact);
+  // The T-bar's signs, fixed at design: + twist as the left wheel rises against the right, +
+  // heave angle as both rise.
+  double twist_sense = 1.0, heave_sense = 1.0;
+  if (t_bar) {
+    const std::array<AxleJet, 2> q = TBarJets(*t_bar, data, design, l0, r0);
+    if (q[1].v(0) - q[1].v(1) < 0.0) twist_sense = -1.0;
+    if (q[0].v(0) + q[0].v(1) < 0.0) heave_sense = -1.0;
+  }
   for (std::size_t i = data.first_solved; i <= data.last_solved; ++i) {
     const CornerState l = state(Side::kLeft, i), r = state(Side::kRight, i);
     const RoadLine road = RoadOf(axle.frame(), l.contact, r.contact);
@@ -224,6 +252,17 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
       put(twist.v(0));
       put(twist.v(1));
     }
+    AxleJet t_bar_twist(0.0);
+    if (t_bar) {
+      const std::array<AxleJet, 2> q = TBarJets(*t_bar, data, i, l, r);
+      t_bar_twist = q[1] * (twist_sense * kDegPerRad);
+      const AxleJet heave_angle = q[0] * (heave_sense * kDegPerRad);
+      for (const AxleJet& angle : {t_bar_twist, heave_angle}) {
+        put(angle.a);
+        put(angle.v(0));
+        put(angle.v(1));
+      }
+    }
     if (link) {
       const AxleJet length = (*l.heave_end - *r.heave_end).norm();
       put(length.a);
@@ -242,6 +281,10 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
       if (bar) {
         const double turn = twist.v(0) * dz(0) + twist.v(1) * dz(1);  // deg of twist per deg
         stiffness += *bar->rate * turn * turn;
+      }
+      if (t_bar) {
+        const double turn = t_bar_twist.v(0) * dz(0) + t_bar_twist.v(1) * dz(1);
+        stiffness += *t_bar->rate * turn * turn;
       }
       put(stiffness);
     }

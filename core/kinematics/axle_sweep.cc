@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/common/error.h"
+#include "core/kinematics/body_motion.h"
 #include "core/kinematics/travel_grid.h"
 
 namespace suspopt {
@@ -35,6 +36,43 @@ SweepData CornerSweep(const AxlePath& path, bool with_velocities) {
   data.path_travel.resize(path.size());
   data.path_inputs.resize(path.size());
   return data;
+}
+
+// The T-bar at each position both corners solved, from the design outwards, each from the pose
+// before it; the solved range ends before the first position it cannot follow.
+void SolveTBarAlong(const AxleMechanism& axle, const TBarInfo& bar, AxleSweepData& data) {
+  data.t_bar.assign(data.path.size(), TBarPose{});
+  const auto drops = [&](std::size_t i) {
+    std::array<Vec3, 2> at;
+    for (Side side : kSides) {
+      const CarrierPose& pose = data.corners[IndexOf(side)].poses[i];
+      at[IndexOf(side)] =
+          BodyPointAt<double>(axle.corner(side), bar.drops[IndexOf(side)], pose.g, pose.gs, pose.gd);
+    }
+    return at;
+  };
+  const std::size_t design = data.path.design_index;
+  const auto walk = [&](int direction, std::size_t& end) {
+    const long stop = static_cast<long>(end);
+    for (long i = static_cast<long>(design) + direction; direction > 0 ? i <= stop : i >= stop;
+         i += direction) {
+      const auto k = static_cast<std::size_t>(i);
+      const auto pose = SolveTBar(bar, drops(k), data.t_bar[k - static_cast<std::size_t>(direction)]);
+      if (!pose) {
+        end = k - static_cast<std::size_t>(direction);
+        std::ostringstream text;
+        text << "the T-bar '" << bar.name << "' cannot follow the corners at position " << k + 1
+             << " of " << data.path.size() << " (travel " << data.path.positions[k].travel_left_mm
+             << " mm left, " << data.path.positions[k].travel_right_mm
+             << " mm right): its drop links at a dead point or out of reach";
+        if (data.t_bar_failure.empty()) data.t_bar_failure = text.str();
+        return;
+      }
+      data.t_bar[k] = *pose;
+    }
+  };
+  walk(+1, data.last_solved);
+  walk(-1, data.first_solved);
 }
 
 }  // namespace
@@ -86,6 +124,10 @@ std::string AxleSweepData::Describe() const {
     out << (first ? "" : "; ") << "the " << NameOf(side) << " corner " << sweep.Describe();
     first = false;
   }
+  if (!t_bar_failure.empty()) {
+    out << (first ? "" : "; ") << t_bar_failure;
+    first = false;
+  }
   if (first) out << "complete";
   return out.str();
 }
@@ -103,6 +145,8 @@ void RunAxleSweep(const AxleMechanism& axle, const NewtonOptions& options, AxleS
   }
   data.first_solved = std::max(data.corners[0].first_solved, data.corners[1].first_solved);
   data.last_solved = std::min(data.corners[0].last_solved, data.corners[1].last_solved);
+  data.t_bar_failure.clear();
+  if (axle.t_bar() && data.design_solved()) SolveTBarAlong(axle, *axle.t_bar(), data);
 }
 
 }  // namespace suspopt

@@ -46,10 +46,17 @@ struct AxlePath {
 };
 
 // Both corners' sweeps along a path (Pinocchio's Data): corner c's position i is the path's
-// position i. Only positions both corners solved count: `first_solved`..`last_solved`.
+// position i. Only positions both corners solved (and the T-bar followed) count:
+// `first_solved`..`last_solved`.
 struct AxleSweepData {
   AxlePath path;
   std::array<SweepData, 2> corners;
+  // An axle with a T-bar: its pose at each position (core/kinematics/t_bar.h), solved after the
+  // corners from the design outwards; sized to the path's positions.
+  std::vector<TBarPose> t_bar = {};
+  // Where the T-bar could not follow the corners (its drop links at a dead point or out of
+  // reach); empty when it followed every position they solved.
+  std::string t_bar_failure = {};
   std::size_t first_solved = 0;
   std::size_t last_solved = 0;
 
@@ -57,14 +64,16 @@ struct AxleSweepData {
   AxleSweepData(AxlePath path, bool with_velocities);
 
   bool design_solved() const { return corners[0].design_solved && corners[1].design_solved; }
-  bool complete() const { return corners[0].complete() && corners[1].complete(); }
+  bool complete() const {
+    return corners[0].complete() && corners[1].complete() && t_bar_failure.empty();
+  }
   std::size_t solved_count() const { return last_solved - first_solved + 1; }
-  // One line: for each corner that stopped, where and why.
+  // One line: for each corner that stopped (and the T-bar), where and why.
   std::string Describe() const;
 };
 
 // Solves both corners along data.path (RunSweep of kPath sweeps), allocating nothing per position,
-// and narrows the solved range to the positions both reached.
+// then the T-bar, and narrows the solved range to the positions all reached.
 void RunAxleSweep(const AxleMechanism& axle, const NewtonOptions& options, AxleSweepData& data);
 
 }  // namespace suspopt

@@ -162,11 +162,26 @@ struct HeaveLinkDescription {
   std::optional<BodyPointDescription> right;  // unset: the left's mirror (a mirrored axle only)
 };
 
+// A T-bar anti-roll bar: a rigid T whose stem pivots on the chassis at `pivot` (on the car's centre
+// plane) and whose crossbar's two ends are joined by drop links to points of the corners (usually
+// the rockers); its twist and its heave angle are reported (core/kinematics/t_bar.h).
+struct TBarSide {
+  Vec3 end = Vec3::Zero();    // the crossbar's end, where the drop link meets it, at design
+  BodyPointDescription drop;  // the drop link's lower end
+};
+struct TBarDescription {
+  std::string name = "t_bar";
+  Vec3 pivot = Vec3::Zero();
+  TBarSide left;
+  std::optional<TBarSide> right = std::nullopt;  // unset: the left's mirror (a mirrored axle only)
+  std::optional<double> rate = std::nullopt;     // N·m per degree of twist
+};
 // The `axle` block: the file's own corner is the left one; the right one is its mirror through
 // y = 0 or another corner file. One rack, when the corners steer, moves both track rods.
 struct AxleDescription {
   std::optional<std::string> right_file;  // unset: `right: mirror`
   std::optional<AntiRollBarDescription> anti_roll_bar;
+  std::optional<TBarDescription> t_bar;
   std::optional<HeaveLinkDescription> heave_link;
 };
 
