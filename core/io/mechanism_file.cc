@@ -318,22 +318,24 @@ BodyPointDescription ParseBodyPoint(Reader& r, const YAML::Node& node, const std
   return end;
 }
 
-AntiRollBarSide ParseBarSide(Reader& r, const YAML::Node& node, const std::string& key) {
-  const auto entries = r.Entries(node, key, {"arm", "drop_link"});
+// A bar's side: `end_key` (a U-bar's arm, a T-bar's crossbar end), where its drop link meets it,
+// and the drop link's lower end.
+std::pair<Vec3, BodyPointDescription> ParseBarEnd(Reader& r, const YAML::Node& node,
+                                                  const std::string& key, const char* end_key) {
+  const auto entries = r.Entries(node, key, {end_key, "drop_link"});
   r.Record(key, node);
-  AntiRollBarSide side;
-  side.arm = r.Point(r.Require(node, entries, key, "arm"), key + ".arm");
-  side.drop = ParseBodyPoint(r, r.Require(node, entries, key, "drop_link"), key + ".drop_link");
-  return side;
+  return {r.Point(r.Require(node, entries, key, end_key), key + "." + end_key),
+          ParseBodyPoint(r, r.Require(node, entries, key, "drop_link"), key + ".drop_link")};
+}
+
+AntiRollBarSide ParseBarSide(Reader& r, const YAML::Node& node, const std::string& key) {
+  auto [arm, drop] = ParseBarEnd(r, node, key, "arm");
+  return {.arm = arm, .drop = std::move(drop)};
 }
 
 TBarSide ParseTBarSide(Reader& r, const YAML::Node& node, const std::string& key) {
-  const auto entries = r.Entries(node, key, {"end", "drop_link"});
-  r.Record(key, node);
-  TBarSide side;
-  side.end = r.Point(r.Require(node, entries, key, "end"), key + ".end");
-  side.drop = ParseBodyPoint(r, r.Require(node, entries, key, "drop_link"), key + ".drop_link");
-  return side;
+  auto [end, drop] = ParseBarEnd(r, node, key, "end");
+  return {.end = end, .drop = std::move(drop)};
 }
 
 TBarDescription ParseTBar(Reader& r, const YAML::Node& node) {
@@ -659,6 +661,21 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
       point(end.point);
       e << YAML::EndMap;
     };
+    // A bar's sides (each `end_key`, where the drop link meets it, and the drop link) and rate,
+    // which a U-bar and a T-bar share; closes the bar's map.
+    const auto bar_sides = [&](const auto& bar, const char* end_key, auto end_of) {
+      const auto side = [&](const char* key, const auto& s) {
+        e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << end_key
+          << YAML::Value;
+        point(end_of(s));
+        body_point("drop_link", s.drop);
+        e << YAML::EndMap;
+      };
+      side("left", bar.left);
+      if (bar.right) side("right", *bar.right);
+      if (bar.rate) e << YAML::Key << "rate" << YAML::Value << *bar.rate;
+      e << YAML::EndMap;
+    };
     e << YAML::Key << "axle" << YAML::Value << YAML::BeginMap << YAML::Key << "right" << YAML::Value
       << a.right_file.value_or("mirror");
     if (const auto& bar = a.anti_roll_bar) {
@@ -668,31 +685,13 @@ void WriteMechanismFile(const MechanismDescription& d, std::ostream& out,
       point(bar->axis[0]);
       point(bar->axis[1]);
       e << YAML::EndSeq;
-      const auto side = [&](const char* key, const AntiRollBarSide& s) {
-        e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "arm" << YAML::Value;
-        point(s.arm);
-        body_point("drop_link", s.drop);
-        e << YAML::EndMap;
-      };
-      side("left", bar->left);
-      if (bar->right) side("right", *bar->right);
-      if (bar->rate) e << YAML::Key << "rate" << YAML::Value << *bar->rate;
-      e << YAML::EndMap;
+      bar_sides(*bar, "arm", [](const AntiRollBarSide& s) { return s.arm; });
     }
     if (const auto& bar = a.t_bar) {
       e << YAML::Key << "t_bar" << YAML::Value << YAML::BeginMap << YAML::Key << "name"
         << YAML::Value << bar->name << YAML::Key << "pivot" << YAML::Value;
       point(bar->pivot);
-      const auto side = [&](const char* key, const TBarSide& s) {
-        e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "end" << YAML::Value;
-        point(s.end);
-        body_point("drop_link", s.drop);
-        e << YAML::EndMap;
-      };
-      side("left", bar->left);
-      if (bar->right) side("right", *bar->right);
-      if (bar->rate) e << YAML::Key << "rate" << YAML::Value << *bar->rate;
-      e << YAML::EndMap;
+      bar_sides(*bar, "end", [](const TBarSide& s) { return s.end; });
     }
     if (const auto& link = a.heave_link) {
       e << YAML::Key << "heave_link" << YAML::Value << YAML::BeginMap << YAML::Key << "name"
