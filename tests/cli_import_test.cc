@@ -22,7 +22,7 @@ std::string DataPath(const std::string& file) {
 TEST(CliImportTest, AnAxleAndItsSweepAnalyzeAsWritten) {
   const std::string dir = testing::Scratch();
   const auto r =
-      RunCli("import suspension-explorer " + DataPath("pushrod_axle.yaml") + " --sweep " +
+      RunCli("import suspension-explorer " + DataPath("raised_pushrod_axle.yaml") + " --sweep " +
                  DataPath("axle_roll_sweep.yaml") + " --out " + dir + "/axle.yaml",
              dir);
   ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
@@ -89,11 +89,11 @@ std::vector<testing::Case> BadCases() {
   return {
       c("a missing file", "", run, 1, "mech.yaml: cannot open the suspension-explorer geometry"),
       c("a multi-link",
-        testing::Replaced(testing::ReadFile(DataPath("pushrod_axle.yaml")), "type: double_wishbone",
-                          "type: multi_link"),
+        testing::Replaced(testing::ReadFile(DataPath("raised_pushrod_axle.yaml")),
+                          "type: double_wishbone", "type: multi_link"),
         run, 1, "type: 'multi_link' is not imported"),
       c("a rocker point on its axis",
-        testing::Replaced(testing::ReadFile(DataPath("pushrod_axle.yaml")),
+        testing::Replaced(testing::ReadFile(DataPath("raised_pushrod_axle.yaml")),
                           "pushrod_inboard: {x: 0, y: 400, z: 647}",
                           "pushrod_inboard: {x: 0, y: 330, z: 617}"),
         run, 1, "mech.yaml: as a suspopt mechanism: rockers"),

@@ -62,7 +62,7 @@ const std::vector<std::string> kShapeColumns = {"camber_deg_left",
                                                 "bump_steer_deg_per_mm_right"};
 
 TEST(SuspensionExplorerTest, TheRaisedPushrodAxleSweepsAsTheExampleDoes) {
-  const SuspensionExplorerImport imported = Import("pushrod_axle.yaml");
+  const SuspensionExplorerImport imported = Import("raised_pushrod_axle.yaml");
   ASSERT_TRUE(imported.is_axle());
   EXPECT_FALSE(imported.right.has_value());
   const AxleMechanism axle(imported.corner, std::nullopt);
@@ -179,7 +179,7 @@ TEST(SuspensionExplorerTest, MacPhersonCornersAndAxlesBuildAndSweep) {
 
 // The peer's T-bar: the pivot on the centre line, each crossbar end joined to its rocker.
 TEST(SuspensionExplorerTest, AT_BarAxleImportsAndTwistsInRoll) {
-  std::string text = Text("pushrod_axle.yaml");
+  std::string text = Text("raised_pushrod_axle.yaml");
   text = testing::Replaced(text, "type: u_bar", "type: t_bar");
   text = testing::Replaced(text, "    droplink_u_bar: {x: -40, y: 390, z: 517}",
                            "    droplink_t_bar: {x: -40, y: 390, z: 417}");
@@ -207,7 +207,7 @@ struct RefusalCase {
 };
 
 std::vector<RefusalCase> RefusalCases() {
-  const std::string axle = "pushrod_axle.yaml";
+  const std::string axle = "raised_pushrod_axle.yaml";
   const std::string corner = "double_wishbone_corner.yaml";
   const std::string bump = "targets: [{point: wheel_center, direction: {axis: z}, ";
   return {
