@@ -17,8 +17,8 @@ namespace {
 struct ImportOptions {
   ImportRequest request;
   std::string sweep;
-  double brake_front = -1.0;  // < 0: not given
-  double drive_front = -1.0;
+  double brake_front = 0.0;  // request.options' when given
+  double drive_front = 0.0;
   bool quiet = false;
 };
 
@@ -29,8 +29,6 @@ int RunImport(ImportOptions& options) {
     request.sweep = options.sweep;
     inputs.push_back(options.sweep);
   }
-  if (options.brake_front >= 0.0) request.options.brake_front_fraction = options.brake_front;
-  if (options.drive_front >= 0.0) request.options.drive_front_fraction = options.drive_front;
   CheckOutputPaths(inputs, {request.out});
   const ImportOutcome outcome = ImportSuspensionExplorer(request);
   for (const std::string& note : outcome.notes) {
@@ -65,14 +63,21 @@ void AddImportCommand(CLI::App& app, std::function<int()>* run) {
                    "Its sweep file (YAML): a corner's becomes the travel or rack range, an "
                    "axle's a sweep table beside OUT (OUT.sweep.csv)");
   peer->add_option("--out", options->request.out, "The mechanism file to write (YAML)")->required();
-  peer->add_option("--brake-front", options->brake_front,
-                   "The front axle's share of braking, when the file has no front_brake_bias")
-      ->check(FiniteNumber(0.0, 1.0, true));
-  peer->add_option("--drive-front", options->drive_front,
-                   "The front axle's share of drive, when the file has no driven_axle")
-      ->check(FiniteNumber(0.0, 1.0, true));
+  CLI::Option* brake =
+      peer->add_option("--brake-front", options->brake_front,
+                       "The front axle's share of braking, when the file has no front_brake_bias")
+          ->check(FiniteNumber(0.0, 1.0, true));
+  CLI::Option* drive =
+      peer->add_option("--drive-front", options->drive_front,
+                       "The front axle's share of drive, when the file has no driven_axle")
+          ->check(FiniteNumber(0.0, 1.0, true));
   peer->add_flag("--quiet", options->quiet, "Print nothing but errors and notes");
-  peer->callback([options, run] { *run = [options] { return RunImport(*options); }; });
+  peer->callback([options, run, brake, drive] {
+    SuspensionExplorerOptions& split = options->request.options;
+    if (brake->count() > 0) split.brake_front_fraction = options->brake_front;
+    if (drive->count() > 0) split.drive_front_fraction = options->drive_front;
+    *run = [options] { return RunImport(*options); };
+  });
 }
 
 }  // namespace suspopt::cli

@@ -72,5 +72,19 @@ TEST(MirrorTest, MirroringTwiceGivesTheCornerBack) {
   }
 }
 
+// An axle file's corner carries its axle block through the mirror: the T-bar's points reflect with
+// the corner's.
+TEST(MirrorTest, TheAxleBlockIsReflectedWithTheCorner) {
+  const MechanismDescription d = testing::LoadExample("pullrod_axle.yaml").description();
+  const MechanismDescription m = Mirrored(d);
+  const TBarDescription& a = *d.axle->t_bar;
+  const TBarDescription& b = *m.axle->t_bar;
+  EXPECT_EQ(b.pivot, Vec3(a.pivot.x(), -a.pivot.y(), a.pivot.z()));
+  EXPECT_EQ(b.left.end, Vec3(a.left.end.x(), -a.left.end.y(), a.left.end.z()));
+  EXPECT_EQ(b.left.drop.point,
+            Vec3(a.left.drop.point.x(), -a.left.drop.point.y(), a.left.drop.point.z()));
+  EXPECT_EQ(Mirrored(m).axle->t_bar->left.end, a.left.end);
+}
+
 }  // namespace
 }  // namespace suspopt

@@ -118,7 +118,11 @@ class PointSet {
         r.Fail(value, key_ + "." + name,
                "unknown hardpoint " + Quoted(name) + " (docs/import.md lists those imported)");
       }
-      points_.emplace(id, Entry{PointOf(r, value, key_ + "." + name), name});
+      // The peer reads its ids in any case: two spellings of one point are one point twice.
+      if (!points_.emplace(id, Entry{PointOf(r, value, key_ + "." + name), name}).second) {
+        r.Fail(value, key_ + "." + name,
+               "hardpoint appears twice (its names are read in any case)");
+      }
     }
   }
 
@@ -264,6 +268,14 @@ std::string TypeOf(YamlReader& r, const YAML::Node& node, const std::string& key
                    const std::vector<std::string>& words) {
   const auto e = r.Entries(node, key, {"type"});
   return WordOf(r, r.Require(node, e, key, "type"), key + ".type", words);
+}
+
+// The peer's torsion bar springs the rocker with no rate in the file: only its angle is reported.
+void NoteTorsionBars(const Setup& s, const std::string& key, std::vector<std::string>& notes) {
+  if (s.spring != "torsion_bar") return;
+  notes.push_back(key +
+                  ": a torsion bar on each rocker's axis, whose rate the file does not give: the "
+                  "rocker angles are reported; rockers[].torsion_rate adds the wheel rates");
 }
 
 // Refuses the combinations neither tool builds, and those suspopt does not model.
@@ -476,11 +488,7 @@ void ImportCorner(YamlReader& r, const YAML::Node& root, const std::string& type
   PointSet points(r, r.Require(root, e, "", "hardpoints"), "hardpoints", kCornerPoints);
   out.corner = BuildCorner(r, s, points, NameOf(r, e));
   CheckSide(r, points.node(), "side", side, out.corner);
-  if (s.spring == "torsion_bar") {
-    out.notes.push_back(
-        "spring: a torsion bar on the rocker's axis, whose rate the file does not give: the rocker "
-        "angle is reported; rockers[].torsion_rate adds the wheel rate");
-  }
+  NoteTorsionBars(s, "spring", out.notes);
   points.NoteUnused(out.notes, s.Describe());
   SetVehicle(s, options, 2.0 * std::abs(ContactPoint(out.corner.wheel).y()), "config", out.corner,
              out.notes);
@@ -582,12 +590,12 @@ void ImportAxle(YamlReader& r, const YAML::Node& root, const std::string& type,
       return TBarSide{.end = p.Take(r, "droplink_t_bar", why),
                       .drop = {.on = "rocker", .point = p.Take(r, "droplink_rocker", why)}};
     };
-    axle.t_bar = TBarDescription{
-        .name = "t_bar",
-        .pivot = center->Take(r, "arb_t_bar_pivot", "the T-bar's pivot"),
-        .left = side(left),
-        .right = right ? std::optional<TBarSide>(side(*right)) : std::nullopt,
-        .rate = std::nullopt};
+    axle.t_bar =
+        TBarDescription{.name = "t_bar",
+                        .pivot = center->Take(r, "arb_t_bar_pivot", "the T-bar's pivot"),
+                        .left = side(left),
+                        .right = right ? std::optional<TBarSide>(side(*right)) : std::nullopt,
+                        .rate = std::nullopt};
   }
   if (s.heave_link == "rocker_to_rocker") {
     const auto end = [&](PointSet& p) {
@@ -600,11 +608,7 @@ void ImportAxle(YamlReader& r, const YAML::Node& root, const std::string& type,
         .right = right ? std::optional<BodyPointDescription>(end(*right)) : std::nullopt};
   }
   out.corner.axle = axle;
-  if (s.spring == "torsion_bar") {
-    out.notes.push_back(
-        "axle_config.spring: torsion bars on the rockers' axes, whose rate the file does not "
-        "give: the rocker angles are reported; rockers[].torsion_rate adds the wheel rates");
-  }
+  NoteTorsionBars(s, "axle_config.spring", out.notes);
   const std::string configuration = s.Describe();
   left.NoteUnused(out.notes, configuration);
   if (right) right->NoteUnused(out.notes, configuration);
@@ -668,10 +672,9 @@ Target ParseTarget(YamlReader& r, const YAML::Node& node, const std::string& key
   const Vec3 direction = AxisOf(r, r.Require(node, e, key, "direction"), key + ".direction");
   const auto along = [&](const Vec3& axis) { return (direction - axis).norm() < 1e-12; };
   Target t{.key = key, .node = node};
-  std::string what;
   if (type == "point") {
     const YAML::Node point = r.Require(node, e, key, "point");
-    what = Lower(r.String(point, key + ".point"));
+    const std::string what = Lower(r.String(point, key + ".point"));
     if (what == "wheel_center" && along(Vec3::UnitZ())) {
       if (axle && !side) {
         r.Fail(node, key + ".side", "an axle's wheel_center target names its side (left, right)");
@@ -845,10 +848,8 @@ void ImportSweep(std::string_view text, const std::string& source, SuspensionExp
                               .travel_right_mm = at(Input::kTravelRight),
                               .rack_mm = at(Input::kRack)});
   }
-  const bool has_design = std::any_of(out.axle_sweep.begin(), out.axle_sweep.end(), [](auto& p) {
-    return p.travel_left_mm == 0.0 && p.travel_right_mm == 0.0 && p.rack_mm == 0.0;
-  });
-  if (!has_design) {
+  if (std::none_of(out.axle_sweep.begin(), out.axle_sweep.end(),
+                   [](const AxleInput& p) { return p.is_design(); })) {
     r.Fail(targets, "targets",
            "no position at the design (every input 0): suspopt's axle sweeps pass through it");
   }
@@ -869,13 +870,11 @@ SuspensionExplorerImport ParseSuspensionExplorer(std::string_view geometry,
   }
   SuspensionExplorerImport out;
   // The keys a scope allows differ, so type and scope are read before the others are checked.
-  std::optional<YAML::Node> scope_node;
-  for (const auto& entry : root) {
-    if (entry.first.IsScalar() && entry.first.Scalar() == "scope") scope_node = entry.second;
-  }
+  const auto entries = r.Entries(root, "", {}, YamlReader::Keys::kAny);
+  const auto scope_node = YamlReader::Find(entries, "scope");
   const std::string scope =
       scope_node ? WordOf(r, *scope_node, "scope", {"corner", "axle"}) : "corner";
-  const std::string type = TypeWord(r, root, r.Entries(root, "", {}, YamlReader::Keys::kAny));
+  const std::string type = TypeWord(r, root, entries);
   if (scope == "axle") {
     ImportAxle(r, root, type, options, out);
   } else {

@@ -22,7 +22,18 @@ constexpr const char* kTBarKey = "axle.t_bar";
 // `p` mirrored through the car's centre plane y = 0.
 Vec3 MirrorOf(const Vec3& p) { return Vec3(p.x(), -p.y(), p.z()); }
 
-// A point's distance from the car's centre plane, for the T-bar's checks.
+// A bar's rate, when given, in (0, limits::kMaxTorsionRateNmPerDeg] N·m/deg; `what` names the bar.
+void RequireBarRate(const std::optional<double>& rate, const std::string& what,
+                    const std::string& key) {
+  if (rate && !(*rate > 0.0 && *rate <= limits::kMaxTorsionRateNmPerDeg)) {
+    std::ostringstream text;
+    text << what << " rate " << *rate << " N·m/deg is outside (0, "
+         << limits::kMaxTorsionRateNmPerDeg << "] N·m/deg";
+    throw InputError(text.str(), key);
+  }
+}
+
+// `p` on the car's centre plane (to 1e-6 mm), for the T-bar's checks.
 void RequireOnCentrePlane(const Vec3& p, const std::string& what, const std::string& key) {
   if (std::abs(p.y()) > 1e-6) {
     std::ostringstream text;
@@ -222,12 +233,7 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
                                    [&](const RockerInfo& r) { return r.name == bar->name; });
       info.rocker[IndexOf(side)] = static_cast<int>(it - rockers.begin());
     }
-    if (bar->rate && !(*bar->rate > 0.0 && *bar->rate <= limits::kMaxTorsionRateNmPerDeg)) {
-      std::ostringstream text;
-      text << "anti-roll bar '" << bar->name << "' rate " << *bar->rate
-           << " N·m/deg is outside (0, " << limits::kMaxTorsionRateNmPerDeg << "] N·m/deg";
-      throw InputError(text.str(), std::string(kBarKey) + ".rate");
-    }
+    RequireBarRate(bar->rate, "anti-roll bar '" + bar->name + "'", std::string(kBarKey) + ".rate");
     anti_roll_bar_ = std::move(info);
   }
   if (const auto& bar = axle.t_bar) {
@@ -235,10 +241,11 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
     RequirePartName(bar->name, key + ".name");
     RequireFinite(bar->pivot, "T-bar '" + bar->name + "' pivot", key + ".pivot");
     RequireOnCentrePlane(bar->pivot, "T-bar '" + bar->name + "' pivot", key + ".pivot");
-    const TBarSide right = bar->right ? *bar->right
-                                      : TBarSide{.end = MirrorOf(bar->left.end),
-                                                 .drop = {.on = bar->left.drop.on,
-                                                          .point = MirrorOf(bar->left.drop.point)}};
+    const TBarSide right =
+        bar->right
+            ? *bar->right
+            : TBarSide{.end = MirrorOf(bar->left.end),
+                       .drop = {.on = bar->left.drop.on, .point = MirrorOf(bar->left.drop.point)}};
     const std::array<const TBarSide*, 2> sides{&bar->left, &right};
     TBarInfo info{.name = bar->name, .pivot = bar->pivot, .lateral = car_left, .rate = bar->rate};
     for (Side side : kSides) {
@@ -267,12 +274,7 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
                        key);
     }
     info.stem = stem.normalized();
-    if (bar->rate && !(*bar->rate > 0.0 && *bar->rate <= limits::kMaxTorsionRateNmPerDeg)) {
-      std::ostringstream text;
-      text << "T-bar '" << bar->name << "' rate " << *bar->rate << " N·m/deg is outside (0, "
-           << limits::kMaxTorsionRateNmPerDeg << "] N·m/deg";
-      throw InputError(text.str(), key + ".rate");
-    }
+    RequireBarRate(bar->rate, "T-bar '" + bar->name + "'", key + ".rate");
     t_bar_ = std::move(info);
   }
   if (const auto& link = axle.heave_link) {
@@ -281,9 +283,7 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
     const BodyPointDescription right_end =
         link->right
             ? *link->right
-            : BodyPointDescription{
-                  .on = link->left.on,
-                  .point = MirrorOf(link->left.point)};
+            : BodyPointDescription{.on = link->left.on, .point = MirrorOf(link->left.point)};
     const std::array<const BodyPointDescription*, 2> ends{&link->left, &right_end};
     for (Side side : kSides) {
       const BodyPointDescription& end = *ends[IndexOf(side)];

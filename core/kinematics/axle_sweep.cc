@@ -46,8 +46,8 @@ void SolveTBarAlong(const AxleMechanism& axle, const TBarInfo& bar, AxleSweepDat
     std::array<Vec3, 2> at;
     for (Side side : kSides) {
       const CarrierPose& pose = data.corners[IndexOf(side)].poses[i];
-      at[IndexOf(side)] =
-          BodyPointAt<double>(axle.corner(side), bar.drops[IndexOf(side)], pose.g, pose.gs, pose.gd);
+      at[IndexOf(side)] = BodyPointAt<double>(axle.corner(side), bar.drops[IndexOf(side)], pose.g,
+                                              pose.gs, pose.gd);
     }
     return at;
   };
@@ -57,7 +57,8 @@ void SolveTBarAlong(const AxleMechanism& axle, const TBarInfo& bar, AxleSweepDat
     for (long i = static_cast<long>(design) + direction; direction > 0 ? i <= stop : i >= stop;
          i += direction) {
       const auto k = static_cast<std::size_t>(i);
-      const auto pose = SolveTBar(bar, drops(k), data.t_bar[k - static_cast<std::size_t>(direction)]);
+      const auto pose =
+          SolveTBar(bar, drops(k), data.t_bar[k - static_cast<std::size_t>(direction)]);
       if (!pose) {
         end = k - static_cast<std::size_t>(direction);
         std::ostringstream text;
@@ -95,9 +96,8 @@ AxlePath AxlePath::Of(std::string kind, std::vector<AxleInput> positions) {
   if (!std::all_of(positions.begin(), positions.end(), finite)) {
     throw InputError("an axle position's input is not finite", "sweep");
   }
-  const auto design = std::find_if(positions.begin(), positions.end(), [](const AxleInput& p) {
-    return p.travel_left_mm == 0.0 && p.travel_right_mm == 0.0 && p.rack_mm == 0.0;
-  });
+  const auto design = std::find_if(positions.begin(), positions.end(),
+                                   [](const AxleInput& p) { return p.is_design(); });
   if (design == positions.end()) {
     throw InputError(
         "no position is the design position (both travels and the rack 0): an "

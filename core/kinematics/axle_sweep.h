@@ -20,6 +20,11 @@ struct AxleInput {
   double travel_left_mm = 0.0;
   double travel_right_mm = 0.0;
   double rack_mm = 0.0;
+
+  // The design position: both travels and the rack at 0.
+  bool is_design() const {
+    return travel_left_mm == 0.0 && travel_right_mm == 0.0 && rack_mm == 0.0;
+  }
 };
 
 // The positions of an axle sweep in order; the design position (all inputs 0) is one of them.

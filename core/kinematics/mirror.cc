@@ -33,6 +33,14 @@ MechanismDescription Reflected(MechanismDescription corner, const Vec3& signs) {
         reflect_end(side->drop);
       }
     }
+    if (auto& bar = corner.axle->t_bar) {
+      bar->pivot = reflect(bar->pivot);
+      for (TBarSide* side : {&bar->left, bar->right ? &*bar->right : nullptr}) {
+        if (side == nullptr) continue;
+        side->end = reflect(side->end);
+        reflect_end(side->drop);
+      }
+    }
     if (auto& link = corner.axle->heave_link) {
       reflect_end(link->left);
       if (link->right) reflect_end(*link->right);

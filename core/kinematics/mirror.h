@@ -8,8 +8,8 @@ namespace suspopt {
 
 // `corner` with every point and direction reflected through the coordinate planes whose axes
 // `signs` negates (each entry +1 or −1; (1, −1, 1) is the centre plane): the wheel, its spin axis
-// point, the carrier points, the chassis joints, the rockers, the dampers, the rack's direction
-// and the envelopes' boxes. Everything else stays (names, travel, static angles, the frame, the
+// point, the carrier points, the chassis joints, the rockers, the dampers, the rack's direction,
+// the axle block's bars and heave link, and the envelopes' boxes. Everything else stays (names, travel, static angles, the frame, the
 // vehicle data, the scale coefficients).
 MechanismDescription Reflected(MechanismDescription corner, const Vec3& signs);
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <array>
 #include <cmath>
@@ -37,16 +38,6 @@ struct TBarPose {
   double twist_rad = 0.0;
 };
 
-// `v` turned by `angle` (rad) about the unit `axis` (Rodrigues' formula).
-template <typename T>
-Vec3Of<T> TurnedAbout(const Vec3& axis, const T& angle, const Vec3Of<T>& v) {
-  using std::cos;
-  using std::sin;
-  const Vec3Of<T> k = axis.cast<T>();
-  const T c = cos(angle);
-  return v * c + k.cross(v) * sin(angle) + k * (k.dot(v) * (T(1.0) - c));
-}
-
 // The crossbar's ends at pose (θ, φ): turned by φ about the design stem, then by θ about the
 // lateral axis, both through the pivot.
 template <typename T>
@@ -54,8 +45,8 @@ std::array<Vec3Of<T>, 2> TBarEnds(const TBarInfo& bar, const T& heave, const T& 
   std::array<Vec3Of<T>, 2> ends;
   for (std::size_t i = 0; i < 2; ++i) {
     const Vec3Of<T> arm = (bar.ends[i] - bar.pivot).cast<T>();
-    ends[i] =
-        bar.pivot.cast<T>() + TurnedAbout(bar.lateral, heave, TurnedAbout(bar.stem, twist, arm));
+    ends[i] = bar.pivot.cast<T>() + Eigen::AngleAxis<T>(heave, bar.lateral.cast<T>()) *
+                                        (Eigen::AngleAxis<T>(twist, bar.stem.cast<T>()) * arm);
   }
   return ends;
 }
