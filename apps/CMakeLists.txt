@@ -14,6 +14,7 @@ add_library(suspopt_cli_lib STATIC
   mpi_job.cc
   axle_plot.cc
   curve_plot.cc
+  optimize_axle_command.cc
   optimize_command.cc
   optimize_outputs.cc
   optimize_plot.cc

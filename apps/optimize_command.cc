@@ -10,9 +10,11 @@
 #include "apps/constraint_options.h"
 #include "apps/exit_codes.h"
 #include "apps/fit_options.h"
+#include "apps/optimize_axle_command.h"
 #include "apps/optimize_outputs.h"
 #include "apps/option_checks.h"
 #include "apps/target_options.h"
+#include "core/common/error.h"
 #include "core/common/names.h"
 #include "core/io/csv_table.h"
 #include "core/io/mechanism_file.h"
@@ -28,6 +30,7 @@ struct OptimizeOptions {
   TargetOptions targets;
   FitOptions fit;
   ConstraintOptions constraints;
+  AxleOptimizeOptions axle;
 };
 
 int RunOptimize(const OptimizeOptions& options) {
@@ -65,6 +68,34 @@ int RunOptimize(const OptimizeOptions& options) {
   return kSolverFailure;
 }
 
+// The options given on `cmd` among `names`.
+std::vector<std::string> Given(const CLI::App& cmd, const std::vector<std::string>& names) {
+  std::vector<std::string> given;
+  for (const std::string& name : names) {
+    if (cmd.count(name) > 0) given.push_back(name);
+  }
+  return given;
+}
+
+// `optimize AXLE --target ...`: the axle's run, refusing the corner's options.
+int RunOptimizeCommand(const CLI::App& cmd, const OptimizeOptions& options) {
+  if (options.axle.targets.empty()) {
+    const std::vector<std::string> axle_only =
+        Given(cmd, {"--vary", "--sides", "--half-width", "--bump", "--roll", "--steer"});
+    if (!axle_only.empty()) {
+      throw UsageError(axle_only.front() + " is an axle's option: it needs --target");
+    }
+    return RunOptimize(options);
+  }
+  const std::vector<std::string> ignored =
+      Given(cmd, {"--targets", "--gradient", "--free", "--reference", "--loss", "--loss-scale",
+                  "--starts", "--seed", "--plot", "--min-joint-distance", "--link-length",
+                  "--max-variation"});
+  return RunAxleOptimize(options.mechanism,
+                         cmd.count("--solver") > 0 ? options.solvers : std::vector<std::string>{},
+                         options.axle, options.fit, ignored);
+}
+
 }  // namespace
 
 void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
@@ -83,7 +114,10 @@ void AddOptimizeCommand(CLI::App& app, std::function<int()>* run) {
   AddTargetOptions(cmd, &options->targets);
   AddFitOptions(cmd, &options->fit, "optimized");
   AddConstraintOptions(cmd, &options->constraints);
-  cmd->callback([options, run] { *run = [options] { return RunOptimize(*options); }; });
+  AddAxleOptimizeOptions(cmd, &options->axle);
+  cmd->callback([options, run, cmd] {
+    *run = [options, cmd] { return RunOptimizeCommand(*cmd, *options); };
+  });
 }
 
 }  // namespace suspopt::cli

@@ -1,4 +1,5 @@
 suspopt_library(suspopt_problems problems
+  axle_design_problem.cc
   joint_fit_problem.cc
   line_fit_problem.cc
   design_objectives.cc

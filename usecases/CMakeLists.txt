@@ -8,6 +8,7 @@ suspopt_library(suspopt_usecases usecases
   import_mechanism.cc
   mechanism_scene.cc
   optimize.cc
+  optimize_axle.cc
   pareto_study.cc
   result_record.cc)
 target_link_libraries(suspopt_usecases PUBLIC suspopt_problems suspopt_solvers)

@@ -473,7 +473,7 @@ Mechanism LoadMechanism(const std::string& path) {
   return ParseMechanism(ReadInputFile(path, "mechanism file"), path);
 }
 
-AxleMechanism ParseAxle(std::string_view text, const std::string& source) {
+AxleDesign ParseAxleDesign(std::string_view text, const std::string& source) {
   Reader reader(source, ShapeExample);
   MechanismDescription left = Parse(reader, text);
   if (!left.axle) {
@@ -497,15 +497,23 @@ AxleMechanism ParseAxle(std::string_view text, const std::string& source) {
     }
     right = corner.description();
   }
+  AxleDesign design{.left = std::move(left), .right = std::move(right)};
   try {
-    return AxleMechanism(std::move(left), std::move(right));
+    design.Build();
   } catch (const InputError& e) {
     throw InputError(reader.Where(reader.LineOf(e.key()), e.key()) + e.what(), e.key());
   }
+  return design;
 }
 
-AxleMechanism LoadAxle(const std::string& path) {
-  return ParseAxle(ReadInputFile(path, "mechanism file"), path);
+AxleMechanism ParseAxle(std::string_view text, const std::string& source) {
+  return ParseAxleDesign(text, source).Build();
+}
+
+AxleMechanism LoadAxle(const std::string& path) { return LoadAxleDesign(path).Build(); }
+
+AxleDesign LoadAxleDesign(const std::string& path) {
+  return ParseAxleDesign(ReadInputFile(path, "mechanism file"), path);
 }
 
 std::string MechanismFileText(const MechanismDescription& description, std::string_view comment) {

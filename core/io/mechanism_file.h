@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/kinematics/axle_design.h"
 #include "core/kinematics/axle_mechanism.h"
 #include "core/kinematics/mechanism.h"
 #include "core/kinematics/mechanism_description.h"
@@ -35,6 +36,10 @@ Mechanism ParseMechanism(std::string_view text, const std::string& source);
 AxleMechanism LoadAxle(const std::string& path);
 // The same from text; `source` is its path (a right file is found beside it).
 AxleMechanism ParseAxle(std::string_view text, const std::string& source);
+// The descriptions LoadAxle builds its AxleMechanism from (checked as it checks them): what an
+// axle's optimisation moves and writes.
+AxleDesign LoadAxleDesign(const std::string& path);
+AxleDesign ParseAxleDesign(std::string_view text, const std::string& source);
 
 // Writes `description` as a mechanism file that ParseMechanismDescription reads back to the same
 // values (coordinates with 12 significant digits, ample for 1e-6 mm), every string through

@@ -2,6 +2,7 @@
 # forward-mode number; nothing links Ceres).
 suspopt_library(suspopt_kinematics kinematics
   ackermann.cc
+  axle_design.cc
   axle_mechanism.cc
   axle_quantities.cc
   axle_roll.cc

@@ -19,9 +19,6 @@ constexpr const char* kBarKey = "axle.anti_roll_bar";
 constexpr const char* kHeaveKey = "axle.heave_link";
 constexpr const char* kTBarKey = "axle.t_bar";
 
-// `p` mirrored through the car's centre plane y = 0.
-Vec3 MirrorOf(const Vec3& p) { return Vec3(p.x(), -p.y(), p.z()); }
-
 // A bar's rate, when given, in (0, limits::kMaxTorsionRateNmPerDeg] N·m/deg; `what` names the bar.
 void RequireBarRate(const std::optional<double>& rate, const std::string& what,
                     const std::string& key) {
@@ -101,7 +98,7 @@ MechanismDescription WithoutAxle(MechanismDescription d) {
 void RequireSymmetricAxis(const AntiRollBarDescription& bar) {
   const auto axis = Eigen::ParametrizedLine<double, 3>::Through(bar.axis[0], bar.axis[1]);
   for (const Vec3& p : bar.axis) {
-    const double off = axis.distance(Vec3(p.x(), -p.y(), p.z()));
+    const double off = axis.distance(MirroredPoint(p));
     if (off > 1e-6) {
       std::ostringstream text;
       text << "anti-roll bar '" << bar.name << "' axis is not symmetric about y = 0 (its mirror is "
@@ -241,11 +238,11 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
     RequirePartName(bar->name, key + ".name");
     RequireFinite(bar->pivot, "T-bar '" + bar->name + "' pivot", key + ".pivot");
     RequireOnCentrePlane(bar->pivot, "T-bar '" + bar->name + "' pivot", key + ".pivot");
-    const TBarSide right =
-        bar->right
-            ? *bar->right
-            : TBarSide{.end = MirrorOf(bar->left.end),
-                       .drop = {.on = bar->left.drop.on, .point = MirrorOf(bar->left.drop.point)}};
+    const TBarSide right = bar->right
+                               ? *bar->right
+                               : TBarSide{.end = MirroredPoint(bar->left.end),
+                                          .drop = {.on = bar->left.drop.on,
+                                                   .point = MirroredPoint(bar->left.drop.point)}};
     const std::array<const TBarSide*, 2> sides{&bar->left, &right};
     TBarInfo info{.name = bar->name, .pivot = bar->pivot, .lateral = car_left, .rate = bar->rate};
     for (Side side : kSides) {
@@ -283,7 +280,7 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
     const BodyPointDescription right_end =
         link->right
             ? *link->right
-            : BodyPointDescription{.on = link->left.on, .point = MirrorOf(link->left.point)};
+            : BodyPointDescription{.on = link->left.on, .point = MirroredPoint(link->left.point)};
     const std::array<const BodyPointDescription*, 2> ends{&link->left, &right_end};
     for (Side side : kSides) {
       const BodyPointDescription& end = *ends[IndexOf(side)];

@@ -1,0 +1,323 @@
+#include "problems/axle_design_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "core/common/error.h"
+#include "core/common/names.h"
+#include "core/kinematics/axle_mechanism.h"
+
+namespace suspopt {
+namespace {
+
+AxlePath PathOf(AxleSweepKind kind, const AxleSweepRanges& ranges) {
+  switch (kind) {
+    case AxleSweepKind::kBump:
+      return AxlePath::Bump(ranges.bump);
+    case AxleSweepKind::kRoll:
+      return AxlePath::Roll(ranges.roll);
+    case AxleSweepKind::kSteer:
+      return AxlePath::Steer(ranges.steer);
+  }
+  throw std::logic_error("unknown axle sweep kind");
+}
+
+// The column a sweep's rows run along, for tables and plots.
+std::string_view InputColumn(AxleSweepKind kind) {
+  return kind == AxleSweepKind::kSteer ? "rack_mm" : "travel_mm_left";
+}
+
+const AxleColumn* FindColumn(const AxleTable& table, std::string_view name) {
+  for (const AxleColumn& column : table.columns) {
+    if (column.name == name) return &column;
+  }
+  return nullptr;
+}
+
+std::string Describe(const AxleTarget& target) {
+  return std::string(NameOf(target.sweep)) + ":" + target.column;
+}
+
+}  // namespace
+
+std::string_view NameOf(AxleSweepKind kind) {
+  switch (kind) {
+    case AxleSweepKind::kBump:
+      return "bump";
+    case AxleSweepKind::kRoll:
+      return "roll";
+    case AxleSweepKind::kSteer:
+      return "steer";
+  }
+  return "";
+}
+
+std::optional<AxleSweepKind> AxleSweepKindNamed(std::string_view name) {
+  for (AxleSweepKind kind : kAxleSweepKinds) {
+    if (NameOf(kind) == name) return kind;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// A finite decimal number filling all of `text`.
+std::optional<double> NumberIn(std::string_view text) {
+  if (text.empty()) return std::nullopt;
+  const std::string copy(text);
+  char* end = nullptr;
+  const double value = std::strtod(copy.c_str(), &end);
+  if (end != copy.c_str() + copy.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+AxleTarget ParseAxleTarget(std::string_view text) {
+  const auto refuse = [&](const std::string& what) {
+    throw InputError("target " + Quoted(text) + ": " + what +
+                         " (expected SWEEP:COLUMN=AIM[/TOLERANCE], SWEEP bump, roll or steer, "
+                         "AIM a number, design, initial or NUMBER*COLUMN)",
+                     "target");
+  };
+  const std::size_t colon = text.find(':');
+  const std::size_t equals = text.find('=');
+  if (colon == std::string_view::npos || equals == std::string_view::npos || equals < colon) {
+    refuse("no SWEEP:COLUMN=");
+  }
+  AxleTarget target;
+  const std::optional<AxleSweepKind> sweep = AxleSweepKindNamed(text.substr(0, colon));
+  if (!sweep) refuse("unknown sweep");
+  target.sweep = *sweep;
+  target.column = std::string(text.substr(colon + 1, equals - colon - 1));
+  if (target.column.empty()) refuse("no column");
+  std::string_view aim = text.substr(equals + 1);
+  if (const std::size_t slash = aim.rfind('/'); slash != std::string_view::npos) {
+    const std::optional<double> tolerance = NumberIn(aim.substr(slash + 1));
+    if (!tolerance || !(*tolerance > 0.0)) refuse("the tolerance is not a positive number");
+    target.tolerance = tolerance;
+    aim = aim.substr(0, slash);
+  }
+  if (aim == "design") {
+    target.kind = AxleTargetKind::kDesign;
+  } else if (aim == "initial") {
+    target.kind = AxleTargetKind::kInitial;
+  } else if (const std::size_t star = aim.find('*'); star != std::string_view::npos) {
+    const std::optional<double> factor = NumberIn(aim.substr(0, star));
+    if (!factor) refuse("the factor is not a finite number");
+    target.kind = AxleTargetKind::kProportional;
+    target.value = *factor;
+    target.of = std::string(aim.substr(star + 1));
+    if (target.of.empty()) refuse("no column after '*'");
+  } else if (const std::optional<double> value = NumberIn(aim)) {
+    target.value = *value;
+  } else {
+    refuse("the aim is not a number, design, initial or NUMBER*COLUMN");
+  }
+  return target;
+}
+
+std::optional<double> AxleColumnTolerance(std::string_view unit) {
+  static constexpr std::pair<std::string_view, double> kTolerances[] = {
+      {"mm", 1.0},   {"deg", 0.1},      {"mm/mm", 0.01}, {"deg/mm", 0.001},
+      {"N/mm", 1.0}, {"N·m/deg", 10.0}, {"%", 1.0}};
+  for (const auto& [name, tolerance] : kTolerances) {
+    if (name == unit) return tolerance;
+  }
+  return std::nullopt;
+}
+
+AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
+    : design_(std::move(design)), spec_(std::move(spec)) {
+  if (spec_.targets.empty()) throw InputError("an axle optimisation needs a target", "target");
+  const AxleMechanism axle = design_.Build();
+  for (AxleSweepKind kind : kAxleSweepKinds) {
+    const bool read = std::any_of(spec_.targets.begin(), spec_.targets.end(),
+                                  [&](const AxleTarget& t) { return t.sweep == kind; });
+    if (!read) continue;
+    if (kind == AxleSweepKind::kSteer && !axle.steers()) {
+      throw InputError("a steer target needs an axle that steers (a steering block)", "target");
+    }
+    sweeps_.push_back(kind);
+  }
+  // The initial tables: every target's column must exist, and the initial design must sweep.
+  const std::optional<std::vector<AxleTable>> tables = Tables(design_);
+  if (!tables) {
+    throw InputError("the initial axle does not reach every position of its target sweeps",
+                     "sweep");
+  }
+  for (const AxleTarget& target : spec_.targets) {
+    const auto sweep = static_cast<std::size_t>(
+        std::find(sweeps_.begin(), sweeps_.end(), target.sweep) - sweeps_.begin());
+    const AxleTable& table = (*tables)[sweep];
+    const AxleColumn* column = FindColumn(table, target.column);
+    if (column == nullptr) {
+      throw InputError(Quoted(Describe(target)) + ": the axle's table has no such column",
+                       "target");
+    }
+    const std::optional<double> tolerance = AxleColumnTolerance(column->unit);
+    if (!tolerance) {
+      throw InputError(
+          Describe(target) + ": not a quantity to aim at (unit '" + column->unit + "')", "target");
+    }
+    if (target.kind == AxleTargetKind::kProportional && FindColumn(table, target.of) == nullptr) {
+      throw InputError(
+          Quoted(Describe(target)) + ": the axle's table has no column " + Quoted(target.of),
+          "target");
+    }
+    const double in_force = target.tolerance.value_or(*tolerance);
+    if (!(in_force > 0.0 && std::isfinite(in_force)) ||
+        !(target.weight > 0.0 && std::isfinite(target.weight)) || !std::isfinite(target.value)) {
+      throw InputError(Describe(target) +
+                           ": tolerance, weight and value must be finite (and the "
+                           "first two positive)",
+                       "target");
+    }
+    tolerances_.push_back(in_force);
+    initial_curves_.push_back(column->values);
+    residual_count_ += static_cast<int>(column->values.size());
+  }
+  // The coordinates: every free one of every point, in ForEachAxlePoint's order.
+  const Mechanism& left = axle.corner(Side::kLeft);
+  const std::optional<Mechanism> right =
+      design_.right ? std::optional<Mechanism>(axle.corner(Side::kRight)) : std::nullopt;
+  AxleDesign scratch = design_;
+  ForEachAxlePoint(scratch, spec_.groups, [&](const AxlePointRef& ref, Vec3& point) {
+    Box box{.min = point - Vec3::Constant(spec_.half_width_mm),
+            .max = point + Vec3::Constant(spec_.half_width_mm)};
+    if (ref.group == AxlePointGroup::kJoints) {
+      const Mechanism& corner = ref.side == Side::kLeft ? left : *right;
+      for (const ChassisJointInfo& joint : corner.chassis_joints()) {
+        if (joint.id == ref.name && joint.envelope.IsBounded()) box = joint.envelope;
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!ref.free[k]) continue;
+      coordinates_.push_back({.ref = ref,
+                              .axis = k,
+                              .start = point(k),
+                              .lower = std::min(box.min(k), point(k)),
+                              .upper = std::max(box.max(k), point(k))});
+    }
+  });
+  if (coordinates_.empty()) {
+    throw InputError("the axle has no point of the groups to vary", "vary");
+  }
+}
+
+std::string AxleDesignProblem::name() const { return "axle:" + design_.left.name; }
+
+Eigen::VectorXd AxleDesignProblem::start() const {
+  Eigen::VectorXd x(parameter_count());
+  for (int i = 0; i < parameter_count(); ++i) x[i] = coordinates_[i].start;
+  return x;
+}
+
+Eigen::VectorXd AxleDesignProblem::lower_bounds() const {
+  Eigen::VectorXd x(parameter_count());
+  for (int i = 0; i < parameter_count(); ++i) x[i] = coordinates_[i].lower;
+  return x;
+}
+
+Eigen::VectorXd AxleDesignProblem::upper_bounds() const {
+  Eigen::VectorXd x(parameter_count());
+  for (int i = 0; i < parameter_count(); ++i) x[i] = coordinates_[i].upper;
+  return x;
+}
+
+AxleDesign AxleDesignProblem::DesignAt(const Eigen::VectorXd& x) const {
+  if (x.size() != parameter_count()) {
+    throw std::invalid_argument("AxleDesignProblem: x has the wrong size");
+  }
+  AxleDesign design = design_;
+  int i = 0;
+  ForEachAxlePoint(design, spec_.groups, [&](const AxlePointRef& ref, Vec3& point) {
+    for (int k = 0; k < 3; ++k) {
+      if (ref.free[k]) point(k) = x[i++];
+    }
+  });
+  Reconcile(design);
+  return design;
+}
+
+std::optional<std::vector<AxleTable>> AxleDesignProblem::Tables(const AxleDesign& design) const {
+  std::optional<AxleMechanism> axle;
+  try {
+    axle.emplace(design.Build());
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+  std::vector<AxleTable> tables;
+  for (AxleSweepKind kind : sweeps_) {
+    AxleSweepData data(PathOf(kind, spec_.ranges), /*with_velocities=*/true);
+    RunAxleSweep(*axle, spec_.newton, data);
+    if (!data.complete() || data.solved_count() != data.path.size()) return std::nullopt;
+    tables.push_back(ComputeAxleTable(*axle, data));
+  }
+  return tables;
+}
+
+std::optional<std::vector<AxleTargetCurve>> AxleDesignProblem::CurvesOf(
+    const std::vector<AxleTable>& tables) const {
+  std::vector<AxleTargetCurve> curves;
+  for (std::size_t t = 0; t < spec_.targets.size(); ++t) {
+    const AxleTarget& target = spec_.targets[t];
+    const auto sweep = static_cast<std::size_t>(
+        std::find(sweeps_.begin(), sweeps_.end(), target.sweep) - sweeps_.begin());
+    const AxleTable& table = tables[sweep];
+    AxleTargetCurve curve{.input = table.column(InputColumn(target.sweep)).values,
+                          .achieved = table.column(target.column).values};
+    const std::size_t design_row = static_cast<std::size_t>(
+        std::find(curve.input.begin(), curve.input.end(), 0.0) - curve.input.begin());
+    switch (target.kind) {
+      case AxleTargetKind::kValue:
+        curve.target.assign(curve.achieved.size(), target.value);
+        break;
+      case AxleTargetKind::kDesign:
+        curve.target.assign(curve.achieved.size(), curve.achieved.at(design_row));
+        break;
+      case AxleTargetKind::kInitial:
+        curve.target = initial_curves_[t];
+        break;
+      case AxleTargetKind::kProportional:
+        curve.target = table.column(target.of).values;
+        for (double& v : curve.target) v *= target.value;
+        break;
+    }
+    curves.push_back(std::move(curve));
+  }
+  return curves;
+}
+
+std::optional<std::vector<AxleTargetCurve>> AxleDesignProblem::Curves(
+    const Eigen::VectorXd& x) const {
+  const std::optional<std::vector<AxleTable>> tables = Tables(DesignAt(x));
+  if (!tables) return std::nullopt;
+  return CurvesOf(*tables);
+}
+
+bool AxleDesignProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
+  if (jacobian != nullptr) {
+    throw std::logic_error(
+        "AxleDesignProblem has no derivatives: wrap it in a "
+        "CentralDifferenceProblem");
+  }
+  const std::optional<std::vector<AxleTargetCurve>> curves =
+      Curves(Eigen::Map<const Eigen::VectorXd>(x, parameter_count()));
+  if (!curves) return false;
+  int r = 0;
+  for (std::size_t t = 0; t < curves->size(); ++t) {
+    const AxleTargetCurve& curve = (*curves)[t];
+    const double scale = std::sqrt(spec_.targets[t].weight) / tolerances_[t];
+    for (std::size_t i = 0; i < curve.achieved.size(); ++i) {
+      residuals[r++] = (curve.achieved[i] - curve.target[i]) * scale;
+    }
+  }
+  return r == residual_count_;
+}
+
+}  // namespace suspopt

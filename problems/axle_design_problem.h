@@ -1,0 +1,142 @@
+// An axle's design as one least-squares problem (docs/axles.md "Optimising an axle"): the points
+// of both corners and of the bars as parameters inside their envelopes, the residuals the weighted
+// deviations of chosen columns of the axle's bump, roll and steer tables from their targets.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/kinematics/axle_design.h"
+#include "core/kinematics/axle_quantities.h"
+#include "core/kinematics/axle_sweep.h"
+#include "core/kinematics/mechanism_description.h"
+#include "core/kinematics/newton_sweep.h"
+#include "core/opt/problem.h"
+
+namespace suspopt {
+
+// The sweeps a target reads: AxlePath's bump (both wheels), roll (opposite travels) and steer.
+enum class AxleSweepKind { kBump, kRoll, kSteer };
+inline constexpr std::array<AxleSweepKind, 3> kAxleSweepKinds{
+    AxleSweepKind::kBump, AxleSweepKind::kRoll, AxleSweepKind::kSteer};
+std::string_view NameOf(AxleSweepKind kind);  // "bump", "roll", "steer"
+std::optional<AxleSweepKind> AxleSweepKindNamed(std::string_view name);
+
+// What a column is aimed at, row by row of its sweep.
+enum class AxleTargetKind {
+  kValue,    // `value` at every row (a motion ratio of 0.8)
+  kDesign,   // the design row's value at every row of the same table: no change (no roll steer)
+  kInitial,  // the initial design's curve (hold it)
+  kProportional,  // `value` × column `of` of the same table (bar twist per degree of roll)
+};
+
+struct AxleTarget {
+  AxleSweepKind sweep = AxleSweepKind::kBump;
+  std::string column;  // an AxleTable column: "coilover_motion_ratio_left", "toe_deg_right", ...
+  AxleTargetKind kind = AxleTargetKind::kValue;
+  double value = 0.0;
+  std::string of = {};  // kProportional's column
+  // The residual's unit, in the column's unit; unset: AxleColumnTolerance.
+  std::optional<double> tolerance = std::nullopt;
+  double weight = 1.0;
+};
+
+// A target as typed: "SWEEP:COLUMN=AIM" or "SWEEP:COLUMN=AIM/TOLERANCE", SWEEP one of bump, roll,
+// steer, AIM a number (kValue), "design" (kDesign), "initial" (kInitial) or "NUMBER*COLUMN"
+// (kProportional): "bump:coilover_motion_ratio_left=0.6", "roll:toe_deg_left=design",
+// "roll:arb_twist_deg=8*roll_deg/0.5". Throws InputError (key "target") naming the item and what
+// was expected; the column is checked against the axle later (AxleDesignProblem).
+AxleTarget ParseAxleTarget(std::string_view text);
+
+// The default tolerance of a column by its unit: 1 mm, 0.1 deg, 0.01 mm/mm (a motion ratio, a
+// rate of one length to the travel), 0.001 deg/mm, 1 N/mm, 10 N·m/deg, 1 %. nullopt for the
+// columns that are not targets (iterations, residuals: no unit of the list).
+std::optional<double> AxleColumnTolerance(std::string_view unit);
+
+// The travels and the rack each sweep spans (mm; the design position inside).
+struct AxleSweepRanges {
+  TravelRange bump{-40.0, 40.0, 4.0};
+  TravelRange roll{-40.0, 40.0, 4.0};  // the left wheel's travel; the right's is its opposite
+  TravelRange steer{-30.0, 30.0, 5.0};
+};
+
+// A design coordinate: point `ref`'s coordinate `axis` with its bounds.
+struct AxleDesignCoordinate {
+  AxlePointRef ref;
+  int axis = 0;
+  double start = 0.0;
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+struct AxleDesignSpec {
+  std::vector<AxleTarget> targets = {};
+  // The groups of points that move (every free coordinate of each point).
+  std::vector<AxlePointGroup> groups = {kAxlePointGroups.begin(), kAxlePointGroups.end()};
+  // Each moving point's envelope: a link joint's the synthesis block gives, else a box of
+  // ±half_width_mm around its position.
+  double half_width_mm = 20.0;
+  AxleSweepRanges ranges = {};
+  NewtonOptions newton = {};
+};
+
+// One target's table column and its aim, at the problem's start or at any design.
+struct AxleTargetCurve {
+  std::vector<double> input = {};     // the sweep's own input per row: the left travel, or the rack
+  std::vector<double> achieved = {};  // the column
+  std::vector<double> target = {};
+};
+
+// Minimises ½ Σ ((achieved − target)/tolerance · √weight)² over every target's rows. Parameters:
+// the free coordinates of every point of spec.groups (ForEachAxlePoint's order), bounded by their
+// envelopes. Residuals(x) builds the axle (AxleDesign::Build), sweeps the targets' sweeps and reads
+// their tables; a design that is not a valid axle or does not reach every position is outside the
+// domain (false). No derivatives: the rate columns would need the pose's second derivatives with
+// respect to the points; solvers that need them take CentralDifferenceProblem's
+// (core/opt/central_difference_problem.h). Thread safety: kConstant (evaluations share nothing).
+class AxleDesignProblem final : public Problem {
+ public:
+  // Throws InputError (key "target" or "vary") for no target, a column the axle's table does not
+  // hold or that is not a target (AxleColumnTolerance), a proportional target's missing column,
+  // a steer target on an axle without a rack, a non-positive tolerance or weight, no coordinate to
+  // move; and the sweeps' errors when the initial design does not reach every position (key
+  // "sweep").
+  AxleDesignProblem(AxleDesign design, AxleDesignSpec spec);
+
+  std::string name() const override;
+  int parameter_count() const override { return static_cast<int>(coordinates_.size()); }
+  Eigen::VectorXd start() const override;
+  int residual_count() const override { return residual_count_; }
+  bool Residuals(const double* x, double* residuals, double* jacobian) const override;
+  Eigen::VectorXd lower_bounds() const override;
+  Eigen::VectorXd upper_bounds() const override;
+
+  const std::vector<AxleDesignCoordinate>& coordinates() const { return coordinates_; }
+  const AxleDesignSpec& spec() const { return spec_; }
+  const AxleDesign& initial() const { return design_; }
+  // The design at x (every coordinate set, Reconcile applied); not validated.
+  AxleDesign DesignAt(const Eigen::VectorXd& x) const;
+  // Every target's curve at x, in spec().targets' order; nullopt outside the domain.
+  std::optional<std::vector<AxleTargetCurve>> Curves(const Eigen::VectorXd& x) const;
+  // Each target's tolerance in force.
+  const std::vector<double>& tolerances() const { return tolerances_; }
+
+ private:
+  // The tables of the sweeps the targets read, at `design`; nullopt outside the domain.
+  std::optional<std::vector<AxleTable>> Tables(const AxleDesign& design) const;
+  std::optional<std::vector<AxleTargetCurve>> CurvesOf(const std::vector<AxleTable>& tables) const;
+
+  AxleDesign design_;
+  AxleDesignSpec spec_;
+  std::vector<AxleDesignCoordinate> coordinates_;
+  std::vector<AxleSweepKind> sweeps_;  // the ones some target reads, in kAxleSweepKinds' order
+  std::vector<double> tolerances_;
+  std::vector<std::vector<double>> initial_curves_;  // per target, for kInitial
+  int residual_count_ = 0;
+};
+
+}  // namespace suspopt

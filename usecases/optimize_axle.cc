@@ -1,0 +1,234 @@
+#include "usecases/optimize_axle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <utility>
+
+#include "solvers/central_difference_problem.h"
+#include "solvers/solver_registry.h"
+
+namespace suspopt {
+namespace {
+
+std::vector<AxleTargetDeviation> DeviationsOf(const std::vector<AxleTargetCurve>& curves,
+                                              const std::vector<double>& tolerances) {
+  std::vector<AxleTargetDeviation> deviations;
+  for (std::size_t t = 0; t < curves.size(); ++t) {
+    const AxleTargetCurve& curve = curves[t];
+    double sum = 0.0;
+    AxleTargetDeviation d;
+    for (std::size_t i = 0; i < curve.achieved.size(); ++i) {
+      const double e = curve.achieved[i] - curve.target[i];
+      sum += (e / tolerances[t]) * (e / tolerances[t]);
+      d.max_abs = std::max(d.max_abs, std::abs(e));
+    }
+    d.rms = std::sqrt(sum / static_cast<double>(std::max<std::size_t>(curve.achieved.size(), 1)));
+    deviations.push_back(d);
+  }
+  return deviations;
+}
+
+double RmsOf(const SolverSummary& run, int rows) {
+  return std::sqrt(2.0 * run.final_cost / static_cast<double>(std::max(rows, 1)));
+}
+
+std::string Number(double value, const char* format = "%.4f") {
+  char text[64];
+  std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+std::string Point(const Vec3& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%.2f, %.2f, %.2f)", p.x(), p.y(), p.z());
+  return text;
+}
+
+std::string TargetName(const AxleTarget& target) {
+  return std::string(NameOf(target.sweep)) + ":" + target.column;
+}
+
+std::string AimOf(const AxleTarget& target) {
+  switch (target.kind) {
+    case AxleTargetKind::kValue:
+      return Number(target.value, "%g");
+    case AxleTargetKind::kDesign:
+      return "design";
+    case AxleTargetKind::kInitial:
+      return "initial";
+    case AxleTargetKind::kProportional:
+      return Number(target.value, "%g") + "*" + target.of;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string_view ToString(AxleOptimizeStatus status) {
+  switch (status) {
+    case AxleOptimizeStatus::kConverged:
+      return "converged";
+    case AxleOptimizeStatus::kNoDesign:
+      return "no design";
+    case AxleOptimizeStatus::kNotConverged:
+      return "not converged";
+  }
+  return "";
+}
+
+AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec) {
+  if (spec.free_sides) design = WithExplicitRight(std::move(design), spec.right_file);
+  AxleOptimizeResult result;
+  auto problem = std::make_shared<const AxleDesignProblem>(std::move(design), spec.design);
+  result.problem = problem;
+  const Eigen::VectorXd start = problem->start();
+  result.initial_curves = *problem->Curves(start);
+  result.initial_deviation = DeviationsOf(result.initial_curves, problem->tolerances());
+  std::vector<double> initial(problem->residual_count());
+  problem->Residuals(start.data(), initial.data(), nullptr);
+  result.initial_rms =
+      std::sqrt(Eigen::Map<Eigen::VectorXd>(initial.data(), initial.size()).squaredNorm() /
+                std::max(problem->residual_count(), 1));
+
+  std::vector<std::unique_ptr<Solver>> solvers;
+  for (const std::string& name : spec.solvers) {
+    solvers.push_back(MakeWholeMechanismSolver(name, {spec.max_iterations, true}));
+  }
+  const CentralDifferenceProblem differenced(problem);
+  for (const auto& solver : solvers) {
+    // BOBYQA needs no derivatives: it solves the problem itself, with its own evaluations only.
+    const bool derivative_free = solver->Unsupported(*problem).empty();
+    result.runs.push_back(derivative_free ? solver->Solve(*problem) : solver->Solve(differenced));
+  }
+  bool found = false;
+  for (std::size_t k = 0; k < result.runs.size(); ++k) {
+    const SolverSummary& run = result.runs[k];
+    if (run.parameters.size() != problem->parameter_count() || !std::isfinite(run.final_cost)) {
+      continue;
+    }
+    if (!found || run.final_cost < result.runs[result.best].final_cost) result.best = k;
+    found = true;
+  }
+  if (!found) return result;
+  const SolverSummary& best = result.best_run();
+  result.status =
+      best.converged() ? AxleOptimizeStatus::kConverged : AxleOptimizeStatus::kNotConverged;
+  result.result = problem->DesignAt(best.parameters);
+  result.result_curves = *problem->Curves(best.parameters);
+  result.deviation = DeviationsOf(result.result_curves, problem->tolerances());
+  result.result_rms = RmsOf(best, problem->residual_count());
+  return result;
+}
+
+std::string AxleOptimizeTable(const AxleOptimizeResult& result) {
+  const AxleDesignProblem& problem = *result.problem;
+  std::ostringstream out;
+  out << problem.initial().left.name;
+  if (result.status == AxleOptimizeStatus::kNoDesign) {
+    out << ": no solver returned a design\n";
+    return out.str();
+  }
+  const SolverSummary& best = result.best_run();
+  out << " optimized with " << best.solver << " (from the design): " << ToString(result.status)
+      << "\n";
+  out << "  sides: " << (problem.initial().mirrored() ? "mirrored" : "free") << "; varied: ";
+  for (std::size_t g = 0; g < problem.spec().groups.size(); ++g) {
+    out << (g == 0 ? "" : ", ") << NameOf(problem.spec().groups[g]);
+  }
+  out << " (" << problem.parameter_count() << " coordinates)\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-40s %-22s %9s %11s %11s %12s\n", "target", "aim",
+                "tolerance", "initial_rms", "result_rms", "result_max");
+  out << line;
+  const std::vector<AxleTarget>& targets = problem.spec().targets;
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    std::snprintf(line, sizeof line, "  %-40s %-22s %9g %11.4f %11.4f %12.4g\n",
+                  TargetName(targets[t]).c_str(), AimOf(targets[t]).c_str(),
+                  problem.tolerances()[t], result.initial_deviation[t].rms, result.deviation[t].rms,
+                  result.deviation[t].max_abs);
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "  %-40s %-22s %9s %11.4f %11.4f\n", "total", "", "",
+                result.initial_rms, result.result_rms);
+  out << line;
+  // Every point that moved, once (its coordinates are consecutive).
+  std::snprintf(line, sizeof line, "  %-34s %-6s %26s %26s %8s\n", "point", "side", "initial [mm]",
+                "result [mm]", "moved");
+  out << line;
+  AxleDesign initial = problem.initial();
+  AxleDesign moved = *result.result;
+  std::vector<std::pair<AxlePointRef, Vec3>> before;
+  ForEachAxlePoint(initial, problem.spec().groups,
+                   [&](const AxlePointRef& ref, Vec3& p) { before.emplace_back(ref, p); });
+  std::size_t i = 0;
+  ForEachAxlePoint(moved, problem.spec().groups, [&](const AxlePointRef& ref, Vec3& p) {
+    const Vec3& was = before[i++].second;
+    const double distance = (p - was).norm();
+    if (distance < 1e-3) return;
+    std::snprintf(line, sizeof line, "  %-34s %-6s %26s %26s %8.2f\n", ref.name.c_str(),
+                  std::string(NameOf(ref.side)).c_str(), Point(was).c_str(), Point(p).c_str(),
+                  distance);
+    out << line;
+  });
+  return out.str();
+}
+
+std::string AxleFailureLine(const AxleOptimizeResult& result, const std::string& source) {
+  if (result.status == AxleOptimizeStatus::kConverged) return {};
+  if (result.status == AxleOptimizeStatus::kNoDesign) {
+    std::string why;
+    for (const SolverSummary& run : result.runs) {
+      if (!why.empty()) why += "; ";
+      why += run.solver;
+      why += ": ";
+      why += run.message;
+    }
+    return source + ": no solver returned a design (" + why + ")";
+  }
+  const SolverSummary& best = result.best_run();
+  return source + ": the best design (" + best.solver + ") did not converge: " + best.message;
+}
+
+nlohmann::json ToJson(const AxleOptimizeResult& result) {
+  const AxleDesignProblem& problem = *result.problem;
+  nlohmann::json targets = nlohmann::json::array();
+  for (std::size_t t = 0; t < problem.spec().targets.size(); ++t) {
+    const AxleTarget& target = problem.spec().targets[t];
+    nlohmann::json entry{{"sweep", NameOf(target.sweep)},
+                         {"column", target.column},
+                         {"aim", AimOf(target)},
+                         {"tolerance", problem.tolerances()[t]},
+                         {"weight", target.weight},
+                         {"initial_rms", result.initial_deviation[t].rms},
+                         {"initial_max", result.initial_deviation[t].max_abs},
+                         {"input", result.initial_curves[t].input},
+                         {"initial", result.initial_curves[t].achieved},
+                         {"target", result.initial_curves[t].target}};
+    if (!result.result_curves.empty()) {
+      entry["result_rms"] = result.deviation[t].rms;
+      entry["result_max"] = result.deviation[t].max_abs;
+      entry["result"] = result.result_curves[t].achieved;
+      entry["result_target"] = result.result_curves[t].target;
+    }
+    targets.push_back(std::move(entry));
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  for (const SolverSummary& run : result.runs) runs.push_back(ToJson(run));
+  return {{"axle", problem.initial().left.name},
+          {"status", ToString(result.status)},
+          {"sides", problem.initial().mirrored() ? "mirrored" : "free"},
+          {"coordinates", problem.parameter_count()},
+          {"targets", std::move(targets)},
+          {"runs", std::move(runs)},
+          {"best", result.status == AxleOptimizeStatus::kNoDesign ? nlohmann::json(nullptr)
+                                                                  : nlohmann::json(result.best)},
+          {"initial_rms", result.initial_rms},
+          {"result_rms", result.status == AxleOptimizeStatus::kNoDesign
+                             ? nlohmann::json(nullptr)
+                             : nlohmann::json(result.result_rms)}};
+}
+
+}  // namespace suspopt
