@@ -3,11 +3,13 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "apps/exit_codes.h"
 #include "apps/option_checks.h"
 #include "apps/travel_option.h"
 #include "core/common/error.h"
+#include "core/io/csv_table.h"
 #include "core/io/mechanism_file.h"
 #include "core/io/output_file.h"
 #include "usecases/optimize_axle.h"
@@ -21,70 +23,45 @@ std::vector<std::string> GroupNames() {
   return names;
 }
 
-}  // namespace
-
-void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options) {
-  AddListOption(cmd, "--target", &options->targets,
-                "An axle file's targets (docs/axles.md \"Optimising an axle\"): "
-                "SWEEP:COLUMN=AIM[/TOLERANCE], SWEEP bump, roll or steer, COLUMN any of the axle "
-                "table's, AIM a number, design (no change), initial (hold) or NUMBER*COLUMN");
-  AddListOption(cmd, "--vary", &options->vary,
-                "Axle: the points that move (default all): joints, rockers, dampers, bars",
-                GroupNames());
-  cmd->add_option("--sides", options->sides,
-                  "Axle: mirrored (the right corner stays the left's mirror) or free")
-      ->check(CLI::IsMember({"mirrored", "free"}))
-      ->capture_default_str();
-  cmd->add_option("--half-width", options->half_width_mm,
-                  "Axle: the envelope of every point without the file's, ± mm")
-      ->check(FiniteNumber(0.0, 500.0))
-      ->capture_default_str();
-  cmd->add_option("--bump", options->bump, "Axle: the bump sweep's travel, FROM:TO:STEP mm")
-      ->check(TravelValue());
-  cmd->add_option("--roll", options->roll,
-                  "Axle: the roll sweep's left travel (the right's is opposite), FROM:TO:STEP mm")
-      ->check(TravelValue());
-  cmd->add_option("--steer", options->steer, "Axle: the steer sweep's rack, FROM:TO:STEP mm")
-      ->check(TravelValue());
-}
-
-int RunAxleOptimize(const std::string& mechanism, const std::vector<std::string>& solvers,
-                    const AxleOptimizeOptions& options, const FitOptions& fit,
-                    const std::vector<std::string>& ignored) {
+// The spec of what both commands share: the points, the solvers, the iteration limit and the
+// right file's name beside --out (or the mechanism).
+AxleOptimizeSpec SpecOf(const std::string& mechanism, const std::vector<std::string>& solvers,
+                        const AxlePointOptions& points, const FitOptions& fit,
+                        const std::vector<std::string>& ignored, const std::string& needs) {
   if (!ignored.empty()) {
-    throw UsageError(ignored.front() + " does not apply to an axle's optimisation (--target)");
+    throw UsageError(ignored.front() + " does not apply to an axle's " + needs);
   }
   AxleOptimizeSpec spec{
       .max_iterations = fit.max_iterations,
-      .free_sides = options.sides == "free",
+      .free_sides = points.sides == "free",
       .right_file =
           std::filesystem::path(TaggedPath(fit.out.empty() ? mechanism : fit.out, "right"))
               .filename()
               .string()};
   if (!solvers.empty()) spec.solvers = solvers;
-  for (const std::string& item : options.targets)
-    spec.design.targets.push_back(ParseAxleTarget(item));
-  if (!options.vary.empty()) {
+  if (!points.vary.empty()) {
     spec.design.groups.clear();
-    for (const std::string& name : options.vary) {
+    for (const std::string& name : points.vary) {
       spec.design.groups.push_back(*AxlePointGroupNamed(name));
     }
   }
-  spec.design.half_width_mm = options.half_width_mm;
-  if (!options.bump.empty()) spec.design.ranges.bump = ParseTravelOption(options.bump);
-  if (!options.roll.empty()) spec.design.ranges.roll = ParseTravelOption(options.roll);
-  if (!options.steer.empty()) spec.design.ranges.steer = ParseTravelOption(options.steer);
+  spec.design.half_width_mm = points.half_width_mm;
+  return spec;
+}
 
+// Solves, prints and writes: the command's common end. `inputs` are the files read (for the
+// outputs' collision check); returns the exit code.
+int Run(const std::string& command, const std::string& mechanism, const AxleOptimizeSpec& spec,
+        const FitOptions& fit, std::vector<std::string> inputs) {
   std::vector<std::string> outputs;
-  const bool free_sides = spec.free_sides;
   for (const std::string& path : {fit.out, fit.report}) {
     if (!path.empty()) outputs.push_back(path);
   }
-  if (!fit.out.empty() && free_sides) outputs.push_back(TaggedPath(fit.out, "right"));
-  CheckOutputPaths({mechanism}, outputs);
-
   AxleDesign design = LoadAxleDesign(mechanism);
-  const bool explicit_right = !design.mirrored() || free_sides;
+  const bool explicit_right = !design.mirrored() || spec.free_sides;
+  if (!fit.out.empty() && explicit_right) outputs.push_back(TaggedPath(fit.out, "right"));
+  inputs.insert(inputs.begin(), mechanism);
+  CheckOutputPaths(inputs, outputs);
   AxleOptimizeResult result;
   try {
     result = OptimizeAxle(std::move(design), spec);
@@ -93,11 +70,11 @@ int RunAxleOptimize(const std::string& mechanism, const std::vector<std::string>
   }
   if (!fit.quiet) {
     for (const SolverSummary& run : result.runs) {
-      std::cerr << "suspopt optimize: " << run.BriefReport() << "\n";
+      std::cerr << "suspopt " << command << ": " << run.BriefReport() << "\n";
     }
   }
   if (result.result) {
-    const std::string comment = "optimized by suspopt optimize with " + result.best_run().solver;
+    const std::string comment = "by suspopt " + command + " with " + result.best_run().solver;
     if (!fit.out.empty()) {
       AxleDesign written = *result.result;
       if (explicit_right) {
@@ -111,8 +88,75 @@ int RunAxleOptimize(const std::string& mechanism, const std::vector<std::string>
     if (!fit.quiet) std::cout << AxleOptimizeTable(result);
   }
   if (result.status == AxleOptimizeStatus::kConverged) return kSuccess;
-  std::cerr << "suspopt optimize: " << AxleFailureLine(result, mechanism) << "\n";
+  std::cerr << "suspopt " << command << ": " << AxleFailureLine(result, mechanism) << "\n";
   return kSolverFailure;
+}
+
+}  // namespace
+
+void AddAxlePointOptions(CLI::App* cmd, AxlePointOptions* options) {
+  AddListOption(cmd, "--vary", &options->vary,
+                "Axle: the points that move: joints, rockers, dampers, bars (optimize: all; "
+                "identify: joints)",
+                GroupNames());
+  cmd->add_option("--sides", options->sides,
+                  "Axle: mirrored (the right corner stays the left's mirror) or free")
+      ->check(CLI::IsMember({"mirrored", "free"}))
+      ->capture_default_str();
+  cmd->add_option("--half-width", options->half_width_mm,
+                  "Axle: the envelope of every point without the file's, ± mm")
+      ->check(FiniteNumber(0.0, 500.0))
+      ->capture_default_str();
+}
+
+void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options) {
+  AddListOption(cmd, "--target", &options->targets,
+                "An axle file's targets (docs/axles.md \"Optimising an axle\"): "
+                "SWEEP:COLUMN=AIM[/TOLERANCE], SWEEP bump, roll or steer, COLUMN any of the axle "
+                "table's, AIM a number, design (no change), initial (hold) or NUMBER*COLUMN");
+  AddAxlePointOptions(cmd, &options->points);
+  cmd->add_option("--bump", options->bump, "Axle: the bump sweep's travel, FROM:TO:STEP mm")
+      ->check(TravelValue());
+  cmd->add_option("--roll", options->roll,
+                  "Axle: the roll sweep's left travel (the right's is opposite), FROM:TO:STEP mm")
+      ->check(TravelValue());
+  cmd->add_option("--steer", options->steer, "Axle: the steer sweep's rack, FROM:TO:STEP mm")
+      ->check(TravelValue());
+}
+
+int RunAxleOptimize(const std::string& mechanism, const std::vector<std::string>& solvers,
+                    const AxleOptimizeOptions& options, const FitOptions& fit,
+                    const std::vector<std::string>& ignored) {
+  AxleOptimizeSpec spec =
+      SpecOf(mechanism, solvers, options.points, fit, ignored, "optimisation (--target)");
+  for (const std::string& item : options.targets) {
+    spec.design.targets.push_back(ParseAxleTarget(item));
+  }
+  if (!options.bump.empty()) spec.design.ranges.bump = ParseTravelOption(options.bump);
+  if (!options.roll.empty()) spec.design.ranges.roll = ParseTravelOption(options.roll);
+  if (!options.steer.empty()) spec.design.ranges.steer = ParseTravelOption(options.steer);
+  return Run("optimize", mechanism, spec, fit, {});
+}
+
+int RunAxleIdentify(const std::string& mechanism, const std::vector<std::string>& curves,
+                    const std::vector<std::string>& solvers, const AxlePointOptions& points,
+                    const FitOptions& fit, const std::vector<std::string>& ignored) {
+  AxleOptimizeSpec spec =
+      SpecOf(mechanism, solvers, points, fit, ignored, "identification (axle curves)");
+  if (points.vary.empty()) spec.design.groups = {AxlePointGroup::kJoints};
+  spec.estimate = true;
+  for (const std::string& path : curves) {
+    spec.design.measured.push_back(MeasuredCurvesOf(ReadCsvTable(path)));
+    const int index = static_cast<int>(spec.design.measured.size()) - 1;
+    std::vector<AxleTarget> targets = MeasuredTargets(spec.design.measured.back(), index);
+    if (targets.empty()) {
+      throw InputError(path +
+                       ": no curve to fit: no column besides travel_mm_left, "
+                       "travel_mm_right and rack_mm");
+    }
+    for (AxleTarget& target : targets) spec.design.targets.push_back(std::move(target));
+  }
+  return Run("identify", mechanism, spec, fit, curves);
 }
 
 }  // namespace suspopt::cli

@@ -1,5 +1,6 @@
-// `suspopt optimize AXLE.yaml --target SWEEP:COLUMN=AIM ...`: the axle's optimisation
-// (docs/axles.md "Optimising an axle"), the options it adds to `optimize` and its run.
+// `suspopt optimize AXLE.yaml --target SWEEP:COLUMN=AIM ...` and `suspopt identify AXLE.yaml
+// --curves MEASURED.csv`: an axle's optimisation and identification (docs/axles.md "Optimising
+// an axle"), the options they add to the two commands and their runs.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -10,24 +11,41 @@
 
 namespace suspopt::cli {
 
-// The axle's options as typed.
-struct AxleOptimizeOptions {
-  std::vector<std::string> targets;  // --target items
-  std::vector<std::string> vary;     // --vary groups; empty: all
-  std::string sides = "mirrored";    // --sides mirrored|free
-  double half_width_mm = 20.0;       // --half-width
-  std::string bump, roll, steer;     // FROM:TO:STEP; empty: the defaults
+// Which points move and inside what, as typed.
+struct AxlePointOptions {
+  std::vector<std::string> vary;   // --vary groups; empty: the command's default
+  std::string sides = "mirrored";  // --sides mirrored|free
+  double half_width_mm = 20.0;     // --half-width
 };
 
-// Adds --target, --vary, --sides, --half-width, --bump, --roll and --steer to `cmd`.
+// The axle's optimisation options as typed.
+struct AxleOptimizeOptions {
+  std::vector<std::string> targets;  // --target items
+  AxlePointOptions points;
+  std::string bump, roll, steer;  // FROM:TO:STEP; empty: the defaults
+};
+
+// The option names each adds, for the commands' checks of what applies.
+inline const std::vector<std::string> kAxlePointOptionNames = {"--vary", "--sides", "--half-width"};
+inline const std::vector<std::string> kAxleOptimizeOptionNames = {
+    "--vary", "--sides", "--half-width", "--bump", "--roll", "--steer"};
+
+// Adds --vary, --sides and --half-width to `cmd`.
+void AddAxlePointOptions(CLI::App* cmd, AxlePointOptions* options);
+// Adds --target, the point options, --bump, --roll and --steer to `cmd`.
 void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options);
 
-// Runs the axle's optimisation of `mechanism` with `solvers` (empty: the axle's default), the
-// shared options' --max-iterations, --out, --report and --quiet; `ignored` lists the options
-// given that an axle run does not take (a usage error, exit 2, naming the first). Returns the
-// exit code.
+// `optimize AXLE --target ...` with `solvers` (empty: the axle's default) and the shared options'
+// --max-iterations, --out, --report and --quiet; `ignored` lists the options given that an axle
+// run does not take (a usage error, exit 2, naming the first). Returns the exit code.
 int RunAxleOptimize(const std::string& mechanism, const std::vector<std::string>& solvers,
                     const AxleOptimizeOptions& options, const FitOptions& fit,
                     const std::vector<std::string>& ignored);
+
+// `identify AXLE --curves A.csv[,B.csv]`: every column of each axle table fitted along its rows,
+// the chassis joints moving unless --vary says otherwise, with each coordinate's standard error.
+int RunAxleIdentify(const std::string& mechanism, const std::vector<std::string>& curves,
+                    const std::vector<std::string>& solvers, const AxlePointOptions& points,
+                    const FitOptions& fit, const std::vector<std::string>& ignored);
 
 }  // namespace suspopt::cli

@@ -68,29 +68,19 @@ int RunOptimize(const OptimizeOptions& options) {
   return kSolverFailure;
 }
 
-// The options given on `cmd` among `names`.
-std::vector<std::string> Given(const CLI::App& cmd, const std::vector<std::string>& names) {
-  std::vector<std::string> given;
-  for (const std::string& name : names) {
-    if (cmd.count(name) > 0) given.push_back(name);
-  }
-  return given;
-}
-
 // `optimize AXLE --target ...`: the axle's run, refusing the corner's options.
 int RunOptimizeCommand(const CLI::App& cmd, const OptimizeOptions& options) {
   if (options.axle.targets.empty()) {
-    const std::vector<std::string> axle_only =
-        Given(cmd, {"--vary", "--sides", "--half-width", "--bump", "--roll", "--steer"});
+    const std::vector<std::string> axle_only = GivenOptions(cmd, kAxleOptimizeOptionNames);
     if (!axle_only.empty()) {
       throw UsageError(axle_only.front() + " is an axle's option: it needs --target");
     }
     return RunOptimize(options);
   }
   const std::vector<std::string> ignored =
-      Given(cmd, {"--targets", "--gradient", "--free", "--reference", "--loss", "--loss-scale",
-                  "--starts", "--seed", "--plot", "--min-joint-distance", "--link-length",
-                  "--max-variation"});
+      GivenOptions(cmd, {"--targets", "--gradient", "--free", "--reference", "--loss",
+                         "--loss-scale", "--starts", "--seed", "--plot", "--min-joint-distance",
+                         "--link-length", "--max-variation"});
   return RunAxleOptimize(options.mechanism,
                          cmd.count("--solver") > 0 ? options.solvers : std::vector<std::string>{},
                          options.axle, options.fit, ignored);

@@ -133,4 +133,12 @@ std::string PlotStem(const std::string& path) {
   return path;
 }
 
+std::vector<std::string> GivenOptions(const CLI::App& cmd, const std::vector<std::string>& names) {
+  std::vector<std::string> given;
+  for (const std::string& name : names) {
+    if (cmd.count(name) > 0) given.push_back(name);
+  }
+  return given;
+}
+
 }  // namespace suspopt::cli

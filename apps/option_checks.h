@@ -32,6 +32,9 @@ void CheckOutputPaths(const std::vector<std::string>& inputs,
 CLI::Option* AddListOption(CLI::App* cmd, const std::string& name, std::vector<std::string>* items,
                            const std::string& help, std::vector<std::string> known = {});
 
+// The options of `names` given on `cmd`, in that order (for a command's check of what applies).
+std::vector<std::string> GivenOptions(const CLI::App& cmd, const std::vector<std::string>& names);
+
 // The stem of a --plot path: FILE.svg and FILE.png give FILE, anything else is the stem itself.
 std::string PlotStem(const std::string& path);
 

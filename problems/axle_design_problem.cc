@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "core/common/error.h"
 #include "core/common/names.h"
+#include "core/io/axle_sweep_table.h"
 #include "core/kinematics/axle_mechanism.h"
 
 namespace suspopt {
@@ -121,6 +123,20 @@ AxleTarget ParseAxleTarget(std::string_view text) {
   return target;
 }
 
+MeasuredAxleCurves MeasuredCurvesOf(CsvTable table) {
+  AxlePath path = AxleSweepOf(table);
+  return {.table = std::move(table), .path = std::move(path)};
+}
+
+std::vector<AxleTarget> MeasuredTargets(const MeasuredAxleCurves& curves, int measured) {
+  std::vector<AxleTarget> targets;
+  for (const std::string& name : curves.table.names) {
+    if (name == "travel_mm_left" || name == "travel_mm_right" || name == "rack_mm") continue;
+    targets.push_back({.column = name, .kind = AxleTargetKind::kMeasured, .measured = measured});
+  }
+  return targets;
+}
+
 std::optional<double> AxleColumnTolerance(std::string_view unit) {
   static constexpr std::pair<std::string_view, double> kTolerances[] = {
       {"mm", 1.0},   {"deg", 0.1},      {"mm/mm", 0.01}, {"deg/mm", 0.001},
@@ -136,13 +152,38 @@ AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
   if (spec_.targets.empty()) throw InputError("an axle optimisation needs a target", "target");
   const AxleMechanism axle = design_.Build();
   for (AxleSweepKind kind : kAxleSweepKinds) {
-    const bool read = std::any_of(spec_.targets.begin(), spec_.targets.end(),
-                                  [&](const AxleTarget& t) { return t.sweep == kind; });
+    const bool read = std::any_of(spec_.targets.begin(), spec_.targets.end(), [&](const auto& t) {
+      return t.kind != AxleTargetKind::kMeasured && t.sweep == kind;
+    });
     if (!read) continue;
     if (kind == AxleSweepKind::kSteer && !axle.steers()) {
       throw InputError("a steer target needs an axle that steers (a steering block)", "target");
     }
-    sweeps_.push_back(kind);
+    sweeps_.push_back(
+        {.path = PathOf(kind, spec_.ranges), .input = std::string(InputColumn(kind))});
+  }
+  const std::size_t measured_from = sweeps_.size();
+  for (const MeasuredAxleCurves& curves : spec_.measured) {
+    const bool steer = std::all_of(
+        curves.path.positions.begin(), curves.path.positions.end(),
+        [](const AxleInput& p) { return p.travel_left_mm == 0.0 && p.travel_right_mm == 0.0; });
+    if (steer && !axle.steers()) {
+      throw InputError(curves.table.path + ": moves the rack of an axle without one", "target");
+    }
+    sweeps_.push_back({.path = curves.path, .input = steer ? "rack_mm" : "travel_mm_left"});
+  }
+  for (const AxleTarget& target : spec_.targets) {
+    if (target.kind != AxleTargetKind::kMeasured) {
+      target_sweep_.push_back(static_cast<std::size_t>(
+          std::find_if(sweeps_.begin(), sweeps_.begin() + measured_from,
+                       [&](const Sweep& s) { return s.path.kind == NameOf(target.sweep); }) -
+          sweeps_.begin()));
+      continue;
+    }
+    if (target.measured < 0 || target.measured >= static_cast<int>(spec_.measured.size())) {
+      throw std::invalid_argument("AxleDesignProblem: a measured target without its table");
+    }
+    target_sweep_.push_back(measured_from + static_cast<std::size_t>(target.measured));
   }
   // The initial tables: every target's column must exist, and the initial design must sweep.
   const std::optional<std::vector<AxleTable>> tables = Tables(design_);
@@ -150,14 +191,27 @@ AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
     throw InputError("the initial axle does not reach every position of its target sweeps",
                      "sweep");
   }
-  for (const AxleTarget& target : spec_.targets) {
-    const auto sweep = static_cast<std::size_t>(
-        std::find(sweeps_.begin(), sweeps_.end(), target.sweep) - sweeps_.begin());
-    const AxleTable& table = (*tables)[sweep];
+  for (std::size_t t = 0; t < spec_.targets.size(); ++t) {
+    const AxleTarget& target = spec_.targets[t];
+    const AxleTable& table = (*tables)[target_sweep_[t]];
     const AxleColumn* column = FindColumn(table, target.column);
     if (column == nullptr) {
-      throw InputError(Quoted(Describe(target)) + ": the axle's table has no such column",
-                       "target");
+      const std::string where =
+          target.kind == AxleTargetKind::kMeasured
+              ? spec_.measured[target.measured].table.path + ": " + Quoted(target.column)
+              : Quoted(Describe(target));
+      throw InputError(where + ": the axle's table has no such column", "target");
+    }
+    if (target.kind == AxleTargetKind::kMeasured) {
+      const CsvTable& file = spec_.measured[target.measured].table;
+      const std::vector<double>& values = *file.Find(target.column);
+      for (std::size_t row = 0; row < values.size(); ++row) {
+        if (!std::isfinite(values[row])) {
+          throw InputError(file.path + ":" + std::to_string(file.lines[row]) + ": " +
+                               Quoted(target.column) + ": not a finite number",
+                           "target");
+        }
+      }
     }
     const std::optional<double> tolerance = AxleColumnTolerance(column->unit);
     if (!tolerance) {
@@ -209,6 +263,13 @@ AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
   }
 }
 
+std::string AxleDesignProblem::target_name(std::size_t t) const {
+  const AxleTarget& target = spec_.targets.at(t);
+  if (target.kind != AxleTargetKind::kMeasured) return Describe(target);
+  return std::filesystem::path(spec_.measured[target.measured].table.path).filename().string() +
+         ":" + target.column;
+}
+
 std::string AxleDesignProblem::name() const { return "axle:" + design_.left.name; }
 
 Eigen::VectorXd AxleDesignProblem::start() const {
@@ -252,8 +313,8 @@ std::optional<std::vector<AxleTable>> AxleDesignProblem::Tables(const AxleDesign
     return std::nullopt;
   }
   std::vector<AxleTable> tables;
-  for (AxleSweepKind kind : sweeps_) {
-    AxleSweepData data(PathOf(kind, spec_.ranges), /*with_velocities=*/true);
+  for (const Sweep& sweep : sweeps_) {
+    AxleSweepData data(sweep.path, /*with_velocities=*/true);
     RunAxleSweep(*axle, spec_.newton, data);
     if (!data.complete() || data.solved_count() != data.path.size()) return std::nullopt;
     tables.push_back(ComputeAxleTable(*axle, data));
@@ -266,13 +327,11 @@ std::optional<std::vector<AxleTargetCurve>> AxleDesignProblem::CurvesOf(
   std::vector<AxleTargetCurve> curves;
   for (std::size_t t = 0; t < spec_.targets.size(); ++t) {
     const AxleTarget& target = spec_.targets[t];
-    const auto sweep = static_cast<std::size_t>(
-        std::find(sweeps_.begin(), sweeps_.end(), target.sweep) - sweeps_.begin());
-    const AxleTable& table = tables[sweep];
-    AxleTargetCurve curve{.input = table.column(InputColumn(target.sweep)).values,
+    const Sweep& sweep = sweeps_[target_sweep_[t]];
+    const AxleTable& table = tables[target_sweep_[t]];
+    AxleTargetCurve curve{.input = table.column(sweep.input).values,
                           .achieved = table.column(target.column).values};
-    const std::size_t design_row = static_cast<std::size_t>(
-        std::find(curve.input.begin(), curve.input.end(), 0.0) - curve.input.begin());
+    const std::size_t design_row = sweep.path.design_index;
     switch (target.kind) {
       case AxleTargetKind::kValue:
         curve.target.assign(curve.achieved.size(), target.value);
@@ -286,6 +345,9 @@ std::optional<std::vector<AxleTargetCurve>> AxleDesignProblem::CurvesOf(
       case AxleTargetKind::kProportional:
         curve.target = table.column(target.of).values;
         for (double& v : curve.target) v *= target.value;
+        break;
+      case AxleTargetKind::kMeasured:
+        curve.target = *spec_.measured[target.measured].table.Find(target.column);
         break;
     }
     curves.push_back(std::move(curve));

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/io/csv_table.h"
 #include "core/kinematics/axle_design.h"
 #include "core/kinematics/axle_quantities.h"
 #include "core/kinematics/axle_sweep.h"
@@ -32,6 +33,7 @@ enum class AxleTargetKind {
   kDesign,   // the design row's value at every row of the same table: no change (no roll steer)
   kInitial,  // the initial design's curve (hold it)
   kProportional,  // `value` × column `of` of the same table (bar twist per degree of roll)
+  kMeasured,      // the column of the same name in measured table `measured`, row by row
 };
 
 struct AxleTarget {
@@ -40,6 +42,7 @@ struct AxleTarget {
   AxleTargetKind kind = AxleTargetKind::kValue;
   double value = 0.0;
   std::string of = {};  // kProportional's column
+  int measured = -1;    // kMeasured: an index into AxleDesignSpec::measured (its rows the sweep)
   // The residual's unit, in the column's unit; unset: AxleColumnTolerance.
   std::optional<double> tolerance = std::nullopt;
   double weight = 1.0;
@@ -64,6 +67,19 @@ struct AxleSweepRanges {
   TravelRange steer{-30.0, 30.0, 5.0};
 };
 
+// Curves measured on an axle (a K&C rig's, or another axle's `analyze --out`): the table's rows
+// are the sweep (AxleSweepOf: travel_mm_left, travel_mm_right, rack_mm), its other columns the
+// curves (MeasuredTargets).
+struct MeasuredAxleCurves {
+  CsvTable table;
+  AxlePath path;
+};
+// `table` read as measured curves. Throws ReadAxleSweepTable's errors.
+MeasuredAxleCurves MeasuredCurvesOf(CsvTable table);
+
+// One kMeasured target per column of `curves` besides the inputs, with index `measured`.
+std::vector<AxleTarget> MeasuredTargets(const MeasuredAxleCurves& curves, int measured);
+
 // A design coordinate: point `ref`'s coordinate `axis` with its bounds.
 struct AxleDesignCoordinate {
   AxlePointRef ref;
@@ -81,6 +97,7 @@ struct AxleDesignSpec {
   // ±half_width_mm around its position.
   double half_width_mm = 20.0;
   AxleSweepRanges ranges = {};
+  std::vector<MeasuredAxleCurves> measured = {};  // kMeasured targets' tables
   NewtonOptions newton = {};
 };
 
@@ -103,8 +120,9 @@ class AxleDesignProblem final : public Problem {
   // Throws InputError (key "target" or "vary") for no target, a column the axle's table does not
   // hold or that is not a target (AxleColumnTolerance), a proportional target's missing column,
   // a steer target on an axle without a rack, a non-positive tolerance or weight, no coordinate to
-  // move; and the sweeps' errors when the initial design does not reach every position (key
-  // "sweep").
+  // move, a measured column that is not the axle's or holds a value that is not finite ("FILE:LINE:
+  // COLUMN: what"); and the sweeps' errors when the initial design does not reach every position
+  // (key "sweep").
   AxleDesignProblem(AxleDesign design, AxleDesignSpec spec);
 
   std::string name() const override;
@@ -122,6 +140,8 @@ class AxleDesignProblem final : public Problem {
   AxleDesign DesignAt(const Eigen::VectorXd& x) const;
   // Every target's curve at x, in spec().targets' order; nullopt outside the domain.
   std::optional<std::vector<AxleTargetCurve>> Curves(const Eigen::VectorXd& x) const;
+  // "bump:toe_deg_left", or for a measured target "FILE:toe_deg_left" (the table's file name).
+  std::string target_name(std::size_t t) const;
   // Each target's tolerance in force.
   const std::vector<double>& tolerances() const { return tolerances_; }
 
@@ -130,10 +150,18 @@ class AxleDesignProblem final : public Problem {
   std::optional<std::vector<AxleTable>> Tables(const AxleDesign& design) const;
   std::optional<std::vector<AxleTargetCurve>> CurvesOf(const std::vector<AxleTable>& tables) const;
 
+  // A sweep some target reads: bump, roll, steer (in kAxleSweepKinds' order), then each measured
+  // table's.
+  struct Sweep {
+    AxlePath path;
+    std::string input;  // the column its rows run along: travel_mm_left, or rack_mm
+  };
+
   AxleDesign design_;
   AxleDesignSpec spec_;
   std::vector<AxleDesignCoordinate> coordinates_;
-  std::vector<AxleSweepKind> sweeps_;  // the ones some target reads, in kAxleSweepKinds' order
+  std::vector<Sweep> sweeps_;
+  std::vector<std::size_t> target_sweep_;  // per target, its index into sweeps_
   std::vector<double> tolerances_;
   std::vector<std::vector<double>> initial_curves_;  // per target, for kInitial
   int residual_count_ = 0;

@@ -47,10 +47,6 @@ std::string Point(const Vec3& p) {
   return text;
 }
 
-std::string TargetName(const AxleTarget& target) {
-  return std::string(NameOf(target.sweep)) + ":" + target.column;
-}
-
 std::string AimOf(const AxleTarget& target) {
   switch (target.kind) {
     case AxleTargetKind::kValue:
@@ -61,6 +57,8 @@ std::string AimOf(const AxleTarget& target) {
       return "initial";
     case AxleTargetKind::kProportional:
       return Number(target.value, "%g") + "*" + target.of;
+    case AxleTargetKind::kMeasured:
+      return "measured";
   }
   return "";
 }
@@ -120,6 +118,7 @@ AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec)
   result.result_curves = *problem->Curves(best.parameters);
   result.deviation = DeviationsOf(result.result_curves, problem->tolerances());
   result.result_rms = RmsOf(best, problem->residual_count());
+  if (spec.estimate) result.covariance = LeastSquaresCovariance(differenced, best.parameters);
   return result;
 }
 
@@ -146,7 +145,7 @@ std::string AxleOptimizeTable(const AxleOptimizeResult& result) {
   const std::vector<AxleTarget>& targets = problem.spec().targets;
   for (std::size_t t = 0; t < targets.size(); ++t) {
     std::snprintf(line, sizeof line, "  %-40s %-22s %9g %11.4f %11.4f %12.4g\n",
-                  TargetName(targets[t]).c_str(), AimOf(targets[t]).c_str(),
+                  problem.target_name(t).c_str(), AimOf(targets[t]).c_str(),
                   problem.tolerances()[t], result.initial_deviation[t].rms, result.deviation[t].rms,
                   result.deviation[t].max_abs);
     out << line;
@@ -173,6 +172,25 @@ std::string AxleOptimizeTable(const AxleOptimizeResult& result) {
                   distance);
     out << line;
   });
+  if (result.covariance) {
+    const ParameterCovariance& c = *result.covariance;
+    out << "  estimate: residual standard deviation "
+        << Number(std::sqrt(c.residual_variance), "%.4g") << " tolerances, rank " << c.rank
+        << " of " << problem.parameter_count() << ", condition number "
+        << Number(c.condition_number, "%.3g") << "\n";
+    std::snprintf(line, sizeof line, "  %-36s %-6s %12s %14s\n", "coordinate", "side",
+                  "result [mm]", "std error [mm]");
+    out << line;
+    const char* kAxes = "xyz";
+    for (int i = 0; i < problem.parameter_count(); ++i) {
+      const AxleDesignCoordinate& k = problem.coordinates()[i];
+      const std::string name = k.ref.name + "." + kAxes[k.axis];
+      std::snprintf(line, sizeof line, "  %-36s %-6s %12.3f %14.4g\n", name.c_str(),
+                    std::string(NameOf(k.ref.side)).c_str(), result.best_run().parameters[i],
+                    c.standard_errors[i]);
+      out << line;
+    }
+  }
   return out.str();
 }
 
@@ -197,7 +215,7 @@ nlohmann::json ToJson(const AxleOptimizeResult& result) {
   nlohmann::json targets = nlohmann::json::array();
   for (std::size_t t = 0; t < problem.spec().targets.size(); ++t) {
     const AxleTarget& target = problem.spec().targets[t];
-    nlohmann::json entry{{"sweep", NameOf(target.sweep)},
+    nlohmann::json entry{{"target", problem.target_name(t)},
                          {"column", target.column},
                          {"aim", AimOf(target)},
                          {"tolerance", problem.tolerances()[t]},
@@ -217,10 +235,27 @@ nlohmann::json ToJson(const AxleOptimizeResult& result) {
   }
   nlohmann::json runs = nlohmann::json::array();
   for (const SolverSummary& run : result.runs) runs.push_back(ToJson(run));
+  nlohmann::json coordinates = nlohmann::json::array();
+  for (int i = 0; i < problem.parameter_count(); ++i) {
+    const AxleDesignCoordinate& k = problem.coordinates()[i];
+    nlohmann::json entry{{"point", k.ref.name},
+                         {"side", NameOf(k.ref.side)},
+                         {"group", NameOf(k.ref.group)},
+                         {"axis", std::string(1, "xyz"[k.axis])},
+                         {"initial", k.start},
+                         {"lower", k.lower},
+                         {"upper", k.upper}};
+    if (result.result) entry["result"] = result.best_run().parameters[i];
+    if (result.covariance) {
+      const double e = result.covariance->standard_errors[i];
+      entry["standard_error"] = std::isfinite(e) ? nlohmann::json(e) : nlohmann::json(nullptr);
+    }
+    coordinates.push_back(std::move(entry));
+  }
   return {{"axle", problem.initial().left.name},
           {"status", ToString(result.status)},
           {"sides", problem.initial().mirrored() ? "mirrored" : "free"},
-          {"coordinates", problem.parameter_count()},
+          {"coordinates", std::move(coordinates)},
           {"targets", std::move(targets)},
           {"runs", std::move(runs)},
           {"best", result.status == AxleOptimizeStatus::kNoDesign ? nlohmann::json(nullptr)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/kinematics/axle_design.h"
+#include "core/opt/parameter_covariance.h"
 #include "core/opt/solver.h"
 #include "problems/axle_design_problem.h"
 
@@ -27,6 +28,9 @@ struct AxleOptimizeSpec {
   // explicit right corner first (WithExplicitRight), named `right_file` in its axle block.
   bool free_sides = false;
   std::string right_file = "right.yaml";
+  // Also estimate how well the targets determine each coordinate (an identification: the
+  // Gauss–Newton covariance at the result, from the central-difference Jacobian).
+  bool estimate = false;
 };
 
 enum class AxleOptimizeStatus {
@@ -55,6 +59,8 @@ struct AxleOptimizeResult {
   // The weighted RMS deviation over every target's rows, in tolerances: √(2 cost / rows).
   double initial_rms = 0.0;
   double result_rms = 0.0;
+  // With AxleOptimizeSpec::estimate and a design: per coordinate (the problem's order).
+  std::optional<ParameterCovariance> covariance = {};
 
   const SolverSummary& best_run() const { return runs.at(best); }
 };
@@ -64,7 +70,7 @@ struct AxleOptimizeResult {
 AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec);
 
 // The table `suspopt optimize` prints for an axle: the run, each target's deviation before and
-// after, and every point that moved.
+// after, every point that moved and, with an estimate, every coordinate's standard error.
 std::string AxleOptimizeTable(const AxleOptimizeResult& result);
 
 // Why `result` is not a success, in one line naming `source`; empty for kConverged.

@@ -21,12 +21,23 @@ using Visit = std::function<void(const AxlePointRef&, Vec3&)>;
 // A corner's own points: its links' chassis joints, its rockers' and its dampers'.
 void VisitCorner(MechanismDescription& corner, Side side, const std::vector<AxlePointGroup>& groups,
                  const Visit& visit) {
-  const auto at = [&](AxlePointGroup group, std::string name, Vec3& point) {
-    if (Has(groups, group)) visit({.side = side, .group = group, .name = std::move(name)}, point);
+  const auto at = [&](AxlePointGroup group, std::string name, Vec3& point,
+                      std::array<bool, 3> free = {true, true, true}) {
+    if (Has(groups, group)) {
+      visit({.side = side, .group = group, .name = std::move(name), .free = free}, point);
+    }
   };
   for (Link& link : corner.links) {
+    // The two joints of an R pair slide along their axis without changing anything: the
+    // coordinate most aligned with it stays (the whole-mechanism problem's rule).
+    std::array<bool, 3> free{true, true, true};
+    if (link.chassis.size() == 2) {
+      int along = 0;
+      (link.chassis[1].position - link.chassis[0].position).cwiseAbs().maxCoeff(&along);
+      free[static_cast<std::size_t>(along)] = false;
+    }
     for (ChassisJoint& joint : link.chassis) {
-      at(AxlePointGroup::kJoints, link.name + "." + joint.name, joint.position);
+      at(AxlePointGroup::kJoints, link.name + "." + joint.name, joint.position, free);
     }
   }
   for (RockerDescription& rocker : corner.rockers) {

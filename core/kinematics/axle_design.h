@@ -35,7 +35,8 @@ AxleDesign WithExplicitRight(AxleDesign design, const std::string& right_file);
 
 // The kinds of point an axle optimisation moves, each a group the user names (--vary).
 enum class AxlePointGroup {
-  kJoints,   // the links' chassis joints (the rack's inner joint among them)
+  kJoints,   // the links' chassis joints (the rack's inner joint among them); an R pair's without
+             // the coordinate most aligned with its axis, along which it changes nothing
   kRockers,  // each rocker's two axis points, its rod's ends on the rocker and on its body
   kDampers,  // each damper's chassis and body ends
   kBars,     // a U-bar's bearings (a mirrored axle's: the left one, its mirror follows), arms and
