@@ -23,6 +23,17 @@ std::vector<std::string> GroupNames() {
   return names;
 }
 
+// --vary and --half-width into `design`.
+void ApplyPoints(const AxlePointOptions& points, AxleDesignSpec* design) {
+  if (!points.vary.empty()) {
+    design->groups.clear();
+    for (const std::string& name : points.vary) {
+      design->groups.push_back(*AxlePointGroupNamed(name));
+    }
+  }
+  design->half_width_mm = points.half_width_mm;
+}
+
 // The spec of what both commands share: the points, the solvers, the iteration limit and the
 // right file's name beside --out (or the mechanism).
 AxleOptimizeSpec SpecOf(const std::string& mechanism, const std::vector<std::string>& solvers,
@@ -39,13 +50,7 @@ AxleOptimizeSpec SpecOf(const std::string& mechanism, const std::vector<std::str
               .filename()
               .string()};
   if (!solvers.empty()) spec.solvers = solvers;
-  if (!points.vary.empty()) {
-    spec.design.groups.clear();
-    for (const std::string& name : points.vary) {
-      spec.design.groups.push_back(*AxlePointGroupNamed(name));
-    }
-  }
-  spec.design.half_width_mm = points.half_width_mm;
+  ApplyPoints(points, &spec.design);
   return spec;
 }
 
@@ -122,6 +127,16 @@ void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options) {
       ->check(TravelValue());
   cmd->add_option("--steer", options->steer, "Axle: the steer sweep's rack, FROM:TO:STEP mm")
       ->check(TravelValue());
+}
+
+AxleDesignSpec AxleDesignSpecOf(const AxleOptimizeOptions& options) {
+  AxleDesignSpec design;
+  for (const std::string& item : options.targets) design.targets.push_back(ParseAxleTarget(item));
+  ApplyPoints(options.points, &design);
+  if (!options.bump.empty()) design.ranges.bump = ParseTravelOption(options.bump);
+  if (!options.roll.empty()) design.ranges.roll = ParseTravelOption(options.roll);
+  if (!options.steer.empty()) design.ranges.steer = ParseTravelOption(options.steer);
+  return design;
 }
 
 int RunAxleOptimize(const std::string& mechanism, const std::vector<std::string>& solvers,

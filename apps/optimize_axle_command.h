@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apps/fit_options.h"
+#include "problems/axle_design_problem.h"
 
 namespace suspopt::cli {
 
@@ -34,6 +35,9 @@ inline const std::vector<std::string> kAxleOptimizeOptionNames = {
 void AddAxlePointOptions(CLI::App* cmd, AxlePointOptions* options);
 // Adds --target, the point options, --bump, --roll and --steer to `cmd`.
 void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options);
+
+// The targets, points and sweeps of `options` (ParseAxleTarget, ParseTravelOption's errors).
+AxleDesignSpec AxleDesignSpecOf(const AxleOptimizeOptions& options);
 
 // `optimize AXLE --target ...` with `solvers` (empty: the axle's default) and the shared options'
 // --max-iterations, --out, --report and --quiet; `ignored` lists the options given that an axle

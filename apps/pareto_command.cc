@@ -12,13 +12,16 @@
 #include <vector>
 
 #include "apps/exit_codes.h"
+#include "apps/optimize_axle_command.h"
 #include "apps/option_checks.h"
 #include "apps/pareto_outputs.h"
 #include "apps/target_options.h"
+#include "core/common/error.h"
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
 #include "core/io/mechanism_file.h"
 #include "core/io/output_file.h"
+#include "usecases/axle_pareto_study.h"
 #include "usecases/pareto_study.h"
 
 namespace suspopt::cli {
@@ -39,7 +42,58 @@ struct ParetoCommandOptions {
   std::vector<double> reference;  // the hypervolume's reference point; empty: the initial design's
   std::vector<int> exports;       // designs (front.csv's `design`) to write as mechanism files
   bool quiet = false;
+  AxleOptimizeOptions axle;
 };
+
+int Threads(int asked) {
+  return asked > 0 ? asked : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// `pareto AXLE --target A,B,...`: each target an objective.
+int RunAxlePareto(const ParetoCommandOptions& options, const std::vector<std::string>& ignored) {
+  if (!ignored.empty()) {
+    throw UsageError(ignored.front() + " does not apply to an axle's front (--target)");
+  }
+  AxleParetoSpec spec{.free_sides = options.axle.points.sides == "free",
+                      .population = options.population,
+                      .generations = options.generations,
+                      .seed = options.seed,
+                      .threads = Threads(options.threads),
+                      .polish = options.polish,
+                      .polish_iterations = options.polish_iterations,
+                      .reference = options.reference};
+  spec.design = AxleDesignSpecOf(options.axle);
+  AxleDesign design = LoadAxleDesign(options.mechanism);
+  spec.right_file = "design.right.yaml";
+  const ParetoOutputs outputs(options.out, options.exports, !design.mirrored() || spec.free_sides);
+  CheckOutputPaths({options.mechanism}, outputs.Paths());
+  const bool progress = !options.quiet && isatty(STDERR_FILENO) == 1;
+  if (progress) {
+    spec.progress = [](int generation, int generations) {
+      std::cerr << "\r\033[Ksuspopt pareto: generation " << generation << " of " << generations
+                << std::flush;
+    };
+  }
+  CheckWritableDirectory(options.out);
+  AxleParetoReport report;
+  try {
+    report = AxleParetoFront(std::move(design), spec);
+  } catch (const InputError& e) {
+    throw InputError(options.mechanism + ": " + e.what(), e.key());
+  }
+  if (progress) std::cerr << "\r\033[K" << std::flush;
+  if (report.search.front.empty()) {
+    std::cerr << "suspopt pareto: " << options.mechanism
+              << ": no design found that reaches every position of the sweeps\n";
+    return kSolverFailure;
+  }
+  const std::vector<std::string> written = outputs.Write(report);
+  if (options.quiet) return kSuccess;
+  std::cout << AxleParetoTable(report) << "  wrote";
+  for (const std::string& p : written) std::cout << " " << p;
+  std::cout << "\n";
+  return kSuccess;
+}
 
 int RunPareto(const ParetoCommandOptions& options) {
   const ParetoOutputs outputs(options.out, options.exports);
@@ -57,9 +111,7 @@ int RunPareto(const ParetoCommandOptions& options) {
       .population = options.population,
       .generations = options.generations,
       .seed = options.seed,
-      .threads = options.threads > 0
-                     ? options.threads
-                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency())),
+      .threads = Threads(options.threads),
       .polish = options.polish,
       .polish_iterations = options.polish_iterations,
       .reference = options.reference,
@@ -138,12 +190,22 @@ void AddParetoCommand(CLI::App& app, std::function<int()>* run) {
       ->delimiter(',')
       ->check(CLI::Range(0, 1000000));
   cmd->add_flag("--quiet", options->quiet, "Print nothing but errors");
-  cmd->callback([options, run] {
+  AddAxleOptimizeOptions(cmd, &options->axle);
+  cmd->callback([options, run, cmd] {
     if (options->population % 4 != 0) {
       throw CLI::ValidationError(
           "--population", "must be a multiple of 4, got " + std::to_string(options->population));
     }
-    *run = [options] { return RunPareto(*options); };
+    *run = [options, cmd] {
+      if (!options->axle.targets.empty()) {
+        return RunAxlePareto(*options, GivenOptions(*cmd, {"--objectives", "--measure", "--targets",
+                                                           "--gradient", "--free"}));
+      }
+      if (const auto axle_only = GivenOptions(*cmd, kAxleOptimizeOptionNames); !axle_only.empty()) {
+        throw UsageError(axle_only.front() + " is an axle's option: it needs --target");
+      }
+      return RunPareto(*options);
+    };
   });
 }
 

@@ -17,8 +17,8 @@
 
 namespace suspopt::cli {
 
-ParetoOutputs::ParetoOutputs(std::string dir, std::vector<int> exports)
-    : dir_(std::move(dir)), exports_(std::move(exports)) {}
+ParetoOutputs::ParetoOutputs(std::string dir, std::vector<int> exports, bool right_files)
+    : dir_(std::move(dir)), exports_(std::move(exports)), right_files_(right_files) {}
 
 std::string ParetoOutputs::DesignPath(int k) const {
   return dir_ + "/design_" + std::to_string(k) + ".yaml";
@@ -27,19 +27,66 @@ std::string ParetoOutputs::DesignPath(int k) const {
 std::vector<std::string> ParetoOutputs::Paths() const {
   std::vector<std::string> paths = {dir_ + "/front.csv", dir_ + "/pareto.json"};
   for (const std::string& p : PlotPaths(dir_ + "/front")) paths.push_back(p);
-  for (int k : exports_) paths.push_back(DesignPath(k));
+  for (int k : exports_) {
+    paths.push_back(DesignPath(k));
+    if (right_files_) paths.push_back(TaggedPath(DesignPath(k), "right"));
+  }
   return paths;
+}
+
+void ParetoOutputs::CheckExports(std::size_t front_size) const {
+  for (int k : exports_) {
+    if (k < 0 || static_cast<std::size_t>(k) >= front_size) {
+      throw UsageError("--export " + std::to_string(k) + ": the front has designs 0 to " +
+                       std::to_string(front_size - 1) + "; nothing written");
+    }
+  }
+}
+
+void ParetoOutputs::WriteFrontAndJson(const std::string& title,
+                                      const std::vector<std::string>& axes,
+                                      const ParetoResult& search, bool initial_assembles,
+                                      const nlohmann::json& json,
+                                      std::vector<std::string>* written) const {
+  std::vector<std::vector<double>> points;
+  for (const ParetoDesign& d : search.front) points.push_back(d.objectives);
+  PlotFront(title, axes, points,
+            initial_assembles ? std::optional(search.initial_objectives) : std::nullopt,
+            dir_ + "/front");
+  written->push_back(dir_ + "/front.svg");
+  written->push_back(dir_ + "/pareto.json");
+  WriteOutputFile(written->back(), json.dump(1) + "\n");
+  RemoveStaleDesigns();
+}
+
+std::vector<std::string> ParetoOutputs::Write(const AxleParetoReport& report) const {
+  CheckExports(report.search.front.size());
+  std::vector<std::string> written = {dir_ + "/front.csv"};
+  WriteOutputFile(written.back(), AxleFrontCsv(report));
+  for (int k : exports_) {
+    AxleDesign design = report.designs[static_cast<std::size_t>(k)];
+    const std::string comment =
+        "design " + std::to_string(k) + " of the Pareto front of suspopt pareto";
+    if (design.right) {
+      const std::string right = TaggedPath(DesignPath(k), "right");
+      design.left.axle->right_file = std::filesystem::path(right).filename().string();
+      written.push_back(right);
+      WriteOutputFile(right, MechanismFileText(*design.right, comment));
+    }
+    written.push_back(DesignPath(k));
+    WriteOutputFile(written.back(), MechanismFileText(design.left, comment));
+  }
+  std::vector<std::string> axes;
+  for (const std::string& name : report.names) axes.push_back(name + " [tolerances]");
+  WriteFrontAndJson(report.objectives->problem().initial().left.name + ": Pareto front", axes,
+                    report.search, report.search.initial_objectives[0] < kInfeasibleObjective,
+                    ToJson(report), &written);
+  return written;
 }
 
 std::vector<std::string> ParetoOutputs::Write(const ParetoReport& report,
                                               const ParetoStudySpec& spec) const {
-  const std::vector<ParetoDesign>& front = report.search.front;
-  for (int k : exports_) {
-    if (k < 0 || static_cast<std::size_t>(k) >= front.size()) {
-      throw UsageError("--export " + std::to_string(k) + ": the front has designs 0 to " +
-                       std::to_string(front.size() - 1) + "; nothing written");
-    }
-  }
+  CheckExports(report.search.front.size());
   std::vector<std::string> written = {dir_ + "/front.csv"};
   WriteOutputFile(written.back(), FrontCsv(report));
   for (int k : exports_) {
@@ -53,16 +100,8 @@ std::vector<std::string> ParetoOutputs::Write(const ParetoReport& report,
   for (std::size_t k = 0; k < report.names.size(); ++k) {
     axes.push_back(report.names[k] + " [" + report.units[k] + "]");
   }
-  std::vector<std::vector<double>> points;
-  for (const ParetoDesign& d : front) points.push_back(d.objectives);
-  PlotFront(
-      report.mechanism + ": Pareto front", axes, points,
-      report.initial_assembles ? std::optional(report.search.initial_objectives) : std::nullopt,
-      dir_ + "/front");
-  written.push_back(dir_ + "/front.svg");
-  written.push_back(dir_ + "/pareto.json");
-  WriteOutputFile(written.back(), ToJson(report, spec).dump(1) + "\n");
-  RemoveStaleDesigns();
+  WriteFrontAndJson(report.mechanism + ": Pareto front", axes, report.search,
+                    report.initial_assembles, ToJson(report, spec), &written);
   return written;
 }
 

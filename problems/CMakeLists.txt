@@ -1,5 +1,7 @@
 suspopt_library(suspopt_problems problems
+  axle_design_objectives.cc
   axle_design_problem.cc
+  central_difference_problem.cc
   joint_fit_problem.cc
   line_fit_problem.cc
   design_objectives.cc
@@ -9,7 +11,7 @@ suspopt_library(suspopt_problems problems
   simultaneous_mechanism_problem.cc
   whole_mechanism_problem.cc
   mechanism_synthesis.cc)
-target_link_libraries(suspopt_problems PUBLIC suspopt_core)
+target_link_libraries(suspopt_problems PUBLIC suspopt_core PRIVATE Ceres::ceres)
 
 # The reference problem collections of the benchmark suites (NIST StRD, Hock-Schittkowski,
 # More-Garbow-Hillstrom): test problems, not suspension design.

@@ -261,6 +261,9 @@ AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
   if (coordinates_.empty()) {
     throw InputError("the axle has no point of the groups to vary", "vary");
   }
+  if (spec_.start.size() > 0 && spec_.start.size() != parameter_count()) {
+    throw std::invalid_argument("AxleDesignProblem: the start has the wrong size");
+  }
 }
 
 std::string AxleDesignProblem::target_name(std::size_t t) const {
@@ -273,6 +276,7 @@ std::string AxleDesignProblem::target_name(std::size_t t) const {
 std::string AxleDesignProblem::name() const { return "axle:" + design_.left.name; }
 
 Eigen::VectorXd AxleDesignProblem::start() const {
+  if (spec_.start.size() > 0) return spec_.start;
   Eigen::VectorXd x(parameter_count());
   for (int i = 0; i < parameter_count(); ++i) x[i] = coordinates_[i].start;
   return x;

@@ -99,6 +99,9 @@ struct AxleDesignSpec {
   AxleSweepRanges ranges = {};
   std::vector<MeasuredAxleCurves> measured = {};  // kMeasured targets' tables
   NewtonOptions newton = {};
+  // Where a solve starts, one value per coordinate (a Pareto polish's start); empty: the design.
+  // The envelopes stay those around the design.
+  Eigen::VectorXd start = {};
 };
 
 // One target's table column and its aim, at the problem's start or at any design.
@@ -114,7 +117,7 @@ struct AxleTargetCurve {
 // their tables; a design that is not a valid axle or does not reach every position is outside the
 // domain (false). No derivatives: the rate columns would need the pose's second derivatives with
 // respect to the points; solvers that need them take CentralDifferenceProblem's
-// (core/opt/central_difference_problem.h). Thread safety: kConstant (evaluations share nothing).
+// (problems/central_difference_problem.h). Thread safety: kConstant (evaluations share nothing).
 class AxleDesignProblem final : public Problem {
  public:
   // Throws InputError (key "target" or "vary") for no target, a column the axle's table does not

@@ -5,7 +5,6 @@ find_package(NLopt CONFIG REQUIRED HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/
 
 suspopt_library(suspopt_solvers solvers
   ceres_solver.cc
-  central_difference_problem.cc
   child_process.cc
   ipopt_solver.cc
   isolated_solver.cc

@@ -2,6 +2,7 @@
 # programs that link the library.
 suspopt_library(suspopt_usecases usecases
   analyze.cc
+  axle_pareto_study.cc
   envelopes.cc
   html_report.cc
   identify.cc

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <utility>
 
-#include "solvers/central_difference_problem.h"
+#include "problems/central_difference_problem.h"
 #include "solvers/solver_registry.h"
 
 namespace suspopt {
@@ -35,7 +35,7 @@ double RmsOf(const SolverSummary& run, int rows) {
   return std::sqrt(2.0 * run.final_cost / static_cast<double>(std::max(rows, 1)));
 }
 
-std::string Number(double value, const char* format = "%.4f") {
+std::string AxleNumber(double value, const char* format = "%.4f") {
   char text[64];
   std::snprintf(text, sizeof text, format, value);
   return text;
@@ -50,13 +50,13 @@ std::string Point(const Vec3& p) {
 std::string AimOf(const AxleTarget& target) {
   switch (target.kind) {
     case AxleTargetKind::kValue:
-      return Number(target.value, "%g");
+      return AxleNumber(target.value, "%g");
     case AxleTargetKind::kDesign:
       return "design";
     case AxleTargetKind::kInitial:
       return "initial";
     case AxleTargetKind::kProportional:
-      return Number(target.value, "%g") + "*" + target.of;
+      return AxleNumber(target.value, "%g") + "*" + target.of;
     case AxleTargetKind::kMeasured:
       return "measured";
   }
@@ -175,9 +175,9 @@ std::string AxleOptimizeTable(const AxleOptimizeResult& result) {
   if (result.covariance) {
     const ParameterCovariance& c = *result.covariance;
     out << "  estimate: residual standard deviation "
-        << Number(std::sqrt(c.residual_variance), "%.4g") << " tolerances, rank " << c.rank
+        << AxleNumber(std::sqrt(c.residual_variance), "%.4g") << " tolerances, rank " << c.rank
         << " of " << problem.parameter_count() << ", condition number "
-        << Number(c.condition_number, "%.3g") << "\n";
+        << AxleNumber(c.condition_number, "%.3g") << "\n";
     std::snprintf(line, sizeof line, "  %-36s %-6s %12s %14s\n", "coordinate", "side",
                   "result [mm]", "std error [mm]");
     out << line;

@@ -1,4 +1,4 @@
-#include "solvers/central_difference_problem.h"
+#include "problems/central_difference_problem.h"
 
 #include <ceres/dynamic_numeric_diff_cost_function.h>
 
