@@ -32,6 +32,7 @@ void ApplyPoints(const AxlePointOptions& points, AxleDesignSpec* design) {
     }
   }
   design->half_width_mm = points.half_width_mm;
+  design->move_tolerance_mm = points.move_tolerance_mm;
 }
 
 // The spec of what both commands share: the points, the solvers, the iteration limit and the
@@ -112,6 +113,11 @@ void AddAxlePointOptions(CLI::App* cmd, AxlePointOptions* options) {
                   "Axle: the envelope of every point without the file's, ± mm")
       ->check(FiniteNumber(0.0, 500.0))
       ->capture_default_str();
+  cmd->add_option("--move-tolerance", options->move_tolerance_mm,
+                  "Axle: each coordinate's move from the design, in mm, counts as a residual of "
+                  "this tolerance (the least moved of equally good designs; 0: off)")
+      ->check(FiniteNumber(0.0, 1e6, /*min_inclusive=*/true))
+      ->capture_default_str();
 }
 
 void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options) {
@@ -131,7 +137,13 @@ void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options) {
 
 AxleDesignSpec AxleDesignSpecOf(const AxleOptimizeOptions& options) {
   AxleDesignSpec design;
-  for (const std::string& item : options.targets) design.targets.push_back(ParseAxleTarget(item));
+  for (const std::string& item : options.targets) {
+    try {
+      design.targets.push_back(ParseAxleTarget(item));
+    } catch (const InputError& e) {
+      throw UsageError(std::string("--target: ") + e.what());
+    }
+  }
   ApplyPoints(options.points, &design);
   if (!options.bump.empty()) design.ranges.bump = ParseTravelOption(options.bump);
   if (!options.roll.empty()) design.ranges.roll = ParseTravelOption(options.roll);

@@ -17,6 +17,7 @@ struct AxlePointOptions {
   std::vector<std::string> vary;   // --vary groups; empty: the command's default
   std::string sides = "mirrored";  // --sides mirrored|free
   double half_width_mm = 20.0;     // --half-width
+  double move_tolerance_mm = 0.0;  // --move-tolerance
 };
 
 // The axle's optimisation options as typed.
@@ -31,7 +32,7 @@ inline const std::vector<std::string> kAxlePointOptionNames = {"--vary", "--side
 inline const std::vector<std::string> kAxleOptimizeOptionNames = {
     "--vary", "--sides", "--half-width", "--bump", "--roll", "--steer"};
 
-// Adds --vary, --sides and --half-width to `cmd`.
+// Adds --vary, --sides, --half-width and --move-tolerance to `cmd`.
 void AddAxlePointOptions(CLI::App* cmd, AxlePointOptions* options);
 // Adds --target, the point options, --bump, --roll and --steer to `cmd`.
 void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options);

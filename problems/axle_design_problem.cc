@@ -1,8 +1,8 @@
 #include "problems/axle_design_problem.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -67,13 +67,14 @@ std::optional<AxleSweepKind> AxleSweepKindNamed(std::string_view name) {
 
 namespace {
 
-// A finite decimal number filling all of `text`.
+// A finite decimal number filling all of `text` (std::from_chars: no hexadecimal, no locale).
 std::optional<double> NumberIn(std::string_view text) {
-  if (text.empty()) return std::nullopt;
-  const std::string copy(text);
-  char* end = nullptr;
-  const double value = std::strtod(copy.c_str(), &end);
-  if (end != copy.c_str() + copy.size() || !std::isfinite(value)) return std::nullopt;
+  double value = 0.0;
+  const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || status != std::errc() || end != text.data() + text.size() ||
+      !std::isfinite(value)) {
+    return std::nullopt;
+  }
   return value;
 }
 
@@ -261,6 +262,10 @@ AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
   if (coordinates_.empty()) {
     throw InputError("the axle has no point of the groups to vary", "vary");
   }
+  if (!(spec_.move_tolerance_mm >= 0.0 && std::isfinite(spec_.move_tolerance_mm))) {
+    throw InputError("the move tolerance must be a finite number of mm ≥ 0", "move_tolerance");
+  }
+  if (spec_.move_tolerance_mm > 0.0) residual_count_ += parameter_count();
   if (spec_.start.size() > 0 && spec_.start.size() != parameter_count()) {
     throw std::invalid_argument("AxleDesignProblem: the start has the wrong size");
   }
@@ -381,6 +386,11 @@ bool AxleDesignProblem::Residuals(const double* x, double* residuals, double* ja
     const double scale = std::sqrt(spec_.targets[t].weight) / tolerances_[t];
     for (std::size_t i = 0; i < curve.achieved.size(); ++i) {
       residuals[r++] = (curve.achieved[i] - curve.target[i]) * scale;
+    }
+  }
+  if (spec_.move_tolerance_mm > 0.0) {
+    for (int i = 0; i < parameter_count(); ++i) {
+      residuals[r++] = (x[i] - coordinates_[i].start) / spec_.move_tolerance_mm;
     }
   }
   return r == residual_count_;

@@ -96,6 +96,10 @@ struct AxleDesignSpec {
   // Each moving point's envelope: a link joint's the synthesis block gives, else a box of
   // ±half_width_mm around its position.
   double half_width_mm = 20.0;
+  // With a value, every coordinate adds the residual (x − design)/move_tolerance_mm: among the
+  // designs that meet the targets alike (an axle has more points than most targets fix), the
+  // least moved one. 0: none.
+  double move_tolerance_mm = 0.0;
   AxleSweepRanges ranges = {};
   std::vector<MeasuredAxleCurves> measured = {};  // kMeasured targets' tables
   NewtonOptions newton = {};
@@ -111,7 +115,8 @@ struct AxleTargetCurve {
   std::vector<double> target = {};
 };
 
-// Minimises ½ Σ ((achieved − target)/tolerance · √weight)² over every target's rows. Parameters:
+// Minimises ½ Σ ((achieved − target)/tolerance · √weight)² over every target's rows (and, with
+// a move tolerance, ½ Σ ((x − x_design)/move_tolerance)² over the coordinates). Parameters:
 // the free coordinates of every point of spec.groups (ForEachAxlePoint's order), bounded by their
 // envelopes. Residuals(x) builds the axle (AxleDesign::Build), sweeps the targets' sweeps and reads
 // their tables; a design that is not a valid axle or does not reach every position is outside the
@@ -125,7 +130,7 @@ class AxleDesignProblem final : public Problem {
   // a steer target on an axle without a rack, a non-positive tolerance or weight, no coordinate to
   // move, a measured column that is not the axle's or holds a value that is not finite ("FILE:LINE:
   // COLUMN: what"); and the sweeps' errors when the initial design does not reach every position
-  // (key "sweep").
+  // (key "sweep"); a move tolerance that is negative or not finite (key "move_tolerance").
   AxleDesignProblem(AxleDesign design, AxleDesignSpec spec);
 
   std::string name() const override;
