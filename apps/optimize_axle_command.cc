@@ -156,12 +156,7 @@ int RunAxleOptimize(const std::string& mechanism, const std::vector<std::string>
                     const std::vector<std::string>& ignored) {
   AxleOptimizeSpec spec =
       SpecOf(mechanism, solvers, options.points, fit, ignored, "optimisation (--target)");
-  for (const std::string& item : options.targets) {
-    spec.design.targets.push_back(ParseAxleTarget(item));
-  }
-  if (!options.bump.empty()) spec.design.ranges.bump = ParseTravelOption(options.bump);
-  if (!options.roll.empty()) spec.design.ranges.roll = ParseTravelOption(options.roll);
-  if (!options.steer.empty()) spec.design.ranges.steer = ParseTravelOption(options.steer);
+  spec.design = AxleDesignSpecOf(options);
   return Run("optimize", mechanism, spec, fit, {});
 }
 

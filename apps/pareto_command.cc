@@ -63,6 +63,7 @@ int RunAxlePareto(const ParetoCommandOptions& options, const std::vector<std::st
                       .polish_iterations = options.polish_iterations,
                       .reference = options.reference};
   spec.design = AxleDesignSpecOf(options.axle);
+  CheckAxleParetoSpec(spec);
   AxleDesign design = LoadAxleDesign(options.mechanism);
   spec.right_file = "design.right.yaml";
   const ParetoOutputs outputs(options.out, options.exports, !design.mirrored() || spec.free_sides);

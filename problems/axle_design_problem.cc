@@ -132,7 +132,12 @@ MeasuredAxleCurves MeasuredCurvesOf(CsvTable table) {
 std::vector<AxleTarget> MeasuredTargets(const MeasuredAxleCurves& curves, int measured) {
   std::vector<AxleTarget> targets;
   for (const std::string& name : curves.table.names) {
-    if (name == "travel_mm_left" || name == "travel_mm_right" || name == "rack_mm") continue;
+    // The inputs, and the solver's record of an `analyze --out` table read back.
+    if (name == "travel_mm_left" || name == "travel_mm_right" || name == "rack_mm" ||
+        name.starts_with("rack_mm_") || name.starts_with("iterations_") ||
+        name.starts_with("max_residual_mm_")) {
+      continue;
+    }
     targets.push_back({.column = name, .kind = AxleTargetKind::kMeasured, .measured = measured});
   }
   return targets;

@@ -77,7 +77,9 @@ struct MeasuredAxleCurves {
 // `table` read as measured curves. Throws ReadAxleSweepTable's errors.
 MeasuredAxleCurves MeasuredCurvesOf(CsvTable table);
 
-// One kMeasured target per column of `curves` besides the inputs, with index `measured`.
+// One kMeasured target per column of `curves` besides the inputs (travel_mm_left, travel_mm_right,
+// rack_mm) and the solver's record an axle's `analyze --out` holds (rack_mm_SIDE, iterations_SIDE,
+// max_residual_mm_SIDE), with index `measured`: such a table reads back whole.
 std::vector<AxleTarget> MeasuredTargets(const MeasuredAxleCurves& curves, int measured);
 
 // A design coordinate: point `ref`'s coordinate `axis` with its bounds.

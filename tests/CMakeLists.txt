@@ -55,12 +55,17 @@ suspopt_add_test(axle_mechanism_test suspopt_core)
 suspopt_add_test(axle_roll_test suspopt_core)
 suspopt_add_test(axle_sweep_table_test suspopt_core)
 suspopt_add_test(t_bar_test suspopt_core)
+suspopt_add_test(axle_design_test suspopt_usecases)
+suspopt_add_test(axle_design_problem_test suspopt_usecases)
+suspopt_add_test(central_difference_problem_test suspopt_problems suspopt_solvers)
+suspopt_add_test(optimize_axle_test suspopt_usecases)
 suspopt_add_test(suspension_explorer_test suspopt_usecases)
 suspopt_add_test(travel_grid_test suspopt_core)
 suspopt_add_test(cli_analyze_test suspopt_core END_TO_END)
 suspopt_add_test(mechanism_scene_test suspopt_usecases)
 suspopt_add_test(cli_report_test suspopt_core END_TO_END)
 suspopt_add_test(cli_import_test suspopt_core END_TO_END)
+suspopt_add_test(cli_optimize_axle_test suspopt_core END_TO_END)
 
 # Tests written in Python run with Debian's python3 (its python3-jsonschema, python3-yaml,
 # python3-numpy and python3-pytest, which scripts/setup installs), not whichever python3 comes

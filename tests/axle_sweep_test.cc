@@ -243,7 +243,7 @@ TEST(AxleSweepTest, TheTBarHoldsItsDropLinksAndFollowsBumpAndRoll) {
       EXPECT_NEAR(twist[last], 0.0, 1e-9);
       EXPECT_GT(heave[last], 1.0);  // + in bump
     } else if (kind == "roll") {
-      EXPECT_GT(twist[last], 1.0);              // the left wheel up: +
+      EXPECT_GT(twist[last], 1.0);               // the left wheel up: +
       EXPECT_NEAR(heave[last], heave[0], 1e-7);  // the mirror: the same either way
     }
   }

@@ -24,7 +24,7 @@ std::string CoordinateName(const AxleDesignCoordinate& k) {
 
 }  // namespace
 
-AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec) {
+void CheckAxleParetoSpec(const AxleParetoSpec& spec) {
   if (spec.design.targets.size() < 2) {
     throw UsageError("--target: a Pareto front needs two targets or more (each an objective)");
   }
@@ -38,6 +38,10 @@ AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec) 
       throw UsageError("--reference: every value must be a number in (0, 1e11]");
     }
   }
+}
+
+AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec) {
+  CheckAxleParetoSpec(spec);
   if (spec.free_sides) design = WithExplicitRight(std::move(design), spec.right_file);
   AxleParetoReport report;
   auto problem = std::make_shared<const AxleDesignProblem>(std::move(design), spec.design);
@@ -89,13 +93,13 @@ AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec) 
 std::string AxleFrontCsv(const AxleParetoReport& report) {
   const AxleDesignProblem& problem = report.objectives->problem();
   std::ostringstream csv;
-  csv << "design,origin";
+  csv << "design";
   for (const std::string& n : report.names) csv << "," << n;
   for (const AxleDesignCoordinate& k : problem.coordinates()) csv << "," << CoordinateName(k);
   csv << "\n";
   for (std::size_t d = 0; d < report.search.front.size(); ++d) {
     const ParetoDesign& design = report.search.front[d];
-    csv << d << "," << ToString(design.origin);
+    csv << d;
     for (double f : design.objectives) csv << "," << FrontNumber(f);
     for (Eigen::Index i = 0; i < design.parameters.size(); ++i) {
       csv << "," << FrontNumber(design.parameters[i]);
@@ -141,7 +145,8 @@ std::string AxleParetoTable(const AxleParetoReport& report) {
   std::ostringstream out;
   out << report.objectives->problem().initial().left.name << ": " << s.front.size()
       << " designs on the front (" << s.evaluations << " NSGA-II evaluations, " << s.polish_solves
-      << " polish solves; " << FrontNumber(s.evolution_seconds + s.polish_seconds, "%.1f") << " s)\n";
+      << " polish solves; " << FrontNumber(s.evolution_seconds + s.polish_seconds, "%.1f")
+      << " s)\n";
   char line[256];
   std::snprintf(line, sizeof line, "  %-8s %-9s", "design", "origin");
   out << line;

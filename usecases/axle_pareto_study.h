@@ -42,13 +42,16 @@ struct AxleParetoReport {
   int designs_counted = 0;
 };
 
+// What AxleParetoFront refuses of `spec` before it reads the design (UsageError, below).
+void CheckAxleParetoSpec(const AxleParetoSpec& spec);
+
 // Throws InputError where AxleDesignProblem refuses the design or targets; UsageError for fewer
 // than two targets, a reference of the wrong size or not in (0, 1e11], options ParetoSearch
 // refuses, or an unknown polish solver. The front may be empty (no design reaches every position).
 AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec);
 
-// front.csv: design, origin, the objectives, then every coordinate (POINT_AXIS_mm, with
-// _right for the right corner's).
+// front.csv: design, the objectives, then every coordinate (POINT_AXIS_mm, with _right for the
+// right corner's); numbers only (each design's origin is in pareto.json).
 std::string AxleFrontCsv(const AxleParetoReport& report);
 // pareto.json: the targets, the search's counts and times, the front and the hypervolume.
 nlohmann::json ToJson(const AxleParetoReport& report);

@@ -11,9 +11,9 @@ namespace suspopt {
 
 struct CsvTable {
   std::string path;
-  std::vector<std::string> names;            // the header, in file order
-  std::vector<std::vector<double>> columns;  // columns[c][row]; may hold ±inf and NaN as written
-  std::vector<int> lines;                    // the file line of each row
+  std::vector<std::string> names = {};            // the header, in file order
+  std::vector<std::vector<double>> columns = {};  // columns[c][row]; may hold ±inf and NaN
+  std::vector<int> lines = {};                    // the file line of each row
 
   std::size_t rows() const { return lines.size(); }
   // The column named `name`, or nullptr.
