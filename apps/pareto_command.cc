@@ -45,6 +45,15 @@ struct ParetoCommandOptions {
   AxleOptimizeOptions axle;
 };
 
+// The generation counter on a terminal's stderr (nothing under --quiet or into a file).
+std::function<void(int, int)> GenerationProgress(bool quiet) {
+  if (quiet || isatty(STDERR_FILENO) != 1) return nullptr;
+  return [](int generation, int generations) {
+    std::cerr << "\r\033[Ksuspopt pareto: generation " << generation << " of " << generations
+              << std::flush;
+  };
+}
+
 int Threads(int asked) {
   return asked > 0 ? asked : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
@@ -65,16 +74,10 @@ int RunAxlePareto(const ParetoCommandOptions& options, const std::vector<std::st
   spec.design = AxleDesignSpecOf(options.axle);
   CheckAxleParetoSpec(spec);
   AxleDesign design = LoadAxleDesign(options.mechanism);
-  spec.right_file = "design.right.yaml";
   const ParetoOutputs outputs(options.out, options.exports, !design.mirrored() || spec.free_sides);
   CheckOutputPaths({options.mechanism}, outputs.Paths());
-  const bool progress = !options.quiet && isatty(STDERR_FILENO) == 1;
-  if (progress) {
-    spec.progress = [](int generation, int generations) {
-      std::cerr << "\r\033[Ksuspopt pareto: generation " << generation << " of " << generations
-                << std::flush;
-    };
-  }
+  spec.progress = GenerationProgress(options.quiet);
+  const bool progress = spec.progress != nullptr;
   CheckWritableDirectory(options.out);
   AxleParetoReport report;
   try {
@@ -103,7 +106,6 @@ int RunPareto(const ParetoCommandOptions& options) {
   CheckOutputPaths(inputs, outputs.Paths());
   const TargetRequest request = ParseTargetOptions(options.targets);
   CheckParetoObjectives(options.objectives);  // a misspelt one before any file is read
-  const bool progress = !options.quiet && isatty(STDERR_FILENO) == 1;
   const ParetoStudySpec spec{
       .targets = request,
       .mechanism_path = options.mechanism,
@@ -116,11 +118,8 @@ int RunPareto(const ParetoCommandOptions& options) {
       .polish = options.polish,
       .polish_iterations = options.polish_iterations,
       .reference = options.reference,
-      .progress = progress ? std::function<void(int, int)>([](int generation, int generations) {
-        std::cerr << "\r\033[Ksuspopt pareto: generation " << generation << " of " << generations
-                  << std::flush;
-      })
-                           : nullptr};
+      .progress = GenerationProgress(options.quiet)};
+  const bool progress = spec.progress != nullptr;
   const ParetoStudy study(LoadMechanism(options.mechanism), spec);
   CheckWritableDirectory(options.out);
   const ParetoReport report = study.Run();

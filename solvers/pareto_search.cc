@@ -489,4 +489,17 @@ ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& option
   return result;
 }
 
+HypervolumeReference ReferenceFor(const ParetoResult& result, const std::vector<double>& given) {
+  if (!given.empty()) return {.point = given, .kind = "given"};
+  if (!result.initial_objectives.empty() && result.initial_objectives[0] < kInfeasibleObjective) {
+    return {.point = result.initial_objectives, .kind = "initial design"};
+  }
+  std::vector<double> nadir(result.front.empty() ? 0 : result.front[0].objectives.size(), 0.0);
+  for (const ParetoDesign& d : result.front) {
+    for (std::size_t k = 0; k < nadir.size(); ++k) nadir[k] = std::max(nadir[k], d.objectives[k]);
+  }
+  for (double& r : nadir) r *= 1.1;
+  return {.point = std::move(nadir), .kind = "front's nadir + 10 %"};
+}
+
 }  // namespace suspopt

@@ -95,6 +95,15 @@ long long EvaluateDesigns(const Problem& problem, const double* designs, std::si
 // dominates for populations of more than a few hundred.
 std::size_t ParetoMemoryEstimate(int population, int parameters, int objectives);
 
+// The reference point of a front's hypervolume: `given` when it is not empty; else the initial
+// design's objectives where it is feasible; else the front's worst value in each objective plus
+// 10 %. `kind` says which: "given", "initial design" or "front's nadir + 10 %".
+struct HypervolumeReference {
+  std::vector<double> point;
+  std::string kind;
+};
+HypervolumeReference ReferenceFor(const ParetoResult& result, const std::vector<double>& given);
+
 // a dominates b: no objective worse, one better.
 bool Dominates(const std::vector<double>& a, const std::vector<double>& b);
 

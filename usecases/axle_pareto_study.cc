@@ -69,23 +69,9 @@ AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec) 
   if (report.search.front.empty()) return report;
   std::vector<std::vector<double>> points;
   for (const ParetoDesign& d : report.search.front) points.push_back(d.objectives);
-  report.reference = spec.reference;
-  report.reference_kind = "given";
-  if (report.reference.empty()) {
-    if (report.search.initial_objectives[0] < kInfeasibleObjective) {
-      report.reference = report.search.initial_objectives;
-      report.reference_kind = "initial design";
-    } else {
-      report.reference.assign(report.names.size(), 0.0);
-      for (const std::vector<double>& p : points) {
-        for (std::size_t k = 0; k < p.size(); ++k) {
-          report.reference[k] = std::max(report.reference[k], p[k]);
-        }
-      }
-      for (double& r : report.reference) r *= 1.1;
-      report.reference_kind = "front's nadir + 10 %";
-    }
-  }
+  HypervolumeReference reference = ReferenceFor(report.search, spec.reference);
+  report.reference = std::move(reference.point);
+  report.reference_kind = std::move(reference.kind);
   report.hypervolume = Hypervolume(points, report.reference, &report.designs_counted);
   return report;
 }

@@ -148,24 +148,9 @@ ParetoReport ParetoStudy::Run() const {
   report.initial_assembles = result.initial_objectives[0] < kUnassembledObjective;
   std::vector<std::vector<double>> points;
   for (const ParetoDesign& d : result.front) points.push_back(d.objectives);
-  report.reference = spec_.reference;
-  report.reference_kind = "given";
-  if (report.reference.empty()) {
-    if (report.initial_assembles) {
-      report.reference = result.initial_objectives;
-      report.reference_kind = "initial design";
-    } else {
-      // No initial design to compare with: the front's worst in each objective, plus 10 %.
-      report.reference.assign(names_.size(), 0.0);
-      for (const std::vector<double>& p : points) {
-        for (std::size_t k = 0; k < p.size(); ++k) {
-          report.reference[k] = std::max(report.reference[k], p[k]);
-        }
-      }
-      for (double& r : report.reference) r *= 1.1;
-      report.reference_kind = "front's nadir + 10 %";
-    }
-  }
+  HypervolumeReference reference = ReferenceFor(result, spec_.reference);
+  report.reference = std::move(reference.point);
+  report.reference_kind = std::move(reference.kind);
   report.hypervolume = Hypervolume(points, report.reference, &report.designs_counted);
   return report;
 }
