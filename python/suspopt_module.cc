@@ -20,6 +20,7 @@
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
 #include "core/kinematics/mirror.h"
+#include "python/axle_bindings.h"
 #include "python/problem_bindings.h"
 #include "python/usecase_bindings.h"
 #include "usecases/analyze.h"
@@ -323,5 +324,6 @@ allow_incomplete) or its design does not solve.)");
       "or cannot be read.");
 
   AddUseCaseBindings(m);
+  AddAxleBindings(m);
   AddProblemBindings(m);
 }

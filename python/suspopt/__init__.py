@@ -6,11 +6,11 @@
     curves["d_toe_deg"]                # numpy arrays, one value per position
 """
 
-from ._suspopt import (Axle, BenchResult, IdentifyResult, InputError, Mechanism, OptimizeResult, OutputError,
+from ._suspopt import (Axle, AxleOptimizeResult, BenchResult, IdentifyResult, InputError, Mechanism, OptimizeResult, OutputError,
                        ParetoResult, Problem, SolveResult, SweepError, SynthesisResult, identify,
-                       bench, load, load_axle, optimize, pareto, solve, solver_names, synthesize)
+                       bench, load, load_axle, optimize, optimize_axle, pareto, solve, solver_names, synthesize)
 
 __version__ = "@PROJECT_VERSION@"
-__all__ = ["Axle", "BenchResult", "IdentifyResult", "InputError", "Mechanism", "OptimizeResult", "OutputError",
+__all__ = ["Axle", "AxleOptimizeResult", "BenchResult", "IdentifyResult", "InputError", "Mechanism", "OptimizeResult", "OutputError",
            "ParetoResult", "Problem", "SolveResult", "SweepError", "SynthesisResult", "bench", "identify",
-           "load", "load_axle", "optimize", "pareto", "solve", "solver_names", "synthesize"]
+           "load", "load_axle", "optimize", "optimize_axle", "pareto", "solve", "solver_names", "synthesize"]

@@ -61,6 +61,39 @@ class Axle:
 
 def load_axle(path: str) -> Axle: ...
 
+class AxleOptimizeResult:
+    @property
+    def status(self) -> str: ...
+    @property
+    def converged(self) -> bool: ...
+    @property
+    def axle(self) -> Optional[Axle]: ...
+    @property
+    def deviation(self) -> float: ...
+    @property
+    def initial_deviation(self) -> float: ...
+    @property
+    def failure(self) -> str: ...
+    def write(self, path: str) -> None: ...
+    def to_json(self) -> str: ...
+    def table(self) -> str: ...
+
+def optimize_axle(
+    path: str,
+    *,
+    targets: Sequence[str] = (),
+    curves: Sequence[str] = (),
+    vary: Sequence[str] = (),
+    sides: str = "mirrored",
+    half_width_mm: float = 20.0,
+    move_tolerance_mm: float = 0.0,
+    bump: Optional[Tuple[float, float, float]] = None,
+    roll: Optional[Tuple[float, float, float]] = None,
+    steer: Optional[Tuple[float, float, float]] = None,
+    solvers: Sequence[str] = ("ceres",),
+    max_iterations: int = 200,
+) -> AxleOptimizeResult: ...
+
 class OptimizeResult:
     @property
     def status(self) -> str: ...

@@ -429,6 +429,30 @@ def test_the_mirrored_corner_has_the_same_per_side_curves():
     np.testing.assert_allclose(b["wheel_center_y_mm"], -a["wheel_center_y_mm"], atol=1e-9)
 
 
+def test_an_axle_optimised_for_a_motion_ratio_reads_it_back(tmp_path):
+    result = suspopt.optimize_axle(
+        str(EXAMPLES / "pushrod_axle.yaml"),
+        targets=["bump:coilover_motion_ratio_left=-0.6"], vary=["rockers"],
+        bump=(-40.0, 40.0, 10.0))
+    assert result.converged, result.failure
+    assert result.deviation < 1e-2 * result.initial_deviation
+    ratio = result.axle.analyze("bump", travel=(-40.0, 40.0, 10.0), as_frame=False)
+    np.testing.assert_allclose(ratio["coilover_motion_ratio_left"], -0.6, atol=2e-3)
+    np.testing.assert_allclose(ratio["coilover_motion_ratio_right"], -0.6, atol=2e-3)
+    result.write(str(tmp_path / "axle.yaml"))
+    again = suspopt.load_axle(str(tmp_path / "axle.yaml")).analyze(
+        "bump", travel=(-40.0, 40.0, 10.0), as_frame=False)
+    np.testing.assert_allclose(again["coilover_motion_ratio_left"],
+                               ratio["coilover_motion_ratio_left"], atol=1e-9)
+    assert json.loads(result.to_json())["status"] == "converged"
+    assert "bump:coilover_motion_ratio_left" in result.table()
+    with pytest.raises(suspopt.InputError, match="no SWEEP:COLUMN="):
+        suspopt.optimize_axle(str(EXAMPLES / "pushrod_axle.yaml"), targets=["ratio"])
+    with pytest.raises(suspopt.InputError, match="unknown group"):
+        suspopt.optimize_axle(str(EXAMPLES / "pushrod_axle.yaml"),
+                              targets=["bump:toe_deg_left=0"], vary=["wishbones"])
+
+
 def test_an_axle_rolls_by_the_angle_asked_with_both_sides_columns():
     axle = suspopt.load_axle(str(EXAMPLES / "pushrod_axle.yaml"))
     assert axle.mirrored and axle.has_steering
