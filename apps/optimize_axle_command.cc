@@ -124,7 +124,8 @@ void AddAxleOptimizeOptions(CLI::App* cmd, AxleOptimizeOptions* options) {
   AddListOption(cmd, "--target", &options->targets,
                 "An axle file's targets (docs/axles.md \"Optimising an axle\"): "
                 "SWEEP:COLUMN=AIM[/TOLERANCE], SWEEP bump, roll or steer, COLUMN any of the axle "
-                "table's, AIM a number, design (no change), initial (hold) or NUMBER*COLUMN");
+                "table's, AIM a number, design (no change), initial (hold) or "
+                "[NUMBER+]NUMBER*COLUMN");
   AddAxlePointOptions(cmd, &options->points);
   cmd->add_option("--bump", options->bump, "Axle: the bump sweep's travel, FROM:TO:STEP mm")
       ->check(TravelValue());

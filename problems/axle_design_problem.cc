@@ -84,7 +84,7 @@ AxleTarget ParseAxleTarget(std::string_view text) {
   const auto refuse = [&](const std::string& what) {
     throw InputError("target " + Quoted(text) + ": " + what +
                          " (expected SWEEP:COLUMN=AIM[/TOLERANCE], SWEEP bump, roll or steer, "
-                         "AIM a number, design, initial or NUMBER*COLUMN)",
+                         "AIM a number, design, initial or [NUMBER+]NUMBER*COLUMN)",
                      "target");
   };
   const std::size_t colon = text.find(':');
@@ -110,7 +110,21 @@ AxleTarget ParseAxleTarget(std::string_view text) {
   } else if (aim == "initial") {
     target.kind = AxleTargetKind::kInitial;
   } else if (const std::size_t star = aim.find('*'); star != std::string_view::npos) {
-    const std::optional<double> factor = NumberIn(aim.substr(0, star));
+    // OFFSET+FACTOR or OFFSET-FACTOR before the '*': the last sign that is not a number's own
+    // (a leading one, an exponent's).
+    std::string_view factor_text = aim.substr(0, star);
+    for (std::size_t i = factor_text.size(); i-- > 1;) {
+      const char c = factor_text[i];
+      const char before = factor_text[i - 1];
+      if ((c == '+' || c == '-') && before != 'e' && before != 'E') {
+        const std::optional<double> offset = NumberIn(factor_text.substr(0, i));
+        if (!offset) refuse("the offset is not a finite number");
+        target.offset = *offset;
+        factor_text = factor_text.substr(c == '+' ? i + 1 : i);
+        break;
+      }
+    }
+    const std::optional<double> factor = NumberIn(factor_text);
     if (!factor) refuse("the factor is not a finite number");
     target.kind = AxleTargetKind::kProportional;
     target.value = *factor;
@@ -119,7 +133,7 @@ AxleTarget ParseAxleTarget(std::string_view text) {
   } else if (const std::optional<double> value = NumberIn(aim)) {
     target.value = *value;
   } else {
-    refuse("the aim is not a number, design, initial or NUMBER*COLUMN");
+    refuse("the aim is not a number, design, initial or [NUMBER+]NUMBER*COLUMN");
   }
   return target;
 }
@@ -358,7 +372,7 @@ std::optional<std::vector<AxleTargetCurve>> AxleDesignProblem::CurvesOf(
         break;
       case AxleTargetKind::kProportional:
         curve.target = table.column(target.of).values;
-        for (double& v : curve.target) v *= target.value;
+        for (double& v : curve.target) v = target.offset + target.value * v;
         break;
       case AxleTargetKind::kMeasured:
         curve.target = *spec_.measured[target.measured].table.Find(target.column);

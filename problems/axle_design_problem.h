@@ -32,7 +32,8 @@ enum class AxleTargetKind {
   kValue,    // `value` at every row (a motion ratio of 0.8)
   kDesign,   // the design row's value at every row of the same table: no change (no roll steer)
   kInitial,  // the initial design's curve (hold it)
-  kProportional,  // `value` × column `of` of the same table (bar twist per degree of roll)
+  kProportional,  // `offset` + `value` × column `of` of the same table (bar twist per degree of
+                  // roll; a motion ratio rising along the travel)
   kMeasured,      // the column of the same name in measured table `measured`, row by row
 };
 
@@ -42,6 +43,7 @@ struct AxleTarget {
   AxleTargetKind kind = AxleTargetKind::kValue;
   double value = 0.0;
   std::string of = {};  // kProportional's column
+  double offset = 0.0;  // kProportional's constant
   int measured = -1;    // kMeasured: an index into AxleDesignSpec::measured (its rows the sweep)
   // The residual's unit, in the column's unit; unset: AxleColumnTolerance.
   std::optional<double> tolerance = std::nullopt;
@@ -49,9 +51,10 @@ struct AxleTarget {
 };
 
 // A target as typed: "SWEEP:COLUMN=AIM" or "SWEEP:COLUMN=AIM/TOLERANCE", SWEEP one of bump, roll,
-// steer, AIM a number (kValue), "design" (kDesign), "initial" (kInitial) or "NUMBER*COLUMN"
-// (kProportional): "bump:coilover_motion_ratio_left=0.6", "roll:toe_deg_left=design",
-// "roll:arb_twist_deg=8*roll_deg/0.5". Throws InputError (key "target") naming the item and what
+// steer, AIM a number (kValue), "design" (kDesign), "initial" (kInitial), "NUMBER*COLUMN" or
+// "NUMBER+NUMBER*COLUMN" (kProportional; also with '-'): "bump:coilover_motion_ratio_left=0.6",
+// "roll:toe_deg_left=design", "roll:arb_twist_deg=8*roll_deg/0.5",
+// "bump:coilover_motion_ratio_left=-0.6-0.001*travel_mm_left". Throws InputError (key "target") naming the item and what
 // was expected; the column is checked against the axle later (AxleDesignProblem).
 AxleTarget ParseAxleTarget(std::string_view text);
 

@@ -50,6 +50,17 @@ TEST(AxleDesignProblemTest, ParsesEveryKindOfTarget) {
   EXPECT_EQ(ratio.kind, AxleTargetKind::kProportional);
   EXPECT_EQ(ratio.value, 8.5);
   EXPECT_EQ(ratio.of, "roll_deg");
+  EXPECT_EQ(ratio.offset, 0.0);
+  const AxleTarget rising =
+      ParseAxleTarget("bump:coilover_motion_ratio_left=-0.6-1e-3*travel_mm_left");
+  EXPECT_EQ(rising.kind, AxleTargetKind::kProportional);
+  EXPECT_EQ(rising.offset, -0.6);
+  EXPECT_EQ(rising.value, -1e-3);
+  EXPECT_EQ(rising.of, "travel_mm_left");
+  const AxleTarget plus = ParseAxleTarget("roll:roll_centre_lateral_mm=2.5-20*roll_deg");
+  EXPECT_EQ(plus.offset, 2.5);
+  EXPECT_EQ(plus.value, -20.0);
+  EXPECT_EQ(ParseAxleTarget("roll:arb_twist_deg=-8e+0*roll_deg").value, -8.0);
 }
 
 TEST(AxleDesignProblemTest, RefusesMalformedTargets) {
@@ -72,6 +83,8 @@ TEST(AxleDesignProblemTest, RefusesMalformedTargets) {
       {"bump:toe_deg_left=0/tight", "the tolerance is not a positive number"},
       {"roll:arb_twist_deg=k*roll_deg", "the factor is not a finite number"},
       {"roll:arb_twist_deg=8*", "no column after '*'"},
+      {"roll:arb_twist_deg=a+8*roll_deg", "the offset is not a finite number"},
+      {"roll:arb_twist_deg=1+*roll_deg", "the factor is not a finite number"},
       {"bump:toe_deg_left=1\n2", "the aim is not a number"},
   };
   for (const Bad& bad : cases) {
@@ -89,11 +102,11 @@ TEST(AxleDesignProblemTest, RefusesMalformedTargets) {
 
 TEST(AxleDesignProblemTest, ResidualsAtTheStartAreTheTablesDeviations) {
   const AxleDesign design = Pushrod();
-  const AxleDesignProblem problem(design,
-                                  SpecWith({ParseAxleTarget("bump:coilover_motion_ratio_left=-0.6"),
-                                            ParseAxleTarget("roll:toe_deg_left=design"),
-                                            ParseAxleTarget("roll:camber_deg_right=initial"),
-                                            ParseAxleTarget("roll:arb_twist_deg=8*roll_deg/0.5")}));
+  const AxleDesignProblem problem(
+      design, SpecWith({ParseAxleTarget("bump:coilover_motion_ratio_left=-0.6"),
+                        ParseAxleTarget("roll:toe_deg_left=design"),
+                        ParseAxleTarget("roll:camber_deg_right=initial"),
+                        ParseAxleTarget("roll:arb_twist_deg=1+8*roll_deg/0.5")}));
   const AxleTable bump = TableOf(design, AxlePath::Bump(kRange));
   const AxleTable roll = TableOf(design, AxlePath::Roll(kRange));
   const std::size_t n = bump.size();
@@ -110,7 +123,7 @@ TEST(AxleDesignProblemTest, ResidualsAtTheStartAreTheTablesDeviations) {
     EXPECT_NEAR(r[i], (ratio[i] + 0.6) / 0.01, 1e-9);      // mm/mm: a tolerance of 0.01
     EXPECT_NEAR(r[n + i], (toe[i] - toe[3]) / 0.1, 1e-9);  // row 3 is the design's
     EXPECT_NEAR(r[2 * n + i], 0.0, 1e-12);
-    EXPECT_NEAR(r[3 * n + i], (twist[i] - 8.0 * angle[i]) / 0.5, 1e-9);
+    EXPECT_NEAR(r[3 * n + i], (twist[i] - 1.0 - 8.0 * angle[i]) / 0.5, 1e-9);
   }
   EXPECT_EQ(r[n + 3], 0.0);
   EXPECT_EQ(problem.tolerances(), (std::vector<double>{0.01, 0.1, 0.1, 0.5}));

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "core/io/text_table.h"
 #include "problems/central_difference_problem.h"
 #include "solvers/solver_registry.h"
 
@@ -41,6 +42,19 @@ std::string AxleNumber(double value, const char* format = "%.4f") {
   return text;
 }
 
+// Every line of `text` two spaces in, as the table's other lines.
+std::string Indented(const std::string& text) {
+  std::string out;
+  std::size_t from = 0;
+  while (from < text.size()) {
+    const std::size_t end = text.find('\n', from);
+    const std::size_t stop = end == std::string::npos ? text.size() : end + 1;
+    out += "  " + text.substr(from, stop - from);
+    from = stop;
+  }
+  return out;
+}
+
 std::string Point(const Vec3& p) {
   char text[96];
   std::snprintf(text, sizeof text, "(%.2f, %.2f, %.2f)", p.x(), p.y(), p.z());
@@ -56,7 +70,10 @@ std::string AimOf(const AxleTarget& target) {
     case AxleTargetKind::kInitial:
       return "initial";
     case AxleTargetKind::kProportional:
-      return AxleNumber(target.value, "%g") + "*" + target.of;
+      return (target.offset != 0.0
+                  ? AxleNumber(target.offset, "%g") + (target.value < 0.0 ? "" : "+")
+                  : std::string()) +
+             AxleNumber(target.value, "%g") + "*" + target.of;
     case AxleTargetKind::kMeasured:
       return "measured";
   }
@@ -131,65 +148,55 @@ std::string AxleOptimizeTable(const AxleOptimizeResult& result) {
     return out.str();
   }
   const SolverSummary& best = result.best_run();
-  out << " optimized with " << best.solver << " (from the design): " << ToString(result.status)
-      << "\n";
+  out << (problem.spec().measured.empty() ? " optimized" : " identified") << " with "
+      << best.solver << " (from the design): " << ToString(result.status) << "\n";
   out << "  sides: " << (problem.initial().mirrored() ? "mirrored" : "free") << "; varied: ";
   for (std::size_t g = 0; g < problem.spec().groups.size(); ++g) {
     out << (g == 0 ? "" : ", ") << NameOf(problem.spec().groups[g]);
   }
   out << " (" << problem.parameter_count() << " coordinates)\n";
-  char line[256];
-  std::snprintf(line, sizeof line, "  %-40s %-22s %9s %11s %11s %12s\n", "target", "aim",
-                "tolerance", "initial_rms", "result_rms", "result_max");
-  out << line;
+  TextTable deviations({"target", "aim", "tolerance", "initial_rms", "result_rms", "result_max"});
   const std::vector<AxleTarget>& targets = problem.spec().targets;
   for (std::size_t t = 0; t < targets.size(); ++t) {
-    std::snprintf(line, sizeof line, "  %-40s %-22s %9g %11.4f %11.4f %12.4g\n",
-                  problem.target_name(t).c_str(), AimOf(targets[t]).c_str(),
-                  problem.tolerances()[t], result.initial_deviation[t].rms, result.deviation[t].rms,
-                  result.deviation[t].max_abs);
-    out << line;
+    deviations.AddRow(
+        {problem.target_name(t), AimOf(targets[t]), AxleNumber(problem.tolerances()[t], "%g"),
+         AxleNumber(result.initial_deviation[t].rms), AxleNumber(result.deviation[t].rms),
+         AxleNumber(result.deviation[t].max_abs, "%.4g")});
   }
-  std::snprintf(line, sizeof line, "  %-40s %-22s %9s %11.4f %11.4f\n", "total", "", "",
-                result.initial_rms, result.result_rms);
-  out << line;
-  // Every point that moved, once (its coordinates are consecutive).
-  std::snprintf(line, sizeof line, "  %-34s %-6s %26s %26s %8s\n", "point", "side", "initial [mm]",
-                "result [mm]", "moved");
-  out << line;
+  deviations.AddRow(
+      {"total", "", "", AxleNumber(result.initial_rms), AxleNumber(result.result_rms)});
+  out << Indented(deviations.Aligned());
+  // Every point that moved.
+  TextTable points({"point", "side", "initial [mm]", "result [mm]", "moved [mm]"});
   AxleDesign initial = problem.initial();
   AxleDesign moved = *result.result;
-  std::vector<std::pair<AxlePointRef, Vec3>> before;
+  std::vector<Vec3> before;
   ForEachAxlePoint(initial, problem.spec().groups,
-                   [&](const AxlePointRef& ref, Vec3& p) { before.emplace_back(ref, p); });
+                   [&](const AxlePointRef&, Vec3& p) { before.push_back(p); });
   std::size_t i = 0;
   ForEachAxlePoint(moved, problem.spec().groups, [&](const AxlePointRef& ref, Vec3& p) {
-    const Vec3& was = before[i++].second;
+    const Vec3& was = before[i++];
     const double distance = (p - was).norm();
     if (distance < 1e-3) return;
-    std::snprintf(line, sizeof line, "  %-34s %-6s %26s %26s %8.2f\n", ref.name.c_str(),
-                  std::string(NameOf(ref.side)).c_str(), Point(was).c_str(), Point(p).c_str(),
-                  distance);
-    out << line;
+    points.AddRow({ref.name, std::string(NameOf(ref.side)), Point(was), Point(p),
+                   AxleNumber(distance, "%.2f")});
   });
+  if (points.rows() > 0) out << Indented(points.Aligned());
   if (result.covariance) {
     const ParameterCovariance& c = *result.covariance;
     out << "  estimate: residual standard deviation "
         << AxleNumber(std::sqrt(c.residual_variance), "%.4g") << " tolerances, rank " << c.rank
         << " of " << problem.parameter_count() << ", condition number "
         << AxleNumber(c.condition_number, "%.3g") << "\n";
-    std::snprintf(line, sizeof line, "  %-36s %-6s %12s %14s\n", "coordinate", "side",
-                  "result [mm]", "std error [mm]");
-    out << line;
-    const char* kAxes = "xyz";
-    for (int i = 0; i < problem.parameter_count(); ++i) {
-      const AxleDesignCoordinate& k = problem.coordinates()[i];
-      const std::string name = k.ref.name + "." + kAxes[k.axis];
-      std::snprintf(line, sizeof line, "  %-36s %-6s %12.3f %14.4g\n", name.c_str(),
-                    std::string(NameOf(k.ref.side)).c_str(), result.best_run().parameters[i],
-                    c.standard_errors[i]);
-      out << line;
+    TextTable estimates({"coordinate", "side", "result [mm]", "std error [mm]"});
+    for (int k = 0; k < problem.parameter_count(); ++k) {
+      const AxleDesignCoordinate& coordinate = problem.coordinates()[k];
+      estimates.AddRow({coordinate.ref.name + "." + "xyz"[coordinate.axis],
+                        std::string(NameOf(coordinate.ref.side)),
+                        AxleNumber(result.best_run().parameters[k], "%.3f"),
+                        AxleNumber(c.standard_errors[k], "%.4g")});
     }
+    out << Indented(estimates.Aligned());
   }
   return out.str();
 }
