@@ -9,6 +9,28 @@ target_compile_definitions(suspopt_test_support INTERFACE
   SUSPOPT_CLI="$<TARGET_FILE:suspopt_cli>")
 target_include_directories(suspopt_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
+# The tests' own code at -O1: what it checks runs in the libraries, built as the tree is; the
+# tests' compilation is the larger part of a cold build (measured: cli_report_test.cc 22.6 s at
+# -O3, 15.3 s at -O1). At -O1 GCC 12 takes Eigen's copy of an empty dynamic vector for a read of
+# uninitialised memory, and std::string's inlined copies (seen through the precompiled header) for
+# out-of-bounds ones (false positives it does not raise at -O3): those
+# warnings are off here.
+set(SUSPOPT_TEST_COMPILE_OPTIONS -O1 -Wno-maybe-uninitialized -Wno-array-bounds -Wno-restrict
+    -Wno-stringop-overflow)
+
+# The headers most tests include, parsed once (measured on this machine: axle_design_test.cc took
+# 11.6 s to compile alone, 5.7 s on the precompiled header). Every test reuses this target's, so
+# it is built with the tests' own flags; a test's headers beyond it are read as usual.
+add_library(suspopt_test_pch OBJECT test_pch.cc)
+target_link_libraries(suspopt_test_pch PRIVATE suspopt_core suspopt_test_support GTest::gtest
+                      nlohmann_json::nlohmann_json)
+target_compile_options(suspopt_test_pch PRIVATE ${SUSPOPT_TEST_COMPILE_OPTIONS})
+suspopt_strict_warnings(suspopt_test_pch)
+target_precompile_headers(suspopt_test_pch PRIVATE
+  <algorithm> <cmath> <filesystem> <string> <vector>
+  <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Dense>
+  "${PROJECT_SOURCE_DIR}/core/io/mechanism_file.h")
+
 # One executable per unit under test: tests/<unit>_test.cc, linked with the libraries listed.
 # RELEASE_ONLY: gtest patterns of tests the sanitizer tree leaves out. Only numerical studies at
 # full size go there (a tolerance met, a minimum reached from every start): the sanitizers change
@@ -22,11 +44,8 @@ function(suspopt_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_UNPARSED_ARGUMENTS} suspopt_test_support
                         GTest::gtest_main)
   suspopt_strict_warnings(${name})
-  # The test's own code at -O1: what it checks runs in the libraries, built as the tree is; the
-  # tests' compilation is the larger part of a cold build (measured: cli_report_test.cc 22.6 s at
-  # -O3, 15.3 s at -O1). At -O1 GCC 12 takes Eigen's copy of an empty dynamic vector for a read of
-  # uninitialised memory (a false positive it does not raise at -O3): that warning is off here.
-  target_compile_options(${name} PRIVATE -O1 -Wno-maybe-uninitialized)
+  target_compile_options(${name} PRIVATE ${SUSPOPT_TEST_COMPILE_OPTIONS})
+  target_precompile_headers(${name} REUSE_FROM suspopt_test_pch)
   set(filter "*")
   if(SUSPOPT_SANITIZE AND ARG_RELEASE_ONLY)
     list(JOIN ARG_RELEASE_ONLY ":" skipped)
