@@ -53,7 +53,7 @@ struct AxleTarget {
 // A target as typed: "SWEEP:COLUMN=AIM" or "SWEEP:COLUMN=AIM/TOLERANCE", SWEEP one of bump, roll,
 // steer, AIM a number (kValue), "design" (kDesign), "initial" (kInitial), "NUMBER*COLUMN" or
 // "NUMBER+NUMBER*COLUMN" (kProportional; also with '-'): "bump:coilover_motion_ratio_left=0.6",
-// "roll:toe_deg_left=design", "roll:arb_twist_deg=8*roll_deg/0.5",
+// "roll:toe_deg_left=design", "roll:arb_twist_deg=-8*roll_deg/0.5",
 // "bump:coilover_motion_ratio_left=-0.6-0.001*travel_mm_left". Throws InputError (key "target") naming the item and what
 // was expected; the column is checked against the axle later (AxleDesignProblem).
 AxleTarget ParseAxleTarget(std::string_view text);
