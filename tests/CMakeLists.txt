@@ -84,7 +84,10 @@ suspopt_add_test(cli_analyze_test suspopt_core END_TO_END)
 suspopt_add_test(mechanism_scene_test suspopt_usecases)
 suspopt_add_test(cli_report_test suspopt_core END_TO_END)
 suspopt_add_test(cli_import_test suspopt_core END_TO_END)
-suspopt_add_test(cli_optimize_axle_test suspopt_core END_TO_END)
+# The front's search is the same code as pareto_search_test's and optimize_axle_test's (25.7 s
+# under the sanitizers, 2.4 s without).
+suspopt_add_test(cli_optimize_axle_test suspopt_core END_TO_END
+                 RELEASE_ONLY *AParetoFrontWritesItsFiles)
 
 # Tests written in Python run with Debian's python3 (its python3-jsonschema, python3-yaml,
 # python3-numpy and python3-pytest, which scripts/setup installs), not whichever python3 comes
