@@ -35,8 +35,8 @@ void ApplyPoints(const AxlePointOptions& points, AxleDesignSpec* design) {
   design->move_tolerance_mm = points.move_tolerance_mm;
 }
 
-// The spec of what both commands share: the points, the solvers, the iteration limit and the
-// right file's name beside --out (or the mechanism).
+// The spec of what both commands share: the sides, the solvers, the iteration limit and the
+// right file's name beside --out (or the mechanism); the design spec is each command's.
 AxleOptimizeSpec SpecOf(const std::string& mechanism, const std::vector<std::string>& solvers,
                         const AxlePointOptions& points, const FitOptions& fit,
                         const std::vector<std::string>& ignored, const std::string& needs) {
@@ -51,7 +51,6 @@ AxleOptimizeSpec SpecOf(const std::string& mechanism, const std::vector<std::str
               .filename()
               .string()};
   if (!solvers.empty()) spec.solvers = solvers;
-  ApplyPoints(points, &spec.design);
   return spec;
 }
 
@@ -166,6 +165,7 @@ int RunAxleIdentify(const std::string& mechanism, const std::vector<std::string>
                     const FitOptions& fit, const std::vector<std::string>& ignored) {
   AxleOptimizeSpec spec =
       SpecOf(mechanism, solvers, points, fit, ignored, "identification (axle curves)");
+  ApplyPoints(points, &spec.design);
   if (points.vary.empty()) spec.design.groups = {AxlePointGroup::kJoints};
   spec.estimate = true;
   for (const std::string& path : curves) {

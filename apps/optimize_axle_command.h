@@ -28,9 +28,13 @@ struct AxleOptimizeOptions {
 };
 
 // The option names each adds, for the commands' checks of what applies.
-inline const std::vector<std::string> kAxlePointOptionNames = {"--vary", "--sides", "--half-width"};
-inline const std::vector<std::string> kAxleOptimizeOptionNames = {
-    "--vary", "--sides", "--half-width", "--bump", "--roll", "--steer"};
+inline const std::vector<std::string> kAxlePointOptionNames = {"--vary", "--sides", "--half-width",
+                                                               "--move-tolerance"};
+inline const std::vector<std::string> kAxleOptimizeOptionNames = [] {
+  std::vector<std::string> names = kAxlePointOptionNames;
+  names.insert(names.end(), {"--bump", "--roll", "--steer"});
+  return names;
+}();
 
 // Adds --vary, --sides, --half-width and --move-tolerance to `cmd`.
 void AddAxlePointOptions(CLI::App* cmd, AxlePointOptions* options);

@@ -1,5 +1,6 @@
 #include "problems/axle_design_objectives.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -14,10 +15,6 @@ AxleDesignObjectives::AxleDesignObjectives(std::shared_ptr<const AxleDesignProbl
   if (problem_ == nullptr || problem_->spec().targets.size() < 2) {
     throw std::invalid_argument("AxleDesignObjectives needs a problem with two targets or more");
   }
-  const std::optional<std::vector<AxleTargetCurve>> curves = problem_->Curves(problem_->start());
-  for (const AxleTargetCurve& curve : *curves) {
-    rows_.push_back(static_cast<int>(curve.achieved.size()));
-  }
 }
 
 int AxleDesignObjectives::objective_count() const {
@@ -27,21 +24,15 @@ int AxleDesignObjectives::objective_count() const {
 bool AxleDesignObjectives::Objectives(const double* x, double* values) const {
   const std::optional<std::vector<AxleTargetCurve>> curves =
       problem_->Curves(Eigen::Map<const Eigen::VectorXd>(x, parameter_count()));
-  for (int c = 0; c < objective_count(); ++c) {
-    if (!curves) {
-      values[c] = kInfeasibleObjective;
-      continue;
-    }
-    const AxleTargetCurve& curve = (*curves)[static_cast<std::size_t>(c)];
-    double sum = 0.0;
-    for (std::size_t i = 0; i < curve.achieved.size(); ++i) {
-      const double r = (curve.achieved[i] - curve.target[i]) / problem_->tolerances()[c];
-      sum += r * r;
-    }
-    values[c] =
-        std::min(std::sqrt(sum / rows_[static_cast<std::size_t>(c)]), 0.5 * kInfeasibleObjective);
+  if (!curves) {
+    std::fill(values, values + objective_count(), kInfeasibleObjective);
+    return false;
   }
-  return curves.has_value();
+  const std::vector<AxleTargetDeviation> deviations = problem_->Deviations(*curves);
+  for (std::size_t c = 0; c < deviations.size(); ++c) {
+    values[c] = std::min(deviations[c].rms, 0.5 * kInfeasibleObjective);
+  }
+  return true;
 }
 
 std::optional<Eigen::VectorXd> AxleDesignObjectives::SolveScalarised(const Scalarisation& s,
@@ -70,7 +61,7 @@ std::optional<Eigen::VectorXd> AxleDesignObjectives::SolveScalarised(const Scala
   for (std::size_t c = 0; c < spec.targets.size(); ++c) {
     if (!(weights[c] > 0.0)) continue;
     targets.push_back(spec.targets[c]);
-    targets.back().weight = weights[c] / rows_[c];
+    targets.back().weight = weights[c] / static_cast<double>(problem_->rows(c));
   }
   spec.targets = std::move(targets);
   spec.start = start;

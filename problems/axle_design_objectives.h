@@ -41,7 +41,6 @@ class AxleDesignObjectives final : public Problem, public ScalarisedSolves {
 
  private:
   std::shared_ptr<const AxleDesignProblem> problem_;
-  std::vector<int> rows_;  // per target
 };
 
 }  // namespace suspopt

@@ -390,6 +390,24 @@ std::optional<std::vector<AxleTargetCurve>> AxleDesignProblem::Curves(
   return CurvesOf(*tables);
 }
 
+std::vector<AxleTargetDeviation> AxleDesignProblem::Deviations(
+    const std::vector<AxleTargetCurve>& curves) const {
+  std::vector<AxleTargetDeviation> deviations;
+  for (std::size_t t = 0; t < curves.size(); ++t) {
+    const AxleTargetCurve& curve = curves[t];
+    AxleTargetDeviation d;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < curve.achieved.size(); ++i) {
+      const double e = curve.achieved[i] - curve.target[i];
+      sum += (e / tolerances_[t]) * (e / tolerances_[t]);
+      d.max_abs = std::max(d.max_abs, std::abs(e));
+    }
+    d.rms = std::sqrt(sum / static_cast<double>(std::max<std::size_t>(curve.achieved.size(), 1)));
+    deviations.push_back(d);
+  }
+  return deviations;
+}
+
 bool AxleDesignProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
   if (jacobian != nullptr) {
     throw std::logic_error(

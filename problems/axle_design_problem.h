@@ -54,8 +54,9 @@ struct AxleTarget {
 // steer, AIM a number (kValue), "design" (kDesign), "initial" (kInitial), "NUMBER*COLUMN" or
 // "NUMBER+NUMBER*COLUMN" (kProportional; also with '-'): "bump:coilover_motion_ratio_left=0.6",
 // "roll:toe_deg_left=design", "roll:arb_twist_deg=-8*roll_deg/0.5",
-// "bump:coilover_motion_ratio_left=-0.6-0.001*travel_mm_left". Throws InputError (key "target") naming the item and what
-// was expected; the column is checked against the axle later (AxleDesignProblem).
+// "bump:coilover_motion_ratio_left=-0.6-0.001*travel_mm_left". Throws InputError (key "target")
+// naming the item and what was expected; the column is checked against the axle later
+// (AxleDesignProblem).
 AxleTarget ParseAxleTarget(std::string_view text);
 
 // The default tolerance of a column by its unit: 1 mm, 0.1 deg, 0.01 mm/mm (a motion ratio, a
@@ -120,6 +121,12 @@ struct AxleTargetCurve {
   std::vector<double> target = {};
 };
 
+// A target's deviation over its rows, in its tolerance (rms) and in its column's unit (max).
+struct AxleTargetDeviation {
+  double rms = 0.0;
+  double max_abs = 0.0;
+};
+
 // Minimises ½ Σ ((achieved − target)/tolerance · √weight)² over every target's rows (and, with
 // a move tolerance, ½ Σ ((x − x_design)/move_tolerance)² over the coordinates). Parameters:
 // the free coordinates of every point of spec.groups (ForEachAxlePoint's order), bounded by their
@@ -155,6 +162,11 @@ class AxleDesignProblem final : public Problem {
   std::optional<std::vector<AxleTargetCurve>> Curves(const Eigen::VectorXd& x) const;
   // "bump:toe_deg_left", or for a measured target "FILE:toe_deg_left" (the table's file name).
   std::string target_name(std::size_t t) const;
+  // Each curve's deviation from its aim (Curves' order): the RMS of (achieved − target)/tolerance
+  // over its rows (the weights ignored) and the largest |achieved − target|.
+  std::vector<AxleTargetDeviation> Deviations(const std::vector<AxleTargetCurve>& curves) const;
+  // Target t's rows (its sweep's positions).
+  std::size_t rows(std::size_t t) const { return initial_curves_.at(t).size(); }
   // Each target's tolerance in force.
   const std::vector<double>& tolerances() const { return tolerances_; }
 

@@ -103,6 +103,8 @@ std::vector<testing::Case> BadCases() {
   return {
       c("an axle's option alone", axle, "$S optimize mech.yaml --vary rockers", 2,
         "--vary is an axle's option: it needs --target"),
+      c("a move tolerance alone", axle, "$S optimize mech.yaml --move-tolerance 100", 2,
+        "--move-tolerance is an axle's option: it needs --target"),
       c("a corner's option with targets", axle, run + "bump:toe_deg_left=0 --loss huber", 2,
         "--loss does not apply to an axle's optimisation"),
       c("a malformed target", axle, run + "bump:toe_deg_left", 2,

@@ -14,24 +14,6 @@
 namespace suspopt {
 namespace {
 
-std::vector<AxleTargetDeviation> DeviationsOf(const std::vector<AxleTargetCurve>& curves,
-                                              const std::vector<double>& tolerances) {
-  std::vector<AxleTargetDeviation> deviations;
-  for (std::size_t t = 0; t < curves.size(); ++t) {
-    const AxleTargetCurve& curve = curves[t];
-    double sum = 0.0;
-    AxleTargetDeviation d;
-    for (std::size_t i = 0; i < curve.achieved.size(); ++i) {
-      const double e = curve.achieved[i] - curve.target[i];
-      sum += (e / tolerances[t]) * (e / tolerances[t]);
-      d.max_abs = std::max(d.max_abs, std::abs(e));
-    }
-    d.rms = std::sqrt(sum / static_cast<double>(std::max<std::size_t>(curve.achieved.size(), 1)));
-    deviations.push_back(d);
-  }
-  return deviations;
-}
-
 double RmsOf(const SolverSummary& run, int rows) {
   return std::sqrt(2.0 * run.final_cost / static_cast<double>(std::max(rows, 1)));
 }
@@ -101,7 +83,7 @@ AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec)
   result.problem = problem;
   const Eigen::VectorXd start = problem->start();
   result.initial_curves = *problem->Curves(start);
-  result.initial_deviation = DeviationsOf(result.initial_curves, problem->tolerances());
+  result.initial_deviation = problem->Deviations(result.initial_curves);
   std::vector<double> initial(problem->residual_count());
   problem->Residuals(start.data(), initial.data(), nullptr);
   result.initial_rms =
@@ -133,7 +115,7 @@ AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec)
       best.converged() ? AxleOptimizeStatus::kConverged : AxleOptimizeStatus::kNotConverged;
   result.result = problem->DesignAt(best.parameters);
   result.result_curves = *problem->Curves(best.parameters);
-  result.deviation = DeviationsOf(result.result_curves, problem->tolerances());
+  result.deviation = problem->Deviations(result.result_curves);
   result.result_rms = RmsOf(best, problem->residual_count());
   if (spec.estimate) result.covariance = LeastSquaresCovariance(differenced, best.parameters);
   return result;
@@ -148,8 +130,8 @@ std::string AxleOptimizeTable(const AxleOptimizeResult& result) {
     return out.str();
   }
   const SolverSummary& best = result.best_run();
-  out << (problem.spec().measured.empty() ? " optimized" : " identified") << " with "
-      << best.solver << " (from the design): " << ToString(result.status) << "\n";
+  out << (problem.spec().measured.empty() ? " optimized" : " identified") << " with " << best.solver
+      << " (from the design): " << ToString(result.status) << "\n";
   out << "  sides: " << (problem.initial().mirrored() ? "mirrored" : "free") << "; varied: ";
   for (std::size_t g = 0; g < problem.spec().groups.size(); ++g) {
     out << (g == 0 ? "" : ", ") << NameOf(problem.spec().groups[g]);

@@ -40,12 +40,6 @@ enum class AxleOptimizeStatus {
 };
 std::string_view ToString(AxleOptimizeStatus status);
 
-// A target's deviation over its rows, in its tolerance (rms) and in its column's unit (max).
-struct AxleTargetDeviation {
-  double rms = 0.0;
-  double max_abs = 0.0;
-};
-
 struct AxleOptimizeResult {
   std::shared_ptr<const AxleDesignProblem> problem;  // targets, coordinates, tolerances, start
   AxleOptimizeStatus status = AxleOptimizeStatus::kNoDesign;
