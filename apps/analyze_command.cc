@@ -59,12 +59,28 @@ int RunRackAnalysis(const AnalyzeOptions& options, const Mechanism& mechanism,
   return kSuccess;
 }
 
-// `analyze AXLE --sweep KIND|FILE.csv`: both corners along the axle's path.
+// Every output of `options`: --out and the plot's files.
+std::vector<std::string> OutputsOf(const AnalyzeOptions& options) {
+  std::vector<std::string> outputs;
+  if (!options.out.empty()) outputs.push_back(options.out);
+  if (!options.plot.empty()) {
+    for (const std::string& path : PlotPaths(PlotStem(options.plot))) outputs.push_back(path);
+  }
+  return outputs;
+}
+
+// `analyze AXLE --sweep KIND|FILE.csv`: both corners along the axle's path. The inputs checked
+// against the outputs are the axle's files and a sweep table.
 int RunAxleAnalysis(const AnalyzeOptions& options, const NewtonOptions& newton) {
   if (!options.roll.empty() && options.sweep != "roll") {
     throw UsageError("--roll gives the angles of --sweep roll");
   }
-  const AxleMechanism axle = LoadAxle(options.mechanism);
+  const AxleDesign design = LoadAxleDesign(options.mechanism);
+  std::vector<std::string> inputs = {options.mechanism};
+  if (auto right = RightCornerPath(options.mechanism, design.left)) inputs.push_back(*right);
+  if (!IsAxleSweepKind(options.sweep)) inputs.push_back(options.sweep);
+  CheckOutputPaths(inputs, OutputsOf(options));
+  const AxleMechanism axle = design.Build();
   const AxleSweepSpec spec{
       .sweep = options.sweep,
       .travel =
@@ -93,17 +109,10 @@ int RunAxleAnalysis(const AnalyzeOptions& options, const NewtonOptions& newton) 
 }
 
 int RunAnalyze(const AnalyzeOptions& options) {
-  {
-    std::vector<std::string> outputs;
-    if (!options.out.empty()) outputs.push_back(options.out);
-    if (!options.plot.empty()) {
-      for (const std::string& path : PlotPaths(PlotStem(options.plot))) outputs.push_back(path);
-    }
-    CheckOutputPaths({options.mechanism}, outputs);
-  }
   const NewtonOptions newton{.tolerance_mm = options.tolerance_mm,
                              .predictor = *ParsePredictor(options.predictor)};
   if (!options.sweep.empty() || !options.roll.empty()) return RunAxleAnalysis(options, newton);
+  CheckOutputPaths({options.mechanism}, OutputsOf(options));
   if (options.rack_given && !options.plot.empty()) {
     throw UsageError("--plot draws the travel sweep; it does not combine with --rack");
   }

@@ -57,7 +57,7 @@ StudySetup Prepare(const BenchOptions& options, bool root) {
       std::find(options.suites.begin(), options.suites.end(), "all") != options.suites.end()) {
     throw UsageError("--suite: 'all' already holds nist, hs, mgh and suspension: give it alone");
   }
-  CheckOutputPaths({options.data, options.examples}, {options.out});
+  CheckOutputPaths({options.data, options.examples}, {options.out}, OutputKind::kDirectories);
   StudySetup setup;
   SolverSettings settings;
   settings.max_iterations = options.max_iterations;

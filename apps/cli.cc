@@ -23,6 +23,7 @@
 #include "benchmarks/provenance.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
+#include "core/io/interrupt_cleanup.h"
 
 namespace {
 
@@ -94,6 +95,8 @@ std::string Shown(const char* message) { return suspopt::Printable(message, 2000
 
 int suspopt::cli::RunSuspopt(int argc, char** argv) {
   HoldStandardDescriptors();
+  // Ctrl-C, a kill or a closed terminal removes the temporary files of the writes under way.
+  suspopt::InstallInterruptCleanup();
   StandardOutputBuffer standard_output;
   // std::cout writes through the checked buffer while the command runs, and as before after it.
   struct RestoreBuffer {

@@ -29,8 +29,10 @@ int RunImport(ImportOptions& options) {
     request.sweep = options.sweep;
     inputs.push_back(options.sweep);
   }
-  CheckOutputPaths(inputs, {request.out});
-  const ImportOutcome outcome = ImportSuspensionExplorer(request);
+  CheckOutputPaths(inputs, {request.out});  // before the peer's files are read
+  const ImportOutcome outcome = ConvertSuspensionExplorer(request);
+  CheckOutputPaths(inputs, outcome.paths());
+  WriteImport(outcome);
   for (const std::string& note : outcome.notes) {
     std::cerr << "suspopt import: note: " << Printable(note, 400) << "\n";
   }

@@ -66,6 +66,7 @@ int Run(const std::string& command, const std::string& mechanism, const AxleOpti
   const bool explicit_right = !design.mirrored() || spec.free_sides;
   if (!fit.out.empty() && explicit_right) outputs.push_back(TaggedPath(fit.out, "right"));
   inputs.insert(inputs.begin(), mechanism);
+  if (auto right = RightCornerPath(mechanism, design.left)) inputs.push_back(*right);
   CheckOutputPaths(inputs, outputs);
   AxleOptimizeResult result;
   try {
@@ -80,16 +81,18 @@ int Run(const std::string& command, const std::string& mechanism, const AxleOpti
   }
   if (result.result) {
     const std::string comment = "by suspopt " + command + " with " + result.best_run().solver;
+    OutputBatch batch;
     if (!fit.out.empty()) {
       AxleDesign written = *result.result;
       if (explicit_right) {
         // The right file beside the written left one, under the name its block gives.
         written.left.axle->right_file = spec.right_file;
-        WriteOutputFile(TaggedPath(fit.out, "right"), MechanismFileText(*written.right, comment));
+        batch.Write(TaggedPath(fit.out, "right"), MechanismFileText(*written.right, comment));
       }
-      WriteOutputFile(fit.out, MechanismFileText(written.left, comment));
+      batch.Write(fit.out, MechanismFileText(written.left, comment));
     }
-    if (!fit.report.empty()) WriteOutputFile(fit.report, ToJson(result).dump(2) + "\n");
+    if (!fit.report.empty()) batch.Write(fit.report, ToJson(result).dump(2) + "\n");
+    batch.Commit();
     if (!fit.quiet) std::cout << AxleOptimizeTable(result);
   }
   if (result.status == AxleOptimizeStatus::kConverged) return kSuccess;

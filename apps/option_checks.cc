@@ -9,6 +9,7 @@
 #include "apps/travel_option.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
+#include "core/io/output_file.h"
 
 namespace suspopt::cli {
 namespace {
@@ -68,13 +69,14 @@ CLI::Validator TravelValue() {
 }
 
 void CheckOutputPaths(const std::vector<std::string>& inputs,
-                      const std::vector<std::string>& outputs) {
+                      const std::vector<std::string>& outputs, OutputKind kind) {
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     const std::string& out = outputs[i];
     if (out.empty()) throw UsageError("an output path is empty");
     if (OneLine(out) != out) {
       throw UsageError("output path " + Quoted(out) + " contains a control character");
     }
+    if (kind == OutputKind::kFiles) CheckOutputPath(out);
     for (const std::string& in : inputs) {
       if (SameFile(in, out)) {
         throw UsageError("output " + Quoted(out) + " is the input file " + Quoted(in) +

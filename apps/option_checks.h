@@ -21,9 +21,13 @@ CLI::Validator TravelValue();
 
 // Refuses (UsageError, exit 2) outputs that are empty, hold control characters, name the same
 // file as one of `inputs` or as another output (compared by file identity where both exist,
-// else by their absolute, normalised paths).
+// else by their absolute, normalised paths); and (OutputError, exit 1) an output that cannot be
+// written (core/io/output_file.h CheckOutputPath: a directory, a read-only file, ...). Outputs of
+// kind kDirectories (`bench --out`) are directories and are checked for collisions only.
+enum class OutputKind { kFiles, kDirectories };
 void CheckOutputPaths(const std::vector<std::string>& inputs,
-                      const std::vector<std::string>& outputs);
+                      const std::vector<std::string>& outputs,
+                      OutputKind kind = OutputKind::kFiles);
 
 // Adds `name` to `cmd`: a comma-separated list into *items (given several times, the lists add
 // up). Unlike CLI11's delimiter, which drops empty items, it refuses an empty item (two commas in

@@ -75,10 +75,12 @@ int RunAxlePareto(const ParetoCommandOptions& options, const std::vector<std::st
   CheckAxleParetoSpec(spec);
   AxleDesign design = LoadAxleDesign(options.mechanism);
   const ParetoOutputs outputs(options.out, options.exports, !design.mirrored() || spec.free_sides);
-  CheckOutputPaths({options.mechanism}, outputs.Paths());
+  std::vector<std::string> inputs = {options.mechanism};
+  if (auto right = RightCornerPath(options.mechanism, design.left)) inputs.push_back(*right);
+  CheckOutputPaths(inputs, outputs.Paths());
+  outputs.CheckDirectory();
   spec.progress = GenerationProgress(options.quiet);
   const bool progress = spec.progress != nullptr;
-  CheckWritableDirectory(options.out);
   AxleParetoReport report;
   try {
     report = AxleParetoFront(std::move(design), spec);
@@ -121,7 +123,7 @@ int RunPareto(const ParetoCommandOptions& options) {
       .progress = GenerationProgress(options.quiet)};
   const bool progress = spec.progress != nullptr;
   const ParetoStudy study(LoadMechanism(options.mechanism), spec);
-  CheckWritableDirectory(options.out);
+  outputs.CheckDirectory();
   const ParetoReport report = study.Run();
   if (progress) std::cerr << "\r\033[K" << std::flush;
   if (report.search.front.empty()) {

@@ -128,7 +128,7 @@ TEST(CsvTableTest, AByteOrderMarkIsSkippedAndLimitsHold) {
     return std::string("no error");
   };
   EXPECT_EQ(message(testing::Scratch()), testing::Scratch() + ": is a directory, not a CSV file");
-  EXPECT_EQ(message("/dev/zero"), "/dev/zero: larger than 16 MiB, the limit for a CSV file");
+  EXPECT_EQ(message("/dev/zero"), "/dev/zero: is a character device, not a CSV file");
 }
 
 }  // namespace

@@ -81,7 +81,60 @@ INSTANTIATE_TEST_SUITE_P(
                       FailingWrite{"a directory that cannot be made",
                                    "/proc/suspopt-none/dir/out.txt", "No such file or directory"},
                       FailingWrite{"a directory", "/tmp", "Is a directory"},
-                      FailingWrite{"below a file", "/etc/hostname/out.txt", "Not a directory"}));
+                      FailingWrite{"below a file", "/etc/hostname/out.txt", "Not a directory"},
+                      FailingWrite{"a trailing slash", "/tmp/suspopt-none/", "Is a directory"}));
+
+TEST(OutputFileTest, APathWithANulByteIsRefused) {
+  try {
+    WriteOutputFile(std::string("out\0.txt", 8), "content");
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), "out\\x00.txt: cannot write: the path holds a NUL byte");
+  }
+  EXPECT_FALSE(fs::exists("out"));
+}
+
+// A file whose mode has no write bit is refused (for root too, whom access() lets write it) and
+// keeps its content.
+TEST(OutputFileTest, AReadOnlyFileIsRefusedAndKept) {
+  const std::string path = Scratch() + "/read-only.txt";
+  fs::remove(path);
+  WriteOutputFile(path, "kept");
+  fs::permissions(path, fs::perms::owner_read | fs::perms::group_read);
+  try {
+    WriteOutputFile(path, "new");
+    FAIL() << "no error";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": cannot write: Permission denied");
+  }
+  EXPECT_EQ(ReadFile(path), "kept");
+  fs::remove(path);
+}
+
+// A batch writes all its files or none: a failure while staging leaves the earlier files, no
+// temporary and no directory it made.
+TEST(OutputFileTest, ABatchWritesAllOrNothing) {
+  const std::string dir = Scratch() + "/batch";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  WriteOutputFile(dir + "/a.txt", "earlier a");
+  {
+    OutputBatch batch;
+    batch.Write(dir + "/a.txt", "new a");
+    batch.Write(dir + "/new/b.txt", "new b");
+    EXPECT_EQ(ReadFile(dir + "/a.txt"), "earlier a");  // staged, not yet in place
+    EXPECT_THROW(batch.Write(dir + "/a.txt/c.txt", "c"), OutputError);
+  }
+  EXPECT_EQ(ReadFile(dir + "/a.txt"), "earlier a");
+  EXPECT_EQ(EntryCount(dir), 1u);  // no temporary, no new/
+  OutputBatch batch;
+  batch.Write(dir + "/a.txt", "new a");
+  batch.Write(dir + "/new/b.txt", "new b");
+  batch.Commit();
+  EXPECT_EQ(ReadFile(dir + "/a.txt"), "new a");
+  EXPECT_EQ(ReadFile(dir + "/new/b.txt"), "new b");
+  EXPECT_EQ(EntryCount(dir), 2u);
+}
 
 TEST(OutputFileTest, MakesAMissingDirectory) {
   const std::string path = Scratch() + "/new/deeper/out.txt";

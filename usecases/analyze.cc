@@ -146,6 +146,10 @@ AxleAnalysis AnalyzeAxle(const AxleMechanism& axle, AxlePath path, const NewtonO
   return analysis;
 }
 
+bool IsAxleSweepKind(std::string_view sweep) {
+  return sweep == "bump" || sweep == "roll" || sweep == "steer";
+}
+
 AxlePath AxlePathOf(const AxleMechanism& axle, const AxleSweepSpec& spec,
                     const std::string& source) {
   if (spec.roll_deg && spec.sweep != "roll") {

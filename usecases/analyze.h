@@ -7,6 +7,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/kinematics/axle_mechanism.h"
@@ -90,6 +91,9 @@ struct AxleSweepSpec {
   std::optional<TravelRange> roll_deg = std::nullopt;
   NewtonOptions newton = {};
 };
+
+// Whether `sweep` names a sweep ("bump", "roll", "steer") rather than a table's file.
+bool IsAxleSweepKind(std::string_view sweep);
 
 // The path `spec` names. `source` (the axle's file or name) heads the messages of the axle's own
 // refusals. Throws InputError for roll angles with another sweep, a steer sweep of an axle

@@ -12,7 +12,13 @@
 
 namespace suspopt {
 
-ImportOutcome ImportSuspensionExplorer(const ImportRequest& request) {
+std::vector<std::string> ImportOutcome::paths() const {
+  std::vector<std::string> list;
+  for (const ImportedFile& file : files) list.push_back(file.path);
+  return list;
+}
+
+ImportOutcome ConvertSuspensionExplorer(const ImportRequest& request) {
   SuspensionExplorerImport imported =
       LoadSuspensionExplorer(request.geometry, request.sweep, request.options);
   ImportOutcome outcome{.mechanism = request.out,
@@ -37,15 +43,21 @@ ImportOutcome ImportSuspensionExplorer(const ImportRequest& request) {
   const std::string comment = "imported from " + request.geometry +
                               " by suspopt import suspension-explorer (docs/import.md)";
   if (imported.right) {
-    WriteOutputFile(*outcome.right_file, MechanismFileText(*imported.right, comment));
+    outcome.files.push_back({*outcome.right_file, MechanismFileText(*imported.right, comment)});
   }
   if (!imported.axle_sweep.empty()) {
     outcome.sweep_table =
         std::filesystem::path(request.out).replace_extension(".sweep.csv").string();
-    WriteOutputFile(*outcome.sweep_table, AxleSweepTableText(imported.axle_sweep));
+    outcome.files.push_back({*outcome.sweep_table, AxleSweepTableText(imported.axle_sweep)});
   }
-  WriteOutputFile(request.out, MechanismFileText(imported.corner, comment));
+  outcome.files.push_back({request.out, MechanismFileText(imported.corner, comment)});
   return outcome;
+}
+
+void WriteImport(const ImportOutcome& outcome) {
+  OutputBatch batch;
+  for (const ImportedFile& file : outcome.files) batch.Write(file.path, file.text);
+  batch.Commit();
 }
 
 }  // namespace suspopt

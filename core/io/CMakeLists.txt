@@ -7,10 +7,12 @@ suspopt_library(suspopt_io io
   forked_child.cc
   gnuplot.cc
   input_file.cc
+  interrupt_cleanup.cc
   json_input.cc
   mechanism_file.cc
   memory_limit.cc
   output_file.cc
+  staged_directory.cc
   suspension_explorer.cc
   text_table.cc
   yaml_reader.cc)

@@ -354,12 +354,36 @@ TBarDescription ParseTBar(Reader& r, const YAML::Node& node) {
   return bar;
 }
 
+// Whether the relative path `text` names something inside its base directory: not absolute, and
+// no ".." that climbs above where it starts.
+bool StaysInside(const std::string& text) {
+  const std::filesystem::path path(text);
+  if (path.is_absolute() || text.find('\0') != std::string::npos) return false;
+  int depth = 0;
+  for (const std::filesystem::path& part : path) {
+    if (part == "..") {
+      if (--depth < 0) return false;
+    } else if (part != "." && !part.empty()) {
+      ++depth;
+    }
+  }
+  return depth > 0;
+}
+
 AxleDescription ParseAxle(Reader& r, const YAML::Node& node) {
   const auto entries = r.Entries(node, "axle", {"right", "anti_roll_bar", "t_bar", "heave_link"});
   AxleDescription axle;
   const YAML::Node right = r.Require(node, entries, "axle", "right");
   const std::string right_text = r.String(right, "axle.right");
-  if (right_text != "mirror") axle.right_file = right_text;
+  if (right_text != "mirror") {
+    if (!StaysInside(right_text)) {
+      r.Fail(right, "axle.right",
+             "expected mirror or the path of the right corner's file relative to this file's "
+             "directory and inside it (no leading /, no .. out of it), got " +
+                 Quoted(right_text));
+    }
+    axle.right_file = right_text;
+  }
   if (auto bar_node = Reader::Find(entries, "anti_roll_bar")) {
     const std::string key = "axle.anti_roll_bar";
     const auto bar_entries = r.Entries(*bar_node, key, {"name", "axis", "left", "right", "rate"});
@@ -483,13 +507,11 @@ AxleDesign ParseAxleDesign(std::string_view text, const std::string& source) {
                      "axle");
   }
   std::optional<MechanismDescription> right;
-  if (left.axle->right_file) {
-    const std::filesystem::path file =
-        std::filesystem::path(source).parent_path() / *left.axle->right_file;
+  if (const std::optional<std::string> file = RightCornerPath(source, left)) {
     // Read and validated alone first, so that its errors name its own file and line.
-    Mechanism corner = LoadMechanism(file.string());
+    Mechanism corner = LoadMechanism(*file);
     if (corner.description().axle) {
-      throw InputError(file.string() +
+      throw InputError(*file +
                            ": axle: the right corner's file has an axle block: it is "
                            "a corner of the axle " +
                            source,
@@ -504,6 +526,12 @@ AxleDesign ParseAxleDesign(std::string_view text, const std::string& source) {
     throw InputError(reader.Where(reader.LineOf(e.key()), e.key()) + e.what(), e.key());
   }
   return design;
+}
+
+std::optional<std::string> RightCornerPath(const std::string& axle_path,
+                                           const MechanismDescription& left) {
+  if (!left.axle || !left.axle->right_file) return std::nullopt;
+  return (std::filesystem::path(axle_path).parent_path() / *left.axle->right_file).string();
 }
 
 AxleMechanism ParseAxle(std::string_view text, const std::string& source) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -40,6 +41,12 @@ AxleMechanism ParseAxle(std::string_view text, const std::string& source);
 // axle's optimisation moves and writes.
 AxleDesign LoadAxleDesign(const std::string& path);
 AxleDesign ParseAxleDesign(std::string_view text, const std::string& source);
+
+// The file an axle file at `axle_path` reads its right corner from (its `axle.right`, relative to
+// its directory; docs/axles.md), for the commands' check that no output overwrites an input;
+// nullopt for a mirrored axle or a corner.
+std::optional<std::string> RightCornerPath(const std::string& axle_path,
+                                           const MechanismDescription& left);
 
 // Writes `description` as a mechanism file that ParseMechanismDescription reads back to the same
 // values (coordinates with 12 significant digits, ample for 1e-6 mm), every string through

@@ -7,8 +7,10 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <utility>
 
 #include "core/common/error.h"
+#include "core/common/names.h"
 
 namespace suspopt {
 namespace {
@@ -49,43 +51,148 @@ void WriteInPlace(const std::string& path, std::string_view content) {
   if (error != 0) Fail(path, error);
 }
 
+// Whether the existing file may be replaced: the caller may write it, and (for root, whom
+// access() lets write anything) its mode has a write bit.
+bool Writable(const std::string& path, const struct stat& info) {
+  if (faccessat(AT_FDCWD, path.c_str(), W_OK, AT_EACCESS) != 0) return false;
+  return (info.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) != 0;
+}
+
+// The missing directories of `dir` made (mkdir -p), deepest first, for removal if the write that
+// needed them fails.
+std::vector<std::string> MakeDirectories(const fs::path& dir, const std::string& path) {
+  std::vector<fs::path> missing;
+  std::error_code ec;
+  for (fs::path d = dir; !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
+    missing.push_back(d);
+    if (d == d.parent_path()) break;
+  }
+  std::vector<std::string> made;
+  for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+    if (mkdir(it->c_str(), 0777) != 0 && errno != EEXIST) {
+      const int error = errno;
+      for (auto undo = made.rbegin(); undo != made.rend(); ++undo) rmdir(undo->c_str());
+      Fail(path, error);
+    }
+    made.push_back(it->string());
+  }
+  return {made.rbegin(), made.rend()};
+}
+
 }  // namespace
 
-void WriteOutputFile(const std::string& path, std::string_view content) {
+void CheckOutputPath(const std::string& path) {
   if (path.empty()) throw OutputError("cannot write: an empty path");
+  if (path.find('\0') != std::string::npos) {
+    throw OutputError(Printable(path, 200) + ": cannot write: the path holds a NUL byte");
+  }
+  if (path.back() == '/') Fail(path, EISDIR);
+  struct stat info {};
+  if (stat(path.c_str(), &info) == 0) {
+    if (S_ISDIR(info.st_mode)) Fail(path, EISDIR);
+    if (S_ISREG(info.st_mode) && !Writable(path, info)) Fail(path, EACCES);
+    return;
+  }
+  if (errno != ENOENT) Fail(path, errno);
+  // The nearest existing ancestor must be a directory.
+  std::error_code ec;
+  for (fs::path d = fs::path(path).parent_path(); !d.empty(); d = d.parent_path()) {
+    if (stat(d.c_str(), &info) == 0) {
+      if (!S_ISDIR(info.st_mode)) Fail(path, ENOTDIR);
+      return;
+    }
+    if (errno != ENOENT) Fail(path, errno);
+    if (d == d.parent_path()) break;
+  }
+}
+
+StagedOutput::StagedOutput(const std::string& path, std::string_view content) : path_(path) {
+  CheckOutputPath(path);
   struct stat existing {};
   const bool exists = stat(path.c_str(), &existing) == 0;
-  if (exists && S_ISDIR(existing.st_mode)) Fail(path, EISDIR);
-  if (exists && !S_ISREG(existing.st_mode)) return WriteInPlace(path, content);
-
+  if (exists && !S_ISREG(existing.st_mode)) {
+    in_place_content_ = content;
+    return;
+  }
   // Through a symbolic link: replace the file it points to, not the link.
   std::error_code ec;
   fs::path target = path;
   if (fs::is_symlink(target, ec)) {
-    target = fs::canonical(target, ec);
+    target = fs::weakly_canonical(target, ec);
     if (ec) Fail(path, ec.value());
   }
+  target_ = target.string();
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  // A missing directory is made, as a study's or a front's is (mkdir -p).
-  if (!exists && !fs::is_directory(dir, ec)) {
-    fs::create_directories(dir, ec);
-    if (ec) Fail(path, ec.value());
+  if (!exists) made_directories_ = MakeDirectories(dir, path);
+  try {
+    int fd = -1;
+    temporary_.emplace(PendingRemoval::TemporaryFile(
+        (dir / ("." + target.filename().string() + ".XXXXXX")).string(), path, &fd));
+    const mode_t mode = exists ? (existing.st_mode & 07777) : (0666 & ~Umask());
+    int error = fchmod(fd, mode) != 0 ? errno : 0;
+    if (error == 0) error = WriteAll(fd, content);
+    if (error == 0 && fdatasync(fd) != 0 && errno != EINVAL) error = errno;
+    if (close(fd) != 0 && error == 0) error = errno;
+    if (error != 0) Fail(path, error);
+  } catch (...) {
+    Discard();
+    throw;
   }
-  std::string hidden = ".";
-  hidden.append(target.filename().string()).append(".XXXXXX");
-  std::string temporary = (dir / hidden).string();
-  const int fd = mkostemp(temporary.data(), O_CLOEXEC);
-  if (fd < 0) Fail(path, errno);
-  const mode_t mode = exists ? (existing.st_mode & 07777) : (0666 & ~Umask());
-  int error = fchmod(fd, mode) != 0 ? errno : 0;
-  if (error == 0) error = WriteAll(fd, content);
-  if (error == 0 && fdatasync(fd) != 0 && errno != EINVAL) error = errno;
-  if (close(fd) != 0 && error == 0) error = errno;
-  if (error == 0 && rename(temporary.c_str(), target.c_str()) != 0) error = errno;
-  if (error != 0) {
-    unlink(temporary.c_str());
-    Fail(path, error);
+}
+
+StagedOutput::StagedOutput(StagedOutput&& other) noexcept
+    : path_(std::move(other.path_)),
+      target_(std::move(other.target_)),
+      temporary_(std::move(other.temporary_)),
+      in_place_content_(std::move(other.in_place_content_)),
+      made_directories_(std::move(other.made_directories_)),
+      committed_(other.committed_) {
+  other.temporary_.reset();
+  other.made_directories_.clear();
+  other.committed_ = true;
+}
+
+StagedOutput::~StagedOutput() {
+  if (!committed_) Discard();
+}
+
+void StagedOutput::Discard() noexcept {
+  if (temporary_) {
+    unlink(temporary_->path().c_str());
+    temporary_.reset();
   }
+  for (const std::string& dir : made_directories_) rmdir(dir.c_str());
+  made_directories_.clear();
+}
+
+void StagedOutput::Commit() {
+  if (committed_) return;
+  if (!temporary_) {
+    committed_ = true;
+    WriteInPlace(path_, in_place_content_);
+    return;
+  }
+  if (rename(temporary_->path().c_str(), target_.c_str()) != 0) {
+    const int error = errno;
+    Discard();
+    Fail(path_, error);
+  }
+  temporary_.reset();
+  made_directories_.clear();
+  committed_ = true;
+}
+
+void OutputBatch::Write(const std::string& path, std::string_view content) {
+  staged_.emplace_back(path, content);
+}
+
+void OutputBatch::Commit() {
+  for (StagedOutput& output : staged_) output.Commit();
+  staged_.clear();
+}
+
+void WriteOutputFile(const std::string& path, std::string_view content) {
+  StagedOutput(path, content).Commit();
 }
 
 void CheckWritableDirectory(const std::string& dir) {

@@ -20,6 +20,9 @@ namespace suspopt {
 namespace {
 
 constexpr double kMmPerInch = 25.4;
+// The most positions a sweep file gives, as `steps` or as a target's `values`: the table written
+// from them stays far below the 16 MiB that `analyze --sweep` reads.
+constexpr std::size_t kMaxSweepSteps = 100000;
 // The peer reads its enumerations and point ids in any case ("MILLIMETERS", "Z").
 std::string Lower(std::string text) {
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -695,10 +698,7 @@ Target ParseTarget(YamlReader& r, const YAML::Node& node, const std::string& key
     }
     t.input = Input::kRack;
   }
-  bool hold = false;
-  if (const auto h = find("hold")) {
-    if (!YAML::convert<bool>::decode(*h, hold)) r.Fail(*h, key + ".hold", "expected true or false");
-  }
+  const bool hold = find("hold") && r.Boolean(*find("hold"), key + ".hold");
   if (hold) {
     for (const char* v : {"mode", "start", "stop", "values"}) {
       if (find(v)) r.Fail(*find(v), key + "." + v, "a held target has no values");
@@ -725,6 +725,11 @@ Target ParseTarget(YamlReader& r, const YAML::Node& node, const std::string& key
     }
     if (!values->IsSequence() || values->size() == 0) {
       r.Fail(*values, key + ".values", "expected a list of numbers");
+    }
+    if (values->size() > kMaxSweepSteps) {
+      r.Fail(*values, key + ".values",
+             std::to_string(values->size()) + " values, more than the " +
+                 std::to_string(kMaxSweepSteps) + " a sweep may have (as its steps)");
     }
     for (std::size_t i = 0; i < values->size(); ++i) {
       t.values.push_back(value((*values)[i], key + ".values"));
@@ -783,7 +788,7 @@ void ImportSweep(std::string_view text, const std::string& source, SuspensionExp
   }
   std::optional<int> steps;
   if (const auto s = YamlReader::Find(e, "steps")) {
-    const double n = NumberIn(r, *s, "steps", 1.0, 100000.0);
+    const double n = NumberIn(r, *s, "steps", 1.0, static_cast<double>(kMaxSweepSteps));
     if (n != std::floor(n)) r.Fail(*s, "steps", "expected a whole number");
     steps = static_cast<int>(n);
   }

@@ -197,6 +197,17 @@ double YamlReader::Number(const YAML::Node& node, const std::string& key) const 
   return value;
 }
 
+bool YamlReader::Boolean(const YAML::Node& node, const std::string& key) const {
+  if (node.IsScalar() && node.Tag() == "?") {
+    const std::string& text = node.Scalar();
+    if (text == "true" || text == "True" || text == "TRUE") return true;
+    if (text == "false" || text == "False" || text == "FALSE") return false;
+  }
+  Fail(node, key,
+       "expected true or false" +
+           (node.IsScalar() ? ", got " + Quoted(node.Scalar()) : std::string()));
+}
+
 double YamlReader::Bounded(const YAML::Node& node, const std::string& key, double limit,
                            const char* what) const {
   const double value = Number(node, key);

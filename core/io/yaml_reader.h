@@ -67,6 +67,10 @@ class YamlReader {
   // quotes is a string, not a number.
   double Number(const YAML::Node& node, const std::string& key) const;
 
+  // A plain scalar true or false (True, TRUE, False, FALSE: YAML 1.2's core schema); YAML 1.1's
+  // y, n, yes, no, on and off, which yaml-cpp also reads as booleans, are refused as typos.
+  bool Boolean(const YAML::Node& node, const std::string& key) const;
+
   // A number with limit ≥ |value|; `what` names it in the message ("coordinate"), in mm.
   double Bounded(const YAML::Node& node, const std::string& key, double limit,
                  const char* what) const;
