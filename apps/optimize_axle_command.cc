@@ -3,12 +3,14 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <utility>
 
 #include "apps/exit_codes.h"
 #include "apps/option_checks.h"
 #include "apps/travel_option.h"
 #include "core/common/error.h"
+#include "core/common/names.h"
 #include "core/io/csv_table.h"
 #include "core/io/mechanism_file.h"
 #include "core/io/output_file.h"
@@ -118,7 +120,17 @@ void AddAxlePointOptions(CLI::App* cmd, AxlePointOptions* options) {
   cmd->add_option("--move-tolerance", options->move_tolerance_mm,
                   "Axle: each coordinate's move from the design, in mm, counts as a residual of "
                   "this tolerance (the least moved of equally good designs; 0: off)")
-      ->check(FiniteNumber(0.0, 1e6, /*min_inclusive=*/true))
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            double value = 0.0;
+            if (!ParseDecimal(text, &value)) return "expected a number of mm, got " + Quoted(text);
+            if (value == 0.0 || (value >= kMinAxleTolerance && value <= kMaxAxleFactor)) return {};
+            std::ostringstream out;
+            out << "the value " << value << " is neither 0 (off) nor in [" << kMinAxleTolerance
+                << ", " << kMaxAxleFactor << "] mm";
+            return out.str();
+          },
+          "0 or MM in [1e-9, 1e5]"))
       ->capture_default_str();
 }
 

@@ -41,7 +41,7 @@ CLI::Validator FiniteNumber(double min, double max, bool min_inclusive) {
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         double value = 0.0;
-        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) {
+        if (!ParseDecimal(text, &value)) {
           return "expected a finite number, got " + Quoted(text);
         }
         if (value > max || value < min || (!min_inclusive && value == min)) {

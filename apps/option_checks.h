@@ -12,8 +12,9 @@ namespace suspopt::cli {
 // leading '+' or spaces); false otherwise.
 bool ParseDecimal(std::string_view text, double* value);
 
-// A CLI11 validator: the value reads as a finite number with `min` < value ≤ `max` (or `min` ≤
-// value when `min_inclusive`). CLI11's own PositiveNumber and Range let NaN through.
+// A CLI11 validator: the value reads as a finite decimal number (ParseDecimal: not 0x1, not
+// "nan") with `min` < value ≤ `max` (or `min` ≤ value when `min_inclusive`). CLI11's own
+// PositiveNumber and Range let NaN and hexadecimal through.
 CLI::Validator FiniteNumber(double min, double max, bool min_inclusive = false);
 
 // A CLI11 validator for FROM:TO:STEP (apps/travel_option.h).

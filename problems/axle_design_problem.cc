@@ -4,11 +4,13 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/names.h"
 #include "core/io/axle_sweep_table.h"
 #include "core/kinematics/axle_mechanism.h"
@@ -42,6 +44,23 @@ const AxleColumn* FindColumn(const AxleTable& table, std::string_view name) {
 
 std::string Describe(const AxleTarget& target) {
   return std::string(NameOf(target.sweep)) + ":" + target.column;
+}
+
+// A number as a message shows it: the shortest form that reads back (1e+308, 1e-320, 360).
+std::string Shown(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// The largest |aim| of a column of `unit`: the corner's ±360 deg, the spring and bar rates' for
+// rates, kMaxAxleAim for lengths (an instant centre of nearly parallel links lies kilometres
+// away), ratios and percentages.
+double AxleAimLimit(std::string_view unit) {
+  if (unit == "deg") return limits::kMaxAngleDeg;
+  if (unit == "N/mm") return limits::kMaxSpringRateNPerMm;
+  if (unit == "N·m/deg") return limits::kMaxTorsionRateNmPerDeg;
+  return kMaxAxleAim;
 }
 
 }  // namespace
@@ -138,20 +157,21 @@ AxleTarget ParseAxleTarget(std::string_view text) {
   return target;
 }
 
+bool IsAxleInputOrRecord(std::string_view column) {
+  return column == "travel_mm_left" || column == "travel_mm_right" || column == "rack_mm" ||
+         column.starts_with("rack_mm_") || column.starts_with("iterations_") ||
+         column.starts_with("max_residual_mm_");
+}
+
 MeasuredAxleCurves MeasuredCurvesOf(CsvTable table) {
-  AxlePath path = AxleSweepOf(table);
+  AxlePath path = AxleSweepOf(table, /*steers=*/true);
   return {.table = std::move(table), .path = std::move(path)};
 }
 
 std::vector<AxleTarget> MeasuredTargets(const MeasuredAxleCurves& curves, int measured) {
   std::vector<AxleTarget> targets;
   for (const std::string& name : curves.table.names) {
-    // The inputs, and the solver's record of an `analyze --out` table read back.
-    if (name == "travel_mm_left" || name == "travel_mm_right" || name == "rack_mm" ||
-        name.starts_with("rack_mm_") || name.starts_with("iterations_") ||
-        name.starts_with("max_residual_mm_")) {
-      continue;
-    }
+    if (IsAxleInputOrRecord(name)) continue;
     targets.push_back({.column = name, .kind = AxleTargetKind::kMeasured, .measured = measured});
   }
   return targets;
@@ -170,7 +190,31 @@ std::optional<double> AxleColumnTolerance(std::string_view unit) {
 AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
     : design_(std::move(design)), spec_(std::move(spec)) {
   if (spec_.targets.empty()) throw InputError("an axle optimisation needs a target", "target");
+  const double move = spec_.move_tolerance_mm;
+  if (!(move == 0.0 || (move >= kMinAxleTolerance && move <= kMaxAxleFactor))) {
+    throw InputError("the move tolerance must be 0 (off) or a number of mm in [" +
+                         Shown(kMinAxleTolerance) + ", " + Shown(kMaxAxleFactor) + "]",
+                     "move_tolerance");
+  }
   const AxleMechanism axle = design_.Build();
+  AddSweeps(axle);
+  // The initial tables: every target's column must exist, and the initial design must sweep.
+  const std::optional<std::vector<AxleTable>> tables = Tables(design_);
+  if (!tables) {
+    throw InputError("the initial axle does not reach every position of its target sweeps",
+                     "sweep");
+  }
+  for (std::size_t t = 0; t < spec_.targets.size(); ++t) {
+    AddTarget(t, (*tables)[target_sweep_[t]]);
+  }
+  AddCoordinates(axle);
+  if (spec_.move_tolerance_mm > 0.0) residual_count_ += parameter_count();
+  if (spec_.start.size() > 0 && spec_.start.size() != parameter_count()) {
+    throw std::invalid_argument("AxleDesignProblem: the start has the wrong size");
+  }
+}
+
+void AxleDesignProblem::AddSweeps(const AxleMechanism& axle) {
   for (AxleSweepKind kind : kAxleSweepKinds) {
     const bool read = std::any_of(spec_.targets.begin(), spec_.targets.end(), [&](const auto& t) {
       return t.kind != AxleTargetKind::kMeasured && t.sweep == kind;
@@ -184,12 +228,12 @@ AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
   }
   const std::size_t measured_from = sweeps_.size();
   for (const MeasuredAxleCurves& curves : spec_.measured) {
+    if (const std::optional<std::size_t> row = FirstRackRow(curves.table); row && !axle.steers()) {
+      throw InputError(NoRackMessage(curves.table, *row), "target");
+    }
     const bool steer = std::all_of(
         curves.path.positions.begin(), curves.path.positions.end(),
         [](const AxleInput& p) { return p.travel_left_mm == 0.0 && p.travel_right_mm == 0.0; });
-    if (steer && !axle.steers()) {
-      throw InputError(curves.table.path + ": moves the rack of an axle without one", "target");
-    }
     sweeps_.push_back({.path = curves.path, .input = steer ? "rack_mm" : "travel_mm_left"});
   }
   for (const AxleTarget& target : spec_.targets) {
@@ -205,57 +249,70 @@ AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
     }
     target_sweep_.push_back(measured_from + static_cast<std::size_t>(target.measured));
   }
-  // The initial tables: every target's column must exist, and the initial design must sweep.
-  const std::optional<std::vector<AxleTable>> tables = Tables(design_);
-  if (!tables) {
-    throw InputError("the initial axle does not reach every position of its target sweeps",
-                     "sweep");
+}
+
+void AxleDesignProblem::AddTarget(std::size_t t, const AxleTable& table) {
+  const AxleTarget& target = spec_.targets[t];
+  const bool measured = target.kind == AxleTargetKind::kMeasured;
+  const std::string name =
+      measured ? spec_.measured[target.measured].table.path + ": " + Quoted(target.column)
+               : Quoted(Describe(target));
+  const AxleColumn* column = FindColumn(table, target.column);
+  if (column == nullptr) throw InputError(name + ": the axle's table has no such column", "target");
+  const std::optional<double> tolerance = AxleColumnTolerance(column->unit);
+  if (!tolerance || IsAxleInputOrRecord(target.column)) {
+    throw InputError(name + ": not a quantity to aim at (" +
+                         (tolerance ? std::string("an input of the sweep or the solver's record")
+                                    : "unit '" + column->unit + "'") +
+                         ")",
+                     "target");
   }
-  for (std::size_t t = 0; t < spec_.targets.size(); ++t) {
-    const AxleTarget& target = spec_.targets[t];
-    const AxleTable& table = (*tables)[target_sweep_[t]];
-    const AxleColumn* column = FindColumn(table, target.column);
-    if (column == nullptr) {
-      const std::string where =
-          target.kind == AxleTargetKind::kMeasured
-              ? spec_.measured[target.measured].table.path + ": " + Quoted(target.column)
-              : Quoted(Describe(target));
-      throw InputError(where + ": the axle's table has no such column", "target");
-    }
-    if (target.kind == AxleTargetKind::kMeasured) {
-      const CsvTable& file = spec_.measured[target.measured].table;
-      const std::vector<double>& values = *file.Find(target.column);
-      for (std::size_t row = 0; row < values.size(); ++row) {
-        if (!std::isfinite(values[row])) {
-          throw InputError(file.path + ":" + std::to_string(file.lines[row]) + ": " +
-                               Quoted(target.column) + ": not a finite number",
-                           "target");
-        }
+  const double limit = AxleAimLimit(column->unit);
+  const auto plausible = [&](double v, double most) {
+    return std::isfinite(v) && std::abs(v) <= most;
+  };
+  if (measured) {
+    const CsvTable& file = spec_.measured[target.measured].table;
+    const std::vector<double>& values = *file.Find(target.column);
+    for (std::size_t row = 0; row < values.size(); ++row) {
+      if (!plausible(values[row], limit)) {
+        throw InputError(file.path + ":" + std::to_string(file.lines[row]) + ": " +
+                             Quoted(target.column) + ": not a finite number within ±" +
+                             Shown(limit) + " " + column->unit + " (" + Shown(values[row]) + ")",
+                         "target");
       }
     }
-    const std::optional<double> tolerance = AxleColumnTolerance(column->unit);
-    if (!tolerance) {
-      throw InputError(
-          Describe(target) + ": not a quantity to aim at (unit '" + column->unit + "')", "target");
-    }
-    if (target.kind == AxleTargetKind::kProportional && FindColumn(table, target.of) == nullptr) {
-      throw InputError(
-          Quoted(Describe(target)) + ": the axle's table has no column " + Quoted(target.of),
-          "target");
-    }
-    const double in_force = target.tolerance.value_or(*tolerance);
-    if (!(in_force > 0.0 && std::isfinite(in_force)) ||
-        !(target.weight > 0.0 && std::isfinite(target.weight)) || !std::isfinite(target.value)) {
-      throw InputError(Describe(target) +
-                           ": tolerance, weight and value must be finite (and the "
-                           "first two positive)",
-                       "target");
-    }
-    tolerances_.push_back(in_force);
-    initial_curves_.push_back(column->values);
-    residual_count_ += static_cast<int>(column->values.size());
   }
-  // The coordinates: every free one of every point, in ForEachAxlePoint's order.
+  if (target.kind == AxleTargetKind::kProportional && FindColumn(table, target.of) == nullptr) {
+    throw InputError(name + ": the axle's table has no column " + Quoted(target.of), "target");
+  }
+  const double in_force = target.tolerance.value_or(*tolerance);
+  const auto refuse = [&](const std::string& what, double value, double most) {
+    throw InputError(name + ": " + what + " " + Shown(value) + " is outside " +
+                         (what == "the tolerance" ? "[" + Shown(kMinAxleTolerance) + ", "
+                                                  : "[-" + Shown(most) + ", ") +
+                         Shown(most) + "]" + (what == "the factor" ? "" : " " + column->unit),
+                     "target");
+  };
+  if (!(in_force >= kMinAxleTolerance && in_force <= limit))
+    refuse("the tolerance", in_force, limit);
+  if (!plausible(target.value,
+                 target.kind == AxleTargetKind::kProportional ? kMaxAxleFactor : limit)) {
+    refuse(target.kind == AxleTargetKind::kProportional ? "the factor" : "the aim", target.value,
+           target.kind == AxleTargetKind::kProportional ? kMaxAxleFactor : limit);
+  }
+  if (!plausible(target.offset, limit)) refuse("the offset", target.offset, limit);
+  if (!(target.weight > 0.0 && target.weight <= kMaxAxleFactor)) {
+    throw InputError(name + ": the weight must be a number in (0, " + Shown(kMaxAxleFactor) + "]",
+                     "target");
+  }
+  tolerances_.push_back(in_force);
+  initial_curves_.push_back(column->values);
+  residual_count_ += static_cast<int>(column->values.size());
+}
+
+void AxleDesignProblem::AddCoordinates(const AxleMechanism& axle) {
+  // Every free coordinate of every point, in ForEachAxlePoint's order.
   const Mechanism& left = axle.corner(Side::kLeft);
   const std::optional<Mechanism> right =
       design_.right ? std::optional<Mechanism>(axle.corner(Side::kRight)) : std::nullopt;
@@ -281,13 +338,25 @@ AxleDesignProblem::AxleDesignProblem(AxleDesign design, AxleDesignSpec spec)
   if (coordinates_.empty()) {
     throw InputError("the axle has no point of the groups to vary", "vary");
   }
-  if (!(spec_.move_tolerance_mm >= 0.0 && std::isfinite(spec_.move_tolerance_mm))) {
-    throw InputError("the move tolerance must be a finite number of mm ≥ 0", "move_tolerance");
+}
+
+std::vector<std::size_t> AxleDesignProblem::UnmovedTargets(const Eigen::MatrixXd& jacobian) const {
+  if (jacobian.rows() != residual_count() || jacobian.cols() != parameter_count()) {
+    throw std::invalid_argument("AxleDesignProblem::UnmovedTargets: a Jacobian of another size");
   }
-  if (spec_.move_tolerance_mm > 0.0) residual_count_ += parameter_count();
-  if (spec_.start.size() > 0 && spec_.start.size() != parameter_count()) {
-    throw std::invalid_argument("AxleDesignProblem: the start has the wrong size");
+  const Eigen::VectorXd span = upper_bounds() - lower_bounds();
+  std::vector<std::size_t> unmoved;
+  Eigen::Index row = 0;
+  for (std::size_t t = 0; t < spec_.targets.size(); ++t) {
+    const auto rows = static_cast<Eigen::Index>(this->rows(t));
+    // The most any one coordinate can move the target's residuals over its whole box, to first
+    // order, in tolerances.
+    const double reach = (jacobian.middleRows(row, rows).cwiseAbs() * span.asDiagonal()).maxCoeff();
+    const bool chosen = spec_.targets[t].kind != AxleTargetKind::kMeasured;
+    if (chosen && !(reach >= kMinTargetReach)) unmoved.push_back(t);
+    row += rows;
   }
+  return unmoved;
 }
 
 std::string AxleDesignProblem::target_name(std::size_t t) const {

@@ -59,6 +59,23 @@ struct AxleTarget {
 // (AxleDesignProblem).
 AxleTarget ParseAxleTarget(std::string_view text);
 
+// Whether an axle table's column is one of its sweep's inputs (travel_mm_left, travel_mm_right,
+// rack_mm) or a corner's solver record (rack_mm_SIDE, iterations_SIDE, max_residual_mm_SIDE):
+// what a target does not aim at.
+bool IsAxleInputOrRecord(std::string_view column);
+
+// The plausibility limits of what an axle's targets say (docs/robustness.md): a tolerance and a
+// move tolerance at least kMinAxleTolerance (in the column's unit, mm); an aim, an offset and a
+// measured value within ±360 deg, ±1e6 N/mm or N·m/deg and ±kMaxAxleAim in the other units; a
+// factor within ±kMaxAxleFactor, a weight in (0, kMaxAxleFactor], a move tolerance within
+// kMaxAxleFactor mm.
+inline constexpr double kMinAxleTolerance = 1e-9;
+inline constexpr double kMaxAxleAim = 1e9;
+inline constexpr double kMaxAxleFactor = 1e5;
+// A target no varied coordinate moves by this many tolerances across its box (to first order) is
+// refused: nothing the optimisation does can change it.
+inline constexpr double kMinTargetReach = 1e-3;
+
 // The default tolerance of a column by its unit: 1 mm, 0.1 deg, 0.01 mm/mm (a motion ratio, a
 // rate of one length to the travel), 0.001 deg/mm, 1 N/mm, 10 N·m/deg, 1 %. nullopt for the
 // columns that are not targets (iterations, residuals: no unit of the list).
@@ -138,11 +155,13 @@ struct AxleTargetDeviation {
 class AxleDesignProblem final : public Problem {
  public:
   // Throws InputError (key "target" or "vary") for no target, a column the axle's table does not
-  // hold or that is not a target (AxleColumnTolerance), a proportional target's missing column,
-  // a steer target on an axle without a rack, a non-positive tolerance or weight, no coordinate to
-  // move, a measured column that is not the axle's or holds a value that is not finite ("FILE:LINE:
-  // COLUMN: what"); and the sweeps' errors when the initial design does not reach every position
-  // (key "sweep"); a move tolerance that is negative or not finite (key "move_tolerance").
+  // hold or that is not a target (AxleColumnTolerance, IsAxleInputOrRecord), a proportional
+  // target's missing column, a steer target on an axle without a rack, a measured table that
+  // moves the rack of an axle without one, an aim, factor, offset, tolerance or weight outside
+  // the limits above, no coordinate to move, a measured column that is not the axle's or holds a
+  // value outside the limits ("FILE:LINE: COLUMN: what"); the sweeps' errors when the initial
+  // design does not reach every position (key "sweep"); a move tolerance that is not 0 or within
+  // [kMinAxleTolerance, kMaxAxleAim] (key "move_tolerance").
   AxleDesignProblem(AxleDesign design, AxleDesignSpec spec);
 
   std::string name() const override;
@@ -169,8 +188,19 @@ class AxleDesignProblem final : public Problem {
   std::size_t rows(std::size_t t) const { return initial_curves_.at(t).size(); }
   // Each target's tolerance in force.
   const std::vector<double>& tolerances() const { return tolerances_; }
+  // The targets (indices into spec().targets) that no coordinate moves by kMinTargetReach
+  // tolerances across its box, by `jacobian` (residual_count() × parameter_count(), at the
+  // start: CentralDifferenceProblem's). A measured table's columns are not judged: every one is
+  // fitted, the constant ones (a bump table's roll_deg) too. Throws std::invalid_argument for
+  // another size.
+  std::vector<std::size_t> UnmovedTargets(const Eigen::MatrixXd& jacobian) const;
 
  private:
+  // The constructor's steps: the sweeps the targets read (and each target's), one target's
+  // checks against its initial table, the coordinates of the points varied.
+  void AddSweeps(const AxleMechanism& axle);
+  void AddTarget(std::size_t t, const AxleTable& table);
+  void AddCoordinates(const AxleMechanism& axle);
   // The tables of the sweeps the targets read, at `design`; nullopt outside the domain.
   std::optional<std::vector<AxleTable>> Tables(const AxleDesign& design) const;
   std::optional<std::vector<AxleTargetCurve>> CurvesOf(const std::vector<AxleTable>& tables) const;

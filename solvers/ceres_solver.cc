@@ -414,6 +414,12 @@ void CeresSolver::Minimize(const CountingProblem& problem, const SolveLimits&,
   }
   summary->status = StatusOf(round.termination);
   summary->message = round.message;
+  if (round.termination == ceres::USER_SUCCESS && !problem.budget_exhausted()) {
+    // Ceres says "User callback returned SOLVER_TERMINATE_SUCCESSFULLY": a round's bound watch
+    // ended at the iteration limit (the protocol names a spent budget itself).
+    summary->message = "iteration limit of " + std::to_string(options_.max_iterations) +
+                       " reached (the last round ended on its active bounds)";
+  }
   if (rounds > 1) {
     const auto count =
         std::count(held.begin(), held.end(), true) - std::count(fixed.begin(), fixed.end(), true);

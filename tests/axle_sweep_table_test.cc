@@ -15,7 +15,7 @@ namespace {
 
 TEST(AxleSweepTableTest, ReadsTheRowsInOrderWithMissingColumnsAtZero) {
   const AxlePath path = AxleSweepOf(
-      ParseCsvTable("rack_mm,travel_mm_left,other\n5,1,9\n0,0,9\n-5,-1,9\n", "sweep.csv"));
+      ParseCsvTable("rack_mm,travel_mm_left,other\n5,1,9\n0,0,9\n-5,-1,9\n", "sweep.csv"), true);
   EXPECT_EQ(path.kind, "table");
   ASSERT_EQ(path.size(), 3u);
   EXPECT_EQ(path.design_index, 1u);
@@ -30,7 +30,8 @@ TEST(AxleSweepTableTest, TheWrittenTableReadsBackToTheSameValues) {
       {.travel_left_mm = 0.0, .travel_right_mm = 0.0, .rack_mm = 0.0},
       {.travel_left_mm = 1.0 / 3.0, .travel_right_mm = -12.5, .rack_mm = 1e-7},
       {.travel_left_mm = -40.0, .travel_right_mm = 40.0, .rack_mm = -3.25}};
-  const AxlePath path = AxleSweepOf(ParseCsvTable(AxleSweepTableText(positions), "sweep.csv"));
+  const AxlePath path =
+      AxleSweepOf(ParseCsvTable(AxleSweepTableText(positions), "sweep.csv"), true);
   ASSERT_EQ(path.size(), positions.size());
   for (std::size_t i = 0; i < positions.size(); ++i) {
     EXPECT_EQ(path.positions[i].travel_left_mm, positions[i].travel_left_mm);
@@ -39,17 +40,33 @@ TEST(AxleSweepTableTest, TheWrittenTableReadsBackToTheSameValues) {
   }
 }
 
+std::string ManyRows(std::size_t rows) {
+  std::string text = "travel_mm_left\n";
+  text.reserve(text.size() + 2 * rows);
+  for (std::size_t k = 0; k < rows; ++k) text += "0\n";
+  return text;
+}
+
 TEST(AxleSweepTableTest, RefusesWithOneLine) {
-  const std::vector<std::pair<std::string, std::string>> cases = {
-      {"a,b\n0,0\n", "sweep.csv: sweep: none of the columns travel_mm_left"},
-      {"travel_mm_left\n1\n2\n", "sweep.csv: sweep: no position is the design position"},
-      {"travel_mm_left\n0\ninf\n", "sweep.csv:3: travel_mm_left: inf is not a finite input"},
-      {"rack_mm\n0\n1e9\n", "sweep.csv:3: rack_mm: 1e+09 is not a finite input within"},
+  struct Refusal {
+    std::string text;
+    bool steers;
+    std::string message;
   };
-  for (const auto& [text, message] : cases) {
+  const std::vector<Refusal> cases = {
+      {"a,b\n0,0\n", true, "sweep.csv: sweep: none of the columns travel_mm_left"},
+      {"travel_mm_left\n1\n2\n", true, "sweep.csv: sweep: no position is the design position"},
+      {"travel_mm_left\n0\ninf\n", true, "sweep.csv:3: travel_mm_left: inf is not a finite input"},
+      {"rack_mm\n0\n1e9\n", true, "sweep.csv:3: rack_mm: 1e+09 is not a finite input within"},
+      {"travel_mm_left,rack_mm\n0,0\n0,20\n0,40\n", false,
+       "sweep.csv:3: rack_mm: the axle has no rack"},
+      {ManyRows(1000001), true,
+       "sweep.csv: sweep: 1000001 rows, more than the 1000000 positions a sweep may have"},
+  };
+  for (const auto& [text, steers, message] : cases) {
     try {
-      AxleSweepOf(ParseCsvTable(text, "sweep.csv"));
-      ADD_FAILURE() << text << ": accepted";
+      AxleSweepOf(ParseCsvTable(text, "sweep.csv"), steers);
+      ADD_FAILURE() << message << ": accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
       EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();

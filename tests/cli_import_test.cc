@@ -100,6 +100,8 @@ std::vector<testing::Case> BadCases() {
       c("the output over the input", corner,
         "$S import suspension-explorer mech.yaml --out mech.yaml", 2, "mech.yaml"),
       c("a brake split beyond 1", corner, run + " --brake-front 1.5", 2, "--brake-front"),
+      c("a brake split in hexadecimal", corner, run + " --brake-front 0x1", 2,
+        "--brake-front: expected a finite number, got '0x1'"),
       c("no tool named", corner, "$S import mech.yaml --out out.yaml", 2, "suspopt: "),
   };
 }

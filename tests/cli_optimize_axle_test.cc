@@ -85,6 +85,14 @@ TEST(CliOptimizeAxleTest, AParetoFrontWritesItsFiles) {
   EXPECT_EQ(a.exit_code, 0) << a.stderr_text;
 }
 
+// A sweep table of `rows` rows at the design position.
+std::string ManyRows(std::size_t rows) {
+  std::string text = "travel_mm_left\n";
+  text.reserve(text.size() + 2 * rows);
+  for (std::size_t k = 0; k < rows; ++k) text += "0\n";
+  return text;
+}
+
 std::vector<testing::Case> BadCases() {
   const std::string axle = testing::ReadFile(kAxle);
   const std::string corner = testing::ReadFile(testing::ExamplePath("pushrod_front.yaml"));
@@ -99,6 +107,11 @@ std::vector<testing::Case> BadCases() {
                          .other_inputs = std::move(others)};
   };
   const std::string run = "$S optimize mech.yaml --out out.yaml --target ";
+  const std::string fixed =
+      testing::Replaced(axle,
+                        "steering:\n  joint: drag_link.rack\n  direction: [0.0, 1.0, 0.0]\n"
+                        "  travel: {from: -40.0, to: 40.0, step: 1.0}\n",
+                        "");
   const std::string curves = "travel_mm_left,travel_mm_right,toe_deg_left\n0,0,0\n10,10,";
   return {
       c("an axle's option alone", axle, "$S optimize mech.yaml --vary rockers", 2,
@@ -127,6 +140,47 @@ std::vector<testing::Case> BadCases() {
       c("a front of one target", axle,
         "$S pareto mech.yaml --out front --target bump:toe_deg_left=0", 2,
         "a Pareto front needs two targets or more"),
+      // What no coordinate can move, and what is not a quantity.
+      c("a target the varied points do not move", axle,
+        run + "bump:camber_deg_left=2 --vary rockers", 1,
+        "mech.yaml: bump:camber_deg_left: no point of the groups varied (rockers) moves it"),
+      c("a front's target the varied points do not move", axle,
+        "$S pareto mech.yaml --out front --vary rockers --target "
+        "bump:camber_deg_left=2,bump:coilover_motion_ratio_left=-0.6",
+        1, "bump:camber_deg_left: no point of the groups varied (rockers) moves it"),
+      c("the sweep's input as a target", axle, run + "bump:travel_mm_left=5", 1,
+        "'bump:travel_mm_left': not a quantity to aim at (an input of the sweep or the "
+        "solver's record)"),
+      c("the solver's record as a target", axle, run + "bump:max_residual_mm_left=0.5", 1,
+        "'bump:max_residual_mm_left': not a quantity to aim at"),
+      // Plausibility limits.
+      c("an aim of 1e308 deg", axle, run + "bump:camber_deg_left=1e308", 1,
+        "'bump:camber_deg_left': the aim 1e+308 is outside [-360, 360] deg"),
+      c("a subnormal tolerance", axle, run + "bump:camber_deg_left=initial/1e-320", 1,
+        "'bump:camber_deg_left': the tolerance 9.99989e-321 is outside [1e-09, 360] deg"),
+      c("a factor of 1e308", axle, run + "bump:camber_deg_left=1e308*travel_mm_left", 1,
+        "'bump:camber_deg_left': the factor 1e+308 is outside [-100000, 100000]"),
+      c("a subnormal move tolerance", axle,
+        run + "bump:camber_deg_left=initial --move-tolerance 1e-320", 2,
+        "--move-tolerance: the value 9.99989e-321 is neither 0 (off) nor in [1e-09, 100000] mm"),
+      c("a measured value of 1e300", axle, "$S identify mech.yaml --curves m.csv --quiet", 1,
+        "m.csv:3: 'toe_deg_left': not a finite number within ±360 deg (1e+300)",
+        {{"m.csv", curves + "1e300\n"}}),
+      // Tables.
+      c("a rack in the sweep of an axle without one", fixed,
+        "$S analyze mech.yaml --sweep m.csv --quiet", 1, "m.csv:3: rack_mm: the axle has no rack",
+        {{"m.csv", "travel_mm_left,rack_mm\n0,0\n0,20\n0,40\n"}}),
+      c("a rack in measured curves of an axle without one", fixed,
+        "$S identify mech.yaml --curves m.csv --quiet", 1, "m.csv:3: rack_mm: the axle has no rack",
+        {{"m.csv", "travel_mm_left,rack_mm,toe_deg_left\n0,0,0\n0,20,0.1\n"}}),
+      c("a sweep table of a million and one rows", axle,
+        "$S analyze mech.yaml --sweep m.csv --quiet", 1,
+        "m.csv: sweep: 1000001 rows, more than the 1000000 positions a sweep may have",
+        {{"m.csv", ManyRows(1000001)}}),
+      c("where a table's sweep stops", axle, "$S analyze mech.yaml --sweep m.csv --quiet", 3,
+        "the left corner reached rows 1 to 2 of 3; at row 3 (travel_mm_left 150, "
+        "travel_mm_right 150, rack_mm 0): Newton diverged",
+        {{"m.csv", "travel_mm_left,travel_mm_right\n-10,-10\n0,0\n150,150\n"}}),
   };
 }
 

@@ -251,6 +251,42 @@ TEST(SolveProtocolTest, AFailedEvaluationMeansTheSameForEverySolver) {
   }
 }
 
+// Finite at its start only, NaN everywhere else: no solver may call the start a minimum. Ceres,
+// whose every step is then rejected until its trust region reaches the minimum radius, reports a
+// numerical failure as Ipopt and NLopt do.
+TEST(SolveProtocolTest, AStartSurroundedByNaNIsNoMinimum) {
+  class Island final : public Problem {
+   public:
+    std::string name() const override { return "nan_island"; }
+    int parameter_count() const override { return 2; }
+    Eigen::VectorXd start() const override { return Eigen::Vector2d(1.0, 2.0); }
+    int residual_count() const override { return 2; }
+    bool has_derivatives() const override { return true; }
+    bool Residuals(const double* x, double* r, double* j) const override {
+      const bool at_start = x[0] == 1.0 && x[1] == 2.0;
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      r[0] = at_start ? 3.0 : nan;
+      r[1] = at_start ? 4.0 : nan;
+      if (j != nullptr) {
+        for (int k = 0; k < 4; ++k) j[k] = at_start ? 1.0 + k : nan;
+      }
+      return true;
+    }
+  };
+  const Island island;
+  for (const auto& solver : EveryAdapter()) {
+    if (!solver->Unsupported(island).empty()) continue;
+    const SolverSummary s = solver->Solve(island);
+    SCOPED_TRACE(s.BriefReport());
+    EXPECT_FALSE(s.converged());
+    if (s.solver == "ceres") {
+      EXPECT_EQ(s.status, SolverStatus::kNumericalFailure);
+      EXPECT_NE(s.message.find("every step away from the start failed to evaluate"),
+                std::string::npos);
+    }
+  }
+}
+
 // A budget of 12 function evaluations: every iterative solver stops with kIterationLimit within
 // one iteration of it (Ceres' and Ipopt's checks come after an iteration, whose line search may
 // evaluate a few more points), and the history is the best cost after each improving evaluation.

@@ -273,6 +273,17 @@ std::vector<RefusalCase> RefusalCases() {
        "targets[0]: start and stop need the file's steps"},
       {"HeldWithValues", corner, "", "", bump + "hold: true, values: [0]}]",
        "targets[0].values: a held target has no values"},
+      {"HoldY", corner, "", "", bump + "hold: y}]",
+       "targets[0].hold: expected true or false, got 'y'"},
+      {"ManyValues", axle, "", "",
+       "targets: [{point: wheel_center, side: left, direction: {axis: z}, values: [0" +
+           [] {
+             std::string more;
+             for (int k = 0; k < 100000; ++k) more += ", 0";
+             return more;
+           }() +
+           "]}]",
+       "targets[0].values: 100001 values, more than the 100000 a sweep may have"},
   };
 }
 

@@ -172,7 +172,7 @@ AxlePath AxlePathOf(const AxleMechanism& axle, const AxleSweepSpec& spec,
     }
     return AxlePath::Steer(spec.rack.value_or(left.steering->travel));
   }
-  return ReadAxleSweepTable(spec.sweep);
+  return ReadAxleSweepTable(spec.sweep, axle.steers());
 }
 
 }  // namespace suspopt

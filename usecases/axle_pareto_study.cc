@@ -7,6 +7,7 @@
 
 #include "core/common/error.h"
 #include "solvers/solver_registry.h"
+#include "usecases/optimize_axle.h"
 
 namespace suspopt {
 namespace {
@@ -45,6 +46,7 @@ AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec) 
   if (spec.free_sides) design = WithExplicitRight(std::move(design), spec.right_file);
   AxleParetoReport report;
   auto problem = std::make_shared<const AxleDesignProblem>(std::move(design), spec.design);
+  CheckEveryTargetMoves(problem);
   report.objectives = std::make_shared<const AxleDesignObjectives>(problem);
   for (std::size_t t = 0; t < spec.design.targets.size(); ++t) {
     report.names.push_back("rms_" + problem->target_name(t));

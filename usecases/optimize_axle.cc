@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "core/common/error.h"
 #include "core/io/text_table.h"
 #include "problems/central_difference_problem.h"
 #include "solvers/solver_registry.h"
@@ -76,10 +77,29 @@ std::string_view ToString(AxleOptimizeStatus status) {
   return "";
 }
 
+void CheckEveryTargetMoves(const std::shared_ptr<const AxleDesignProblem>& problem) {
+  const CentralDifferenceProblem differenced(problem);
+  const Eigen::VectorXd start = problem->start();
+  Eigen::VectorXd residuals(problem->residual_count());
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(
+      problem->residual_count(), problem->parameter_count());
+  if (!differenced.Residuals(start.data(), residuals.data(), jacobian.data())) return;
+  const std::vector<std::size_t> unmoved = problem->UnmovedTargets(jacobian);
+  if (unmoved.empty()) return;
+  std::string groups;
+  for (AxlePointGroup group : problem->spec().groups) {
+    groups += (groups.empty() ? "" : ", ") + std::string(NameOf(group));
+  }
+  throw InputError(problem->target_name(unmoved.front()) + ": no point of the groups varied (" +
+                       groups + ") moves it",
+                   "target");
+}
+
 AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec) {
   if (spec.free_sides) design = WithExplicitRight(std::move(design), spec.right_file);
   AxleOptimizeResult result;
   auto problem = std::make_shared<const AxleDesignProblem>(std::move(design), spec.design);
+  CheckEveryTargetMoves(problem);
   result.problem = problem;
   const Eigen::VectorXd start = problem->start();
   result.initial_curves = *problem->Curves(start);

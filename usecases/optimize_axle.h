@@ -59,8 +59,15 @@ struct AxleOptimizeResult {
   const SolverSummary& best_run() const { return runs.at(best); }
 };
 
-// Throws InputError where AxleDesignProblem refuses the design or the targets, UsageError for an
-// unknown solver. A solver that fails is a run without a design, not an exception.
+// Refuses a target that no coordinate of `problem` moves (AxleDesignProblem::UnmovedTargets at the
+// start, by central differences: 2 n sweeps): InputError (key "target") "bump:camber_deg_left: no
+// point of the groups varied (rockers) moves it". A start whose differences leave the domain is
+// not judged.
+void CheckEveryTargetMoves(const std::shared_ptr<const AxleDesignProblem>& problem);
+
+// Throws InputError where AxleDesignProblem refuses the design or the targets and where
+// CheckEveryTargetMoves refuses one, UsageError for an unknown solver. A solver that fails is a
+// run without a design, not an exception.
 AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec);
 
 // The table `suspopt optimize` prints for an axle: the run, each target's deviation before and

@@ -18,6 +18,9 @@ inline constexpr double kMaxCoordinateMm = 1e5;
 inline constexpr double kMaxWheelRadiusMm = 1e4;
 // |travel from|, |travel to|, mm.
 inline constexpr double kMaxTravelMm = 1e4;
+// The most positions a sweep has: a travel range's grid, an axle's table of rows (each position
+// holds about 2.5 kB of poses and channels: 10⁶ of them 2.5 GB).
+inline constexpr std::size_t kMaxSweepPositions = 1000000;
 // |angle| of a target curve (toe, camber, caster, ...), deg.
 inline constexpr double kMaxAngleDeg = 360.0;
 // Vehicle dimensions (wheelbase, centre-of-gravity height, track): this ≤ value ≤

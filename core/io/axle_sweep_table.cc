@@ -1,5 +1,6 @@
 #include "core/io/axle_sweep_table.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -17,10 +18,35 @@ constexpr std::array<const char*, 3> kColumns{"travel_mm_left", "travel_mm_right
 
 }  // namespace
 
-AxlePath ReadAxleSweepTable(const std::string& path) { return AxleSweepOf(ReadCsvTable(path)); }
+AxlePath ReadAxleSweepTable(const std::string& path, bool steers) {
+  return AxleSweepOf(ReadCsvTable(path), steers);
+}
 
-AxlePath AxleSweepOf(const CsvTable& table) {
+std::optional<std::size_t> FirstRackRow(const CsvTable& table) {
+  const std::vector<double>* rack = table.Find(kColumns[2]);
+  if (rack == nullptr) return std::nullopt;
+  const auto at = std::find_if(rack->begin(), rack->end(), [](double v) { return v != 0.0; });
+  if (at == rack->end()) return std::nullopt;
+  return static_cast<std::size_t>(at - rack->begin());
+}
+
+std::string NoRackMessage(const CsvTable& table, std::size_t row) {
+  return table.path + ":" + std::to_string(table.lines[row]) + ": " + kColumns[2] +
+         ": the axle has no rack";
+}
+
+AxlePath AxleSweepOf(const CsvTable& table, bool steers) {
   const std::string& path = table.path;
+  if (table.rows() > limits::kMaxSweepPositions) {
+    throw InputError(path + ": sweep: " + std::to_string(table.rows()) + " rows, more than the " +
+                         std::to_string(limits::kMaxSweepPositions) + " positions a sweep may have",
+                     "sweep");
+  }
+  if (!steers) {
+    if (const std::optional<std::size_t> row = FirstRackRow(table)) {
+      throw InputError(NoRackMessage(table, *row), kColumns[2]);
+    }
+  }
   std::array<const std::vector<double>*, 3> columns{};
   bool any = false;
   for (std::size_t k = 0; k < kColumns.size(); ++k) {

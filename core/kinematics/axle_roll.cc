@@ -2,8 +2,8 @@
 
 #include <Eigen/LU>
 #include <array>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -85,8 +85,8 @@ AxlePath RollPath(const AxleMechanism& axle, const TravelRange& degrees,
     path.poses[IndexOf(side)].assign(grid.size(), axle.corner(side).design_pose());
   }
   std::string failure;
-  Corners start{.poses = {axle.corner(Side::kLeft).design_pose(),
-                          axle.corner(Side::kRight).design_pose()}};
+  Corners start{
+      .poses = {axle.corner(Side::kLeft).design_pose(), axle.corner(Side::kRight).design_pose()}};
   const std::optional<Corners> design =
       Solve(axle, options, start, Eigen::Vector2d::Zero(), &failure);
   if (!design) throw InputError("the design position: " + failure, "sweep");

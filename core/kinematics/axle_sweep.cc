@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/kinematics/body_motion.h"
 #include "core/kinematics/travel_grid.h"
 
@@ -89,6 +90,11 @@ AxlePath AxlePath::Steer(const TravelRange& range) {
 }
 
 AxlePath AxlePath::Of(std::string kind, std::vector<AxleInput> positions) {
+  if (positions.size() > limits::kMaxSweepPositions) {
+    throw InputError(std::to_string(positions.size()) + " positions, more than the " +
+                         std::to_string(limits::kMaxSweepPositions) + " a sweep may have",
+                     "sweep");
+  }
   const auto finite = [](const AxleInput& p) {
     return std::isfinite(p.travel_left_mm) && std::isfinite(p.travel_right_mm) &&
            std::isfinite(p.rack_mm);
@@ -117,11 +123,26 @@ AxleSweepData::AxleSweepData(AxlePath axle_path, bool with_velocities)
 
 std::string AxleSweepData::Describe() const {
   std::ostringstream out;
+  const char* position = path.kind == "table" ? "row" : "position";
+  // The axle's inputs at position i, as the table's columns name them.
+  const auto at = [&](std::size_t i) {
+    const AxleInput& p = path.positions[i];
+    std::ostringstream text;
+    text << "travel_mm_left " << p.travel_left_mm + 0.0 << ", travel_mm_right "
+         << p.travel_right_mm + 0.0 << ", rack_mm " << p.rack_mm + 0.0;
+    return text.str();
+  };
   bool first = true;
   for (Side side : kSides) {
     const SweepData& sweep = corners[IndexOf(side)];
     if (sweep.complete()) continue;
-    out << (first ? "" : "; ") << "the " << NameOf(side) << " corner " << sweep.Describe();
+    out << (first ? "" : "; ") << "the " << NameOf(side) << " corner reached " << position << "s "
+        << sweep.first_solved + 1 << " to " << sweep.last_solved + 1 << " of " << path.size();
+    for (const SweepEnd* end : {&sweep.rebound, &sweep.bump}) {
+      if (end->complete) continue;
+      out << "; at " << position << " " << end->failed_index + 1 << " (" << at(end->failed_index)
+          << "): " << end->Failure();
+    }
     first = false;
   }
   if (!t_bar_failure.empty()) {

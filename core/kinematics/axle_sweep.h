@@ -46,7 +46,7 @@ struct AxlePath {
   static AxlePath Steer(const TravelRange& range);
   // `positions` in order (a table's rows: core/io/axle_sweep_table.h). Throws InputError (key
   // "sweep") when no position is the design's (all three inputs 0), from which the sweep starts,
-  // or when an input is not finite.
+  // when an input is not finite, and for more than limits::kMaxSweepPositions positions.
   static AxlePath Of(std::string kind, std::vector<AxleInput> positions);
 };
 

@@ -221,16 +221,30 @@ SweepData::SweepData(TravelGrid travel_grid, bool velocities_wanted)
       first_solved(grid.design_index),
       last_solved(grid.design_index) {}
 
+std::string SweepEnd::Failure() const {
+  std::ostringstream out;
+  out << ToString(failure.status);
+  if (failure.status == PositionStatus::kRockerDeadPoint) {
+    out << " (rockers[" << failure.rocker << "] of the file)";
+  } else {
+    out << " (residual " << failure.max_residual_mm << " mm after " << failure.iterations
+        << " iterations, pivot ratio " << failure.pivot_ratio << ")";
+  }
+  return out.str();
+}
+
 std::string SweepData::Describe() const {
   std::ostringstream out;
+  // A path's parameter has no unit of its own: its positions are named by number and inputs.
+  const auto at = [&](std::size_t i) {
+    std::ostringstream p;
+    p << "travel " << path_travel[i] + 0.0 << " mm";
+    for (int d = 0; d < path_inputs[i].size(); ++d) {
+      p << ", input " << path_inputs[i][d] + 0.0 << " mm";
+    }
+    return p.str();
+  };
   if (input == SweepInput::kPath) {
-    // A path's parameter has no unit of its own: name the positions by their inputs.
-    const auto at = [&](std::size_t i) {
-      std::ostringstream p;
-      p << "travel " << path_travel[i] << " mm";
-      for (int d = 0; d < path_inputs[i].size(); ++d) p << ", input " << path_inputs[i][d] << " mm";
-      return p.str();
-    };
     out << "reached positions " << first_solved + 1 << " to " << last_solved + 1 << " of "
         << grid.size() << " (" << at(first_solved) << " to " << at(last_solved) << ")";
   } else {
@@ -240,13 +254,12 @@ std::string SweepData::Describe() const {
   }
   for (const auto* end : {&rebound, &bump}) {
     if (end->complete) continue;
-    out << "; at " << end->failed_travel_mm << " mm: " << ToString(end->failure.status);
-    if (end->failure.status == PositionStatus::kRockerDeadPoint) {
-      out << " (rockers[" << end->failure.rocker << "] of the file)";
-      continue;
+    if (input == SweepInput::kPath) {
+      out << "; at position " << end->failed_index + 1 << " (" << at(end->failed_index) << ")";
+    } else {
+      out << "; at " << end->failed_travel_mm << " mm";
     }
-    out << " (residual " << end->failure.max_residual_mm << " mm after " << end->failure.iterations
-        << " iterations, pivot ratio " << end->failure.pivot_ratio << ")";
+    out << ": " << end->Failure();
   }
   return out.str();
 }
@@ -285,7 +298,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
   data.design_solved = at_design.status == PositionStatus::kConverged;
   if (!data.design_solved) {
     for (SweepEnd* end : {&data.bump, &data.rebound}) {
-      *end = {false, 0.0, 0.0, at_design};
+      *end = {false, 0.0, 0.0, design, at_design};
     }
     return;
   }
@@ -310,7 +323,7 @@ void RunSweep(const Mechanism& mechanism, const NewtonOptions& options, SweepDat
         solution.status = PositionStatus::kBranchChange;
       }
       if (solution.status != PositionStatus::kConverged) {
-        end = {false, data.grid.travel[prev], data.grid.travel[k], solution};
+        end = {false, data.grid.travel[prev], data.grid.travel[k], k, solution};
         return;
       }
       previous_sign = solution.determinant_sign;

@@ -100,7 +100,12 @@ struct SweepEnd {
   bool complete = true;
   double last_good_travel_mm = 0.0;
   double failed_travel_mm = 0.0;  // meaningful when !complete
+  std::size_t failed_index = 0;   // the grid's position that failed, when !complete
   PositionSolution failure;       // the failed solve, when !complete
+
+  // The failed solve in words: its status, then the rocker (a dead point) or the residual,
+  // iterations and pivot ratio.
+  std::string Failure() const;
 };
 
 // Which input a sweep varies; the others stay at SweepData's fixed values.

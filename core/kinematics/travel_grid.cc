@@ -21,7 +21,7 @@ TravelGrid TravelGrid::FromRange(const TravelRange& range) {
         "starts at the design position dz = 0",
         "travel");
   }
-  if ((range.to - range.from) / range.step > 1e6) {
+  if ((range.to - range.from) / range.step > static_cast<double>(limits::kMaxSweepPositions)) {
     throw InputError("travel would have more than a million positions; use a larger step",
                      "travel.step");
   }

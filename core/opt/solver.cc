@@ -204,6 +204,17 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
       summary.message = "the result cannot be evaluated (" + summary.message + ")";
     }
   }
+  if (summary.status == SolverStatus::kConverged && counted.counts().failed > 0 &&
+      summary.parameters == start &&
+      FirstOrderError(problem, start) > 1e-6 * std::max(1.0, std::abs(summary.final_cost))) {
+    // Every step away from the start failed to evaluate (NaN, outside the domain) and the solver
+    // stopped there, where the gradient says it is no minimum (Ceres: the trust region shrank to
+    // its minimum radius, or to steps too small to move x).
+    summary.status = SolverStatus::kNumericalFailure;
+    summary.message = "every step away from the start failed to evaluate (" +
+                      std::to_string(counted.counts().failed) + " failed evaluations; " +
+                      summary.message + ")";
+  }
   summary.constraint_violation = ViolationAt(problem, summary.parameters);
   if (limits.record_gradient_norm) {
     summary.gradient_norm = FirstOrderError(problem, summary.parameters);

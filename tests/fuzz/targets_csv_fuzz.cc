@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const auto& column : table.columns) {
       if (column.size() != table.rows()) __builtin_trap();
     }
-    const suspopt::AxlePath path = suspopt::AxleSweepOf(table);
+    const suspopt::AxlePath path = suspopt::AxleSweepOf(table, /*steers=*/true);
     if (path.size() != table.rows() || path.design_index >= path.size()) __builtin_trap();
     const suspopt::MeasuredAxleCurves curves = suspopt::MeasuredCurvesOf(table);
     for (const suspopt::AxleTarget& t : suspopt::MeasuredTargets(curves, 0)) {
