@@ -6,6 +6,7 @@
 #include <ostream>
 #include <string>
 
+#include "core/common/interrupt.h"
 #include "solvers/child_process.h"
 
 namespace suspopt::bench {
@@ -18,7 +19,7 @@ RunRecord RunRepeats(const BenchCase& c, const Solver& solver, RunRecord record,
                      const SolveLimits& limits) {
   std::vector<double> times;
   try {
-    for (int k = 0; k < repeat; ++k) {
+    for (int k = 0; k < repeat && (k == 0 || !InterruptRequested()); ++k) {
       const auto started = Clock::now();
       c.run(solver, limits, record);
       times.push_back(std::chrono::duration<double>(Clock::now() - started).count());
@@ -83,6 +84,7 @@ std::vector<RunRecord> RunGrid(const std::vector<BenchCase>& cases,
   std::size_t failed = 0, index = 0;
   for (const BenchCase& c : cases) {
     for (const Solver* solver : solvers) {
+      if (InterruptRequested()) return records;
       if (index++ % shards != shard) continue;
       RunRecord record;
       record.suite = c.suite;

@@ -15,7 +15,7 @@ set(SUSPOPT_PYTHON_BUILT ON PARENT_SCOPE)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/suspopt)
 pybind11_add_module(suspopt_python MODULE suspopt_module.cc usecase_bindings.cc
-                    axle_bindings.cc problem_bindings.cc)
+                    axle_bindings.cc problem_bindings.cc interruptible.cc arguments.cc)
 set_target_properties(suspopt_python PROPERTIES OUTPUT_NAME _suspopt
                       LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(suspopt_python PRIVATE suspopt_usecases suspopt_bench suspopt_solvers suspopt_io)

@@ -16,9 +16,12 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/io/csv_table.h"
 #include "core/io/mechanism_file.h"
 #include "core/io/output_file.h"
+#include "python/arguments.h"
+#include "python/interruptible.h"
 #include "usecases/optimize_axle.h"
 
 namespace py = pybind11;
@@ -46,7 +49,19 @@ AxleOutcome RunOptimizeAxle(const std::string& path, const std::vector<std::stri
   if (!(half_width_mm >= 0.0 && half_width_mm <= 500.0)) {
     throw InputError("half_width_mm must be in [0, 500]");
   }
-  if (max_iterations < 1) throw InputError("max_iterations must be at least 1");
+  if (max_iterations < 1 || max_iterations > limits::kMaxFitIterations) {
+    throw InputError("max_iterations must be in [1, " + std::to_string(limits::kMaxFitIterations) +
+                     "]");
+  }
+  CheckItems(solvers, "solvers", /*required=*/true);
+  CheckItems(targets, "targets", /*required=*/false);
+  CheckItems(curves, "curves", /*required=*/false);
+  CheckItems(vary, "vary", /*required=*/false);
+  CheckedPath(path);
+  CheckedPaths(curves);
+  if (targets.empty() && curves.empty()) {
+    throw InputError("give targets= or curves=: an axle's optimisation needs a target");
+  }
   AxleOptimizeSpec spec{.solvers = solvers,
                         .max_iterations = max_iterations,
                         .free_sides = sides == "free",
@@ -78,8 +93,13 @@ AxleOutcome RunOptimizeAxle(const std::string& path, const std::vector<std::stri
   if (bump) spec.design.ranges.bump = range(*bump);
   if (roll) spec.design.ranges.roll = range(*roll);
   if (steer) spec.design.ranges.steer = range(*steer);
-  py::gil_scoped_release release;
-  return {.result = OptimizeAxle(LoadAxleDesign(path), spec)};
+  return Interruptible([&] {
+    try {
+      return AxleOutcome{.result = OptimizeAxle(LoadAxleDesign(path), spec)};
+    } catch (const UsageError& e) {  // an unknown solver
+      throw InputError(e.what());
+    }
+  });
 }
 
 }  // namespace
@@ -118,12 +138,14 @@ void AddAxleBindings(py::module_& m) {
             if (!o.result.result) throw InputError("no design to write");
             AxleDesign written = *o.result.result;
             const std::string comment = "by suspopt.optimize_axle";
+            OutputBatch batch;
             if (written.right) {
-              const std::string right = TaggedPath(path, "right");
+              const std::string right = TaggedPath(CheckedPath(path), "right");
               written.left.axle->right_file = std::filesystem::path(right).filename().string();
-              WriteOutputFile(right, MechanismFileText(*written.right, comment));
+              batch.Write(right, MechanismFileText(*written.right, comment));
             }
-            WriteOutputFile(path, MechanismFileText(written.left, comment));
+            batch.Write(CheckedPath(path), MechanismFileText(written.left, comment));
+            batch.Commit();
           },
           "path"_a, "Writes the optimised axle (and, with a right corner, PATH's .right.yaml).")
       .def(

@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -26,8 +27,11 @@
 #include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/common/interrupt.h"
 #include "core/common/names.h"
 #include "core/opt/problem.h"
+#include "python/arguments.h"
+#include "python/interruptible.h"
 #include "solvers/solver_registry.h"
 
 namespace py = pybind11;
@@ -119,7 +123,7 @@ class PythonProblem final : public Problem {
     if (objective_.is_none()) return Problem::Objective(x, value, gradient);
     return Call([&] {
       const Array at = ToArray(Eigen::Map<const Eigen::VectorXd>(x, parameter_count()));
-      *value = objective_(at).cast<double>();
+      *value = NumberOf(objective_(at), "objective(x)");
       if (gradient != nullptr) Fill(gradient_(at), parameter_count(), 0, gradient, "gradient(x)");
     });
   }
@@ -130,6 +134,24 @@ class PythonProblem final : public Problem {
     return std::move(error_);
   }
 
+  // One solve at a time: the kept error belongs to it. Throws InputError when another thread is
+  // solving the problem now.
+  class Solving {
+   public:
+    explicit Solving(const PythonProblem& problem) : problem_(problem) {
+      if (problem_.solving_.exchange(true)) {
+        throw InputError("problem " + Quoted(problem_.name()) +
+                         " is being solved by another thread: give each thread its own Problem");
+      }
+    }
+    ~Solving() { problem_.solving_.store(false); }
+    Solving(const Solving&) = delete;
+    Solving& operator=(const Solving&) = delete;
+
+   private:
+    const PythonProblem& problem_;
+  };
+
  private:
   static constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
@@ -137,6 +159,16 @@ class PythonProblem final : public Problem {
     Array a(x.size());
     std::copy(x.data(), x.data() + x.size(), a.mutable_data());
     return a;
+  }
+
+  // The float of what a callback returned; TypeError naming `what` when it is no number.
+  static double NumberOf(const py::object& value, const char* what) {
+    if (!PyFloat_Check(value.ptr()) && !PyLong_Check(value.ptr()) &&
+        !PyObject_HasAttrString(value.ptr(), "__float__")) {
+      throw py::type_error(std::string(what) + " must return a number, not " +
+                           std::string(py::str(value.get_type().attr("__name__"))));
+    }
+    return py::float_(value).cast<double>();
   }
 
   // Copies `values` into `out`: `rows` numbers, or with `cols` > 0 a (rows, cols) array in C
@@ -154,7 +186,8 @@ class PythonProblem final : public Problem {
   }
 
   // Runs `evaluate` with the GIL; a Python error (or a wrong shape) fails the evaluation and is
-  // kept for the caller of the solve.
+  // kept for the caller of the solve. One that is no Exception (KeyboardInterrupt, SystemExit)
+  // also stops the solve now (core/common/interrupt.h).
   template <class Evaluate>
   bool Call(Evaluate&& evaluate) const {
     py::gil_scoped_acquire gil;
@@ -162,6 +195,7 @@ class PythonProblem final : public Problem {
       evaluate();
       return true;
     } catch (py::error_already_set& e) {
+      if (!e.matches(PyExc_Exception)) RequestInterrupt();
       Keep(std::make_unique<py::error_already_set>(std::move(e)));
     } catch (const py::builtin_exception& e) {  // a wrong shape; a value that is no number
       e.set_error();
@@ -181,7 +215,18 @@ class PythonProblem final : public Problem {
   int residual_count_ = 0;
   mutable std::mutex mutex_;
   mutable std::unique_ptr<py::error_already_set> error_;
+  mutable std::atomic<bool> solving_{false};
 };
+
+// After a solve: the callback's error first (a KeyboardInterrupt raised in it stays itself),
+// then an interrupt requested by Ctrl-C.
+void RaiseAfterSolve(const PythonProblem& problem) {
+  if (std::unique_ptr<py::error_already_set> error = problem.TakeError()) {
+    ClearInterrupt();
+    throw std::move(*error);
+  }
+  RaiseIfInterrupted();
+}
 
 struct SolveOutcome {
   SolverSummary summary;
@@ -199,12 +244,14 @@ SolveOutcome Solve(const PythonProblem& problem, const std::string& solver_name,
   } catch (const UsageError& e) {
     throw InputError(e.what());
   }
+  const PythonProblem::Solving solving(problem);
+  const InterruptScope scope;
   SolverSummary summary;
   {
     py::gil_scoped_release release;
     summary = solver->Solve(problem, {.max_evaluations = max_evaluations});
   }
-  if (std::unique_ptr<py::error_already_set> error = problem.TakeError()) throw std::move(*error);
+  RaiseAfterSolve(problem);
   return {std::move(summary)};
 }
 
@@ -231,6 +278,8 @@ BenchOutcome Bench(const std::vector<std::shared_ptr<PythonProblem>>& problems,
                    const std::vector<double>& best_costs, const std::string& suite, int repeat,
                    double time_limit_s, const std::string& out) {
   if (problems.empty()) throw InputError("bench needs at least one problem");
+  CheckItems(solver_names, "solvers", /*required=*/false);
+  CheckedPath(out);
   if (!best_costs.empty() && best_costs.size() != problems.size()) {
     throw InputError("best_costs: " + std::to_string(problems.size()) +
                      " values expected (one per problem), got " +
@@ -261,6 +310,14 @@ BenchOutcome Bench(const std::vector<std::shared_ptr<PythonProblem>>& problems,
   const std::vector<std::unique_ptr<Solver>> solvers = SolversNamed(solver_names);
   std::vector<const Solver*> grid;
   for (const auto& s : solvers) grid.push_back(s.get());
+  std::vector<std::unique_ptr<PythonProblem::Solving>> solving;
+  for (const auto& problem : problems) {
+    // The same problem twice in the list is one problem, solved in turn.
+    const bool seen = std::any_of(problems.begin(), problems.begin() + solving.size(),
+                                  [&](const auto& p) { return p == problem; });
+    solving.push_back(seen ? nullptr : std::make_unique<PythonProblem::Solving>(*problem));
+  }
+  const InterruptScope scope;
   BenchOutcome outcome;
   {
     // In this process: the harness' forked children would call into copies of the interpreter.
@@ -277,11 +334,7 @@ BenchOutcome Bench(const std::vector<std::shared_ptr<PythonProblem>>& problems,
       bench::WriteReports(outcome.runs, wall, nlohmann::json{{"written_by", "suspopt.bench"}}, out);
     }
   }
-  for (const auto& problem : problems) {
-    if (std::unique_ptr<py::error_already_set> error = problem->TakeError()) {
-      throw std::move(*error);
-    }
-  }
+  for (const auto& problem : problems) RaiseAfterSolve(*problem);
   return outcome;
 }
 

@@ -16,11 +16,14 @@
 #include <tuple>
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/common/names.h"
 #include "core/io/curves_output.h"
 #include "core/io/mechanism_file.h"
 #include "core/kinematics/mirror.h"
+#include "python/arguments.h"
 #include "python/axle_bindings.h"
+#include "python/interruptible.h"
 #include "python/problem_bindings.h"
 #include "python/usecase_bindings.h"
 #include "usecases/analyze.h"
@@ -100,19 +103,18 @@ py::object AnalyzeAxleSweep(const AxleMechanism& axle, const std::string& sweep,
                             const std::string& predictor, bool allow_incomplete,
                             const py::object& as_frame) {
   const NewtonOptions newton = NewtonOf(tolerance_mm, predictor);
-  std::optional<AxleAnalysis> analysis;
-  {
-    py::gil_scoped_release release;
-    const auto range_of = [](const std::optional<Range>& r) {
-      return r ? std::optional(RangeOf(*r)) : std::nullopt;
-    };
-    const AxleSweepSpec spec{.sweep = sweep,
-                             .travel = range_of(travel),
-                             .rack = range_of(rack),
-                             .roll_deg = range_of(roll),
-                             .newton = newton};
-    analysis = AnalyzeAxle(axle, AxlePathOf(axle, spec, axle.name()), newton);
-  }
+  if (!IsAxleSweepKind(sweep)) CheckedPath(sweep);
+  const auto range_of = [](const std::optional<Range>& r) {
+    return r ? std::optional(RangeOf(*r)) : std::nullopt;
+  };
+  const AxleSweepSpec spec{.sweep = sweep,
+                           .travel = range_of(travel),
+                           .rack = range_of(rack),
+                           .roll_deg = range_of(roll),
+                           .newton = newton};
+  const std::optional<AxleAnalysis> analysis = Interruptible([&] {
+    return std::optional(AnalyzeAxle(axle, AxlePathOf(axle, spec, axle.name()), newton));
+  });
   if (!analysis->complete() && (!analysis->design_solved() || !allow_incomplete)) {
     throw SweepFailure(axle.name() + ": " + analysis->failure());
   }
@@ -127,12 +129,19 @@ py::object Analyze(const Mechanism& mechanism, const std::optional<Range>& trave
   const NewtonOptions newton = NewtonOf(tolerance_mm, predictor);
   const bool steer = !rack.is_none() && !(py::isinstance<py::bool_>(rack) && !rack.cast<bool>());
   std::optional<TravelRange> rack_range;
-  if (steer && !py::isinstance<py::bool_>(rack)) rack_range = RangeOf(rack.cast<Range>());
+  if (steer && !py::isinstance<py::bool_>(rack)) {
+    const bool range =
+        py::isinstance<py::sequence>(rack) && !py::isinstance<py::str>(rack) && py::len(rack) == 3;
+    if (!range) {
+      throw py::type_error("rack must be None, True, False or (from, to, step) in mm, not " +
+                           std::string(py::str(rack.get_type().attr("__name__"))));
+    }
+    rack_range = RangeOf(rack.cast<Range>());
+  }
   ChannelTable table;
   std::string failure;
   bool design_solved = false;
-  {
-    py::gil_scoped_release release;
+  Interruptible([&] {
     std::optional<Mechanism> swept;
     if (travel) {
       MechanismDescription description = mechanism.description();
@@ -155,7 +164,7 @@ py::object Analyze(const Mechanism& mechanism, const std::optional<Range>& trave
       if (analysis.channels) table = std::move(*analysis.channels);
       if (!analysis.complete()) failure = analysis.failure();
     }
-  }
+  });
   if (!failure.empty() && (!design_solved || !allow_incomplete)) {
     throw SweepFailure(mechanism.name() + ": " + failure);
   }
@@ -217,6 +226,11 @@ PYBIND11_MODULE(_suspopt, m) {
       .def_static(
           "from_yaml",
           [](const std::string& text, const std::string& source) {
+            if (text.size() > limits::kMaxInputFileBytes) {
+              throw InputError(Printable(source, 200) + ": larger than " +
+                               std::to_string(limits::kMaxInputFileBytes >> 20) +
+                               " MiB, the limit for a mechanism file");
+            }
             py::gil_scoped_release release;
             return std::make_shared<Mechanism>(ParseMechanism(text, source));
           },
@@ -305,6 +319,7 @@ allow_incomplete) or its design does not solve.)");
   m.def(
       "load_axle",
       [](const std::string& path) {
+        CheckedPath(path);
         py::gil_scoped_release release;
         return std::make_shared<AxleMechanism>(LoadAxle(path));
       },
@@ -315,6 +330,7 @@ allow_incomplete) or its design does not solve.)");
   m.def(
       "load",
       [](const std::string& path) {
+        CheckedPath(path);
         py::gil_scoped_release release;
         return std::make_shared<Mechanism>(LoadMechanism(path));
       },

@@ -23,6 +23,8 @@
 #include "core/common/names.h"
 #include "core/kinematics/criterion.h"
 #include "problems/mechanism_synthesis.h"
+#include "python/arguments.h"
+#include "python/interruptible.h"
 #include "solvers/solver_registry.h"
 #include "usecases/identify.h"
 #include "usecases/optimize.h"
@@ -98,7 +100,7 @@ struct FitArguments {
     }
   }
   void Check() const {
-    if (solvers.empty()) throw InputError("solvers is empty: name at least one solver");
+    CheckItems(solvers, "solvers", /*required=*/true);
     RequireRange(max_iterations, 1, limits::kMaxFitIterations, "max_iterations");
     RequireRange(starts, 0, limits::kMaxRandomStarts, "starts");
     RequireRange(static_cast<double>(seed), 0, 4294967295.0, "seed");
@@ -107,23 +109,26 @@ struct FitArguments {
 
 TargetRequest TargetsOf(const std::string& targets, const std::map<std::string, double>& gradients,
                         const std::vector<std::string>& free) {
+  CheckItems(free, "free", /*required=*/false);
   std::vector<std::pair<Criterion, double>> rates = CriterionValues(gradients, "the gradient");
-  return {.curves_csv = targets, .gradients = std::move(rates), .free = free};
+  return {.curves_csv = CheckedPath(targets), .gradients = std::move(rates), .free = free};
 }
 
 std::shared_ptr<Mechanism> Shared(const std::optional<Mechanism>& m) {
   return m ? std::make_shared<Mechanism>(*m) : nullptr;
 }
 
-// Runs `fit` without the GIL; a UsageError (an unknown solver) is an InputError to Python.
+// Runs `fit` without the GIL, Ctrl-C stopping it (python/interruptible.h); a UsageError (an
+// unknown solver) is an InputError to Python.
 template <class Fit>
 auto Unlocked(Fit&& fit) {
-  py::gil_scoped_release release;
-  try {
-    return fit();
-  } catch (const UsageError& e) {
-    throw InputError(e.what());
-  }
+  return Interruptible([&] {
+    try {
+      return fit();
+    } catch (const UsageError& e) {
+      throw InputError(e.what());
+    }
+  });
 }
 
 OptimizeOutcome RunOptimize(const Mechanism& mechanism, const std::vector<std::string>& solvers,
@@ -171,7 +176,7 @@ IdentifyOutcome RunIdentify(const Mechanism& mechanism, const std::string& curve
   const FitArguments fit{solvers, loss, loss_scale, max_iterations, starts, seed};
   fit.Check();
   const RobustLoss robust_loss = fit.Loss();
-  IdentifySpec spec{.curves_csv = curves,
+  IdentifySpec spec{.curves_csv = CheckedPath(curves),
                     .mechanism_path = mechanism.name(),
                     .solvers = solvers,
                     .loss = robust_loss,
@@ -199,8 +204,21 @@ SynthesisOutcome RunSynthesize(const Mechanism& mechanism, const std::string& so
     for (const double q : *scale) RequireRange(q, 0.0, 1.0, "each scale coefficient");
     options.scale = WithPaperScales(mechanism, *scale);
   }
-  py::gil_scoped_release release;
-  return {Synthesize(mechanism, *solver, options)};
+  return Interruptible([&] { return SynthesisOutcome{Synthesize(mechanism, *solver, options)}; });
+}
+
+// pareto()'s NSGA-II and polish keywords, as `suspopt pareto` checks its options.
+void CheckParetoArguments(const std::vector<std::string>& objectives, int population,
+                          int generations, int polish_iterations,
+                          const std::vector<double>& reference) {
+  CheckItems(objectives, "objectives", /*required=*/false);
+  if (population % 4 != 0) {
+    throw InputError("population must be a multiple of 4, not " + std::to_string(population));
+  }
+  RequireRange(population, 8, 100000, "population");
+  RequireRange(generations, 0, 1000000, "generations");
+  RequireRange(polish_iterations, 1, limits::kMaxFitIterations, "polish_iterations");
+  for (const double r : reference) RequireRange(r, 1e-300, kMaxParetoReference, "each reference");
 }
 
 ParetoOutcome RunPareto(const Mechanism& mechanism, const std::vector<std::string>& objectives,
@@ -214,6 +232,7 @@ ParetoOutcome RunPareto(const Mechanism& mechanism, const std::vector<std::strin
   }
   RequireRange(static_cast<double>(seed), 0, 4294967295.0, "seed");
   RequireRange(threads, 1, 256, "threads");
+  CheckParetoArguments(objectives, population, generations, polish_iterations, reference);
   TargetRequest request = TargetsOf(targets, gradients, free);
   ParetoStudySpec spec{
       .targets = std::move(request),

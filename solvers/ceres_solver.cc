@@ -275,7 +275,7 @@ RoundResult SolveSparseRound(const CountingProblem& problem, const CeresOptions&
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
   if (radius > 0.0) options.initial_trust_region_radius = radius;
   BudgetCallback budget(problem);
-  if (problem.max_evaluations() > 0) options.callbacks.push_back(&budget);
+  options.callbacks.push_back(&budget);  // a budget, or an interrupt
   // The watch sees the free parameters' bounds only: the held ones sit on theirs throughout.
   Eigen::VectorXd watched_lower = lower, watched_upper = upper;
   for (Eigen::Index j = 0; j < x->size(); ++j) {
@@ -333,7 +333,7 @@ RoundResult SolveRound(const CountingProblem& problem, const CeresOptions& setti
   ceres::Solver::Options options = SolverOptions(settings, max_iterations);
   if (radius > 0.0) options.initial_trust_region_radius = radius;
   BudgetCallback budget(problem);
-  if (problem.max_evaluations() > 0) options.callbacks.push_back(&budget);
+  options.callbacks.push_back(&budget);  // a budget, or an interrupt
   ActiveBoundsWatch watch(y, lower, upper, CeresSolver::kStallSteps);
   if (watch_bounds) {
     options.callbacks.push_back(&watch);

@@ -21,6 +21,7 @@
 #include <thread>
 
 #include "core/common/error.h"
+#include "core/common/interrupt.h"
 #include "core/common/names.h"
 #include "core/io/memory_limit.h"
 #include "core/opt/scalarised_solves.h"
@@ -428,7 +429,7 @@ ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& option
     pagmo::nsga2 algorithm(1, 0.95, 10.0, 1.0 / static_cast<double>(nx), 50.0,
                            static_cast<unsigned>(options.seed));
     algorithm.set_bfe(evaluator);
-    for (int g = 0; g < options.generations; ++g) {
+    for (int g = 0; g < options.generations && !InterruptRequested(); ++g) {
       population = algorithm.evolve(population);
       if (options.progress) options.progress(g + 1, options.generations);
     }
@@ -449,7 +450,7 @@ ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& option
   std::vector<std::vector<double>> evolved_objectives;
   for (const ParetoDesign& d : evolved) evolved_objectives.push_back(d.objectives);
   const std::vector<std::size_t> evolved_front = NonDominated(evolved_objectives);
-  if (options.polisher != nullptr) {
+  if (options.polisher != nullptr && !InterruptRequested()) {
     const std::vector<PolishTask> tasks = PolishTasks(design, evolved, evolved_front, m);
     const Polish polish(objectives, options);
     std::vector<PolishOutcome> outcomes(tasks.size());

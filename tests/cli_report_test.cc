@@ -250,7 +250,51 @@ std::vector<testing::Case> HostileCases() {
   };
   std::string nul = record("analyze", "");
   nul.insert(5, 1, '\0');
+  // Records that once took gigabytes: 16 000 criteria with a field each of their own, a front of
+  // 12 000 designs each with a field of its own, 2000 designs to draw, 50 000 carrier points.
+  std::string criteria = ", \"criteria\": {";
+  for (int k = 0; k < 16000; ++k) {
+    criteria += (k ? ", " : "") + std::string("\"c") + std::to_string(k) + "\": {\"f" +
+                std::to_string(k) + "\": 1}";
+  }
+  const std::string ids =
+      ", \"joint_ids\": [\"lower_arm.rear\", \"lower_arm.front\", \"toe_link.inner\", "
+      "\"upper_arm.rear\", \"upper_arm.front\"]";
+  std::string front = ids + ", \"objectives\": [\"rms_toe\"], \"best\": {\"rms_toe\": "
+                            "{\"design\": 0}}, \"front\": [";
+  for (int k = 0; k < 12000; ++k) {
+    front += (k ? ", " : "") + std::string("{\"x") + std::to_string(k) + "\": 1}";
+  }
+  std::string objectives = ids + ", \"objectives\": [", best = ", \"best\": {",
+              designs = ", \"front\": [";
+  for (int k = 0; k < 2000; ++k) {
+    const std::string name = "\"o" + std::to_string(k) + "\"";
+    objectives += (k ? ", " : "") + name;
+    best += (k ? ", " : "") + name + ": {\"design\": " + std::to_string(k) + "}";
+    designs += (k ? ", " : "") + std::string("{\"joints\": []}");
+  }
+  std::string carrier = testing::ReadFile(testing::ExamplePath("paper_3link_rear.yaml"));
+  std::string points;
+  for (int k = 0; k < 50000; ++k) points += "  p" + std::to_string(k) + ": [0, 0, 0]\n";
+  carrier = testing::Replaced(carrier, "\ncarrier:", "\ncarrier:\n" + points + "#");
   return {
+      c("16 000 criteria of their own fields", record("optimize", criteria + "}"), 1,
+        "r.json: criteria: 16000 criteria, more than the 1000 a record may hold"),
+      c("a criterion's unknown field", record("optimize", ", \"criteria\": {\"toe\": {\"x\": 1}}"),
+        1, "r.json: criteria.toe.x: not a field of optimize's criteria"),
+      c("a front of 12 000 designs of their own fields", record("pareto", front + "]"), 1,
+        "r.json: front[0].x0: not a field of a front design"),
+      c("2000 objectives", record("pareto", objectives + "]" + best + "}" + designs + "]"), 1,
+        "r.json: objectives: 2000 objectives, more than the 64 a record may hold"),
+      c("50 000 carrier points to draw",
+        "{\"command\": \"analyze\", \"mechanism_file\": " + json(carrier).dump() + "}", 1,
+        "r.json: mechanism_file: 50009 points to draw, more than the 200 a page holds"),
+      c("an axle's record",
+        "{\"command\": \"optimize\", \"axle\": \"pushrod-axle\", \"mechanism_file\": " +
+            mechanism + "}",
+        1,
+        "r.json: axle: the record of an axle's optimize: the report draws a corner's records; an "
+        "axle's page is not built yet"),
       c("not JSON", "{\"command\": ", 1, "r.json: not JSON: "),
       c("a NUL byte", nul, 1, "r.json: byte 6: a NUL byte"),
       c("a list", "[1, 2]", 1, "r.json: command: expected a JSON object"),
@@ -288,8 +332,8 @@ std::vector<testing::Case> HostileCases() {
       c("a Pareto best design beyond the front",
         record("pareto",
                ", \"joint_ids\": [\"lower_arm.rear\", \"lower_arm.front\", \"toe_link.inner\", "
-               "\"upper_arm.rear\", \"upper_arm.front\"], \"front\": [{\"joints\": []}], "
-               "\"best\": {\"rms_toe\": {\"design\": 7}}"),
+               "\"upper_arm.rear\", \"upper_arm.front\"], \"objectives\": [\"rms_toe\"], "
+               "\"front\": [{\"joints\": []}], \"best\": {\"rms_toe\": {\"design\": 7}}"),
         1, "r.json: best.rms_toe.design: expected a design of the front, 0 to 0"),
       testing::Case{.label = "a template without the placeholder",
                     .input = "",

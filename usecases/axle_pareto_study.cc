@@ -110,7 +110,8 @@ nlohmann::json ToJson(const AxleParetoReport& report) {
                        {"tolerance", problem.tolerances()[t]}});
   }
   const ParetoResult& s = report.search;
-  return {{"axle", problem.initial().left.name},
+  return {{"command", "pareto"},
+          {"axle", problem.initial().left.name},
           {"sides", problem.initial().mirrored() ? "mirrored" : "free"},
           {"coordinates", problem.parameter_count()},
           {"targets", std::move(targets)},

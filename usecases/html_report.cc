@@ -78,8 +78,10 @@ Mechanism OnPageGrid(const Mechanism& mechanism) {
   return Mechanism(std::move(coarse));
 }
 
-// One design swept: its frames (every point, flat, 0.001 mm) and every channel's curve.
-json DesignJson(const std::string& label, const Mechanism& file, json* topology, json* channels) {
+// One design swept: its frames (every point, flat, 0.001 mm) and every channel's curve. Throws
+// InputError "SOURCE: mechanism_file: ..." for a mechanism of more than kMaxPagePoints points.
+json DesignJson(const std::string& label, const Mechanism& file, const std::string& source,
+                json* topology, json* channels) {
   const Mechanism mechanism = OnPageGrid(file);
   const TravelAnalysis analysis = AnalyzeTravel(mechanism, {.with_channels = true});
   json design = {{"label", label}, {"complete", analysis.complete()}};
@@ -89,6 +91,11 @@ json DesignJson(const std::string& label, const Mechanism& file, json* topology,
     return design;
   }
   const MechanismScene scene = SceneOf(mechanism, analysis.sweep);
+  if (scene.points.size() > kMaxPagePoints) {
+    throw InputError(source + ": mechanism_file: " + std::to_string(scene.points.size()) +
+                     " points to draw, more than the " + std::to_string(kMaxPagePoints) +
+                     " a page holds");
+  }
   if (topology->is_null()) *topology = TopologyJson(scene);
   json frames = json::array();
   for (const std::vector<Vec3>& frame : scene.frames) {
@@ -124,28 +131,23 @@ json DesignJson(const std::string& label, const Mechanism& file, json* topology,
   return design;
 }
 
-// A table of the record's "criteria" object: a row per criterion, a column per scalar field.
-json CriteriaTable(const json& criteria, const std::string& title) {
+// A table of `entries` (objects the record reader checked): a row per entry, a column per one of
+// `fields` that some entry gives, in `fields`' order; `first` heads the rows' own column.
+json FieldTable(const std::string& title, const std::string& first, const json& entries,
+                const std::vector<std::string>& fields, bool keyed) {
   std::vector<std::string> columns;
-  for (const auto& [name, fields] : criteria.items()) {
-    if (!fields.is_object()) continue;
-    for (const auto& [key, value] : fields.items()) {
-      if (value.is_primitive() && std::find(columns.begin(), columns.end(), key) == columns.end()) {
-        columns.push_back(key);
-      }
-    }
+  for (const std::string& field : fields) {
+    const bool given = std::any_of(entries.begin(), entries.end(),
+                                   [&](const json& entry) { return entry.contains(field); });
+    if (given) columns.push_back(field);
   }
   json rows = json::array();
-  for (const auto& [name, fields] : criteria.items()) {
-    if (!fields.is_object()) continue;
-    json row = json::array({name});
-    for (const std::string& c : columns) {
-      const auto it = fields.find(c);
-      row.push_back(it != fields.end() && it->is_primitive() ? *it : json(nullptr));
-    }
+  for (const auto& [name, entry] : entries.items()) {
+    json row = keyed ? json::array({name}) : json::array();
+    for (const std::string& c : columns) row.push_back(entry.value(c, json(nullptr)));
     rows.push_back(std::move(row));
   }
-  columns.insert(columns.begin(), "criterion");
+  if (keyed) columns.insert(columns.begin(), first);
   return {{"title", title}, {"columns", columns}, {"rows", std::move(rows)}};
 }
 
@@ -224,12 +226,29 @@ json Summary(const json& top) {
 
 }  // namespace
 
+json RecordTables(const ResultRecord& record) {
+  json tables = json::array();
+  if (const auto it = record.json.find("criteria"); it != record.json.end()) {
+    tables.push_back(FieldTable(
+        "criteria, as the " + std::string(ToString(record.command)) + " record gives them",
+        "criterion", *it, CriterionFields(record.command), /*keyed=*/true));
+  }
+  tables.push_back(JointsTable(record.mechanism, record.designs));
+  if (record.command == ResultCommand::kPareto) {
+    std::vector<std::string> fields = {"design", "origin"};
+    fields.insert(fields.end(), record.objectives.begin(), record.objectives.end());
+    tables.push_back(FieldTable("the Pareto front", "", record.json.at("front"), fields,
+                                /*keyed=*/false));
+  }
+  return tables;
+}
+
 json ReportData(const ResultRecord& record) {
   json topology;
   json channels = json::object();
   json designs = json::array();
   designs.push_back(DesignJson(record.designs.empty() ? "design" : "initial", record.mechanism,
-                               &topology, &channels));
+                               record.path, &topology, &channels));
   for (const ResultDesign& d : record.designs) {
     std::optional<Mechanism> mechanism;
     try {
@@ -241,7 +260,7 @@ json ReportData(const ResultRecord& record) {
                          {"failure", std::string("not a valid mechanism: ") + e.what()}});
       continue;
     }
-    designs.push_back(DesignJson(d.label, *mechanism, &topology, &channels));
+    designs.push_back(DesignJson(d.label, *mechanism, record.path, &topology, &channels));
   }
   json order = json::array();
   for (const std::string_view c : kCriteriaColumns) {
@@ -255,28 +274,7 @@ json ReportData(const ResultRecord& record) {
     }
   }
   json tables = json::array({VariationTable(designs)});
-  if (const auto it = record.json.find("criteria"); it != record.json.end() && it->is_object()) {
-    tables.push_back(CriteriaTable(
-        *it, "criteria, as the " + std::string(ToString(record.command)) + " record gives them"));
-  }
-  tables.push_back(JointsTable(record.mechanism, record.designs));
-  if (record.command == ResultCommand::kPareto) {
-    const json& front = record.json.at("front");
-    json columns = json::array();
-    json rows = json::array();
-    for (const auto& [key, value] : front[0].items()) {
-      if (value.is_primitive()) columns.push_back(key);
-    }
-    for (const json& d : front) {
-      json row = json::array();
-      for (const json& c : columns) {
-        const auto it = d.is_object() ? d.find(c.get<std::string>()) : d.end();
-        row.push_back(d.is_object() && it != d.end() && it->is_primitive() ? *it : json(nullptr));
-      }
-      rows.push_back(std::move(row));
-    }
-    tables.push_back({{"title", "the Pareto front"}, {"columns", columns}, {"rows", rows}});
-  }
+  for (json& table : RecordTables(record)) tables.push_back(std::move(table));
   json data = {{"title", record.mechanism.name() + ": " + std::string(ToString(record.command))},
                {"command", std::string(ToString(record.command))},
                {"mechanism", record.mechanism.name()},

@@ -18,11 +18,21 @@ namespace suspopt {
 // The most travel positions a page holds: a finer travel is drawn at a coarser step (the data's
 // "note" says which).
 inline constexpr std::size_t kMaxPagePositions = 1001;
+// The most points a page draws per position (a corner has 15 to 40): a mechanism file with
+// thousands of carrier points would make a page of hundreds of megabytes.
+inline constexpr std::size_t kMaxPagePoints = 200;
+
+// The record's own tables, as the page shows them: its "criteria" (a column per field of
+// CriterionFields that some criterion gives), the chassis joints of every design (where each
+// is, how far it moved, its envelope use) and, for pareto, the front (design, origin and the
+// objectives). Linear in the record's size.
+nlohmann::json RecordTables(const ResultRecord& record);
 
 // What the page shows, as the JSON its script reads (docs/report.md "The page's data"): every
 // design swept over the mechanism's travel (its scene, MechanismScene, and every applicable
 // channel), the tables, the summary. A design that does not assemble over the whole travel keeps
-// the part it reached and says why under "failure".
+// the part it reached and says why under "failure". Throws InputError for a mechanism of more
+// than kMaxPagePoints points.
 nlohmann::json ReportData(const ResultRecord& record);
 
 // `page_template` (the bundled page, web/report.html built) with `data` in place of its one

@@ -101,6 +101,7 @@ AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec)
   auto problem = std::make_shared<const AxleDesignProblem>(std::move(design), spec.design);
   CheckEveryTargetMoves(problem);
   result.problem = problem;
+  result.identification = spec.estimate;
   const Eigen::VectorXd start = problem->start();
   result.initial_curves = *problem->Curves(start);
   result.initial_deviation = problem->Deviations(result.initial_curves);
@@ -261,7 +262,8 @@ nlohmann::json ToJson(const AxleOptimizeResult& result) {
     }
     coordinates.push_back(std::move(entry));
   }
-  return {{"axle", problem.initial().left.name},
+  return {{"command", result.identification ? "identify" : "optimize"},
+          {"axle", problem.initial().left.name},
           {"status", ToString(result.status)},
           {"sides", problem.initial().mirrored() ? "mirrored" : "free"},
           {"coordinates", std::move(coordinates)},

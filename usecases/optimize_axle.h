@@ -42,6 +42,7 @@ std::string_view ToString(AxleOptimizeStatus status);
 
 struct AxleOptimizeResult {
   std::shared_ptr<const AxleDesignProblem> problem;  // targets, coordinates, tolerances, start
+  bool identification = false;                      // AxleOptimizeSpec::estimate: `identify`
   AxleOptimizeStatus status = AxleOptimizeStatus::kNoDesign;
   std::vector<SolverSummary> runs = {};  // one per solver, in the spec's order
   std::size_t best = 0;                  // meaningless for kNoDesign

@@ -89,22 +89,99 @@ ResultDesign ResultJoints(const RecordReader& r, const json& top, const Mechanis
   return design;
 }
 
-// pareto: the front design best in each objective ("best"), with its joints from "front".
+// "criteria": at most kMaxRecordCriteria objects, each of CriterionFields(command)'s fields with
+// scalar values (what the report's table shows: a column per field, in linear time).
+void CheckCriteria(const RecordReader& r, const json& top, ResultCommand command) {
+  const auto it = top.find("criteria");
+  if (it == top.end()) return;
+  if (!it->is_object()) r.Fail("criteria", "expected an object of criteria");
+  if (it->size() > kMaxRecordCriteria) {
+    r.Fail("criteria", std::to_string(it->size()) + " criteria, more than the " +
+                           std::to_string(kMaxRecordCriteria) + " a record may hold");
+  }
+  const std::vector<std::string>& fields = CriterionFields(command);
+  for (const auto& [name, criterion] : it->items()) {
+    const std::string where = "criteria." + Printable(name, 64);
+    if (!criterion.is_object()) r.Fail(where, "expected an object");
+    for (const auto& [key, value] : criterion.items()) {
+      if (std::find(fields.begin(), fields.end(), key) == fields.end()) {
+        r.Fail(where + "." + Printable(key, 64),
+               "not a field of " + std::string(ToString(command)) + "'s criteria");
+      }
+      if (!value.is_primitive()) r.Fail(where + "." + key, "expected a number, text or null");
+    }
+  }
+}
+
+// pareto's "objectives": names, at most kMaxRecordObjectives.
+std::vector<std::string> Objectives(const RecordReader& r, const json& top) {
+  const json& objectives = r.Member(top, "objectives", "");
+  if (!objectives.is_array() || objectives.empty()) {
+    r.Fail("objectives", "expected a list of objective names");
+  }
+  if (objectives.size() > kMaxRecordObjectives) {
+    r.Fail("objectives", std::to_string(objectives.size()) + " objectives, more than the " +
+                             std::to_string(kMaxRecordObjectives) + " a record may hold");
+  }
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < objectives.size(); ++k) {
+    const std::string where = "objectives[" + std::to_string(k) + "]";
+    if (!objectives[k].is_string()) r.Fail(where, "expected a name");
+    const std::string name = objectives[k].get<std::string>();
+    if (name.empty() || name == "design" || name == "origin" || name == "joints" ||
+        std::find(names.begin(), names.end(), name) != names.end()) {
+      r.Fail(where, Quoted(name) + " is empty, repeated or a front design's own field");
+    }
+    names.push_back(name);
+  }
+  return names;
+}
+
+// pareto's "front": at most kMaxRecordFront objects of "design", "origin", the objectives (numbers
+// or null) and "joints".
+void CheckFront(const RecordReader& r, const json& front, const std::vector<std::string>& names) {
+  if (!front.is_array() || front.empty()) r.Fail("front", "expected a list of designs");
+  if (front.size() > kMaxRecordFront) {
+    r.Fail("front", std::to_string(front.size()) + " designs, more than the " +
+                        std::to_string(kMaxRecordFront) + " a record may hold");
+  }
+  for (std::size_t d = 0; d < front.size(); ++d) {
+    const std::string where = "front[" + std::to_string(d) + "]";
+    if (!front[d].is_object()) r.Fail(where, "expected an object");
+    for (const auto& [key, value] : front[d].items()) {
+      const bool objective = std::find(names.begin(), names.end(), key) != names.end();
+      if (key == "joints") continue;
+      if (key != "design" && key != "origin" && !objective) {
+        r.Fail(where + "." + Printable(key, 64), "not a field of a front design");
+      }
+      if (!value.is_primitive()) r.Fail(where + "." + key, "expected a number, text or null");
+    }
+  }
+}
+
+// pareto: the front design best in each objective ("best"), with its joints from "front";
+// *names the objectives.
 std::vector<ResultDesign> FrontDesigns(const RecordReader& r, const json& top,
-                                       const Mechanism& mechanism) {
+                                       const Mechanism& mechanism,
+                                       std::vector<std::string>* objective_names) {
   const json& ids = r.Member(top, "joint_ids", "");
   std::vector<std::string> expected;
   for (const ChassisJointInfo& j : mechanism.chassis_joints()) expected.push_back(j.id);
   if (!ids.is_array() || ids != json(expected)) {
     r.Fail("joint_ids", "expected the mechanism's chassis joints, in its order");
   }
+  *objective_names = Objectives(r, top);
+  const std::vector<std::string>& names = *objective_names;
   const json& front = r.Member(top, "front", "");
-  if (!front.is_array() || front.empty()) r.Fail("front", "expected a list of designs");
+  CheckFront(r, front, names);
   const json& best = r.Member(top, "best", "");
   if (!best.is_object() || best.empty()) r.Fail("best", "expected an object per objective");
   std::map<std::size_t, std::vector<std::string>> chosen;  // front index → objectives it leads
   for (const auto& [objective, entry] : best.items()) {
     const std::string where = "best." + Printable(objective, 64);
+    if (std::find(names.begin(), names.end(), objective) == names.end()) {
+      r.Fail(where, "not one of the record's objectives");
+    }
     const json design = entry.is_object() ? entry.value("design", json()) : json();
     if (!design.is_number_unsigned() || design.get<std::size_t>() >= front.size()) {
       r.Fail(where + ".design",
@@ -112,10 +189,13 @@ std::vector<ResultDesign> FrontDesigns(const RecordReader& r, const json& top,
     }
     chosen[design.get<std::size_t>()].push_back(objective);
   }
+  if (chosen.size() > kMaxRecordDesigns) {
+    r.Fail("best", std::to_string(chosen.size()) + " designs to draw, more than the " +
+                       std::to_string(kMaxRecordDesigns) + " a page holds");
+  }
   std::vector<ResultDesign> designs;
   for (const auto& [index, objectives] : chosen) {
     const std::string where = "front[" + std::to_string(index) + "]";
-    if (!front[index].is_object()) r.Fail(where, "expected an object");
     const json& joints = r.Member(front[index], "joints", where);
     if (!joints.is_array() || joints.size() != expected.size()) {
       r.Fail(where + ".joints", "expected " + std::to_string(expected.size()) + " joints");
@@ -135,6 +215,32 @@ std::vector<ResultDesign> FrontDesigns(const RecordReader& r, const json& top,
 
 }  // namespace
 
+const std::vector<std::string>& CriterionFields(ResultCommand command) {
+  static const std::vector<std::string> kNone;
+  static const std::vector<std::string> kSynthesize = {
+      "unit", "initial_max", "imposed_max", "achieved_max", "rms_deviation", "max_deviation",
+      "reduction"};
+  static const std::vector<std::string> kOptimize = {"unit",
+                                                     "tolerance",
+                                                     "held",
+                                                     "initial_weighted_rms_deviation",
+                                                     "per_joint_weighted_rms_deviation",
+                                                     "weighted_rms_deviation",
+                                                     "max_abs_deviation",
+                                                     "reference_max_abs_deviation"};
+  switch (command) {
+    case ResultCommand::kSynthesize:
+      return kSynthesize;
+    case ResultCommand::kOptimize:
+    case ResultCommand::kIdentify:
+      return kOptimize;
+    case ResultCommand::kAnalyze:
+    case ResultCommand::kPareto:
+      return kNone;
+  }
+  return kNone;
+}
+
 std::string_view ToString(ResultCommand command) {
   for (const auto& [c, name] : kCommands) {
     if (c == command) return name;
@@ -147,6 +253,10 @@ ResultRecord ParseResult(std::string_view text, const std::string& path) {
   const RecordReader r(path);
   if (!top.is_object()) r.Fail("command", "expected a JSON object with a \"command\"");
   const std::string name = r.String(top, "command", "");
+  if (top.contains("axle")) {
+    r.Fail("axle", "the record of an axle's " + Printable(name, 20) +
+                       ": the report draws a corner's records; an axle's page is not built yet");
+  }
   const auto known = std::find_if(kCommands.begin(), kCommands.end(),
                                   [&](const auto& c) { return c.second == name; });
   if (known == kCommands.end()) {
@@ -154,7 +264,9 @@ ResultRecord ParseResult(std::string_view text, const std::string& path) {
   }
   Mechanism mechanism =
       ParseMechanism(r.String(top, "mechanism_file", ""), path + " mechanism_file");
+  CheckCriteria(r, top, known->first);
   std::vector<ResultDesign> designs;
+  std::vector<std::string> objectives;
   switch (known->first) {
     case ResultCommand::kAnalyze:
       break;
@@ -164,13 +276,14 @@ ResultRecord ParseResult(std::string_view text, const std::string& path) {
       designs.push_back(ResultJoints(r, top, mechanism));
       break;
     case ResultCommand::kPareto:
-      designs = FrontDesigns(r, top, mechanism);
+      designs = FrontDesigns(r, top, mechanism, &objectives);
       break;
   }
   return {.path = path,
           .command = known->first,
           .mechanism = std::move(mechanism),
           .designs = std::move(designs),
+          .objectives = std::move(objectives),
           .json = std::move(top)};
 }
 

@@ -27,14 +27,33 @@ struct ResultRecord {
   ResultCommand command = ResultCommand::kAnalyze;
   Mechanism mechanism;                // the record's "mechanism_file": the initial design
   std::vector<ResultDesign> designs;  // none for analyze; pareto: the best design per objective
-  nlohmann::json json;                // the record itself, for its tables
+  std::vector<std::string> objectives;  // pareto: the front's objectives, in its order
+  nlohmann::json json;                  // the record itself, for its tables
 };
+
+// The most a record may hold (what a run writes is far below; beyond is a hostile record, whose
+// page would take gigabytes): criteria, front designs, objectives, and distinct best designs
+// drawn on a page beside the initial one.
+inline constexpr std::size_t kMaxRecordCriteria = 1000;
+inline constexpr std::size_t kMaxRecordFront = 100000;
+inline constexpr std::size_t kMaxRecordObjectives = 64;
+inline constexpr std::size_t kMaxRecordDesigns = 12;
+
+// The fields a command's writer gives each entry of its "criteria" (synthesize: initial_max,
+// imposed_max, ...; optimize and identify: tolerance, weighted_rms_deviation, ...; none for
+// analyze and pareto): the columns of the report's criteria table.
+const std::vector<std::string>& CriterionFields(ResultCommand command);
 
 // Reads the record a command wrote (`analyze --out FILE.json`, `synthesize --report`, `optimize
 // --report`, `identify --report`, `pareto`'s pareto.json). Throws InputError with one line naming
-// the file and the key: not JSON, no or an unknown "command", a "mechanism_file" the mechanism
-// reader refuses ("PATH mechanism_file:LINE: KEY: ..."), joints that are missing, repeated,
-// unknown, not three finite numbers within limits::kMaxCoordinateMm, a front design out of range.
+// the file and the key: not JSON, no or an unknown "command", an axle's record (its page is not
+// built), a "mechanism_file" the mechanism reader refuses ("PATH mechanism_file:LINE: KEY: ..."),
+// joints that are missing, repeated, unknown, not three finite numbers within
+// limits::kMaxCoordinateMm; "criteria" that is not an object of at most kMaxRecordCriteria
+// objects of CriterionFields' fields with numbers, strings, booleans or null; a front that is
+// not at most kMaxRecordFront objects of the fields pareto writes ("design", "origin", the
+// objectives, "joints"), more than kMaxRecordObjectives objectives, a best design out of range,
+// more than kMaxRecordDesigns distinct best designs.
 ResultRecord ReadResult(const std::string& path);
 ResultRecord ParseResult(std::string_view text, const std::string& path);
 

@@ -1,5 +1,6 @@
 suspopt_library(suspopt_common common
   dense_decompositions.cc
+  interrupt.cc
   names.cc
   utf8.cc)
 target_include_directories(suspopt_common PUBLIC

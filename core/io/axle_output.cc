@@ -60,7 +60,8 @@ void WriteAxleFile(const std::string& path, const AxleMechanism& axle, const Axl
       units[c.name] = c.unit;
       definitions[c.name] = c.definition;
     }
-    const nlohmann::json json{{"axle", axle.name()},
+    const nlohmann::json json{{"command", "analyze"},
+                              {"axle", axle.name()},
                               {"sweep", sweep.path.kind},
                               {"positions", sweep.path.size()},
                               {"solved", sweep.solved_count()},

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/common/interrupt.h"
+
 namespace suspopt {
 namespace {
 
@@ -121,6 +123,7 @@ bool CountingProblem::AllWritten(const char* method, const char* output, const d
 bool CountingProblem::Residuals(const double* x, double* residuals, double* jacobian) const {
   ++residuals_;
   if (jacobian != nullptr) ++jacobians_;
+  if (Interrupted()) return false;
   const long m = residual_rows_, n = parameters_;
   MarkUnwritten(residuals, m);
   if (jacobian != nullptr) MarkUnwritten(jacobian, m * n);
@@ -144,6 +147,7 @@ bool CountingProblem::SparseResiduals(const double* x, double* residuals,
                                       double* jacobian_values) const {
   ++residuals_;
   if (jacobian_values != nullptr) ++jacobians_;
+  if (Interrupted()) return false;
   if (sparsity_ == nullptr) {
     Violation("SparseResiduals asked of a problem with no sparsity pattern");
     ++failed_;
@@ -171,6 +175,7 @@ bool CountingProblem::SparseResiduals(const double* x, double* residuals,
 bool CountingProblem::Objective(const double* x, double* value, double* gradient) const {
   ++objectives_;
   if (gradient != nullptr) ++gradients_;
+  if (Interrupted()) return false;
   MarkUnwritten(value, 1);
   if (gradient != nullptr) MarkUnwritten(gradient, parameters_);
   const bool ok =
@@ -189,6 +194,7 @@ bool CountingProblem::Objective(const double* x, double* value, double* gradient
 bool CountingProblem::Constraints(const double* x, double* values, double* jacobian) const {
   ++constraints_;
   if (jacobian != nullptr) ++constraint_jacobians_;
+  if (Interrupted()) return false;
   const long m = constraint_rows_, n = parameters_;
   MarkUnwritten(values, m);
   if (jacobian != nullptr) MarkUnwritten(jacobian, m * n);
@@ -250,7 +256,14 @@ EvaluationCounts CountingProblem::counts() const {
 }
 
 bool CountingProblem::budget_exhausted() const {
-  return limits_.max_evaluations > 0 && residuals_ + objectives_ >= limits_.max_evaluations;
+  return InterruptRequested() ||
+         (limits_.max_evaluations > 0 && residuals_ + objectives_ >= limits_.max_evaluations);
+}
+
+bool CountingProblem::Interrupted() const {
+  if (!InterruptRequested()) return false;
+  ++failed_;
+  return true;
 }
 
 std::vector<HistoryPoint> CountingProblem::history() const {

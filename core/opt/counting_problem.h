@@ -126,13 +126,17 @@ class CountingProblem final : public Problem {
   std::string contract_violation() const;
 
   EvaluationCounts counts() const;
-  // True once the function evaluations reached limits.max_evaluations (never without a budget).
+  // True once the function evaluations reached limits.max_evaluations (never without a budget),
+  // or once an interrupt is requested (core/common/interrupt.h): every solver stops at its first
+  // check, and every evaluation after the request fails without calling the problem.
   bool budget_exhausted() const;
   int max_evaluations() const { return limits_.max_evaluations; }
   std::vector<HistoryPoint> history() const;
 
  private:
   void Record(const double* x, double cost) const;
+  // Whether an interrupt is requested; counts the evaluation it refuses as failed.
+  bool Interrupted() const;
   // The evaluation's result; false, with the exception recorded as the violation, when it throws
   // (an exception must not cross a solver library's callback).
   template <class Evaluation>

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/common/input_limits.h"
+#include "core/common/interrupt.h"
 #include "core/opt/first_order_error.h"
 
 namespace suspopt {
@@ -175,6 +176,11 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
       return finish();
     }
   }
+  if (InterruptRequested()) {
+    summary.status = SolverStatus::kFailed;
+    summary.message = "interrupted before the solve began";
+    return finish();
+  }
   summary.initial_cost = CostAt(problem, start);
   CountingProblem counted(problem, start, limits);
   summary.status = SolverStatus::kFailed;
@@ -193,6 +199,13 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
   }
   summary.evaluations += counted.counts();
   if (limits.record_history && summary.history.empty()) summary.history = counted.history();
+  if (InterruptRequested()) {
+    // No evaluation more: the caller stops (a Python callback is not called again).
+    summary.status = SolverStatus::kFailed;
+    summary.message = "interrupted (" + summary.message + ")";
+    if (summary.parameters.size() != problem.parameter_count()) summary.parameters = start;
+    return finish();
+  }
   if (summary.parameters.size() != problem.parameter_count()) {
     summary.parameters = start;
     if (summary.status == SolverStatus::kConverged) summary.status = SolverStatus::kFailed;

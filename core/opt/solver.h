@@ -77,7 +77,11 @@ class Solver {
   // non-finite output into a failed evaluation (the solver then rejects the step where its method
   // can, and otherwise stops with kNumericalFailure); turns an exception inside the solver into
   // kFailed with its message; then evaluates the result's cost and constraint violation (a
-  // result that cannot be evaluated is not converged) and times the whole. Never throws.
+  // result that cannot be evaluated is not converged; one that stayed at the start after every
+  // step failed to evaluate, where the gradient is not small, is kNumericalFailure) and times
+  // the whole. An interrupt request (core/common/interrupt.h) stops it: the evaluations after
+  // it fail without calling the problem, the solver stops at its next check, and the summary is
+  // kFailed "interrupted ..." without another evaluation. Never throws.
   SolverSummary Solve(const Problem& problem, const SolveLimits& limits = {}) const;
 
   virtual std::string name() const = 0;

@@ -16,7 +16,11 @@ target_link_libraries(targets_csv_fuzz PRIVATE suspopt_core)
 add_executable(study_reader_fuzz study_reader_fuzz.cc ${PROJECT_SOURCE_DIR}/benchmarks/study.cc
                                  ${PROJECT_SOURCE_DIR}/benchmarks/run_record.cc)
 target_link_libraries(study_reader_fuzz PRIVATE suspopt_core)
-add_executable(result_record_fuzz result_record_fuzz.cc ${PROJECT_SOURCE_DIR}/usecases/result_record.cc)
+add_executable(result_record_fuzz result_record_fuzz.cc
+               ${PROJECT_SOURCE_DIR}/usecases/result_record.cc
+               ${PROJECT_SOURCE_DIR}/usecases/html_report.cc
+               ${PROJECT_SOURCE_DIR}/usecases/analyze.cc
+               ${PROJECT_SOURCE_DIR}/usecases/mechanism_scene.cc)
 target_link_libraries(result_record_fuzz PRIVATE suspopt_core)
 foreach(name mechanism_reader_fuzz nist_reader_fuzz targets_csv_fuzz study_reader_fuzz
              result_record_fuzz)

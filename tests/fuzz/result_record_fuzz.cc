@@ -1,11 +1,13 @@
 // libFuzzer target: the result-record reader of `suspopt report` (docs/report.md "Records"). Any
 // input gives a record or an InputError; every other exception, a crash, a hang or a leak is a
-// bug. An accepted record holds every chassis joint of its mechanism in each of its designs.
+// bug. An accepted record holds every chassis joint of its mechanism in each of its designs, and
+// the report's tables of it (criteria, joints, front) are built, in time linear in its size.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
 #include "core/common/error.h"
+#include "usecases/html_report.h"
 #include "usecases/result_record.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -18,6 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!p.allFinite()) __builtin_trap();
       }
     }
+    if (suspopt::RecordTables(record).empty()) __builtin_trap();
   } catch (const suspopt::InputError&) {
   }
   return 0;

@@ -5,7 +5,10 @@ suspopt command."""
 import json
 import os
 import pathlib
+import signal
 import subprocess
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -175,6 +178,7 @@ def test_identify_gives_each_coordinate_its_standard_error(tmp_path):
 @pytest.mark.parametrize("kwargs, message", [
     ({"solvers": ["nope"]}, "unknown solver 'nope'"),
     ({"solvers": []}, "solvers is empty"),
+    ({"solvers": ["ceres", "ceres"]}, "solvers: 'ceres' given twice"),
     ({"starts": -1}, "starts must be in"),
     ({"max_iterations": 0}, "max_iterations must be in"),
     ({"loss": "l1"}, "unknown loss 'l1'"),
@@ -320,7 +324,10 @@ def test_pareto_writes_the_command_lines_front(tmp_path):
     ("pareto", {"population": 7}, "multiple of 4"),
     ("pareto", {"generations": -1}, "generations"),
     ("pareto", {"polish": "x"}, "unknown solver 'x'"),
-    ("pareto", {"polish_iterations": 0}, "polish-iterations"),
+    ("pareto", {"polish_iterations": 0}, "polish_iterations must be in"),
+    ("pareto", {"generations": -1}, "^generations must be in"),
+    ("pareto", {"objectives": ["toe", "toe"]}, "objectives: 'toe' given twice"),
+    ("pareto", {"free": ["toe", "toe"]}, "free: 'toe' given twice"),
     ("pareto", {"reference": [float("nan"), 1.0]}, "reference"),
     ("pareto", {"objectives": ["toe"]}, "at least two objectives"),
     ("pareto", {"objectives": ["toe", "nope"]}, "unknown criterion 'nope'"),
@@ -469,3 +476,128 @@ def test_an_axle_rolls_by_the_angle_asked_with_both_sides_columns():
         axle.analyze("roll", travel=(-400.0, 400.0, 10.0))
     with pytest.raises(suspopt.InputError, match="no axle block"):
         suspopt.load_axle(str(EXAMPLES / "pushrod_front.yaml"))
+
+
+# --- Hostile calls (docs/robustness.md "The Python module") ------------------------------------
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"targets": ["bump:toe_deg_left=0"], "solvers": []}, "solvers is empty"),
+    ({"targets": ["bump:toe_deg_left=0"], "solvers": ["ceres", "ceres"]},
+     "solvers: 'ceres' given twice"),
+    ({"targets": ["bump:toe_deg_left=0", "bump:toe_deg_left=0"]},
+     "targets: 'bump:toe_deg_left=0' given twice"),
+    ({"targets": ["bump:toe_deg_left=0"], "vary": ["joints", "joints"]},
+     "vary: 'joints' given twice"),
+    ({"targets": ["bump:toe_deg_left=0"], "max_iterations": 0}, "max_iterations must be in"),
+    ({}, "give targets= or curves="),
+    ({"targets": ["bump:camber_deg_left=2"], "vary": ["rockers"]},
+     "no point of the groups varied"),
+])
+def test_bad_axle_options_raise_input_error(kwargs, message):
+    with pytest.raises(suspopt.InputError, match=message):
+        suspopt.optimize_axle(str(EXAMPLES / "pushrod_axle.yaml"), **kwargs)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: suspopt.load("a.yaml\0.csv"),
+    lambda: suspopt.load_axle(str(EXAMPLES / "pushrod_axle.yaml") + "\0x"),
+    lambda: suspopt.optimize_axle(str(EXAMPLES / "pushrod_axle.yaml"), curves=["m.csv\0"]),
+    lambda: suspopt.load_axle(str(EXAMPLES / "pushrod_axle.yaml")).analyze("m.csv\0.csv"),
+    lambda: suspopt.identify(suspopt.load(str(EXAMPLES / "paper_3link_rear.yaml")), "c\0.csv"),
+])
+def test_a_path_with_a_nul_byte_is_refused_as_open_refuses_it(call):
+    with pytest.raises(ValueError, match="^embedded null byte$"):
+        call()
+
+
+def test_arguments_of_the_wrong_type_raise_type_error_naming_them():
+    mechanism = suspopt.load(str(EXAMPLES / "pushrod_front.yaml"))
+    with pytest.raises(TypeError, match="rack must be None, True, False or"):
+        mechanism.analyze(rack=1)
+    problem = suspopt.Problem("text", [1.0], objective=lambda x: "x")
+    with pytest.raises(TypeError, match=r"objective\(x\) must return a number, not str"):
+        suspopt.solve(problem, "nlopt-bobyqa")
+
+
+def test_a_mechanism_text_has_the_file_readers_size_limit():
+    with pytest.raises(suspopt.InputError, match="larger than 16 MiB"):
+        suspopt.Mechanism.from_yaml("#" * (17 << 20), "big")
+
+
+def test_a_problem_is_solved_by_one_thread_at_a_time():
+    started, done = threading.Event(), threading.Event()
+
+    def slow(x):
+        started.set()
+        done.wait(10)
+        return x - 1.0
+
+    problem = suspopt.Problem("slow", [0.0], residuals=slow, jacobian=lambda x: np.eye(1))
+    errors = []
+    solver = threading.Thread(target=lambda: suspopt.solve(problem, "ceres"))
+    solver.start()
+    assert started.wait(10)
+    try:
+        suspopt.solve(problem, "ceres")
+    except suspopt.InputError as error:
+        errors.append(str(error))
+    done.set()
+    solver.join()
+    assert errors == ["problem 'slow' is being solved by another thread: give each thread its "
+                      "own Problem"]
+
+
+def interrupt_after(seconds):
+    """Sends this process SIGINT after `seconds`; returns the time it was sent (a list)."""
+    sent = []
+
+    def send():
+        sent.append(time.monotonic())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Timer(seconds, send).start()
+    return sent
+
+
+def test_ctrl_c_stops_a_pareto_front_within_a_second():
+    mechanism = suspopt.load(str(EXAMPLES / "paper_3link_rear.yaml"))
+    sent = interrupt_after(0.5)
+    with pytest.raises(KeyboardInterrupt):
+        suspopt.pareto(mechanism, objectives=["toe", "camber"], population=64,
+                       generations=1000000, polish="none")
+    assert time.monotonic() - sent[0] < 1.0
+
+
+def test_ctrl_c_stops_a_solve_of_a_python_problem_at_once():
+    calls, sent = [], []
+
+    def residuals(x):
+        calls.append(time.monotonic())
+        time.sleep(0.002)
+        return np.array([np.sin(x[0]) + 2.0, x[1] - 3.0])
+
+    problem = suspopt.Problem("endless", [0.0, 0.0], residuals=residuals)
+    sent = interrupt_after(0.3)
+    with pytest.raises(KeyboardInterrupt):
+        suspopt.bench([problem], ["nlopt-bobyqa"], time_limit_s=60.0, repeat=1000)
+    assert time.monotonic() - sent[0] < 1.0
+    assert sum(1 for t in calls if t > sent[0]) <= 1
+
+
+def test_a_keyboard_interrupt_in_a_callback_stops_the_solve():
+    calls = []
+
+    def residuals(x):
+        calls.append(1)
+        if len(calls) == 5:
+            raise KeyboardInterrupt
+        return np.array([x[0] ** 2 + 1.0, x[1] - 3.0])
+
+    problem = suspopt.Problem("stop", [2.0, 0.0], residuals=residuals,
+                              jacobian=lambda x: np.array([[2.0 * x[0], 0.0], [0.0, 1.0]]))
+    with pytest.raises(KeyboardInterrupt):
+        suspopt.solve(problem, "ceres")
+    assert len(calls) == 5
+    # The next call is not interrupted.
+    assert suspopt.solve(suspopt.Problem("fine", [1.0, 0.1], residuals=decay_residuals,
+                                         jacobian=decay_jacobian), "ceres").converged
