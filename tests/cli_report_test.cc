@@ -260,8 +260,9 @@ std::vector<testing::Case> HostileCases() {
   const std::string ids =
       ", \"joint_ids\": [\"lower_arm.rear\", \"lower_arm.front\", \"toe_link.inner\", "
       "\"upper_arm.rear\", \"upper_arm.front\"]";
-  std::string front = ids + ", \"objectives\": [\"rms_toe\"], \"best\": {\"rms_toe\": "
-                            "{\"design\": 0}}, \"front\": [";
+  std::string front = ids +
+                      ", \"objectives\": [\"rms_toe\"], \"best\": {\"rms_toe\": "
+                      "{\"design\": 0}}, \"front\": [";
   for (int k = 0; k < 12000; ++k) {
     front += (k ? ", " : "") + std::string("{\"x") + std::to_string(k) + "\": 1}";
   }
@@ -290,8 +291,8 @@ std::vector<testing::Case> HostileCases() {
         "{\"command\": \"analyze\", \"mechanism_file\": " + json(carrier).dump() + "}", 1,
         "r.json: mechanism_file: 50009 points to draw, more than the 200 a page holds"),
       c("an axle's record",
-        "{\"command\": \"optimize\", \"axle\": \"pushrod-axle\", \"mechanism_file\": " +
-            mechanism + "}",
+        "{\"command\": \"optimize\", \"axle\": \"pushrod-axle\", \"mechanism_file\": " + mechanism +
+            "}",
         1,
         "r.json: axle: the record of an axle's optimize: the report draws a corner's records; an "
         "axle's page is not built yet"),

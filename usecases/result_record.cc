@@ -218,8 +218,8 @@ std::vector<ResultDesign> FrontDesigns(const RecordReader& r, const json& top,
 const std::vector<std::string>& CriterionFields(ResultCommand command) {
   static const std::vector<std::string> kNone;
   static const std::vector<std::string> kSynthesize = {
-      "unit", "initial_max", "imposed_max", "achieved_max", "rms_deviation", "max_deviation",
-      "reduction"};
+      "unit",          "initial_max",   "imposed_max", "achieved_max",
+      "rms_deviation", "max_deviation", "reduction"};
   static const std::vector<std::string> kOptimize = {"unit",
                                                      "tolerance",
                                                      "held",

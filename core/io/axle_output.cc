@@ -60,16 +60,12 @@ void WriteAxleFile(const std::string& path, const AxleMechanism& axle, const Axl
       units[c.name] = c.unit;
       definitions[c.name] = c.definition;
     }
-    const nlohmann::json json{{"command", "analyze"},
-                              {"axle", axle.name()},
-                              {"sweep", sweep.path.kind},
-                              {"positions", sweep.path.size()},
-                              {"solved", sweep.solved_count()},
-                              {"complete", sweep.complete()},
-                              {"status", sweep.Describe()},
-                              {"columns", std::move(columns)},
-                              {"units", std::move(units)},
-                              {"definitions", std::move(definitions)}};
+    const nlohmann::json json{
+        {"command", "analyze"},           {"axle", axle.name()},
+        {"sweep", sweep.path.kind},       {"positions", sweep.path.size()},
+        {"solved", sweep.solved_count()}, {"complete", sweep.complete()},
+        {"status", sweep.Describe()},     {"columns", std::move(columns)},
+        {"units", std::move(units)},      {"definitions", std::move(definitions)}};
     out << json.dump(1) << "\n";
   } else {
     WriteAxleCsv(table, out);
