@@ -76,8 +76,7 @@ int RunAxleAnalysis(const AnalyzeOptions& options, const NewtonOptions& newton) 
     throw UsageError("--roll gives the angles of --sweep roll");
   }
   const AxleDesign design = LoadAxleDesign(options.mechanism);
-  std::vector<std::string> inputs = {options.mechanism};
-  if (auto right = RightCornerPath(options.mechanism, design.left)) inputs.push_back(*right);
+  std::vector<std::string> inputs = AxleFiles(options.mechanism, design);
   if (!IsAxleSweepKind(options.sweep)) inputs.push_back(options.sweep);
   CheckOutputPaths(inputs, OutputsOf(options));
   const AxleMechanism axle = design.Build();

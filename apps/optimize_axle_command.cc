@@ -67,8 +67,7 @@ int Run(const std::string& command, const std::string& mechanism, const AxleOpti
   AxleDesign design = LoadAxleDesign(mechanism);
   const bool explicit_right = !design.mirrored() || spec.free_sides;
   if (!fit.out.empty() && explicit_right) outputs.push_back(TaggedPath(fit.out, "right"));
-  inputs.insert(inputs.begin(), mechanism);
-  if (auto right = RightCornerPath(mechanism, design.left)) inputs.push_back(*right);
+  for (const std::string& file : AxleFiles(mechanism, design)) inputs.push_back(file);
   CheckOutputPaths(inputs, outputs);
   AxleOptimizeResult result;
   try {

@@ -75,9 +75,7 @@ int RunAxlePareto(const ParetoCommandOptions& options, const std::vector<std::st
   CheckAxleParetoSpec(spec);
   AxleDesign design = LoadAxleDesign(options.mechanism);
   const ParetoOutputs outputs(options.out, options.exports, !design.mirrored() || spec.free_sides);
-  std::vector<std::string> inputs = {options.mechanism};
-  if (auto right = RightCornerPath(options.mechanism, design.left)) inputs.push_back(*right);
-  CheckOutputPaths(inputs, outputs.Paths());
+  CheckOutputPaths(AxleFiles(options.mechanism, design), outputs.Paths());
   outputs.CheckDirectory();
   spec.progress = GenerationProgress(options.quiet);
   const bool progress = spec.progress != nullptr;

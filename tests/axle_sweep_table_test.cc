@@ -9,6 +9,7 @@
 
 #include "core/common/error.h"
 #include "core/io/csv_table.h"
+#include "test_support.h"
 
 namespace suspopt {
 namespace {
@@ -40,13 +41,6 @@ TEST(AxleSweepTableTest, TheWrittenTableReadsBackToTheSameValues) {
   }
 }
 
-std::string ManyRows(std::size_t rows) {
-  std::string text = "travel_mm_left\n";
-  text.reserve(text.size() + 2 * rows);
-  for (std::size_t k = 0; k < rows; ++k) text += "0\n";
-  return text;
-}
-
 TEST(AxleSweepTableTest, RefusesWithOneLine) {
   struct Refusal {
     std::string text;
@@ -60,7 +54,7 @@ TEST(AxleSweepTableTest, RefusesWithOneLine) {
       {"rack_mm\n0\n1e9\n", true, "sweep.csv:3: rack_mm: 1e+09 is not a finite input within"},
       {"travel_mm_left,rack_mm\n0,0\n0,20\n0,40\n", false,
        "sweep.csv:3: rack_mm: the axle has no rack"},
-      {ManyRows(1000001), true,
+      {testing::DesignRows(1000001), true,
        "sweep.csv: sweep: 1000001 rows, more than the 1000000 positions a sweep may have"},
   };
   for (const auto& [text, steers, message] : cases) {

@@ -85,14 +85,6 @@ TEST(CliOptimizeAxleTest, AParetoFrontWritesItsFiles) {
   EXPECT_EQ(a.exit_code, 0) << a.stderr_text;
 }
 
-// A sweep table of `rows` rows at the design position.
-std::string ManyRows(std::size_t rows) {
-  std::string text = "travel_mm_left\n";
-  text.reserve(text.size() + 2 * rows);
-  for (std::size_t k = 0; k < rows; ++k) text += "0\n";
-  return text;
-}
-
 std::vector<testing::Case> BadCases() {
   const std::string axle = testing::ReadFile(kAxle);
   const std::string corner = testing::ReadFile(testing::ExamplePath("pushrod_front.yaml"));
@@ -176,7 +168,7 @@ std::vector<testing::Case> BadCases() {
       c("a sweep table of a million and one rows", axle,
         "$S analyze mech.yaml --sweep m.csv --quiet", 1,
         "m.csv: sweep: 1000001 rows, more than the 1000000 positions a sweep may have",
-        {{"m.csv", ManyRows(1000001)}}),
+        {{"m.csv", testing::DesignRows(1000001)}}),
       c("where a table's sweep stops", axle, "$S analyze mech.yaml --sweep m.csv --quiet", 3,
         "the left corner reached rows 1 to 2 of 3; at row 3 (travel_mm_left 150, "
         "travel_mm_right 150, rack_mm 0): Newton diverged",

@@ -274,51 +274,51 @@ const std::string kParetoAxle = " --target " + kParetoTargets +
                                 " --vary rockers --population 8 --generations 1 --polish none "
                                 "--quiet";
 
-// Ctrl-C while a front is written: front/ holds the earlier run whole (its designs, its
-// pareto.json), nothing of the new one, and no staging directory stays beside it.
-TEST(InterruptedParetoTest, LeavesTheEarlierRunWhole) {
+// A scratch directory of its own, empty, holding the front of a run with two exported designs of
+// an explicit right corner each (front.csv, pareto.json, the plot's 3 files, 4 design files).
+std::string DirectoryWithAFront() {
   const std::string dir = Scratch();
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string axle = testing::ExamplePath("pushrod_axle.yaml");
-  ASSERT_EQ(testing::RunCli("pareto " + axle + kParetoAxle + " --sides free --export 0,1 --out " +
-                                dir + "/front",
-                            dir)
-                .exit_code,
-            0);
-  std::vector<std::string> before;
-  for (const auto& entry : fs::directory_iterator(dir + "/front")) {
-    before.push_back(entry.path().filename().string() + "\n" + ReadFile(entry.path().string()));
+  const auto r =
+      testing::RunCli("pareto " + testing::ExamplePath("pushrod_axle.yaml") + kParetoAxle +
+                          " --sides free --export 0,1 --out " + dir + "/front",
+                      dir);
+  EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
+  return dir;
+}
+
+// Every file of `dir` as its name and content, sorted.
+std::vector<std::string> Contents(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    files.push_back(entry.path().filename().string() + "\n" + ReadFile(entry.path().string()));
   }
-  std::sort(before.begin(), before.end());
-  ASSERT_EQ(before.size(), 9u);  // front.csv, pareto.json, the plot's 3, 2 designs of 2 files
-  const int status =
-      InterruptOnCreation({"pareto", axle, "--target", kParetoTargets, "--vary", "rockers",
-                           "--population", "8", "--generations", "1", "--polish", "none", "--quiet",
-                           "--out", "front", "--seed", "7", "--export", "0"},
-                          dir, dir, ".front.", SIGINT);
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Ctrl-C while a front is written: front/ holds the earlier run whole (its designs, its
+// pareto.json), nothing of the new one, and no staging directory stays beside it.
+TEST(InterruptedParetoTest, LeavesTheEarlierRunWhole) {
+  const std::string dir = DirectoryWithAFront();
+  const std::vector<std::string> before = Contents(dir + "/front");
+  ASSERT_EQ(before.size(), 9u);
+  const int status = InterruptOnCreation(
+      {"pareto", testing::ExamplePath("pushrod_axle.yaml"), "--target", kParetoTargets, "--vary",
+       "rockers", "--population", "8", "--generations", "1", "--polish", "none", "--quiet", "--out",
+       "front", "--seed", "7", "--export", "0"},
+      dir, dir, ".front.", SIGINT);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT) << status;
-  std::vector<std::string> after;
-  for (const auto& entry : fs::directory_iterator(dir + "/front")) {
-    after.push_back(entry.path().filename().string() + "\n" + ReadFile(entry.path().string()));
-  }
-  std::sort(after.begin(), after.end());
-  EXPECT_EQ(after, before);
+  EXPECT_EQ(Contents(dir + "/front"), before);
   EXPECT_EQ(HiddenEntries(dir), std::vector<std::string>{});
 }
 
 // A run replaces the earlier one whole: its right-corner designs go with it, and a file of the
 // user's in the directory stays.
 TEST(ParetoRunTest, ReplacesTheEarlierRunAndKeepsOtherFiles) {
-  const std::string dir = Scratch();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const std::string dir = DirectoryWithAFront();
   const std::string axle = testing::ExamplePath("pushrod_axle.yaml");
-  ASSERT_EQ(testing::RunCli("pareto " + axle + kParetoAxle + " --sides free --export 0,1 --out " +
-                                dir + "/front",
-                            dir)
-                .exit_code,
-            0);
   ASSERT_TRUE(fs::exists(dir + "/front/design_1.right.yaml"));
   testing::WriteFile(dir + "/front/notes.txt", "mine\n");
   fs::create_directories(dir + "/front/sketches");

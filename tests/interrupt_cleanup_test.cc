@@ -16,14 +16,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The test's own empty directory `name`.
+std::string EmptyDirectory(const std::string& name) {
+  const std::string dir = testing::Scratch() + "/" + name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// The signal that ended child `pid`, 0 when it exited.
+int EndingSignal(pid_t pid) {
+  int status = 0;
+  EXPECT_EQ(waitpid(pid, &status, 0), pid);
+  return WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+}
+
 // In a child: a temporary file and a staging directory with files in it, registered; then the
 // signal. The child ends by that signal, and both are gone.
 class InterruptCleanupTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(InterruptCleanupTest, RemovesWhatIsRegisteredAndEndsByTheSignal) {
-  const std::string dir = testing::Scratch() + "/cleanup";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const std::string dir = EmptyDirectory("cleanup");
   const pid_t pid = fork();
   if (pid == 0) {
     InstallInterruptCleanup();
@@ -36,10 +49,7 @@ TEST_P(InterruptCleanupTest, RemovesWhatIsRegisteredAndEndsByTheSignal) {
     raise(GetParam());
     _exit(0);  // not reached: the signal ends the process
   }
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  EXPECT_TRUE(WIFSIGNALED(status)) << status;
-  EXPECT_EQ(WTERMSIG(status), GetParam());
+  EXPECT_EQ(EndingSignal(pid), GetParam());
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
@@ -47,9 +57,7 @@ INSTANTIATE_TEST_SUITE_P(Signals, InterruptCleanupTest, ::testing::Values(SIGINT
 
 // Unregistered paths stay: a write that renamed its temporary into place is not undone.
 TEST(InterruptCleanupTest, LeavesWhatIsNoLongerRegistered) {
-  const std::string dir = testing::Scratch() + "/kept";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const std::string dir = EmptyDirectory("kept");
   const pid_t pid = fork();
   if (pid == 0) {
     InstallInterruptCleanup();
@@ -62,17 +70,13 @@ TEST(InterruptCleanupTest, LeavesWhatIsNoLongerRegistered) {
     raise(SIGTERM);
     _exit(0);
   }
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+  EXPECT_EQ(EndingSignal(pid), SIGTERM);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
 // A child that inherited the table removes nothing of its parent's.
 TEST(InterruptCleanupTest, AForkedChildLeavesItsParentsFiles) {
-  const std::string dir = testing::Scratch() + "/parent";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const std::string dir = EmptyDirectory("parent");
   InstallInterruptCleanup();
   int fd = -1;
   const PendingRemoval file = PendingRemoval::TemporaryFile(dir + "/.a.XXXXXX", "a", &fd);
@@ -82,9 +86,7 @@ TEST(InterruptCleanupTest, AForkedChildLeavesItsParentsFiles) {
     raise(SIGTERM);
     _exit(0);
   }
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  EXPECT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(EndingSignal(pid), SIGTERM);
   EXPECT_TRUE(fs::exists(file.path()));
   fs::remove(file.path());
   signal(SIGINT, SIG_DFL);

@@ -10,6 +10,14 @@
 
 namespace suspopt::testing {
 
+// An axle sweep table (travel_mm_left) of `rows` rows, all at the design position.
+inline std::string DesignRows(std::size_t rows) {
+  std::string text = "travel_mm_left\n";
+  text.reserve(text.size() + 2 * rows);
+  for (std::size_t k = 0; k < rows; ++k) text += "0\n";
+  return text;
+}
+
 inline std::string ExamplePath(const std::string& file) {
   return std::string(SUSPOPT_EXAMPLES_DIR) + "/" + file;
 }

@@ -534,6 +534,12 @@ std::optional<std::string> RightCornerPath(const std::string& axle_path,
   return (std::filesystem::path(axle_path).parent_path() / *left.axle->right_file).string();
 }
 
+std::vector<std::string> AxleFiles(const std::string& axle_path, const AxleDesign& design) {
+  std::vector<std::string> files = {axle_path};
+  if (auto right = RightCornerPath(axle_path, design.left)) files.push_back(*right);
+  return files;
+}
+
 AxleMechanism ParseAxle(std::string_view text, const std::string& source) {
   return ParseAxleDesign(text, source).Build();
 }

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/kinematics/axle_design.h"
 #include "core/kinematics/axle_mechanism.h"
@@ -47,6 +48,8 @@ AxleDesign ParseAxleDesign(std::string_view text, const std::string& source);
 // nullopt for a mirrored axle or a corner.
 std::optional<std::string> RightCornerPath(const std::string& axle_path,
                                            const MechanismDescription& left);
+// The files an axle is read from: `axle_path` and, when it names one, its right corner's.
+std::vector<std::string> AxleFiles(const std::string& axle_path, const AxleDesign& design);
 
 // Writes `description` as a mechanism file that ParseMechanismDescription reads back to the same
 // values (coordinates with 12 significant digits, ample for 1e-6 mm), every string through
