@@ -3,13 +3,19 @@
 #include <fcntl.h>
 #include <limits.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <chrono>
+#include <cstdint>
 #include <cstring>
+#include <random>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "core/common/error.h"
@@ -40,55 +46,75 @@ struct KernelDirent {
   char d_name[1];
 };
 
-// Unlinks the entries of the directory at `path` and removes it. A few passes, because entries
-// unlinked while the directory is read may move the kernel's position past others.
+// Unlinks the entries of the directory at `path`; true when it removed one. Entries unlinked
+// while the directory is read may move the kernel's position past others: the caller repeats.
+bool EmptyDirectory(int fd) noexcept {
+  alignas(8) char buffer[4096];
+  bool removed = false;
+  lseek(fd, 0, SEEK_SET);
+  long n = 0;
+  while ((n = syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0) {
+    for (long offset = 0; offset < n;) {
+      const auto* entry = reinterpret_cast<const KernelDirent*>(buffer + offset);
+      const char* name = entry->d_name;
+      const bool dots = name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && !name[2]));
+      if (!dots && unlinkat(fd, name, 0) == 0) removed = true;
+      offset += entry->d_reclen;
+    }
+  }
+  return removed;
+}
+
+// Removes the directory at `path` and its files. Other threads may still write into it while a
+// signal is handled: it is emptied again until it can be removed (a bounded number of times).
 void RemoveDirectory(const char* path) noexcept {
   const int fd = open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    alignas(8) char buffer[4096];
-    for (int pass = 0; pass < 16; ++pass) {
-      bool removed = false;
-      lseek(fd, 0, SEEK_SET);
-      long n = 0;
-      while ((n = syscall(SYS_getdents64, fd, buffer, sizeof buffer)) > 0) {
-        for (long offset = 0; offset < n;) {
-          const auto* entry = reinterpret_cast<const KernelDirent*>(buffer + offset);
-          const char* name = entry->d_name;
-          const bool dots = name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && !name[2]));
-          if (!dots && unlinkat(fd, name, 0) == 0) removed = true;
-          offset += entry->d_reclen;
-        }
-      }
-      if (!removed) break;
+  if (fd < 0) return;
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    while (EmptyDirectory(fd)) {
     }
-    close(fd);
+    if (rmdir(path) == 0 || errno != ENOTEMPTY) break;
   }
-  rmdir(path);
+  close(fd);
 }
 
 void OnSignal(int signal_number) {
   RemovePendingPaths();
-  // SA_RESETHAND restored the default action: the signal, pending until this handler returns,
-  // then ends the process as it would have without the handler.
+  // SA_RESETHAND restored the default action and SA_NODEFER leaves the signal unblocked: it ends
+  // the process here, as it would have without the handler, before another thread writes more.
   raise(signal_number);
 }
 
-// Blocks the three signals in this thread while it lives.
-class SignalsBlocked {
- public:
-  SignalsBlocked() {
-    sigset_t set;
-    sigemptyset(&set);
-    for (const int s : kSignals) sigaddset(&set, s);
-    pthread_sigmask(SIG_BLOCK, &set, &previous_);
+// A name of six characters for a temporary file, different on every call in every thread
+// (splitmix64 of a counter seeded from the clock, the process id and std::random_device).
+std::string RandomSuffix() {
+  static std::atomic<std::uint64_t> state{[] {
+    std::random_device device;
+    return (static_cast<std::uint64_t>(device()) << 32) ^ device() ^
+           static_cast<std::uint64_t>(getpid()) ^
+           static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+  }()};
+  std::uint64_t z = state.fetch_add(0x9E3779B97F4A7C15ull) + 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  static constexpr char kAlphabet[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+  std::string suffix(6, 'X');
+  for (char& c : suffix) {
+    c = kAlphabet[z % 62];
+    z /= 62;
   }
-  ~SignalsBlocked() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
-  SignalsBlocked(const SignalsBlocked&) = delete;
-  SignalsBlocked& operator=(const SignalsBlocked&) = delete;
+  return suffix;
+}
 
- private:
-  sigset_t previous_;
-};
+// `path_template` with its trailing XXXXXX replaced by RandomSuffix().
+std::string Candidate(const std::string& path_template) {
+  if (!path_template.ends_with("XXXXXX")) {
+    throw std::invalid_argument("PendingRemoval: a template ends with XXXXXX");
+  }
+  return path_template.substr(0, path_template.size() - 6) + RandomSuffix();
+}
 
 }  // namespace
 
@@ -101,8 +127,10 @@ void InstallInterruptCleanup() {
     struct sigaction action {};
     action.sa_handler = OnSignal;
     sigemptyset(&action.sa_mask);
-    for (const int other : kSignals) sigaddset(&action.sa_mask, other);
-    action.sa_flags = SA_RESETHAND;
+    for (const int other : kSignals) {
+      if (other != s) sigaddset(&action.sa_mask, other);
+    }
+    action.sa_flags = SA_RESETHAND | SA_NODEFER;
     sigaction(s, &action, nullptr);
   }
 }
@@ -122,6 +150,9 @@ void RemovePendingPaths() noexcept {
 }
 
 PendingRemoval::PendingRemoval(std::string path, bool directory) : path_(std::move(path)) {
+  if (path_.size() >= PATH_MAX) {
+    throw OutputError(path_ + ": cannot write: " + std::strerror(ENAMETOOLONG));
+  }
   for (std::size_t k = 0; k < slots.size(); ++k) {
     int expected = kFree;
     if (!slots[k].state.compare_exchange_strong(expected, kClaimed, std::memory_order_acq_rel)) {
@@ -138,32 +169,27 @@ PendingRemoval::PendingRemoval(std::string path, bool directory) : path_(std::mo
   throw OutputError(path_ + ": cannot write: more than 256 files at once");
 }
 
+// Both register the path before they make it: a signal taken by another thread in between finds
+// it registered (and removes what is not there yet, harmlessly), so nothing made stays behind.
 PendingRemoval PendingRemoval::TemporaryFile(std::string path_template, const std::string& output,
                                              int* fd) {
-  const SignalsBlocked blocked;
-  *fd = mkostemp(path_template.data(), O_CLOEXEC);
-  if (*fd < 0) throw OutputError(output + ": cannot write: " + std::strerror(errno));
-  try {
-    return PendingRemoval(path_template, false);
-  } catch (...) {
-    close(*fd);
-    unlink(path_template.c_str());
-    throw;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    PendingRemoval pending(Candidate(path_template), false);
+    *fd = open(pending.path_.c_str(), O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (*fd >= 0) return pending;
+    if (errno != EEXIST) throw OutputError(output + ": cannot write: " + std::strerror(errno));
   }
+  throw OutputError(output + ": cannot write: " + std::strerror(EEXIST));
 }
 
 PendingRemoval PendingRemoval::TemporaryDirectory(std::string path_template,
                                                   const std::string& output) {
-  const SignalsBlocked blocked;
-  if (mkdtemp(path_template.data()) == nullptr) {
-    throw OutputError(output + ": cannot write: " + std::strerror(errno));
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    PendingRemoval pending(Candidate(path_template), true);
+    if (mkdir(pending.path_.c_str(), 0700) == 0) return pending;
+    if (errno != EEXIST) throw OutputError(output + ": cannot write: " + std::strerror(errno));
   }
-  try {
-    return PendingRemoval(path_template, true);
-  } catch (...) {
-    rmdir(path_template.c_str());
-    throw;
-  }
+  throw OutputError(output + ": cannot write: " + std::strerror(EEXIST));
 }
 
 PendingRemoval::PendingRemoval(PendingRemoval&& other) noexcept

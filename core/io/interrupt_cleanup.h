@@ -13,7 +13,9 @@
 
 namespace suspopt {
 
-// Installs the handlers of SIGINT, SIGTERM and SIGHUP that remove every registered path. The
+// Installs the handlers of SIGINT, SIGTERM and SIGHUP that remove every registered path (a
+// directory emptied again while other threads still write into it) and then end the process by
+// the same signal at once. The
 // `suspopt` command calls it first thing; a program that links the library and installs its own
 // handlers (Python does) may call RemovePendingPaths from them instead. Idempotent.
 void InstallInterruptCleanup();
@@ -23,17 +25,18 @@ void InstallInterruptCleanup();
 void RemovePendingPaths() noexcept;
 
 // A temporary file or directory to remove if a signal ends the process while this object lives
-// (RAII). It is created and registered with the three signals blocked in the calling thread, so
-// that a signal finds it either registered or not yet made.
+// (RAII). Its path is registered before it is made, so that a signal, whichever thread takes it,
+// finds registered whatever exists.
 class PendingRemoval {
  public:
-  // Creates a file from `path_template`, whose last six characters are XXXXXX (mkostemp, mode
-  // 0600, close-on-exec), and registers it; *fd is its open descriptor, the caller's to close.
+  // Registers and creates a file from `path_template`, whose last six characters XXXXXX become a
+  // random name (O_EXCL, mode 0600, close-on-exec, as mkostemp); *fd is its open descriptor, the
+  // caller's to close.
   // Throws OutputError "OUTPUT: cannot write: <system error>" when it cannot be made (a path
   // longer than PATH_MAX cannot) or every one of the table's 256 slots is taken; nothing is left.
   static PendingRemoval TemporaryFile(std::string path_template, const std::string& output,
                                       int* fd);
-  // The same for a directory (mkdtemp, mode 0700).
+  // The same for a directory (as mkdtemp, mode 0700).
   static PendingRemoval TemporaryDirectory(std::string path_template, const std::string& output);
 
   // The path made.
@@ -47,8 +50,7 @@ class PendingRemoval {
   PendingRemoval& operator=(PendingRemoval&&) = delete;
 
  private:
-  // Takes a slot for `path`, which exists and is shorter than PATH_MAX (mkostemp and mkdtemp
-  // made it), with the signals blocked by the caller; throws OutputError when none is free.
+  // Takes a slot for `path`; throws OutputError when none is free or the path is PATH_MAX long.
   PendingRemoval(std::string path, bool directory);
 
   std::string path_;
