@@ -89,7 +89,8 @@ add_library(suspopt::suspopt ALIAS suspopt)
 target_link_libraries(suspopt INTERFACE suspopt_core suspopt_problems suspopt_solvers suspopt_usecases)
 
 include(CMakePackageConfigHelpers)
-install(TARGETS suspopt suspopt_core suspopt_common suspopt_opt suspopt_kinematics suspopt_io
+install(TARGETS suspopt suspopt_core suspopt_ceres_headers suspopt_common suspopt_opt
+                suspopt_kinematics suspopt_io
                 suspopt_problems suspopt_testsets suspopt_solvers suspopt_usecases suspopt_bench EXPORT suspoptTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,7 +1,9 @@
 # The commands as a library (apps/cli.h), so that tests run them in process; the executable is
 # main.cc alone.
 add_library(suspopt_cli_lib STATIC
+  analyze_axle.cc
   analyze_command.cc
+  axle_options.cc
   bench_command.cc
   bench_study.cc
   constraint_options.cc
@@ -21,6 +23,7 @@ add_library(suspopt_cli_lib STATIC
   option_checks.cc
   pareto_command.cc
   pareto_outputs.cc
+  pareto_runs.cc
   plot_files.cc
   progress_line.cc
   report_command.cc

@@ -17,6 +17,7 @@
 #include "apps/identify_command.h"
 #include "apps/import_command.h"
 #include "apps/optimize_command.h"
+#include "apps/option_checks.h"
 #include "apps/pareto_command.h"
 #include "apps/report_command.h"
 #include "apps/synthesize_command.h"
@@ -134,10 +135,18 @@ int suspopt::cli::RunSuspopt(int argc, char** argv) {
   } catch (const suspopt::UsageError& e) {
     std::cerr << "suspopt: " << Shown(e.what()) << " (see suspopt --help)\n";
     return CheckStandardOutput(standard_output, suspopt::cli::kUsageError);
+  } catch (const suspopt::SpecError& e) {
+    // A use case's field, said with the option that sets it.
+    std::cerr << "suspopt: " << Shown((suspopt::cli::OptionOf(e) + ": " + e.reason()).c_str())
+              << " (see suspopt --help)\n";
+    return CheckStandardOutput(standard_output, suspopt::cli::kUsageError);
   } catch (const suspopt::InputError& e) {
     std::cerr << "suspopt: " << Shown(e.what()) << "\n";
     code = suspopt::cli::kInputError;
   } catch (const suspopt::OutputError& e) {
+    std::cerr << "suspopt: " << Shown(e.what()) << "\n";
+    code = suspopt::cli::kInputError;
+  } catch (const suspopt::Error& e) {
     std::cerr << "suspopt: " << Shown(e.what()) << "\n";
     code = suspopt::cli::kInputError;
   } catch (const std::exception& e) {

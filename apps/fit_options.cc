@@ -5,6 +5,7 @@
 #include "apps/option_checks.h"
 #include "core/common/input_limits.h"
 #include "core/io/csv_table.h"
+#include "problems/design_targets.h"
 
 namespace suspopt::cli {
 

@@ -12,6 +12,7 @@
 #include "apps/optimize_outputs.h"
 #include "apps/progress_line.h"
 #include "core/kinematics/mechanism.h"
+#include "problems/design_targets.h"
 #include "problems/robust_loss.h"
 #include "usecases/optimize.h"
 

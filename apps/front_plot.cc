@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "apps/plot_files.h"
-#include "core/io/gnuplot.h"
+#include "core/io/internal/gnuplot.h"
 
 namespace suspopt::cli {
 namespace {

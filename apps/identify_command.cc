@@ -48,7 +48,8 @@ int RunIdentify(const IdentifyOptions& options) {
                           .seed = fit.seed,
                           .reference = fit.ReferenceCurves(mechanism),
                           .on_solve = lines.OnSolve(),
-                          .on_run = lines.OnRun()};
+                          .on_run = lines.OnRun(),
+                          .isolate_ipopt = true};
   const IdentifyResult result = Identify(mechanism, spec);
   lines.ReportStarts(fit.starts, result.fit.random_starts_found);
   if (result.fit.status != OptimizeStatus::kNoDesign) {

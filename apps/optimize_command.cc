@@ -55,7 +55,8 @@ int RunOptimize(const OptimizeOptions& options) {
                           .seed = fit.seed,
                           .reference = fit.ReferenceCurves(mechanism),
                           .on_solve = lines.OnSolve(),
-                          .on_run = lines.OnRun()};
+                          .on_run = lines.OnRun(),
+                          .isolate_ipopt = true};
   const OptimizeResult result = Optimize(mechanism, spec);
   lines.ReportStarts(fit.starts, result.random_starts_found);
   if (result.status != OptimizeStatus::kNoDesign) {

@@ -92,6 +92,14 @@ void CheckOutputPaths(const std::vector<std::string>& inputs,
   }
 }
 
+std::string OptionOf(const SpecError& error) {
+  const std::string& field = error.field();
+  if (field == "design.targets") return "--target";
+  std::string option = "--" + field.substr(field.rfind('.') + 1);
+  std::replace(option.begin(), option.end(), '_', '-');
+  return option;
+}
+
 CLI::Option* AddListOption(CLI::App* cmd, const std::string& name, std::vector<std::string>* items,
                            const std::string& help, std::vector<std::string> known) {
   std::string defaults;

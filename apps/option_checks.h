@@ -6,6 +6,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
+
 namespace suspopt::cli {
 
 // Reads all of `text` as a finite decimal number (std::from_chars: no hexadecimal, no locale, no
@@ -39,6 +41,11 @@ CLI::Option* AddListOption(CLI::App* cmd, const std::string& name, std::vector<s
 
 // The options of `names` given on `cmd`, in that order (for a command's check of what applies).
 std::vector<std::string> GivenOptions(const CLI::App& cmd, const std::vector<std::string>& names);
+
+// The option that sets a use case's spec field (SpecError::field): "--" and the field's last
+// component with '-' for '_' ("polish_iterations" → --polish-iterations), but for the fields
+// whose option is spelt otherwise ("design.targets" → --target).
+std::string OptionOf(const SpecError& error);
 
 // The stem of a --plot path: FILE.svg and FILE.png give FILE, anything else is the stem itself.
 std::string PlotStem(const std::string& path);

@@ -1,7 +1,7 @@
 #include "apps/plot_files.h"
 
 #include "core/common/names.h"
-#include "core/io/gnuplot.h"
+#include "core/io/internal/gnuplot.h"
 #include "core/io/output_file.h"
 
 namespace suspopt::cli {

@@ -66,6 +66,10 @@ if(SUSPOPT_BUILD_BENCHMARKS)
                         benchmark::benchmark)
   suspopt_strict_warnings(ipopt_hs71_benchmark)
 
+  add_executable(autodiff_benchmark autodiff_benchmark.cc)
+  target_link_libraries(autodiff_benchmark PRIVATE suspopt_opt Ceres::ceres benchmark::benchmark)
+  suspopt_strict_warnings(autodiff_benchmark)
+
   add_executable(mechanism_reader_benchmark mechanism_reader_benchmark.cc)
   target_link_libraries(mechanism_reader_benchmark PRIVATE suspopt_core benchmark::benchmark)
   target_compile_definitions(mechanism_reader_benchmark PRIVATE SUSPOPT_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

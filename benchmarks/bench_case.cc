@@ -10,6 +10,7 @@
 #include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/io/mechanism_file.h"
+#include "problems/design_targets.h"
 #include "problems/mechanism_synthesis.h"
 #include "problems/simultaneous_mechanism_problem.h"
 #include "problems/testsets/hs_problems.h"
@@ -17,6 +18,7 @@
 #include "problems/testsets/mgh_problems.h"
 #include "problems/testsets/nist_problem.h"
 #include "problems/whole_mechanism_problem.h"
+#include "problems/whole_mechanism_solve.h"
 
 namespace suspopt::bench {
 namespace {

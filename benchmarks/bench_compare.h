@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "benchmarks/study.h"
+#include "core/common/error.h"
 
 namespace suspopt::bench {
 

@@ -15,8 +15,8 @@
 #include "benchmarks/suite.h"
 #include "core/common/error.h"
 #include "core/common/names.h"
-#include "core/io/csv.h"
-#include "core/io/gnuplot.h"
+#include "core/io/internal/csv.h"
+#include "core/io/internal/gnuplot.h"
 #include "core/io/output_file.h"
 
 namespace suspopt::bench {

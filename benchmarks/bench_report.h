@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "benchmarks/bench_case.h"
+#include "core/common/error.h"
 #include "core/io/text_table.h"
 
 namespace suspopt::bench {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/common/interrupt.h"
-#include "solvers/child_process.h"
+#include "solvers/internal/child_process.h"
 
 namespace suspopt::bench {
 namespace {

@@ -11,6 +11,7 @@
 
 #include "core/io/mechanism_file.h"
 #include "problems/design_objectives.h"
+#include "problems/design_targets.h"
 #include "solvers/pareto_search.h"
 
 namespace {

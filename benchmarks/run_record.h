@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/opt/counting_problem.h"
 
 namespace suspopt::bench {

@@ -6,7 +6,7 @@
 #include "core/common/error.h"
 #include "core/common/names.h"
 #include "core/io/input_file.h"
-#include "core/io/json_input.h"
+#include "core/io/internal/json_input.h"
 
 namespace suspopt::bench {
 namespace {

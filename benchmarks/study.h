@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "benchmarks/run_record.h"
+#include "core/common/error.h"
 
 namespace suspopt::bench {
 

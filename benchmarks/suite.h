@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "benchmarks/bench_case.h"
+#include "core/common/error.h"
 #include "core/opt/problem.h"
 
 namespace suspopt::bench {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/io/mechanism_file.h"
+#include "problems/design_targets.h"
 #include "problems/whole_mechanism_problem.h"
 #include "solvers/ceres_solver.h"
 #include "solvers/solver_registry.h"

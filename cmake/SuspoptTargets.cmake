@@ -11,8 +11,9 @@ function(suspopt_unity_build target)
 endfunction()
 
 # A static library of the project, suspopt::<export_name>, built from the current folder's sources
-# with strict warnings; its headers install to include/suspopt/<folder>, the folder's path in the
-# source tree (core/kinematics, solvers, ...).
+# with strict warnings; its public headers install to include/suspopt/<folder>, the folder's path
+# in the source tree (core/kinematics, solvers, ...). Headers under the folder's internal/ are the
+# implementation's own: they are not installed, and no public header includes one.
 function(suspopt_library target export_name)
   add_library(${target} STATIC ${ARGN})
   add_library(suspopt::${export_name} ALIAS ${target})
@@ -21,5 +22,5 @@ function(suspopt_library target export_name)
   suspopt_unity_build(${target})
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/suspopt/${folder}
-          FILES_MATCHING PATTERN "*.h" PATTERN "data" EXCLUDE)
+          FILES_MATCHING PATTERN "*.h" PATTERN "data" EXCLUDE PATTERN "internal" EXCLUDE)
 endfunction()

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/io/csv_table.h"
 #include "core/kinematics/axle_design.h"
 #include "core/kinematics/axle_quantities.h"

@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "core/opt/solver.h"
 #include "problems/rms_bounded_problem.h"
+#include "problems/whole_mechanism_solve.h"
 
 namespace suspopt {
 

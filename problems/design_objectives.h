@@ -9,10 +9,12 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/mechanism.h"
 #include "core/opt/problem.h"
 #include "core/opt/scalarised_solves.h"
 #include "problems/whole_mechanism_problem.h"
+#include "problems/whole_mechanism_solve.h"
 
 namespace suspopt {
 

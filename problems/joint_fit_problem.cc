@@ -4,8 +4,8 @@
 #include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "core/common/dense_decompositions.h"
 #include "core/common/error.h"
+#include "core/common/internal/dense_decompositions.h"
 
 namespace suspopt {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <limits>
 
-#include "core/common/dense_decompositions.h"
 #include "core/common/error.h"
+#include "core/common/internal/dense_decompositions.h"
 
 namespace suspopt {
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/geometry.h"
 #include "core/kinematics/mechanism_description.h"
 #include "core/opt/linearized_form.h"

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/imposed_trajectory.h"
 #include "core/kinematics/kinematic_functions.h"
 #include "core/kinematics/mechanism.h"

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "core/common/error.h"
 #include "problems/whole_mechanism_problem.h"
 
 namespace suspopt {

@@ -61,7 +61,8 @@ RobustLoss::Kind ParseRobustLossKind(std::string_view name) {
   for (const auto kind : kKinds) {
     if (ToString(kind) == name) return kind;
   }
-  throw UsageError("unknown loss '" + std::string(name) + "' (expected none, huber or cauchy)");
+  throw InputError("unknown loss '" + std::string(name) + "' (expected none, huber or cauchy)",
+                   "loss");
 }
 
 }  // namespace suspopt

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
+
 namespace suspopt {
 
 struct RobustLoss {
@@ -26,7 +28,8 @@ struct RobustLoss {
 // "none", "huber", "cauchy".
 std::string_view ToString(RobustLoss::Kind kind);
 std::vector<std::string> RobustLossNames();
-// The kind named `name`; throws UsageError for any other name.
+// The kind named `name`; throws InputError (key "loss") "unknown loss 'NAME' (expected none,
+// huber or cauchy)" for any other name.
 RobustLoss::Kind ParseRobustLossKind(std::string_view name);
 
 }  // namespace suspopt

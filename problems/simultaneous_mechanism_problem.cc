@@ -14,6 +14,7 @@
 #include "core/kinematics/pose_sensitivity.h"
 #include "core/kinematics/travel_grid.h"
 #include "core/opt/dense_view.h"
+#include "problems/whole_mechanism_solve.h"
 
 namespace suspopt {
 

@@ -12,12 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/constraint_equations.h"
 #include "core/kinematics/mechanism.h"
 #include "core/opt/problem.h"
 #include "core/opt/solver.h"
 #include "core/opt/sparsity_pattern.h"
 #include "problems/whole_mechanism_problem.h"
+#include "problems/whole_mechanism_solve.h"
 
 namespace suspopt {
 

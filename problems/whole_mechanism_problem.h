@@ -11,64 +11,17 @@
 #include <utility>
 #include <vector>
 
-#include "core/io/csv_table.h"
+#include "core/common/error.h"
 #include "core/kinematics/criterion.h"
 #include "core/kinematics/imposed_trajectory.h"
 #include "core/kinematics/mechanism.h"
 #include "core/kinematics/newton_sweep.h"
 #include "core/opt/problem.h"
 #include "core/opt/solver.h"
+#include "problems/criterion_target.h"
 #include "problems/robust_loss.h"
 
 namespace suspopt {
-
-// One criterion's target: its curve over the mechanism's travel grid (the criterion's channel,
-// as a variation from design for a from_design criterion) and its weight.
-struct CriterionTarget {
-  Criterion criterion;
-  std::vector<double> target;
-  double weight = 1.0;
-  // The target is the channel's value itself rather than its variation from design (for a
-  // from_design criterion; curves from a file, where the value at design is as uncertain as any).
-  bool absolute = false;
-};
-
-// Targets from the scale coefficients, as in the paper: q × the initial variation.
-std::vector<CriterionTarget> TargetsFromScale(const Mechanism& mechanism,
-                                              const ScaleCoefficients& q,
-                                              const NewtonOptions& newton = {});
-
-// Targets that hold each of `criteria` at its initial curve (q = 1).
-std::vector<CriterionTarget> HeldTargets(const Mechanism& mechanism,
-                                         const std::vector<Criterion>& criteria,
-                                         const NewtonOptions& newton = {});
-
-// Targets from a synthesis block: the paper's four and every steering criterion it scales
-// (caster, kpi, scrub_radius; they need a steering axis, else InputError).
-std::vector<CriterionTarget> TargetsFromSynthesis(const Mechanism& mechanism,
-                                                  const SynthesisDescription& synthesis,
-                                                  const NewtonOptions& newton = {});
-
-// Targets from curves with `analyze --out` columns (measured, or another mechanism's): a
-// travel_mm column equal to the mechanism's travel grid (to 1e-6 mm) and the channel column of
-// every criterion to fit (the paper's four, caster_deg, kpi_deg, scrub_radius_mm: every one
-// present is a target; the steering ones as absolute values). Throws InputError (`FILE:LINE:
-// COLUMN: what` where a row is at fault) for a missing travel_mm, no criterion column, a row count
-// or travel that does not match the grid, a non-finite value in a column used, or a criterion the
-// mechanism has no channel for.
-std::vector<CriterionTarget> TargetsFromCurves(const Mechanism& mechanism, const CsvTable& curves);
-
-// Targets from gradients: for each (criterion, rate), the variation rate × s at every travel s of
-// the grid (s = 0 at design), i.e. a constant rate of change over the travel: camber gain
-// {camber, −0.02} in deg per mm, bump steer {toe, 0}. Throws InputError when the mechanism has no
-// channel for a criterion.
-std::vector<CriterionTarget> TargetsFromGradients(
-    const Mechanism& mechanism, const std::vector<std::pair<Criterion, double>>& rates);
-
-// `targets` with each criterion of `replacements` replaced by its target there (or added when
-// `targets` has none).
-std::vector<CriterionTarget> ReplaceTargets(std::vector<CriterionTarget> targets,
-                                            const std::vector<CriterionTarget>& replacements);
 
 struct WholeMechanismSpec {
   std::vector<CriterionTarget> targets;
@@ -170,38 +123,6 @@ class WholeMechanismProblem final : public Problem {
   std::uint64_t id_ = 0;
 };
 
-// A solve of the whole-mechanism problem by one solver, in stages: with a robust loss, first
-// without it and then with it from the least-squares result (from far off a robust loss, which
-// grows only linearly, can settle in another basin: measured on the noisy identification fits,
-// where a direct Huber fit of the paper's case ended at 23 σ from the true curves and the staged
-// one at 0.7 σ). With spec.with_constraints, the stages run without the constraints, and only a
-// result that violates them is followed by a constrained solve from the spec's start (measured:
-// Ipopt with the inactive joint-distance rows took 1000 iterations where it needs 519 without).
-// `joints` are the last stage's, empty when it returned no usable parameters.
-struct WholeMechanismSolve {
-  std::vector<SolverSummary> stages;
-  std::vector<std::string> stage_names;  // "least_squares", "robust", "constrained"
-  std::vector<Vec3> joints;
-  const SolverSummary& final() const { return stages.back(); }
-};
-WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeMechanismSpec& spec,
-                                        const Solver& solver);
-
-// `count` random starts for the whole-mechanism problem: every chassis joint drawn uniformly in
-// its envelope (a box of ±50 mm around it where the envelope is unbounded), redrawn until the
-// design is a valid mechanism that assembles over its travel (at most 100 draws per start; a
-// start that found none is left out). The same seed gives the same starts.
-std::vector<std::vector<Vec3>> RandomStarts(const Mechanism& mechanism, int count,
-                                            std::uint64_t seed, const NewtonOptions& newton = {});
-
-// The curves the targets compare over the solved part of `sweep`, a sweep of `mechanism` (one per
-// target, in order: the criterion's variation from the sweep's design position, or its value for
-// an absolute target). Value channels need only the poses; rate and first-order channels need a
-// sweep with velocities (else std::logic_error, as ComputeChannelTable).
-std::vector<std::vector<double>> CriterionCurvesOf(const Mechanism& mechanism,
-                                                   const SweepData& sweep,
-                                                   const std::vector<CriterionTarget>& targets);
-
 // The chassis joint of a strut's top mount (an index into Mechanism::chassis_joints()), or -1: a
 // point of the steering axis, on which the steering criteria depend directly.
 int TopMountJoint(const Mechanism& mechanism);
@@ -218,25 +139,5 @@ Eigen::Matrix<double, Eigen::Dynamic, 3> TopMountAtDesign(
 // A number no other problem of this process has: what a problem's per-thread evaluation cache
 // is keyed by (a copy, being the same problem, shares it).
 std::uint64_t NewProblemId();
-
-// The curves the targets compare, of `mechanism` over its travel grid (one per target, in order:
-// the criterion's variation from design, or its value for an absolute target). Throws InputError
-// when the mechanism cannot assemble over its travel.
-std::vector<std::vector<double>> CriterionCurves(const Mechanism& mechanism,
-                                                 const std::vector<CriterionTarget>& targets,
-                                                 const NewtonOptions& newton = {});
-
-// Per target: the RMS over the positions of (achieved − target)/tolerance, and the largest
-// |achieved − target| in the criterion's unit; the RMS over all targets.
-struct WeightedDeviation {
-  std::vector<double> per_criterion;
-  std::vector<double> max_abs;  // mm or deg
-  double total = 0.0;
-};
-// Of `mechanism` against `targets` (the travel grids must match); throws InputError when the
-// mechanism cannot assemble over its travel.
-WeightedDeviation WeightedRmsDeviation(const Mechanism& mechanism,
-                                       const std::vector<CriterionTarget>& targets,
-                                       const NewtonOptions& newton = {});
 
 }  // namespace suspopt

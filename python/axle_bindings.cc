@@ -93,13 +93,8 @@ AxleOutcome RunOptimizeAxle(const std::string& path, const std::vector<std::stri
   if (bump) spec.design.ranges.bump = range(*bump);
   if (roll) spec.design.ranges.roll = range(*roll);
   if (steer) spec.design.ranges.steer = range(*steer);
-  return Interruptible([&] {
-    try {
-      return AxleOutcome{.result = OptimizeAxle(LoadAxleDesign(path), spec)};
-    } catch (const UsageError& e) {  // an unknown solver
-      throw InputError(e.what());
-    }
-  });
+  return Interruptible(
+      [&] { return AxleOutcome{.result = OptimizeAxle(LoadAxleDesign(path), spec)}; });
 }
 
 }  // namespace

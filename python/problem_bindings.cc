@@ -235,15 +235,9 @@ struct SolveOutcome {
 SolveOutcome Solve(const PythonProblem& problem, const std::string& solver_name,
                    int max_evaluations) {
   if (max_evaluations < 0) throw InputError("max_evaluations must be 0 (no budget) or more");
-  // In this process: a forked child (the default for Ipopt) would call into a copy of the
+  // In this process (the library's default): a forked child would call into a copy of the
   // interpreter that another thread may have left locked.
-  const SolverSettings settings{.isolate_ipopt = false};
-  std::unique_ptr<Solver> solver;
-  try {
-    solver = MakeSolver(solver_name, settings);
-  } catch (const UsageError& e) {
-    throw InputError(e.what());
-  }
+  const std::unique_ptr<Solver> solver = MakeSolver(solver_name);
   const PythonProblem::Solving solving(problem);
   const InterruptScope scope;
   SolverSummary summary;
@@ -262,13 +256,8 @@ struct BenchOutcome {
 // The solvers named, in this process (see Solve), or every registered one.
 std::vector<std::unique_ptr<Solver>> SolversNamed(const std::vector<std::string>& names) {
   std::vector<std::unique_ptr<Solver>> solvers;
-  const SolverSettings settings{.isolate_ipopt = false};
   for (const std::string& name : names.empty() ? SolverNames() : names) {
-    try {
-      solvers.push_back(MakeSolver(name, settings));
-    } catch (const UsageError& e) {
-      throw InputError(e.what());
-    }
+    solvers.push_back(MakeSolver(name));
   }
   return solvers;
 }

@@ -208,10 +208,17 @@ PYBIND11_MODULE(_suspopt, m) {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
       input_error(Shown(e.what()).c_str());
+    } catch (const SpecError& e) {
+      // A use case's field by the keyword that sets it: "design.targets" is targets=.
+      const std::string& field = e.field();
+      const std::string keyword = field.substr(field.rfind('.') + 1);
+      input_error(Shown((keyword + ": " + e.reason()).c_str()).c_str());
     } catch (const OutputError& e) {
       output_error(Shown(e.what()).c_str());
     } catch (const SweepFailure& e) {
       sweep_error(Shown(e.what()).c_str());
+    } catch (const Error& e) {
+      input_error(Shown(e.what()).c_str());
     }
   });
   input_error.doc() =

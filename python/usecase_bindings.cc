@@ -93,11 +93,7 @@ struct FitArguments {
 
   RobustLoss Loss() const {
     RequireRange(loss_scale, limits::kMinLossScale, limits::kMaxLossScale, "loss_scale");
-    try {
-      return {ParseRobustLossKind(loss), loss_scale};
-    } catch (const UsageError& e) {
-      throw InputError(e.what());
-    }
+    return {ParseRobustLossKind(loss), loss_scale};
   }
   void Check() const {
     CheckItems(solvers, "solvers", /*required=*/true);
@@ -116,19 +112,6 @@ TargetRequest TargetsOf(const std::string& targets, const std::map<std::string, 
 
 std::shared_ptr<Mechanism> Shared(const std::optional<Mechanism>& m) {
   return m ? std::make_shared<Mechanism>(*m) : nullptr;
-}
-
-// Runs `fit` without the GIL, Ctrl-C stopping it (python/interruptible.h); a UsageError (an
-// unknown solver) is an InputError to Python.
-template <class Fit>
-auto Unlocked(Fit&& fit) {
-  return Interruptible([&] {
-    try {
-      return fit();
-    } catch (const UsageError& e) {
-      throw InputError(e.what());
-    }
-  });
 }
 
 OptimizeOutcome RunOptimize(const Mechanism& mechanism, const std::vector<std::string>& solvers,
@@ -166,7 +149,7 @@ OptimizeOutcome RunOptimize(const Mechanism& mechanism, const std::vector<std::s
                     .reference = {},
                     .on_solve = {},
                     .on_run = {}};
-  OptimizeResult result = Unlocked([&] { return Optimize(mechanism, spec); });
+  OptimizeResult result = Interruptible([&] { return Optimize(mechanism, spec); });
   return {.spec = std::move(spec), .result = std::move(result)};
 }
 
@@ -183,7 +166,7 @@ IdentifyOutcome RunIdentify(const Mechanism& mechanism, const std::string& curve
                     .max_iterations = max_iterations,
                     .random_starts = starts,
                     .seed = static_cast<std::uint64_t>(seed)};
-  IdentifyResult result = Unlocked([&] { return Identify(mechanism, spec); });
+  IdentifyResult result = Interruptible([&] { return Identify(mechanism, spec); });
   return {.spec = std::move(spec), .result = std::move(result)};
 }
 
@@ -191,12 +174,7 @@ SynthesisOutcome RunSynthesize(const Mechanism& mechanism, const std::string& so
                                const std::optional<std::array<double, 4>>& scale, bool guarded,
                                double max_move_mm) {
   RequireRange(max_move_mm, 1e-3, 1e4, "max_move_mm");
-  std::unique_ptr<Solver> solver;
-  try {
-    solver = MakeSolver(solver_name);
-  } catch (const UsageError& e) {
-    throw InputError(e.what());
-  }
+  const std::unique_ptr<Solver> solver = MakeSolver(solver_name);
   SynthesisOptions options;
   options.guarded = guarded;
   options.max_move_mm = max_move_mm;
@@ -247,7 +225,7 @@ ParetoOutcome RunPareto(const Mechanism& mechanism, const std::vector<std::strin
       .polish_iterations = polish_iterations,
       .reference = reference,
       .progress = {}};
-  ParetoReport report = Unlocked([&] {
+  ParetoReport report = Interruptible([&] {
     CheckParetoObjectives(spec.objectives);
     return ParetoStudy(mechanism, spec).Run();
   });

@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "solvers/isolated_solver.h"
+#include "solvers/internal/isolated_solver.h"
 
 namespace suspopt {
 namespace {

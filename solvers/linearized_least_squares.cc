@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "core/common/dense_decompositions.h"
+#include "core/common/internal/dense_decompositions.h"
 #include "core/opt/linearized_form.h"
 
 namespace suspopt {

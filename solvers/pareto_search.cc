@@ -23,7 +23,7 @@
 #include "core/common/error.h"
 #include "core/common/interrupt.h"
 #include "core/common/names.h"
-#include "core/io/memory_limit.h"
+#include "core/io/internal/memory_limit.h"
 #include "core/opt/scalarised_solves.h"
 
 namespace suspopt {
@@ -164,8 +164,7 @@ class Polish {
     PolishOutcome outcome;
     if (task.single == PolishTask::kEqualWeights) {
       // By each polisher: from other starts they can end in other local optima (on the paper's
-      // case from the design both reach cost 326.068; before Ceres held its active bounds it
-      // stopped at 358.4).
+      // case from the design both reach cost 326.068).
       for (const Solver* solver : Polishers()) {
         if (auto d = SolveFrom(task.start, {.kind = Scalarisation::Kind::kOwnWeights}, *solver,
                                &outcome)) {
@@ -178,9 +177,7 @@ class Polish {
     std::vector<double> start_objectives = ObjectivesAt(problem_, start.data());
     if (task.single >= 0) {
       // The single-objective optimum by each polisher (they stop at different points of an
-      // objective's often degenerate optimum: measured on the mechanism before Ceres held its
-      // active bounds, Ceres left 0.013 of a tolerance of toe where SLSQP reached 1e-6); the
-      // better one goes on to the ε-constraint step.
+      // objective's often degenerate optimum); the better one goes on to the ε-constraint step.
       const std::size_t c = static_cast<std::size_t>(task.single);
       std::optional<ParetoDesign> best;
       for (const Solver* solver : Polishers()) {
@@ -360,23 +357,29 @@ double Hypervolume(const std::vector<std::vector<double>>& points,
   return pagmo::hypervolume(inside, true).compute(reference);
 }
 
-std::string ParetoOptionsProblem(const Problem& objectives, const ParetoOptions& options) {
+std::optional<ParetoOptionsRefusal> RefuseParetoOptions(const Problem& objectives,
+                                                        const ParetoOptions& options) {
+  const auto refuse = [](std::string option, std::string reason) {
+    return std::optional(ParetoOptionsRefusal{std::move(option), std::move(reason)});
+  };
   if (options.population < 8 || options.population % 4 != 0 || options.population > 100000) {
-    return "NSGA-II population: a multiple of 4 from 8 to 100000, got " +
-           std::to_string(options.population);
+    return refuse("population", "NSGA-II population: a multiple of 4 from 8 to 100000, got " +
+                                    std::to_string(options.population));
   }
   if (options.generations < 0 || options.generations > 1000000) {
-    return "NSGA-II generations: 0 to 1000000, got " + std::to_string(options.generations);
+    return refuse("generations",
+                  "NSGA-II generations: 0 to 1000000, got " + std::to_string(options.generations));
   }
   if (options.threads < 1 || options.threads > 1024) {
-    return "threads: 1 to 1024, got " + std::to_string(options.threads);
+    return refuse("threads", "threads: 1 to 1024, got " + std::to_string(options.threads));
   }
   if (!objectives.lower_bounds().allFinite() || !objectives.upper_bounds().allFinite()) {
-    return Quoted(objectives.name()) +
-           " has an unbounded parameter; NSGA-II samples its designs inside finite bounds";
+    return refuse("", Quoted(objectives.name()) +
+                          " has an unbounded parameter; NSGA-II samples its designs inside "
+                          "finite bounds");
   }
   if (options.polisher != nullptr && objectives.scalarised_solves() == nullptr) {
-    return Quoted(objectives.name()) + " offers no scalarised solves for the polish";
+    return refuse("", Quoted(objectives.name()) + " offers no scalarised solves for the polish");
   }
   const std::size_t need = ParetoMemoryEstimate(options.population, objectives.parameter_count(),
                                                 objectives.objective_count());
@@ -386,13 +389,19 @@ std::string ParetoOptionsProblem(const Problem& objectives, const ParetoOptions&
                                 objectives.objective_count()) <= limit) {
       fits += 4;
     }
-    return "NSGA-II population " + std::to_string(options.population) + " may need " +
-           FormatBytes(need) +
-           " (pagmo's non-dominated sorting keeps up to 16 P^2 bytes), more "
-           "than the " +
-           FormatBytes(limit) + " this process may use; at most " + std::to_string(fits) + " fit";
+    return refuse("population", "NSGA-II population " + std::to_string(options.population) +
+                                    " may need " + FormatBytes(need) +
+                                    " (pagmo's non-dominated sorting keeps up to 16 P^2 bytes), "
+                                    "more than the " +
+                                    FormatBytes(limit) + " this process may use; at most " +
+                                    std::to_string(fits) + " fit");
   }
-  return {};
+  return std::nullopt;
+}
+
+std::string ParetoOptionsProblem(const Problem& objectives, const ParetoOptions& options) {
+  const std::optional<ParetoOptionsRefusal> refusal = RefuseParetoOptions(objectives, options);
+  return refusal ? refusal->reason : std::string();
 }
 
 ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& options) {

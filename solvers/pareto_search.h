@@ -9,10 +9,12 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/opt/problem.h"
 #include "core/opt/solver.h"
 
@@ -71,10 +73,21 @@ struct ParetoResult {
   int front_from_polish = 0;  // front designs that are polished or anchors
 };
 
-// Empty when `options` are usable for `problem`; else why not: options out of range
+// Why `options` are not usable for `problem`: `option` names the ParetoOptions member at fault
+// ("population", "generations", "threads"; empty when the problem is: no finite bounds, no
+// scalarised solves for a polisher), `reason` says what is wrong.
+struct ParetoOptionsRefusal {
+  std::string option;
+  std::string reason;
+};
+
+// Unset when `options` are usable for `problem`; else why not: options out of range
 // (population not a multiple of 4, below 8 or above 100000, generations < 0, threads < 1), a
 // problem without finite bounds, a polisher for a problem that offers no scalarised solves, or a
 // population whose ParetoMemoryEstimate exceeds MemoryLimitBytes() (with the largest that fits).
+std::optional<ParetoOptionsRefusal> RefuseParetoOptions(const Problem& problem,
+                                                        const ParetoOptions& options);
+// RefuseParetoOptions' reason, or empty.
 std::string ParetoOptionsProblem(const Problem& problem, const ParetoOptions& options);
 
 // Throws InputError where ParetoOptionsProblem gives a reason (before anything runs), and where

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/opt/solver.h"
 
 namespace suspopt {
@@ -18,9 +19,10 @@ namespace suspopt {
 // Settings common to the configurations; 0 keeps each configuration's default.
 struct SolverSettings {
   int max_iterations = 0;
-  // Run each Ipopt solve in a child process (IsolatedSolver); false runs it in this process, which
-  // is about twice as fast here but dies with MUMPS if MUMPS aborts.
-  bool isolate_ipopt = true;
+  // Run each Ipopt solve in a child process (IsolatedSolver), which survives MUMPS aborting but
+  // forks the calling program: the command line and the benchmark harness ask for it. The
+  // library's default runs Ipopt in this process (about twice as fast here).
+  bool isolate_ipopt = false;
   // The seed of the stochastic solvers (NLopt's global algorithms, e.g. nlopt-isres); unset: each
   // one's fixed default, so that runs repeat.
   std::optional<unsigned> seed = std::nullopt;

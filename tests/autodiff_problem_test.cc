@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "solvers/solver_registry.h"
 
@@ -190,6 +191,137 @@ TEST(AutoDiffProblemTest, IsSolvedByEverySolverThatTakesIt) {
   }
   EXPECT_EQ(solved_rosenbrock, 5);
   EXPECT_EQ(solved_hs71, 4);  // ipopt's three and SLSQP (Ceres takes no constraints)
+}
+
+// --- Sizes known at run time (kDynamic) --------------------------------------------------------
+
+// y = a exp(−b t) through measurements whose count is known only when they are read: the
+// residuals' count at run time, the parameters' fixed.
+struct DecayData {
+  static constexpr int kParameters = 2;
+  static constexpr int kResiduals = kDynamic;
+  std::vector<double> t, y;
+  int residual_count() const { return static_cast<int>(t.size()); }
+  template <class T>
+  bool operator()(const T* p, T* r) const {
+    using std::exp;
+    for (std::size_t k = 0; k < t.size(); ++k) r[k] = p[0] * exp(-p[1] * t[k]) - y[k];
+    return true;
+  }
+};
+
+// The same six points at compile time.
+struct DecaySix {
+  static constexpr int kParameters = 2;
+  static constexpr int kResiduals = 6;
+  template <class T>
+  bool operator()(const T* p, T* r) const {
+    const DecayData data{{0.0, 1.0, 2.0, 3.0, 4.0, 5.0}, {2.01, 1.21, 0.74, 0.44, 0.27, 0.17}};
+    return data(p, r);
+  }
+};
+
+// Rosenbrock extended to n parameters (n even), n given at run time, with n residuals:
+// r_{2i} = 10 (x_{2i+1} − x_{2i}²), r_{2i+1} = 1 − x_{2i}.
+struct ExtendedRosenbrock {
+  static constexpr int kParameters = kDynamic;
+  static constexpr int kResiduals = kDynamic;
+  int n = 0;
+  int parameter_count() const { return n; }
+  int residual_count() const { return n; }
+  template <class T>
+  bool operator()(const T* x, T* r) const {
+    for (int i = 0; i < n / 2; ++i) {
+      r[2 * i] = 10.0 * (x[2 * i + 1] - x[2 * i] * x[2 * i]);
+      r[2 * i + 1] = 1.0 - x[2 * i];
+    }
+    return true;
+  }
+};
+
+// The same at compile time, for 22 parameters (not a multiple of kJetStride: the last pass is
+// partial).
+struct ExtendedRosenbrock22 {
+  static constexpr int kParameters = 22;
+  static constexpr int kResiduals = 22;
+  template <class T>
+  bool operator()(const T* x, T* r) const {
+    return ExtendedRosenbrock{.n = 22}(x, r);
+  }
+};
+
+struct ExtendedRosenbrockOfDoubles {
+  static constexpr int kParameters = kDynamic;
+  static constexpr int kResiduals = kDynamic;
+  int n = 0;
+  int parameter_count() const { return n; }
+  int residual_count() const { return n; }
+  bool operator()(const double* x, double* r) const { return ExtendedRosenbrock{.n = n}(x, r); }
+};
+
+static_assert(ResidualFunctorOf<DecayData, double> &&
+              ResidualFunctorOf<ExtendedRosenbrock, double>);
+
+// The Jacobian of a dynamic-size problem is the fixed-size one's, exactly (the same Jet
+// arithmetic), and both are the closed form: ∂r/∂a = exp(−b t), ∂r/∂b = −a t exp(−b t).
+TEST(AutoDiffProblemTest, RunTimeResidualsGiveTheFixedSizeJacobian) {
+  const DecayData data{{0.0, 1.0, 2.0, 3.0, 4.0, 5.0}, {2.01, 1.21, 0.74, 0.44, 0.27, 0.17}};
+  const AutoDiffProblem<DecayData> dynamic("decay", Eigen::Vector2d(1.5, 0.7), data);
+  const AutoDiffProblem<DecaySix> fixed("decay", Eigen::Vector2d(1.5, 0.7));
+  ASSERT_EQ(dynamic.residual_count(), 6);
+  const double x[2] = {1.5, 0.7};
+  double r[6], j[12], rf[6], jf[12];
+  ASSERT_TRUE(dynamic.Residuals(x, r, j));
+  ASSERT_TRUE(fixed.Residuals(x, rf, jf));
+  for (int k = 0; k < 6; ++k) {
+    const double e = std::exp(-0.7 * data.t[k]);
+    EXPECT_EQ(r[k], rf[k]);
+    EXPECT_EQ(j[2 * k], jf[2 * k]);
+    EXPECT_EQ(j[2 * k + 1], jf[2 * k + 1]);
+    EXPECT_NEAR(j[2 * k], e, 1e-15);
+    EXPECT_NEAR(j[2 * k + 1], -1.5 * data.t[k] * e, 1e-15);
+  }
+}
+
+TEST(AutoDiffProblemTest, RunTimeParametersGiveTheFixedSizeJacobianInStrides) {
+  Eigen::VectorXd start(22);
+  for (int i = 0; i < 22; ++i) start[i] = i % 2 == 0 ? -1.2 + 0.01 * i : 1.0 - 0.02 * i;
+  const AutoDiffProblem<ExtendedRosenbrock> dynamic("rosenbrock", start, {.n = 22});
+  const AutoDiffProblem<ExtendedRosenbrock22> fixed("rosenbrock", start);
+  const NumericDiffProblem<ExtendedRosenbrockOfDoubles> numeric("rosenbrock", start, {.n = 22});
+  ASSERT_EQ(dynamic.parameter_count(), 22);
+  std::vector<double> r(22), j(22 * 22), rf(22), jf(22 * 22), rn(22), jn(22 * 22);
+  ASSERT_TRUE(dynamic.Residuals(start.data(), r.data(), j.data()));
+  ASSERT_TRUE(fixed.Residuals(start.data(), rf.data(), jf.data()));
+  ASSERT_TRUE(numeric.Residuals(start.data(), rn.data(), jn.data()));
+  EXPECT_EQ(r, rf);
+  EXPECT_EQ(j, jf);
+  for (std::size_t k = 0; k < j.size(); ++k) {
+    EXPECT_NEAR(jn[k], j[k], 1e-8 * std::max(1.0, std::abs(j[k]))) << k;
+  }
+}
+
+// A fit of data read at run time is solved by Ceres and Ipopt through the registry, to the
+// minimum an independent Gauss–Newton iteration gives (a = 2.00804, b = 0.502228).
+TEST(AutoDiffProblemTest, ARunTimeSizedFitIsSolvedByCeresAndIpopt) {
+  const DecayData data{{0.0, 1.0, 2.0, 3.0, 4.0, 5.0}, {2.01, 1.21, 0.74, 0.44, 0.27, 0.17}};
+  const AutoDiffProblem<DecayData> problem("decay", Eigen::Vector2d(1.0, 1.0), data);
+  for (const char* name : {"ceres", "ipopt"}) {
+    const SolverSummary s = MakeSolver(name)->Solve(problem);
+    EXPECT_EQ(s.status, SolverStatus::kConverged) << name << ": " << s.message;
+    EXPECT_NEAR(s.parameters[0], 2.00804, 1e-5) << name;
+    EXPECT_NEAR(s.parameters[1], 0.502228, 1e-6) << name;
+    EXPECT_NEAR(s.final_cost, 6.35503e-05, 1e-9) << name;
+  }
+}
+
+TEST(AutoDiffProblemTest, ARunTimeSizeBelowOneIsRefused) {
+  EXPECT_THROW(AutoDiffProblem<DecayData>("decay", Eigen::Vector2d(1.0, 1.0), DecayData{}),
+               std::invalid_argument);
+  EXPECT_THROW(AutoDiffProblem<ExtendedRosenbrock>("rosenbrock", Eigen::VectorXd(), {.n = 0}),
+               std::invalid_argument);
+  EXPECT_THROW(AutoDiffProblem<ExtendedRosenbrock>("rosenbrock", Eigen::VectorXd(4), {.n = 6}),
+               std::invalid_argument);
 }
 
 }  // namespace

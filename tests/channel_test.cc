@@ -185,7 +185,9 @@ TEST(ChannelTest, EveryChannelIsDescribed) {
     EXPECT_FALSE(c.name.empty());
     EXPECT_FALSE(c.unit.empty()) << c.name;
     EXPECT_GT(c.definition.size(), 10u) << c.name;
-    EXPECT_EQ(FindChannel(c.name), &c);
+    ASSERT_NE(FindChannel(c.name), nullptr) << c.name;
+    EXPECT_EQ(FindChannel(c.name)->definition, c.definition);
+    EXPECT_EQ(FindChannel(c.name)->unit, c.unit);
   }
   EXPECT_EQ(FindChannel("no_such_channel"), nullptr);
 }

@@ -1,4 +1,4 @@
-#include "solvers/child_process.h"
+#include "solvers/internal/child_process.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>

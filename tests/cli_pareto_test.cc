@@ -10,6 +10,7 @@
 #include "cli_test_support.h"
 #include "core/io/csv_table.h"
 #include "core/io/mechanism_file.h"
+#include "problems/design_targets.h"
 #include "problems/whole_mechanism_problem.h"
 #include "test_support.h"
 

@@ -13,6 +13,8 @@
 
 #include "apps/cli.h"
 #include "cli_test_support.h"
+#include "core/io/csv_table.h"
+#include "core/kinematics/channel.h"
 #include "core/kinematics/criterion.h"
 #include "solvers/solver_registry.h"
 #include "test_support.h"
@@ -62,7 +64,14 @@ class HalvingDescent final : public Solver {
   }
 };
 
-// Registers once per process: a trail criterion and the test's solver.
+// A quantity of this test's own: the wheel centre's height above its contact point.
+template <class T>
+T CentreAboveContactMm(const ChannelContext&, const WheelState<T>& w, int) {
+  return w.center.z() - w.contact.z();
+}
+
+// Registers once per process: a trail criterion, a channel and a criterion reading it, and the
+// test's solver.
 void RegisterOnce() {
   static const bool registered = [] {
     CriterionRegistry::Global().Add({.name = "trail",
@@ -77,6 +86,18 @@ void RegisterOnce() {
                                   .make = [](const SolverSettings&, SolverUse) {
                                     return std::make_unique<HalvingDescent>();
                                   }});
+    ChannelRegistry::Global().Add(
+        {.name = "centre_above_contact_mm",
+         .unit = "mm",
+         .definition = "Z of the wheel centre less Z of the contact point",
+         .kind = Channel::Kind::kValue,
+         .value = &CentreAboveContactMm<double>,
+         .dual = &CentreAboveContactMm<Dual>});
+    CriterionRegistry::Global().Add({.name = "centre_height",
+                                     .channel = "centre_above_contact_mm",
+                                     .tolerance = 1.0,
+                                     .from_design = true,
+                                     .sign = "+ = the centre rises above the contact point"});
     return true;
   }();
   (void)registered;
@@ -141,6 +162,23 @@ TEST(CliRegistryTest, ARegisteredSolverAndCriterionRun) {
   for (const auto& run : results["runs"]) EXPECT_EQ(run["solver"], "test-descent");
 }
 
+// A registered channel is a column of `analyze --out` (the centre's height less the contact's, to
+// 1e-9 mm), and a criterion that reads it takes its unit.
+TEST(CliRegistryTest, ARegisteredChannelIsAColumnAndACriterionsQuantity) {
+  RegisterOnce();
+  const std::string out = Scratch() + "/curves.csv";
+  const InProcessRun analyze = RunInProcess(
+      {"analyze", testing::ExamplePath("double_wishbone_front.yaml"), "--quiet", "--out", out});
+  ASSERT_EQ(analyze.status, 0);
+  const CsvTable table = ReadCsvTable(out);
+  ASSERT_NE(table.Find("centre_above_contact_mm"), nullptr);
+  for (std::size_t row = 0; row < table.rows(); ++row) {
+    EXPECT_NEAR((*table.Find("centre_above_contact_mm"))[row],
+                (*table.Find("wheel_center_z_mm"))[row] - (*table.Find("contact_z_mm"))[row], 1e-9);
+  }
+  EXPECT_EQ(FindCriterion("centre_height")->unit, "mm");
+}
+
 TEST(CliRegistryTest, NamesAreCheckedOnAdd) {
   RegisterOnce();
   EXPECT_THROW(SolverRegistry::Global().Add(
@@ -157,6 +195,24 @@ TEST(CliRegistryTest, NamesAreCheckedOnAdd) {
                std::invalid_argument);  // a first-order channel: not a curve a design is fitted by
   EXPECT_THROW(CriterionRegistry::Global().Add(
                    {.name = "track", .channel = "d_track_mm", .unit = "mm", .sign = "outboard"}),
+               std::invalid_argument);
+  // A unit other than its channel's.
+  EXPECT_THROW(CriterionRegistry::Global().Add(
+                   {.name = "toe_mm", .channel = "d_toe_deg", .unit = "mm", .sign = "in"}),
+               std::invalid_argument);
+  // Channels: a name that is no column, one given twice, a value channel without its Dual.
+  EXPECT_THROW(ChannelRegistry::Global().Add({.name = "Bad Name",
+                                              .unit = "mm",
+                                              .value = &CentreAboveContactMm<double>,
+                                              .dual = &CentreAboveContactMm<Dual>}),
+               std::invalid_argument);
+  EXPECT_THROW(ChannelRegistry::Global().Add({.name = "toe_deg",
+                                              .unit = "deg",
+                                              .value = &CentreAboveContactMm<double>,
+                                              .dual = &CentreAboveContactMm<Dual>}),
+               std::invalid_argument);
+  EXPECT_THROW(ChannelRegistry::Global().Add(
+                   {.name = "no_dual_mm", .unit = "mm", .value = &CentreAboveContactMm<double>}),
                std::invalid_argument);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/common/error.h"
+#include "problems/design_targets.h"
 #include "test_support.h"
 
 namespace suspopt {

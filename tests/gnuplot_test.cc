@@ -1,9 +1,9 @@
-#include "core/io/gnuplot.h"
+#include "core/io/internal/gnuplot.h"
 
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
-#include "core/io/csv.h"
+#include "core/io/internal/csv.h"
 
 namespace suspopt {
 namespace {

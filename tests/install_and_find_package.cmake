@@ -6,14 +6,47 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/pre
 if(rc)
   message(FATAL_ERROR "install failed: ${rc}")
 endif()
+# Each component alone: a consumer of every one of its installed headers, found with that
+# component only; below solvers, NLopt and pagmo are hidden from find_package, so that a component
+# that looked for them would fail to configure (Ceres is found for its header-only Jet).
+set(folders common=core/common opt=core/opt kinematics=core/kinematics io=core/io
+            problems=problems testsets=problems/testsets solvers=solvers usecases=usecases
+            bench=benchmarks)
+foreach(pair IN LISTS folders)
+  string(REPLACE "=" ";" pair "${pair}")
+  list(GET pair 0 component)
+  list(GET pair 1 folder)
+  set(args -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release -DCOMPONENT=${component}
+           -DHEADERS_DIR=${WORK}/prefix/include/suspopt/${folder})
+  if(component MATCHES "^(common|opt|kinematics|io|problems|testsets)$")
+    list(APPEND args -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON -DCMAKE_DISABLE_FIND_PACKAGE_pagmo=ON)
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE}/tests/install_test
+                          -B ${WORK}/component-${component} ${args}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc)
+    execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/component-${component}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE build_out ERROR_VARIABLE err)
+  endif()
+  if(rc)
+    message(FATAL_ERROR "a consumer of suspopt::${component} alone failed:\n${out}\n${err}")
+  endif()
+  string(REGEX MATCH "suspopt::${component}: [0-9]+ headers" headers "${out}")
+  message(STATUS "${headers} compiled alone")
+endforeach()
+foreach(internal core/common/internal core/io/internal core/kinematics/internal solvers/internal)
+  if(EXISTS ${WORK}/prefix/include/suspopt/${internal})
+    message(FATAL_ERROR "the install holds the internal headers of ${internal}")
+  endif()
+endforeach()
+
 # The library examples, twice: the sweep alone from the kinematics and io components with
-# Ceres, NLopt and pagmo hidden from find_package (so that a component that looked for them would
-# fail to configure), then all of them.
+# NLopt and pagmo hidden from find_package, then all of them.
 foreach(variant kinematics all)
   set(args -DCMAKE_PREFIX_PATH=${WORK}/prefix -DCMAKE_BUILD_TYPE=Release)
   if(variant STREQUAL "kinematics")
-    list(APPEND args -DKINEMATICS_ONLY=ON -DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON
-         -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON -DCMAKE_DISABLE_FIND_PACKAGE_pagmo=ON)
+    list(APPEND args -DKINEMATICS_ONLY=ON -DCMAKE_DISABLE_FIND_PACKAGE_NLopt=ON
+         -DCMAKE_DISABLE_FIND_PACKAGE_pagmo=ON)
   endif()
   execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE}/examples/library -B ${WORK}/${variant}
                           ${args}
@@ -48,6 +81,16 @@ if(rc OR converged_count LESS 4 OR NOT out MATCHES "decay +ceres +2 +2 +0 +0 +ma
 endif()
 message(STATUS "user problem: ${converged_count} solvers converged")
 
+# A fit whose data size is read at run time (kDynamic residuals), by Ceres and Ipopt through the
+# registry: both converge to a = 2, b = 0.5 within the noise.
+execute_process(COMMAND ${examples}/autodiff_fit 50
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "ceres on decay: converged[^\n]*a = 2[.]00[0-9]*, b = 0[.]50"
+   OR NOT out MATCHES "ipopt on decay: converged[^\n]*a = 2[.]00[0-9]*, b = 0[.]50")
+  message(FATAL_ERROR "the run-time sized fit failed (${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "autodiff fit: ceres and ipopt converged")
+
 # The whole-mechanism optimisation through Optimize.
 execute_process(COMMAND ${examples}/optimize
                         ${WORK}/prefix/share/suspopt/examples/double_wishbone_front.yaml
@@ -57,7 +100,7 @@ if(rc OR NOT out MATCHES "double-wishbone-front optimized with ceres \\(from the
 endif()
 message(STATUS "optimize: converged")
 
-# A consumer that prints, then solves with the default Ipopt (each fit in a forked child), through
+# A consumer that prints, then solves with Ipopt isolated (each fit in a forked child), through
 # a pipe: every line once (the library flushes before it forks; its children print nothing).
 execute_process(COMMAND ${examples}/synthesis_summary
                         ${WORK}/prefix/share/suspopt/examples/paper_3link_rear.yaml

@@ -1,4 +1,4 @@
-#include "solvers/isolated_solver.h"
+#include "solvers/internal/isolated_solver.h"
 
 #include <gtest/gtest.h>
 

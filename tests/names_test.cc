@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/common/utf8.h"
+#include "core/common/internal/utf8.h"
 
 namespace suspopt {
 namespace {

@@ -9,8 +9,10 @@
 #include <random>
 
 #include "core/common/error.h"
-#include "core/io/memory_limit.h"
+#include "core/io/internal/memory_limit.h"
 #include "problems/design_objectives.h"
+#include "problems/design_targets.h"
+#include "problems/whole_mechanism_solve.h"
 #include "solvers/solver_registry.h"
 #include "test_support.h"
 
@@ -161,9 +163,9 @@ TEST(ParetoSearchTest, AFixedSeedGivesTheSameFrontOnAnyNumberOfThreads) {
 //   than 0.05 of a tolerance (0.05 mm, 0.005 deg RMS; half the measurement noise of the
 //   identification study, 0.05 mm and 0.01 deg) or 1 %. Most single-criterion optima are
 //   degenerate (toe or camber 1e-7 with the other criteria anywhere), so a finite front can hold
-//   them only this closely: measured over seeds 1 to 6 (before Ceres held its active bounds),
-//   the worst excess over the optimum (plus 1 %) was 0.037 of a tolerance of toe: Ipopt's camber
-//   optimum at (2.72, 0.93, 1.23, 4e-7) against the front's (2.35, 0.005, 1.28, 0.005).
+//   them only this closely: measured over seeds 1 to 6, the worst excess over the optimum (plus 1
+//   %) was 0.037 of a tolerance of toe: Ipopt's camber optimum at (2.72, 0.93, 1.23, 4e-7) against
+//   the front's (2.35, 0.005, 1.28, 0.005).
 TEST(ParetoSearchTest, FrontHoldsTheSingleCriterionOptimaOfTheGradientSolvers) {
   const PaperCase paper;
   const WholeMechanismSpec& spec = paper.spec;

@@ -64,24 +64,27 @@ TEST(ParetoStudyTest, RefusesWhatItCannotStudy) {
     std::vector<std::pair<std::string, ParetoStudySpec>> c;
     ParetoStudySpec one = QuickSpec();
     one.objectives = {"toe"};
-    c.emplace_back("at least two objectives", one);
+    c.emplace_back("objectives: a Pareto front needs at least two objectives", one);
     ParetoStudySpec unknown = QuickSpec();
     unknown.objectives = {"toe", "tow"};
-    c.emplace_back("unknown criterion 'tow'", unknown);
+    c.emplace_back("objectives: unknown criterion 'tow'", unknown);
     ParetoStudySpec reference = QuickSpec();
     reference.reference = {1.0, 2.0, 3.0};
-    c.emplace_back("2 values expected", reference);
+    c.emplace_back("reference: 2 values expected", reference);
     ParetoStudySpec population = QuickSpec();
     population.population = 10;
-    c.emplace_back("a multiple of 4", population);
+    c.emplace_back("population: NSGA-II population", population);
     return c;
   }();
+  // The library speaks of its spec's fields, never of the command line's options.
   for (const auto& [message, spec] : cases) {
     try {
       ParetoStudy study(mechanism, spec);
       ADD_FAILURE() << message << ": not refused";
-    } catch (const UsageError& e) {
-      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.spec(), "ParetoStudySpec");
+      EXPECT_EQ(std::string(e.what()).find("ParetoStudySpec::" + message), 0u) << e.what();
+      EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
     }
   }
 }

@@ -6,6 +6,7 @@
 
 #include "core/common/error.h"
 #include "problems/design_objectives.h"
+#include "problems/design_targets.h"
 #include "test_support.h"
 
 namespace suspopt {

@@ -65,7 +65,7 @@ TEST(RobustLossTest, GrossResidualsCostLess) {
   }
 }
 
-TEST(RobustLossTest, NamesRoundTripAndUnknownNamesAreUsageErrors) {
+TEST(RobustLossTest, NamesRoundTripAndUnknownNamesAreInputErrors) {
   for (const auto kind :
        {RobustLoss::Kind::kNone, RobustLoss::Kind::kHuber, RobustLoss::Kind::kCauchy}) {
     EXPECT_EQ(ParseRobustLossKind(ToString(kind)), kind);
@@ -74,8 +74,8 @@ TEST(RobustLossTest, NamesRoundTripAndUnknownNamesAreUsageErrors) {
   for (const std::string& name : RobustLossNames()) {
     EXPECT_EQ(ToString(ParseRobustLossKind(name)), name);
   }
-  EXPECT_THROW(ParseRobustLossKind("tukey"), UsageError);
-  EXPECT_THROW(ParseRobustLossKind(""), UsageError);
+  EXPECT_THROW(ParseRobustLossKind("tukey"), InputError);
+  EXPECT_THROW(ParseRobustLossKind(""), InputError);
 }
 
 }  // namespace

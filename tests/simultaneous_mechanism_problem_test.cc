@@ -13,6 +13,8 @@
 
 #include "core/common/error.h"
 #include "core/opt/dense_view.h"
+#include "problems/design_targets.h"
+#include "problems/whole_mechanism_solve.h"
 #include "solvers/solver_registry.h"
 #include "test_support.h"
 

@@ -11,6 +11,8 @@
 #include "cli_test_support.h"
 #include "core/common/error.h"
 #include "core/io/curves_output.h"
+#include "problems/design_targets.h"
+#include "problems/whole_mechanism_solve.h"
 #include "solvers/solver_registry.h"
 #include "test_support.h"
 

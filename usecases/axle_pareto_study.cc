@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "solvers/solver_registry.h"
 #include "usecases/optimize_axle.h"
+#include "usecases/pareto_study.h"
 
 namespace suspopt {
 namespace {
@@ -27,16 +28,18 @@ std::string CoordinateName(const AxleDesignCoordinate& k) {
 
 void CheckAxleParetoSpec(const AxleParetoSpec& spec) {
   if (spec.design.targets.size() < 2) {
-    throw UsageError("--target: a Pareto front needs two targets or more (each an objective)");
+    throw SpecError("AxleParetoSpec", "design.targets",
+                    "a Pareto front needs two targets or more (each an objective)");
   }
   if (!spec.reference.empty() && spec.reference.size() != spec.design.targets.size()) {
-    throw UsageError("--reference: " + std::to_string(spec.design.targets.size()) +
-                     " values expected (one per objective), got " +
-                     std::to_string(spec.reference.size()));
+    throw SpecError("AxleParetoSpec", "reference",
+                    std::to_string(spec.design.targets.size()) +
+                        " values expected (one per objective), got " +
+                        std::to_string(spec.reference.size()));
   }
   for (const double r : spec.reference) {
-    if (!(r > 0.0 && r <= 1e11)) {
-      throw UsageError("--reference: every value must be a number in (0, 1e11]");
+    if (!(r > 0.0 && r <= kMaxParetoReference)) {
+      throw SpecError("AxleParetoSpec", "reference", "every value must be a number in (0, 1e11]");
     }
   }
 }
@@ -61,8 +64,9 @@ AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec) 
                               .threads = spec.threads,
                               .polisher = polisher.get(),
                               .progress = spec.progress};
-  if (const std::string why = ParetoOptionsProblem(*report.objectives, options); !why.empty()) {
-    throw UsageError("--population: " + why);
+  if (const auto refusal = RefuseParetoOptions(*report.objectives, options)) {
+    if (refusal->option.empty()) throw InputError(refusal->reason);
+    throw SpecError("AxleParetoSpec", refusal->option, refusal->reason);
   }
   report.search = ParetoSearch(*report.objectives, options);
   for (const ParetoDesign& d : report.search.front) {

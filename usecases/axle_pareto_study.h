@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/axle_design.h"
 #include "problems/axle_design_objectives.h"
 #include "solvers/pareto_search.h"
@@ -42,12 +43,14 @@ struct AxleParetoReport {
   int designs_counted = 0;
 };
 
-// What AxleParetoFront refuses of `spec` before it reads the design (UsageError, below).
+// What AxleParetoFront refuses of `spec` before it reads the design: SpecError (core/common/
+// error.h) for fewer than two design.targets, a reference of the wrong size or not in (0, 1e11].
 void CheckAxleParetoSpec(const AxleParetoSpec& spec);
 
-// Throws InputError where AxleDesignProblem refuses the design or targets; UsageError for fewer
-// than two targets, a reference of the wrong size or not in (0, 1e11], options ParetoSearch
-// refuses, or an unknown polish solver. The front may be empty (no design reaches every position).
+// Throws CheckAxleParetoSpec's errors and SpecError "AxleParetoSpec::population: ..." for
+// options ParetoSearch refuses; InputError where AxleDesignProblem refuses the design or targets
+// and CheckEveryTargetMoves a target, and for an unknown polish solver. The front may be empty
+// (no design reaches every position).
 AxleParetoReport AxleParetoFront(AxleDesign design, const AxleParetoSpec& spec);
 
 // front.csv: design, the objectives, then every coordinate (POINT_AXIS_mm, with _right for the

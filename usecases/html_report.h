@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "usecases/result_record.h"
 
 namespace suspopt {

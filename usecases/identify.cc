@@ -87,7 +87,8 @@ OptimizeSpec IdentifySpec::AsOptimizeSpec() const {
           .seed = seed,
           .reference = reference,
           .on_solve = on_solve,
-          .on_run = on_run};
+          .on_run = on_run,
+          .isolate_ipopt = isolate_ipopt};
 }
 
 std::string_view ToString(EstimateStatus status) {

@@ -15,8 +15,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/mechanism.h"
 #include "core/opt/parameter_covariance.h"
+#include "problems/design_targets.h"
 #include "usecases/optimize.h"
 
 namespace suspopt {
@@ -33,6 +35,7 @@ struct IdentifySpec {
   std::function<void(std::size_t, std::size_t, const std::string&, const std::string&)> on_solve =
       {};
   std::function<void(const OptimizeRun&)> on_run = {};
+  bool isolate_ipopt = false;  // OptimizeSpec::isolate_ipopt
 
   // The fit as the optimisation it is: the curves as targets, none held, no per-joint start, the
   // joint-distance constraint off (measured joints are where they are).
@@ -68,7 +71,7 @@ struct IdentifyResult {
 };
 
 // Throws InputError for curves that do not fit the mechanism (TargetsFromCurves: `FILE:LINE:
-// COLUMN: what`) or a mechanism the optimisation refuses, UsageError for an unknown solver; a
+// COLUMN: what`), a mechanism the optimisation refuses and an unknown solver; a
 // solver that fails is a run without a design (fit.status kNoDesign).
 IdentifyResult Identify(const Mechanism& mechanism, const IdentifySpec& spec);
 

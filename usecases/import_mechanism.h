@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/io/suspension_explorer.h"
 
 namespace suspopt {

@@ -12,6 +12,7 @@
 #include "core/common/names.h"
 #include "core/io/mechanism_file.h"
 #include "problems/mechanism_synthesis.h"
+#include "problems/whole_mechanism_solve.h"
 #include "solvers/solver_registry.h"
 
 namespace suspopt {
@@ -43,7 +44,7 @@ std::vector<std::pair<std::string, std::vector<Vec3>>> Starts(const OptimizeSpec
     per_joint_options.scale =
         ScaleCoefficientsOf(*synthesis, mechanism.name(), /*refuse_others=*/false);
     const SynthesisResult per_joint =
-        Synthesize(mechanism, *MakeSolver("ipopt"), per_joint_options);
+        Synthesize(mechanism, *MakeSolver("ipopt", {0, spec.isolate_ipopt}), per_joint_options);
     try {
       result->per_joint.emplace(per_joint.synthesized);
       result->per_joint_deviation =
@@ -128,7 +129,7 @@ bool OptimizeResult::constraints_met() const {
 OptimizeResult Optimize(const Mechanism& mechanism, const OptimizeSpec& spec) {
   std::vector<std::unique_ptr<Solver>> solvers;
   for (const std::string& name : spec.solvers) {
-    solvers.push_back(MakeWholeMechanismSolver(name, {spec.max_iterations, true}));
+    solvers.push_back(MakeWholeMechanismSolver(name, {spec.max_iterations, spec.isolate_ipopt}));
   }
   OptimizeResult result{.initial = WithEnvelopes(mechanism)};
   const Mechanism& initial = result.initial.mechanism;

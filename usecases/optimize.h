@@ -13,11 +13,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/criterion.h"
 #include "core/kinematics/mechanism.h"
 #include "problems/design_targets.h"
 #include "problems/robust_loss.h"
 #include "problems/whole_mechanism_problem.h"
+#include "problems/whole_mechanism_solve.h"
 #include "usecases/envelopes.h"
 
 namespace suspopt {
@@ -57,6 +59,9 @@ struct OptimizeSpec {
   // with its run; either may be empty.
   std::function<void(std::size_t, std::size_t, const std::string&, const std::string&)> on_solve;
   std::function<void(const OptimizeRun&)> on_run;
+  // Each Ipopt solve in a child process (SolverSettings::isolate_ipopt): what `suspopt optimize`
+  // asks for; a program that links the library runs Ipopt in its own process by default.
+  bool isolate_ipopt = false;
 };
 
 enum class OptimizeStatus {
@@ -88,9 +93,9 @@ struct OptimizeResult {
 // A constraint met to this (mm or deg) is met: the solvers' own tolerances are 1e-8 relative.
 inline constexpr double kConstraintTolerance = 1e-6;
 
-// Throws UsageError for an unknown solver, InputError where MakeDesignTargets,
-// WholeMechanismProblem or the per-joint synthesis refuse the mechanism. A solver that fails is
-// a run without a design, not an exception.
+// Throws InputError for an unknown solver and where MakeDesignTargets, WholeMechanismProblem or
+// the per-joint synthesis refuse the mechanism; SpecError where MakeDesignTargets refuses
+// TargetRequest::free. A solver that fails is a run without a design, not an exception.
 OptimizeResult Optimize(const Mechanism& mechanism, const OptimizeSpec& spec);
 
 // The JSON report of `result` (docs/optimisation.md "The report").

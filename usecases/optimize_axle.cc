@@ -113,7 +113,7 @@ AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec)
 
   std::vector<std::unique_ptr<Solver>> solvers;
   for (const std::string& name : spec.solvers) {
-    solvers.push_back(MakeWholeMechanismSolver(name, {spec.max_iterations, true}));
+    solvers.push_back(MakeWholeMechanismSolver(name, {spec.max_iterations, spec.isolate_ipopt}));
   }
   const CentralDifferenceProblem differenced(problem);
   for (const auto& solver : solvers) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/axle_design.h"
 #include "core/opt/parameter_covariance.h"
 #include "core/opt/solver.h"
@@ -31,6 +32,8 @@ struct AxleOptimizeSpec {
   // Also estimate how well the targets determine each coordinate (an identification: the
   // Gauss–Newton covariance at the result, from the central-difference Jacobian).
   bool estimate = false;
+  // Each Ipopt solve in a child process (SolverSettings::isolate_ipopt), as the command line asks.
+  bool isolate_ipopt = false;
 };
 
 enum class AxleOptimizeStatus {
@@ -42,7 +45,7 @@ std::string_view ToString(AxleOptimizeStatus status);
 
 struct AxleOptimizeResult {
   std::shared_ptr<const AxleDesignProblem> problem;  // targets, coordinates, tolerances, start
-  bool identification = false;                      // AxleOptimizeSpec::estimate: `identify`
+  bool identification = false;                       // AxleOptimizeSpec::estimate: `identify`
   AxleOptimizeStatus status = AxleOptimizeStatus::kNoDesign;
   std::vector<SolverSummary> runs = {};  // one per solver, in the spec's order
   std::size_t best = 0;                  // meaningless for kNoDesign
@@ -67,7 +70,7 @@ struct AxleOptimizeResult {
 void CheckEveryTargetMoves(const std::shared_ptr<const AxleDesignProblem>& problem);
 
 // Throws InputError where AxleDesignProblem refuses the design or the targets and where
-// CheckEveryTargetMoves refuses one, UsageError for an unknown solver. A solver that fails is a
+// CheckEveryTargetMoves refuses one, and for an unknown solver. A solver that fails is a
 // run without a design, not an exception.
 AxleOptimizeResult OptimizeAxle(AxleDesign design, const AxleOptimizeSpec& spec);
 

@@ -39,8 +39,8 @@ std::vector<CriterionTarget> ChosenTargets(const std::vector<CriterionTarget>& a
       for (const CriterionTarget& t : all) {
         known += (known.empty() ? "" : ", ") + std::string(t.criterion.name);
       }
-      throw UsageError("--objectives: no target for '" + name + "' (the targets are " + known +
-                       ")");
+      throw SpecError("ParetoStudySpec", "objectives",
+                      "no target for '" + name + "' (the targets are " + known + ")");
     }
     targets.push_back(*found);
   }
@@ -52,8 +52,9 @@ std::vector<CriterionTarget> ChosenTargets(const std::vector<CriterionTarget>& a
 void CheckParetoObjectives(const std::vector<std::string>& names) {
   for (const std::string& name : names) {
     if (FindCriterion(name) == nullptr) {
-      throw UsageError("--objectives: unknown criterion " + Quoted(name) +
-                       " (known: " + CriterionNameList() + ")");
+      throw SpecError(
+          "ParetoStudySpec", "objectives",
+          "unknown criterion " + Quoted(name) + " (known: " + CriterionNameList() + ")");
     }
   }
 }
@@ -80,22 +81,25 @@ ParetoStudy::ParetoStudy(const Mechanism& mechanism, ParetoStudySpec spec)
   WholeMechanismSpec problem;
   problem.targets = ChosenTargets(targets_.targets, spec_.objectives);
   if (problem.targets.size() < 2) {
-    throw UsageError("--objectives: a Pareto front needs at least two objectives");
+    throw SpecError("ParetoStudySpec", "objectives",
+                    "a Pareto front needs at least two objectives");
   }
   if (!spec_.reference.empty() && spec_.reference.size() != problem.targets.size()) {
-    throw UsageError("--reference: " + std::to_string(problem.targets.size()) +
-                     " values expected (one per objective), got " +
-                     std::to_string(spec_.reference.size()));
+    throw SpecError("ParetoStudySpec", "reference",
+                    std::to_string(problem.targets.size()) +
+                        " values expected (one per objective), got " +
+                        std::to_string(spec_.reference.size()));
   }
   // What the command line's checks refuse, refused here too for every other caller.
   for (const double r : spec_.reference) {
     if (!(r > 0.0 && r <= kMaxParetoReference)) {
-      throw UsageError("--reference: every value must be a number in (0, 1e11]");
+      throw SpecError("ParetoStudySpec", "reference", "every value must be a number in (0, 1e11]");
     }
   }
   if (spec_.polish_iterations < 1 || spec_.polish_iterations > limits::kMaxFitIterations) {
-    throw UsageError("--polish-iterations: 1 to " + std::to_string(limits::kMaxFitIterations) +
-                     ", got " + std::to_string(spec_.polish_iterations));
+    throw SpecError("ParetoStudySpec", "polish_iterations",
+                    "1 to " + std::to_string(limits::kMaxFitIterations) + ", got " +
+                        std::to_string(spec_.polish_iterations));
   }
   objectives_ = std::make_unique<DesignObjectives>(initial_.mechanism, problem, spec_.measure);
   names_ = objectives_->names();
@@ -105,9 +109,9 @@ ParetoStudy::ParetoStudy(const Mechanism& mechanism, ParetoStudySpec spec)
                        .threads = spec_.threads,
                        .polisher = polisher_.get(),
                        .constrained_polisher = constrained_polisher_.get()};
-  if (const std::string problem_text = ParetoOptionsProblem(*objectives_, search);
-      !problem_text.empty()) {
-    throw UsageError("--population: " + problem_text);
+  if (const auto refusal = RefuseParetoOptions(*objectives_, search)) {
+    if (refusal->option.empty()) throw InputError(refusal->reason);
+    throw SpecError("ParetoStudySpec", refusal->option, refusal->reason);
   }
 }
 

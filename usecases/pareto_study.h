@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/mechanism.h"
 #include "problems/design_objectives.h"
 #include "problems/design_targets.h"
@@ -66,17 +67,18 @@ struct ParetoReport {
   std::size_t BestIn(std::size_t k) const;
 };
 
-// Objective names are checked before anything is read: UsageError for one that is not a
-// criterion.
+// Objective names are checked before anything is read: SpecError "ParetoStudySpec::objectives:
+// unknown criterion 'NAME' (known: ...)" for one that is not a criterion.
 void CheckParetoObjectives(const std::vector<std::string>& names);
 
 // A study prepared and checked (everything that can be refused is refused here, before anything
 // runs or is written), then run.
 class ParetoStudy {
  public:
-  // Throws UsageError for an unknown objective, an objective with no target, fewer than two
-  // objectives, a reference of the wrong size, options ParetoOptionsProblem refuses or an unknown
-  // polish solver; InputError where MakeDesignTargets and DesignObjectives refuse the mechanism.
+  // Throws SpecError (core/common/error.h) naming the field: objectives (an unknown one, one with
+  // no target, fewer than two), reference (the wrong size, a value not in (0, 1e11]),
+  // polish_iterations, population (options ParetoOptionsProblem refuses); InputError for an
+  // unknown polish solver and where MakeDesignTargets and DesignObjectives refuse the mechanism.
   ParetoStudy(const Mechanism& mechanism, ParetoStudySpec spec);
 
   const std::vector<std::string>& names() const { return names_; }

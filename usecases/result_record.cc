@@ -11,7 +11,7 @@
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
 #include "core/io/input_file.h"
-#include "core/io/json_input.h"
+#include "core/io/internal/json_input.h"
 #include "core/io/mechanism_file.h"
 
 namespace suspopt {

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/mechanism.h"
 
 namespace suspopt {
@@ -25,8 +26,8 @@ struct ResultDesign {
 struct ResultRecord {
   std::string path;
   ResultCommand command = ResultCommand::kAnalyze;
-  Mechanism mechanism;                // the record's "mechanism_file": the initial design
-  std::vector<ResultDesign> designs;  // none for analyze; pareto: the best design per objective
+  Mechanism mechanism;                  // the record's "mechanism_file": the initial design
+  std::vector<ResultDesign> designs;    // none for analyze; pareto: the best design per objective
   std::vector<std::string> objectives;  // pareto: the front's objectives, in its order
   nlohmann::json json;                  // the record itself, for its tables
 };

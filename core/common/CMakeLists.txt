@@ -1,8 +1,8 @@
 suspopt_library(suspopt_common common
-  dense_decompositions.cc
   interrupt.cc
   names.cc
-  utf8.cc)
+  internal/dense_decompositions.cc
+  internal/utf8.cc)
 target_include_directories(suspopt_common PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/suspopt>)

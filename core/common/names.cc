@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "core/common/input_limits.h"
-#include "core/common/utf8.h"
+#include "core/common/internal/utf8.h"
 
 namespace suspopt {
 namespace {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "core/io/csv.h"
+#include "core/io/internal/csv.h"
 #include "core/io/output_file.h"
 #include "core/io/text_table.h"
 

@@ -4,6 +4,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "core/common/error.h"
 #include "core/kinematics/axle_mechanism.h"
 #include "core/kinematics/axle_quantities.h"
 #include "core/kinematics/axle_sweep.h"

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/io/csv_table.h"
 #include "core/kinematics/axle_sweep.h"
 

@@ -15,7 +15,7 @@ namespace suspopt {
 namespace {
 
 // What libcsv's callbacks fill: the fields of the record being read, then the table.
-struct Reader {
+struct CsvRecordReader {
   CsvTable* table = nullptr;
   int line = 0;  // the physical line being fed
   std::vector<std::string> fields;
@@ -77,9 +77,9 @@ struct Reader {
 };
 
 void OnField(void* text, std::size_t size, void* data) {
-  static_cast<Reader*>(data)->AddField({static_cast<const char*>(text), size});
+  static_cast<CsvRecordReader*>(data)->AddField({static_cast<const char*>(text), size});
 }
-void OnRecord(int, void* data) { static_cast<Reader*>(data)->EndRecord(); }
+void OnRecord(int, void* data) { static_cast<CsvRecordReader*>(data)->EndRecord(); }
 
 }  // namespace
 
@@ -93,7 +93,7 @@ const std::vector<double>* CsvTable::Find(std::string_view name) const {
 CsvTable ParseCsvTable(std::string_view text, const std::string& path) {
   CsvTable table;
   table.path = path;
-  Reader reader;
+  CsvRecordReader reader;
   reader.table = &table;
   csv_parser parser;
   if (csv_init(&parser, CSV_STRICT | CSV_STRICT_FINI) != 0) throw std::bad_alloc();

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
+
 namespace suspopt {
 
 struct CsvTable {

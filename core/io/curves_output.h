@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/channel.h"
 #include "core/kinematics/kinematic_functions.h"
 #include "core/kinematics/mechanism.h"

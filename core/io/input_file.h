@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <string>
 
+#include "core/common/error.h"
 #include "core/common/input_limits.h"
 
 namespace suspopt {

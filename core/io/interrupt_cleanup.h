@@ -11,6 +11,8 @@
 
 #include <string>
 
+#include "core/common/error.h"
+
 namespace suspopt {
 
 // Installs the handlers of SIGINT, SIGTERM and SIGHUP that remove every registered path (a

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/axle_design.h"
 #include "core/kinematics/axle_mechanism.h"
 #include "core/kinematics/mechanism.h"

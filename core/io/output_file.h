@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/io/interrupt_cleanup.h"
 
 namespace suspopt {

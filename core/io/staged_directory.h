@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/common/error.h"
 #include "core/io/interrupt_cleanup.h"
 
 namespace suspopt {

@@ -14,7 +14,7 @@
 #include "core/common/input_limits.h"
 #include "core/common/names.h"
 #include "core/io/input_file.h"
-#include "core/io/yaml_reader.h"
+#include "core/io/internal/yaml_reader.h"
 
 namespace suspopt {
 namespace {

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/axle_sweep.h"
 #include "core/kinematics/mechanism_description.h"
 

@@ -1,5 +1,5 @@
-# The kinematic model and analysis: Eigen only (channel.h uses Ceres' header-only Jet as its
-# forward-mode number; nothing links Ceres).
+# The kinematic model and analysis: Eigen, and Ceres' header-only Jet as its forward-mode number
+# (channel.h; nothing links Ceres).
 suspopt_library(suspopt_kinematics kinematics
   ackermann.cc
   axle_design.cc
@@ -12,7 +12,6 @@ suspopt_library(suspopt_kinematics kinematics
   channel.cc
   constraint_equations.cc
   criterion.cc
-  description_checks.cc
   frame_convention.cc
   imposed_trajectory.cc
   kinematic_functions.cc
@@ -23,5 +22,6 @@ suspopt_library(suspopt_kinematics kinematics
   pose_sensitivity.cc
   position_constraint.cc
   t_bar.cc
-  travel_grid.cc)
-target_link_libraries(suspopt_kinematics PUBLIC suspopt_common Eigen3::Eigen)
+  travel_grid.cc
+  internal/description_checks.cc)
+target_link_libraries(suspopt_kinematics PUBLIC suspopt_common suspopt_ceres_headers Eigen3::Eigen)

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/axle_mechanism.h"
 #include "core/kinematics/geometry.h"
 #include "core/kinematics/mechanism_description.h"

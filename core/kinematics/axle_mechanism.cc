@@ -8,8 +8,8 @@
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
-#include "core/kinematics/description_checks.h"
 #include "core/kinematics/geometry.h"
+#include "core/kinematics/internal/description_checks.h"
 #include "core/kinematics/mirror.h"
 
 namespace suspopt {

@@ -1,6 +1,7 @@
 // An axle: two corners, a left and a right, joined by what acts across the car — one steering
-// rack moving both track rods, a U-bar or T-bar anti-roll bar, a heave link (docs/axles.md). Immutable, as
-// Mechanism is: the per-sweep state lives in AxleSweepData (core/kinematics/axle_sweep.h).
+// rack moving both track rods, a U-bar or T-bar anti-roll bar, a heave link (docs/axles.md).
+// Immutable, as Mechanism is: the per-sweep state lives in AxleSweepData
+// (core/kinematics/axle_sweep.h).
 //
 // Each corner stays a one-degree-of-freedom Mechanism driven by its own wheel travel and the
 // rack. The bar's arms are rockers of their corners, about the bar's axis, turned by the drop
@@ -15,6 +16,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/common/error.h"
 #include "core/kinematics/body_point.h"
 #include "core/kinematics/driver.h"
 #include "core/kinematics/mechanism.h"

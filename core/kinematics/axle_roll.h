@@ -2,6 +2,7 @@
 // design heave, both wheels on a flat road (docs/axles.md "Sweeps").
 #pragma once
 
+#include "core/common/error.h"
 #include "core/kinematics/axle_mechanism.h"
 #include "core/kinematics/axle_sweep.h"
 #include "core/kinematics/mechanism_description.h"

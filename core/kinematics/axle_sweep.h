@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/axle_mechanism.h"
 #include "core/kinematics/mechanism_description.h"
 #include "core/kinematics/newton_sweep.h"

@@ -1,6 +1,7 @@
 // The carrier frame P·Xp·Yp·Zp (paper, eq. 5–6) and the constant coordinates of carrier points.
 #pragma once
 
+#include "core/common/error.h"
 #include "core/kinematics/carrier_pose.h"
 #include "core/kinematics/geometry.h"
 

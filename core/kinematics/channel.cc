@@ -1,12 +1,14 @@
 #include "core/kinematics/channel.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
+#include "core/common/names.h"
 #include "core/kinematics/body_motion.h"
 
 namespace suspopt {
@@ -651,7 +653,61 @@ std::vector<Channel> RockerChannels(const Mechanism& mechanism) {
 
 }  // namespace
 
-std::span<const Channel> KinematicChannels() { return kChannels; }
+ChannelRegistry& ChannelRegistry::Global() {
+  static ChannelRegistry* const registry = [] {
+    auto* r = new ChannelRegistry;
+    for (const Channel& c : kChannels) r->Add(c);
+    return r;
+  }();
+  return *registry;
+}
+
+void ChannelRegistry::Add(Channel channel) {
+  const auto letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+  const bool column_name = !channel.name.empty() && letter(channel.name.front()) &&
+                           std::all_of(channel.name.begin(), channel.name.end(), [&](char c) {
+                             return letter(c) || (c >= '0' && c <= '9') || c == '_';
+                           });
+  if (!column_name) {
+    throw std::invalid_argument(
+        "channel " + Quoted(channel.name) +
+        ": a name of letters, digits and '_', from a letter (a CSV column)");
+  }
+  if (channel.unit.empty()) throw std::invalid_argument("channel " + channel.name + ": no unit");
+  const bool evaluated = channel.kind == Channel::Kind::kValue
+                             ? channel.value != nullptr && channel.dual != nullptr
+                             : channel.dual != nullptr;
+  if (!evaluated) {
+    throw std::invalid_argument("channel " + channel.name +
+                                ": a value channel needs both evaluators, a rate or first-order "
+                                "one its Dual evaluator");
+  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const Owned& o : entries_) {
+    if (o.channel.name == channel.name) {
+      throw std::invalid_argument("channel " + channel.name + " is registered twice");
+    }
+  }
+  Owned& owned = entries_.emplace_back(Owned{std::string(channel.unit), std::move(channel)});
+  owned.channel.unit = owned.unit;
+}
+
+const Channel* ChannelRegistry::Find(std::string_view name) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const Owned& o : entries_) {
+    if (o.channel.name == name) return &o.channel;
+  }
+  return nullptr;
+}
+
+std::vector<Channel> ChannelRegistry::All() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<Channel> all;
+  for (const Owned& o : entries_) all.push_back(o.channel);
+  return all;
+}
+
+std::vector<Channel> KinematicChannels() { return ChannelRegistry::Global().All(); }
 
 SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism) {
   int points[2];
@@ -706,20 +762,15 @@ std::string WhyNotApplicable(const Mechanism& mechanism, const Channel& channel)
 
 std::vector<Channel> ApplicableChannels(const Mechanism& mechanism) {
   std::vector<Channel> channels;
-  for (const Channel& c : kChannels) {
-    if (WhyNotApplicable(mechanism, c).empty()) channels.push_back(c);
+  for (Channel& c : KinematicChannels()) {
+    if (WhyNotApplicable(mechanism, c).empty()) channels.push_back(std::move(c));
   }
   for (Channel& c : RockerChannels(mechanism)) channels.push_back(std::move(c));
   for (Channel& c : DamperChannels(mechanism)) channels.push_back(std::move(c));
   return channels;
 }
 
-const Channel* FindChannel(std::string_view name) {
-  for (const Channel& c : kChannels) {
-    if (c.name == name) return &c;
-  }
-  return nullptr;
-}
+const Channel* FindChannel(std::string_view name) { return ChannelRegistry::Global().Find(name); }
 
 namespace {
 
@@ -781,8 +832,8 @@ Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mech
       Eigen::Matrix<double, Eigen::Dynamic, 12>::Zero(static_cast<Eigen::Index>(channels.size()),
                                                       12);
   // One Dual pass per input: measured faster than one pass of a twelve-derivative Jet, whose
-  // vector arithmetic and copies outweighed the repeated values (atan2 included, which the
-  // passes now share: `at`).
+  // vector arithmetic and copies outweigh the repeated values; what every pass reads (atan2
+  // included) is evaluated once, in `at`.
   const Vec3 top = joints.top_mount ? *joints.top_mount : Vec3::Zero().eval();
   const int inputs = joints.top_mount ? 12 : 9;
   const WheelState<double> at = StateAt(mechanism, joints, pose);

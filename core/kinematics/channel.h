@@ -1,6 +1,6 @@
 // Output channels: the quantities reported at every solved position, each a described value —
 // name (the column of `analyze --out`), unit, definition with its sign — with its evaluator.
-// Tables, reports and (next) plots, targets and the whole-mechanism optimisation iterate over
+// Tables, reports, plots, targets and the whole-mechanism optimisation iterate over
 // channels instead of fixed fields, so a new quantity (caster, kingpin inclination, ...) is one
 // entry in the registry, not a change to every writer.
 //
@@ -13,6 +13,8 @@
 #include <ceres/jet.h>
 
 #include <Eigen/Core>
+#include <deque>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
@@ -107,9 +109,9 @@ struct Channel {
     kRearAxle = 8,      // a vehicle block with axle: rear
     kVehicle = 16,      // a vehicle block
   };
-  std::string name;        // column name, e.g. "camber_gain_deg_per_mm"
-  std::string_view unit;   // "mm", "deg", "deg/mm", "mm/mm", "N/mm", "%"
-  std::string definition;  // one line: how it is computed and its sign
+  std::string name = {};        // column name, e.g. "camber_gain_deg_per_mm"
+  std::string_view unit = {};   // "mm", "deg", "deg/mm", "mm/mm", "N/mm", "%"
+  std::string definition = {};  // one line: how it is computed and its sign
   Kind kind = Kind::kValue;
   // Evaluators: `argument` is the channel's own (a damper's index); the Dual one gives a rate
   // channel its derivative and a first-order channel its value (`value` is then null).
@@ -125,13 +127,40 @@ WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPo
 WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
                                    const PoseDerivatives& derivatives);
 
-// Every channel of the kinematic analysis that does not depend on the mechanism's own parts, in
-// the column order of `analyze --out`: the paper's and the conventional angles and positions
-// (value channels), the steering axis, instant centres and anti-geometry (first-order), then the
-// rates (camber gain, bump steer, track rate).
-std::span<const Channel> KinematicChannels();
+// The channels of the kinematic analysis that do not depend on the mechanism's own parts
+// (docs/library.md "Registries"): the built-in ones, in the column order of `analyze --out` (the
+// paper's and the conventional angles and positions as value channels, the steering axis,
+// instant centres and anti-geometry as first-order ones, then the rates: camber gain, bump
+// steer, track rate), then those a program adds. A quantity added here is a column of every
+// table, a criterion's channel (CriterionRegistry) and a target.
+// Thread-safe; entries are never removed, so a Channel found stays valid.
+class ChannelRegistry {
+ public:
+  static ChannelRegistry& Global();
 
-// The channel named `name` among KinematicChannels(), or nullptr.
+  // Adds `channel` after the others. Throws std::invalid_argument for a name that is not a
+  // column name (ASCII letters, digits and '_', from a letter) or is registered already, an
+  // empty unit, a
+  // value channel without both evaluators, a rate or first-order one without its Dual one.
+  void Add(Channel channel);
+  // The channel named `name`, or nullptr.
+  const Channel* Find(std::string_view name) const;
+  // Every channel, in registration order (copies).
+  std::vector<Channel> All() const;
+
+ private:
+  struct Owned {
+    std::string unit;  // what channel.unit views
+    Channel channel;
+  };
+  mutable std::mutex mutex_;
+  std::deque<Owned> entries_;  // a deque: adding never moves the others
+};
+
+// ChannelRegistry::Global().All().
+std::vector<Channel> KinematicChannels();
+
+// The registered channel named `name`, or nullptr.
 const Channel* FindChannel(std::string_view name);
 
 // The kinematic channels that apply to `mechanism`, in the same order, then one angle and one

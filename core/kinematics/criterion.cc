@@ -14,45 +14,38 @@ CriterionRegistry& CriterionRegistry::Global() {
     const CriterionGroup paper = CriterionGroup::kPaper, steering = CriterionGroup::kSteering;
     r->Add({.name = "track",
             .channel = "d_track_mm",
-            .unit = "mm",
             .tolerance = 1.0,
             .sign = "+ = the contact point moves outboard",
             .group = paper});
     r->Add({.name = "wheelbase",
             .channel = "d_wheelbase_mm",
-            .unit = "mm",
             .tolerance = 1.0,
             .sign = "+ = the contact point moves forward",
             .group = paper});
     r->Add({.name = "toe",
             .channel = "d_toe_deg",
-            .unit = "deg",
             .tolerance = 0.1,
             .sign = "+ = more toe-in",
             .group = paper});
     r->Add({.name = "camber",
             .channel = "d_camber_deg",
-            .unit = "deg",
             .tolerance = 0.1,
             .sign = "+ = the top of the wheel leans further outboard",
             .group = paper});
     r->Add({.name = "caster",
             .channel = "caster_deg",
-            .unit = "deg",
             .tolerance = 0.1,
             .from_design = true,
             .sign = "+ = the top of the steering axis leans further rearward",
             .group = steering});
     r->Add({.name = "kpi",
             .channel = "kpi_deg",
-            .unit = "deg",
             .tolerance = 0.1,
             .from_design = true,
             .sign = "+ = the top of the steering axis leans further inboard",
             .group = steering});
     r->Add({.name = "scrub_radius",
             .channel = "scrub_radius_mm",
-            .unit = "mm",
             .tolerance = 1.0,
             .from_design = true,
             .sign = "+ = the axis meets the ground further inboard of K",
@@ -71,6 +64,11 @@ void CriterionRegistry::Add(const CriterionEntry& entry) {
     throw std::invalid_argument("criterion " + Quoted(entry.name) + ": " + Quoted(entry.channel) +
                                 " is not a value channel of the kinematic analysis");
   }
+  if (!entry.unit.empty() && entry.unit != channel->unit) {
+    throw std::invalid_argument("criterion " + Quoted(entry.name) + ": unit " + Quoted(entry.unit) +
+                                " where its channel " + entry.channel + " is in " +
+                                std::string(channel->unit));
+  }
   if (!(entry.tolerance > 0.0 && std::isfinite(entry.tolerance))) {
     throw std::invalid_argument("criterion " + Quoted(entry.name) + ": tolerance not positive");
   }
@@ -81,6 +79,7 @@ void CriterionRegistry::Add(const CriterionEntry& entry) {
     }
   }
   Owned& o = entries_.emplace_back(Owned{entry, {}});
+  o.entry.unit = channel->unit;
   o.view = {.name = o.entry.name,
             .channel = o.entry.channel,
             .unit = o.entry.unit,

@@ -37,8 +37,8 @@ struct Criterion {
 // What Add takes: a criterion's facts, owned.
 struct CriterionEntry {
   std::string name;
-  std::string channel;  // a channel of KinematicChannels()
-  std::string unit;
+  std::string channel;    // a value channel of ChannelRegistry
+  std::string unit = {};  // the channel's; empty: taken from it
   double tolerance = 1.0;
   bool from_design = false;
   std::string sign;
@@ -53,8 +53,8 @@ class CriterionRegistry {
   static CriterionRegistry& Global();
 
   // Throws std::invalid_argument for a name that is not a part name (core/common/names.h) or is
-  // registered already, a channel that is not a kinematic value channel, a tolerance that is not
-  // positive and finite.
+  // registered already, a channel that is not a registered value channel, a unit other than the
+  // channel's, a tolerance that is not positive and finite.
   void Add(const CriterionEntry& entry);
 
   // The criterion named `name`, or nullptr.

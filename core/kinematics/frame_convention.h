@@ -4,6 +4,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/common/error.h"
 #include "core/kinematics/geometry.h"
 
 namespace suspopt {

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/carrier_pose.h"
 #include "core/kinematics/kinematic_functions.h"
 #include "core/kinematics/mechanism.h"

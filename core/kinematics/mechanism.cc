@@ -15,7 +15,7 @@
 #include "core/kinematics/carrier_frame.h"
 #include "core/kinematics/channel.h"
 #include "core/kinematics/criterion.h"
-#include "core/kinematics/description_checks.h"
+#include "core/kinematics/internal/description_checks.h"
 #include "core/kinematics/newton_sweep.h"
 #include "core/kinematics/travel_grid.h"
 

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/body_point.h"
 #include "core/kinematics/carrier_pose.h"
 #include "core/kinematics/driver.h"

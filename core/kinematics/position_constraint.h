@@ -14,6 +14,7 @@
 #include <string_view>
 #include <variant>
 
+#include "core/common/error.h"
 #include "core/kinematics/carrier_pose.h"
 #include "core/kinematics/driver.h"
 #include "core/kinematics/geometry.h"

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/mechanism_description.h"
 
 namespace suspopt {

@@ -5,4 +5,5 @@ suspopt_library(suspopt_opt opt
   problem.cc
   sparsity_pattern.cc
   solver.cc)
-target_link_libraries(suspopt_opt PUBLIC suspopt_common Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(suspopt_opt PUBLIC suspopt_common suspopt_ceres_headers Eigen3::Eigen
+                                         nlohmann_json::nlohmann_json)

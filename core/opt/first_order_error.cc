@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "core/common/dense_decompositions.h"
+#include "core/common/internal/dense_decompositions.h"
 
 namespace suspopt {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/common/dense_decompositions.h"
+#include "core/common/internal/dense_decompositions.h"
 
 namespace suspopt {
 

@@ -18,6 +18,8 @@ if(KINEMATICS_ONLY)
   return()
 endif()
 
+add_executable(autodiff_fit autodiff_fit.cc)
+target_link_libraries(autodiff_fit PRIVATE suspopt::solvers)
 add_executable(user_problem user_problem.cc)
 target_link_libraries(user_problem PRIVATE suspopt::solvers suspopt::bench)
 add_executable(optimize optimize.cc)

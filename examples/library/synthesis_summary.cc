@@ -1,7 +1,7 @@
-// Loads a mechanism with a synthesis block, prints a line, then synthesizes it with the default
-// Ipopt (each fit in a forked child) and prints each criterion's reduction. Its output through a
-// pipe holds every line once: the library flushes the standard streams before it forks and its
-// children write nothing to them (docs/library.md "Processes").
+// Loads a mechanism with a synthesis block, prints a line, then synthesizes it with Ipopt
+// isolated (each fit in a forked child, as the command line runs it) and prints each criterion's
+// reduction. Its output through a pipe holds every line once: the library flushes the standard
+// streams before it forks and its children write nothing to them (docs/library.md "Processes").
 #include <suspopt/core/common/error.h>
 #include <suspopt/core/io/mechanism_file.h>
 #include <suspopt/problems/mechanism_synthesis.h>
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
     std::cout << mechanism.name() << ": synthesis with ipopt\n";
     std::printf("(printed with printf before the solves)\n");
     const suspopt::SynthesisResult result =
-        suspopt::Synthesize(mechanism, *suspopt::MakeSolver("ipopt"), {});
+        suspopt::Synthesize(mechanism, *suspopt::MakeSolver("ipopt", {.isolate_ipopt = true}), {});
     for (const suspopt::CriterionOutcome& c : result.criteria) {
       std::cout << "  " << c.name << ": " << c.initial_max << " -> " << c.achieved_max << "\n";
     }

@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/common/error.h"
+
 namespace suspopt {
 
 struct NistDataset {

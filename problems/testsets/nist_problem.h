@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/opt/problem.h"
 #include "problems/testsets/nist_dataset.h"
 

@@ -1,4 +1,4 @@
-#include "core/io/json_input.h"
+#include "core/io/internal/json_input.h"
 
 #include "core/common/names.h"
 

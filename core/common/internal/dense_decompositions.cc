@@ -1,4 +1,4 @@
-#include "core/common/dense_decompositions.h"
+#include "core/common/internal/dense_decompositions.h"
 
 #include <Eigen/QR>
 #include <Eigen/SVD>

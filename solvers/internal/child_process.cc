@@ -1,4 +1,4 @@
-#include "solvers/child_process.h"
+#include "solvers/internal/child_process.h"
 
 #include <signal.h>
 #include <sys/resource.h>
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/io/forked_child.h"
+#include "core/io/internal/forked_child.h"
 
 namespace suspopt {
 namespace {

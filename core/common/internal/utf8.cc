@@ -1,4 +1,4 @@
-#include "core/common/utf8.h"
+#include "core/common/internal/utf8.h"
 
 namespace suspopt {
 

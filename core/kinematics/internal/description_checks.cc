@@ -1,4 +1,4 @@
-#include "core/kinematics/description_checks.h"
+#include "core/kinematics/internal/description_checks.h"
 
 #include <sstream>
 

@@ -1,9 +1,9 @@
-#include "solvers/isolated_solver.h"
+#include "solvers/internal/isolated_solver.h"
 
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "solvers/child_process.h"
+#include "solvers/internal/child_process.h"
 
 namespace suspopt {
 

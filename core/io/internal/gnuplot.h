@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/common/error.h"
+
 namespace suspopt {
 
 // `text` as a gnuplot single-quoted string literal ('' stands for '; no other escapes exist in

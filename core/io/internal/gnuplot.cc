@@ -1,4 +1,4 @@
-#include "core/io/gnuplot.h"
+#include "core/io/internal/gnuplot.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -10,7 +10,7 @@
 
 #include "core/common/error.h"
 #include "core/common/names.h"
-#include "core/io/forked_child.h"
+#include "core/io/internal/forked_child.h"
 
 namespace suspopt {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/io/csv.h"
+#include "core/io/internal/csv.h"
 
 namespace suspopt {
 

@@ -1,4 +1,4 @@
-#include "core/io/forked_child.h"
+#include "core/io/internal/forked_child.h"
 
 #include <fcntl.h>
 #include <poll.h>

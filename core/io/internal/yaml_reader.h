@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/error.h"
 #include "core/kinematics/geometry.h"
 
 namespace suspopt {

@@ -1,4 +1,4 @@
-#include "core/io/yaml_reader.h"
+#include "core/io/internal/yaml_reader.h"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
@@ -10,8 +10,8 @@
 
 #include "core/common/error.h"
 #include "core/common/input_limits.h"
+#include "core/common/internal/utf8.h"
 #include "core/common/names.h"
-#include "core/common/utf8.h"
 
 namespace suspopt {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/io/memory_limit.h"
+#include "core/io/internal/memory_limit.h"
 
 #include <sys/resource.h>
 #include <unistd.h>
