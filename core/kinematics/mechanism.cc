@@ -66,15 +66,7 @@ void Mechanism::ValidateNames() {
   if (const std::string problem = MechanismNameProblem(description_.name); !problem.empty()) {
     throw InputError(problem, "name");
   }
-  std::set<std::string> seen;
-  for (const CarrierPoint& point : description_.carrier) {
-    const std::string key = "carrier." + point.name;
-    RequirePartName(point.name, "carrier");
-    if (!seen.insert(point.name).second) {
-      throw InputError("carrier point '" + point.name + "' is defined twice", key);
-    }
-    RequireFinite(point.position, "carrier point '" + point.name + "'", key);
-  }
+  ValidateCarrierPoints();
   if (description_.links.empty()) throw InputError("the mechanism has no links", "links");
   // Every link adds at least one constraint: more than five cannot make mobility 1 (and would
   // make the checks below quadratic in the number of links).
@@ -86,64 +78,11 @@ void Mechanism::ValidateNames() {
   std::set<std::string> link_names;
   int constraint_total = 0;
   for (const Link& link : description_.links) {
-    const std::string key = "links." + link.name;
     RequirePartName(link.name, "links");
     if (!link_names.insert(link.name).second) {
-      throw InputError("link '" + link.name + "' is defined twice", key);
+      throw InputError("link '" + link.name + "' is defined twice", "links." + link.name);
     }
-    if (link.kind == nullptr) {
-      throw InputError("link '" + link.name + "' has no type (expected " +
-                           LinkKindRegistry::Global().NameList() + ")",
-                       key + ".type");
-    }
-    const std::string type(link.type());
-    const auto joints = static_cast<std::size_t>(link.kind->chassis_joint_count());
-    const auto points = static_cast<std::size_t>(link.kind->carrier_point_count());
-    if (link.chassis.size() != joints) {
-      throw InputError("link '" + link.name + "' of type " + type + " needs " +
-                           std::to_string(joints) + " chassis joint" + (joints > 1 ? "s" : "") +
-                           ", found " + std::to_string(link.chassis.size()),
-                       key + ".chassis");
-    }
-    if (link.carrier.size() != points) {
-      throw InputError("link '" + link.name + "' of type " + type + " needs " +
-                           std::to_string(points) + " carrier point" + (points > 1 ? "s" : "") +
-                           ", found " + std::to_string(link.carrier.size()),
-                       key + ".carrier");
-    }
-    std::set<std::string> joint_names;
-    for (const ChassisJoint& joint : link.chassis) {
-      RequirePartName(joint.name, key + ".chassis");
-      if (!joint_names.insert(joint.name).second) {
-        throw InputError(
-            "link '" + link.name + "' has two chassis joints named '" + joint.name + "'",
-            key + ".chassis");
-      }
-      RequireFinite(joint.position, "chassis joint '" + link.name + "." + joint.name + "'",
-                    key + ".chassis." + joint.name);
-    }
-    for (const std::string& point : link.carrier) {
-      RequirePartName(point, key + ".carrier");
-      if (FindCarrierPoint(point) < 0) {
-        throw InputError("link '" + link.name + "' uses carrier point '" + point +
-                             "', which is not in the carrier block",
-                         key + ".carrier");
-      }
-    }
-    RequireRevoluteAxis(link);
-    if (points == 2) {
-      const Vec3& a =
-          description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[0]))]
-              .position;
-      const Vec3& b =
-          description_.carrier[static_cast<std::size_t>(FindCarrierPoint(link.carrier[1]))]
-              .position;
-      if ((a - b).norm() < kCoincidentMm) {
-        throw InputError("the two carrier points of " + type + " link '" + link.name +
-                             "' coincide: they do not define a revolute axis",
-                         key + ".carrier");
-      }
-    }
+    ValidateLink(link);
     constraint_total += link.kind->constraint_count();
   }
   if (constraint_total != kConstraintCount) {
@@ -153,6 +92,72 @@ void Mechanism::ValidateNames() {
                          LinkKindRegistry::Global().ConstraintCounts() + ")",
                      "links");
   }
+  ResolveReferencePoint();
+}
+
+void Mechanism::ValidateCarrierPoints() const {
+  std::set<std::string> seen;
+  for (const CarrierPoint& point : description_.carrier) {
+    const std::string key = "carrier." + point.name;
+    RequirePartName(point.name, "carrier");
+    if (!seen.insert(point.name).second) {
+      throw InputError("carrier point '" + point.name + "' is defined twice", key);
+    }
+    RequireFinite(point.position, "carrier point '" + point.name + "'", key);
+  }
+}
+
+void Mechanism::ValidateLink(const Link& link) const {
+  const std::string key = "links." + link.name;
+  if (link.kind == nullptr) {
+    throw InputError("link '" + link.name + "' has no type (expected " +
+                         LinkKindRegistry::Global().NameList() + ")",
+                     key + ".type");
+  }
+  const std::string type(link.type());
+  const auto count = [&](std::size_t needed, std::size_t found, const char* what) {
+    if (found == needed) return;
+    throw InputError("link '" + link.name + "' of type " + type + " needs " +
+                         std::to_string(needed) + " " + what + (needed > 1 ? "s" : "") +
+                         ", found " + std::to_string(found),
+                     key + (std::string_view(what) == "chassis joint" ? ".chassis" : ".carrier"));
+  };
+  count(static_cast<std::size_t>(link.kind->chassis_joint_count()), link.chassis.size(),
+        "chassis joint");
+  count(static_cast<std::size_t>(link.kind->carrier_point_count()), link.carrier.size(),
+        "carrier point");
+  std::set<std::string> joint_names;
+  for (const ChassisJoint& joint : link.chassis) {
+    RequirePartName(joint.name, key + ".chassis");
+    if (!joint_names.insert(joint.name).second) {
+      throw InputError("link '" + link.name + "' has two chassis joints named '" + joint.name + "'",
+                       key + ".chassis");
+    }
+    RequireFinite(joint.position, "chassis joint '" + link.name + "." + joint.name + "'",
+                  key + ".chassis." + joint.name);
+  }
+  for (const std::string& point : link.carrier) {
+    RequirePartName(point, key + ".carrier");
+    if (FindCarrierPoint(point) < 0) {
+      throw InputError("link '" + link.name + "' uses carrier point '" + point +
+                           "', which is not in the carrier block",
+                       key + ".carrier");
+    }
+  }
+  RequireRevoluteAxis(link);
+  if (link.carrier.size() == 2) {
+    const auto at = [&](const std::string& name) {
+      return description_.carrier[static_cast<std::size_t>(FindCarrierPoint(name))].position;
+    };
+    if ((at(link.carrier[0]) - at(link.carrier[1])).norm() < kCoincidentMm) {
+      throw InputError("the two carrier points of " + type + " link '" + link.name +
+                           "' coincide: they do not define a revolute axis",
+                       key + ".carrier");
+    }
+  }
+}
+
+void Mechanism::ResolveReferencePoint() {
   if (description_.reference_point.empty()) {
     description_.reference_point = description_.links.front().carrier.front();
   }

@@ -128,7 +128,12 @@ class Mechanism {
   int FindChassisJoint(std::string_view id) const;
 
  private:
+  // The names, the links' joint counts and the mobility, then the reference point: the
+  // constructor's first step (ValidateNames), in parts.
   void ValidateNames();
+  void ValidateCarrierPoints() const;
+  void ValidateLink(const Link& link) const;
+  void ResolveReferencePoint();
   void ComputeWheelAxis();
   void ComputeDesignPose();
   void BuildConstraints();
