@@ -109,6 +109,200 @@ ScaleCoefficients WithPaperScales(const Mechanism& mechanism, const std::array<d
   return scale;
 }
 
+namespace {
+
+// Step 1 of the paper: the initial mechanism swept over its travel, with its kinematic curves.
+SweepData AnalyseInitial(const Mechanism& mechanism, const SynthesisOptions& options,
+                         SynthesisResult* result) {
+  SweepData initial(TravelGrid::FromRange(mechanism.description().travel));
+  RunSweep(mechanism, options.newton, initial);
+  if (!initial.complete()) {
+    throw InputError(
+        mechanism.name() +
+        ": the initial mechanism cannot be analysed over its travel: " + initial.Describe());
+  }
+  result->initial = ComputeKinematicCurves(mechanism, initial);
+  return initial;
+}
+
+// Steps 2–4: the reduced variations imposed, the carrier's poses along them and every carrier
+// point's trajectory (one column per position).
+std::vector<Eigen::Matrix3Xd> CarrierTrajectories(const Mechanism& mechanism,
+                                                  const SweepData& initial,
+                                                  SynthesisResult* result) {
+  result->imposed = ImposeTrajectory(mechanism, initial, result->initial, result->scale);
+  std::vector<Eigen::Matrix3Xd> trajectories;
+  for (std::size_t p = 0; p < mechanism.carrier_points().size(); ++p) {
+    trajectories.push_back(
+        CarrierPointTrajectory(mechanism, result->imposed.poses, static_cast<int>(p)));
+  }
+  return trajectories;
+}
+
+// What step 5 fits one joint with: its start (the offset, inside a bounded envelope when the
+// solver enforces it) and whether the envelope is enforced.
+struct JointFitStart {
+  Vec3 base;
+  bool enforce = false;
+};
+
+// Step 5 for a joint whose constraint is a point on a line (a strut's slider): the joint that
+// puts the imposed poses' axis lines through it.
+FitOutcome FitAxisLine(const Mechanism& mechanism, const ChassisJointInfo& info,
+                       const ImposedTrajectory& imposed, const JointFitStart& start,
+                       const Solver& solver, const SynthesisOptions& options, Vec3* joint) {
+  FitOutcome fit;
+  fit.joint = info.id;
+  // The axis lines of the imposed poses, fixed in the carrier as in the initial design.
+  LineFitSpec spec;
+  spec.joint_id = info.id;
+  const auto index = &info - mechanism.chassis_joints().data();
+  for (const PositionConstraint& c : mechanism.constraints()) {
+    const auto* on_line = std::get_if<PointOnLineConstraint>(&c.kind);
+    if (c.chassis_joint != index || on_line == nullptr) continue;
+    std::vector<Vec3>& normals = on_line->normal == 0 ? spec.normals1 : spec.normals2;
+    for (const CarrierPose& pose : imposed.poses) {
+      normals.push_back(PointFromTriad(pose, on_line->normal_triad) - pose.gs);
+    }
+    if (spec.points.empty()) {
+      for (const CarrierPose& pose : imposed.poses) {
+        spec.points.push_back(PointFromTriad(pose, c.triad));
+      }
+    }
+  }
+  spec.base_joint = start.base;
+  spec.envelope = info.envelope;
+  spec.enforce_envelope = start.enforce;
+  const LineFitProblem problem(std::move(spec));
+  fit.singular_values = problem.singular_values();
+  fit.summary = solver.Solve(problem, options.limits);
+  if (fit.summary.parameters.size() == 3) {
+    *joint = problem.Joint(fit.summary.parameters.data());
+    Eigen::VectorXd r(problem.residual_count());
+    if (problem.Residuals(fit.summary.parameters.data(), r.data(), nullptr)) {
+      fit.rms_residual_mm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size() / 2));
+    }
+  }
+  return fit;
+}
+
+// Step 5 for a spherical or revolute joint: the least-squares fit of the paper, the joint that
+// keeps its link's carrier points at constant distances along their trajectories.
+FitOutcome FitSphere(const Mechanism& mechanism, const ChassisJointInfo& info,
+                     const std::vector<Eigen::Matrix3Xd>& trajectories,
+                     const JointFitStart& start, const Solver& solver,
+                     const SynthesisOptions& options, Vec3* joint) {
+  const Link& link = mechanism.links()[static_cast<std::size_t>(info.link)];
+  FitOutcome fit;
+  fit.joint = info.id;
+  JointFitSpec spec;
+  spec.joint_id = info.id;
+  for (const std::string& point : link.carrier) {
+    spec.carrier_points.push_back(point);
+    spec.trajectories.push_back(
+        trajectories[static_cast<std::size_t>(mechanism.FindCarrierPoint(point))]);
+  }
+  spec.base_joint = start.base;
+  spec.envelope = info.envelope;
+  spec.enforce_envelope = start.enforce;
+  spec.revolute = link.chassis.size() == 2;
+  spec.guarded = options.guarded;
+  spec.rcond = options.rcond;
+  spec.max_move_mm = options.max_move_mm;
+  const JointFitProblem problem(std::move(spec));
+  fit.singular_values = problem.singular_values();
+  fit.frozen_directions = static_cast<int>(problem.frozen_basis().cols());
+  for (Eigen::Index d = 0; d < problem.frozen_basis().cols(); ++d) {
+    fit.frozen.push_back(problem.frozen_basis().col(d));
+  }
+  fit.revolute_axis = problem.revolute_axis();
+  fit.summary = solver.Solve(problem, options.limits);
+  if (fit.summary.parameters.size() == problem.parameter_count()) {
+    *joint = problem.Joint(fit.summary.parameters.data());
+    const Eigen::VectorXd u = fit.summary.parameters.head(problem.free_dimensions());
+    const double bound = (1.0 - 1e-6) * problem.max_move_mm();
+    fit.at_move_limit = u.size() > 0 && (u.cwiseAbs().maxCoeff() >= bound || u.norm() >= bound);
+    Eigen::VectorXd r(problem.residual_count());
+    if (problem.Residuals(fit.summary.parameters.data(), r.data(), nullptr)) {
+      fit.rms_residual_mm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+    }
+  }
+  return fit;
+}
+
+// Step 5: one fit per chassis joint, in order; the joints found (the design's where a fit
+// returned none).
+std::vector<Vec3> FitJoints(const Mechanism& mechanism,
+                            const std::vector<Eigen::Matrix3Xd>& trajectories,
+                            const Solver& solver, const SynthesisOptions& options,
+                            SynthesisResult* result) {
+  const Vec3 offset = options.start_offset_mm * Vec3(1.0, -1.0, 1.0).normalized();
+  std::vector<Vec3> joints;
+  for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
+    JointFitStart start{.base = info.position + offset,
+                        .enforce = solver.handles_constraints() && info.envelope.IsBounded()};
+    if (start.enforce) {
+      // The start must be feasible for an interior-point method: clamp the offset start.
+      start.base = start.base.cwiseMax(info.envelope.min).cwiseMin(info.envelope.max);
+    }
+    Vec3 joint = info.position;
+    const auto index = static_cast<int>(&info - mechanism.chassis_joints().data());
+    FitOutcome fit = FitOf(mechanism, index) == JointFit::kAxisLine
+                         ? FitAxisLine(mechanism, info, result->imposed, start, solver, options,
+                                       &joint)
+                         : FitSphere(mechanism, info, trajectories, start, solver, options, &joint);
+    if (!fit.summary.converged() && result->ok()) {
+      result->status = "fit_failed";
+      result->message = fit.summary.BriefReport();
+    }
+    JointOutcome outcome;
+    outcome.id = info.id;
+    outcome.initial = info.position;
+    outcome.result = joint;
+    outcome.moved_mm = (joint - info.position).norm();
+    outcome.envelope_violation_mm = info.envelope.Violation(joint);
+    outcome.inside_envelope = outcome.envelope_violation_mm <= Box::kTolerance;
+    outcome.envelope_enforced = start.enforce;
+    result->joints.push_back(outcome);
+    result->fits.push_back(std::move(fit));
+    joints.push_back(joint);
+  }
+  return joints;
+}
+
+// Step 6: the synthesized mechanism analysed, its criteria's table (empty columns unless it can
+// be analysed; then the status says why) and in *first_row the sweep's first solved position.
+ChannelTable AnalyseSynthesized(const std::vector<Criterion>& criteria,
+                                const SynthesisOptions& options, SynthesisResult* result,
+                                std::size_t* first_row) {
+  ChannelTable table;
+  table.channels = CriteriaChannels(criteria);
+  table.columns.resize(criteria.size());
+  *first_row = 0;
+  try {
+    const Mechanism synthesized(result->synthesized);
+    SweepData achieved(TravelGrid::FromRange(synthesized.description().travel));
+    RunSweep(synthesized, options.newton, achieved);
+    if (achieved.design_solved) {
+      result->achieved = ComputeKinematicCurves(synthesized, achieved);
+      table = ComputeChannelTable(synthesized, achieved, CriteriaChannels(criteria));
+      *first_row = achieved.first_solved;
+    }
+    if (!achieved.complete() && result->ok()) {
+      result->status = "achieved_incomplete";
+      result->message = "the synthesized mechanism: " + achieved.Describe();
+    }
+  } catch (const InputError& e) {
+    if (result->ok()) {
+      result->status = "invalid_result";
+      result->message = std::string("the synthesized mechanism is not valid: ") + e.what();
+    }
+  }
+  return table;
+}
+
+}  // namespace
+
 SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
                            const SynthesisOptions& options) {
   const auto started = std::chrono::steady_clock::now();
@@ -120,163 +314,23 @@ SynthesisResult Synthesize(const Mechanism& mechanism, const Solver& solver,
   result.scale = ScaleOf(mechanism, options);
   result.guarded = options.guarded;
   RequireFits(mechanism);
-
-  // 1. The initial analysis.
-  SweepData initial(TravelGrid::FromRange(mechanism.description().travel));
-  RunSweep(mechanism, options.newton, initial);
-  if (!initial.complete()) {
-    throw InputError(
-        mechanism.name() +
-        ": the initial mechanism cannot be analysed over its travel: " + initial.Describe());
-  }
-  result.initial = ComputeKinematicCurves(mechanism, initial);
+  const SweepData initial = AnalyseInitial(mechanism, options, &result);
   const std::vector<Criterion> criteria = CriteriaOf(result.scale);
   const ChannelTable initial_table =
       ComputeChannelTable(mechanism, initial, CriteriaChannels(criteria));
-  // Empty columns unless the synthesized mechanism can be analysed (then the report says why).
-  ChannelTable achieved_table;
-  achieved_table.channels = CriteriaChannels(criteria);
-  achieved_table.columns.resize(criteria.size());
-  // 2–4. Targets, imposed poses, carrier-point trajectories.
-  result.imposed = ImposeTrajectory(mechanism, initial, result.initial, result.scale);
-  std::vector<Eigen::Matrix3Xd> trajectories;
-  for (std::size_t p = 0; p < mechanism.carrier_points().size(); ++p) {
-    trajectories.push_back(
-        CarrierPointTrajectory(mechanism, result.imposed.poses, static_cast<int>(p)));
-  }
-
-  // 5. One fit per chassis joint.
-  const Vec3 offset = options.start_offset_mm * Vec3(1.0, -1.0, 1.0).normalized();
-  std::vector<Vec3> joints;
-  for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
-    const Link& link = mechanism.links()[static_cast<std::size_t>(info.link)];
-    const bool enforce = solver.handles_constraints() && info.envelope.IsBounded();
-    FitOutcome fit;
-    fit.joint = info.id;
-    Vec3 joint = info.position;
-    std::optional<JointFitProblem> sphere_fit;
-    std::optional<LineFitProblem> line_fit;
-    if (FitOf(mechanism, static_cast<int>(&info - mechanism.chassis_joints().data())) ==
-        JointFit::kAxisLine) {
-      // The axis lines of the imposed poses, fixed in the carrier as in the initial design.
-      LineFitSpec spec;
-      spec.joint_id = info.id;
-      for (const PositionConstraint& c : mechanism.constraints()) {
-        const auto* on_line = std::get_if<PointOnLineConstraint>(&c.kind);
-        if (c.chassis_joint != &info - mechanism.chassis_joints().data() || on_line == nullptr) {
-          continue;
-        }
-        std::vector<Vec3>& normals = on_line->normal == 0 ? spec.normals1 : spec.normals2;
-        for (const CarrierPose& pose : result.imposed.poses) {
-          normals.push_back(PointFromTriad(pose, on_line->normal_triad) - pose.gs);
-        }
-        if (spec.points.empty()) {
-          for (const CarrierPose& pose : result.imposed.poses) {
-            spec.points.push_back(PointFromTriad(pose, c.triad));
-          }
-        }
-      }
-      spec.base_joint = info.position + offset;
-      spec.envelope = info.envelope;
-      spec.enforce_envelope = enforce;
-      if (enforce) {
-        spec.base_joint = spec.base_joint.cwiseMax(info.envelope.min).cwiseMin(info.envelope.max);
-      }
-      line_fit.emplace(std::move(spec));
-      fit.singular_values = line_fit->singular_values();
-      fit.summary = solver.Solve(*line_fit, options.limits);
-      if (fit.summary.parameters.size() == 3) {
-        joint = line_fit->Joint(fit.summary.parameters.data());
-        Eigen::VectorXd r(line_fit->residual_count());
-        if (line_fit->Residuals(fit.summary.parameters.data(), r.data(), nullptr)) {
-          fit.rms_residual_mm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size() / 2));
-        }
-      }
-    } else {
-      JointFitSpec spec;
-      spec.joint_id = info.id;
-      for (const std::string& point : link.carrier) {
-        spec.carrier_points.push_back(point);
-        spec.trajectories.push_back(
-            trajectories[static_cast<std::size_t>(mechanism.FindCarrierPoint(point))]);
-      }
-      spec.base_joint = info.position + offset;
-      spec.envelope = info.envelope;
-      spec.enforce_envelope = enforce;
-      spec.revolute = link.chassis.size() == 2;
-      spec.guarded = options.guarded;
-      spec.rcond = options.rcond;
-      spec.max_move_mm = options.max_move_mm;
-      if (spec.enforce_envelope) {
-        // The start must be feasible for an interior-point method: clamp the offset start.
-        spec.base_joint = spec.base_joint.cwiseMax(info.envelope.min).cwiseMin(info.envelope.max);
-      }
-      sphere_fit.emplace(std::move(spec));
-      const JointFitProblem& problem = *sphere_fit;
-      fit.singular_values = problem.singular_values();
-      fit.frozen_directions = static_cast<int>(problem.frozen_basis().cols());
-      for (Eigen::Index d = 0; d < problem.frozen_basis().cols(); ++d) {
-        fit.frozen.push_back(problem.frozen_basis().col(d));
-      }
-      fit.revolute_axis = problem.revolute_axis();
-      fit.summary = solver.Solve(problem, options.limits);
-      if (fit.summary.parameters.size() == problem.parameter_count()) {
-        joint = problem.Joint(fit.summary.parameters.data());
-        const Eigen::VectorXd u = fit.summary.parameters.head(problem.free_dimensions());
-        const double bound = (1.0 - 1e-6) * problem.max_move_mm();
-        fit.at_move_limit = u.size() > 0 && (u.cwiseAbs().maxCoeff() >= bound || u.norm() >= bound);
-        Eigen::VectorXd r(problem.residual_count());
-        if (problem.Residuals(fit.summary.parameters.data(), r.data(), nullptr)) {
-          fit.rms_residual_mm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
-        }
-      }
-    }
-    if (!fit.summary.converged() && result.ok()) {
-      result.status = "fit_failed";
-      result.message = fit.summary.BriefReport();
-    }
-    JointOutcome outcome;
-    outcome.id = info.id;
-    outcome.initial = info.position;
-    outcome.result = joint;
-    outcome.moved_mm = (joint - info.position).norm();
-    outcome.envelope_violation_mm = info.envelope.Violation(joint);
-    outcome.inside_envelope = outcome.envelope_violation_mm <= Box::kTolerance;
-    outcome.envelope_enforced = enforce;
-    result.joints.push_back(outcome);
-    result.fits.push_back(std::move(fit));
-    joints.push_back(joint);
-  }
-
-  // 6. Analyse the synthesized mechanism and compare with the imposed curves.
-  result.synthesized = WithChassisJoints(mechanism, joints);
-  std::size_t offset_index = 0;
-  try {
-    const Mechanism synthesized(result.synthesized);
-    SweepData achieved(TravelGrid::FromRange(synthesized.description().travel));
-    RunSweep(synthesized, options.newton, achieved);
-    if (achieved.design_solved) {
-      result.achieved = ComputeKinematicCurves(synthesized, achieved);
-      achieved_table = ComputeChannelTable(synthesized, achieved, CriteriaChannels(criteria));
-      offset_index = achieved.first_solved;
-    }
-    if (!achieved.complete() && result.ok()) {
-      result.status = "achieved_incomplete";
-      result.message = "the synthesized mechanism: " + achieved.Describe();
-    }
-  } catch (const InputError& e) {
-    if (result.ok()) {
-      result.status = "invalid_result";
-      result.message = std::string("the synthesized mechanism is not valid: ") + e.what();
-    }
-  }
+  const std::vector<Eigen::Matrix3Xd> trajectories =
+      CarrierTrajectories(mechanism, initial, &result);
+  result.synthesized =
+      WithChassisJoints(mechanism, FitJoints(mechanism, trajectories, solver, options, &result));
+  std::size_t first_row = 0;
+  const ChannelTable achieved_table = AnalyseSynthesized(criteria, options, &result, &first_row);
   // The same travel grid: the design row of each table is the design index less its first row.
   const std::size_t design = initial.grid.design_index;
   for (const Criterion& criterion : criteria) {
     result.criteria.push_back(
         Compare(criterion, CriterionCurve(criterion, initial_table, design - initial.first_solved),
                 result.imposed.Target(criterion.name),
-                CriterionCurve(criterion, achieved_table, design - offset_index), offset_index));
+                CriterionCurve(criterion, achieved_table, design - first_row), first_row));
   }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
