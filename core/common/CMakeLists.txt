@@ -1,7 +1,7 @@
 suspopt_library(suspopt_common common
+  internal/dense_decompositions.cc
   interrupt.cc
   names.cc
-  internal/dense_decompositions.cc
   internal/utf8.cc)
 target_include_directories(suspopt_common PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -1,5 +1,8 @@
 # The kinematic model and analysis: Eigen, and Ceres' header-only Jet as its forward-mode number
 # (channel.h; nothing links Ceres).
+# The sources in the order of their file names, internal/ ones among them: the unity build batches
+# them in this order, and the sweep's speed depends on which files share a batch (measured: 6 %
+# slower with description_checks.cc last).
 suspopt_library(suspopt_kinematics kinematics
   ackermann.cc
   axle_design.cc
@@ -12,6 +15,7 @@ suspopt_library(suspopt_kinematics kinematics
   channel.cc
   constraint_equations.cc
   criterion.cc
+  internal/description_checks.cc
   frame_convention.cc
   imposed_trajectory.cc
   kinematic_functions.cc
@@ -22,6 +26,5 @@ suspopt_library(suspopt_kinematics kinematics
   pose_sensitivity.cc
   position_constraint.cc
   t_bar.cc
-  travel_grid.cc
-  internal/description_checks.cc)
+  travel_grid.cc)
 target_link_libraries(suspopt_kinematics PUBLIC suspopt_common suspopt_ceres_headers Eigen3::Eigen)
