@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/opt/solver.h"
 #include "problems/rms_bounded_problem.h"
 #include "problems/whole_mechanism_solve.h"
@@ -33,10 +34,9 @@ DesignObjectives::DesignObjectives(const Mechanism& mechanism, WholeMechanismSpe
   WholeMechanismSpec at_design = this->spec();
   at_design.start.clear();
   const Eigen::VectorXd design = WholeMechanismProblem(mechanism, at_design).start();
-  constexpr double kUnboundedHalfWidthMm = 50.0;
   for (Eigen::Index k = 0; k < lower_.size(); ++k) {
-    if (!std::isfinite(lower_(k))) lower_(k) = design(k) - kUnboundedHalfWidthMm;
-    if (!std::isfinite(upper_(k))) upper_(k) = design(k) + kUnboundedHalfWidthMm;
+    if (!std::isfinite(lower_(k))) lower_(k) = design(k) - limits::kDefaultEnvelopeHalfWidthMm;
+    if (!std::isfinite(upper_(k))) upper_(k) = design(k) + limits::kDefaultEnvelopeHalfWidthMm;
   }
 }
 

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/common/error.h"
+#include "core/common/input_limits.h"
 #include "core/opt/problem.h"
 
 namespace suspopt {
@@ -55,8 +56,9 @@ std::vector<std::vector<Vec3>> RandomStarts(const Mechanism& mechanism, int coun
       std::vector<Vec3> joints;
       for (const ChassisJointInfo& j : mechanism.chassis_joints()) {
         const bool bounded = j.envelope.IsBounded();
-        const Vec3 low = bounded ? j.envelope.min : Vec3(j.position.array() - 50.0);
-        const Vec3 high = bounded ? j.envelope.max : Vec3(j.position.array() + 50.0);
+        const double half = limits::kDefaultEnvelopeHalfWidthMm;
+        const Vec3 low = bounded ? j.envelope.min : Vec3(j.position.array() - half);
+        const Vec3 high = bounded ? j.envelope.max : Vec3(j.position.array() + half);
         Vec3 p;
         for (int axis = 0; axis < 3; ++axis) {
           p(axis) = low(axis) + (high(axis) - low(axis)) * unit(rng);

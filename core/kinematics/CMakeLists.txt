@@ -13,6 +13,7 @@ suspopt_library(suspopt_kinematics kinematics
   body_motion.cc
   carrier_frame.cc
   channel.cc
+  channel_derivatives.cc
   constraint_equations.cc
   criterion.cc
   internal/description_checks.cc
@@ -26,5 +27,6 @@ suspopt_library(suspopt_kinematics kinematics
   pose_sensitivity.cc
   position_constraint.cc
   t_bar.cc
-  travel_grid.cc)
+  travel_grid.cc
+  wheel_state.cc)
 target_link_libraries(suspopt_kinematics PUBLIC suspopt_common suspopt_ceres_headers Eigen3::Eigen)

@@ -10,108 +10,10 @@
 
 #include "core/common/names.h"
 #include "core/kinematics/body_motion.h"
+#include "core/kinematics/internal/wheel_state_eval.h"
 
 namespace suspopt {
 namespace {
-
-double Value(double x) { return x; }
-template <int N>
-double Value(const ceres::Jet<double, N>& x) {
-  return x.a;
-}
-
-Vec3 ValuesOf(const Vec3Of<Dual>& v) { return {v.x().a, v.y().a, v.z().a}; }
-
-Vec3 Derivative(const Vec3Of<Dual>& v) { return {v.x().v(0), v.y().v(0), v.z().v(0)}; }
-
-// The angular velocity ω of a rigid motion from two carrier vectors and their rates, ė_i = ω × e_i:
-// the least-squares solution of Σ [e_i]×ᵀ[e_i]× ω = Σ e_i × ė_i, exact for a rigid motion and
-// well posed while e1 and e2 are not parallel (they span the carrier triad).
-// The same system gives the angular acceleration α from ë_i = α × e_i + ω × ė_i with the rates
-// ë_i − ω × ė_i, and the rotation rate of any other motion of the carrier (the rack's): one
-// factorisation of the normal matrix per pose serves them all.
-class RotationRates {
- public:
-  // The normal matrix is symmetric positive definite while e1 and e2 are not parallel; its
-  // closed-form 3 × 3 inverse (Eigen's cofactors) costs a fraction of a factorisation and solves.
-  explicit RotationRates(const CarrierPose& pose) : e_{pose.gd - pose.gs, pose.g - pose.gs} {
-    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-    for (const Vec3& e : e_)
-      normal += e.squaredNorm() * Eigen::Matrix3d::Identity() - e * e.transpose();
-    inverse_ = normal.inverse();
-  }
-  // ω with ė_i = ω × e_i for the pose rate `rate`.
-  Vec3 Of(const CarrierPose& rate) const {
-    return inverse_ * (e_[0].cross(rate.gd - rate.gs) + e_[1].cross(rate.g - rate.gs));
-  }
-  // α for the second rate `acceleration`, given ω and the first rate `velocity`.
-  Vec3 Of(const CarrierPose& acceleration, const Vec3& omega, const CarrierPose& velocity) const {
-    const Vec3 r0 = acceleration.gd - acceleration.gs - omega.cross(velocity.gd - velocity.gs);
-    const Vec3 r1 = acceleration.g - acceleration.gs - omega.cross(velocity.g - velocity.gs);
-    return inverse_ * (e_[0].cross(r0) + e_[1].cross(r1));
-  }
-
- private:
-  Vec3 e_[2];
-  Eigen::Matrix3d inverse_;
-};
-
-// atan2(y, x); with `value` (the angle itself, known), a Dual's derivative alone, which needs no
-// transcendental: the Dual passes of a gradient share their values (measured on the paper's
-// whole-mechanism Jacobian: atan2 took 17 % of its time).
-template <typename T>
-T Atan2(const T& y, const T& x, const double* value) {
-  using std::atan2;
-  if constexpr (std::is_same_v<T, Dual>) {
-    if (value != nullptr) return Dual(*value, (x.a * y.v - y.a * x.v) / (x.a * x.a + y.a * y.a));
-  }
-  return atan2(y, x);
-}
-
-// The wheel's state at the carrier points. `at`: the same state's values, known (the Dual passes
-// of a gradient), which spares recomputing its angles.
-template <typename T>
-WheelState<T> StateOf(const Mechanism& mechanism, const SteeringBallJoints& joints,
-                      const Vec3Of<T>& g, const Vec3Of<T>& gs, const Vec3Of<T>& gd,
-                      const Vec3Of<T>* top_mount = nullptr,
-                      const WheelState<double>* at = nullptr) {
-  using std::sqrt;
-  WheelState<T> w;
-  const Vec3Of<T> axis = gd - gs;
-  // atan(x/y) as atan2(s·x, s·y) with s the sign of y: the same angle, and Eigen's AutoDiff has
-  // atan2 but no atan.
-  const double s = Value(axis.y()) < 0.0 ? -1.0 : 1.0;
-  w.delta = Atan2(T(s * axis.x()), T(s * axis.y()), at != nullptr ? &at->delta : nullptr);
-  w.gamma = Atan2(T(s * axis.z()), T(s * axis.y()), at != nullptr ? &at->gamma : nullptr);
-  w.center = gs;
-  const T length = sqrt(T(axis.squaredNorm()));
-  const Vec3Of<T> a = axis * T(-mechanism.axis_orientation()) / length;  // unit, outboard
-  w.spin_axis = a;
-  const Vec3Of<T> up = FrameConvention::Up().cast<T>();
-  const Vec3Of<T> down_in_plane = up - a.dot(up) * a;
-  const T down_norm = sqrt(T(down_in_plane.squaredNorm()));
-  w.contact = gs - down_in_plane * T(T(mechanism.wheel_radius()) / down_norm);
-  const Vec3Of<T> o = mechanism.outboard().cast<T>();
-  const Vec3Of<T> f = mechanism.frame().Forward().cast<T>();
-  w.camber = Atan2(T(-a.dot(up)), T(a.dot(o)), at != nullptr ? &at->camber : nullptr);
-  w.toe_in = Atan2(T(a.dot(f)), T(a.dot(o)), at != nullptr ? &at->toe_in : nullptr);
-  w.lateral_contact = w.contact.dot(o);
-  w.g = g;
-  w.gd = gd;
-  if constexpr (std::is_same_v<T, Dual>) w.center_velocity = Derivative(gs);
-  w.kingpin_lower = w.kingpin_upper = w.kingpin_direction = Vec3Of<T>::Zero();
-  if (joints.found()) {
-    w.kingpin_lower = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.lower));
-    if (joints.top_mount) {
-      w.kingpin_upper = top_mount != nullptr ? *top_mount : Vec3Of<T>(joints.top_mount->cast<T>());
-    } else {
-      w.kingpin_upper = FromTriad(g, gs, gd, mechanism.carrier_triad(joints.upper));
-    }
-    const Vec3Of<T> d = w.kingpin_upper - w.kingpin_lower;
-    w.kingpin_direction = d * T(T(1.0) / sqrt(T(d.squaredNorm())));
-  }
-  return w;
-}
 
 // Each channel is one template, instantiated for double (its value) and Dual (its rate).
 // The conventional quantities (docs/conventions.md), the same for a left and a right wheel and
@@ -193,59 +95,6 @@ T ContactZMm(const ChannelContext&, const WheelState<T>& w, int) {
 template <typename T>
 T LateralContactMm(const ChannelContext&, const WheelState<T>& w, int) {
   return w.lateral_contact;
-}
-
-// The state at `pose`, and the state at `pose` seeded with the pose direction `direction`.
-WheelState<double> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
-                           const CarrierPose& pose) {
-  return StateOf<double>(mechanism, joints, pose.g, pose.gs, pose.gd);
-}
-WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
-                         const CarrierPose& pose, const CarrierPose& direction,
-                         const RotationRates& rates) {
-  WheelState<Dual> w = StateOf<Dual>(mechanism, joints, Seeded(pose.g, direction.g),
-                                     Seeded(pose.gs, direction.gs), Seeded(pose.gd, direction.gd));
-  w.omega = rates.Of(direction);
-  return w;
-}
-WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
-                         const CarrierPose& pose, const CarrierPose& direction) {
-  return StateAt(mechanism, joints, pose, direction, RotationRates(pose));
-}
-
-// Below this rotation rate (rad per mm of input) a motion is a translation.
-constexpr double kNoRotation = 1e-12;
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The state along the travel with every derivative of the pose: the angular acceleration, and
-// for a mechanism without ball joints the steering axis as the instantaneous screw axis of the
-// carrier's motion under the rack (at fixed wheel-centre height): direction ω_r/|ω_r| (upward),
-// through G_s + ω_r × v_r / |ω_r|², v_r the rack velocity of G_s.
-WheelState<Dual> StateAt(const Mechanism& mechanism, const SteeringBallJoints& joints,
-                         const CarrierPose& pose, const PoseDerivatives& derivatives) {
-  const RotationRates rates(pose);
-  WheelState<Dual> w = StateAt(mechanism, joints, pose, derivatives.velocity, rates);
-  w.alpha = rates.Of(derivatives.acceleration, w.omega, derivatives.velocity);
-  w.center_acceleration = derivatives.acceleration.gs;
-  if (!joints.found() && mechanism.steering()) {
-    const CarrierPose& rack_velocity =
-        derivatives.driver_velocity[static_cast<std::size_t>(mechanism.rack_driver())];
-    const Vec3 omega = rates.Of(rack_velocity);
-    const double rate = omega.norm();
-    Vec3 point = Vec3::Constant(kNaN), direction = Vec3::Constant(kNaN);
-    if (rate > kNoRotation) {
-      direction = omega / rate;
-      if (direction.z() < 0.0) direction = -direction;
-      point = pose.gs + omega.cross(rack_velocity.gs) / (rate * rate);
-    }
-    for (int k = 0; k < 3; ++k) {
-      w.kingpin_lower(k) = Dual(point(k));
-      w.kingpin_upper(k) = Dual(point(k) + direction(k));
-      w.kingpin_direction(k) = Dual(direction(k));
-    }
-  }
-  return w;
 }
 
 // Where the steering axis (through the lower ball joint along kingpin_direction) crosses the
@@ -563,34 +412,7 @@ const Channel kChannels[] = {
 
 }  // namespace
 
-WheelState<double> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose) {
-  return StateAt(mechanism, FindSteeringBallJoints(mechanism), pose);
-}
-
-WheelState<Dual> ComputeWheelState(const Mechanism& mechanism, const CarrierPose& pose,
-                                   const PoseDerivatives& derivatives) {
-  return StateAt(mechanism, FindSteeringBallJoints(mechanism), pose, derivatives);
-}
-
 namespace {
-
-WheelState<double> ValuesOf(const WheelState<Dual>& w) {
-  WheelState<double> v;
-  v.delta = w.delta.a;
-  v.gamma = w.gamma.a;
-  v.center = ValuesOf(w.center);
-  v.contact = ValuesOf(w.contact);
-  v.spin_axis = ValuesOf(w.spin_axis);
-  v.camber = w.camber.a;
-  v.toe_in = w.toe_in.a;
-  v.lateral_contact = w.lateral_contact.a;
-  v.kingpin_lower = ValuesOf(w.kingpin_lower);
-  v.kingpin_upper = ValuesOf(w.kingpin_upper);
-  v.kingpin_direction = ValuesOf(w.kingpin_direction);
-  v.g = ValuesOf(w.g);
-  v.gd = ValuesOf(w.gd);
-  return v;
-}
 
 // Appends `value` and its rate along the travel (the same evaluators, Kind::kRate).
 void AppendWithRate(std::vector<Channel>& channels, Channel value, std::string rate_name,
@@ -709,34 +531,6 @@ std::vector<Channel> ChannelRegistry::All() const {
 
 std::vector<Channel> KinematicChannels() { return ChannelRegistry::Global().All(); }
 
-SteeringBallJoints FindSteeringBallJoints(const Mechanism& mechanism) {
-  int points[2];
-  int count = 0;
-  const Link* strut = nullptr;
-  for (const Link& link : mechanism.links()) {
-    const SteeringRole role = link.kind->steering_role();
-    if (role == SteeringRole::kTopMount) strut = &link;
-    if (role != SteeringRole::kBallJoint) continue;
-    if (count == 2) return {};
-    points[count++] = mechanism.FindCarrierPoint(link.carrier[0]);
-  }
-  if (strut != nullptr) {
-    if (count != 1) return {};
-    return {points[0], -1, strut->chassis[0].position};
-  }
-  if (count != 2) return {};
-  const auto height = [&](int p) {
-    return mechanism.carrier_points()[static_cast<std::size_t>(p)].position.z();
-  };
-  if (height(points[0]) > height(points[1])) std::swap(points[0], points[1]);
-  return {points[0], points[1], std::nullopt};
-}
-
-SteeringAxisKind SteeringAxisOf(const Mechanism& mechanism) {
-  if (FindSteeringBallJoints(mechanism).found()) return SteeringAxisKind::kBallJoints;
-  return mechanism.steering() ? SteeringAxisKind::kScrewAxis : SteeringAxisKind::kNone;
-}
-
 std::string WhyNotApplicable(const Mechanism& mechanism, const Channel& channel) {
   const auto& vehicle = mechanism.vehicle();
   if ((channel.needs & Channel::kSteeringAxis) &&
@@ -772,83 +566,16 @@ std::vector<Channel> ApplicableChannels(const Mechanism& mechanism) {
 
 const Channel* FindChannel(std::string_view name) { return ChannelRegistry::Global().Find(name); }
 
-namespace {
-
 void RequireApplies(const Mechanism& mechanism, const Channel& channel) {
   if (const std::string why = WhyNotApplicable(mechanism, channel); !why.empty()) {
     throw std::logic_error(why);
   }
 }
 
-// The steering channels of a screw axis read the rack velocity: they are first-order.
 bool NeedsDerivatives(const Mechanism& mechanism, const Channel& channel) {
   return channel.kind != Channel::Kind::kValue ||
          ((channel.needs & Channel::kSteeringAxis) &&
           SteeringAxisOf(mechanism) == SteeringAxisKind::kScrewAxis);
-}
-
-}  // namespace
-
-namespace {
-
-// A channel that has a derivative along a pose direction: a value channel that applies and does
-// not read a screw axis.
-void RequireDifferentiable(const Mechanism& mechanism, const Channel& channel) {
-  if (channel.kind != Channel::Kind::kValue) {
-    throw std::logic_error(channel.name + " is not a value channel");
-  }
-  RequireApplies(mechanism, channel);
-  if (NeedsDerivatives(mechanism, channel)) {
-    throw std::logic_error(channel.name +
-                           " reads the screw axis, itself a derivative: no directional derivative");
-  }
-}
-
-}  // namespace
-
-double DirectionalDerivative(const Mechanism& mechanism, const Channel& channel,
-                             const CarrierPose& pose, const CarrierPose& direction) {
-  RequireDifferentiable(mechanism, channel);
-  const SteeringBallJoints joints = FindSteeringBallJoints(mechanism);
-  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
-  return channel.dual(context, StateAt(mechanism, joints, pose, direction), channel.argument).v(0);
-}
-
-Eigen::Matrix<double, Eigen::Dynamic, 12> ChannelGradients(const Mechanism& mechanism,
-                                                           std::span<const Channel* const> channels,
-                                                           const CarrierPose& pose) {
-  bool steering = false;
-  for (const Channel* channel : channels) {
-    RequireDifferentiable(mechanism, *channel);
-    steering = steering || (channel->needs & Channel::kSteeringAxis) != 0;
-  }
-  // Without a steering channel nothing reads the steering axis (nor the top mount, whose columns
-  // stay zero): the state skips it, and the passes for the mount (measured on the paper's
-  // whole-mechanism Jacobian: 3 % of its time in the axis).
-  const SteeringBallJoints joints =
-      steering ? FindSteeringBallJoints(mechanism) : SteeringBallJoints{};
-  const ChannelContext context{mechanism, StateAt(mechanism, joints, mechanism.design_pose())};
-  Eigen::Matrix<double, Eigen::Dynamic, 12> gradient =
-      Eigen::Matrix<double, Eigen::Dynamic, 12>::Zero(static_cast<Eigen::Index>(channels.size()),
-                                                      12);
-  // One Dual pass per input: measured faster than one pass of a twelve-derivative Jet, whose
-  // vector arithmetic and copies outweigh the repeated values; what every pass reads (atan2
-  // included) is evaluated once, in `at`.
-  const Vec3 top = joints.top_mount ? *joints.top_mount : Vec3::Zero().eval();
-  const int inputs = joints.top_mount ? 12 : 9;
-  const WheelState<double> at = StateAt(mechanism, joints, pose);
-  for (int k = 0; k < inputs; ++k) {
-    const Eigen::Matrix<double, 12, 1> unit = Eigen::Matrix<double, 12, 1>::Unit(k);
-    const Vec3Of<Dual> seeded_top = Seeded(top, unit.segment<3>(9));
-    const WheelState<Dual> state = StateOf<Dual>(
-        mechanism, joints, Seeded(pose.g, unit.segment<3>(0)), Seeded(pose.gs, unit.segment<3>(3)),
-        Seeded(pose.gd, unit.segment<3>(6)), joints.top_mount ? &seeded_top : nullptr, &at);
-    for (std::size_t c = 0; c < channels.size(); ++c) {
-      gradient(static_cast<Eigen::Index>(c), k) =
-          channels[c]->dual(context, state, channels[c]->argument).v(0);
-    }
-  }
-  return gradient;
 }
 
 const std::vector<double>& ChannelTable::column(std::string_view name) const {
