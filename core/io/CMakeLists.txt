@@ -14,6 +14,7 @@ suspopt_library(suspopt_io io
   output_file.cc
   staged_directory.cc
   suspension_explorer.cc
+  internal/suspension_explorer_format.cc
   text_table.cc
   internal/yaml_reader.cc)
 target_link_libraries(suspopt_io PUBLIC suspopt_kinematics nlohmann_json::nlohmann_json
