@@ -189,7 +189,14 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
                CornerWithArm(std::move(corners[1]),
                              left.axle->anti_roll_bar ? left.axle->anti_roll_bar->name : "",
                              Side::kRight)} {
+  CheckCorners();
   const AxleDescription& axle = *left.axle;
+  if (axle.anti_roll_bar) ResolveAntiRollBar(*axle.anti_roll_bar);
+  if (axle.t_bar) ResolveTBar(*axle.t_bar);
+  if (axle.heave_link) ResolveHeaveLink(*axle.heave_link);
+}
+
+void AxleMechanism::CheckCorners() {
   const Vec3 car_left = frame().Left();
   if (!(corners_[0].outboard().dot(car_left) > 0.0)) {
     throw InputError(
@@ -222,82 +229,86 @@ AxleMechanism::AxleMechanism(std::array<MechanismDescription, 2> corners,
     }
     rack_sign_[1] = cosine > 0.0 ? 1.0 : -1.0;
   }
-  if (const auto& bar = axle.anti_roll_bar) {
-    AntiRollBarInfo info{.name = bar->name, .rate = bar->rate};
-    for (Side side : kSides) {
-      const auto& rockers = corner(side).rockers();
-      const auto it = std::find_if(rockers.begin(), rockers.end(),
-                                   [&](const RockerInfo& r) { return r.name == bar->name; });
-      info.rocker[IndexOf(side)] = static_cast<int>(it - rockers.begin());
-    }
-    RequireBarRate(bar->rate, "anti-roll bar '" + bar->name + "'", std::string(kBarKey) + ".rate");
-    anti_roll_bar_ = std::move(info);
+}
+
+void AxleMechanism::ResolveAntiRollBar(const AntiRollBarDescription& bar) {
+  AntiRollBarInfo info{.name = bar.name, .rate = bar.rate};
+  for (Side side : kSides) {
+    const auto& rockers = corner(side).rockers();
+    const auto it = std::find_if(rockers.begin(), rockers.end(),
+                                 [&](const RockerInfo& r) { return r.name == bar.name; });
+    info.rocker[IndexOf(side)] = static_cast<int>(it - rockers.begin());
   }
-  if (const auto& bar = axle.t_bar) {
-    const std::string key = kTBarKey;
-    RequirePartName(bar->name, key + ".name");
-    RequireFinite(bar->pivot, "T-bar '" + bar->name + "' pivot", key + ".pivot");
-    RequireOnCentrePlane(bar->pivot, "T-bar '" + bar->name + "' pivot", key + ".pivot");
-    const TBarSide right = bar->right
-                               ? *bar->right
-                               : TBarSide{.end = MirroredPoint(bar->left.end),
-                                          .drop = {.on = bar->left.drop.on,
-                                                   .point = MirroredPoint(bar->left.drop.point)}};
-    const std::array<const TBarSide*, 2> sides{&bar->left, &right};
-    TBarInfo info{.name = bar->name, .pivot = bar->pivot, .lateral = car_left, .rate = bar->rate};
-    for (Side side : kSides) {
-      const TBarSide& s = *sides[IndexOf(side)];
-      const std::string at = key + "." + std::string(NameOf(side));
-      const std::string what = "T-bar '" + bar->name + "' " + std::string(NameOf(side));
-      RequireFinite(s.end, what + " end", at + ".end");
-      RequireFinite(s.drop.point, what + " drop link", at + ".drop_link.point");
-      info.ends[IndexOf(side)] = s.end;
-      info.drops[IndexOf(side)] = corner(side).ResolveBodyPoint(
-          s.drop.on, s.drop.point, what + " drop link", at + ".drop_link", /*rockers=*/true);
-      info.drop_length[IndexOf(side)] = (s.end - s.drop.point).norm();
-      if (info.drop_length[IndexOf(side)] < kCoincidentMm) {
-        throw InputError(what + " drop link has zero length at design", at + ".drop_link");
-      }
+  RequireBarRate(bar.rate, "anti-roll bar '" + bar.name + "'", std::string(kBarKey) + ".rate");
+  anti_roll_bar_ = std::move(info);
+}
+
+void AxleMechanism::ResolveTBar(const TBarDescription& bar) {
+  const Vec3 car_left = frame().Left();
+  const std::string key = kTBarKey;
+  RequirePartName(bar.name, key + ".name");
+  RequireFinite(bar.pivot, "T-bar '" + bar.name + "' pivot", key + ".pivot");
+  RequireOnCentrePlane(bar.pivot, "T-bar '" + bar.name + "' pivot", key + ".pivot");
+  const TBarSide right =
+      bar.right
+          ? *bar.right
+          : TBarSide{.end = MirroredPoint(bar.left.end),
+                     .drop = {.on = bar.left.drop.on, .point = MirroredPoint(bar.left.drop.point)}};
+  const std::array<const TBarSide*, 2> sides{&bar.left, &right};
+  TBarInfo info{.name = bar.name, .pivot = bar.pivot, .lateral = car_left, .rate = bar.rate};
+  for (Side side : kSides) {
+    const TBarSide& s = *sides[IndexOf(side)];
+    const std::string at = key + "." + std::string(NameOf(side));
+    const std::string what = "T-bar '" + bar.name + "' " + std::string(NameOf(side));
+    RequireFinite(s.end, what + " end", at + ".end");
+    RequireFinite(s.drop.point, what + " drop link", at + ".drop_link.point");
+    info.ends[IndexOf(side)] = s.end;
+    info.drops[IndexOf(side)] = corner(side).ResolveBodyPoint(
+        s.drop.on, s.drop.point, what + " drop link", at + ".drop_link", /*rockers=*/true);
+    info.drop_length[IndexOf(side)] = (s.end - s.drop.point).norm();
+    if (info.drop_length[IndexOf(side)] < kCoincidentMm) {
+      throw InputError(what + " drop link has zero length at design", at + ".drop_link");
     }
-    const Vec3 middle = 0.5 * (info.ends[0] + info.ends[1]);
-    RequireOnCentrePlane(middle, "T-bar '" + bar->name + "' crossbar's midpoint", key);
-    const Vec3 stem = middle - bar->pivot;
-    const Vec3 crossbar = info.ends[0] - info.ends[1];
-    if (stem.norm() < kCoincidentMm || crossbar.norm() < kCoincidentMm ||
-        stem.normalized().cross(crossbar).norm() < kCoincidentMm) {
-      throw InputError("T-bar '" + bar->name +
-                           "' is not a T: its pivot, crossbar ends and their midpoint must not "
-                           "lie on one line",
-                       key);
-    }
-    info.stem = stem.normalized();
-    RequireBarRate(bar->rate, "T-bar '" + bar->name + "'", key + ".rate");
-    t_bar_ = std::move(info);
   }
-  if (const auto& link = axle.heave_link) {
-    HeaveLinkInfo info{.name = link->name};
-    RequirePartName(link->name, std::string(kHeaveKey) + ".name");
-    const BodyPointDescription right_end =
-        link->right
-            ? *link->right
-            : BodyPointDescription{.on = link->left.on, .point = MirroredPoint(link->left.point)};
-    const std::array<const BodyPointDescription*, 2> ends{&link->left, &right_end};
-    for (Side side : kSides) {
-      const BodyPointDescription& end = *ends[IndexOf(side)];
-      const std::string key = std::string(kHeaveKey) + "." + std::string(NameOf(side));
-      RequireFinite(end.point, "heave link '" + link->name + "' end", key + ".point");
-      info.ends[IndexOf(side)] = corner(side).ResolveBodyPoint(
-          end.on, end.point,
-          "heave link '" + link->name + "' " + std::string(NameOf(side)) + " end", key,
-          /*rockers=*/true);
-    }
-    info.design_length = (link->left.point - right_end.point).norm();
-    if (info.design_length < kCoincidentMm) {
-      throw InputError("heave link '" + link->name + "' has zero length at design",
-                       std::string(kHeaveKey));
-    }
-    heave_link_ = std::move(info);
+  const Vec3 middle = 0.5 * (info.ends[0] + info.ends[1]);
+  RequireOnCentrePlane(middle, "T-bar '" + bar.name + "' crossbar's midpoint", key);
+  const Vec3 stem = middle - bar.pivot;
+  const Vec3 crossbar = info.ends[0] - info.ends[1];
+  if (stem.norm() < kCoincidentMm || crossbar.norm() < kCoincidentMm ||
+      stem.normalized().cross(crossbar).norm() < kCoincidentMm) {
+    throw InputError("T-bar '" + bar.name +
+                         "' is not a T: its pivot, crossbar ends and their midpoint must not "
+                         "lie on one line",
+                     key);
   }
+  info.stem = stem.normalized();
+  RequireBarRate(bar.rate, "T-bar '" + bar.name + "'", key + ".rate");
+  t_bar_ = std::move(info);
+}
+
+void AxleMechanism::ResolveHeaveLink(const HeaveLinkDescription& link) {
+  HeaveLinkInfo info{.name = link.name};
+  RequirePartName(link.name, std::string(kHeaveKey) + ".name");
+  const BodyPointDescription right_end =
+      link.right
+          ? *link.right
+          : BodyPointDescription{.on = link.left.on, .point = MirroredPoint(link.left.point)};
+  const std::array<const BodyPointDescription*, 2> ends{&link.left, &right_end};
+  for (Side side : kSides) {
+    const BodyPointDescription& end = *ends[IndexOf(side)];
+    const std::string key = std::string(kHeaveKey) + "." + std::string(NameOf(side));
+    RequireFinite(end.point, "heave link '" + link.name + "' end", key + ".point");
+    info.ends[IndexOf(side)] = corner(side).ResolveBodyPoint(
+        end.on, end.point, "heave link '" + link.name + "' " + std::string(NameOf(side)) + " end",
+        key,
+        /*rockers=*/true);
+  }
+  info.design_length = (link.left.point - right_end.point).norm();
+  if (info.design_length < kCoincidentMm) {
+    throw InputError("heave link '" + link.name + "' has zero length at design",
+                     std::string(kHeaveKey));
+  }
+  heave_link_ = std::move(info);
 }
 
 DriverValues AxleMechanism::InputsAt(Side side, double rack_mm) const {

@@ -83,6 +83,11 @@ class AxleMechanism {
 
  private:
   AxleMechanism(std::array<MechanismDescription, 2> corners, const MechanismDescription& left);
+  // The constructor's steps: the corners' sides, frames and racks; each block of the axle.
+  void CheckCorners();
+  void ResolveAntiRollBar(const AntiRollBarDescription& bar);
+  void ResolveTBar(const TBarDescription& bar);
+  void ResolveHeaveLink(const HeaveLinkDescription& link);
 
   std::string name_;
   bool mirrored_ = true;
