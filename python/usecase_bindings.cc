@@ -59,7 +59,8 @@ const Criterion& CriterionNamed(const std::string& name) {
   if (const Criterion* c = FindCriterion(name)) return *c;
   std::string names;
   for (const Criterion& c : CriterionRegistry::Global().All()) {
-    names += (names.empty() ? "" : ", ") + std::string(c.name);
+    if (!names.empty()) names += ", ";
+    names += c.name;
   }
   throw InputError("unknown criterion " + Quoted(name) + " (expected one of: " + names + ")");
 }

@@ -120,22 +120,108 @@ std::string DenseSizeRefusal(const Problem& problem, bool sparse_residuals, bool
   return text.str();
 }
 
+// Why `problem`'s start, bounds or sparsity patterns cannot be solved from (empty: they can);
+// *start the start projected into the bounds.
+std::string StartProblem(const Problem& problem, Eigen::VectorXd* start) {
+  try {
+    *start = ProjectIntoBounds(problem.start(), problem.lower_bounds(), problem.upper_bounds());
+  } catch (const std::exception& e) {
+    return std::string("the problem's start or bounds failed: ") + e.what();
+  }
+  if (start->size() != problem.parameter_count() || !start->allFinite()) {
+    return "the start is not a finite point of the problem's dimension";
+  }
+  if (const SparsityPattern* pattern = problem.residual_sparsity(); pattern != nullptr) {
+    const std::string why = pattern->Problem(problem.residual_count(), problem.parameter_count());
+    if (!why.empty()) return "'" + problem.name() + "': " + why;
+  }
+  if (const SparsityPattern* pattern = problem.hessian_sparsity();
+      pattern != nullptr && problem.has_hessian()) {
+    const std::string why = pattern->LowerTriangleProblem(problem.parameter_count());
+    if (!why.empty()) return "'" + problem.name() + "': Hessian: " + why;
+  }
+  if (InterruptRequested()) return "interrupted before the solve began";
+  return {};
+}
+
+// The protocol's verdict on a finished solve of `problem` from `start`: a result that cannot be
+// evaluated, or that stayed at a start whose every neighbour failed, is no convergence; the
+// result's cost, violation and (when asked) first-order error; a spent budget.
+void Judge(const Problem& problem, const Eigen::VectorXd& start, const CountingProblem& counted,
+           const SolveLimits& limits, SolverSummary* summary) {
+  if (summary->parameters.size() != problem.parameter_count()) {
+    summary->parameters = start;
+    if (summary->status == SolverStatus::kConverged) summary->status = SolverStatus::kFailed;
+  }
+  summary->final_cost = CostAt(problem, summary->parameters);
+  if (!std::isfinite(summary->final_cost) && summary->status == SolverStatus::kConverged) {
+    summary->status = SolverStatus::kNumericalFailure;
+    summary->message = "the result cannot be evaluated (" + summary->message + ")";
+  }
+  if (summary->status == SolverStatus::kConverged && counted.counts().failed > 0 &&
+      summary->parameters == start &&
+      FirstOrderError(problem, start) > 1e-6 * std::max(1.0, std::abs(summary->final_cost))) {
+    // Every step away from the start failed to evaluate (NaN, outside the domain) and the solver
+    // stopped there, where the gradient says it is no minimum (Ceres: the trust region shrank to
+    // its minimum radius, or to steps too small to move x).
+    summary->status = SolverStatus::kNumericalFailure;
+    summary->message = "every step away from the start failed to evaluate (" +
+                       std::to_string(counted.counts().failed) + " failed evaluations; " +
+                       summary->message + ")";
+  }
+  summary->constraint_violation = ViolationAt(problem, summary->parameters);
+  if (limits.record_gradient_norm) {
+    summary->gradient_norm = FirstOrderError(problem, summary->parameters);
+  }
+  if (counted.budget_exhausted() && summary->status != SolverStatus::kConverged &&
+      summary->status != SolverStatus::kFailed) {
+    summary->status = SolverStatus::kIterationLimit;
+    summary->message = "evaluation budget of " + std::to_string(limits.max_evaluations) +
+                       " reached (" + summary->message + ")";
+  }
+}
+
 }  // namespace
+
+std::string Solver::Refusal(const Problem& problem) const {
+  if (problem.objective_count() != 1) {
+    std::ostringstream text;
+    text << "'" << problem.name() << "' has " << problem.objective_count()
+         << " objectives; a solver minimises one (ParetoSearch takes several)";
+    return text.str();
+  }
+  const std::string dense = DenseSizeRefusal(
+      problem, uses_residual_sparsity() && problem.residual_sparsity() != nullptr,
+      uses_hessian_sparsity() && problem.has_hessian() && problem.hessian_sparsity() != nullptr);
+  return dense.empty() ? Unsupported(problem) : dense;
+}
+
+void Solver::GuardedMinimize(const CountingProblem& counted, const SolveLimits& limits,
+                             SolverSummary* summary) const {
+  summary->status = SolverStatus::kFailed;
+  try {
+    Minimize(counted, limits, summary);
+  } catch (const std::exception& e) {
+    summary->status = SolverStatus::kFailed;
+    summary->message = "exception inside " + name() + ": " + e.what();
+  } catch (...) {
+    summary->status = SolverStatus::kFailed;
+    summary->message = "unknown exception inside " + name();
+  }
+  if (const std::string violation = counted.contract_violation(); !violation.empty()) {
+    summary->status = SolverStatus::kFailed;
+    summary->message = violation;
+  }
+  summary->evaluations += counted.counts();
+  if (limits.record_history && summary->history.empty()) summary->history = counted.history();
+}
 
 SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) const {
   const auto started = std::chrono::steady_clock::now();
   SolverSummary summary;
   summary.solver = name();
   summary.problem = problem.name();
-  if (problem.objective_count() != 1) {
-    summary.message = "'" + problem.name() + "' has " + std::to_string(problem.objective_count()) +
-                      " objectives; a solver minimises one (ParetoSearch takes several)";
-  } else {
-    summary.message = DenseSizeRefusal(
-        problem, uses_residual_sparsity() && problem.residual_sparsity() != nullptr,
-        uses_hessian_sparsity() && problem.has_hessian() && problem.hessian_sparsity() != nullptr);
-    if (summary.message.empty()) summary.message = Unsupported(problem);
-  }
+  summary.message = Refusal(problem);
   if (!summary.message.empty()) {
     summary.status = SolverStatus::kUnsupported;
     return summary;
@@ -146,59 +232,16 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
     return summary;
   };
   Eigen::VectorXd start;
-  try {
-    start = ProjectIntoBounds(problem.start(), problem.lower_bounds(), problem.upper_bounds());
-  } catch (const std::exception& e) {
+  summary.message = StartProblem(problem, &start);
+  if (!summary.message.empty()) {
     summary.status = SolverStatus::kFailed;
-    summary.message = std::string("the problem's start or bounds failed: ") + e.what();
+    summary.parameters = start;
     return finish();
   }
   summary.parameters = start;
-  if (start.size() != problem.parameter_count() || !start.allFinite()) {
-    summary.status = SolverStatus::kFailed;
-    summary.message = "the start is not a finite point of the problem's dimension";
-    return finish();
-  }
-  if (const SparsityPattern* pattern = problem.residual_sparsity(); pattern != nullptr) {
-    const std::string why = pattern->Problem(problem.residual_count(), problem.parameter_count());
-    if (!why.empty()) {
-      summary.status = SolverStatus::kFailed;
-      summary.message = "'" + problem.name() + "': " + why;
-      return finish();
-    }
-  }
-  if (const SparsityPattern* pattern = problem.hessian_sparsity();
-      pattern != nullptr && problem.has_hessian()) {
-    const std::string why = pattern->LowerTriangleProblem(problem.parameter_count());
-    if (!why.empty()) {
-      summary.status = SolverStatus::kFailed;
-      summary.message = "'" + problem.name() + "': Hessian: " + why;
-      return finish();
-    }
-  }
-  if (InterruptRequested()) {
-    summary.status = SolverStatus::kFailed;
-    summary.message = "interrupted before the solve began";
-    return finish();
-  }
   summary.initial_cost = CostAt(problem, start);
   CountingProblem counted(problem, start, limits);
-  summary.status = SolverStatus::kFailed;
-  try {
-    Minimize(counted, limits, &summary);
-  } catch (const std::exception& e) {
-    summary.status = SolverStatus::kFailed;
-    summary.message = "exception inside " + name() + ": " + e.what();
-  } catch (...) {
-    summary.status = SolverStatus::kFailed;
-    summary.message = "unknown exception inside " + name();
-  }
-  if (const std::string violation = counted.contract_violation(); !violation.empty()) {
-    summary.status = SolverStatus::kFailed;
-    summary.message = violation;
-  }
-  summary.evaluations += counted.counts();
-  if (limits.record_history && summary.history.empty()) summary.history = counted.history();
+  GuardedMinimize(counted, limits, &summary);
   if (InterruptRequested()) {
     // No evaluation more: the caller stops (a Python callback is not called again).
     summary.status = SolverStatus::kFailed;
@@ -206,38 +249,7 @@ SolverSummary Solver::Solve(const Problem& problem, const SolveLimits& limits) c
     if (summary.parameters.size() != problem.parameter_count()) summary.parameters = start;
     return finish();
   }
-  if (summary.parameters.size() != problem.parameter_count()) {
-    summary.parameters = start;
-    if (summary.status == SolverStatus::kConverged) summary.status = SolverStatus::kFailed;
-  }
-  summary.final_cost = CostAt(problem, summary.parameters);
-  if (!std::isfinite(summary.final_cost)) {
-    if (summary.status == SolverStatus::kConverged) {
-      summary.status = SolverStatus::kNumericalFailure;
-      summary.message = "the result cannot be evaluated (" + summary.message + ")";
-    }
-  }
-  if (summary.status == SolverStatus::kConverged && counted.counts().failed > 0 &&
-      summary.parameters == start &&
-      FirstOrderError(problem, start) > 1e-6 * std::max(1.0, std::abs(summary.final_cost))) {
-    // Every step away from the start failed to evaluate (NaN, outside the domain) and the solver
-    // stopped there, where the gradient says it is no minimum (Ceres: the trust region shrank to
-    // its minimum radius, or to steps too small to move x).
-    summary.status = SolverStatus::kNumericalFailure;
-    summary.message = "every step away from the start failed to evaluate (" +
-                      std::to_string(counted.counts().failed) + " failed evaluations; " +
-                      summary.message + ")";
-  }
-  summary.constraint_violation = ViolationAt(problem, summary.parameters);
-  if (limits.record_gradient_norm) {
-    summary.gradient_norm = FirstOrderError(problem, summary.parameters);
-  }
-  if (counted.budget_exhausted() && summary.status != SolverStatus::kConverged &&
-      summary.status != SolverStatus::kFailed) {
-    summary.status = SolverStatus::kIterationLimit;
-    summary.message = "evaluation budget of " + std::to_string(limits.max_evaluations) +
-                      " reached (" + summary.message + ")";
-  }
+  Judge(problem, start, counted, limits, &summary);
   return finish();
 }
 

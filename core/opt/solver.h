@@ -109,6 +109,15 @@ class Solver {
   // problem sees nothing). May throw; the protocol records it.
   virtual void Minimize(const CountingProblem& problem, const SolveLimits& limits,
                         SolverSummary* summary) const = 0;
+
+ private:
+  // Why this solver does not run `problem` (several objectives, dense derivatives too large,
+  // Unsupported's reason); empty when it does.
+  std::string Refusal(const Problem& problem) const;
+  // Minimize, with an exception or a broken contract of the problem turned into kFailed, and the
+  // evaluations and history added to *summary.
+  void GuardedMinimize(const CountingProblem& counted, const SolveLimits& limits,
+                       SolverSummary* summary) const;
 };
 
 }  // namespace suspopt
