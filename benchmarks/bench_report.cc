@@ -171,43 +171,72 @@ TextTable SummaryTable(const std::vector<RunRecord>& runs) {
   return table;
 }
 
-void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
-                  const nlohmann::json& provenance, const std::string& dir) {
-  CheckWritableDirectory(dir);
-  const auto path = [&](const char* name) { return dir + "/" + name; };
-  {
-    nlohmann::json list = nlohmann::json::array();
-    for (const RunRecord& r : runs) list.push_back(ToJson(r));
-    // Messages come from solvers and the system: replace what is not UTF-8 instead of failing.
-    WriteOutputFile(
-        path("results.json"),
-        nlohmann::json{{"provenance", provenance}, {"runs", list}, {"wall_time_s", wall_time_s}}
-                .dump(1, ' ', false, nlohmann::json::error_handler_t::replace) +
-            "\n");
+namespace {
+
+std::string ResultsJson(const std::vector<RunRecord>& runs, double wall_time_s,
+                        const nlohmann::json& provenance) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const RunRecord& r : runs) list.push_back(ToJson(r));
+  // Messages come from solvers and the system: replace what is not UTF-8 instead of failing.
+  return nlohmann::json{{"provenance", provenance}, {"runs", list}, {"wall_time_s", wall_time_s}}
+             .dump(1, ' ', false, nlohmann::json::error_handler_t::replace) +
+         "\n";
+}
+
+std::string ResultsCsv(const std::vector<RunRecord>& runs) {
+  std::string csv =
+      "suite,problem,start,solver,status,solved,cost,lre,f_error,constraint_violation,"
+      "max_deviation,weighted_rms_deviation,iterations,evaluations,derivative_evaluations,"
+      "time_median_s,time_min_s,"
+      "time_max_s,message\n";
+  for (const RunRecord& r : runs) {
+    const auto q = [&](const char* key) {
+      const double v = QualityNumber(r.quality, key);
+      return std::isfinite(v) ? Formatted(v, "%.10g") : std::string();
+    };
+    csv += CsvField(r.suite) + "," + CsvField(r.problem) + "," + CsvField(r.start) + "," +
+           CsvField(r.solver) + "," + CsvField(r.status) + "," + (r.solved ? "true" : "false") +
+           "," + (std::isfinite(r.cost) ? Formatted(r.cost, "%.10g") : "") + "," + q("lre") + "," +
+           q("f_error") + "," + q("constraint_violation") + "," + q("max_deviation") + "," +
+           q("weighted_rms_deviation") + "," +
+           (r.iterations >= 0 ? std::to_string(r.iterations) : std::string()) + "," +
+           std::to_string(r.evaluations) + "," + std::to_string(r.derivative_evaluations) + "," +
+           Formatted(r.time_median_s, "%.6g") + "," + Formatted(r.time_min_s, "%.6g") + "," +
+           Formatted(r.time_max_s, "%.6g") + "," + CsvField(r.message) + "\n";
   }
-  {
-    std::string csv =
-        "suite,problem,start,solver,status,solved,cost,lre,f_error,constraint_violation,"
-        "max_deviation,weighted_rms_deviation,iterations,evaluations,derivative_evaluations,"
-        "time_median_s,time_min_s,"
-        "time_max_s,message\n";
-    for (const RunRecord& r : runs) {
-      const auto q = [&](const char* key) {
-        const double v = QualityNumber(r.quality, key);
-        return std::isfinite(v) ? Formatted(v, "%.10g") : std::string();
-      };
-      csv += CsvField(r.suite) + "," + CsvField(r.problem) + "," + CsvField(r.start) + "," +
-             CsvField(r.solver) + "," + CsvField(r.status) + "," + (r.solved ? "true" : "false") +
-             "," + (std::isfinite(r.cost) ? Formatted(r.cost, "%.10g") : "") + "," + q("lre") +
-             "," + q("f_error") + "," + q("constraint_violation") + "," + q("max_deviation") + "," +
-             q("weighted_rms_deviation") + "," +
-             (r.iterations >= 0 ? std::to_string(r.iterations) : std::string()) + "," +
-             std::to_string(r.evaluations) + "," + std::to_string(r.derivative_evaluations) + "," +
-             Formatted(r.time_median_s, "%.6g") + "," + Formatted(r.time_min_s, "%.6g") + "," +
-             Formatted(r.time_max_s, "%.6g") + "," + CsvField(r.message) + "\n";
-    }
-    WriteOutputFile(path("results.csv"), csv);
+  return csv;
+}
+
+// Writes the data profiles of one suite's runs in `cost` to `dir`; returns the summary's line
+// linking the figure (empty: no profile).
+std::string WriteDataProfiles(const std::vector<RunRecord>& of_suite, const std::string& suite,
+                              ProfileCost cost, const std::string& dir) {
+  const std::vector<DataProfileCurve> data = DataProfiles(of_suite, cost);
+  if (data.empty()) return {};
+  std::vector<std::pair<std::string, std::vector<StepCurve>>> panels;
+  for (const DataProfileCurve& c : data) {
+    const std::string title = "tau = " + Formatted(c.tau, "%.0e");
+    if (panels.empty() || panels.back().first != title) panels.push_back({title, {}});
+    panels.back().second.push_back({c.solver, c.costs});
   }
+  const bool simplex = cost == ProfileCost::kSimplexGradients;
+  const std::string stem = simplex ? "data-profile-" + suite : "data-profile-evaluations-" + suite;
+  WriteProfileFigure(dir, stem,
+                     "Data profiles, " + suite +
+                         (simplex ? " (More-Wild): fraction of cases solved within kappa "
+                                    "simplex gradients (a gradient costs n evaluations)"
+                                  : ": fraction of cases solved within kappa function "
+                                    "evaluations (gradients free)"),
+                     simplex ? "kappa: (evaluations + n gradients) / (n + 1) (log scale)"
+                             : "kappa: function evaluations (log scale)",
+                     "kappa", true, panels);
+  return "![data profiles in " + std::string(ToString(cost)) + ", " + suite + "](" + stem +
+         ".svg)\n";
+}
+
+// Writes the performance and data profiles of each suite to `dir`; returns the summary's lines
+// linking them.
+std::string WriteProfiles(const std::vector<RunRecord>& runs, const std::string& dir) {
   std::vector<std::string> suites;
   for (const RunRecord& r : runs) {
     if (std::find(suites.begin(), suites.end(), r.suite) == suites.end()) suites.push_back(r.suite);
@@ -229,30 +258,14 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
       figures += "![performance profile, " + suite + "](profile-" + suite + ".svg)\n";
     }
     for (const ProfileCost cost : {ProfileCost::kSimplexGradients, ProfileCost::kEvaluations}) {
-      const std::vector<DataProfileCurve> data = DataProfiles(of_suite, cost);
-      if (data.empty()) continue;
-      std::vector<std::pair<std::string, std::vector<StepCurve>>> panels;
-      for (const DataProfileCurve& c : data) {
-        const std::string title = "tau = " + Formatted(c.tau, "%.0e");
-        if (panels.empty() || panels.back().first != title) panels.push_back({title, {}});
-        panels.back().second.push_back({c.solver, c.costs});
-      }
-      const bool simplex = cost == ProfileCost::kSimplexGradients;
-      const std::string stem =
-          simplex ? "data-profile-" + suite : "data-profile-evaluations-" + suite;
-      WriteProfileFigure(dir, stem,
-                         "Data profiles, " + suite +
-                             (simplex ? " (More-Wild): fraction of cases solved within kappa "
-                                        "simplex gradients (a gradient costs n evaluations)"
-                                      : ": fraction of cases solved within kappa function "
-                                        "evaluations (gradients free)"),
-                         simplex ? "kappa: (evaluations + n gradients) / (n + 1) (log scale)"
-                                 : "kappa: function evaluations (log scale)",
-                         "kappa", true, panels);
-      figures += "![data profiles in " + std::string(ToString(cost)) + ", " + suite + "](" + stem +
-                 ".svg)\n";
+      figures += WriteDataProfiles(of_suite, suite, cost, dir);
     }
   }
+  return figures;
+}
+
+std::string SummaryMarkdown(const std::vector<RunRecord>& runs, double wall_time_s,
+                            const std::string& figures) {
   int failed = 0, solved = 0, supported = 0;
   for (const RunRecord& r : runs) {
     failed += r.run_failed();
@@ -272,7 +285,18 @@ void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
         "Jacobian charged as the n evaluations of forward differences, and in function "
         "evaluations alone; each with its data as CSV):\n\n"
      << figures;
-  WriteOutputFile(path("summary.md"), md.str());
+  return md.str();
+}
+
+}  // namespace
+
+void WriteReports(const std::vector<RunRecord>& runs, double wall_time_s,
+                  const nlohmann::json& provenance, const std::string& dir) {
+  CheckWritableDirectory(dir);
+  WriteOutputFile(dir + "/results.json", ResultsJson(runs, wall_time_s, provenance));
+  WriteOutputFile(dir + "/results.csv", ResultsCsv(runs));
+  const std::string figures = WriteProfiles(runs, dir);
+  WriteOutputFile(dir + "/summary.md", SummaryMarkdown(runs, wall_time_s, figures));
 }
 
 }  // namespace suspopt::bench

@@ -29,22 +29,18 @@ struct SimultaneousMechanismProblem::Evaluation {
   std::vector<std::vector<double>> curves;
 };
 
-SimultaneousMechanismProblem::SimultaneousMechanismProblem(const Mechanism& mechanism,
-                                                           WholeMechanismSpec spec,
-                                                           double constraint_tolerance_mm,
-                                                           const Eigen::VectorXd& start)
-    : nested_(mechanism, std::move(spec)),
-      tolerance_(constraint_tolerance_mm),
-      top_mount_(TopMountJoint(mechanism)),
-      id_(NewProblemId()) {
-  const WholeMechanismSpec& s = nested_.spec();
+namespace {
+
+// Refuses what the simultaneous formulation cannot take (InputError).
+void CheckSimultaneous(const Mechanism& mechanism, const WholeMechanismSpec& s,
+                       double tolerance_mm) {
   if (s.with_constraints) {
     throw InputError("the simultaneous formulation takes no constraints (the nested one does)");
   }
   if (s.loss.kind != RobustLoss::Kind::kNone) {
     throw InputError("the simultaneous formulation takes no robust loss (the nested one does)");
   }
-  if (!(tolerance_ > 0.0) || !std::isfinite(tolerance_)) {
+  if (!(tolerance_mm > 0.0) || !std::isfinite(tolerance_mm)) {
     throw InputError("the position equations' tolerance must be a positive number of mm");
   }
   const std::vector<const Channel*> channels = TargetChannels(s.targets);
@@ -61,11 +57,28 @@ SimultaneousMechanismProblem::SimultaneousMechanismProblem(const Mechanism& mech
     throw InputError(std::string("the simultaneous formulation cannot take these targets: ") +
                      e.what());
   }
+}
 
+}  // namespace
+
+SimultaneousMechanismProblem::SimultaneousMechanismProblem(const Mechanism& mechanism,
+                                                           WholeMechanismSpec spec,
+                                                           double constraint_tolerance_mm,
+                                                           const Eigen::VectorXd& start)
+    : nested_(mechanism, std::move(spec)),
+      tolerance_(constraint_tolerance_mm),
+      top_mount_(TopMountJoint(mechanism)),
+      id_(NewProblemId()) {
+  CheckSimultaneous(mechanism, nested_.spec(), tolerance_);
+  BuildPattern(mechanism, PlaceStart(mechanism, start));
+}
+
+std::size_t SimultaneousMechanismProblem::PlaceStart(const Mechanism& mechanism,
+                                                     const Eigen::VectorXd& start) {
   const Eigen::VectorXd joints_start = nested_.start();
   const Mechanism start_design(nested_.DescriptionAt(joints_start.data()));
   SweepData sweep(TravelGrid::FromRange(mechanism.description().travel));
-  RunSweep(start_design, s.newton, sweep);
+  RunSweep(start_design, nested_.spec().newton, sweep);
   if (!sweep.complete()) {
     throw InputError(mechanism.name() +
                      ": the start cannot assemble over its travel: " + sweep.Describe());
@@ -97,7 +110,12 @@ SimultaneousMechanismProblem::SimultaneousMechanismProblem(const Mechanism& mech
     }
     start_ = start;
   }
+  return design;
+}
 
+void SimultaneousMechanismProblem::BuildPattern(const Mechanism& mechanism, std::size_t design) {
+  const std::size_t n = slot_.size();
+  const std::size_t target_count = nested_.spec().targets.size();
   // Row by row, columns ascending: a row's joint columns all precede its pose columns.
   pattern_.col_count = static_cast<int>(start_.size());
   const auto add_row = [&](const std::vector<int>* joints, std::size_t slot) {
@@ -127,7 +145,7 @@ SimultaneousMechanismProblem::SimultaneousMechanismProblem(const Mechanism& mech
             slot_[i]);
       }
     }
-    for (std::size_t c = 0; c < s.targets.size(); ++c) add_row(mount, slot_[i]);
+    for (std::size_t c = 0; c < target_count; ++c) add_row(mount, slot_[i]);
   }
 }
 

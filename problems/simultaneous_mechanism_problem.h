@@ -74,6 +74,11 @@ class SimultaneousMechanismProblem final : public Problem {
  private:
   struct Evaluation;
   const Evaluation* Evaluate(const double* x) const;
+  // The joints' start, then each position's pose but the design's, from a sweep of the start
+  // (or `start` when given): start_, slot_, joint_columns_. Returns the design's position.
+  std::size_t PlaceStart(const Mechanism& mechanism, const Eigen::VectorXd& start);
+  // The Jacobian's pattern from slot_ and joint_columns_; `design` the design's position.
+  void BuildPattern(const Mechanism& mechanism, std::size_t design);
   WholeMechanismProblem nested_;
   double tolerance_ = 1e-4;
   int top_mount_ = -1;

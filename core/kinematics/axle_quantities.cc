@@ -200,95 +200,87 @@ std::vector<AxleColumn> AxleQuantityColumns(const AxleMechanism& axle) {
   return columns;
 }
 
-AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data) {
-  if (!data.design_solved()) throw std::logic_error("ComputeAxleTable: the design did not solve");
-  for (const SweepData& sweep : data.corners) {
-    if (!sweep.with_velocities)
-      throw std::logic_error("ComputeAxleTable: a sweep without velocities");
-  }
-  AxleTable table;
-  table.columns = AxleQuantityColumns(axle);
-  const std::size_t n = data.solved_count();
-  for (AxleColumn& c : table.columns) c.values.reserve(n);
-  const auto& bar = axle.anti_roll_bar();
-  const auto& link = axle.heave_link();
-  const auto& t_bar = axle.t_bar();
-  const bool rates = HasRates(axle);
+namespace {
 
-  const auto state = [&](Side side, std::size_t i) {
-    const SweepData& sweep = data.corners[IndexOf(side)];
-    return StateOf(axle, side, sweep.poses[i], sweep.derivatives[i]);
+// The T-bar's signs, fixed at design: + twist as the left wheel rises against the right, + heave
+// angle as both rise.
+struct TBarSenses {
+  double twist = 1.0;
+  double heave = 1.0;
+};
+
+TBarSenses TBarSensesAt(const TBarInfo& bar, const AxleSweepData& data, std::size_t design,
+                        const CornerState& l0, const CornerState& r0) {
+  const std::array<AxleJet, 2> q = TBarJets(bar, data, design, l0, r0);
+  return {.twist = q[1].v(0) - q[1].v(1) < 0.0 ? -1.0 : 1.0,
+          .heave = q[0].v(0) + q[0].v(1) < 0.0 ? -1.0 : 1.0};
+}
+
+// d (roll moment) / d roll_deg at constant heave, N·m/deg: the springs' wheel rates and the bars'
+// rates along the pure roll direction; `twist` and `t_bar_twist` in deg, their derivatives per mm
+// of each wheel's travel.
+double RollStiffness(const AxleMechanism& axle, const RoadLine& road, const CornerState& l,
+                     const CornerState& r, const AxleJet& twist, const AxleJet& t_bar_twist) {
+  // The pure roll direction (dz_left, dz_right) per degree at constant heave.
+  Eigen::Matrix2d a;
+  a << road.roll.v(0) * kDegPerRad, road.roll.v(1) * kDegPerRad, road.heave.v(0), road.heave.v(1);
+  const Eigen::Vector2d dz = a.partialPivLu().solve(Eigen::Vector2d(1.0, 0.0));
+  // Springs: Σ k dz² in N·mm/deg² is d²U/dφ²; the moment per radian is 180/π times that.
+  double stiffness =
+      (l.wheel_rate * dz(0) * dz(0) + r.wheel_rate * dz(1) * dz(1)) * kDegPerRad * 1e-3;
+  if (const auto& bar = axle.anti_roll_bar()) {
+    const double turn = twist.v(0) * dz(0) + twist.v(1) * dz(1);  // deg of twist per deg
+    stiffness += *bar->rate * turn * turn;
+  }
+  if (const auto& bar = axle.t_bar()) {
+    const double turn = t_bar_twist.v(0) * dz(0) + t_bar_twist.v(1) * dz(1);
+    stiffness += *bar->rate * turn * turn;
+  }
+  return stiffness;
+}
+
+// Appends the axle's own quantities at position i (left state l, right r) to `columns`, in the
+// order of AxleQuantityColumns.
+void PutAxleRow(const AxleMechanism& axle, const AxleSweepData& data, std::size_t i,
+                const CornerState& l, const CornerState& r, const RoadLine& road0,
+                const TBarSenses& senses, std::vector<AxleColumn>* columns) {
+  const RoadLine road = RoadOf(axle.frame(), l.contact, r.contact);
+  std::size_t c = 0;
+  const auto put = [&](double v) { (*columns)[c++].values.push_back(v); };
+  const auto put_rates = [&](const AxleJet& x) {
+    put(x.a);
+    put(x.v(0));
+    put(x.v(1));
   };
-  const std::size_t design = data.path.design_index;
-  const CornerState l0 = state(Side::kLeft, design), r0 = state(Side::kRight, design);
-  const RoadLine road0 = RoadOf(axle.frame(), l0.contact, r0.contact);
-  // The T-bar's signs, fixed at design: + twist as the left wheel rises against the right, +
-  // heave angle as both rise.
-  double twist_sense = 1.0, heave_sense = 1.0;
-  if (t_bar) {
-    const std::array<AxleJet, 2> q = TBarJets(*t_bar, data, design, l0, r0);
-    if (q[1].v(0) - q[1].v(1) < 0.0) twist_sense = -1.0;
-    if (q[0].v(0) + q[0].v(1) < 0.0) heave_sense = -1.0;
+  const AxleInput& input = data.path.positions[i];
+  put(input.travel_left_mm);
+  put(input.travel_right_mm);
+  if (axle.steers()) put(input.rack_mm);
+  put((road.roll.a - road0.roll.a) * kDegPerRad);
+  put(road.heave.a - road0.heave.a);
+  put(road.track.a);
+  const auto [height, lateral] = RollCentre(axle, l, r);
+  put(height);
+  put(lateral);
+  AxleJet twist(0.0);
+  if (axle.anti_roll_bar()) {
+    twist = (*l.bar_angle - *r.bar_angle) * kDegPerRad;
+    put_rates(twist);
   }
-  for (std::size_t i = data.first_solved; i <= data.last_solved; ++i) {
-    const CornerState l = state(Side::kLeft, i), r = state(Side::kRight, i);
-    const RoadLine road = RoadOf(axle.frame(), l.contact, r.contact);
-    std::size_t c = 0;
-    const auto put = [&](double v) { table.columns[c++].values.push_back(v); };
-    const AxleInput& input = data.path.positions[i];
-    put(input.travel_left_mm);
-    put(input.travel_right_mm);
-    if (axle.steers()) put(input.rack_mm);
-    put((road.roll.a - road0.roll.a) * kDegPerRad);
-    put(road.heave.a - road0.heave.a);
-    put(road.track.a);
-    const auto [height, lateral] = RollCentre(axle, l, r);
-    put(height);
-    put(lateral);
-    AxleJet twist(0.0);
-    if (bar) {
-      twist = (*l.bar_angle - *r.bar_angle) * kDegPerRad;
-      put(twist.a);
-      put(twist.v(0));
-      put(twist.v(1));
-    }
-    AxleJet t_bar_twist(0.0);
-    if (t_bar) {
-      const std::array<AxleJet, 2> q = TBarJets(*t_bar, data, i, l, r);
-      t_bar_twist = q[1] * (twist_sense * kDegPerRad);
-      const AxleJet heave_angle = q[0] * (heave_sense * kDegPerRad);
-      for (const AxleJet& angle : {t_bar_twist, heave_angle}) {
-        put(angle.a);
-        put(angle.v(0));
-        put(angle.v(1));
-      }
-    }
-    if (link) {
-      const AxleJet length = (*l.heave_end - *r.heave_end).norm();
-      put(length.a);
-      put(length.v(0));
-      put(length.v(1));
-    }
-    if (rates) {
-      // The pure roll direction (dz_left, dz_right) per degree at constant heave.
-      Eigen::Matrix2d a;
-      a << road.roll.v(0) * kDegPerRad, road.roll.v(1) * kDegPerRad, road.heave.v(0),
-          road.heave.v(1);
-      const Eigen::Vector2d dz = a.partialPivLu().solve(Eigen::Vector2d(1.0, 0.0));
-      // Springs: Σ k dz² in N·mm/deg² is d²U/dφ²; the moment per radian is 180/π times that.
-      double stiffness =
-          (l.wheel_rate * dz(0) * dz(0) + r.wheel_rate * dz(1) * dz(1)) * kDegPerRad * 1e-3;
-      if (bar) {
-        const double turn = twist.v(0) * dz(0) + twist.v(1) * dz(1);  // deg of twist per deg
-        stiffness += *bar->rate * turn * turn;
-      }
-      if (t_bar) {
-        const double turn = t_bar_twist.v(0) * dz(0) + t_bar_twist.v(1) * dz(1);
-        stiffness += *t_bar->rate * turn * turn;
-      }
-      put(stiffness);
-    }
+  AxleJet t_bar_twist(0.0);
+  if (const auto& t_bar = axle.t_bar()) {
+    const std::array<AxleJet, 2> q = TBarJets(*t_bar, data, i, l, r);
+    t_bar_twist = q[1] * (senses.twist * kDegPerRad);
+    put_rates(t_bar_twist);
+    put_rates(q[0] * (senses.heave * kDegPerRad));
   }
+  if (axle.heave_link()) put_rates((*l.heave_end - *r.heave_end).norm());
+  if (HasRates(axle)) put(RollStiffness(axle, road, l, r, twist, t_bar_twist));
+}
+
+// Appends each corner's own channel columns (suffixed _left, _right) over the axle's solved rows.
+void AppendCornerColumns(const AxleMechanism& axle, const AxleSweepData& data, AxleTable* table) {
+  const std::size_t n = data.solved_count();
   for (Side side : kSides) {
     const Mechanism& m = axle.corner(side);
     const SweepData& sweep = data.corners[IndexOf(side)];
@@ -301,7 +293,7 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
                                  "the " + std::string(NameOf(side)) + " corner's: " + definition);
       column.values.assign(values.begin() + static_cast<long>(offset),
                            values.begin() + static_cast<long>(offset + n));
-      table.columns.push_back(std::move(column));
+      table->columns.push_back(std::move(column));
     };
     // Its travel is the axle's travel_mm_left or _right already.
     if (m.steering()) add("rack_mm", "mm", "its rack's value (its own sign)", corner.rack);
@@ -312,6 +304,33 @@ AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data)
       add(ch.name, std::string(ch.unit), ch.definition, corner.columns[k]);
     }
   }
+}
+
+}  // namespace
+
+AxleTable ComputeAxleTable(const AxleMechanism& axle, const AxleSweepData& data) {
+  if (!data.design_solved()) throw std::logic_error("ComputeAxleTable: the design did not solve");
+  for (const SweepData& sweep : data.corners) {
+    if (!sweep.with_velocities)
+      throw std::logic_error("ComputeAxleTable: a sweep without velocities");
+  }
+  AxleTable table;
+  table.columns = AxleQuantityColumns(axle);
+  for (AxleColumn& c : table.columns) c.values.reserve(data.solved_count());
+  const auto state = [&](Side side, std::size_t i) {
+    const SweepData& sweep = data.corners[IndexOf(side)];
+    return StateOf(axle, side, sweep.poses[i], sweep.derivatives[i]);
+  };
+  const std::size_t design = data.path.design_index;
+  const CornerState l0 = state(Side::kLeft, design), r0 = state(Side::kRight, design);
+  const RoadLine road0 = RoadOf(axle.frame(), l0.contact, r0.contact);
+  const TBarSenses senses =
+      axle.t_bar() ? TBarSensesAt(*axle.t_bar(), data, design, l0, r0) : TBarSenses{};
+  for (std::size_t i = data.first_solved; i <= data.last_solved; ++i) {
+    PutAxleRow(axle, data, i, state(Side::kLeft, i), state(Side::kRight, i), road0, senses,
+               &table.columns);
+  }
+  AppendCornerColumns(axle, data, &table);
   return table;
 }
 
