@@ -404,23 +404,15 @@ std::string ParetoOptionsProblem(const Problem& objectives, const ParetoOptions&
   return refusal ? refusal->reason : std::string();
 }
 
-ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& options) {
-  if (const std::string problem = ParetoOptionsProblem(objectives, options); !problem.empty()) {
-    throw InputError(problem);
-  }
-  const std::size_t m = static_cast<std::size_t>(objectives.objective_count());
+namespace {
+
+// NSGA-II from `design` (one of the first generation when it assembles), one generation per call
+// so that progress can be reported; the algorithm's random stream continues from call to call, so
+// the run is the same as one call of G generations. Returns the last population's assembled
+// designs; fills `result`'s evaluation counts and times.
+std::vector<ParetoDesign> Evolve(const Problem& objectives, const ParetoOptions& options,
+                                 const Eigen::VectorXd& design, ParetoResult* result) {
   const std::size_t nx = static_cast<std::size_t>(objectives.parameter_count());
-  ParetoResult result;
-  const Eigen::VectorXd design = objectives.start();
-  result.initial_objectives = ObjectivesAt(objectives, design.data());
-
-  std::vector<ParetoDesign> candidates;
-  if (Assembles(result.initial_objectives)) {
-    candidates.push_back({design, result.initial_objectives, DesignOrigin::kInitial});
-  }
-
-  // NSGA-II, one generation per call so that progress can be reported; the algorithm's random
-  // stream continues from call to call, so the run is the same as one call of G generations.
   const Clock::time_point evolution_start = Clock::now();
   const auto stats = std::make_shared<EvaluationStats>();
   std::vector<ParetoDesign> evolved;
@@ -430,10 +422,9 @@ ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& option
     pagmo::population population(problem, evaluator,
                                  static_cast<pagmo::population::size_type>(options.population),
                                  static_cast<unsigned>(options.seed));
-    // The design as given is one of the first generation (when it assembles).
-    if (Assembles(result.initial_objectives)) {
+    if (Assembles(result->initial_objectives)) {
       population.set_xf(0, pagmo::vector_double(design.data(), design.data() + design.size()),
-                        result.initial_objectives);
+                        result->initial_objectives);
     }
     pagmo::nsga2 algorithm(1, 0.95, 10.0, 1.0 / static_cast<double>(nx), 50.0,
                            static_cast<unsigned>(options.seed));
@@ -442,7 +433,7 @@ ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& option
       population = algorithm.evolve(population);
       if (options.progress) options.progress(g + 1, options.generations);
     }
-    result.evaluations = static_cast<long long>(population.get_problem().get_fevals());
+    result->evaluations = static_cast<long long>(population.get_problem().get_fevals());
     for (std::size_t i = 0; i < population.size(); ++i) {
       const pagmo::vector_double& f = population.get_f()[i];
       if (!Assembles(f)) continue;
@@ -451,37 +442,43 @@ ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& option
                          f, DesignOrigin::kEvolved});
     }
   }
-  result.evolution_seconds = SecondsSince(evolution_start);
-  result.evaluation_seconds = 1e-9 * static_cast<double>(stats->nanoseconds.load());
-  result.unassembled_evaluations = stats->unassembled.load();
+  result->evolution_seconds = SecondsSince(evolution_start);
+  result->evaluation_seconds = 1e-9 * static_cast<double>(stats->nanoseconds.load());
+  result->unassembled_evaluations = stats->unassembled.load();
+  return evolved;
+}
 
-  // The polish (PolishTasks), on every thread; each task's designs join the candidates.
-  std::vector<std::vector<double>> evolved_objectives;
-  for (const ParetoDesign& d : evolved) evolved_objectives.push_back(d.objectives);
-  const std::vector<std::size_t> evolved_front = NonDominated(evolved_objectives);
-  if (options.polisher != nullptr && !InterruptRequested()) {
-    const std::vector<PolishTask> tasks = PolishTasks(design, evolved, evolved_front, m);
-    const Polish polish(objectives, options);
-    std::vector<PolishOutcome> outcomes(tasks.size());
-    const Clock::time_point polish_start = Clock::now();
-    ParallelFor(tasks.size(), ThreadsFor(objectives, options.threads),
-                [&](std::size_t k) { outcomes[k] = polish.Run(tasks[k]); });
-    result.polish_seconds = SecondsSince(polish_start);
-    for (PolishOutcome& outcome : outcomes) {
-      result.polish_solves += outcome.tally.solves;
-      result.polish_calls += outcome.tally.calls;
-      for (ParetoDesign& d : outcome.designs) candidates.push_back(std::move(d));
-    }
+// The polish (PolishTasks) of the evolved front, on every thread; each task's designs join
+// `candidates`, its counts and time `result`.
+void PolishFront(const Problem& objectives, const ParetoOptions& options,
+                 const Eigen::VectorXd& design, const std::vector<ParetoDesign>& evolved,
+                 const std::vector<std::size_t>& evolved_front,
+                 std::vector<ParetoDesign>* candidates, ParetoResult* result) {
+  const std::vector<PolishTask> tasks = PolishTasks(
+      design, evolved, evolved_front, static_cast<std::size_t>(objectives.objective_count()));
+  const Polish polish(objectives, options);
+  std::vector<PolishOutcome> outcomes(tasks.size());
+  const Clock::time_point polish_start = Clock::now();
+  ParallelFor(tasks.size(), ThreadsFor(objectives, options.threads),
+              [&](std::size_t k) { outcomes[k] = polish.Run(tasks[k]); });
+  result->polish_seconds = SecondsSince(polish_start);
+  for (PolishOutcome& outcome : outcomes) {
+    result->polish_solves += outcome.tally.solves;
+    result->polish_calls += outcome.tally.calls;
+    for (ParetoDesign& d : outcome.designs) candidates->push_back(std::move(d));
   }
-  for (std::size_t i : evolved_front) candidates.push_back(evolved[i]);
+}
 
-  // The non-dominated designs of all candidates, one of each objective vector.
+// The non-dominated designs of `candidates`, one of each objective vector (equal to 1e-12
+// relative), in ascending order of their objectives.
+std::vector<ParetoDesign> FrontOf(const std::vector<ParetoDesign>& candidates) {
   std::vector<std::vector<double>> points;
   for (const ParetoDesign& d : candidates) points.push_back(d.objectives);
-  for (std::size_t i : NonDominated(points)) result.front.push_back(candidates[i]);
-  std::stable_sort(
-      result.front.begin(), result.front.end(),
-      [](const ParetoDesign& a, const ParetoDesign& b) { return a.objectives < b.objectives; });
+  std::vector<ParetoDesign> front;
+  for (std::size_t i : NonDominated(points)) front.push_back(candidates[i]);
+  std::stable_sort(front.begin(), front.end(), [](const ParetoDesign& a, const ParetoDesign& b) {
+    return a.objectives < b.objectives;
+  });
   const auto same = [](const ParetoDesign& a, const ParetoDesign& b) {
     for (std::size_t k = 0; k < a.objectives.size(); ++k) {
       const double scale = std::max({std::abs(a.objectives[k]), std::abs(b.objectives[k]), 1e-300});
@@ -489,8 +486,32 @@ ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& option
     }
     return true;
   };
-  result.front.erase(std::unique(result.front.begin(), result.front.end(), same),
-                     result.front.end());
+  front.erase(std::unique(front.begin(), front.end(), same), front.end());
+  return front;
+}
+
+}  // namespace
+
+ParetoResult ParetoSearch(const Problem& objectives, const ParetoOptions& options) {
+  if (const std::string problem = ParetoOptionsProblem(objectives, options); !problem.empty()) {
+    throw InputError(problem);
+  }
+  ParetoResult result;
+  const Eigen::VectorXd design = objectives.start();
+  result.initial_objectives = ObjectivesAt(objectives, design.data());
+  std::vector<ParetoDesign> candidates;
+  if (Assembles(result.initial_objectives)) {
+    candidates.push_back({design, result.initial_objectives, DesignOrigin::kInitial});
+  }
+  const std::vector<ParetoDesign> evolved = Evolve(objectives, options, design, &result);
+  std::vector<std::vector<double>> evolved_objectives;
+  for (const ParetoDesign& d : evolved) evolved_objectives.push_back(d.objectives);
+  const std::vector<std::size_t> evolved_front = NonDominated(evolved_objectives);
+  if (options.polisher != nullptr && !InterruptRequested()) {
+    PolishFront(objectives, options, design, evolved, evolved_front, &candidates, &result);
+  }
+  for (std::size_t i : evolved_front) candidates.push_back(evolved[i]);
+  result.front = FrontOf(candidates);
   for (const ParetoDesign& d : result.front) {
     if (d.origin == DesignOrigin::kPolished || d.origin == DesignOrigin::kAnchor) {
       ++result.front_from_polish;
