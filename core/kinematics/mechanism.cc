@@ -33,6 +33,126 @@ void RequireRevoluteAxis(const Link& link) {
   }
 }
 
+// Every paper criterion has a scale coefficient in [0, 1]; every coefficient names a criterion.
+void CheckScales(const SynthesisDescription& synthesis) {
+  for (const Criterion& paper : PaperCriteria()) {
+    if (!synthesis.Scale(paper.name)) {
+      throw InputError("no scale coefficient for " + std::string(paper.name), "synthesis.scale");
+    }
+  }
+  for (const auto& [criterion, q] : synthesis.scales) {
+    if (FindCriterion(criterion) == nullptr) {
+      throw InputError(
+          "unknown criterion " + Quoted(criterion) + " (known: " + CriterionNameList() + ")",
+          "synthesis.scale." + criterion);
+    }
+    if (!std::isfinite(q) || q < 0.0 || q > 1.0) {
+      std::ostringstream value;
+      value << q;
+      throw InputError(std::string("scale coefficient ") + criterion + " = " + value.str() +
+                           " is outside [0, 1]",
+                       std::string("synthesis.scale.") + criterion);
+    }
+  }
+}
+
+// The box `half_width` around `center`; `key` the field it came from.
+Box BoxAround(const Vec3& center, const Vec3& half_width, const std::string& key) {
+  if (!half_width.allFinite() || (half_width.array() < 0.0).any() ||
+      half_width.maxCoeff() > limits::kMaxHalfWidthMm) {
+    throw InputError("envelope half_width must be finite, non-negative and at most 1e5 mm, got " +
+                         FormatPoint(half_width),
+                     key);
+  }
+  return Box{center - half_width, center + half_width};
+}
+
+// The envelope `envelope` of joint `id` at `position`: its half width around it or its box.
+Box EnvelopeBox(const Vec3& position, const std::string& id, const EnvelopeDescription& envelope,
+                const std::string& key) {
+  if (envelope.half_width.has_value() == envelope.box.has_value()) {
+    throw InputError("envelope of '" + id + "' needs either half_width or min and max", key);
+  }
+  if (envelope.half_width) return BoxAround(position, *envelope.half_width, key);
+  const Box& box = *envelope.box;
+  if (box.min.array().isNaN().any() || box.max.array().isNaN().any()) {
+    throw InputError("envelope of '" + id + "' has a NaN bound", key);
+  }
+  RequireFinite(box.min, "envelope min of '" + id + "'", key);
+  RequireFinite(box.max, "envelope max of '" + id + "'", key);
+  if ((box.min.array() > box.max.array()).any()) {
+    throw InputError("envelope of '" + id + "' has min " + FormatPoint(box.min) + " > max " +
+                         FormatPoint(box.max),
+                     key);
+  }
+  return box;
+}
+
+// A rocker's axis, arm and rod from its description (InputError when they are not finite or
+// degenerate); `what` names it in messages, `key` its field.
+RockerInfo RockerGeometry(const RockerDescription& rocker, const std::string& what,
+                          const std::string& key) {
+  RequireFinite(rocker.axis[0], what + " axis point", key + ".axis");
+  RequireFinite(rocker.axis[1], what + " axis point", key + ".axis");
+  RequireFinite(rocker.rod.point, what + " rod's lower end", key + ".rod.point");
+  RequireFinite(rocker.rod.rocker_point, what + " rod's rocker end", key + ".rod.rocker_point");
+  const Vec3 span = rocker.axis[1] - rocker.axis[0];
+  if (span.norm() < kCoincidentMm) {
+    throw InputError(what + " has coincident axis points: its axis is undefined", key + ".axis");
+  }
+  RockerInfo info;
+  info.name = rocker.name;
+  info.pivot = rocker.axis[0];
+  info.axis = span.normalized();
+  const Vec3 r = rocker.rod.rocker_point - info.pivot;
+  info.centre = info.pivot + info.axis * info.axis.dot(r);
+  info.arm = rocker.rod.rocker_point - info.centre;
+  if (info.arm.norm() < kCoincidentMm) {
+    throw InputError(what + " rod ends on the rocker's axis: it cannot turn the rocker",
+                     key + ".rod.rocker_point");
+  }
+  info.arm_normal = info.axis.cross(info.arm);
+  info.rod_length = (rocker.rod.rocker_point - rocker.rod.point).norm();
+  if (info.rod_length < kCoincidentMm) {
+    throw InputError(what + " rod has zero length", key + ".rod");
+  }
+  return info;
+}
+
+// The branch of the rocker's rod (±1) at design, where the rod must be more than 1 degree from a
+// dead point.
+double RockerBranch(const RockerInfo& info, const RockerDescription& rocker,
+                    const std::string& what, const std::string& key) {
+  // The angle at the circle's centre between the arm and the direction to the rod's lower end
+  // (in the rocker's plane) is atan2(b, a); 0 or 180° is a dead point, where the branches meet.
+  const Vec3 d = info.centre - rocker.rod.point;
+  const double a = info.arm.dot(d);
+  const double b = info.arm_normal.dot(d);
+  const double transmission = std::atan2(b, a);
+  if (std::abs(std::sin(transmission)) < std::sin(1.0 * kRadPerDeg)) {
+    std::ostringstream angle;
+    angle << transmission * kDegPerRad;
+    throw InputError(what +
+                         " rod is within 1 degree of a dead point at design (the rod in line "
+                         "with the rocker's arm, seen along the axis: " +
+                         angle.str() + " deg): the rocker's angle would not follow the travel",
+                     key + ".rod");
+  }
+  return b > 0.0 ? -1.0 : 1.0;
+}
+
+// A rocker's torsion rate, when it has one, is in (0, kMaxTorsionRateNmPerDeg] N·m/deg.
+void CheckTorsionRate(const RockerDescription& rocker, const std::string& what,
+                      const std::string& key) {
+  if (rocker.torsion_rate &&
+      !(*rocker.torsion_rate > 0.0 && *rocker.torsion_rate <= limits::kMaxTorsionRateNmPerDeg)) {
+    std::ostringstream text;
+    text << what << " torsion rate " << *rocker.torsion_rate << " N·m/deg is outside (0, "
+         << limits::kMaxTorsionRateNmPerDeg << "] N·m/deg";
+    throw InputError(text.str(), key + ".torsion_rate");
+  }
+}
+
 }  // namespace
 
 Mechanism::Mechanism(MechanismDescription description) : description_(std::move(description)) {
@@ -353,38 +473,11 @@ void Mechanism::SetChassisJoints(const std::vector<Vec3>& joints) {
 void Mechanism::ResolveEnvelopes() {
   if (!description_.synthesis) return;
   const SynthesisDescription& synthesis = *description_.synthesis;
-  for (const Criterion& paper : PaperCriteria()) {
-    if (!synthesis.Scale(paper.name)) {
-      throw InputError("no scale coefficient for " + std::string(paper.name), "synthesis.scale");
-    }
-  }
-  for (const auto& [criterion, q] : synthesis.scales) {
-    if (FindCriterion(criterion) == nullptr) {
-      throw InputError(
-          "unknown criterion " + Quoted(criterion) + " (known: " + CriterionNameList() + ")",
-          "synthesis.scale." + criterion);
-    }
-    if (!std::isfinite(q) || q < 0.0 || q > 1.0) {
-      std::ostringstream value;
-      value << q;
-      throw InputError(std::string("scale coefficient ") + criterion + " = " + value.str() +
-                           " is outside [0, 1]",
-                       std::string("synthesis.scale.") + criterion);
-    }
-  }
-  auto box_around = [](const Vec3& center, const Vec3& half_width, const std::string& key) {
-    if (!half_width.allFinite() || (half_width.array() < 0.0).any() ||
-        half_width.maxCoeff() > limits::kMaxHalfWidthMm) {
-      throw InputError("envelope half_width must be finite, non-negative and at most 1e5 mm, got " +
-                           FormatPoint(half_width),
-                       key);
-    }
-    return Box{center - half_width, center + half_width};
-  };
+  CheckScales(synthesis);
   if (synthesis.default_half_width) {
     for (ChassisJointInfo& joint : chassis_joints_) {
       joint.envelope =
-          box_around(joint.position, *synthesis.default_half_width, "synthesis.envelope.default");
+          BoxAround(joint.position, *synthesis.default_half_width, "synthesis.envelope.default");
     }
   }
   std::set<int> given;
@@ -400,25 +493,7 @@ void Mechanism::ResolveEnvelopes() {
           key);
     }
     ChassisJointInfo& joint = chassis_joints_[static_cast<std::size_t>(index)];
-    if (envelope.half_width.has_value() == envelope.box.has_value()) {
-      throw InputError("envelope of '" + id + "' needs either half_width or min and max", key);
-    }
-    if (envelope.half_width) {
-      joint.envelope = box_around(joint.position, *envelope.half_width, key);
-    } else {
-      const Box& box = *envelope.box;
-      if (box.min.array().isNaN().any() || box.max.array().isNaN().any()) {
-        throw InputError("envelope of '" + id + "' has a NaN bound", key);
-      }
-      RequireFinite(box.min, "envelope min of '" + id + "'", key);
-      RequireFinite(box.max, "envelope max of '" + id + "'", key);
-      if ((box.min.array() > box.max.array()).any()) {
-        throw InputError("envelope of '" + id + "' has min " + FormatPoint(box.min) + " > max " +
-                             FormatPoint(box.max),
-                         key);
-      }
-      joint.envelope = box;
-    }
+    joint.envelope = EnvelopeBox(joint.position, id, envelope, key);
   }
   for (const ChassisJointInfo& joint : chassis_joints_) {
     const double violation = joint.envelope.Violation(joint.position);
@@ -600,30 +675,7 @@ void Mechanism::ResolveRockers() {
                            ": dampers name the body they are on",
                        key);
     }
-    RequireFinite(rocker.axis[0], what + " axis point", key + ".axis");
-    RequireFinite(rocker.axis[1], what + " axis point", key + ".axis");
-    RequireFinite(rocker.rod.point, what + " rod's lower end", key + ".rod.point");
-    RequireFinite(rocker.rod.rocker_point, what + " rod's rocker end", key + ".rod.rocker_point");
-    const Vec3 span = rocker.axis[1] - rocker.axis[0];
-    if (span.norm() < kCoincidentMm) {
-      throw InputError(what + " has coincident axis points: its axis is undefined", key + ".axis");
-    }
-    RockerInfo info;
-    info.name = rocker.name;
-    info.pivot = rocker.axis[0];
-    info.axis = span.normalized();
-    const Vec3 r = rocker.rod.rocker_point - info.pivot;
-    info.centre = info.pivot + info.axis * info.axis.dot(r);
-    info.arm = rocker.rod.rocker_point - info.centre;
-    if (info.arm.norm() < kCoincidentMm) {
-      throw InputError(what + " rod ends on the rocker's axis: it cannot turn the rocker",
-                       key + ".rod.rocker_point");
-    }
-    info.arm_normal = info.axis.cross(info.arm);
-    info.rod_length = (rocker.rod.rocker_point - rocker.rod.point).norm();
-    if (info.rod_length < kCoincidentMm) {
-      throw InputError(what + " rod has zero length", key + ".rod");
-    }
+    RockerInfo info = RockerGeometry(rocker, what, key);
     const auto later =
         std::find_if(description_.rockers.begin() + static_cast<long>(rockers_.size()) + 1,
                      description_.rockers.end(),
@@ -637,29 +689,8 @@ void Mechanism::ResolveRockers() {
     // rocker): rockers_ holds just those, so a chain is solved in file order and cannot loop.
     info.rod_end = ResolveBodyPoint(rocker.rod.on, rocker.rod.point, what + " rod", key + ".rod",
                                     /*rockers=*/true);
-    // The angle at the circle's centre between the arm and the direction to the rod's lower end
-    // (in the rocker's plane) is atan2(b, a); 0 or 180° is a dead point, where the branches meet.
-    const Vec3 d = info.centre - rocker.rod.point;
-    const double a = info.arm.dot(d);
-    const double b = info.arm_normal.dot(d);
-    const double transmission = std::atan2(b, a);
-    if (std::abs(std::sin(transmission)) < std::sin(1.0 * kRadPerDeg)) {
-      std::ostringstream angle;
-      angle << transmission * kDegPerRad;
-      throw InputError(what +
-                           " rod is within 1 degree of a dead point at design (the rod in line "
-                           "with the rocker's arm, seen along the axis: " +
-                           angle.str() + " deg): the rocker's angle would not follow the travel",
-                       key + ".rod");
-    }
-    info.branch = b > 0.0 ? -1.0 : 1.0;
-    if (rocker.torsion_rate &&
-        !(*rocker.torsion_rate > 0.0 && *rocker.torsion_rate <= limits::kMaxTorsionRateNmPerDeg)) {
-      std::ostringstream text;
-      text << what << " torsion rate " << *rocker.torsion_rate << " N·m/deg is outside (0, "
-           << limits::kMaxTorsionRateNmPerDeg << "] N·m/deg";
-      throw InputError(text.str(), key + ".torsion_rate");
-    }
+    info.branch = RockerBranch(info, rocker, what, key);
+    CheckTorsionRate(rocker, what, key);
     info.torsion_rate = rocker.torsion_rate;
     rockers_.push_back(info);
   }

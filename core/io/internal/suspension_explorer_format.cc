@@ -204,6 +204,92 @@ Vec3 AxisOf(YamlReader& r, const YAML::Node& node, const std::string& key) {
   return v.normalized();
 }
 
+namespace {
+
+// The sweep input a target of `type` drives: the wheel centre along z (its side's travel) or the
+// rack along y.
+Input TargetInput(YamlReader& r, const YAML::Node& node, const YamlReader::EntryList& e,
+                  const std::string& key, const std::string& type,
+                  const std::optional<std::string>& side, bool axle) {
+  const Vec3 direction = AxisOf(r, r.Require(node, e, key, "direction"), key + ".direction");
+  const auto along = [&](const Vec3& axis) { return (direction - axis).norm() < 1e-12; };
+  if (type != "point") {
+    const YAML::Node actuator = r.Require(node, e, key, "actuator");
+    if (Lower(r.String(actuator, key + ".actuator")) != "rack" || !along(Vec3::UnitY())) {
+      r.Fail(actuator, key + ".actuator", "suspopt's only actuator is the rack, along y");
+    }
+    return Input::kRack;
+  }
+  const YAML::Node point = r.Require(node, e, key, "point");
+  const std::string what = Lower(r.String(point, key + ".point"));
+  if (what == "wheel_center" && along(Vec3::UnitZ())) {
+    if (axle && !side) {
+      r.Fail(node, key + ".side", "an axle's wheel_center target names its side (left, right)");
+    }
+    return side == "right" ? Input::kTravelRight : Input::kTravelLeft;
+  }
+  if (what != "trackrod_inboard" || !along(Vec3::UnitY())) {
+    r.Fail(point, key + ".point",
+           "suspopt sweeps the wheel centre along z and the rack (trackrod_inboard along y), not " +
+               Quoted(r.String(point, key + ".point")) + " along this direction");
+  }
+  return Input::kRack;
+}
+
+// The values of a target that is not held, from its values or its start, stop and the file's
+// steps, relative to the design (an absolute value less its design's).
+std::vector<double> TargetValues(YamlReader& r, const YAML::Node& node,
+                                 const YamlReader::EntryList& e, const Target& t,
+                                 const std::string& type, const std::optional<std::string>& side,
+                                 std::optional<int> steps, const Design& design) {
+  const std::string& key = t.key;
+  const auto find = [&](const char* name) { return YamlReader::Find(e, name); };
+  const std::string mode =
+      find("mode") ? WordOf(r, *find("mode"), key + ".mode", {"relative", "absolute"}) : "relative";
+  double origin = 0.0;  // what an absolute value is measured from
+  if (mode == "absolute") {
+    const int s = side == "right" ? 1 : 0;
+    if (type != "point") {
+      r.Fail(*find("mode"), key + ".mode", "the rack's position is relative to its design");
+    }
+    origin = t.input == Input::kRack ? design.trackrod_inboard_y[s]
+                                     : design.wheel_center_z[t.input == Input::kTravelRight];
+  }
+  const auto value = [&](const YAML::Node& n, const std::string& k) {
+    return r.Bounded(n, k, limits::kMaxTravelMm + std::abs(origin), "value") - origin;
+  };
+  std::vector<double> values;
+  if (const auto list = find("values")) {
+    if (find("start") || find("stop")) {
+      r.Fail(*list, key + ".values", "give either values or start and stop, not both");
+    }
+    if (!list->IsSequence() || list->size() == 0) {
+      r.Fail(*list, key + ".values", "expected a list of numbers");
+    }
+    if (list->size() > kMaxSweepSteps) {
+      r.Fail(*list, key + ".values",
+             std::to_string(list->size()) + " values, more than the " +
+                 std::to_string(kMaxSweepSteps) + " a sweep may have (as its steps)");
+    }
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      values.push_back(value((*list)[i], key + ".values"));
+    }
+    return values;
+  }
+  if (!find("start") || !find("stop")) {
+    r.Fail(node, key, "needs either values or both start and stop");
+  }
+  if (!steps) r.Fail(node, key, "start and stop need the file's steps (how many values)");
+  const double start = value(*find("start"), key + ".start");
+  const double stop = value(*find("stop"), key + ".stop");
+  for (int i = 0; i < *steps; ++i) {
+    values.push_back(*steps == 1 ? start : start + (stop - start) * i / (*steps - 1));
+  }
+  return values;
+}
+
+}  // namespace
+
 Target ParseTarget(YamlReader& r, const YAML::Node& node, const std::string& key,
                    std::optional<int> steps, bool axle, const Design& design) {
   const auto e = r.Entries(node, key,
@@ -220,79 +306,15 @@ Target ParseTarget(YamlReader& r, const YAML::Node& node, const std::string& key
   }
   std::optional<std::string> side;
   if (find("side")) side = WordOf(r, *find("side"), key + ".side", {"left", "right"});
-  const Vec3 direction = AxisOf(r, r.Require(node, e, key, "direction"), key + ".direction");
-  const auto along = [&](const Vec3& axis) { return (direction - axis).norm() < 1e-12; };
   Target t{.key = key, .node = node};
-  if (type == "point") {
-    const YAML::Node point = r.Require(node, e, key, "point");
-    const std::string what = Lower(r.String(point, key + ".point"));
-    if (what == "wheel_center" && along(Vec3::UnitZ())) {
-      if (axle && !side) {
-        r.Fail(node, key + ".side", "an axle's wheel_center target names its side (left, right)");
-      }
-      t.input = side == "right" ? Input::kTravelRight : Input::kTravelLeft;
-    } else if (what == "trackrod_inboard" && along(Vec3::UnitY())) {
-      t.input = Input::kRack;
-    } else {
-      r.Fail(point, key + ".point",
-             "suspopt sweeps the wheel centre along z and the rack (trackrod_inboard along y), "
-             "not " +
-                 Quoted(r.String(point, key + ".point")) + " along this direction");
-    }
-  } else {
-    const YAML::Node actuator = r.Require(node, e, key, "actuator");
-    if (Lower(r.String(actuator, key + ".actuator")) != "rack" || !along(Vec3::UnitY())) {
-      r.Fail(actuator, key + ".actuator", "suspopt's only actuator is the rack, along y");
-    }
-    t.input = Input::kRack;
-  }
-  const bool hold = find("hold") && r.Boolean(*find("hold"), key + ".hold");
-  if (hold) {
+  t.input = TargetInput(r, node, e, key, type, side, axle);
+  if (find("hold") && r.Boolean(*find("hold"), key + ".hold")) {
     for (const char* v : {"mode", "start", "stop", "values"}) {
       if (find(v)) r.Fail(*find(v), key + "." + v, "a held target has no values");
     }
     return t;
   }
-  const std::string mode =
-      find("mode") ? WordOf(r, *find("mode"), key + ".mode", {"relative", "absolute"}) : "relative";
-  double origin = 0.0;  // what an absolute value is measured from
-  if (mode == "absolute") {
-    const int s = side == "right" ? 1 : 0;
-    if (type != "point") {
-      r.Fail(*find("mode"), key + ".mode", "the rack's position is relative to its design");
-    }
-    origin = t.input == Input::kRack ? design.trackrod_inboard_y[s]
-                                     : design.wheel_center_z[t.input == Input::kTravelRight];
-  }
-  const auto value = [&](const YAML::Node& n, const std::string& k) {
-    return r.Bounded(n, k, limits::kMaxTravelMm + std::abs(origin), "value") - origin;
-  };
-  if (const auto values = find("values")) {
-    if (find("start") || find("stop")) {
-      r.Fail(*values, key + ".values", "give either values or start and stop, not both");
-    }
-    if (!values->IsSequence() || values->size() == 0) {
-      r.Fail(*values, key + ".values", "expected a list of numbers");
-    }
-    if (values->size() > kMaxSweepSteps) {
-      r.Fail(*values, key + ".values",
-             std::to_string(values->size()) + " values, more than the " +
-                 std::to_string(kMaxSweepSteps) + " a sweep may have (as its steps)");
-    }
-    for (std::size_t i = 0; i < values->size(); ++i) {
-      t.values.push_back(value((*values)[i], key + ".values"));
-    }
-    return t;
-  }
-  if (!find("start") || !find("stop")) {
-    r.Fail(node, key, "needs either values or both start and stop");
-  }
-  if (!steps) r.Fail(node, key, "start and stop need the file's steps (how many values)");
-  const double start = value(*find("start"), key + ".start");
-  const double stop = value(*find("stop"), key + ".stop");
-  for (int i = 0; i < *steps; ++i) {
-    t.values.push_back(*steps == 1 ? start : start + (stop - start) * i / (*steps - 1));
-  }
+  t.values = TargetValues(r, node, e, t, type, side, steps, design);
   return t;
 }
 
