@@ -201,11 +201,10 @@ OptimizeResult Optimize(const Mechanism& mechanism, const OptimizeSpec& spec) {
   return result;
 }
 
-nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec) {
-  const Mechanism& mechanism = result.initial.mechanism;
+namespace {
+
+nlohmann::json CriteriaJson(const OptimizeResult& result) {
   const std::vector<CriterionTarget>& targets = result.targets.targets;
-  const OptimizeRun& best = result.best_run();
-  const SolverSummary& best_summary = best.solve.final();
   nlohmann::json criteria = nlohmann::json::object();
   for (std::size_t c = 0; c < targets.size(); ++c) {
     const Criterion& criterion = targets[c].criterion;
@@ -222,6 +221,11 @@ nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec) {
         {"max_abs_deviation", result.deviation.max_abs[c]},
         {"reference_max_abs_deviation", OrNull(result.reference_max[c])}};
   }
+  return criteria;
+}
+
+nlohmann::json JointsJson(const OptimizeResult& result) {
+  const Mechanism& mechanism = result.initial.mechanism;
   nlohmann::json joints = nlohmann::json::array();
   for (std::size_t j = 0; j < mechanism.chassis_joints().size(); ++j) {
     const ChassisJointInfo& info = mechanism.chassis_joints()[j];
@@ -235,6 +239,10 @@ nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec) {
                       {"inside_envelope", violation <= Box::kTolerance},
                       {"envelope_violation_mm", violation}});
   }
+  return joints;
+}
+
+nlohmann::json RunsJson(const OptimizeResult& result) {
   nlohmann::json runs = nlohmann::json::array();
   for (const OptimizeRun& run : result.runs) {
     for (std::size_t k = 0; k < run.solve.stages.size(); ++k) {
@@ -244,13 +252,32 @@ nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec) {
                       {"summary", ToJson(run.solve.stages[k])}});
     }
   }
-  nlohmann::json gradients = nlohmann::json::object();
-  for (const auto& [criterion, rate] : spec.targets.gradients) {
-    gradients[std::string(criterion.name)] = rate;
-  }
+  return runs;
+}
+
+nlohmann::json ConstraintsJson(const OptimizeResult& result, const OptimizeSpec& spec) {
   nlohmann::json max_variation = nlohmann::json::object();
   for (const auto& [criterion, epsilon] : spec.max_variation) {
     max_variation[std::string(criterion.name)] = epsilon;
+  }
+  return {{"min_joint_distance_mm", spec.min_joint_distance_mm},
+          {"link_length_mm", spec.link_length_mm ? nlohmann::json({spec.link_length_mm->first,
+                                                                   spec.link_length_mm->second})
+                                                 : nlohmann::json(nullptr)},
+          {"max_variation", max_variation},
+          {"violation", result.best_run().violation},
+          {"satisfied", result.constraints_met()}};
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec) {
+  const Mechanism& mechanism = result.initial.mechanism;
+  const OptimizeRun& best = result.best_run();
+  const SolverSummary& best_summary = best.solve.final();
+  nlohmann::json gradients = nlohmann::json::object();
+  for (const auto& [criterion, rate] : spec.targets.gradients) {
+    gradients[std::string(criterion.name)] = rate;
   }
   return {{"command", "optimize"},
           {"mechanism", mechanism.name()},
@@ -268,35 +295,26 @@ nlohmann::json ToJson(const OptimizeResult& result, const OptimizeSpec& spec) {
             {"defaulted", result.initial.defaulted}}},
           {"gradients", gradients},
           {"loss", {{"kind", std::string(ToString(spec.loss.kind))}, {"scale", spec.loss.scale}}},
-          {"criteria", criteria},
+          {"criteria", CriteriaJson(result)},
           {"weighted_rms_deviation", result.deviation.total},
           {"initial_weighted_rms_deviation", result.initial_deviation.total},
           {"per_joint_weighted_rms_deviation",
            result.per_joint_deviation ? nlohmann::json(result.per_joint_deviation->total)
                                       : nlohmann::json(nullptr)},
-          {"joints", joints},
-          {"constraints",
-           {{"min_joint_distance_mm", spec.min_joint_distance_mm},
-            {"link_length_mm", spec.link_length_mm ? nlohmann::json({spec.link_length_mm->first,
-                                                                     spec.link_length_mm->second})
-                                                   : nlohmann::json(nullptr)},
-            {"max_variation", max_variation},
-            {"violation", best.violation},
-            {"satisfied", result.constraints_met()}}},
+          {"joints", JointsJson(result)},
+          {"constraints", ConstraintsJson(result, spec)},
           {"solver_summary", ToJson(best_summary)},
-          {"runs", runs}};
+          {"runs", RunsJson(result)}};
 }
 
-std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec) {
-  const Mechanism& mechanism = result.initial.mechanism;
-  const std::vector<CriterionTarget>& targets = result.targets.targets;
+namespace {
+
+// The table's lines before its criteria: what was aimed at, the envelopes, the constraints.
+void TableHeading(const OptimizeResult& result, const OptimizeSpec& spec, std::ostream& table) {
   const OptimizeRun& best = result.best_run();
   const SolverSummary& best_summary = best.solve.final();
-  const bool with_reference = !spec.reference.empty();
-  char line[256];
-  std::ostringstream table;
-  table << mechanism.name() << " optimized with " << best_summary.solver << " (from the "
-        << best.start << " start): " << ToString(best_summary.status) << "\n";
+  table << result.initial.mechanism.name() << " optimized with " << best_summary.solver
+        << " (from the " << best.start << " start): " << ToString(best_summary.status) << "\n";
   std::string gradient_text;
   for (const auto& [criterion, rate] : spec.targets.gradients) {
     char item[96];
@@ -330,6 +348,11 @@ std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec
     table << ": VIOLATED by " << best.violation << " (mm or deg; no solver found a design that "
           << "meets them)\n";
   }
+}
+
+// A row per criterion and the total: deviations initial, per joint and of the result.
+void CriteriaRows(const OptimizeResult& result, bool with_reference, std::ostream& table) {
+  char line[256];
   std::snprintf(line, sizeof line, "  %-19s %9s %11s %11s %11s %13s%s\n", "criterion", "tolerance",
                 "initial_rms", "per_joint", "result_rms", "result_max",
                 with_reference ? "       ref_max" : "");
@@ -337,6 +360,7 @@ std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec
   std::snprintf(line, sizeof line, "  %-19s %9s %11s %11s %11s\n", "", "", "[tolerance]",
                 "[tolerance]", "[tolerance]");
   table << line;
+  const std::vector<CriterionTarget>& targets = result.targets.targets;
   const auto& per_joint = result.per_joint_deviation;
   for (std::size_t c = 0; c < targets.size(); ++c) {
     const Criterion& criterion = targets[c].criterion;
@@ -354,9 +378,15 @@ std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec
   table << Row("total", "", result.initial_deviation.total,
                per_joint ? std::optional(per_joint->total) : std::nullopt, result.deviation.total,
                "", "");
+}
+
+// A row per chassis joint: where it was, where it is, how far it moved, inside its envelope.
+void JointRows(const OptimizeResult& result, std::ostream& table) {
+  char line[256];
   std::snprintf(line, sizeof line, "  %-20s %28s %28s %10s %7s\n", "joint", "initial [mm]",
                 "result [mm]", "moved [mm]", "inside");
   table << line;
+  const Mechanism& mechanism = result.initial.mechanism;
   for (std::size_t j = 0; j < mechanism.chassis_joints().size(); ++j) {
     const ChassisJointInfo& info = mechanism.chassis_joints()[j];
     const Vec3& a = info.position;
@@ -369,6 +399,15 @@ std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec
                   (b - a).norm(), violation <= Box::kTolerance ? "yes" : "NO");
     table << line;
   }
+}
+
+}  // namespace
+
+std::string OptimizeTable(const OptimizeResult& result, const OptimizeSpec& spec) {
+  std::ostringstream table;
+  TableHeading(result, spec, table);
+  CriteriaRows(result, !spec.reference.empty(), table);
+  JointRows(result, table);
   return table.str();
 }
 
