@@ -137,70 +137,87 @@ nlohmann::json NloptSolver::options() const {
           {"iterations_are_evaluations", true}};
 }
 
+namespace {
+
+// The problem's constraint rows as NLopt's: an equal pair of bounds an equality, each finite bound
+// otherwise an inequality.
+void SplitConstraints(const Problem& problem, Context* context) {
+  if (!problem.has_constraints()) return;
+  const Eigen::VectorXd cl = problem.constraint_lower(), cu = problem.constraint_upper();
+  for (int i = 0; i < problem.constraint_count(); ++i) {
+    if (cl[i] == cu[i]) {
+      context->equality.push_back({i, 1.0, cl[i]});
+      continue;
+    }
+    if (std::isfinite(cl[i])) context->inequality.push_back({i, -1.0, cl[i]});
+    if (std::isfinite(cu[i])) context->inequality.push_back({i, 1.0, cu[i]});
+  }
+}
+
+// NLopt's algorithm `a` on the problem of `context` (which outlives it), its bounds, constraints
+// and tolerances set, at most `max_evaluations` evaluations.
+nlopt::opt Configured(const Algorithm& a, const NloptOptions& options, const Problem& problem,
+                      Context* context, int max_evaluations) {
+  const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
+  nlopt::opt opt(a.id, static_cast<unsigned>(problem.parameter_count()));
+  opt.set_lower_bounds(std::vector<double>(lower.data(), lower.data() + lower.size()));
+  opt.set_upper_bounds(std::vector<double>(upper.data(), upper.data() + upper.size()));
+  opt.set_min_objective(ObjectiveCallback, context);
+  if (!context->inequality.empty()) {
+    opt.add_inequality_mconstraint(
+        InequalityCallback, context,
+        std::vector<double>(context->inequality.size(), options.constraint_tolerance));
+  }
+  if (!context->equality.empty()) {
+    opt.add_equality_mconstraint(
+        EqualityCallback, context,
+        std::vector<double>(context->equality.size(), options.constraint_tolerance));
+  }
+  opt.set_xtol_rel(options.relative_x_tolerance);
+  opt.set_ftol_rel(options.relative_f_tolerance);
+  opt.set_maxeval(max_evaluations);
+  return opt;
+}
+
+void SetOutcome(nlopt::result result, SolverSummary* summary) {
+  switch (result) {
+    case nlopt::MAXEVAL_REACHED:
+    case nlopt::MAXTIME_REACHED:
+      summary->status = SolverStatus::kIterationLimit;
+      summary->message = "evaluation limit reached";
+      break;
+    case nlopt::FTOL_REACHED:
+      summary->status = SolverStatus::kConverged;
+      summary->message = "relative f tolerance reached";
+      break;
+    case nlopt::XTOL_REACHED:
+      summary->status = SolverStatus::kConverged;
+      summary->message = "relative x tolerance reached";
+      break;
+    default:
+      summary->status = SolverStatus::kConverged;
+      summary->message = "success";
+  }
+}
+
+}  // namespace
+
 void NloptSolver::Minimize(const CountingProblem& problem, const SolveLimits& limits,
                            SolverSummary* summary) const {
   const Algorithm& a = Find(options_.algorithm);
-  const auto n = static_cast<unsigned>(problem.parameter_count());
-  const Eigen::VectorXd lower = problem.lower_bounds(), upper = problem.upper_bounds();
   const Eigen::VectorXd start = problem.start();
-
   Context context{&problem, {}, {}};
-  if (problem.has_constraints()) {
-    const Eigen::VectorXd cl = problem.constraint_lower(), cu = problem.constraint_upper();
-    for (int i = 0; i < problem.constraint_count(); ++i) {
-      if (cl[i] == cu[i]) {
-        context.equality.push_back({i, 1.0, cl[i]});
-        continue;
-      }
-      if (std::isfinite(cl[i])) context.inequality.push_back({i, -1.0, cl[i]});
-      if (std::isfinite(cu[i])) context.inequality.push_back({i, 1.0, cu[i]});
-    }
-  }
+  SplitConstraints(problem, &context);
+  int max_evaluations =
+      options_.max_evaluations > 0 ? options_.max_evaluations : (a.global ? 200000 : 20000);
+  if (limits.max_evaluations > 0)
+    max_evaluations = std::min(max_evaluations, limits.max_evaluations);
   std::vector<double> x(start.data(), start.data() + start.size());
   double value = 0.0;
   try {
     nlopt::srand(options_.seed);
-    nlopt::opt opt(a.id, n);
-    opt.set_lower_bounds(std::vector<double>(lower.data(), lower.data() + lower.size()));
-    opt.set_upper_bounds(std::vector<double>(upper.data(), upper.data() + upper.size()));
-    opt.set_min_objective(ObjectiveCallback, &context);
-    if (!context.inequality.empty()) {
-      opt.add_inequality_mconstraint(
-          InequalityCallback, &context,
-          std::vector<double>(context.inequality.size(), options_.constraint_tolerance));
-    }
-    if (!context.equality.empty()) {
-      opt.add_equality_mconstraint(
-          EqualityCallback, &context,
-          std::vector<double>(context.equality.size(), options_.constraint_tolerance));
-    }
-    opt.set_xtol_rel(options_.relative_x_tolerance);
-    opt.set_ftol_rel(options_.relative_f_tolerance);
-    int max_evaluations =
-        options_.max_evaluations > 0 ? options_.max_evaluations : (a.global ? 200000 : 20000);
-    if (limits.max_evaluations > 0) {
-      max_evaluations = std::min(max_evaluations, limits.max_evaluations);
-    }
-    opt.set_maxeval(max_evaluations);
-    const nlopt::result result = opt.optimize(x, value);
-    switch (result) {
-      case nlopt::MAXEVAL_REACHED:
-      case nlopt::MAXTIME_REACHED:
-        summary->status = SolverStatus::kIterationLimit;
-        summary->message = "evaluation limit reached";
-        break;
-      case nlopt::FTOL_REACHED:
-        summary->status = SolverStatus::kConverged;
-        summary->message = "relative f tolerance reached";
-        break;
-      case nlopt::XTOL_REACHED:
-        summary->status = SolverStatus::kConverged;
-        summary->message = "relative x tolerance reached";
-        break;
-      default:
-        summary->status = SolverStatus::kConverged;
-        summary->message = "success";
-    }
+    nlopt::opt opt = Configured(a, options_, problem, &context, max_evaluations);
+    SetOutcome(opt.optimize(x, value), summary);
   } catch (const nlopt::roundoff_limited&) {
     summary->status = SolverStatus::kConverged;
     summary->message = "roundoff-limited: no further progress possible in floating point";
@@ -208,12 +225,10 @@ void NloptSolver::Minimize(const CountingProblem& problem, const SolveLimits& li
     if (problem.budget_exhausted()) {
       summary->status = SolverStatus::kIterationLimit;
       summary->message = "the evaluation budget is spent";
-      summary->parameters =
-          Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
-      return;
+    } else {
+      summary->status = SolverStatus::kNumericalFailure;
+      summary->message = "the problem could not be evaluated (NaN or domain error)";
     }
-    summary->status = SolverStatus::kNumericalFailure;
-    summary->message = "the problem could not be evaluated (NaN or domain error)";
   } catch (const std::exception& e) {
     summary->status = SolverStatus::kFailed;
     summary->message = std::string("NLopt failed: ") + e.what();

@@ -306,24 +306,9 @@ TravelRange RangeOf(const YamlReader& r, const Target& t) {
   return TravelRange{.from = from, .to = to, .step = std::abs(step)};
 }
 
-void ImportSweep(std::string_view text, const std::string& source, SuspensionExplorerImport& out) {
-  YamlReader r(source);
-  const YAML::Node root = r.Load(text, "a suspension-explorer sweep file");
-  if (!root.IsMap()) r.Fail(root, "", "expected a sweep (a mapping with targets and steps)");
-  const auto e = r.Entries(root, "", {"version", "steps", "targets", "analysis"});
-  if (const auto version = YamlReader::Find(e, "version")) {
-    NumberIn(r, *version, "version", 1.0, 1.0);
-  }
-  std::optional<int> steps;
-  if (const auto s = YamlReader::Find(e, "steps")) {
-    const double n = NumberIn(r, *s, "steps", 1.0, static_cast<double>(kMaxSweepSteps));
-    if (n != std::floor(n)) r.Fail(*s, "steps", "expected a whole number");
-    steps = static_cast<int>(n);
-  }
-  if (YamlReader::Find(e, "analysis")) {
-    out.notes.push_back(source + ": analysis: the peer's virtual-steering options: left out");
-  }
-  const bool axle = out.is_axle();
+// The design's wheel-centre heights and inner track-rod ends, left and right, that absolute
+// targets are measured from.
+Design DesignOf(const SuspensionExplorerImport& out) {
   Design design;
   design.wheel_center_z[0] = out.corner.wheel.center.z();
   design.trackrod_inboard_y[0] = TrackRodInner(out.corner).y();
@@ -331,29 +316,63 @@ void ImportSweep(std::string_view text, const std::string& source, SuspensionExp
   design.wheel_center_z[1] = right.wheel.center.z();
   design.trackrod_inboard_y[1] =
       out.right ? TrackRodInner(right).y() : -design.trackrod_inboard_y[0];
+  return design;
+}
 
-  const YAML::Node targets = r.Require(root, e, "", "targets");
+// A sweep's targets, one per input at most (by Input), every swept one with `*count` values.
+using SweepTargets = std::array<std::optional<Target>, 3>;
+
+SweepTargets ReadTargets(YamlReader& r, const YAML::Node& targets, std::optional<int> steps,
+                         bool axle, const Design& design, std::size_t* count) {
   if (!targets.IsSequence() || targets.size() == 0) {
     r.Fail(targets, "targets", "expected a list of targets");
   }
-  std::array<std::optional<Target>, 3> inputs;
-  std::size_t count = 0;
+  SweepTargets inputs;
+  *count = 0;
   for (std::size_t i = 0; i < targets.size(); ++i) {
     Target t =
         ParseTarget(r, targets[i], "targets[" + std::to_string(i) + "]", steps, axle, design);
     auto& slot = inputs[static_cast<std::size_t>(t.input)];
     if (slot) r.Fail(targets[i], t.key, "a second target for the same input as " + slot->key);
     if (!t.values.empty()) {
-      if (count != 0 && t.values.size() != count) {
+      if (*count != 0 && t.values.size() != *count) {
         r.Fail(targets[i], t.key,
                "has " + std::to_string(t.values.size()) + " values, the targets before it " +
-                   std::to_string(count) + ": all move together, position by position");
+                   std::to_string(*count) + ": all move together, position by position");
       }
-      count = t.values.size();
+      *count = t.values.size();
     }
     slot = std::move(t);
   }
-  if (count == 0) r.Fail(targets, "targets", "every target is held: nothing is swept");
+  if (*count == 0) r.Fail(targets, "targets", "every target is held: nothing is swept");
+  return inputs;
+}
+
+// The sweep's `steps` (nullopt: not given), its version checked.
+std::optional<int> SweepSteps(YamlReader& r, const YamlReader::EntryList& e) {
+  if (const auto version = YamlReader::Find(e, "version")) {
+    NumberIn(r, *version, "version", 1.0, 1.0);
+  }
+  const auto s = YamlReader::Find(e, "steps");
+  if (!s) return std::nullopt;
+  const double n = NumberIn(r, *s, "steps", 1.0, static_cast<double>(kMaxSweepSteps));
+  if (n != std::floor(n)) r.Fail(*s, "steps", "expected a whole number");
+  return static_cast<int>(n);
+}
+
+void ImportSweep(std::string_view text, const std::string& source, SuspensionExplorerImport& out) {
+  YamlReader r(source);
+  const YAML::Node root = r.Load(text, "a suspension-explorer sweep file");
+  if (!root.IsMap()) r.Fail(root, "", "expected a sweep (a mapping with targets and steps)");
+  const auto e = r.Entries(root, "", {"version", "steps", "targets", "analysis"});
+  const std::optional<int> steps = SweepSteps(r, e);
+  if (YamlReader::Find(e, "analysis")) {
+    out.notes.push_back(source + ": analysis: the peer's virtual-steering options: left out");
+  }
+  const bool axle = out.is_axle();
+  const YAML::Node targets = r.Require(root, e, "", "targets");
+  std::size_t count = 0;
+  const SweepTargets inputs = ReadTargets(r, targets, steps, axle, DesignOf(out), &count);
   const auto swept = [&](Input input) -> const Target* {
     const auto& slot = inputs[static_cast<std::size_t>(input)];
     return slot && !slot->values.empty() ? &*slot : nullptr;
