@@ -189,9 +189,8 @@ FitOutcome FitAxisLine(const Mechanism& mechanism, const ChassisJointInfo& info,
 // Step 5 for a spherical or revolute joint: the least-squares fit of the paper, the joint that
 // keeps its link's carrier points at constant distances along their trajectories.
 FitOutcome FitSphere(const Mechanism& mechanism, const ChassisJointInfo& info,
-                     const std::vector<Eigen::Matrix3Xd>& trajectories,
-                     const JointFitStart& start, const Solver& solver,
-                     const SynthesisOptions& options, Vec3* joint) {
+                     const std::vector<Eigen::Matrix3Xd>& trajectories, const JointFitStart& start,
+                     const Solver& solver, const SynthesisOptions& options, Vec3* joint) {
   const Link& link = mechanism.links()[static_cast<std::size_t>(info.link)];
   FitOutcome fit;
   fit.joint = info.id;
@@ -233,9 +232,8 @@ FitOutcome FitSphere(const Mechanism& mechanism, const ChassisJointInfo& info,
 // Step 5: one fit per chassis joint, in order; the joints found (the design's where a fit
 // returned none).
 std::vector<Vec3> FitJoints(const Mechanism& mechanism,
-                            const std::vector<Eigen::Matrix3Xd>& trajectories,
-                            const Solver& solver, const SynthesisOptions& options,
-                            SynthesisResult* result) {
+                            const std::vector<Eigen::Matrix3Xd>& trajectories, const Solver& solver,
+                            const SynthesisOptions& options, SynthesisResult* result) {
   const Vec3 offset = options.start_offset_mm * Vec3(1.0, -1.0, 1.0).normalized();
   std::vector<Vec3> joints;
   for (const ChassisJointInfo& info : mechanism.chassis_joints()) {
@@ -247,10 +245,10 @@ std::vector<Vec3> FitJoints(const Mechanism& mechanism,
     }
     Vec3 joint = info.position;
     const auto index = static_cast<int>(&info - mechanism.chassis_joints().data());
-    FitOutcome fit = FitOf(mechanism, index) == JointFit::kAxisLine
-                         ? FitAxisLine(mechanism, info, result->imposed, start, solver, options,
-                                       &joint)
-                         : FitSphere(mechanism, info, trajectories, start, solver, options, &joint);
+    FitOutcome fit =
+        FitOf(mechanism, index) == JointFit::kAxisLine
+            ? FitAxisLine(mechanism, info, result->imposed, start, solver, options, &joint)
+            : FitSphere(mechanism, info, trajectories, start, solver, options, &joint);
     if (!fit.summary.converged() && result->ok()) {
       result->status = "fit_failed";
       result->message = fit.summary.BriefReport();

@@ -146,6 +146,9 @@ if(NOT SUSPOPT_SANITIZE)
                        TIMEOUT 1200)
 endif()
 
+# The sources' layout (docs/contributing.md): command and function lengths, internal headers.
+add_test(NAME layout COMMAND ${SUSPOPT_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/layout_test.py)
+
 suspopt_add_test(imposed_trajectory_test suspopt_core)
 suspopt_add_test(joint_fit_problem_test suspopt_problems)
 suspopt_add_test(linearized_least_squares_test suspopt_problems suspopt_solvers)

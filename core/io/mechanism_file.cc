@@ -594,8 +594,8 @@ class MechanismEmitter {
     e_ << YAML::Flow << YAML::BeginSeq << p.x() << p.y() << p.z() << YAML::EndSeq;
   }
   void Range(const TravelRange& t) {
-    e_ << YAML::Flow << YAML::BeginMap << YAML::Key << "from" << YAML::Value << t.from
-       << YAML::Key << "to" << YAML::Value << t.to << YAML::Key << "step" << YAML::Value << t.step
+    e_ << YAML::Flow << YAML::BeginMap << YAML::Key << "from" << YAML::Value << t.from << YAML::Key
+       << "to" << YAML::Value << t.to << YAML::Key << "step" << YAML::Value << t.step
        << YAML::EndMap;
   }
   void Wheel(const WheelDescription& wheel) {
@@ -627,9 +627,9 @@ class MechanismEmitter {
   void Links(const std::vector<Link>& links) {
     e_ << YAML::Key << "links" << YAML::Value << YAML::BeginSeq;
     for (const Link& link : links) {
-      e_ << YAML::BeginMap << YAML::Key << "name" << YAML::Value << link.name << YAML::Key
-         << "type" << YAML::Value << std::string(link.type()) << YAML::Key << "chassis"
-         << YAML::Value << YAML::BeginMap;
+      e_ << YAML::BeginMap << YAML::Key << "name" << YAML::Value << link.name << YAML::Key << "type"
+         << YAML::Value << std::string(link.type()) << YAML::Key << "chassis" << YAML::Value
+         << YAML::BeginMap;
       for (const ChassisJoint& joint : link.chassis) {
         e_ << YAML::Key << joint.name << YAML::Value;
         Point(joint.position);
@@ -686,8 +686,8 @@ class MechanismEmitter {
     e_ << YAML::Key << "vehicle" << YAML::Value << YAML::BeginMap << YAML::Key << "axle"
        << YAML::Value << (v.axle == Axle::kFront ? "front" : "rear") << YAML::Key << "wheelbase"
        << YAML::Value << v.wheelbase << YAML::Key << "cg_height" << YAML::Value << v.cg_height
-       << YAML::Key << "brake_front_fraction" << YAML::Value << v.brake_front_fraction
-       << YAML::Key << "drive_front_fraction" << YAML::Value << v.drive_front_fraction;
+       << YAML::Key << "brake_front_fraction" << YAML::Value << v.brake_front_fraction << YAML::Key
+       << "drive_front_fraction" << YAML::Value << v.drive_front_fraction;
     if (v.track) e_ << YAML::Key << "track" << YAML::Value << *v.track;
     e_ << YAML::EndMap;
   }

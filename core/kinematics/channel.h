@@ -71,9 +71,8 @@ class ChannelRegistry {
   static ChannelRegistry& Global();
 
   // Adds `channel` after the others. Throws std::invalid_argument for a name that is not a
-  // column name (ASCII letters, digits and '_', from a letter) or is registered already, an
-  // empty unit, a
-  // value channel without both evaluators, a rate or first-order one without its Dual one.
+  // column name (ASCII letters, digits and '_', from a letter) or is registered already, an empty
+  // unit, a value channel without both evaluators, a rate or first-order one without its Dual one.
   void Add(Channel channel);
   // The channel named `name`, or nullptr.
   const Channel* Find(std::string_view name) const;
