@@ -10,6 +10,7 @@ suspopt_library(suspopt_io io
   interrupt_cleanup.cc
   internal/json_input.cc
   mechanism_file.cc
+  mechanism_file_writer.cc
   internal/memory_limit.cc
   output_file.cc
   staged_directory.cc
