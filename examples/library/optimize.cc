@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     if (result.status == suspopt::OptimizeStatus::kNoDesign) return 4;
     std::cout << suspopt::OptimizeTable(result, spec);
     return result.status == suspopt::OptimizeStatus::kConverged ? 0 : 4;
-  } catch (const suspopt::InputError& e) {
+  } catch (const suspopt::Error& e) {
     std::cerr << e.what() << "\n";
     return 1;
   }

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
               << kDegPerRad * MaxAbsVariation(curves.d_toe) << " deg, max |d_camber| "
               << kDegPerRad * MaxAbsVariation(curves.d_camber) << " deg\n";
     return 0;
-  } catch (const suspopt::InputError& e) {
+  } catch (const suspopt::Error& e) {
     std::cerr << e.what() << "\n";
     return 1;
   }

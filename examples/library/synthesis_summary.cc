@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     }
     std::cout << result.status << "\n";
     return result.ok() ? 0 : 4;
-  } catch (const suspopt::InputError& e) {
+  } catch (const suspopt::Error& e) {
     std::cerr << e.what() << "\n";
     return 1;
   }
