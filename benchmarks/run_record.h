@@ -61,8 +61,8 @@ nlohmann::json ToJson(const RunRecord& record);
 // '-'; at most 64 bytes); problem, start and solver printable UTF-8 text of 1 to 256 bytes (no
 // control character, line break or direction override); option and quality keys the same; times
 // finite, at least 0 and min <= median <= max, samples within [min, max]; x numbers or null (at
-// most 10^6); counts integers >= 0. Throws InputError
-// "WHERE.KEY: what was expected" (WHERE names the record, e.g. "results.json: runs[3]").
+// most 10^6); counts integers >= 0. Throws InputError "WHERE.KEY: what was expected" (WHERE
+// names the record, e.g. "results.json: runs[3]").
 RunRecord RunRecordFromJson(const nlohmann::json& json, const std::string& where);
 
 }  // namespace suspopt::bench

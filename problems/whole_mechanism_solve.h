@@ -32,9 +32,9 @@ WholeMechanismSolve SolveWholeMechanism(const Mechanism& mechanism, const WholeM
 
 // `count` random starts for the whole-mechanism problem: every chassis joint drawn uniformly in
 // its envelope (a box of ±limits::kDefaultEnvelopeHalfWidthMm around it where the envelope is
-// unbounded), redrawn until the
-// design is a valid mechanism that assembles over its travel (at most 100 draws per start; a
-// start that found none is left out). The same seed gives the same starts.
+// unbounded), redrawn until the design is a valid mechanism that assembles over its travel (at
+// most 100 draws per start; a start that found none is left out). The same seed gives the same
+// starts.
 std::vector<std::vector<Vec3>> RandomStarts(const Mechanism& mechanism, int count,
                                             std::uint64_t seed, const NewtonOptions& newton = {});
 

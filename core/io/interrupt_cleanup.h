@@ -17,9 +17,9 @@ namespace suspopt {
 
 // Installs the handlers of SIGINT, SIGTERM and SIGHUP that remove every registered path (a
 // directory emptied again while other threads still write into it) and then end the process by
-// the same signal at once. The
-// `suspopt` command calls it first thing; a program that links the library and installs its own
-// handlers (Python does) may call RemovePendingPaths from them instead. Idempotent.
+// the same signal at once. The `suspopt` command calls it first thing; a program that links the
+// library and installs its own handlers (Python does) may call RemovePendingPaths from them
+// instead. Idempotent.
 void InstallInterruptCleanup();
 
 // Removes every path registered now: files are unlinked, directories emptied (one level, which is
